@@ -1,0 +1,192 @@
+//! Keeps each unit's Rust interface in step with its modelDescription: reads every
+//! `modeldescriptions/<Unit>.xml`, refuses one that breaks the rules of
+//! `vifs_modeldescription::ModelDescription::problems`, and generates
+//! `$OUT_DIR/interfaces.rs` with, per unit, the variable table and the slot constants the
+//! physics adapter uses. The XML is the one source of truth; nothing here is written by hand.
+
+use std::fmt::Write;
+use std::path::Path;
+
+fn constant_name(variable: &str) -> String {
+    variable.replace(['.', '[', ']'], "_").to_uppercase()
+}
+
+fn module_name(unit: &str) -> String {
+    let mut out = String::new();
+    for (i, ch) in unit.chars().enumerate() {
+        if ch.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.push(ch.to_ascii_lowercase());
+    }
+    out
+}
+
+fn float(x: f64) -> String {
+    if x == f64::INFINITY {
+        "f64::INFINITY".into()
+    } else if x == f64::NEG_INFINITY {
+        "f64::NEG_INFINITY".into()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+fn generate(unit: &str, md: &vifs_modeldescription::ModelDescription) -> String {
+    let mut code = String::new();
+    let mut slots: [Vec<(String, usize)>; 4] = Default::default();
+    let mut table = String::new();
+    for v in &md.variables {
+        let kind = ["Real", "Integer", "Boolean", "String"]
+            .iter()
+            .position(|t| *t == v.type_name)
+            .expect("checked");
+        let slot = slots[kind].len();
+        slots[kind].push((constant_name(&v.name), slot));
+        let start = match (v.type_name.as_str(), &v.start) {
+            (_, None) => "Start::None".to_owned(),
+            ("Real", Some(s)) => format!("Start::Real({})", float(s.parse().expect("checked"))),
+            ("Integer", Some(s)) => format!("Start::Integer({s})"),
+            ("Boolean", Some(s)) => format!("Start::Boolean({})", s == "true" || s == "1"),
+            (_, Some(s)) => format!("Start::String({s:?})"),
+        };
+        let causality = match v.causality.as_str() {
+            "parameter" => "Parameter",
+            "calculatedParameter" => "CalculatedParameter",
+            "input" => "Input",
+            "output" => "Output",
+            "independent" => "Independent",
+            _ => "Local",
+        };
+        let variability = match v.variability.as_str() {
+            "constant" => "Constant",
+            "fixed" => "Fixed",
+            "tunable" => "Tunable",
+            "discrete" => "Discrete",
+            _ => "Continuous",
+        };
+        writeln!(
+            table,
+            "        Variable {{ name: {:?}, value_reference: {}, ty: VarType::{}, slot: {slot}, causality: Causality::{causality}, \
+             variability: Variability::{variability}, has_start_initial: {}, start: {start}, min: {}, max: {}, unit: {:?}, description: {:?} }},",
+            v.name,
+            v.value_reference,
+            v.type_name,
+            matches!(v.initial_or_default(), "exact" | "approx"),
+            float(v.min.unwrap_or(f64::NEG_INFINITY)),
+            float(v.max.unwrap_or(f64::INFINITY)),
+            v.unit.as_deref().unwrap_or(""),
+            v.description
+        )
+        .unwrap();
+    }
+    let module = module_name(unit);
+    writeln!(
+        code,
+        "/// The {unit} unit, generated from `modeldescriptions/{unit}.xml`."
+    )
+    .unwrap();
+    writeln!(code, "pub mod {module} {{").unwrap();
+    writeln!(
+        code,
+        "    #[allow(unused_imports)]\n    use crate::fmi2::interface::*;"
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "    pub const MODEL_IDENTIFIER: &str = {:?};",
+        md.model_identifier
+    )
+    .unwrap();
+    writeln!(code, "    pub const GUID: &str = {:?};", md.guid).unwrap();
+    for (kind, name) in ["real", "integer", "boolean", "string"].iter().enumerate() {
+        writeln!(
+            code,
+            "    /// Slots of the {name} variables in `Values::{name}`."
+        )
+        .unwrap();
+        writeln!(code, "    pub mod {name} {{").unwrap();
+        for (constant, slot) in &slots[kind] {
+            writeln!(code, "        pub const {constant}: usize = {slot};").unwrap();
+        }
+        writeln!(code, "    }}").unwrap();
+    }
+    let categories: Vec<String> = md
+        .log_categories
+        .iter()
+        .map(|(c, _)| format!("{c:?}"))
+        .collect();
+    writeln!(code, "    pub static INTERFACE: Interface = Interface {{").unwrap();
+    writeln!(
+        code,
+        "        model_identifier: MODEL_IDENTIFIER,\n        guid: GUID,"
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "        log_categories: &[{}],",
+        categories.join(", ")
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "        counts: [{}, {}, {}, {}],",
+        slots[0].len(),
+        slots[1].len(),
+        slots[2].len(),
+        slots[3].len()
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "        variables: &[\n{table}        ],\n    }};\n}}"
+    )
+    .unwrap();
+    code
+}
+
+fn main() {
+    let dir = Path::new("modeldescriptions");
+    println!("cargo:rerun-if-changed={}", dir.display());
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .expect("modeldescriptions/ exists")
+        .map(|e| e.expect("readable directory").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    files.sort();
+    let mut code = String::new();
+    let mut failures = Vec::new();
+    for path in files {
+        println!("cargo:rerun-if-changed={}", path.display());
+        let unit = path.file_stem().unwrap().to_string_lossy().into_owned();
+        let xml = std::fs::read_to_string(&path).expect("readable XML");
+        let md = match vifs_modeldescription::parse(&xml) {
+            Ok(md) => md,
+            Err(e) => {
+                failures.push(format!("{}: {e}", path.display()));
+                continue;
+            }
+        };
+        let mut problems = md.problems();
+        if md.model_identifier != unit {
+            problems.push(format!(
+                "modelIdentifier {} differs from the file name",
+                md.model_identifier
+            ));
+        }
+        if problems.is_empty() {
+            code.push_str(&generate(&unit, &md));
+        } else {
+            failures.extend(
+                problems
+                    .into_iter()
+                    .map(|p| format!("{}: {p}", path.display())),
+            );
+        }
+    }
+    if !failures.is_empty() {
+        panic!("modelDescription problems:\n  {}", failures.join("\n  "));
+    }
+    let out = Path::new(&std::env::var("OUT_DIR").unwrap()).join("interfaces.rs");
+    std::fs::write(out, code).expect("writable OUT_DIR");
+}

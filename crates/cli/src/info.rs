@@ -1,0 +1,51 @@
+//! `vifs info`: what a unit offers, read from its modelDescription.
+
+use std::io::Read;
+use std::path::Path;
+
+use vifs_modeldescription::ModelDescription;
+
+pub fn read_model_description(fmu: &Path) -> Result<ModelDescription, String> {
+    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut archive = zip::ZipArchive::new(file)
+        .map_err(|e| format!("{}: not an FMU archive ({e})", fmu.display()))?;
+    let mut xml = String::new();
+    archive
+        .by_name("modelDescription.xml")
+        .map_err(|_| format!("{}: no modelDescription.xml", fmu.display()))?
+        .read_to_string(&mut xml)
+        .map_err(|e| format!("{}: {e}", fmu.display()))?;
+    vifs_modeldescription::parse(&xml).map_err(|e| format!("{}: {e}", fmu.display()))
+}
+
+pub fn describe(md: &ModelDescription) -> String {
+    let mut out = format!(
+        "{} (FMI {}, GUID {})\n{}\n",
+        md.model_name, md.fmi_version, md.guid, md.description
+    );
+    if let Some(e) = &md.default_experiment {
+        out += &format!(
+            "default experiment: start {} s, stop {} s, step {} s\n",
+            e.start_time.unwrap_or(0.0),
+            e.stop_time.map_or("-".into(), |x| x.to_string()),
+            e.step_size.map_or("-".into(), |x| x.to_string())
+        );
+    }
+    for causality in ["input", "output", "parameter"] {
+        out += &format!("\n{causality}s:\n");
+        for v in md.variables.iter().filter(|v| v.causality == causality) {
+            let start = v
+                .start
+                .as_deref()
+                .map(|s| format!(" = {s}"))
+                .unwrap_or_default();
+            let unit = v
+                .unit
+                .as_deref()
+                .map(|u| format!(" [{u}]"))
+                .unwrap_or_default();
+            out += &format!("  {}{unit}{start}  {}\n", v.name, v.description);
+        }
+    }
+    out
+}

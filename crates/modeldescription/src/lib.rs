@@ -1,0 +1,440 @@
+//! An FMI 2.0 modelDescription.xml as plain data, read with quick-xml, and the project's checks
+//! on it. `build.rs` uses it to generate each unit's Rust interface and to refuse an XML that
+//! breaks the rules below; the `vifs` command uses it to document and inspect units.
+
+use std::collections::{HashMap, HashSet};
+
+use quick_xml::events::{BytesStart, Event};
+
+#[derive(Clone, Debug, Default)]
+pub struct ModelDescription {
+    pub fmi_version: String,
+    pub model_name: String,
+    pub guid: String,
+    pub description: String,
+    pub version: String,
+    pub model_identifier: String,
+    /// Attributes of `<CoSimulation>`.
+    pub co_simulation: HashMap<String, String>,
+    /// Unit names with their display units (name, factor).
+    pub units: Vec<(String, Vec<(String, f64)>)>,
+    pub log_categories: Vec<(String, String)>,
+    pub default_experiment: Option<DefaultExperiment>,
+    pub variables: Vec<ScalarVariable>,
+    pub outputs: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+    /// Attributes on the root element, for the checks.
+    root_attributes: Vec<String>,
+    /// Elements found where the `fmi` crate's strict parser refuses them.
+    misplaced: Vec<String>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub step_size: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct ScalarVariable {
+    pub name: String,
+    pub value_reference: u32,
+    pub description: String,
+    pub causality: String,
+    pub variability: String,
+    /// As written; see [`ScalarVariable::initial_or_default`].
+    pub initial: Option<String>,
+    /// `Real`, `Integer`, `Boolean` or `String`.
+    pub type_name: String,
+    pub start: Option<String>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub unit: Option<String>,
+    attributes: Vec<String>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Unknown {
+    /// 1-based index into the variables.
+    pub index: usize,
+    pub dependencies: Option<Vec<usize>>,
+}
+
+impl ScalarVariable {
+    /// `initial` with the FMI 2.0 defaults of table 2.2.7.
+    pub fn initial_or_default(&self) -> &str {
+        if let Some(initial) = &self.initial {
+            return initial;
+        }
+        match (self.causality.as_str(), self.variability.as_str()) {
+            ("parameter", _) => "exact",
+            ("calculatedParameter", _) | ("output", _) | ("local", _)
+                if self.variability != "constant" =>
+            {
+                "calculated"
+            }
+            (_, "constant") => "exact",
+            _ => "",
+        }
+    }
+}
+
+fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
+    e.attributes()
+        .map(|a| {
+            let a = a.map_err(|err| err.to_string())?;
+            let key = String::from_utf8_lossy(a.key.as_ref().as_bytes()).into_owned();
+            let value = a
+                .normalized_value(quick_xml::XmlVersion::Explicit1_0)
+                .map_err(|err| err.to_string())?
+                .into_owned();
+            Ok((key, value))
+        })
+        .collect()
+}
+
+fn get<'a>(attrs: &'a [(String, String)], key: &str) -> Option<&'a str> {
+    attrs
+        .iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, v)| v.as_str())
+}
+
+fn number(attrs: &[(String, String)], key: &str) -> Result<Option<f64>, String> {
+    get(attrs, key)
+        .map(|v| {
+            v.parse::<f64>()
+                .map_err(|_| format!("attribute {key}=\"{v}\" is not a number"))
+        })
+        .transpose()
+}
+
+pub fn parse(xml: &str) -> Result<ModelDescription, String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut md = ModelDescription::default();
+    let mut path: Vec<String> = Vec::new();
+    loop {
+        let event = reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+        let (element, empty) = match &event {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let name = String::from_utf8_lossy(element.name().as_ref().as_bytes()).into_owned();
+        let attrs = attributes(element)?;
+        let parent = path.last().map(String::as_str).unwrap_or("");
+        match (parent, name.as_str()) {
+            ("", "fmiModelDescription") => {
+                md.fmi_version = get(&attrs, "fmiVersion").unwrap_or_default().to_owned();
+                md.model_name = get(&attrs, "modelName").unwrap_or_default().to_owned();
+                md.guid = get(&attrs, "guid").unwrap_or_default().to_owned();
+                md.description = get(&attrs, "description").unwrap_or_default().to_owned();
+                md.version = get(&attrs, "version").unwrap_or_default().to_owned();
+                md.root_attributes = attrs.iter().map(|(k, _)| k.clone()).collect();
+            }
+            ("fmiModelDescription", "CoSimulation") => {
+                md.model_identifier = get(&attrs, "modelIdentifier")
+                    .unwrap_or_default()
+                    .to_owned();
+                md.co_simulation = attrs.into_iter().collect();
+            }
+            ("UnitDefinitions", "Unit") => {
+                md.units.push((
+                    get(&attrs, "name").unwrap_or_default().to_owned(),
+                    Vec::new(),
+                ));
+            }
+            ("Unit", "DisplayUnit") => {
+                let display = (
+                    get(&attrs, "name").unwrap_or_default().to_owned(),
+                    number(&attrs, "factor")?.unwrap_or(1.0),
+                );
+                md.units
+                    .last_mut()
+                    .ok_or("DisplayUnit outside a Unit")?
+                    .1
+                    .push(display);
+            }
+            ("LogCategories", "Category") => md.log_categories.push((
+                get(&attrs, "name").unwrap_or_default().to_owned(),
+                get(&attrs, "description").unwrap_or_default().to_owned(),
+            )),
+            ("fmiModelDescription", "DefaultExperiment") => {
+                md.default_experiment = Some(DefaultExperiment {
+                    start_time: number(&attrs, "startTime")?,
+                    stop_time: number(&attrs, "stopTime")?,
+                    step_size: number(&attrs, "stepSize")?,
+                    tolerance: number(&attrs, "tolerance")?,
+                })
+            }
+            ("ModelVariables", "ScalarVariable") => {
+                let vr =
+                    get(&attrs, "valueReference").ok_or("ScalarVariable without valueReference")?;
+                md.variables.push(ScalarVariable {
+                    name: get(&attrs, "name").unwrap_or_default().to_owned(),
+                    value_reference: vr
+                        .parse()
+                        .map_err(|_| format!("valueReference {vr} is not an integer"))?,
+                    description: get(&attrs, "description").unwrap_or_default().to_owned(),
+                    causality: get(&attrs, "causality").unwrap_or("local").to_owned(),
+                    variability: get(&attrs, "variability")
+                        .unwrap_or("continuous")
+                        .to_owned(),
+                    initial: get(&attrs, "initial").map(str::to_owned),
+                    attributes: attrs.iter().map(|(k, _)| k.clone()).collect(),
+                    ..Default::default()
+                });
+            }
+            ("ScalarVariable", "Real" | "Integer" | "Boolean" | "String") => {
+                let v = md
+                    .variables
+                    .last_mut()
+                    .ok_or("type element outside a ScalarVariable")?;
+                v.type_name = name.clone();
+                v.start = get(&attrs, "start").map(str::to_owned);
+                v.min = number(&attrs, "min")?;
+                v.max = number(&attrs, "max")?;
+                v.unit = get(&attrs, "unit").map(str::to_owned);
+            }
+            ("ScalarVariable", other) => md
+                .misplaced
+                .push(format!("<{other}> inside ScalarVariable")),
+            ("Outputs" | "InitialUnknowns", "Unknown") => {
+                let index = get(&attrs, "index").ok_or("Unknown without index")?;
+                let unknown = Unknown {
+                    index: index
+                        .parse()
+                        .map_err(|_| format!("Unknown index {index} is not an integer"))?,
+                    dependencies: get(&attrs, "dependencies")
+                        .map(|d| {
+                            d.split_whitespace()
+                                .map(|i| {
+                                    i.parse()
+                                        .map_err(|_| format!("dependency {i} is not an integer"))
+                                })
+                                .collect::<Result<Vec<usize>, String>>()
+                        })
+                        .transpose()?,
+                };
+                if parent == "Outputs" {
+                    md.outputs.push(unknown);
+                } else {
+                    md.initial_unknowns.push(unknown);
+                }
+            }
+            _ => {}
+        }
+        if !empty {
+            path.push(name);
+        }
+    }
+    Ok(md)
+}
+
+impl ModelDescription {
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// Everything that keeps this XML from being a valid, complete interface of a VIFS unit:
+    /// FMI 2.0 rules (causality/variability/initial, start values, ranges, ModelStructure), what
+    /// the `fmi` crate's strict parser refuses (REFERENCE §7), and the project's conventions
+    /// (description and unit on every variable, value references 0..n in order).
+    pub fn problems(&self) -> Vec<String> {
+        let mut p = Vec::new();
+        if self.fmi_version != "2.0" {
+            p.push(format!("fmiVersion is \"{}\", not 2.0", self.fmi_version));
+        }
+        if self.guid.is_empty() {
+            p.push("no guid".into());
+        }
+        if self.model_identifier.is_empty() {
+            p.push("no CoSimulation modelIdentifier".into());
+        }
+        for a in &self.root_attributes {
+            if a.starts_with("xmlns") {
+                p.push(format!("root attribute {a} (the fmi crate refuses it)"));
+            }
+        }
+        p.extend(self.misplaced.iter().cloned());
+        for required in [
+            "logEvents",
+            "logStatusWarning",
+            "logStatusDiscard",
+            "logStatusError",
+            "logStatusFatal",
+            "logAll",
+        ] {
+            if !self.log_categories.iter().any(|(c, _)| c == required) {
+                p.push(format!("log category {required} is missing"));
+            }
+        }
+        if self.default_experiment.is_none() {
+            p.push("no DefaultExperiment".into());
+        }
+        let units: HashSet<&str> = self.units.iter().map(|(u, _)| u.as_str()).collect();
+        let mut names = HashSet::new();
+        for (i, v) in self.variables.iter().enumerate() {
+            let at = format!("variable {} ({})", i + 1, v.name);
+            if v.value_reference as usize != i {
+                p.push(format!(
+                    "{at}: valueReference {} should be {i}",
+                    v.value_reference
+                ));
+            }
+            if !names.insert(v.name.as_str()) {
+                p.push(format!("{at}: duplicate name"));
+            }
+            if v.description.trim().is_empty() {
+                p.push(format!("{at}: no description"));
+            }
+            if v.attributes
+                .iter()
+                .any(|a| a == "canHandleMultipleSetPerTimeInstant")
+            {
+                p.push(format!(
+                    "{at}: canHandleMultipleSetPerTimeInstant (the fmi crate refuses it)"
+                ));
+            }
+            match v.type_name.as_str() {
+                "Real" => match &v.unit {
+                    Some(u) if units.contains(u.as_str()) => {}
+                    Some(u) => p.push(format!("{at}: unit {u} is not in UnitDefinitions")),
+                    None => p.push(format!("{at}: no unit")),
+                },
+                "Integer" | "Boolean" | "String" => {}
+                other => p.push(format!("{at}: type element {other:?} is not supported")),
+            }
+            p.extend(
+                self.causality_problems(v)
+                    .into_iter()
+                    .map(|e| format!("{at}: {e}")),
+            );
+        }
+        self.structure_problems(&mut p);
+        p
+    }
+
+    fn causality_problems(&self, v: &ScalarVariable) -> Vec<String> {
+        let mut p = Vec::new();
+        let allowed_variability: &[&str] = match v.causality.as_str() {
+            "parameter" => &["fixed", "tunable"],
+            "calculatedParameter" => &["fixed", "tunable"],
+            "input" => &["discrete", "continuous"],
+            "output" | "local" => &["constant", "discrete", "continuous"],
+            "independent" => &["continuous"],
+            other => {
+                p.push(format!("unknown causality {other}"));
+                return p;
+            }
+        };
+        if !allowed_variability.contains(&v.variability.as_str()) {
+            p.push(format!(
+                "variability {} with causality {}",
+                v.variability, v.causality
+            ));
+        }
+        if v.type_name != "Real" && v.variability == "continuous" {
+            p.push(format!("a {} cannot be continuous", v.type_name));
+        }
+        let initial = v.initial_or_default();
+        let needs_start = v.causality == "input" || matches!(initial, "exact" | "approx");
+        match (&v.start, needs_start) {
+            (None, true) => p.push("no start value".into()),
+            (Some(_), false) => p.push(format!("a start value with initial={initial}")),
+            _ => {}
+        }
+        if v.causality == "input" && v.initial.is_some() {
+            p.push("an input may not have initial".into());
+        }
+        if v.causality == "parameter" && initial != "exact" {
+            p.push(format!(
+                "a parameter must have initial=exact, not {initial}"
+            ));
+        }
+        if let (Some(start), Some(min)) = (
+            v.start.as_deref().and_then(|s| s.parse::<f64>().ok()),
+            v.min,
+        ) && start < min
+        {
+            p.push(format!("start {start} below min {min}"));
+        }
+        if let (Some(start), Some(max)) = (
+            v.start.as_deref().and_then(|s| s.parse::<f64>().ok()),
+            v.max,
+        ) && start > max
+        {
+            p.push(format!("start {start} above max {max}"));
+        }
+        p
+    }
+
+    fn structure_problems(&self, p: &mut Vec<String>) {
+        let outputs: Vec<usize> = (1..=self.variables.len())
+            .filter(|&i| self.variables[i - 1].causality == "output")
+            .collect();
+        let listed: Vec<usize> = self.outputs.iter().map(|u| u.index).collect();
+        if listed != outputs {
+            p.push(format!(
+                "ModelStructure/Outputs lists {listed:?}, the outputs are {outputs:?}"
+            ));
+        }
+        let initial_unknowns: Vec<usize> = (1..=self.variables.len())
+            .filter(|&i| {
+                let v = &self.variables[i - 1];
+                (v.causality == "output"
+                    && matches!(v.initial_or_default(), "approx" | "calculated"))
+                    || v.causality == "calculatedParameter"
+            })
+            .collect();
+        let listed: Vec<usize> = self.initial_unknowns.iter().map(|u| u.index).collect();
+        if listed != initial_unknowns {
+            p.push(format!(
+                "ModelStructure/InitialUnknowns lists {listed:?}, expected {initial_unknowns:?}"
+            ));
+        }
+        for u in &self.outputs {
+            for &d in u.dependencies.iter().flatten() {
+                if self
+                    .variables
+                    .get(d.wrapping_sub(1))
+                    .is_none_or(|v| v.causality != "input")
+                {
+                    p.push(format!(
+                        "output {} depends on {d}, which is not an input",
+                        u.index
+                    ));
+                }
+            }
+        }
+        for u in &self.initial_unknowns {
+            if u.dependencies.is_none() {
+                p.push(format!(
+                    "initial unknown {} has no dependencies attribute",
+                    u.index
+                ));
+            }
+            for &d in u.dependencies.iter().flatten() {
+                let ok = self
+                    .variables
+                    .get(d.wrapping_sub(1))
+                    .is_some_and(|v| v.causality == "input" || v.initial_or_default() == "exact");
+                if !ok {
+                    p.push(format!(
+                        "initial unknown {} depends on {d}, neither an input nor exact",
+                        u.index
+                    ));
+                }
+            }
+        }
+    }
+}

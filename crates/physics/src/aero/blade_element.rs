@@ -1,0 +1,239 @@
+//! The blade-element sum over one wing.
+
+use nalgebra::Vector3;
+
+use super::{CoefficientModel, Planform, Strip, strips};
+use crate::wing::{Side, WingFrame, WingKinematics};
+
+/// Force of one wing split by physical origin, body frame [N].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ForceTerms {
+    pub translational: Vector3<f64>,
+    pub rotational: Vector3<f64>,
+    pub added_mass: Vector3<f64>,
+}
+
+/// What one wing does to the body at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WingForce {
+    pub force_body: Vector3<f64>,
+    /// About the centre of mass, summed strip by strip.
+    pub torque_body: Vector3<f64>,
+    pub terms: ForceTerms,
+    /// Force along the stroke-plane normal (dorsal positive) [N].
+    pub lift: f64,
+    /// Force against the direction of the stroke motion [N].
+    pub drag: f64,
+    /// Angle between chord line and motion through the air at the radius R r2, in [0, pi] [rad].
+    pub angle_of_attack: f64,
+    /// Centre of pressure on the span axis, relative to the centre of mass, body frame [m].
+    pub center_of_pressure_body: Vector3<f64>,
+}
+
+/// Quasi-steady blade-element model of a pair of mirror-image wings.
+#[derive(Clone, Debug)]
+pub struct BladeElementModel {
+    pub air_density: f64,
+    pub length: f64,
+    pub planform: Planform,
+    /// Non-dimensional distance x0 of the rotation axis behind the leading edge.
+    pub rotation_axis: f64,
+    /// Left hinge relative to the centre of mass, body frame; the right one mirrors y.
+    pub hinge_left_body: Vector3<f64>,
+    pub stroke_plane_angle: f64,
+    pub coefficients: CoefficientModel,
+    pub rotational_force: bool,
+    pub added_mass: bool,
+    strips: Vec<Strip>,
+    r2: f64,
+}
+
+/// Velocities below this [m/s] carry no translational or rotational force (avoids 0/0).
+const STILL_AIR: f64 = 1e-12;
+
+impl BladeElementModel {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        air_density: f64,
+        length: f64,
+        mean_chord: f64,
+        planform: Planform,
+        rotation_axis: f64,
+        hinge_left_body: Vector3<f64>,
+        stroke_plane_angle: f64,
+        coefficients: CoefficientModel,
+        n_strips: usize,
+    ) -> Result<BladeElementModel, String> {
+        planform.validate()?;
+        if n_strips == 0 {
+            return Err("a wing needs at least one strip".into());
+        }
+        if hinge_left_body.y < 0.0 {
+            return Err(format!(
+                "the left hinge must lie on the left (y >= 0), got y = {}",
+                hinge_left_body.y
+            ));
+        }
+        Ok(BladeElementModel {
+            air_density,
+            length,
+            planform,
+            rotation_axis,
+            hinge_left_body,
+            stroke_plane_angle,
+            coefficients,
+            rotational_force: true,
+            added_mass: true,
+            strips: strips(&planform, length, mean_chord, n_strips),
+            r2: planform.moment(2).sqrt(),
+        })
+    }
+
+    pub fn strips(&self) -> &[Strip] {
+        &self.strips
+    }
+
+    pub fn hinge_body(&self, side: Side) -> Vector3<f64> {
+        let h = self.hinge_left_body;
+        Vector3::new(h.x, side.sign() * h.y, h.z)
+    }
+
+    /// Velocity through the air of the point at `radius` on the span axis, body frame.
+    fn point_velocity(
+        &self,
+        frame: &WingFrame,
+        position_body: &Vector3<f64>,
+        radius: f64,
+        stroke_rate: f64,
+        air_velocity_body: &Vector3<f64>,
+        angular_velocity_body: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        air_velocity_body
+            + angular_velocity_body.cross(position_body)
+            + frame.stroke * (stroke_rate * radius)
+    }
+
+    /// Force and torque of one wing (REFERENCE §2). Per strip of chord c, width dr at radius r:
+    ///
+    /// - translational (delayed stall): `dF = 1/2 rho c U^2 dr (C_L e_lift - C_D e_U)`, with U the
+    ///   strip's velocity through the air normal to the span (body motion and rotation included)
+    ///   and alpha its angle to the chord;
+    /// - rotational circulation (Fung; Sane & Dickinson 2002, J Exp Biol 205:1087):
+    ///   `dF = C_rot rho c^2 U omega dr n`, `C_rot = pi (3/4 - x0)`, omega the chord's pitch rate
+    ///   (psi_dot plus the body rate about the span), signed so that pitching up raises the force;
+    /// - added mass (Sane & Dickinson 2001, J Exp Biol 204:2607, as blade elements): the air
+    ///   mass `rho pi c^2 / 4` per span resists the normal acceleration of the mid-chord point,
+    ///   `dF = rho pi/4 c^2 dr [r (phi_dd sin psi + phi_d psi_d cos psi) + (1/2 - x0) c psi_dd] n`.
+    ///
+    /// Forces act on the span axis (the rotation axis); torques about the centre of mass are the
+    /// sum of `r_strip x dF`, not the total force applied at R r2.
+    pub fn wing_force(
+        &self,
+        side: Side,
+        kinematics: &WingKinematics,
+        air_velocity_body: &Vector3<f64>,
+        angular_velocity_body: &Vector3<f64>,
+    ) -> WingForce {
+        let k = kinematics;
+        let frame = WingFrame::new(side, k.stroke, k.rotation, self.stroke_plane_angle);
+        let hinge = self.hinge_body(side);
+        let rho = self.air_density;
+        let x0 = self.rotation_axis;
+        let c_rot = std::f64::consts::PI * (0.75 - x0);
+        let pitch_rate = k.rotation_rate + angular_velocity_body.dot(&frame.rotation_axis);
+        let (sin_psi, cos_psi) = k.rotation.sin_cos();
+
+        let mut terms = ForceTerms::default();
+        let mut torque = Vector3::zeros();
+        let mut strip_forces = Vec::with_capacity(self.strips.len());
+        for strip in &self.strips {
+            let position = hinge + frame.span * strip.radius;
+            let velocity = self.point_velocity(
+                &frame,
+                &position,
+                strip.radius,
+                k.stroke_rate,
+                air_velocity_body,
+                angular_velocity_body,
+            );
+            let (c, dr) = (strip.chord, strip.width);
+            let mut df = ForceTerms::default();
+
+            let u_vec = velocity - frame.span * velocity.dot(&frame.span);
+            let u = u_vec.norm();
+            if u > STILL_AIR {
+                let u_hat = u_vec / u;
+                let (u_chord, u_normal) = (u_hat.dot(&frame.chord), u_hat.dot(&frame.normal));
+                let alpha = u_normal.abs().atan2(u_chord.abs());
+                let (c_l, c_d) = self.coefficients.lift_drag(alpha);
+                // Lift is normal to the motion, on the side the plate's normal force pushes
+                // (against the normal component of its motion).
+                let mut lift_dir = u_hat.cross(&frame.span);
+                if lift_dir.dot(&frame.normal) * u_normal > 0.0 {
+                    lift_dir = -lift_dir;
+                }
+                df.translational = (0.5 * rho * c * u * u * dr) * (c_l * lift_dir - c_d * u_hat);
+                if self.rotational_force {
+                    df.rotational = frame.normal
+                        * (c_rot * rho * c * c * u * pitch_rate * u_chord.signum() * dr);
+                }
+            }
+            if self.added_mass {
+                let normal_acceleration = strip.radius
+                    * (k.stroke_acceleration * sin_psi + k.stroke_rate * k.rotation_rate * cos_psi)
+                    + (0.5 - x0) * c * k.rotation_acceleration;
+                df.added_mass = frame.normal
+                    * (rho * std::f64::consts::FRAC_PI_4 * c * c * dr * normal_acceleration);
+            }
+            let f = df.translational + df.rotational + df.added_mass;
+            terms.translational += df.translational;
+            terms.rotational += df.rotational;
+            terms.added_mass += df.added_mass;
+            torque += position.cross(&f);
+            strip_forces.push(f);
+        }
+        let force = terms.translational + terms.rotational + terms.added_mass;
+
+        // Centre of pressure: the radius at which the total force gives the strips' moment
+        // about the hinge (force-weighted along the force direction).
+        let magnitude = force.norm();
+        let cop_radius = if magnitude > 0.0 {
+            let f_hat = force / magnitude;
+            self.strips
+                .iter()
+                .zip(&strip_forces)
+                .map(|(s, f)| s.radius * f.dot(&f_hat))
+                .sum::<f64>()
+                / magnitude
+        } else {
+            self.r2 * self.length
+        };
+
+        let r2_point = hinge + frame.span * (self.r2 * self.length);
+        let v_r2 = self.point_velocity(
+            &frame,
+            &r2_point,
+            self.r2 * self.length,
+            k.stroke_rate,
+            air_velocity_body,
+            angular_velocity_body,
+        );
+        let u_r2 = v_r2 - frame.span * v_r2.dot(&frame.span);
+        let angle_of_attack = if u_r2.norm() > STILL_AIR {
+            u_r2.angle(&frame.chord)
+        } else {
+            k.rotation.rem_euclid(std::f64::consts::PI)
+        };
+
+        let stroke_sense = if k.stroke_rate >= 0.0 { 1.0 } else { -1.0 };
+        WingForce {
+            force_body: force,
+            torque_body: torque,
+            terms,
+            lift: force.dot(&frame.stroke_plane_normal),
+            drag: -stroke_sense * force.dot(&frame.stroke),
+            angle_of_attack,
+            center_of_pressure_body: hinge + frame.span * cop_radius,
+        }
+    }
+}

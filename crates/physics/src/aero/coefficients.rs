@@ -1,0 +1,117 @@
+//! Translational force coefficients as functions of the angle of attack alpha in [0, pi/2].
+
+/// A published fit of the translational lift and drag coefficients.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CoefficientModel {
+    /// Dickinson, Lehmann & Sane 1999, Science 284:1954, RoboFly fits (alpha in degrees):
+    /// `C_L = 0.225 + 1.58 sin(2.13 alpha - 7.20)`, `C_D = 1.92 - 1.55 cos(2.04 alpha - 9.82)`.
+    Dickinson1999,
+    /// Normal/tangential form attributed to Deng, Schenato, Wu & Sastry 2006 (alpha in rad):
+    /// `C_N = 3.4 sin alpha`, `C_T = 0.4 cos^2(2 alpha)` for alpha <= pi/4, else 0; then
+    /// `C_L = C_N cos alpha - C_T sin alpha`, `C_D = C_N sin alpha + C_T cos alpha`.
+    Deng2006,
+    /// Whitney & Wood 2010, J Fluid Mech 660:197: `C_L = 1.8 sin 2a`, `C_D = 1.9 - 1.5 cos 2a`.
+    WhitneyWood2010,
+    /// Wang, Birch & Dickinson 2004, J Exp Biol 207:449: `C_L = 1.2 sin 2a`, `C_D = 1.4 - cos 2a`.
+    Wang2004,
+}
+
+impl CoefficientModel {
+    /// The model selected by the FMU parameter `coefficient_model` (1..4).
+    pub fn from_index(index: i32) -> Option<CoefficientModel> {
+        match index {
+            1 => Some(CoefficientModel::Dickinson1999),
+            2 => Some(CoefficientModel::Deng2006),
+            3 => Some(CoefficientModel::WhitneyWood2010),
+            4 => Some(CoefficientModel::Wang2004),
+            _ => None,
+        }
+    }
+
+    /// `(C_L, C_D)` at angle of attack `alpha` [rad], 0 <= alpha <= pi/2.
+    pub fn lift_drag(self, alpha: f64) -> (f64, f64) {
+        match self {
+            CoefficientModel::Dickinson1999 => {
+                let a = alpha.to_degrees();
+                (
+                    0.225 + 1.58 * (2.13 * a - 7.20).to_radians().sin(),
+                    1.92 - 1.55 * (2.04 * a - 9.82).to_radians().cos(),
+                )
+            }
+            CoefficientModel::Deng2006 => {
+                let c_n = 3.4 * alpha.sin();
+                let c_t = if alpha <= std::f64::consts::FRAC_PI_4 {
+                    0.4 * (2.0 * alpha).cos().powi(2)
+                } else {
+                    0.0
+                };
+                let (s, c) = alpha.sin_cos();
+                (c_n * c - c_t * s, c_n * s + c_t * c)
+            }
+            CoefficientModel::WhitneyWood2010 => {
+                (1.8 * (2.0 * alpha).sin(), 1.9 - 1.5 * (2.0 * alpha).cos())
+            }
+            CoefficientModel::Wang2004 => (1.2 * (2.0 * alpha).sin(), 1.4 - (2.0 * alpha).cos()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::CoefficientModel::*;
+
+    fn at(model: super::CoefficientModel, deg: f64) -> (f64, f64) {
+        model.lift_drag(deg.to_radians())
+    }
+
+    #[test]
+    fn dickinson_matches_the_published_values() {
+        // REFERENCE §2: alpha 45 -> C_L 1.805, C_D 1.704; alpha 90 -> C_L 0.101, C_D 3.461
+        let (l, d) = at(Dickinson1999, 45.0);
+        assert!(
+            (l - 1.805).abs() < 1e-3 && (d - 1.704).abs() < 1e-3,
+            "{l} {d}"
+        );
+        let (l, d) = at(Dickinson1999, 90.0);
+        assert!(
+            (l - 0.101).abs() < 1e-3 && (d - 3.461).abs() < 1e-3,
+            "{l} {d}"
+        );
+        // the lift maximum of the fit lies near 45 deg, drag grows monotonically
+        let best = (0..=90)
+            .map(|a| (a, at(Dickinson1999, a as f64).0))
+            .fold((0, f64::MIN), |b, x| if x.1 > b.1 { x } else { b });
+        assert!((43..=46).contains(&best.0), "{best:?}");
+    }
+
+    #[test]
+    fn deng_normal_tangential_form() {
+        let (l, d) = at(Deng2006, 45.0);
+        let c_n = 3.4 * 45f64.to_radians().sin();
+        assert!((l - c_n * 0.5f64.sqrt()).abs() < 1e-12 && (d - c_n * 0.5f64.sqrt()).abs() < 1e-12);
+        // at alpha = 0 only the tangential (drag) term is left: C_T = 0.4
+        let (l, d) = at(Deng2006, 0.0);
+        assert!(l.abs() < 1e-12 && (d - 0.4).abs() < 1e-12);
+        // at 90 deg the force is all normal: C_D = C_N = 3.4
+        let (l, d) = at(Deng2006, 90.0);
+        assert!(l.abs() < 1e-12 && (d - 3.4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sinusoidal_fits_match_their_papers() {
+        // Whitney & Wood 2010 and Wang 2004: peak lift at 45 deg, drag from C_D(0) to C_D(90)
+        for (model, cl_max, cd0, cd90) in
+            [(WhitneyWood2010, 1.8, 0.4, 3.4), (Wang2004, 1.2, 0.4, 2.4)]
+        {
+            let (l, _) = at(model, 45.0);
+            let (_, d0) = at(model, 0.0);
+            let (l90, d90) = at(model, 90.0);
+            assert!(
+                (l - cl_max).abs() < 1e-12
+                    && (d0 - cd0).abs() < 1e-12
+                    && (d90 - cd90).abs() < 1e-12
+            );
+            assert!(l90.abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! Wing kinematics and the frames they define (INTERFACES.md, "Frames and angles").
+
+use nalgebra::{Rotation3, Vector3};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    Left,
+    Right,
+}
+
+impl Side {
+    /// +1 for the left wing (at +y_B), -1 for the right one: the mirror of the conventions.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Left => 1.0,
+            Side::Right => -1.0,
+        }
+    }
+}
+
+/// The state of one wing's motion: stroke angle phi and rotation angle psi with their rates.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WingKinematics {
+    /// phi [rad]: span axis in the stroke plane, 0 lateral, positive toward the head.
+    pub stroke: f64,
+    pub stroke_rate: f64,
+    pub stroke_acceleration: f64,
+    /// psi [rad]: chord line (trailing to leading edge) from the stroke direction, positive dorsal.
+    pub rotation: f64,
+    pub rotation_rate: f64,
+    pub rotation_acceleration: f64,
+}
+
+/// Unit vectors of a wing in the body frame at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct WingFrame {
+    /// Along the span, hinge to tip.
+    pub span: Vector3<f64>,
+    /// Direction of increasing stroke angle (the forward stroke).
+    pub stroke: Vector3<f64>,
+    /// Stroke-plane normal, dorsal side.
+    pub stroke_plane_normal: Vector3<f64>,
+    /// Chord line, trailing edge to leading edge.
+    pub chord: Vector3<f64>,
+    /// Wing normal: the chord turned +90 deg toward the dorsal side, d(chord)/d(psi).
+    pub normal: Vector3<f64>,
+    /// Axis about which increasing psi turns the chord (= stroke x stroke_plane_normal).
+    pub rotation_axis: Vector3<f64>,
+}
+
+impl WingFrame {
+    /// The frame of a wing at stroke angle `stroke` and rotation `rotation`, for a stroke plane
+    /// tilted by `stroke_plane_angle` about +y_B (positive tips its forward edge down).
+    pub fn new(side: Side, stroke: f64, rotation: f64, stroke_plane_angle: f64) -> WingFrame {
+        let body_from_stroke_plane =
+            Rotation3::from_axis_angle(&Vector3::y_axis(), stroke_plane_angle);
+        let s = side.sign();
+        let (sin_phi, cos_phi) = stroke.sin_cos();
+        let (sin_psi, cos_psi) = rotation.sin_cos();
+        let span = body_from_stroke_plane * Vector3::new(sin_phi, s * cos_phi, 0.0);
+        let stroke_dir = body_from_stroke_plane * Vector3::new(cos_phi, -s * sin_phi, 0.0);
+        let normal_sp = body_from_stroke_plane * Vector3::z();
+        WingFrame {
+            span,
+            stroke: stroke_dir,
+            stroke_plane_normal: normal_sp,
+            chord: cos_psi * stroke_dir + sin_psi * normal_sp,
+            normal: -sin_psi * stroke_dir + cos_psi * normal_sp,
+            rotation_axis: stroke_dir.cross(&normal_sp),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_4;
+
+    #[test]
+    fn frames_are_orthonormal_and_mirrored() {
+        for &(phi, psi, beta) in &[(0.3, 0.7, 0.0), (-1.0, 2.0, 0.4), (1.2, -0.5, -0.3)] {
+            let l = WingFrame::new(Side::Left, phi, psi, beta);
+            let r = WingFrame::new(Side::Right, phi, psi, beta);
+            for f in [l, r] {
+                assert!((f.span.norm() - 1.0).abs() < 1e-14);
+                assert!(f.span.dot(&f.chord).abs() < 1e-14);
+                assert!(f.span.dot(&f.normal).abs() < 1e-14);
+                assert!(f.chord.dot(&f.normal).abs() < 1e-14);
+                // increasing psi turns the chord toward the normal about rotation_axis
+                assert!((f.rotation_axis.cross(&f.chord) - f.normal).norm() < 1e-14);
+            }
+            let mirror = |v: Vector3<f64>| Vector3::new(v.x, -v.y, v.z);
+            assert!((mirror(l.span) - r.span).norm() < 1e-14);
+            assert!((mirror(l.chord) - r.chord).norm() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn angles_follow_the_interface_conventions() {
+        // phi = 0: span lateral; forward stroke toward the head; psi = 45 deg: chord forward-up.
+        let f = WingFrame::new(Side::Left, 0.0, FRAC_PI_4, 0.0);
+        assert!((f.span - Vector3::y()).norm() < 1e-14);
+        assert!((f.stroke - Vector3::x()).norm() < 1e-14);
+        assert!((f.chord - Vector3::new(1.0, 0.0, 1.0) / 2f64.sqrt()).norm() < 1e-14);
+        // positive stroke swings the span toward the head
+        let f = WingFrame::new(Side::Right, 0.5, 0.0, 0.0);
+        assert!(f.span.x > 0.0 && f.span.y < 0.0);
+        // a positive stroke-plane angle tips the plane's forward edge down
+        let f = WingFrame::new(Side::Left, 0.0, 0.0, 0.3);
+        assert!(f.stroke.z < 0.0);
+    }
+}

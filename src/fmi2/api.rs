@@ -1,0 +1,554 @@
+//! The FMI 2.0 C entry points as generic functions over the unit's [`Model`]; the
+//! `export_fmi2!` macro gives them their C names. Each converts the raw arguments, runs the call on
+//! the [`Instance`] inside `catch_unwind` (a panic never unwinds into the host: it is reported as
+//! fmi2Fatal and the instance is marked unusable), and logs the reason of any status but OK.
+//!
+//! # Safety
+//! Every function takes the pointers a host passes under the FMI 2.0 standard: a component from
+//! `fmi2Instantiate` of this library (or NULL), and arrays of the stated lengths.
+
+use std::ffi::{CStr, CString, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::instance::{Instance, Outcome, Snapshot, error};
+use super::logger::Logger;
+use super::model::Model;
+use super::serialize;
+pub use super::state::mask as masks;
+use super::state::{State, mask};
+use super::types::*;
+use super::uri;
+
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `call` on the instance behind `c` and turns its outcome into a status.
+unsafe fn with_instance<M: Model>(
+    c: fmi2Component,
+    call: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Status::Error;
+    }
+    let instance = unsafe { &mut *(c as *mut Instance<M>) };
+    match catch_unwind(AssertUnwindSafe(|| call(&mut *instance))) {
+        Ok(Ok(())) => fmi2Status::OK,
+        Ok(Err(failure)) => {
+            instance.logger.status(failure.status, &failure.message);
+            failure.status
+        }
+        Err(payload) => {
+            instance.fail(State::Fatal);
+            let message = format!(
+                "internal error (please report): {}",
+                panic_message(&*payload)
+            );
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                instance.logger.status(fmi2Status::Fatal, &message)
+            }));
+            fmi2Status::Fatal
+        }
+    }
+}
+
+/// A host array as a slice; NULL is accepted only for an empty array.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Outcome<&'a [T]> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(error(format!("{what} is NULL but its length is {n}")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Outcome<&'a mut [T]> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(error(format!("{what} is NULL but its length is {n}")))
+    } else {
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+unsafe fn string(ptr: fmi2String, what: &str) -> Outcome<String> {
+    if ptr.is_null() {
+        return Err(error(format!("{what} is NULL")));
+    }
+    unsafe { CStr::from_ptr(ptr) }
+        .to_str()
+        .map(str::to_owned)
+        .map_err(|_| error(format!("{what} is not UTF-8")))
+}
+
+unsafe fn out<'a, T>(ptr: *mut T, what: &str) -> Outcome<&'a mut T> {
+    unsafe { ptr.as_mut() }.ok_or_else(|| error(format!("{what} is NULL")))
+}
+
+pub fn get_types_platform() -> fmi2String {
+    FMI2_TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> fmi2String {
+    FMI2_VERSION.as_ptr()
+}
+
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let Some(functions) = (unsafe { functions.as_ref() }) else {
+        return std::ptr::null_mut();
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let name = unsafe { string(instance_name, "instanceName") };
+        let logger = Logger::new(
+            functions.logger,
+            functions.component_environment,
+            name.as_deref().unwrap_or("(unnamed)"),
+            M::INTERFACE.log_categories,
+            logging_on != FMI2_FALSE,
+        );
+        let checked = (|| -> Outcome<Option<std::path::PathBuf>> {
+            name.as_ref().map_err(|f| error(f.message.clone()))?;
+            if fmu_type != fmi2Type::CoSimulation as c_int {
+                return Err(error(format!(
+                    "{} is a co-simulation FMU only",
+                    M::INTERFACE.model_identifier
+                )));
+            }
+            let guid = unsafe { string(guid, "GUID") }?;
+            if guid != M::INTERFACE.guid {
+                return Err(error(format!(
+                    "GUID {guid} does not match {} of this {} FMU",
+                    M::INTERFACE.guid,
+                    M::INTERFACE.model_identifier
+                )));
+            }
+            // The units ship no resources, so an unusable location is only worth a warning.
+            if resource_location.is_null() {
+                return Ok(None);
+            }
+            let location = unsafe { string(resource_location, "fmuResourceLocation") }?;
+            match uri::resource_directory(&location) {
+                Ok(dir) => Ok(Some(dir)),
+                Err(reason) => {
+                    logger.status(fmi2Status::Warning, &reason);
+                    Ok(None)
+                }
+            }
+        })();
+        match checked {
+            Ok(resources) => {
+                logger.event(&format!("instantiated; resources: {resources:?}"));
+                Box::into_raw(Box::new(Instance::<M>::new(logger, resources))) as fmi2Component
+            }
+            Err(failure) => {
+                logger.status(
+                    fmi2Status::Error,
+                    &format!("fmi2Instantiate: {}", failure.message),
+                );
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if !c.is_null() {
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
+    }
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let names = slice(categories, n, "categories")?
+                .iter()
+                .map(|&p| string(p, "category"))
+                .collect::<Outcome<Vec<_>>>()?;
+            i.set_debug_logging(logging_on != FMI2_FALSE, &names)
+        })
+    }
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: f64,
+    start_time: f64,
+    stop_time_defined: fmi2Boolean,
+    stop_time: f64,
+) -> fmi2Status {
+    let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
+    unsafe { with_instance::<M>(c, |i| i.setup_experiment(start_time, stop)) }
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.enter_initialization_mode()) }
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.exit_initialization_mode()) }
+}
+
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.terminate()) }
+}
+
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.reset()) }
+}
+
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.get_real(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+        })
+    }
+}
+
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.get_integer(slice(vr, n, "vr")?, slice_mut(value, n, "value")?)
+        })
+    }
+}
+
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let out = slice_mut(value, n, "value")?;
+            let mut values = vec![false; n];
+            i.get_boolean(slice(vr, n, "vr")?, &mut values)?;
+            for (o, v) in out.iter_mut().zip(values) {
+                *o = if v { FMI2_TRUE } else { FMI2_FALSE };
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let out = slice_mut(value, n, "value")?;
+            let strings = i.get_string(slice(vr, n, "vr")?)?;
+            i.returned_strings = strings
+                .into_iter()
+                .map(|s| CString::new(s).unwrap_or_default())
+                .collect();
+            for (o, s) in out.iter_mut().zip(&i.returned_strings) {
+                *o = s.as_ptr();
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.set_real(slice(vr, n, "vr")?, slice(value, n, "value")?)
+        })
+    }
+}
+
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.set_integer(slice(vr, n, "vr")?, slice(value, n, "value")?)
+        })
+    }
+}
+
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let values: Vec<bool> = slice(value, n, "value")?
+                .iter()
+                .map(|&b| b != FMI2_FALSE)
+                .collect();
+            i.set_boolean(slice(vr, n, "vr")?, &values)
+        })
+    }
+}
+
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let values = slice(value, n, "value")?
+                .iter()
+                .map(|&p| string(p, "string value"))
+                .collect::<Outcome<Vec<_>>>()?;
+            i.set_string(slice(vr, n, "vr")?, values)
+        })
+    }
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            let slot = out(state, "FMUstate")?;
+            let snapshot = i.snapshot()?;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            } else {
+                *(*slot as *mut Snapshot<M>) = snapshot;
+            }
+            Ok(())
+        })
+    }
+}
+
+unsafe fn snapshot_ref<'a, M: Model>(state: fmi2FMUstate) -> Outcome<&'a Snapshot<M>> {
+    unsafe { (state as *const Snapshot<M>).as_ref() }.ok_or_else(|| error("FMUstate is NULL"))
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.restore(snapshot_ref::<M>(state)?)) }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.check("fmi2FreeFMUstate", mask::FMU_STATE)?;
+            let slot = out(state, "FMUstate")?;
+            if !slot.is_null() {
+                drop(Box::from_raw(*slot as *mut Snapshot<M>));
+                *slot = std::ptr::null_mut();
+            }
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.check("fmi2SerializedFMUstateSize", mask::FMU_STATE)?;
+            *out(size, "size")? = serialize::to_bytes(snapshot_ref::<M>(state)?).len();
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.check("fmi2SerializeFMUstate", mask::FMU_STATE)?;
+            let data = serialize::to_bytes(snapshot_ref::<M>(state)?);
+            if data.len() > size {
+                return Err(error(format!(
+                    "buffer of {size} bytes is too small for {} bytes",
+                    data.len()
+                )));
+            }
+            slice_mut(bytes as *mut u8, data.len(), "serializedState")?.copy_from_slice(&data);
+            Ok(())
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.check("fmi2DeSerializeFMUstate", mask::FMU_STATE)?;
+            let slot = out(state, "FMUstate")?;
+            let snapshot =
+                serialize::from_bytes::<M>(slice(bytes as *const u8, size, "serializedState")?)
+                    .map_err(error)?;
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+            } else {
+                *(*slot as *mut Snapshot<M>) = snapshot;
+            }
+            Ok(())
+        })
+    }
+}
+
+/// Functions of capabilities the units do not declare (directional derivatives, input and output
+/// derivatives, asynchronous steps): a state check, then fmi2Error with the reason.
+pub unsafe fn unsupported<M: Model>(
+    c: fmi2Component,
+    function: &str,
+    allowed: u32,
+    reason: &str,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| {
+            i.check(function, allowed)?;
+            Err(error(format!("{function}: {reason}")))
+        })
+    }
+}
+
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    time: f64,
+    step: f64,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    unsafe { with_instance::<M>(c, |i| i.do_step(time, step)) }
+}
+
+pub unsafe fn get_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| match kind {
+            FMI2_DO_STEP_STATUS => {
+                let status = i.do_step_status()?;
+                *out(value, "value")? = status;
+                Ok(())
+            }
+            _ => Err(error(format!(
+                "fmi2GetStatus: status kind {kind} is not an fmi2Status query"
+            ))),
+        })
+    }
+}
+
+pub unsafe fn get_real_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut f64,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| match kind {
+            FMI2_LAST_SUCCESSFUL_TIME => {
+                let time = i.last_successful_time()?;
+                *out(value, "value")? = time;
+                Ok(())
+            }
+            _ => Err(error(format!(
+                "fmi2GetRealStatus: status kind {kind} is not a Real query"
+            ))),
+        })
+    }
+}
+
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, |i| match kind {
+            FMI2_TERMINATED => {
+                let terminated = i.terminated()?;
+                *out(value, "value")? = if terminated { FMI2_TRUE } else { FMI2_FALSE };
+                Ok(())
+            }
+            _ => Err(error(format!(
+                "fmi2GetBooleanStatus: status kind {kind} is not a Boolean query"
+            ))),
+        })
+    }
+}
+
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind) -> fmi2Status {
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2GetIntegerStatus",
+            mask::GET_STATUS,
+            &format!("no Integer status kind {kind} in FMI 2.0"),
+        )
+    }
+}
+
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind) -> fmi2Status {
+    let reason = if kind == FMI2_PENDING_STATUS {
+        "no step is pending: the units step synchronously".to_owned()
+    } else {
+        format!("status kind {kind} is not a String query")
+    };
+    unsafe { unsupported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS, &reason) }
+}
+
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        unsupported::<M>(
+            c,
+            "fmi2CancelStep",
+            mask::CANCEL_STEP,
+            "the units step synchronously",
+        )
+    }
+}

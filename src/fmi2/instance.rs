@@ -1,0 +1,431 @@
+//! One FMU instance: the state machine, variable access and stepping, in safe Rust. The C entry
+//! points in [`super::api`] only convert pointers and report the outcome.
+//!
+//! An argument error (unknown value reference, wrong type, NaN, value out of range, call in the
+//! wrong state, bad step) returns fmi2Error and leaves the instance as it was, so the master may
+//! correct the call and go on. A failure of the physics inside `fmi2DoStep` returns fmi2Discard
+//! and puts the instance in StepFailed (values can still be read, the run terminated or reset).
+
+use std::path::PathBuf;
+
+use super::interface::{Causality, Values, VarType, Variability, Variable};
+use super::logger::Logger;
+use super::model::Model;
+use super::state::{State, mask};
+use super::types::*;
+
+/// Why a call did not succeed: the status to return and the message for the logger.
+#[derive(Debug)]
+pub struct Failure {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+pub type Outcome<T = ()> = Result<T, Failure>;
+
+pub fn error(message: impl Into<String>) -> Failure {
+    Failure {
+        status: fmi2Status::Error,
+        message: message.into(),
+    }
+}
+
+fn discard(message: impl Into<String>) -> Failure {
+    Failure {
+        status: fmi2Status::Discard,
+        message: message.into(),
+    }
+}
+
+/// What an FMU state (`fmi2FMUstate`) holds: everything that evolves during a run.
+#[derive(Clone)]
+pub struct Snapshot<M> {
+    pub state: State,
+    pub values: Values,
+    pub model: Option<M>,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub last_step_status: fmi2Status,
+}
+
+pub struct Instance<M: Model> {
+    pub(super) logger: Logger,
+    run: Snapshot<M>,
+    outputs_stale: bool,
+    resource_directory: Option<PathBuf>,
+    /// Strings returned by the last `fmi2GetString`, kept alive until the next call (FMI 2.0).
+    pub(super) returned_strings: Vec<std::ffi::CString>,
+}
+
+/// Largest difference tolerated between the master's communication point and the FMU's time:
+/// masters that compute `t = n h` drift from `t += h` by a few ulps.
+fn time_tolerance(time: f64) -> f64 {
+    1e-9 * time.abs().max(1.0)
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(logger: Logger, resource_directory: Option<PathBuf>) -> Self {
+        Instance {
+            logger,
+            run: Self::fresh_run(),
+            outputs_stale: true,
+            resource_directory,
+            returned_strings: Vec::new(),
+        }
+    }
+
+    fn fresh_run() -> Snapshot<M> {
+        Snapshot {
+            state: State::Instantiated,
+            values: M::INTERFACE.start_values(),
+            model: None,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_step_status: fmi2Status::OK,
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.run.state
+    }
+
+    pub fn resource_directory(&self) -> Option<&PathBuf> {
+        self.resource_directory.as_ref()
+    }
+
+    pub fn check(&self, function: &str, allowed: u32) -> Outcome {
+        if self.run.state as u32 & allowed == 0 {
+            Err(error(format!(
+                "{function} may not be called in state {:?}",
+                self.run.state
+            )))
+        } else {
+            Ok(())
+        }
+    }
+
+    fn enter(&mut self, state: State) {
+        self.logger
+            .event(&format!("state {:?} -> {:?}", self.run.state, state));
+        self.run.state = state;
+    }
+
+    /// The instance can no longer be used: only reset or free it.
+    pub fn fail(&mut self, state: State) {
+        self.run.state = state;
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Outcome {
+        self.check("fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING)?;
+        self.logger
+            .set_debug_logging(logging_on, categories)
+            .map_err(error)
+    }
+
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
+        self.check("fmi2SetupExperiment", mask::SETUP_EXPERIMENT)?;
+        if !start_time.is_finite() {
+            return Err(error(format!("start time {start_time} is not finite")));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(error(format!(
+                "stop time {stop} is not a finite time after the start time {start_time}"
+            )));
+        }
+        self.run.start_time = start_time;
+        self.run.time = start_time;
+        self.run.stop_time = stop_time;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.check(
+            "fmi2EnterInitializationMode",
+            mask::ENTER_INITIALIZATION_MODE,
+        )?;
+        self.run.time = self.run.start_time;
+        self.outputs_stale = true;
+        self.enter(State::InitializationMode);
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        self.check("fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE)?;
+        let model = M::new(&self.run.values, self.run.time).map_err(error)?;
+        self.run.model = Some(model);
+        self.outputs_stale = true;
+        self.update_outputs()?;
+        self.enter(State::StepComplete);
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.check("fmi2Terminate", mask::TERMINATE)?;
+        self.enter(State::Terminated);
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> Outcome {
+        self.check("fmi2Reset", mask::RESET)?;
+        self.run = Self::fresh_run();
+        self.outputs_stale = true;
+        self.logger.event("reset to start values");
+        Ok(())
+    }
+
+    /// Recomputes the outputs if an input, parameter or the state changed since they were last
+    /// computed. In initialization mode the model is rebuilt, since parameters may still change.
+    fn update_outputs(&mut self) -> Outcome {
+        if !self.outputs_stale {
+            return Ok(());
+        }
+        if self.run.state == State::InitializationMode || self.run.model.is_none() {
+            self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
+        }
+        let model = self.run.model.as_mut().expect("built above");
+        model
+            .calculate_outputs(&mut self.run.values)
+            .map_err(error)?;
+        for v in M::INTERFACE.variables {
+            if v.causality == Causality::Output
+                && v.ty == VarType::Real
+                && !self.run.values.real[v.slot].is_finite()
+            {
+                return Err(error(format!(
+                    "output {} is not finite ({})",
+                    v.name, self.run.values.real[v.slot]
+                )));
+            }
+        }
+        self.outputs_stale = false;
+        Ok(())
+    }
+
+    fn variable(&self, vr: fmi2ValueReference, ty: VarType) -> Outcome<&'static Variable> {
+        let v = M::INTERFACE
+            .variable(vr)
+            .ok_or_else(|| error(format!("unknown value reference {vr}")))?;
+        if v.ty != ty {
+            return Err(error(format!(
+                "variable {} (value reference {vr}) is a {:?}, not a {ty:?}",
+                v.name, v.ty
+            )));
+        }
+        Ok(v)
+    }
+
+    /// The variables of `vrs`, after the state and type checks every get shares.
+    fn readable(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+    ) -> Outcome<Vec<usize>> {
+        self.check(function, mask::GET)?;
+        let slots = vrs
+            .iter()
+            .map(|&vr| self.variable(vr, ty).map(|v| v.slot))
+            .collect::<Outcome<Vec<_>>>()?;
+        if self.run.state != State::Error {
+            self.update_outputs()?;
+        }
+        Ok(slots)
+    }
+
+    /// The variables of `vrs`, after the checks every set shares: known, of type `ty`, settable in
+    /// the present state (FMI 2.0, section 4.2.4).
+    fn writable(
+        &self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+    ) -> Outcome<Vec<&'static Variable>> {
+        self.check(function, mask::SET)?;
+        vrs.iter()
+            .map(|&vr| {
+                let v = self.variable(vr, ty)?;
+                let settable = match self.run.state {
+                    State::Instantiated | State::InitializationMode => {
+                        v.variability != Variability::Constant
+                            && (v.causality == Causality::Input || v.has_start_initial)
+                    }
+                    _ => {
+                        v.causality == Causality::Input
+                            || (v.causality == Causality::Parameter
+                                && v.variability == Variability::Tunable)
+                    }
+                };
+                if settable {
+                    Ok(v)
+                } else {
+                    Err(error(format!(
+                        "variable {} ({:?}, {:?}) may not be set in state {:?}",
+                        v.name, v.causality, v.variability, self.run.state
+                    )))
+                }
+            })
+            .collect()
+    }
+
+    fn check_range(v: &Variable, value: f64) -> Outcome {
+        if !value.is_finite() {
+            return Err(error(format!("value {value} for {} is not finite", v.name)));
+        }
+        if value < v.min || value > v.max {
+            return Err(error(format!(
+                "value {value} for {} is outside its range [{}, {}] {}",
+                v.name, v.min, v.max, v.unit
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
+        let slots = self.readable("fmi2GetReal", vrs, VarType::Real)?;
+        for (o, s) in out.iter_mut().zip(slots) {
+            *o = self.run.values.real[s];
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Outcome {
+        let slots = self.readable("fmi2GetInteger", vrs, VarType::Integer)?;
+        for (o, s) in out.iter_mut().zip(slots) {
+            *o = self.run.values.integer[s];
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[fmi2ValueReference], out: &mut [bool]) -> Outcome {
+        let slots = self.readable("fmi2GetBoolean", vrs, VarType::Boolean)?;
+        for (o, s) in out.iter_mut().zip(slots) {
+            *o = self.run.values.boolean[s];
+        }
+        Ok(())
+    }
+
+    /// The strings of `vrs`; the caller keeps them alive until the next call (FMI 2.0).
+    pub fn get_string(&mut self, vrs: &[fmi2ValueReference]) -> Outcome<Vec<String>> {
+        let slots = self.readable("fmi2GetString", vrs, VarType::String)?;
+        Ok(slots
+            .into_iter()
+            .map(|s| self.run.values.string[s].clone())
+            .collect())
+    }
+
+    pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
+        let vars = self.writable("fmi2SetReal", vrs, VarType::Real)?;
+        for (v, &x) in vars.iter().zip(values) {
+            Self::check_range(v, x)?;
+        }
+        for (v, &x) in vars.iter().zip(values) {
+            self.run.values.real[v.slot] = x;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> Outcome {
+        let vars = self.writable("fmi2SetInteger", vrs, VarType::Integer)?;
+        for (v, &x) in vars.iter().zip(values) {
+            Self::check_range(v, x as f64)?;
+        }
+        for (v, &x) in vars.iter().zip(values) {
+            self.run.values.integer[v.slot] = x;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[bool]) -> Outcome {
+        let vars = self.writable("fmi2SetBoolean", vrs, VarType::Boolean)?;
+        for (v, &x) in vars.iter().zip(values) {
+            self.run.values.boolean[v.slot] = x;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn set_string(&mut self, vrs: &[fmi2ValueReference], values: Vec<String>) -> Outcome {
+        let vars = self.writable("fmi2SetString", vrs, VarType::String)?;
+        for (v, x) in vars.iter().zip(values) {
+            self.run.values.string[v.slot] = x;
+        }
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
+        self.check("fmi2DoStep", mask::DO_STEP)?;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(error(format!(
+                "communication step size {step} is not positive"
+            )));
+        }
+        let tolerance = time_tolerance(self.run.time);
+        if !time.is_finite() || (time - self.run.time).abs() > tolerance {
+            return Err(error(format!(
+                "communication point {time} differs from the FMU's time {}",
+                self.run.time
+            )));
+        }
+        if let Some(stop) = self.run.stop_time
+            && time + step > stop + tolerance
+        {
+            return Err(error(format!(
+                "step from {time} by {step} would pass the stop time {stop}"
+            )));
+        }
+        let model = self
+            .run
+            .model
+            .as_mut()
+            .expect("a model exists after initialization");
+        if let Err(message) = model.do_step(&self.run.values, time, step) {
+            self.run.last_step_status = fmi2Status::Discard;
+            self.enter(State::StepFailed);
+            return Err(discard(format!(
+                "step from {time} by {step} failed: {message}"
+            )));
+        }
+        self.run.time = time + step;
+        self.run.last_step_status = fmi2Status::OK;
+        self.outputs_stale = true;
+        Ok(())
+    }
+
+    pub fn do_step_status(&self) -> Outcome<fmi2Status> {
+        self.check("fmi2GetStatus", mask::GET_STATUS)?;
+        Ok(self.run.last_step_status)
+    }
+
+    pub fn last_successful_time(&self) -> Outcome<f64> {
+        self.check("fmi2GetRealStatus", mask::GET_STATUS)?;
+        Ok(self.run.time)
+    }
+
+    /// fmi2Terminated: true once the stop time is reached.
+    pub fn terminated(&self) -> Outcome<bool> {
+        self.check("fmi2GetBooleanStatus", mask::GET_STATUS)?;
+        Ok(self
+            .run
+            .stop_time
+            .is_some_and(|stop| self.run.time >= stop - time_tolerance(stop)))
+    }
+
+    pub fn snapshot(&self) -> Outcome<Snapshot<M>> {
+        self.check("fmi2GetFMUstate", mask::FMU_STATE)?;
+        Ok(self.run.clone())
+    }
+
+    pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Outcome {
+        self.check("fmi2SetFMUstate", mask::FMU_STATE)?;
+        self.run = snapshot.clone();
+        self.outputs_stale = true;
+        Ok(())
+    }
+}

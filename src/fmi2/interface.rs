@@ -1,0 +1,112 @@
+//! A unit's variables as data: the table `build.rs` generates from its modelDescription, and the
+//! storage of their current values.
+
+/// Base type of a variable; each type has its own vector of values in [`Values`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One `ScalarVariable` of the modelDescription.
+#[derive(Debug)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub ty: VarType,
+    /// Index into the vector of its type in [`Values`].
+    pub slot: usize,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `initial` is `exact` or `approx`: the variable may be set before initialization.
+    pub has_start_initial: bool,
+    pub start: Start,
+    /// Declared range (Real and Integer); infinite where the XML gives none.
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
+    pub description: &'static str,
+}
+
+/// The whole interface of a unit.
+#[derive(Debug)]
+pub struct Interface {
+    pub model_identifier: &'static str,
+    pub guid: &'static str,
+    /// Indexed by value reference (build.rs checks they are 0..n in order).
+    pub variables: &'static [Variable],
+    pub log_categories: &'static [&'static str],
+    /// Number of variables of each type: Real, Integer, Boolean, String.
+    pub counts: [usize; 4],
+}
+
+impl Interface {
+    pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.variables.get(vr as usize)
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The values every variable takes at instantiation and after `fmi2Reset`.
+    pub fn start_values(&self) -> Values {
+        let [nr, ni, nb, ns] = self.counts;
+        let mut values = Values {
+            real: vec![0.0; nr],
+            integer: vec![0; ni],
+            boolean: vec![false; nb],
+            string: vec![String::new(); ns],
+        };
+        for v in self.variables {
+            match v.start {
+                Start::Real(x) => values.real[v.slot] = x,
+                Start::Integer(x) => values.integer[v.slot] = x,
+                Start::Boolean(x) => values.boolean[v.slot] = x,
+                Start::String(x) => values.string[v.slot] = x.to_owned(),
+                Start::None => {}
+            }
+        }
+        values
+    }
+}
+
+/// Current values of a unit's variables, one vector per base type, indexed by the slot constants
+/// of `vifs_units::interfaces::<unit>::{real, integer, boolean, string}`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values {
+    pub real: Vec<f64>,
+    pub integer: Vec<i32>,
+    pub boolean: Vec<bool>,
+    pub string: Vec<String>,
+}

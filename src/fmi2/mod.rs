@@ -1,0 +1,22 @@
+//! FMI 2.0 co-simulation runtime: C types, the state machine, logging, variable access, FMU
+//! state copies and their serialisation. Everything here is shared by every unit; a unit only
+//! implements [`Model`] and calls [`export_fmi2!`](crate::export_fmi2).
+//!
+//! The layout follows the Reference FMUs (modelica/Reference-FMUs): one state machine with a mask
+//! of allowed states per function, one logging path, and per model only its equations.
+
+pub mod api;
+mod export;
+mod instance;
+pub mod interface;
+mod logger;
+mod model;
+mod serialize;
+mod state;
+pub mod types;
+pub mod uri;
+
+pub use instance::Instance;
+pub use interface::{Causality, Interface, Start, Values, VarType, Variability, Variable};
+pub use model::Model;
+pub use state::State;

@@ -1,0 +1,41 @@
+use super::interface::{Interface, Values};
+
+/// What a unit provides: its equations. Everything else (state machine, variable access, range
+/// checks, logging, state copies) is done once by [`super::Instance`].
+///
+/// The runtime builds the model from the parameter values ([`Model::new`]) when the master leaves
+/// initialization mode (and, in initialization mode, whenever outputs are asked for), so a model
+/// may precompute whatever depends on parameters only.
+pub trait Model: Clone + Send + Sized + 'static {
+    const INTERFACE: &'static Interface;
+
+    /// Builds the model from its parameters and initial state; a parameter combination that the
+    /// declared ranges cannot express (e.g. `r2 <= r1`) is refused here with a message.
+    fn new(values: &Values, start_time: f64) -> Result<Self, String>;
+
+    /// Writes the outputs for the present inputs and internal state (at the current time).
+    fn calculate_outputs(&mut self, values: &mut Values) -> Result<(), String>;
+
+    /// Advances the internal state from `time` to `time + step` with the inputs held, substepping
+    /// as the physics needs. Units without internal state keep the default.
+    fn do_step(&mut self, _values: &Values, _time: f64, _step: f64) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// The internal state not held in [`Values`] (e.g. integrator states), for serialisation.
+    fn state(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// Restores what [`Model::state`] returned, on a model freshly built by [`Model::new`].
+    fn set_state(&mut self, state: &[f64]) -> Result<(), String> {
+        if state.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "this unit has no internal state, got {} values",
+                state.len()
+            ))
+        }
+    }
+}
