@@ -1,0 +1,164 @@
+//! Shared helpers of the FMU tests: where the packaged FMUs are, loading them through the `fmi`
+//! crate, value references by name, a log capture, and the Python of the project's venv.
+#![allow(dead_code)] // each test binary uses a part of this module
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::{Mutex, Once};
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{Common, InstanceCS};
+use fmi::traits::{FmiImport, FmiInstance};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The packaged FMUs; the README's test command packages them before the tests run.
+pub fn fmu_dir() -> PathBuf {
+    let dir = root().join("target/fmu");
+    assert!(
+        dir.join("Aerodynamics.fmu").exists(),
+        "no FMUs in {}: run `cargo run -p vifs-cli -- package` first (scripts/test does)",
+        dir.display()
+    );
+    dir
+}
+
+pub fn fmu(unit: &str) -> PathBuf {
+    fmu_dir().join(format!("{unit}.fmu"))
+}
+
+pub fn all_fmus() -> Vec<PathBuf> {
+    let mut fmus: Vec<PathBuf> = std::fs::read_dir(fmu_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "fmu"))
+        .collect();
+    fmus.sort();
+    fmus
+}
+
+pub struct Unit {
+    pub import: Fmi2Import,
+    vrs: HashMap<String, u32>,
+}
+
+impl Unit {
+    pub fn load(unit: &str) -> Unit {
+        Self::from_path(fmu(unit))
+    }
+
+    pub fn from_path(path: PathBuf) -> Unit {
+        install_logger();
+        let import: Fmi2Import = fmi::import::from_path(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let vrs = import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        Unit { import, vrs }
+    }
+
+    pub fn vr(&self, name: &str) -> u32 {
+        *self.vrs.get(name).unwrap_or_else(|| panic!("no variable {name}"))
+    }
+
+    pub fn vrs(&self, names: &[&str]) -> Vec<u32> {
+        names.iter().map(|n| self.vr(n)).collect()
+    }
+
+    pub fn instantiate(&self, name: &str) -> InstanceCS {
+        self.import.instantiate_cs(name, false, true).expect("instantiate")
+    }
+
+    /// Instantiated, set up from 0 to `stop` and initialised.
+    pub fn ready(&self, name: &str, stop: Option<f64>) -> InstanceCS {
+        let mut i = self.instantiate(name);
+        FmiInstance::enter_initialization_mode(&mut i, None, 0.0, stop).expect("enter initialization");
+        Common::exit_initialization_mode(&mut i).expect("exit initialization");
+        i
+    }
+}
+
+/// The wing inputs of a flapping pair at time t: phi = Phi/2 cos(wt), psi = pi/2 + pi/4 sin(wt)
+/// (45 deg on the forward stroke, 135 deg on the backward), with analytic rates.
+pub fn wingbeat(t: f64, frequency: f64, amplitude: f64) -> [f64; 6] {
+    let w = 2.0 * std::f64::consts::PI * frequency;
+    let (s, c) = (w * t).sin_cos();
+    let q = std::f64::consts::FRAC_PI_4;
+    [0.5 * amplitude * c, -0.5 * amplitude * w * s, -0.5 * amplitude * w * w * c, 2.0 * q + q * s, q * w * c, -q * w * w * s]
+}
+
+pub const WING_INPUTS: [&str; 12] = [
+    "left.stroke",
+    "left.stroke_rate",
+    "left.stroke_acceleration",
+    "left.rotation",
+    "left.rotation_rate",
+    "left.rotation_acceleration",
+    "right.stroke",
+    "right.stroke_rate",
+    "right.stroke_acceleration",
+    "right.rotation",
+    "right.rotation_rate",
+    "right.rotation_acceleration",
+];
+
+/// Both wings' inputs at time t, in the order of [`WING_INPUTS`].
+pub fn both_wings(t: f64) -> Vec<f64> {
+    let w = wingbeat(t, 150.0, 2.0);
+    w.iter().chain(w.iter()).copied().collect()
+}
+
+#[derive(Clone, Debug)]
+pub struct LogRecord {
+    pub instance: String,
+    pub level: log::Level,
+    pub message: String,
+}
+
+static LOG: Mutex<Vec<LogRecord>> = Mutex::new(Vec::new());
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        // The fmi crate logs FMU messages with the instance name as target.
+        LOG.lock().unwrap().push(LogRecord {
+            instance: record.target().to_owned(),
+            level: record.level(),
+            message: record.args().to_string(),
+        });
+    }
+    fn flush(&self) {}
+}
+
+pub fn install_logger() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        log::set_boxed_logger(Box::new(Capture)).unwrap();
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// What the FMU logged for the instance named `instance` (names are unique per test).
+pub fn messages(instance: &str) -> Vec<LogRecord> {
+    LOG.lock().unwrap().iter().filter(|r| r.instance == instance).cloned().collect()
+}
+
+pub fn last_message(instance: &str) -> String {
+    messages(instance).last().map(|r| r.message.clone()).unwrap_or_default()
+}
+
+/// The Python with fmpy and libcosimpy: $VIFS_PYTHON, else the project's .venv.
+pub fn python() -> PathBuf {
+    let python = std::env::var_os("VIFS_PYTHON").map(PathBuf::from).unwrap_or_else(|| root().join(".venv/bin/python"));
+    assert!(python.exists(), "{} is missing: scripts/test creates the venv with fmpy and libcosimpy", python.display());
+    python
+}

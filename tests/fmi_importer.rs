@@ -1,0 +1,100 @@
+//! Every packaged FMU through the `fmi` crate (its strict XML parser and its importer), and the
+//! library's exported symbols.
+
+mod common;
+
+use common::*;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+
+const FMI2_CO_SIMULATION_FUNCTIONS: [&str; 34] = [
+    "fmi2CancelStep",
+    "fmi2DeSerializeFMUstate",
+    "fmi2DoStep",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2FreeFMUstate",
+    "fmi2FreeInstance",
+    "fmi2GetBoolean",
+    "fmi2GetBooleanStatus",
+    "fmi2GetDirectionalDerivative",
+    "fmi2GetFMUstate",
+    "fmi2GetInteger",
+    "fmi2GetIntegerStatus",
+    "fmi2GetReal",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2GetRealStatus",
+    "fmi2GetStatus",
+    "fmi2GetString",
+    "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2Instantiate",
+    "fmi2Reset",
+    "fmi2SerializeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SetBoolean",
+    "fmi2SetDebugLogging",
+    "fmi2SetFMUstate",
+    "fmi2SetInteger",
+    "fmi2SetReal",
+    "fmi2SetRealInputDerivatives",
+    "fmi2SetString",
+    "fmi2SetupExperiment",
+    "fmi2Terminate",
+];
+
+#[test]
+fn every_fmu_loads_and_runs_its_default_experiment() {
+    for path in all_fmus() {
+        let unit = Unit::from_path(path.clone());
+        let md = unit.import.model_description();
+        let experiment = md.default_experiment.as_ref().expect("DefaultExperiment");
+        let (stop, step) = (experiment.stop_time.unwrap(), experiment.step_size.unwrap());
+        let mut instance = unit.ready(&format!("default-{}", md.model_name), Some(stop));
+        assert_eq!(instance.get_version(), "2.0");
+        let outputs: Vec<u32> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == fmi::schema::fmi2::Causality::Output)
+            .map(|v| v.value_reference)
+            .collect();
+        let mut values = vec![0.0; outputs.len()];
+        let n = (stop / step).round() as usize;
+        for k in 0..n {
+            instance.do_step(k as f64 * step, step, true).unwrap();
+            instance.get_real(&outputs, &mut values).unwrap();
+            assert!(values.iter().all(|v| v.is_finite()), "{}", path.display());
+        }
+        assert!((instance.last_successful_time().unwrap() - stop).abs() < 1e-12);
+        assert!(instance.terminated().unwrap(), "stop time reached");
+        instance.terminate().unwrap();
+    }
+}
+
+#[test]
+fn every_library_exports_exactly_the_fmi2_co_simulation_functions() {
+    for path in all_fmus() {
+        let unit = Unit::from_path(path.clone());
+        let identifier = &unit.import.model_description().co_simulation.as_ref().unwrap().model_identifier;
+        let library = unit.import.archive_path().join(format!("binaries/linux64/{identifier}.so"));
+        let nm = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&library).output().expect("nm (binutils)");
+        assert!(nm.status.success());
+        let mut symbols: Vec<String> = String::from_utf8(nm.stdout)
+            .unwrap()
+            .lines()
+            .filter_map(|l| l.split_whitespace().nth(2).map(str::to_owned))
+            .collect();
+        symbols.sort();
+        assert_eq!(symbols, FMI2_CO_SIMULATION_FUNCTIONS, "{}", path.display());
+    }
+}
+
+#[test]
+fn every_model_description_passes_the_projects_checks() {
+    for path in all_fmus() {
+        let md = vifs_cli::info::read_model_description(&path).unwrap();
+        assert_eq!(md.problems(), Vec::<String>::new(), "{}", path.display());
+    }
+}
