@@ -1,0 +1,94 @@
+//! Every packaged FMU in fmpy, an independent importer: `fmpy validate`, `fmpy simulate` with its
+//! default experiment, and a wingbeat driven through FMU2Slave compared with the `fmi` crate.
+
+mod common;
+
+use std::process::Command;
+
+use common::*;
+use fmi::fmi2::instance::{CoSimulation, Common};
+
+fn fmpy(args: &[&str]) -> String {
+    let out = Command::new(python()).args(["-m", "fmpy"]).args(args).output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "fmpy {args:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn fmpy_validates_and_simulates_every_fmu() {
+    let dir = tempfile_dir();
+    for path in all_fmus() {
+        let fmu = path.to_str().unwrap();
+        let report = fmpy(&["validate", fmu]);
+        assert!(report.contains("No problems found"), "{fmu}: {report}");
+        let csv = dir.join(path.file_stem().unwrap()).with_extension("csv");
+        fmpy(&["simulate", fmu, "--output-interval", "1e-4", "--output-file", csv.to_str().unwrap()]);
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let rows: Vec<&str> = text.lines().collect();
+        assert!(rows[0].starts_with("\"time\""), "{}", rows[0]);
+        assert!(rows.len() > 100, "{fmu}: {} rows", rows.len());
+        assert!(rows[1..].iter().all(|r| r.split(',').all(|x| x.parse::<f64>().is_ok_and(f64::is_finite))));
+    }
+}
+
+fn tempfile_dir() -> std::path::PathBuf {
+    let dir = root().join("target/test-output/fmpy");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const SCRIPT: &str = r#"
+import sys, numpy as np
+from fmpy import read_model_description, extract
+from fmpy.fmi2 import FMU2Slave
+path = sys.argv[1]
+md = read_model_description(path)
+vr = {v.name: v.valueReference for v in md.modelVariables}
+slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName='fmpy')
+slave.instantiate()
+slave.setupExperiment(startTime=0.0)
+slave.enterInitializationMode(); slave.exitInitializationMode()
+names = sys.argv[2].split(',')
+outputs = ['force.x', 'force.z', 'torque.y', 'left.lift', 'right.drag']
+f, amp, h = 150.0, 2.0, 1e-4
+w = 2 * np.pi * f
+q = np.pi / 4
+for k in range(200):
+    t = k * h
+    s, c = np.sin(w * t), np.cos(w * t)
+    wing = [0.5 * amp * c, -0.5 * amp * w * s, -0.5 * amp * w * w * c, 2 * q + q * s, q * w * c, -q * w * w * s]
+    slave.setReal([vr[n] for n in names], wing + wing)
+    print(' '.join(repr(x) for x in slave.getReal([vr[n] for n in outputs])))
+    slave.doStep(t, h)
+slave.terminate(); slave.freeInstance()
+"#;
+
+#[test]
+fn fmpy_and_the_fmi_crate_give_identical_outputs() {
+    let path = fmu("Aerodynamics");
+    let out = Command::new(python()).args(["-c", SCRIPT, path.to_str().unwrap(), &WING_INPUTS.join(",")]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let fmpy_rows: Vec<Vec<f64>> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect();
+
+    let unit = Unit::load("Aerodynamics");
+    let mut i = unit.ready("versus-fmpy", None);
+    let inputs = unit.vrs(&WING_INPUTS);
+    let outputs = unit.vrs(&["force.x", "force.z", "torque.y", "left.lift", "right.drag"]);
+    assert_eq!(fmpy_rows.len(), 200);
+    for (k, expected) in fmpy_rows.iter().enumerate() {
+        let t = k as f64 * 1e-4;
+        i.set_real(&inputs, &both_wings(t)).unwrap();
+        let mut y = vec![0.0; outputs.len()];
+        i.get_real(&outputs, &mut y).unwrap();
+        // Same library, same inputs up to numpy's and Rust's sin/cos (a few ulps).
+        for (a, b) in y.iter().zip(expected) {
+            assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-6), "step {k}: {a} vs {b}");
+        }
+        i.do_step(t, 1e-4, true).unwrap();
+    }
+}
