@@ -20,7 +20,14 @@ fn wing(t: f64) -> [f64; 6] {
     let w = 2.0 * std::f64::consts::PI * 150.0;
     let (s, c) = (w * t).sin_cos();
     let q = std::f64::consts::FRAC_PI_4;
-    [c, -w * s, -w * w * c, 2.0 * q + q * s, q * w * c, -q * w * w * s]
+    [
+        c,
+        -w * s,
+        -w * w * c,
+        2.0 * q + q * s,
+        q * w * c,
+        -q * w * w * s,
+    ]
 }
 
 /// Best of `repeats` timings of `n` calls, in microseconds per call.
@@ -38,16 +45,45 @@ fn time_per_call(n: usize, repeats: usize, mut f: impl FnMut(usize)) -> f64 {
 
 fn main() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Aerodynamics.fmu");
-    let import: Fmi2Import = fmi::import::from_path(&path).expect("run `cargo run --release -p vifs-cli -- package` first");
+    let import: Fmi2Import = fmi::import::from_path(&path)
+        .expect("run `cargo run --release -p vifs-cli -- package` first");
     let vr = |name: &str| {
-        import.model_description().model_variables.variables.iter().find(|v| v.name == name).unwrap().value_reference
+        import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap()
+            .value_reference
     };
-    let names = ["stroke", "stroke_rate", "stroke_acceleration", "rotation", "rotation_rate", "rotation_acceleration"];
-    let inputs: Vec<u32> = ["left", "right"].iter().flat_map(|s| names.iter().map(move |n| format!("{s}.{n}"))).map(|n| vr(&n)).collect();
-    let outputs: Vec<u32> = ["force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z"].iter().map(|n| vr(n)).collect();
+    let names = [
+        "stroke",
+        "stroke_rate",
+        "stroke_acceleration",
+        "rotation",
+        "rotation_rate",
+        "rotation_acceleration",
+    ];
+    let inputs: Vec<u32> = ["left", "right"]
+        .iter()
+        .flat_map(|s| names.iter().map(move |n| format!("{s}.{n}")))
+        .map(|n| vr(&n))
+        .collect();
+    let outputs: Vec<u32> = [
+        "force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z",
+    ]
+    .iter()
+    .map(|n| vr(n))
+    .collect();
 
-    println!("Aerodynamics, one communication step (set 12 inputs, fmi2DoStep, get 6 outputs) vs the physics called directly");
-    println!("{:>7} {:>14} {:>14} {:>10} {:>12}", "strips", "FMU [us]", "direct [us]", "FMU/direct", "overhead[us]");
+    println!(
+        "Aerodynamics, one communication step (set 12 inputs, fmi2DoStep, get 6 outputs) vs the physics called directly"
+    );
+    println!(
+        "{:>7} {:>14} {:>14} {:>10} {:>12}",
+        "strips", "FMU [us]", "direct [us]", "FMU/direct", "overhead[us]"
+    );
     let n = 20_000;
     for strips in [1, 5, 10, 20, 50, 100, 200] {
         let mut instance = import.instantiate_cs("bench", false, false).unwrap();
@@ -93,6 +129,10 @@ fn main() {
             let r = model.wing_force(Side::Right, &kinematics, &zero, &zero);
             black_box((l.force_body + r.force_body, l.torque_body + r.torque_body));
         });
-        println!("{strips:>7} {fmu:>14.3} {direct:>14.3} {:>10.2} {:>12.3}", fmu / direct, fmu - direct);
+        println!(
+            "{strips:>7} {fmu:>14.3} {direct:>14.3} {:>10.2} {:>12.3}",
+            fmu / direct,
+            fmu - direct
+        );
     }
 }

@@ -77,9 +77,22 @@ fn every_fmu_loads_and_runs_its_default_experiment() {
 fn every_library_exports_exactly_the_fmi2_co_simulation_functions() {
     for path in all_fmus() {
         let unit = Unit::from_path(path.clone());
-        let identifier = &unit.import.model_description().co_simulation.as_ref().unwrap().model_identifier;
-        let library = unit.import.archive_path().join(format!("binaries/linux64/{identifier}.so"));
-        let nm = std::process::Command::new("nm").args(["-D", "--defined-only"]).arg(&library).output().expect("nm (binutils)");
+        let identifier = &unit
+            .import
+            .model_description()
+            .co_simulation
+            .as_ref()
+            .unwrap()
+            .model_identifier;
+        let library = unit
+            .import
+            .archive_path()
+            .join(format!("binaries/linux64/{identifier}.so"));
+        let nm = std::process::Command::new("nm")
+            .args(["-D", "--defined-only"])
+            .arg(&library)
+            .output()
+            .expect("nm (binutils)");
         assert!(nm.status.success());
         let mut symbols: Vec<String> = String::from_utf8(nm.stdout)
             .unwrap()

@@ -9,8 +9,16 @@ use common::*;
 use fmi::fmi2::instance::{CoSimulation, Common};
 
 fn fmpy(args: &[&str]) -> String {
-    let out = Command::new(python()).args(["-m", "fmpy"]).args(args).output().unwrap();
-    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(python())
+        .args(["-m", "fmpy"])
+        .args(args)
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(out.status.success(), "fmpy {args:?} failed:\n{text}");
     text
 }
@@ -23,12 +31,22 @@ fn fmpy_validates_and_simulates_every_fmu() {
         let report = fmpy(&["validate", fmu]);
         assert!(report.contains("No problems found"), "{fmu}: {report}");
         let csv = dir.join(path.file_stem().unwrap()).with_extension("csv");
-        fmpy(&["simulate", fmu, "--output-interval", "1e-4", "--output-file", csv.to_str().unwrap()]);
+        fmpy(&[
+            "simulate",
+            fmu,
+            "--output-interval",
+            "1e-4",
+            "--output-file",
+            csv.to_str().unwrap(),
+        ]);
         let text = std::fs::read_to_string(&csv).unwrap();
         let rows: Vec<&str> = text.lines().collect();
         assert!(rows[0].starts_with("\"time\""), "{}", rows[0]);
         assert!(rows.len() > 100, "{fmu}: {} rows", rows.len());
-        assert!(rows[1..].iter().all(|r| r.split(',').all(|x| x.parse::<f64>().is_ok_and(f64::is_finite))));
+        assert!(rows[1..].iter().all(|r| {
+            r.split(',')
+                .all(|x| x.parse::<f64>().is_ok_and(f64::is_finite))
+        }));
     }
 }
 
@@ -67,8 +85,15 @@ slave.terminate(); slave.freeInstance()
 #[test]
 fn fmpy_and_the_fmi_crate_give_identical_outputs() {
     let path = fmu("Aerodynamics");
-    let out = Command::new(python()).args(["-c", SCRIPT, path.to_str().unwrap(), &WING_INPUTS.join(",")]).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new(python())
+        .args(["-c", SCRIPT, path.to_str().unwrap(), &WING_INPUTS.join(",")])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let fmpy_rows: Vec<Vec<f64>> = String::from_utf8(out.stdout)
         .unwrap()
         .lines()
@@ -87,7 +112,10 @@ fn fmpy_and_the_fmi_crate_give_identical_outputs() {
         i.get_real(&outputs, &mut y).unwrap();
         // Same library, same inputs up to numpy's and Rust's sin/cos (a few ulps).
         for (a, b) in y.iter().zip(expected) {
-            assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-6), "step {k}: {a} vs {b}");
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs().max(1e-6),
+                "step {k}: {a} vs {b}"
+            );
         }
         i.do_step(t, 1e-4, true).unwrap();
     }

@@ -4,11 +4,21 @@
 mod common;
 
 use common::*;
-use fmi::traits::{FmiImport, FmiStatus};
 use fmi::fmi2::Fmi2Error;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::{FmiImport, FmiStatus};
 
-const OUTPUTS: [&str; 9] = ["force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z", "left.lift", "left.drag", "right.angle_of_attack"];
+const OUTPUTS: [&str; 9] = [
+    "force.x",
+    "force.y",
+    "force.z",
+    "torque.x",
+    "torque.y",
+    "torque.z",
+    "left.lift",
+    "left.drag",
+    "right.angle_of_attack",
+];
 
 /// Steps from `start` for `n` steps of 1e-4 s with the wingbeat inputs; returns the outputs.
 fn run(unit: &Unit, i: &mut InstanceCS, start: usize, n: usize, air_velocity: f64) -> Vec<f64> {
@@ -19,7 +29,8 @@ fn run(unit: &Unit, i: &mut InstanceCS, start: usize, n: usize, air_velocity: f6
     for k in start..start + n {
         let t = k as f64 * 1e-4;
         i.set_real(&inputs, &both_wings(t)).unwrap();
-        i.set_real(&[air], &[air_velocity * (k as f64 * 0.01).sin()]).unwrap();
+        i.set_real(&[air], &[air_velocity * (k as f64 * 0.01).sin()])
+            .unwrap();
         let mut y = vec![0.0; OUTPUTS.len()];
         i.get_real(&outputs, &mut y).unwrap();
         trace.extend(y);
@@ -37,7 +48,10 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     let first = run(&unit, &mut i, 30, 50, 0.5);
     i.set_fmu_state(&saved).ok().unwrap();
     let again = run(&unit, &mut i, 30, 50, 0.5);
-    assert_eq!(first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), again.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        again.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
     // restoring takes the time back too: the old communication point is accepted again
     i.set_fmu_state(&saved).ok().unwrap();
     i.do_step(30.0 * 1e-4, 1e-4, true).unwrap();
@@ -60,7 +74,10 @@ fn a_serialised_state_restores_in_a_new_instance() {
     let restored = b.deserialize_fmu_state(&bytes).unwrap();
     b.set_fmu_state(&restored).ok().unwrap();
     let again = run(&unit, &mut b, 20, 40, 0.3);
-    assert_eq!(first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), again.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        first.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        again.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
     let mut density = [0.0];
     b.get_real(&[unit.vr("air_density")], &mut density).unwrap();
     assert_eq!(density[0], 880.0);
@@ -74,20 +91,34 @@ fn a_foreign_or_damaged_blob_is_refused() {
     let bytes = i.serialize_fmu_state(&state).unwrap();
     let guid = unit.import.model_description().guid.clone();
     let mut other_guid = bytes.clone();
-    let at = other_guid.windows(guid.len()).position(|w| w == guid.as_bytes()).unwrap();
+    let at = other_guid
+        .windows(guid.len())
+        .position(|w| w == guid.as_bytes())
+        .unwrap();
     other_guid[at + 1] = b'f';
     let mut newer = bytes.clone();
     newer[8] = 99;
     let cases: [(&str, Vec<u8>, &str); 5] = [
-        ("garbage", b"not a state at all".to_vec(), "not a serialised VIFS FMU state"),
+        (
+            "garbage",
+            b"not a state at all".to_vec(),
+            "not a serialised VIFS FMU state",
+        ),
         ("truncated", bytes[..bytes.len() - 3].to_vec(), "truncated"),
         ("trailing", [bytes.clone(), vec![0]].concat(), "trailing"),
         ("other GUID", other_guid, "GUID"),
         ("newer format", newer, "format version 99"),
     ];
     for (what, blob, needle) in cases {
-        assert!(matches!(i.deserialize_fmu_state(&blob), Err(Fmi2Error::Error)), "{what}");
-        assert!(last_message("blobs").contains(needle), "{what}: {}", last_message("blobs"));
+        assert!(
+            matches!(i.deserialize_fmu_state(&blob), Err(Fmi2Error::Error)),
+            "{what}"
+        );
+        assert!(
+            last_message("blobs").contains(needle),
+            "{what}: {}",
+            last_message("blobs")
+        );
     }
     // the instance is unharmed
     run(&unit, &mut i, 0, 5, 0.0);

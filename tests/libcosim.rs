@@ -31,17 +31,42 @@ print(' '.join(repr(x) for x in observer.last_real_values(index, [vr[n] for n in
 fn libcosim(fmu: &std::path::Path, outputs: &[&str], inputs: &[(&str, f64)]) -> Vec<f64> {
     let assignments: Vec<String> = inputs.iter().map(|(n, v)| format!("{n}={v:?}")).collect();
     let out = Command::new(python())
-        .args(["-c", SCRIPT, fmu.to_str().unwrap(), &outputs.join(","), &assignments.join(",")])
+        .args([
+            "-c",
+            SCRIPT,
+            fmu.to_str().unwrap(),
+            &outputs.join(","),
+            &assignments.join(","),
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "libcosim: {}", String::from_utf8_lossy(&out.stderr));
-    String::from_utf8(out.stdout).unwrap().split_whitespace().map(|x| x.parse().unwrap()).collect()
+    assert!(
+        out.status.success(),
+        "libcosim: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect()
 }
 
 #[test]
 fn libcosim_runs_the_aerodynamics_unit_like_the_fmi_crate() {
-    let outputs = ["force.x", "force.z", "torque.y", "left.lift", "right.angle_of_attack"];
-    let inputs = [("left.stroke_rate", 300.0), ("right.stroke_rate", 300.0), ("left.rotation_rate", 500.0), ("air_velocity.x", 0.3)];
+    let outputs = [
+        "force.x",
+        "force.z",
+        "torque.y",
+        "left.lift",
+        "right.angle_of_attack",
+    ];
+    let inputs = [
+        ("left.stroke_rate", 300.0),
+        ("right.stroke_rate", 300.0),
+        ("left.rotation_rate", 500.0),
+        ("air_velocity.x", 0.3),
+    ];
     let from_libcosim = libcosim(&fmu("Aerodynamics"), &outputs, &inputs);
 
     let unit = Unit::load("Aerodynamics");
@@ -64,7 +89,11 @@ fn libcosim_runs_the_aerodynamics_unit_like_the_fmi_crate() {
 fn libcosim_loads_every_fmu() {
     for path in all_fmus() {
         let md = vifs_cli::info::read_model_description(&path).unwrap();
-        let first_output = md.variables.iter().find(|v| v.causality == "output").unwrap();
+        let first_output = md
+            .variables
+            .iter()
+            .find(|v| v.causality == "output")
+            .unwrap();
         let values = libcosim(&path, &[first_output.name.as_str()], &[]);
         assert!(values[0].is_finite(), "{}", path.display());
     }

@@ -11,9 +11,15 @@ use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
 
 fn assert_error<T: std::fmt::Debug>(result: Result<T, Fmi2Error>, instance: &str, needle: &str) {
-    assert!(matches!(result, Err(Fmi2Error::Error)), "expected fmi2Error, got {result:?}");
+    assert!(
+        matches!(result, Err(Fmi2Error::Error)),
+        "expected fmi2Error, got {result:?}"
+    );
     let message = last_message(instance);
-    assert!(message.contains(needle), "message {message:?} should mention {needle:?}");
+    assert!(
+        message.contains(needle),
+        "message {message:?} should mention {needle:?}"
+    );
 }
 
 /// The instance still steps and answers after the bad call.
@@ -22,7 +28,9 @@ fn still_works(unit: &Unit, instance: &mut fmi::fmi2::instance::InstanceCS, time
     instance.set_real(&vrs, &both_wings(time)).unwrap();
     instance.do_step(time, 1e-4, true).unwrap();
     let mut lift = [0.0];
-    instance.get_real(&[unit.vr("left.lift")], &mut lift).unwrap();
+    instance
+        .get_real(&[unit.vr("left.lift")], &mut lift)
+        .unwrap();
     assert!(lift[0].is_finite());
 }
 
@@ -35,14 +43,34 @@ fn wrong_guid_is_refused_with_a_reason() {
     let guid = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let resources = CString::new(unit.import.canonical_resource_path_string()).unwrap();
     let component = unsafe {
-        binding.fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &callbacks as *const _ as *const _, 0, 1)
+        binding.fmi2Instantiate(
+            name.as_ptr(),
+            1,
+            guid.as_ptr(),
+            resources.as_ptr(),
+            &callbacks as *const _ as *const _,
+            0,
+            1,
+        )
     };
     assert!(component.is_null());
-    assert!(last_message("wrong-guid").contains("GUID"), "{:?}", messages("wrong-guid"));
+    assert!(
+        last_message("wrong-guid").contains("GUID"),
+        "{:?}",
+        messages("wrong-guid")
+    );
     // Model exchange is not offered.
     let real_guid = CString::new(unit.import.model_description().guid.as_str()).unwrap();
     let component = unsafe {
-        binding.fmi2Instantiate(name.as_ptr(), 0, real_guid.as_ptr(), resources.as_ptr(), &callbacks as *const _ as *const _, 0, 1)
+        binding.fmi2Instantiate(
+            name.as_ptr(),
+            0,
+            real_guid.as_ptr(),
+            resources.as_ptr(),
+            &callbacks as *const _ as *const _,
+            0,
+            1,
+        )
     };
     assert!(component.is_null());
     assert!(last_message("wrong-guid").contains("co-simulation"));
@@ -53,16 +81,40 @@ fn calls_out_of_order_are_refused_and_change_nothing() {
     let unit = Unit::load("Aerodynamics");
     let name = "out-of-order";
     let mut i = unit.instantiate(name);
-    assert_error(i.do_step(0.0, 1e-4, true), name, "fmi2DoStep may not be called in state Instantiated");
-    assert_error(i.get_real(&[unit.vr("force.z")], &mut [0.0]), name, "fmi2GetReal");
-    assert_error(Common::exit_initialization_mode(&mut i), name, "Instantiated");
+    assert_error(
+        i.do_step(0.0, 1e-4, true),
+        name,
+        "fmi2DoStep may not be called in state Instantiated",
+    );
+    assert_error(
+        i.get_real(&[unit.vr("force.z")], &mut [0.0]),
+        name,
+        "fmi2GetReal",
+    );
+    assert_error(
+        Common::exit_initialization_mode(&mut i),
+        name,
+        "Instantiated",
+    );
     assert_error(Common::terminate(&mut i), name, "fmi2Terminate");
     FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
-    assert_error(i.setup_experiment(None, 0.0, None), name, "fmi2SetupExperiment");
+    assert_error(
+        i.setup_experiment(None, 0.0, None),
+        name,
+        "fmi2SetupExperiment",
+    );
     Common::exit_initialization_mode(&mut i).unwrap();
-    assert_error(Common::enter_initialization_mode(&mut i), name, "StepComplete");
+    assert_error(
+        Common::enter_initialization_mode(&mut i),
+        name,
+        "StepComplete",
+    );
     // a fixed parameter cannot change after initialization
-    assert_error(i.set_real(&[unit.vr("air_density")], &[1.0]), name, "air_density");
+    assert_error(
+        i.set_real(&[unit.vr("air_density")], &[1.0]),
+        name,
+        "air_density",
+    );
     assert_error(i.set_integer(&[unit.vr("strips")], &[5]), name, "strips");
     // outputs are never set
     assert_error(i.set_real(&[unit.vr("force.z")], &[1.0]), name, "force.z");
@@ -74,7 +126,8 @@ fn calls_out_of_order_are_refused_and_change_nothing() {
     Common::reset(&mut i).unwrap();
     FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
     let mut rotation = [0.0];
-    i.get_real(&[unit.vr("left.rotation")], &mut rotation).unwrap();
+    i.get_real(&[unit.vr("left.rotation")], &mut rotation)
+        .unwrap();
     assert_eq!(rotation[0], std::f64::consts::FRAC_PI_4);
 }
 
@@ -83,12 +136,36 @@ fn unknown_and_mistyped_references_are_refused() {
     let unit = Unit::load("Aerodynamics");
     let name = "bad-references";
     let mut i = unit.ready(name, None);
-    assert_error(i.get_real(&[9999], &mut [0.0]), name, "unknown value reference 9999");
-    assert_error(i.set_real(&[9999], &[0.0]), name, "unknown value reference 9999");
-    assert_error(i.get_integer(&[unit.vr("force.x")], &mut [0]), name, "is a Real, not a Integer");
-    assert_error(i.get_real(&[unit.vr("strips")], &mut [0.0]), name, "is a Integer, not a Real");
-    assert_error(i.get_boolean(&[unit.vr("strips")], &mut [0]), name, "not a Boolean");
-    assert_error(i.set_string(&[0], &[CString::new("x").unwrap()]), name, "not a String");
+    assert_error(
+        i.get_real(&[9999], &mut [0.0]),
+        name,
+        "unknown value reference 9999",
+    );
+    assert_error(
+        i.set_real(&[9999], &[0.0]),
+        name,
+        "unknown value reference 9999",
+    );
+    assert_error(
+        i.get_integer(&[unit.vr("force.x")], &mut [0]),
+        name,
+        "is a Real, not a Integer",
+    );
+    assert_error(
+        i.get_real(&[unit.vr("strips")], &mut [0.0]),
+        name,
+        "is a Integer, not a Real",
+    );
+    assert_error(
+        i.get_boolean(&[unit.vr("strips")], &mut [0]),
+        name,
+        "not a Boolean",
+    );
+    assert_error(
+        i.set_string(&[0], &[CString::new("x").unwrap()]),
+        name,
+        "not a String",
+    );
     still_works(&unit, &mut i, 0.0);
 }
 
@@ -97,20 +174,40 @@ fn non_finite_and_out_of_range_values_are_refused() {
     let unit = Unit::load("Aerodynamics");
     let name = "bad-values";
     let mut i = unit.instantiate(name);
-    assert_error(i.set_real(&[unit.vr("wing.length")], &[-0.01]), name, "outside its range");
-    assert_error(i.set_real(&[unit.vr("air_density")], &[f64::NAN]), name, "not finite");
-    assert_error(i.set_integer(&[unit.vr("coefficient_model")], &[7]), name, "coefficient_model");
+    assert_error(
+        i.set_real(&[unit.vr("wing.length")], &[-0.01]),
+        name,
+        "outside its range",
+    );
+    assert_error(
+        i.set_real(&[unit.vr("air_density")], &[f64::NAN]),
+        name,
+        "not finite",
+    );
+    assert_error(
+        i.set_integer(&[unit.vr("coefficient_model")], &[7]),
+        name,
+        "coefficient_model",
+    );
     assert_error(i.set_integer(&[unit.vr("strips")], &[0]), name, "strips");
     // a refused set changes nothing, not even the other values of the same call
     let (length, chord) = (unit.vr("wing.length"), unit.vr("wing.mean_chord"));
-    assert_error(i.set_real(&[chord, length], &[0.004, f64::INFINITY]), name, "wing.length");
+    assert_error(
+        i.set_real(&[chord, length], &[0.004, f64::INFINITY]),
+        name,
+        "wing.length",
+    );
     FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
     let mut v = [0.0; 2];
     i.get_real(&[chord, length], &mut v).unwrap();
     assert_eq!(v, [0.003, 0.011]);
     Common::exit_initialization_mode(&mut i).unwrap();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        assert_error(i.set_real(&[unit.vr("left.stroke_rate")], &[bad]), name, "left.stroke_rate");
+        assert_error(
+            i.set_real(&[unit.vr("left.stroke_rate")], &[bad]),
+            name,
+            "left.stroke_rate",
+        );
     }
     still_works(&unit, &mut i, 0.0);
 }
@@ -121,9 +218,14 @@ fn inconsistent_parameters_are_refused_at_initialization() {
     let name = "bad-planform";
     let mut i = unit.instantiate(name);
     // each within its range, but no beta planform has r2 < r1
-    i.set_real(&[unit.vr("wing.r1"), unit.vr("wing.r2")], &[0.6, 0.5]).unwrap();
+    i.set_real(&[unit.vr("wing.r1"), unit.vr("wing.r2")], &[0.6, 0.5])
+        .unwrap();
     FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
-    assert_error(Common::exit_initialization_mode(&mut i), name, "no beta planform");
+    assert_error(
+        Common::exit_initialization_mode(&mut i),
+        name,
+        "no beta planform",
+    );
     // the master can correct the parameter and go on
     i.set_real(&[unit.vr("wing.r2")], &[0.68]).unwrap();
     Common::exit_initialization_mode(&mut i).unwrap();
@@ -138,7 +240,11 @@ fn bad_steps_are_refused() {
     assert_error(i.do_step(0.0, -1e-4, true), name, "not positive");
     assert_error(i.do_step(0.0, 0.0, true), name, "not positive");
     assert_error(i.do_step(0.0, f64::NAN, true), name, "not positive");
-    assert_error(i.do_step(0.5, 1e-4, true), name, "differs from the FMU's time 0");
+    assert_error(
+        i.do_step(0.5, 1e-4, true),
+        name,
+        "differs from the FMU's time 0",
+    );
     assert_error(i.do_step(0.0, 2e-3, true), name, "stop time");
     // a communication point off by a few ulps, and a changing step size, are fine
     i.do_step(0.0, 1e-4, true).unwrap();
@@ -165,5 +271,9 @@ fn logging_honours_logging_on_and_categories() {
     Common::terminate(&mut i).unwrap();
     assert_eq!(messages(quiet).len(), before);
     // an unknown category is an error; '%' reaches the host escaped (the logger is printf-like)
-    assert_error(Common::set_debug_logging(&mut i, true, &["100%s%n"]), quiet, "unknown log category \"100%s%n\"");
+    assert_error(
+        Common::set_debug_logging(&mut i, true, &["100%s%n"]),
+        quiet,
+        "unknown log category \"100%s%n\"",
+    );
 }

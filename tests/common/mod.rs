@@ -51,7 +51,8 @@ impl Unit {
 
     pub fn from_path(path: PathBuf) -> Unit {
         install_logger();
-        let import: Fmi2Import = fmi::import::from_path(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let import: Fmi2Import =
+            fmi::import::from_path(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let vrs = import
             .model_description()
             .model_variables
@@ -63,7 +64,10 @@ impl Unit {
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        *self.vrs.get(name).unwrap_or_else(|| panic!("no variable {name}"))
+        *self
+            .vrs
+            .get(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
     }
 
     pub fn vrs(&self, names: &[&str]) -> Vec<u32> {
@@ -71,13 +75,16 @@ impl Unit {
     }
 
     pub fn instantiate(&self, name: &str) -> InstanceCS {
-        self.import.instantiate_cs(name, false, true).expect("instantiate")
+        self.import
+            .instantiate_cs(name, false, true)
+            .expect("instantiate")
     }
 
     /// Instantiated, set up from 0 to `stop` and initialised.
     pub fn ready(&self, name: &str, stop: Option<f64>) -> InstanceCS {
         let mut i = self.instantiate(name);
-        FmiInstance::enter_initialization_mode(&mut i, None, 0.0, stop).expect("enter initialization");
+        FmiInstance::enter_initialization_mode(&mut i, None, 0.0, stop)
+            .expect("enter initialization");
         Common::exit_initialization_mode(&mut i).expect("exit initialization");
         i
     }
@@ -89,7 +96,14 @@ pub fn wingbeat(t: f64, frequency: f64, amplitude: f64) -> [f64; 6] {
     let w = 2.0 * std::f64::consts::PI * frequency;
     let (s, c) = (w * t).sin_cos();
     let q = std::f64::consts::FRAC_PI_4;
-    [0.5 * amplitude * c, -0.5 * amplitude * w * s, -0.5 * amplitude * w * w * c, 2.0 * q + q * s, q * w * c, -q * w * w * s]
+    [
+        0.5 * amplitude * c,
+        -0.5 * amplitude * w * s,
+        -0.5 * amplitude * w * w * c,
+        2.0 * q + q * s,
+        q * w * c,
+        -q * w * w * s,
+    ]
 }
 
 pub const WING_INPUTS: [&str; 12] = [
@@ -149,16 +163,30 @@ pub fn install_logger() {
 
 /// What the FMU logged for the instance named `instance` (names are unique per test).
 pub fn messages(instance: &str) -> Vec<LogRecord> {
-    LOG.lock().unwrap().iter().filter(|r| r.instance == instance).cloned().collect()
+    LOG.lock()
+        .unwrap()
+        .iter()
+        .filter(|r| r.instance == instance)
+        .cloned()
+        .collect()
 }
 
 pub fn last_message(instance: &str) -> String {
-    messages(instance).last().map(|r| r.message.clone()).unwrap_or_default()
+    messages(instance)
+        .last()
+        .map(|r| r.message.clone())
+        .unwrap_or_default()
 }
 
 /// The Python with fmpy and libcosimpy: $VIFS_PYTHON, else the project's .venv.
 pub fn python() -> PathBuf {
-    let python = std::env::var_os("VIFS_PYTHON").map(PathBuf::from).unwrap_or_else(|| root().join(".venv/bin/python"));
-    assert!(python.exists(), "{} is missing: scripts/test creates the venv with fmpy and libcosimpy", python.display());
+    let python = std::env::var_os("VIFS_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join(".venv/bin/python"));
+    assert!(
+        python.exists(),
+        "{} is missing: scripts/test creates the venv with fmpy and libcosimpy",
+        python.display()
+    );
     python
 }

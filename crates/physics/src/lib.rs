@@ -6,6 +6,9 @@
 //! (`velocity_body`, `force_body`).
 
 pub mod aero;
+pub mod body;
+pub mod ode;
 pub mod wing;
+pub mod wingbeat;
 
 pub use nalgebra::Vector3;

@@ -1,0 +1,233 @@
+//! Six-degree-of-freedom rigid body (REFERENCE §4): Newton-Euler in the body frame with a
+//! unit-quaternion attitude, gravity and the seed's viscous body damping.
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+
+use crate::ode::{self, Tolerance};
+
+/// The seed's viscous damping of the body (Schenato et al. 2001, "Virtual insect flight
+/// simulator", section on body dynamics), each term opposing the motion:
+/// `f_y = 1/2 C_d rho 2 r l v_y^2`, `f_z = 1/2 C_d rho 2 r l v_z^2`,
+/// `tau_pitch = 1/4 C_d rho r (l1^4 + (l - l1)^4) omega_pitch^2`, the same for yaw; no damping
+/// along the body axis or in roll.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyDamping {
+    /// C_d [1].
+    pub coefficient: f64,
+    /// rho [kg/m^3].
+    pub air_density: f64,
+    /// l [m]: body length.
+    pub length: f64,
+    /// r [m]: body radius.
+    pub radius: f64,
+    /// l1 [m]: distance from the head to the centre of mass ("gravity acting point").
+    pub l1: f64,
+}
+
+impl BodyDamping {
+    /// Damping force and torque in the body frame for the body's air velocity and rotation rate.
+    pub fn wrench(
+        &self,
+        air_velocity_body: &Vector3<f64>,
+        angular_velocity_body: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let quadratic = |x: f64| x * x.abs();
+        let (c, rho, l, r, l1) = (
+            self.coefficient,
+            self.air_density,
+            self.length,
+            self.radius,
+            self.l1,
+        );
+        let side = 0.5 * c * rho * 2.0 * r * l;
+        let turn = 0.25 * c * rho * r * (l1.powi(4) + (l - l1).powi(4));
+        (
+            Vector3::new(
+                0.0,
+                -side * quadratic(air_velocity_body.y),
+                -side * quadratic(air_velocity_body.z),
+            ),
+            Vector3::new(
+                0.0,
+                -turn * quadratic(angular_velocity_body.y),
+                -turn * quadratic(angular_velocity_body.z),
+            ),
+        )
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RigidBody {
+    pub mass: f64,
+    /// Inertia tensor about the centre of mass, body frame [kg m^2].
+    pub inertia: Matrix3<f64>,
+    inverse_inertia: Matrix3<f64>,
+    /// g [m/s^2], acting along -z of the world.
+    pub gravity: f64,
+    pub damping: BodyDamping,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyState {
+    pub position_world: Vector3<f64>,
+    pub velocity_body: Vector3<f64>,
+    /// Takes body vectors to world vectors.
+    pub attitude: UnitQuaternion<f64>,
+    pub angular_velocity_body: Vector3<f64>,
+}
+
+/// What acts on the body besides gravity and damping, body frame, about the centre of mass.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Wrench {
+    pub force_body: Vector3<f64>,
+    pub torque_body: Vector3<f64>,
+}
+
+/// Accelerations of the body at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Accelerations {
+    /// dv_body/dt as seen in the body frame (includes -omega x v).
+    pub velocity_body_rate: Vector3<f64>,
+    pub angular_acceleration_body: Vector3<f64>,
+    /// What an ideal accelerometer at the centre of mass reads: non-gravitational force / m.
+    pub specific_force_body: Vector3<f64>,
+}
+
+impl BodyState {
+    pub fn velocity_world(&self) -> Vector3<f64> {
+        self.attitude * self.velocity_body
+    }
+
+    /// Velocity of the centre of mass relative to the air, body frame.
+    pub fn air_velocity_body(&self, wind_world: &Vector3<f64>) -> Vector3<f64> {
+        self.velocity_body - self.attitude.inverse() * wind_world
+    }
+
+    fn to_array(self) -> [f64; 13] {
+        let p = self.position_world;
+        let v = self.velocity_body;
+        let q = self.attitude.quaternion();
+        let w = self.angular_velocity_body;
+        [
+            p.x, p.y, p.z, v.x, v.y, v.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z,
+        ]
+    }
+
+    fn from_array(y: &[f64; 13]) -> BodyState {
+        BodyState {
+            position_world: Vector3::new(y[0], y[1], y[2]),
+            velocity_body: Vector3::new(y[3], y[4], y[5]),
+            // the integrator does not keep |q| = 1; normalising here keeps R a rotation
+            attitude: UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9])),
+            angular_velocity_body: Vector3::new(y[10], y[11], y[12]),
+        }
+    }
+}
+
+impl RigidBody {
+    pub fn new(
+        mass: f64,
+        inertia: Matrix3<f64>,
+        gravity: f64,
+        damping: BodyDamping,
+    ) -> Result<RigidBody, String> {
+        if !(inertia - inertia.transpose())
+            .iter()
+            .all(|x| x.abs() <= 1e-12 * inertia.norm())
+        {
+            return Err("the inertia tensor must be symmetric".into());
+        }
+        let eigenvalues = inertia.symmetric_eigenvalues();
+        let (a, b, c) = (eigenvalues[0], eigenvalues[1], eigenvalues[2]);
+        if eigenvalues.iter().any(|&e| e <= 0.0) || a + b < c || b + c < a || a + c < b {
+            return Err(format!(
+                "the inertia tensor is not that of a rigid body: principal moments {a:e}, {b:e}, {c:e} must be positive and obey the triangle inequality"
+            ));
+        }
+        if damping.l1 < 0.0 || damping.l1 > damping.length {
+            return Err(format!(
+                "the centre of mass (l1 = {}) must lie on the body (length {})",
+                damping.l1, damping.length
+            ));
+        }
+        Ok(RigidBody {
+            mass,
+            inertia,
+            inverse_inertia: inertia.try_inverse().expect("positive definite"),
+            gravity,
+            damping,
+        })
+    }
+
+    /// Newton-Euler in the body frame: `m (v_dot + omega x v) = f`,
+    /// `I omega_dot + omega x I omega = tau`, with f and tau the sum of the applied wrench, gravity
+    /// `R^T (0, 0, -m g)` and damping.
+    pub fn accelerations(
+        &self,
+        state: &BodyState,
+        applied: &Wrench,
+        wind_world: &Vector3<f64>,
+    ) -> Accelerations {
+        let w = state.angular_velocity_body;
+        let (damping_force, damping_torque) = self
+            .damping
+            .wrench(&state.air_velocity_body(wind_world), &w);
+        let contact_force = applied.force_body + damping_force;
+        let gravity_body = state.attitude.inverse() * Vector3::new(0.0, 0.0, -self.gravity);
+        let torque = applied.torque_body + damping_torque;
+        Accelerations {
+            velocity_body_rate: contact_force / self.mass + gravity_body
+                - w.cross(&state.velocity_body),
+            angular_acceleration_body: self.inverse_inertia
+                * (torque - w.cross(&(self.inertia * w))),
+            specific_force_body: contact_force / self.mass,
+        }
+    }
+
+    fn derivative(&self, y: &[f64; 13], applied: &Wrench, wind_world: &Vector3<f64>) -> [f64; 13] {
+        let s = BodyState::from_array(y);
+        let a = self.accelerations(&s, applied, wind_world);
+        let p_dot = s.attitude * s.velocity_body;
+        // q_dot = 1/2 q (0, omega), on the unnormalised quaternion of the state
+        let q = Quaternion::new(y[6], y[7], y[8], y[9]);
+        let w = s.angular_velocity_body;
+        let q_dot = q * Quaternion::new(0.0, w.x, w.y, w.z) * 0.5;
+        let (v, o) = (a.velocity_body_rate, a.angular_acceleration_body);
+        [
+            p_dot.x, p_dot.y, p_dot.z, v.x, v.y, v.z, q_dot.w, q_dot.i, q_dot.j, q_dot.k, o.x, o.y,
+            o.z,
+        ]
+    }
+
+    /// Advances `state` by `dt` with the wrench and wind held, by Dormand-Prince 5(4) starting
+    /// from step `h`; returns the new state (quaternion renormalised) and the step to try next.
+    pub fn advance(
+        &self,
+        state: &BodyState,
+        applied: &Wrench,
+        wind_world: &Vector3<f64>,
+        dt: f64,
+        h: f64,
+        tolerance: Tolerance,
+    ) -> Result<(BodyState, f64), String> {
+        let (y, h) = ode::integrate(
+            |_, y| self.derivative(y, applied, wind_world),
+            0.0,
+            state.to_array(),
+            dt,
+            h,
+            tolerance,
+        )?;
+        Ok((BodyState::from_array(&y), h))
+    }
+}
+
+/// ZYX Euler angles `(roll, pitch, yaw)` of `R = Rz(yaw) Ry(pitch) Rx(roll)`. With y to the left
+/// and z up, positive pitch is nose down and positive roll is right wing down.
+pub fn euler_zyx(attitude: &UnitQuaternion<f64>) -> (f64, f64, f64) {
+    attitude.euler_angles()
+}
+
+pub fn from_euler_zyx(roll: f64, pitch: f64, yaw: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_euler_angles(roll, pitch, yaw)
+}

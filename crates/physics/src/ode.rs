@@ -1,0 +1,164 @@
+//! Dormand-Prince 5(4) with error control (Dormand & Prince 1980; the method of Matlab's ode45,
+//! which the seed used): fifth-order steps, the embedded fourth-order solution for the error
+//! estimate, step size from the usual controller (Hairer, Norsett & Wanner, Solving ODEs I, II.4).
+
+/// Error tolerances: a step is accepted when every component's error is below
+/// `absolute + relative * |y|`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    pub relative: f64,
+    pub absolute: f64,
+}
+
+const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// Fifth-order weights (equal to the last row of A: first same as last).
+const B5: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+/// Fourth-order embedded weights.
+const B4: [f64; 7] = [
+    5179.0 / 57600.0,
+    0.0,
+    7571.0 / 16695.0,
+    393.0 / 640.0,
+    -92097.0 / 339200.0,
+    187.0 / 2100.0,
+    1.0 / 40.0,
+];
+
+/// Integrates `dy/dt = f(t, y)` from `t0` to `t1`, starting with step `h` (the last accepted
+/// step is returned for the next call). Fails, rather than returning a wrong answer, if the step
+/// size underflows or the state stops being finite.
+pub fn integrate<const N: usize>(
+    mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    h: f64,
+    tolerance: Tolerance,
+) -> Result<([f64; N], f64), String> {
+    let mut t = t0;
+    let mut y = y0;
+    let span = t1 - t0;
+    let mut h = h.min(span).max(span * 1e-12);
+    let mut k = [[0.0; N]; 7];
+    k[0] = f(t, &y);
+    let mut last_accepted = h;
+    while t < t1 {
+        let last = t + h >= t1 - 1e-15 * t1.abs().max(1.0);
+        if last {
+            h = t1 - t;
+        }
+        for s in 1..7 {
+            let mut ys = y;
+            for (i, yi) in ys.iter_mut().enumerate() {
+                *yi += h * (0..s).map(|j| A[s][j] * k[j][i]).sum::<f64>();
+            }
+            k[s] = f(t + C[s] * h, &ys);
+        }
+        let mut y5 = y;
+        let mut error: f64 = 0.0;
+        for i in 0..N {
+            let (mut d5, mut d4) = (0.0, 0.0);
+            for s in 0..7 {
+                d5 += B5[s] * k[s][i];
+                d4 += B4[s] * k[s][i];
+            }
+            y5[i] += h * d5;
+            let scale = tolerance.absolute + tolerance.relative * y[i].abs().max(y5[i].abs());
+            error = error.max((h * (d5 - d4)).abs() / scale);
+        }
+        if !error.is_finite() || y5.iter().any(|x| !x.is_finite()) {
+            return Err(format!("the state is no longer finite at t = {t}"));
+        }
+        if error <= 1.0 {
+            t = if last { t1 } else { t + h };
+            y = y5;
+            k[0] = k[6]; // first same as last
+            last_accepted = h;
+        }
+        let factor = if error == 0.0 {
+            5.0
+        } else {
+            (0.9 * error.powf(-0.2)).clamp(0.2, 5.0)
+        };
+        h *= factor;
+        if h < 1e-14 * span.max(1e-300) && t < t1 {
+            return Err(format!(
+                "step size underflow at t = {t}: the tolerances cannot be met"
+            ));
+        }
+    }
+    Ok((y, last_accepted))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exponential_decay_and_harmonic_oscillator_to_tolerance() {
+        let tol = Tolerance {
+            relative: 1e-10,
+            absolute: 1e-12,
+        };
+        let (y, _) = integrate(|_, y: &[f64; 1]| [-2.0 * y[0]], 0.0, [1.0], 1.5, 0.1, tol).unwrap();
+        assert!((y[0] - (-3.0f64).exp()).abs() < 1e-10);
+        let w = 7.0;
+        let (y, _) = integrate(
+            |_, y: &[f64; 2]| [y[1], -w * w * y[0]],
+            0.0,
+            [1.0, 0.0],
+            2.0,
+            0.01,
+            tol,
+        )
+        .unwrap();
+        assert!((y[0] - (w * 2.0).cos()).abs() < 1e-8 && (y[1] + w * (w * 2.0).sin()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn a_blow_up_is_an_error_not_a_number() {
+        let tol = Tolerance {
+            relative: 1e-6,
+            absolute: 1e-9,
+        };
+        assert!(integrate(|_, y: &[f64; 1]| [y[0] * y[0]], 0.0, [1.0], 2.0, 0.1, tol).is_err());
+    }
+}

@@ -1,0 +1,156 @@
+//! The kinematic wingbeat generator: commanded shape, and no jumps when commands change.
+
+use std::f64::consts::PI;
+
+use vifs_physics::wing::WingKinematics;
+use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
+
+fn command(
+    amplitude: f64,
+    offset: f64,
+    split: f64,
+    alpha: f64,
+    timing: f64,
+    frequency: f64,
+) -> WingbeatCommand {
+    let w = WingCommand {
+        stroke_amplitude: amplitude,
+        stroke_offset: offset,
+        split_cycle: split,
+        angle_of_attack: alpha,
+        rotation_timing: timing,
+    };
+    WingbeatCommand {
+        frequency,
+        wings: [w, w],
+    }
+}
+
+/// Samples the left wing every `dt` from `t0` for `n` samples, changing the command at `switch`.
+fn samples(
+    first: WingbeatCommand,
+    second: WingbeatCommand,
+    switch: f64,
+    dt: f64,
+    n: usize,
+) -> Vec<(f64, WingKinematics)> {
+    let mut g = WingbeatGenerator::new(0.0, first, 0.2).unwrap();
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * dt;
+            g.advance(t, if t < switch { &first } else { &second })
+                .unwrap();
+            (t, g.kinematics(t)[0])
+        })
+        .collect()
+}
+
+#[test]
+fn strokes_have_the_commanded_amplitude_mean_and_forward_fraction() {
+    for (amplitude, offset, split) in [(2.0, 0.0, 0.0), (1.5, 0.2, 0.2), (1.0, -0.3, -0.3)] {
+        let f = 150.0;
+        let c = command(amplitude, offset, split, 0.7, 0.0, f);
+        let n = 20_000; // per wingbeat
+        let dt = 1.0 / (f * n as f64);
+        // the second wingbeat: steady
+        let s: Vec<_> = samples(c, c, 1.0, dt, 2 * n).split_off(n);
+        let phi: Vec<f64> = s.iter().map(|(_, k)| k.stroke).collect();
+        let (max, min) = phi
+            .iter()
+            .fold((f64::MIN, f64::MAX), |(a, b), &x| (a.max(x), b.min(x)));
+        let mean = phi.iter().sum::<f64>() / phi.len() as f64;
+        let forward = s.iter().filter(|(_, k)| k.stroke_rate > 0.0).count() as f64 / s.len() as f64;
+        assert!(
+            (max - min - amplitude).abs() < 1e-6,
+            "peak to peak {}",
+            max - min
+        );
+        assert!((mean - offset).abs() < 1e-3, "mean {mean}");
+        assert!(
+            (forward - (1.0 - split) / 2.0).abs() < 1e-3,
+            "forward fraction {forward}"
+        );
+        // mid-stroke angle of attack: psi = alpha forward, pi - alpha backward
+        let d = (1.0 - split) / 2.0;
+        let at = |phase: f64| s[(phase * n as f64) as usize].1;
+        assert!((at(d / 2.0).rotation - 0.7).abs() < 1e-12);
+        assert!((at(d + (1.0 - d) / 2.0).rotation - (PI - 0.7)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn rotation_is_centred_on_reversal_shifted_by_the_timing() {
+    let f = 100.0;
+    for timing in [0.0, 0.05, -0.05] {
+        let c = command(2.0, 0.0, 0.0, PI / 4.0, timing, f);
+        let dt = 1e-6;
+        let s = samples(c, c, 1.0, dt, 20_000);
+        // psi crosses pi/2 (mid-flip) at the supination centre: phase 0.5 - timing
+        let crossing = s
+            .windows(2)
+            .find(|w| w[0].1.rotation < PI / 2.0 && w[1].1.rotation >= PI / 2.0)
+            .unwrap()[1]
+            .0;
+        assert!(
+            (crossing * f - (0.5 - timing)).abs() < 1e-3,
+            "timing {timing}: crossing at phase {}",
+            crossing * f
+        );
+    }
+}
+
+#[test]
+fn command_changes_never_make_a_jump() {
+    let f = 150.0;
+    let first = command(2.0, 0.0, 0.0, PI / 4.0, 0.0, f);
+    let second = WingbeatCommand {
+        frequency: 180.0,
+        ..command(1.2, 0.3, 0.25, PI / 3.0, 0.05, f)
+    };
+    let dt = 2e-7;
+    // change the command in the middle of the first wingbeat; it takes effect at the next one
+    let s = samples(first, second, 0.4 / f, dt, (3.0 / f / dt) as usize);
+    let largest =
+        |g: fn(&WingKinematics) -> f64| s.iter().map(|(_, k)| g(k).abs()).fold(0.0, f64::max);
+    let max_rate = largest(|k| k.stroke_rate);
+    let max_acc = largest(|k| k.stroke_acceleration);
+    let max_rot_rate = largest(|k| k.rotation_rate);
+    let max_rot_acc = largest(|k| k.rotation_acceleration);
+    for w in s.windows(2) {
+        let (a, b) = (w[0].1, w[1].1);
+        assert!(
+            (b.stroke - a.stroke).abs() <= 1.01 * max_rate * dt,
+            "stroke jumps at {}",
+            w[1].0
+        );
+        assert!(
+            (b.stroke_rate - a.stroke_rate).abs() <= 1.01 * max_acc * dt,
+            "stroke rate jumps at {}",
+            w[1].0
+        );
+        assert!(
+            (b.rotation - a.rotation).abs() <= 1.01 * max_rot_rate * dt,
+            "rotation jumps at {}",
+            w[1].0
+        );
+        assert!(
+            (b.rotation_rate - a.rotation_rate).abs() <= 1.01 * max_rot_acc * dt,
+            "rotation rate jumps at {}",
+            w[1].0
+        );
+    }
+    // The new wingbeat is the commanded one. Its forward stroke keeps the angle of attack of the
+    // pronation that straddled the boundary; the new one shows from its backward stroke on.
+    let boundary = 1.0 / f;
+    let (forward, period) = (0.375, 1.0 / 180.0);
+    let at = |t: f64| s.iter().find(|(ts, _)| *ts >= t).unwrap().1;
+    assert!((at(boundary + 0.5 * forward * period).rotation - PI / 4.0).abs() < 1e-9);
+    assert!(
+        (at(boundary + (forward + 0.5 * (1.0 - forward)) * period).rotation - (PI - PI / 3.0))
+            .abs()
+            < 1e-9
+    );
+    assert!((at(boundary + (1.0 + 0.5 * forward) * period).rotation - PI / 3.0).abs() < 1e-9);
+    let phi = at(boundary + forward * period).stroke;
+    assert!((phi - (0.3 + 0.6)).abs() < 1e-6, "new peak {phi}");
+}
