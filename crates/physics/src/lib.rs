@@ -11,4 +11,5 @@ pub mod ode;
 pub mod wing;
 pub mod wingbeat;
 
+pub use nalgebra;
 pub use nalgebra::Vector3;

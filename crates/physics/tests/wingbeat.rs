@@ -154,3 +154,13 @@ fn command_changes_never_make_a_jump() {
     let phi = at(boundary + forward * period).stroke;
     assert!((phi - (0.3 + 0.6)).abs() < 1e-6, "new peak {phi}");
 }
+
+#[test]
+fn the_state_round_trips_mid_rotation() {
+    let c = command(2.0, 0.1, 0.1, 0.6, 0.03, 150.0);
+    let mut g = WingbeatGenerator::new(0.0, c, 0.2).unwrap();
+    g.advance(0.0031, &c).unwrap(); // inside the supination
+    let copy = WingbeatGenerator::from_state(0.2, &g.to_state()).unwrap();
+    assert_eq!(copy, g);
+    assert!(WingbeatGenerator::from_state(0.2, &g.to_state()[..10]).is_err());
+}

@@ -1,0 +1,338 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="BodyDynamics" guid="{3c9a1f6e-5d2b-4b8e-9a47-2f1e8c0d7b31}"
+  description="Six-degree-of-freedom rigid body of a flapping insect: Newton-Euler in the body frame, unit-quaternion attitude, gravity and viscous body damping"
+  author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
+  variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="BodyDynamics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="mN" factor="1000.0"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/><DisplayUnit name="mg" factor="1000000.0"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000.0"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="State-machine transitions and other events"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="force.x" valueReference="0" description="Applied (aerodynamic) force at the centre of mass, body frame, x component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="force.y" valueReference="1" description="Applied (aerodynamic) force at the centre of mass, body frame, y component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="force.z" valueReference="2" description="Applied (aerodynamic) force at the centre of mass, body frame, z component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="torque.x" valueReference="3" description="Applied (aerodynamic) torque about the centre of mass, body frame, x component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="torque.y" valueReference="4" description="Applied (aerodynamic) torque about the centre of mass, body frame, y component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="torque.z" valueReference="5" description="Applied (aerodynamic) torque about the centre of mass, body frame, z component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="wind.x" valueReference="6" description="Wind velocity, world frame, x component" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="wind.y" valueReference="7" description="Wind velocity, world frame, y component" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="wind.z" valueReference="8" description="Wind velocity, world frame, z component" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="position.x" valueReference="9" description="Position of the centre of mass, world frame (z up), x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="position.y" valueReference="10" description="Position of the centre of mass, world frame (z up), y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="position.z" valueReference="11" description="Position of the centre of mass, world frame (z up), z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="velocity.x" valueReference="12" description="Velocity of the centre of mass, world frame, x component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="velocity.y" valueReference="13" description="Velocity of the centre of mass, world frame, y component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="velocity.z" valueReference="14" description="Velocity of the centre of mass, world frame, z component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="quaternion.w" valueReference="15" description="Attitude quaternion (w, x, y, z) taking body vectors to world vectors, w component" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="quaternion.x" valueReference="16" description="Attitude quaternion (w, x, y, z) taking body vectors to world vectors, x component" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="quaternion.y" valueReference="17" description="Attitude quaternion (w, x, y, z) taking body vectors to world vectors, y component" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="quaternion.z" valueReference="18" description="Attitude quaternion (w, x, y, z) taking body vectors to world vectors, z component" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="roll" valueReference="19" description="ZYX Euler roll about body x; positive is right wing down (y left, z up)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="pitch" valueReference="20" description="ZYX Euler pitch about body y; positive is nose down (y left, z up)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="yaw" valueReference="21" description="ZYX Euler yaw about world z; positive turns the head to the left" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="angular_velocity.x" valueReference="22" description="Angular velocity, body frame, x component" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="angular_velocity.y" valueReference="23" description="Angular velocity, body frame, y component" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="angular_velocity.z" valueReference="24" description="Angular velocity, body frame, z component" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="air_velocity.x" valueReference="25" description="Velocity of the centre of mass relative to the air (velocity minus wind), body frame, x component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="air_velocity.y" valueReference="26" description="Velocity of the centre of mass relative to the air (velocity minus wind), body frame, y component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="air_velocity.z" valueReference="27" description="Velocity of the centre of mass relative to the air (velocity minus wind), body frame, z component" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="specific_force.x" valueReference="28" description="Specific force (non-gravitational force over mass: what an ideal accelerometer reads), body frame, x component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="specific_force.y" valueReference="29" description="Specific force (non-gravitational force over mass: what an ideal accelerometer reads), body frame, y component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="specific_force.z" valueReference="30" description="Specific force (non-gravitational force over mass: what an ideal accelerometer reads), body frame, z component" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="angular_acceleration.x" valueReference="31" description="Angular acceleration, body frame, x component" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="angular_acceleration.y" valueReference="32" description="Angular acceleration, body frame, y component" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="angular_acceleration.z" valueReference="33" description="Angular acceleration, body frame, z component" causality="output" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="mass" valueReference="34" description="Body mass (MFI: 100 mg, Deng et al. 2006)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-08" max="10.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="inertia.xx" valueReference="35" description="Inertia tensor about the centre of mass, body frame, diagonal element xx (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1.0" start="2e-10"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="inertia.yy" valueReference="36" description="Inertia tensor about the centre of mass, body frame, diagonal element yy (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1.0" start="9.33e-10"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="inertia.zz" valueReference="37" description="Inertia tensor about the centre of mass, body frame, diagonal element zz (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" max="1.0" start="9.33e-10"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="inertia.xy" valueReference="38" description="Inertia tensor about the centre of mass, body frame, off-diagonal element (minus the product of inertia) xy (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="inertia.xz" valueReference="39" description="Inertia tensor about the centre of mass, body frame, off-diagonal element (minus the product of inertia) xz (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="inertia.yz" valueReference="40" description="Inertia tensor about the centre of mass, body frame, off-diagonal element (minus the product of inertia) yz (default: solid cylinder of the body dimensions, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="-1.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="gravity" valueReference="41" description="Gravitational acceleration g, acting along world -z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="air_density" valueReference="42" description="Density of the air, for the body damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.0" max="2000.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="damping.coefficient" valueReference="43" description="Viscous body damping coefficient C_d of the seed's damping model (assumption: 1, a cylinder in cross flow)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="100.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="body.length" valueReference="44" description="Body length l (MFI, Calliphora-like: 10 mm, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" max="1.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="body.radius" valueReference="45" description="Body radius r (MFI: 2 mm, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-05" max="1.0" start="0.002"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="body.l1" valueReference="46" description="Distance l1 from the head to the centre of mass along the body (the seed's gravity acting point; 4 mm, assumption)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1.0" start="0.004"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="initial.position.x" valueReference="47" description="Initial position, world frame, x component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="initial.position.y" valueReference="48" description="Initial position, world frame, y component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="initial.position.z" valueReference="49" description="Initial position, world frame, z component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="initial.velocity.x" valueReference="50" description="Initial velocity, world frame, x component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="initial.velocity.y" valueReference="51" description="Initial velocity, world frame, y component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="initial.velocity.z" valueReference="52" description="Initial velocity, world frame, z component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="initial.roll" valueReference="53" description="Initial ZYX roll (positive right wing down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="initial.pitch" valueReference="54" description="Initial ZYX pitch (positive nose down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="initial.yaw" valueReference="55" description="Initial ZYX yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0.0"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="initial.angular_velocity.x" valueReference="56" description="Initial angular velocity, body frame, x component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="initial.angular_velocity.y" valueReference="57" description="Initial angular velocity, body frame, y component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="initial.angular_velocity.z" valueReference="58" description="Initial angular velocity, body frame, z component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="tolerance.relative" valueReference="59" description="Relative error tolerance of the Dormand-Prince 5(4) integration inside each step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-14" max="0.01" start="1e-08"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="tolerance.absolute" valueReference="60" description="Absolute error tolerance (in the state's SI units) of the integration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-20" max="0.01" start="1e-12"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="tethered" valueReference="61" description="Hold the body fixed at its initial state (a tethered insect); forces are still read" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies="7 8 9"/>
+      <Unknown index="27" dependencies="7 8 9"/>
+      <Unknown index="28" dependencies="7 8 9"/>
+      <Unknown index="29" dependencies="1 2 3 7 8 9"/>
+      <Unknown index="30" dependencies="1 2 3 7 8 9"/>
+      <Unknown index="31" dependencies="1 2 3 7 8 9"/>
+      <Unknown index="32" dependencies="4 5 6"/>
+      <Unknown index="33" dependencies="4 5 6"/>
+      <Unknown index="34" dependencies="4 5 6"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="10" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="11" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="12" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="13" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="14" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="15" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="16" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="17" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="18" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="19" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="20" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="21" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="22" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="23" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="24" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="25" dependencies="35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="26" dependencies="7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="27" dependencies="7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="28" dependencies="7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="29" dependencies="1 2 3 7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="30" dependencies="1 2 3 7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="31" dependencies="1 2 3 7 8 9 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="32" dependencies="4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="33" dependencies="4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+      <Unknown index="34" dependencies="4 5 6 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
