@@ -264,15 +264,31 @@ impl WingbeatGenerator {
     pub fn to_state(&self) -> Vec<f64> {
         let mut x = vec![self.cycle_start, self.period, self.command.frequency];
         for (w, c) in self.wings.iter().zip(&self.command.wings) {
-            x.extend([c.stroke_amplitude, c.stroke_offset, c.split_cycle, c.angle_of_attack, c.rotation_timing]);
-            x.extend([w.stroke.from, w.stroke.peak, w.stroke.back, w.stroke.forward_fraction, w.rotation]);
+            x.extend([
+                c.stroke_amplitude,
+                c.stroke_offset,
+                c.split_cycle,
+                c.angle_of_attack,
+                c.rotation_timing,
+            ]);
+            x.extend([
+                w.stroke.from,
+                w.stroke.peak,
+                w.stroke.back,
+                w.stroke.forward_fraction,
+                w.rotation,
+            ]);
             match w.flip {
                 Some(f) => x.extend([1.0, f.start, f.duration, f.from, f.to]),
                 None => x.extend([0.0; 5]),
             }
             x.push(w.pending.len() as f64);
             for &(start, duration, toward) in &w.pending {
-                x.extend([start, duration, if toward == Toward::Forward { 1.0 } else { 0.0 }]);
+                x.extend([
+                    start,
+                    duration,
+                    if toward == Toward::Forward { 1.0 } else { 0.0 },
+                ]);
             }
         }
         x
@@ -281,7 +297,10 @@ impl WingbeatGenerator {
     /// The generator [`to_state`](Self::to_state) described.
     pub fn from_state(rotation_duration: f64, x: &[f64]) -> Result<WingbeatGenerator, String> {
         let mut it = x.iter().copied();
-        let mut next = || it.next().ok_or_else(|| "wingbeat state is truncated".to_string());
+        let mut next = || {
+            it.next()
+                .ok_or_else(|| "wingbeat state is truncated".to_string())
+        };
         let (cycle_start, period, frequency) = (next()?, next()?, next()?);
         let mut commands = Vec::new();
         let mut wings = Vec::new();
@@ -293,21 +312,49 @@ impl WingbeatGenerator {
                 angle_of_attack: next()?,
                 rotation_timing: next()?,
             });
-            let stroke = StrokeCycle { from: next()?, peak: next()?, back: next()?, forward_fraction: next()? };
+            let stroke = StrokeCycle {
+                from: next()?,
+                peak: next()?,
+                back: next()?,
+                forward_fraction: next()?,
+            };
             let rotation = next()?;
             let has_flip = next()? != 0.0;
-            let flip = Flip { start: next()?, duration: next()?, from: next()?, to: next()? };
+            let flip = Flip {
+                start: next()?,
+                duration: next()?,
+                from: next()?,
+                to: next()?,
+            };
             let pending = (0..next()? as usize)
-                .map(|_| Ok((next()?, next()?, if next()? == 1.0 { Toward::Forward } else { Toward::Backward })))
+                .map(|_| {
+                    Ok((
+                        next()?,
+                        next()?,
+                        if next()? == 1.0 {
+                            Toward::Forward
+                        } else {
+                            Toward::Backward
+                        },
+                    ))
+                })
                 .collect::<Result<Vec<_>, String>>()?;
-            wings.push(WingState { stroke, rotation, flip: has_flip.then_some(flip), pending });
+            wings.push(WingState {
+                stroke,
+                rotation,
+                flip: has_flip.then_some(flip),
+                pending,
+            });
         }
         let [left, right]: [WingState; 2] = wings.try_into().expect("two wings");
         Ok(WingbeatGenerator {
             rotation_duration,
             cycle_start,
             period,
-            command: WingbeatCommand { frequency, wings: [commands[0], commands[1]] },
+            command: WingbeatCommand {
+                frequency,
+                wings: [commands[0], commands[1]],
+            },
             wings: [left, right],
         })
     }

@@ -35,7 +35,10 @@ fn inputs(v: &Values) -> (Wrench, Vector3<f64>) {
         force_body: vector(v, [real::FORCE_X, real::FORCE_Y, real::FORCE_Z]),
         torque_body: vector(v, [real::TORQUE_X, real::TORQUE_Y, real::TORQUE_Z]),
     };
-    (wrench, vector(v, [real::WIND_X, real::WIND_Y, real::WIND_Z]))
+    (
+        wrench,
+        vector(v, [real::WIND_X, real::WIND_Y, real::WIND_Z]),
+    )
 }
 
 impl Model for BodyDynamics {
@@ -43,8 +46,22 @@ impl Model for BodyDynamics {
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
         let r = |slot: usize| v.real[slot];
-        let (xy, xz, yz) = (r(real::INERTIA_XY), r(real::INERTIA_XZ), r(real::INERTIA_YZ));
-        let inertia = Matrix3::new(r(real::INERTIA_XX), xy, xz, xy, r(real::INERTIA_YY), yz, xz, yz, r(real::INERTIA_ZZ));
+        let (xy, xz, yz) = (
+            r(real::INERTIA_XY),
+            r(real::INERTIA_XZ),
+            r(real::INERTIA_YZ),
+        );
+        let inertia = Matrix3::new(
+            r(real::INERTIA_XX),
+            xy,
+            xz,
+            xy,
+            r(real::INERTIA_YY),
+            yz,
+            xz,
+            yz,
+            r(real::INERTIA_ZZ),
+        );
         let damping = BodyDamping {
             coefficient: r(real::DAMPING_COEFFICIENT),
             air_density: r(real::AIR_DENSITY),
@@ -53,16 +70,50 @@ impl Model for BodyDynamics {
             l1: r(real::BODY_L1),
         };
         let body = RigidBody::new(r(real::MASS), inertia, r(real::GRAVITY), damping)?;
-        let attitude = from_euler_zyx(r(real::INITIAL_ROLL), r(real::INITIAL_PITCH), r(real::INITIAL_YAW));
-        let velocity_world = vector(v, [real::INITIAL_VELOCITY_X, real::INITIAL_VELOCITY_Y, real::INITIAL_VELOCITY_Z]);
+        let attitude = from_euler_zyx(
+            r(real::INITIAL_ROLL),
+            r(real::INITIAL_PITCH),
+            r(real::INITIAL_YAW),
+        );
+        let velocity_world = vector(
+            v,
+            [
+                real::INITIAL_VELOCITY_X,
+                real::INITIAL_VELOCITY_Y,
+                real::INITIAL_VELOCITY_Z,
+            ],
+        );
         let state = BodyState {
-            position_world: vector(v, [real::INITIAL_POSITION_X, real::INITIAL_POSITION_Y, real::INITIAL_POSITION_Z]),
+            position_world: vector(
+                v,
+                [
+                    real::INITIAL_POSITION_X,
+                    real::INITIAL_POSITION_Y,
+                    real::INITIAL_POSITION_Z,
+                ],
+            ),
             velocity_body: attitude.inverse() * velocity_world,
             attitude,
-            angular_velocity_body: vector(v, [real::INITIAL_ANGULAR_VELOCITY_X, real::INITIAL_ANGULAR_VELOCITY_Y, real::INITIAL_ANGULAR_VELOCITY_Z]),
+            angular_velocity_body: vector(
+                v,
+                [
+                    real::INITIAL_ANGULAR_VELOCITY_X,
+                    real::INITIAL_ANGULAR_VELOCITY_Y,
+                    real::INITIAL_ANGULAR_VELOCITY_Z,
+                ],
+            ),
         };
-        let tolerance = Tolerance { relative: r(real::TOLERANCE_RELATIVE), absolute: r(real::TOLERANCE_ABSOLUTE) };
-        Ok(BodyDynamics { body, state, tethered: v.boolean[boolean::TETHERED], tolerance, step: 1e-5 })
+        let tolerance = Tolerance {
+            relative: r(real::TOLERANCE_RELATIVE),
+            absolute: r(real::TOLERANCE_ABSOLUTE),
+        };
+        Ok(BodyDynamics {
+            body,
+            state,
+            tethered: v.boolean[boolean::TETHERED],
+            tolerance,
+            step: 1e-5,
+        })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
@@ -71,16 +122,65 @@ impl Model for BodyDynamics {
         let a = self.body.accelerations(s, &wrench, &wind);
         let q = s.attitude.quaternion();
         let (roll, pitch, yaw) = euler_zyx(&s.attitude);
-        write(v, &[real::POSITION_X, real::POSITION_Y, real::POSITION_Z], s.position_world.as_slice());
-        write(v, &[real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z], s.velocity_world().as_slice());
-        write(v, &[real::QUATERNION_W, real::QUATERNION_X, real::QUATERNION_Y, real::QUATERNION_Z], &[q.w, q.i, q.j, q.k]);
-        write(v, &[real::ROLL, real::PITCH, real::YAW], &[roll, pitch, yaw]);
-        write(v, &[real::ANGULAR_VELOCITY_X, real::ANGULAR_VELOCITY_Y, real::ANGULAR_VELOCITY_Z], s.angular_velocity_body.as_slice());
-        write(v, &[real::AIR_VELOCITY_X, real::AIR_VELOCITY_Y, real::AIR_VELOCITY_Z], s.air_velocity_body(&wind).as_slice());
-        write(v, &[real::SPECIFIC_FORCE_X, real::SPECIFIC_FORCE_Y, real::SPECIFIC_FORCE_Z], a.specific_force_body.as_slice());
         write(
             v,
-            &[real::ANGULAR_ACCELERATION_X, real::ANGULAR_ACCELERATION_Y, real::ANGULAR_ACCELERATION_Z],
+            &[real::POSITION_X, real::POSITION_Y, real::POSITION_Z],
+            s.position_world.as_slice(),
+        );
+        write(
+            v,
+            &[real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z],
+            s.velocity_world().as_slice(),
+        );
+        write(
+            v,
+            &[
+                real::QUATERNION_W,
+                real::QUATERNION_X,
+                real::QUATERNION_Y,
+                real::QUATERNION_Z,
+            ],
+            &[q.w, q.i, q.j, q.k],
+        );
+        write(
+            v,
+            &[real::ROLL, real::PITCH, real::YAW],
+            &[roll, pitch, yaw],
+        );
+        write(
+            v,
+            &[
+                real::ANGULAR_VELOCITY_X,
+                real::ANGULAR_VELOCITY_Y,
+                real::ANGULAR_VELOCITY_Z,
+            ],
+            s.angular_velocity_body.as_slice(),
+        );
+        write(
+            v,
+            &[
+                real::AIR_VELOCITY_X,
+                real::AIR_VELOCITY_Y,
+                real::AIR_VELOCITY_Z,
+            ],
+            s.air_velocity_body(&wind).as_slice(),
+        );
+        write(
+            v,
+            &[
+                real::SPECIFIC_FORCE_X,
+                real::SPECIFIC_FORCE_Y,
+                real::SPECIFIC_FORCE_Z,
+            ],
+            a.specific_force_body.as_slice(),
+        );
+        write(
+            v,
+            &[
+                real::ANGULAR_ACCELERATION_X,
+                real::ANGULAR_ACCELERATION_Y,
+                real::ANGULAR_ACCELERATION_Z,
+            ],
             a.angular_acceleration_body.as_slice(),
         );
         Ok(())
@@ -91,7 +191,14 @@ impl Model for BodyDynamics {
             return Ok(());
         }
         let (wrench, wind) = inputs(v);
-        let (state, next) = self.body.advance(&self.state, &wrench, &wind, step, self.step.min(step), self.tolerance)?;
+        let (state, next) = self.body.advance(
+            &self.state,
+            &wrench,
+            &wind,
+            step,
+            self.step.min(step),
+            self.tolerance,
+        )?;
         self.state = state;
         self.step = next;
         Ok(())
@@ -100,11 +207,20 @@ impl Model for BodyDynamics {
     fn state(&self) -> Vec<f64> {
         let s = &self.state;
         let q = s.attitude.quaternion();
-        [s.position_world.as_slice(), s.velocity_body.as_slice(), &[q.w, q.i, q.j, q.k], s.angular_velocity_body.as_slice(), &[self.step]].concat()
+        [
+            s.position_world.as_slice(),
+            s.velocity_body.as_slice(),
+            &[q.w, q.i, q.j, q.k],
+            s.angular_velocity_body.as_slice(),
+            &[self.step],
+        ]
+        .concat()
     }
 
     fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let [px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz, step] = x.try_into().map_err(|_| format!("expected 14 state values, got {}", x.len()))?;
+        let [px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz, step] = x
+            .try_into()
+            .map_err(|_| format!("expected 14 state values, got {}", x.len()))?;
         self.state = BodyState {
             position_world: Vector3::new(px, py, pz),
             velocity_body: Vector3::new(vx, vy, vz),

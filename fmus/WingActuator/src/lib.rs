@@ -66,13 +66,24 @@ impl Model for WingActuator {
     const INTERFACE: &'static Interface = &INTERFACE;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
-        let generator = WingbeatGenerator::new(start_time, command(v), v.real[real::ROTATION_DURATION])?;
-        Ok(WingActuator { generator, time: start_time })
+        let generator =
+            WingbeatGenerator::new(start_time, command(v), v.real[real::ROTATION_DURATION])?;
+        Ok(WingActuator {
+            generator,
+            time: start_time,
+        })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
         for (k, slots) in self.generator.kinematics(self.time).iter().zip(OUTPUTS) {
-            let values = [k.stroke, k.stroke_rate, k.stroke_acceleration, k.rotation, k.rotation_rate, k.rotation_acceleration];
+            let values = [
+                k.stroke,
+                k.stroke_rate,
+                k.stroke_acceleration,
+                k.rotation,
+                k.rotation_rate,
+                k.rotation_acceleration,
+            ];
             for (slot, value) in slots.iter().zip(values) {
                 v.real[*slot] = value;
             }
@@ -92,7 +103,8 @@ impl Model for WingActuator {
 
     fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
         let (&time, generator) = x.split_first().ok_or("empty wing actuator state")?;
-        self.generator = WingbeatGenerator::from_state(self.generator.rotation_duration, generator)?;
+        self.generator =
+            WingbeatGenerator::from_state(self.generator.rotation_duration, generator)?;
         self.time = time;
         Ok(())
     }
