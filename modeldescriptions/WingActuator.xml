@@ -8,8 +8,15 @@
     canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="F"><BaseUnit kg="-1" m="-2" s="4" A="2"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="mN" factor="1000.0"/></Unit>
+    <Unit name="N.m.s2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/><DisplayUnit name="mW" factor="1000.0"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
     <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
   </UnitDefinitions>
@@ -116,7 +123,67 @@
       <Real unit="rad/s2"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="rotation_duration" valueReference="23" description="Fraction of a wingbeat each wing rotation (pronation, supination) takes (Dickinson et al. 1999: about 0.2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="left.voltage" valueReference="23" description="Left stroke actuator drive voltage (electromechanical model; 0 in the kinematic model)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="right.voltage" valueReference="24" description="Right stroke actuator drive voltage (electromechanical model; 0 in the kinematic model)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="power" valueReference="25" description="Electrical power drawn by both stroke actuators, V I with I = C dV/dt + a dx/dt (electromechanical model)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="mechanical_power" valueReference="26" description="Mechanical power the stroke actuators deliver to both wings, torque times stroke rate (electromechanical model)" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="model" valueReference="27" description="Wing drive: 1 = kinematic (the wings follow the commanded wingbeat exactly), 2 = electromechanical (drive voltages, piezo actuators, transmission, resonant wing-thorax)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="thorax.resonance" valueReference="28" description="Designed wing-thorax resonance frequency (tuned to the MFI's 150 Hz wingbeat)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="1.0" max="5000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="thorax.quality_factor" valueReference="29" description="Quality factor of the wing-thorax structure without the air (Fearing's MFI actuators: 19-22)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.5" max="1000.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="thorax.aero_damping" valueReference="30" description="Quadratic aerodynamic damping of the stroke, torque = b phi_dot |phi_dot| (default: 1/2 rho C_D c R^4 r3^3 of the MFI wing, C_D = 1.7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" min="0.0" max="1.0" start="9.677115360000001e-12"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="actuator.blocking_force" valueReference="31" description="Piezo actuator blocking force at the maximum voltage (Fearing's MFI bimorphs: 43 mN)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="1e-06" max="100.0" start="0.043"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="actuator.stiffness" valueReference="32" description="Piezo actuator stiffness (Fearing's MFI bimorphs: 122 N/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.001" max="10000000.0" start="122.0"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="actuator.max_voltage" valueReference="33" description="Drive voltage limit; the blocking force is given at this voltage (150 V)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="1.0" max="10000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="actuator.capacitance" valueReference="34" description="Piezo actuator capacitance (assumption: 10 nF)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="F" min="0.0" max="0.001" start="1e-08"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="transmission.ratio" valueReference="35" description="Stroke angle per actuator displacement of the four-bar and slider-crank (1000 rad/m: a 1 mm output link)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" min="1.0" max="10000000.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="rotation.natural_frequency" valueReference="36" description="Bandwidth of the rotation actuator, a second-order servo following the commanded rotation (assumption: 600 Hz)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="1.0" max="100000.0" start="600.0"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="rotation.damping_ratio" valueReference="37" description="Damping ratio of the rotation servo (assumption: 0.7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="10.0" start="0.7"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="rotation_duration" valueReference="38" description="Fraction of a wingbeat each wing rotation (pronation, supination) takes (Dickinson et al. 1999: about 0.2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="0.5" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -134,20 +201,28 @@
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="12" dependencies="24"/>
-      <Unknown index="13" dependencies="24"/>
-      <Unknown index="14" dependencies="24"/>
-      <Unknown index="15" dependencies="24"/>
-      <Unknown index="16" dependencies="24"/>
-      <Unknown index="17" dependencies="24"/>
-      <Unknown index="18" dependencies="24"/>
-      <Unknown index="19" dependencies="24"/>
-      <Unknown index="20" dependencies="24"/>
-      <Unknown index="21" dependencies="24"/>
-      <Unknown index="22" dependencies="24"/>
-      <Unknown index="23" dependencies="24"/>
+      <Unknown index="12" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="13" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="14" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="15" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="16" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="17" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="18" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="19" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="20" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="21" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="22" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="23" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="24" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="25" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="26" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="27" dependencies="28 29 30 31 32 33 34 35 36 37 38 39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

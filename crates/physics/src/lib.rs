@@ -8,6 +8,7 @@
 pub mod aero;
 pub mod body;
 pub mod ode;
+pub mod thorax;
 pub mod wing;
 pub mod wingbeat;
 

@@ -217,6 +217,11 @@ impl WingbeatGenerator {
         Ok(())
     }
 
+    /// The wingbeat being flown (the command taken up at the last boundary).
+    pub fn command(&self) -> &WingbeatCommand {
+        &self.command
+    }
+
     /// Both wings' kinematics at `time` (after [`advance`](Self::advance) to it).
     pub fn kinematics(&self, time: f64) -> [WingKinematics; 2] {
         let t = time - self.cycle_start;
