@@ -116,15 +116,7 @@ fn main() {
         .unwrap();
         let zero = Vector3::zeros();
         let direct = time_per_call(n, 5, |k| {
-            let w = wing(k as f64 * STEP);
-            let kinematics = WingKinematics {
-                stroke: w[0],
-                stroke_rate: w[1],
-                stroke_acceleration: w[2],
-                rotation: w[3],
-                rotation_rate: w[4],
-                rotation_acceleration: w[5],
-            };
+            let kinematics = WingKinematics::from_array(wing(k as f64 * STEP));
             let l = model.wing_force(Side::Left, &kinematics, &zero, &zero);
             let r = model.wing_force(Side::Right, &kinematics, &zero, &zero);
             black_box((l.force_body + r.force_body, l.torque_body + r.torque_body));

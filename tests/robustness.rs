@@ -284,15 +284,35 @@ fn every_unit_refuses_an_impossible_configuration_with_a_reason() {
     let body = Unit::load("BodyDynamics");
     let name = "impossible-body";
     let mut i = body.instantiate(name);
-    i.set_real(&body.vrs(&["inertia.xx", "inertia.yy", "inertia.zz"]), &[1e-10, 1e-10, 5e-10]).unwrap();
+    i.set_real(
+        &body.vrs(&["inertia.xx", "inertia.yy", "inertia.zz"]),
+        &[1e-10, 1e-10, 5e-10],
+    )
+    .unwrap();
     FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
-    assert_error(Common::exit_initialization_mode(&mut i), name, "triangle inequality");
+    assert_error(
+        Common::exit_initialization_mode(&mut i),
+        name,
+        "triangle inequality",
+    );
     // WingActuator: a command outside its range is refused when set
     let wings = Unit::load("WingActuator");
     let name = "impossible-wingbeat";
     let mut i = wings.ready(name, None);
-    assert_error(i.set_real(&[wings.vr("cmd.left.split_cycle")], &[0.9]), name, "outside its range");
-    assert_error(i.set_real(&[wings.vr("cmd.frequency")], &[f64::NAN]), name, "not finite");
-    assert_error(i.set_integer(&[wings.vr("model")], &[2]), name, "may not be set");
+    assert_error(
+        i.set_real(&[wings.vr("cmd.left.split_cycle")], &[0.9]),
+        name,
+        "outside its range",
+    );
+    assert_error(
+        i.set_real(&[wings.vr("cmd.frequency")], &[f64::NAN]),
+        name,
+        "not finite",
+    );
+    assert_error(
+        i.set_integer(&[wings.vr("model")], &[2]),
+        name,
+        "may not be set",
+    );
     i.do_step(0.0, 1e-4, true).unwrap();
 }

@@ -41,16 +41,6 @@ const A: [[f64; 6]; 7] = [
         11.0 / 84.0,
     ],
 ];
-/// Fifth-order weights (equal to the last row of A: first same as last).
-const B5: [f64; 7] = [
-    35.0 / 384.0,
-    0.0,
-    500.0 / 1113.0,
-    125.0 / 192.0,
-    -2187.0 / 6784.0,
-    11.0 / 84.0,
-    0.0,
-];
 /// Fourth-order embedded weights.
 const B4: [f64; 7] = [
     5179.0 / 57600.0,
@@ -96,8 +86,9 @@ pub fn integrate<const N: usize>(
         let mut error: f64 = 0.0;
         for i in 0..N {
             let (mut d5, mut d4) = (0.0, 0.0);
+            // the fifth-order weights are the last row of A (first same as last)
             for s in 0..7 {
-                d5 += B5[s] * k[s][i];
+                d5 += A[6].get(s).copied().unwrap_or(0.0) * k[s][i];
                 d4 += B4[s] * k[s][i];
             }
             y5[i] += h * d5;

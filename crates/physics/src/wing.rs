@@ -31,6 +31,42 @@ pub struct WingKinematics {
     pub rotation_acceleration: f64,
 }
 
+impl WingKinematics {
+    /// From `[stroke, stroke_rate, stroke_acceleration, rotation, rotation_rate,
+    /// rotation_acceleration]`, the order of the wing ports in INTERFACES.md.
+    pub fn from_array(
+        [
+            stroke,
+            stroke_rate,
+            stroke_acceleration,
+            rotation,
+            rotation_rate,
+            rotation_acceleration,
+        ]: [f64; 6],
+    ) -> Self {
+        WingKinematics {
+            stroke,
+            stroke_rate,
+            stroke_acceleration,
+            rotation,
+            rotation_rate,
+            rotation_acceleration,
+        }
+    }
+
+    /// The inverse of [`WingKinematics::from_array`].
+    pub fn to_array(&self) -> [f64; 6] {
+        [
+            self.stroke,
+            self.stroke_rate,
+            self.stroke_acceleration,
+            self.rotation,
+            self.rotation_rate,
+            self.rotation_acceleration,
+        ]
+    }
+}
+
 /// Unit vectors of a wing in the body frame at one instant.
 #[derive(Clone, Copy, Debug)]
 pub struct WingFrame {

@@ -129,22 +129,7 @@ impl Model for Aerodynamics {
         );
         let mut total = WingForce::default();
         for wing in &WINGS {
-            let [
-                stroke,
-                stroke_rate,
-                stroke_acceleration,
-                rotation,
-                rotation_rate,
-                rotation_acceleration,
-            ] = wing.kinematics.map(|s| v.real[s]);
-            let kinematics = WingKinematics {
-                stroke,
-                stroke_rate,
-                stroke_acceleration,
-                rotation,
-                rotation_rate,
-                rotation_acceleration,
-            };
+            let kinematics = WingKinematics::from_array(wing.kinematics.map(|s| v.real[s]));
             let f = self
                 .wings
                 .wing_force(wing.side, &kinematics, &air_velocity, &angular_velocity);
