@@ -20,3 +20,6 @@ pub use instance::Instance;
 pub use interface::{Causality, Interface, Start, Values, VarType, Variability, Variable};
 pub use model::Model;
 pub use state::State;
+
+#[cfg(test)]
+mod tests;
