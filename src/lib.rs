@@ -8,6 +8,7 @@
 pub mod fmi2;
 
 /// Value-reference slots, start values and ranges of each unit, generated from its XML.
+#[allow(clippy::approx_constant)] // start values and ranges such as pi are written out in the XML
 pub mod interfaces {
     include!(concat!(env!("OUT_DIR"), "/interfaces.rs"));
 }

@@ -6,6 +6,7 @@
 //! # Safety
 //! Every function takes the pointers a host passes under the FMI 2.0 standard: a component from
 //! `fmi2Instantiate` of this library (or NULL), and arrays of the stated lengths.
+#![allow(clippy::missing_safety_doc)] // one contract for all, stated above
 
 use std::ffi::{CStr, CString, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
