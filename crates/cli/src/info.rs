@@ -49,3 +49,33 @@ pub fn describe(md: &ModelDescription) -> String {
     }
     out
 }
+
+pub fn describe_package(package: &mut crate::ssp::Package) -> Result<String, String> {
+    let ssd = package.ssd.clone();
+    let mut out = format!("{}: {}\n", ssd.name, ssd.description);
+    out += &format!(
+        "default experiment: start {} s, stop {} s, step {} s\n\ncomponents (stepped in this order):\n",
+        ssd.start_time,
+        ssd.stop_time.map_or("-".into(), |x| x.to_string()),
+        ssd.step.map_or("-".into(), |x| x.to_string())
+    );
+    for c in &ssd.components {
+        out += &format!(
+            "  {} ({}), parameters from {}\n",
+            c.name,
+            c.source,
+            c.parameter_files.join(", ")
+        );
+    }
+    out += &format!(
+        "\nparameter sets: {}\n\nconnections:\n",
+        package.parameter_sets().join(", ")
+    );
+    for k in &ssd.connections {
+        out += &format!(
+            "  {}.{} -> {}.{}\n",
+            k.start_element, k.start_connector, k.end_element, k.end_connector
+        );
+    }
+    Ok(out)
+}

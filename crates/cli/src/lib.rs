@@ -1,2 +1,4 @@
 pub mod info;
+pub mod master;
 pub mod package;
+pub mod ssp;

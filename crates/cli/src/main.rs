@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{info, package};
+use vifs_cli::{info, master, package, ssp};
 
 #[derive(Parser)]
 #[command(
@@ -19,16 +19,36 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Build every unit and write target/fmu/<Unit>.fmu.
+    /// Build every unit and write target/fmu/<Unit>.fmu and the systems as target/ssp/<system>.ssp.
     Package {
-        /// Output folder (default: <workspace>/target/fmu).
+        /// Output folder (default: <workspace>/target); FMUs go to fmu/, packages to ssp/.
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Show a unit's variables, units and defaults.
+    /// Run an SSP package with the project's master (Gauss-Seidel, fixed step) and write a CSV.
+    Simulate {
+        /// The .ssp package, e.g. target/ssp/free_flight.ssp.
+        package: PathBuf,
+        /// Stop time [s] (default: the package's DefaultExperiment).
+        #[arg(long)]
+        stop_time: Option<f64>,
+        /// Communication step [s] (default: the package's).
+        #[arg(long)]
+        step: Option<f64>,
+        /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
+        #[arg(long)]
+        parameter_set: Option<String>,
+        /// component.variable=value, applied after the parameter set; repeatable.
+        #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+        assignments: Vec<String>,
+        /// Results as CSV (time first, quoted headers: fmpy's layout).
+        #[arg(long)]
+        output: Option<PathBuf>,
+    },
+    /// Show a unit's variables, units and defaults, or a package's components and connections.
     Info {
-        /// An .fmu file.
-        fmu: PathBuf,
+        /// An .fmu or .ssp file.
+        file: PathBuf,
     },
 }
 
@@ -36,17 +56,70 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Package { out } => {
             let root = package::workspace_root();
-            let out = out.unwrap_or_else(|| root.join("target/fmu"));
+            let out = out.unwrap_or_else(|| root.join("target"));
             let units = package::units(&root)?;
             let libraries = package::build_libraries(&root, &units)?;
             for unit in &units {
-                let path = package::write_fmu(unit, &libraries, &out)?;
-                println!("{}", path.display());
+                println!(
+                    "{}",
+                    package::write_fmu(unit, &libraries, &out.join("fmu"))?.display()
+                );
+            }
+            for system in ssp::SYSTEMS {
+                println!(
+                    "{}",
+                    ssp::write_ssp(
+                        system,
+                        &out.join("fmu"),
+                        &root.join("ssp"),
+                        ssp::DEFAULT_PARAMETER_SET,
+                        &out.join("ssp")
+                    )?
+                    .display()
+                );
             }
             Ok(())
         }
-        Command::Info { fmu } => {
-            print!("{}", info::describe(&info::read_model_description(&fmu)?));
+        Command::Simulate {
+            package,
+            stop_time,
+            step,
+            parameter_set,
+            assignments,
+            output,
+        } => {
+            let options = master::Options {
+                stop_time,
+                step,
+                parameter_set,
+                assignments,
+                output: output.clone(),
+                progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+            };
+            let s = master::simulate(&package, &options)?;
+            println!(
+                "{}: {} steps to {} s in {:.2} s wall time (real-time factor {:.3}){}",
+                s.system,
+                s.steps,
+                s.stop_time,
+                s.wall_seconds,
+                s.stop_time / s.wall_seconds,
+                output
+                    .map(|p| format!(", results in {}", p.display()))
+                    .unwrap_or_default()
+            );
+            for (name, value) in s.final_values {
+                println!("  {name} = {value:.6}");
+            }
+            Ok(())
+        }
+        Command::Info { file } => {
+            let text = if file.extension().is_some_and(|e| e == "ssp") {
+                info::describe_package(&mut ssp::Package::open(&file)?)?
+            } else {
+                info::describe(&info::read_model_description(&file)?)
+            };
+            print!("{text}");
             Ok(())
         }
     }

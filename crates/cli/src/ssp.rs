@@ -1,0 +1,562 @@
+//! SSP 1.0 packages: the systems VIFS ships (written by `vifs package`), and reading an SSD and
+//! its parameter sets back (for `vifs simulate` and `vifs info`).
+//!
+//! What the hosts accept, found by trying them (REFERENCE §7), shapes the files: connectors are
+//! declared only where a connection uses them (fmpy's SSP reader fails on an unconnected
+//! input); parameter sets are bound per component, one `.ssv` per component under
+//! `resources/<set>/`, since libcosim maps parameter names to one component's variables; the
+//! system-specific values (such as `body.tethered`) are added to every set's files, since
+//! libcosim applied only the first of two bindings of a component when tried. The step size is in the OSP annotation libcosim reads and the OpenModelica annotation
+//! OMSimulator reads.
+
+use std::collections::BTreeMap;
+use std::io::{Read, Write};
+use std::path::Path;
+
+use quick_xml::events::{BytesStart, Event};
+use vifs_modeldescription::ModelDescription;
+use zip::write::SimpleFileOptions;
+
+/// A system VIFS ships as `target/ssp/<name>.ssp`.
+pub struct SystemSpec {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (instance name, unit), in data-flow order: the order a Gauss-Seidel master steps them.
+    pub components: &'static [(&'static str, &'static str)],
+    /// Values this system fixes on top of the parameter set.
+    pub fixed: &'static [(&'static str, &'static str)],
+    pub stop_time: f64,
+    pub step: f64,
+}
+
+const OPEN_LOOP: &[(&str, &str)] = &[
+    ("wings", "WingActuator"),
+    ("aero", "Aerodynamics"),
+    ("body", "BodyDynamics"),
+];
+
+pub const SYSTEMS: &[SystemSpec] = &[
+    SystemSpec {
+        name: "tethered",
+        description: "Tethered insect: wing actuator, aerodynamics and a body held in place (the seed's Fig. 7)",
+        components: OPEN_LOOP,
+        fixed: &[("body.tethered", "true")],
+        stop_time: 0.02,
+        step: 1e-4,
+    },
+    SystemSpec {
+        name: "free_flight",
+        description: "Free flight from rest, open loop: wing actuator, aerodynamics and body dynamics (the seed's Fig. 11)",
+        components: OPEN_LOOP,
+        fixed: &[],
+        stop_time: 0.1,
+        step: 1e-4,
+    },
+];
+
+/// The parameter sets shipped in every package; `ssp/<name>.ssv` in the sources.
+pub const PARAMETER_SETS: &[&str] = &["MFI", "Drosophila", "RoboBee"];
+pub const DEFAULT_PARAMETER_SET: &str = "MFI";
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    /// Parses `text` as a value of the FMI type `type_name`.
+    pub fn parse(type_name: &str, text: &str) -> Result<Value, String> {
+        let bad = || format!("\"{text}\" is not a {type_name}");
+        Ok(match type_name {
+            "Real" => Value::Real(text.trim().parse().map_err(|_| bad())?),
+            "Integer" => Value::Integer(text.trim().parse().map_err(|_| bad())?),
+            "Boolean" => Value::Boolean(match text.trim() {
+                "true" | "1" => true,
+                "false" | "0" => false,
+                _ => return Err(bad()),
+            }),
+            _ => Value::String(text.to_owned()),
+        })
+    }
+
+    fn ssv_element(&self) -> String {
+        match self {
+            Value::Real(x) => format!("<ssv:Real value=\"{x:?}\"/>"),
+            Value::Integer(x) => format!("<ssv:Integer value=\"{x}\"/>"),
+            Value::Boolean(x) => format!("<ssv:Boolean value=\"{x}\"/>"),
+            Value::String(x) => format!("<ssv:String value=\"{}\"/>", escape(x)),
+        }
+    }
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Component {
+    pub name: String,
+    /// Path of the FMU inside the package.
+    pub source: String,
+    /// Parameter-set files bound to the component, paths inside the package.
+    pub parameter_files: Vec<String>,
+    /// Inline parameter values.
+    pub parameters: Vec<(String, Value)>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connection {
+    pub start_element: String,
+    pub start_connector: String,
+    pub end_element: String,
+    pub end_connector: String,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Ssd {
+    pub name: String,
+    pub description: String,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub step: Option<f64>,
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
+    e.attributes()
+        .map(|a| {
+            let a = a.map_err(|err| err.to_string())?;
+            let key = String::from_utf8_lossy(a.key.local_name().as_ref().as_bytes()).into_owned();
+            let value = a
+                .normalized_value(quick_xml::XmlVersion::Explicit1_0)
+                .map_err(|err| err.to_string())?
+                .into_owned();
+            Ok((key, value))
+        })
+        .collect()
+}
+
+/// Walks the elements of `xml`, giving each its local name, attributes and parent's local name.
+fn walk(
+    xml: &str,
+    mut visit: impl FnMut(&str, &str, &BTreeMap<String, String>) -> Result<(), String>,
+) -> Result<(), String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut path: Vec<String> = Vec::new();
+    loop {
+        let (e, empty) = match reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?
+        {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Eof => return Ok(()),
+            _ => continue,
+        };
+        let name = String::from_utf8_lossy(e.local_name().as_ref().as_bytes()).into_owned();
+        visit(
+            &name,
+            path.last().map(String::as_str).unwrap_or(""),
+            &attributes(&e)?,
+        )?;
+        if !empty {
+            path.push(name);
+        }
+    }
+}
+
+/// The parameters of an SSV file, in order.
+pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, String> {
+    let mut parameters = Vec::new();
+    let mut current: Option<String> = None;
+    walk(xml, |name, parent, a| {
+        match (parent, name) {
+            ("Parameters", "Parameter") => {
+                current = Some(
+                    a.get("name")
+                        .cloned()
+                        .ok_or("ssv:Parameter without a name")?,
+                )
+            }
+            ("Parameter", kind @ ("Real" | "Integer" | "Boolean" | "String")) => {
+                let parameter = current.take().ok_or("a value outside ssv:Parameter")?;
+                let text = a
+                    .get("value")
+                    .ok_or_else(|| format!("parameter {parameter} has no value"))?;
+                parameters.push((
+                    parameter.clone(),
+                    Value::parse(kind, text).map_err(|e| format!("parameter {parameter}: {e}"))?,
+                ));
+            }
+            _ => {}
+        }
+        Ok(())
+    })?;
+    Ok(parameters)
+}
+
+pub fn parse_ssd(xml: &str) -> Result<Ssd, String> {
+    let mut ssd = Ssd::default();
+    let mut inline: Option<String> = None;
+    walk(xml, |name, parent, a| {
+        let get = |k: &str| {
+            a.get(k)
+                .cloned()
+                .ok_or_else(|| format!("ssd:{name} without {k}"))
+        };
+        match (parent, name) {
+            ("", "SystemStructureDescription") => {
+                ssd.name = a.get("name").cloned().unwrap_or_default();
+                ssd.description = a.get("description").cloned().unwrap_or_default();
+            }
+            ("Elements", "Component") => ssd.components.push(Component {
+                name: get("name")?,
+                source: get("source")?,
+                ..Default::default()
+            }),
+            ("ParameterBindings", "ParameterBinding") => {
+                if let (Some(c), Some(source)) = (ssd.components.last_mut(), a.get("source")) {
+                    c.parameter_files.push(source.clone());
+                }
+            }
+            ("Parameters", "Parameter") => inline = Some(get("name")?),
+            ("Parameter", kind @ ("Real" | "Integer" | "Boolean" | "String")) => {
+                if let (Some(c), Some(parameter)) = (ssd.components.last_mut(), inline.take()) {
+                    let value = Value::parse(
+                        kind,
+                        a.get("value").ok_or("inline parameter without a value")?,
+                    )?;
+                    c.parameters.push((parameter, value));
+                }
+            }
+            ("Connections", "Connection") => ssd.connections.push(Connection {
+                start_element: get("startElement")?,
+                start_connector: get("startConnector")?,
+                end_element: get("endElement")?,
+                end_connector: get("endConnector")?,
+            }),
+            ("SystemStructureDescription", "DefaultExperiment") => {
+                let number = |k: &str| {
+                    a.get(k).map(|v| {
+                        v.parse::<f64>()
+                            .map_err(|_| format!("DefaultExperiment {k}=\"{v}\""))
+                    })
+                };
+                ssd.start_time = number("startTime").transpose()?.unwrap_or(0.0);
+                ssd.stop_time = number("stopTime").transpose()?;
+            }
+            ("FixedStepAlgorithm", _) | (_, "FixedStepAlgorithm") => {
+                if let Some(step) = a.get("baseStepSize") {
+                    ssd.step = Some(
+                        step.parse()
+                            .map_err(|_| format!("baseStepSize \"{step}\""))?,
+                    );
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    })?;
+    if ssd.components.is_empty() {
+        return Err("the SSD has no components".into());
+    }
+    Ok(ssd)
+}
+
+/// Connections by name (INTERFACES.md): every input of a component is fed by the one other
+/// component that has an output of the same name; an input no one provides keeps its start value.
+pub fn connections_by_name(
+    components: &[(&str, &ModelDescription)],
+) -> Result<Vec<Connection>, String> {
+    let mut connections = Vec::new();
+    for (end, md) in components {
+        for input in md.variables.iter().filter(|v| v.causality == "input") {
+            let sources: Vec<&str> = components
+                .iter()
+                .filter(|(start, other)| {
+                    start != end
+                        && other
+                            .variables
+                            .iter()
+                            .any(|v| v.causality == "output" && v.name == input.name)
+                })
+                .map(|(start, _)| *start)
+                .collect();
+            match sources.as_slice() {
+                [] => {}
+                [start] => connections.push(Connection {
+                    start_element: start.to_string(),
+                    start_connector: input.name.clone(),
+                    end_element: end.to_string(),
+                    end_connector: input.name.clone(),
+                }),
+                _ => {
+                    return Err(format!(
+                        "{end}.{} has several sources: {}",
+                        input.name,
+                        sources.join(", ")
+                    ));
+                }
+            }
+        }
+    }
+    Ok(connections)
+}
+
+/// Splits a system-level parameter set (`component.variable` names) per component.
+pub fn split_by_component(
+    parameters: &[(String, Value)],
+) -> Result<BTreeMap<String, Vec<(String, Value)>>, String> {
+    let mut by_component: BTreeMap<String, Vec<(String, Value)>> = BTreeMap::new();
+    for (name, value) in parameters {
+        let (component, variable) = name
+            .split_once('.')
+            .ok_or_else(|| format!("parameter {name} names no component (component.variable)"))?;
+        by_component
+            .entry(component.to_owned())
+            .or_default()
+            .push((variable.to_owned(), value.clone()));
+    }
+    Ok(by_component)
+}
+
+fn ssv(name: &str, parameters: &[(String, Value)]) -> String {
+    let mut out = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
+        escape(name)
+    );
+    for (p, v) in parameters {
+        out += &format!(
+            "    <ssv:Parameter name=\"{}\">{}</ssv:Parameter>\n",
+            escape(p),
+            v.ssv_element()
+        );
+    }
+    out + "  </ssv:Parameters>\n</ssv:ParameterSet>\n"
+}
+
+/// The SSD of `spec`, bound to the parameter set `set`.
+fn ssd(
+    spec: &SystemSpec,
+    units: &BTreeMap<&str, ModelDescription>,
+    connections: &[Connection],
+    set: &str,
+) -> String {
+    let mut out = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:osp="https://opensimulationplatform.com/xsd/OspModelDescription-1.0.0" version="1.0" name="{name}" description="{description}" generationTool="vifs package">
+  <ssd:System name="{name}">
+    <ssd:Elements>
+"#,
+        name = spec.name,
+        description = escape(spec.description)
+    );
+    for (instance, unit) in spec.components {
+        let md = &units[unit];
+        out += &format!(
+            "      <ssd:Component name=\"{instance}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{unit}.fmu\">\n        <ssd:Connectors>\n"
+        );
+        for v in &md.variables {
+            let used = connections.iter().any(|c| {
+                (c.start_element == *instance && c.start_connector == v.name)
+                    || (c.end_element == *instance && c.end_connector == v.name)
+            });
+            if used {
+                // no unit attribute: SSP wants units declared in the SSD; the FMUs declare them
+                out += &format!(
+                    "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{}/></ssd:Connector>\n",
+                    v.name, v.causality, v.type_name
+                );
+            }
+        }
+        out += &format!(
+            "        </ssd:Connectors>\n        <ssd:ParameterBindings>\n          <ssd:ParameterBinding source=\"resources/{set}/{instance}.ssv\"/>\n"
+        );
+        out += "        </ssd:ParameterBindings>\n      </ssd:Component>\n";
+    }
+    out += "    </ssd:Elements>\n    <ssd:Connections>\n";
+    for c in connections {
+        out += &format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            c.start_element, c.start_connector, c.end_element, c.end_connector
+        );
+    }
+    out += &format!(
+        r#"    </ssd:Connections>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.openmodelica">
+        <oms:Annotations xmlns:oms="https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd">
+          <oms:SimulationInformation>
+            <oms:FixedStepMaster description="oms-ma" stepSize="{step:?}" absoluteTolerance="0.0001" relativeTolerance="0.0001"/>
+          </oms:SimulationInformation>
+        </oms:Annotations>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0.0" stopTime="{stop:?}">
+    <ssd:Annotations>
+      <ssc:Annotation type="com.opensimulationplatform">
+        <osp:Algorithm>
+          <osp:FixedStepAlgorithm baseStepSize="{step:?}"/>
+        </osp:Algorithm>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#,
+        step = spec.step,
+        stop = spec.stop_time
+    );
+    out
+}
+
+/// Writes `<out>/<system>.ssp` for `spec` from the FMUs in `fmu_dir` and the parameter sets in
+/// `sets_dir` (`<set>.ssv` with component.variable names), its SSD bound to the set `bound`. The
+/// system's fixed values are added to every set. Reproducible like the FMUs.
+pub fn write_ssp(
+    spec: &SystemSpec,
+    fmu_dir: &Path,
+    sets_dir: &Path,
+    bound: &str,
+    out: &Path,
+) -> Result<std::path::PathBuf, String> {
+    let mut units = BTreeMap::new();
+    let mut fmus = BTreeMap::new();
+    for (_, unit) in spec.components {
+        let path = fmu_dir.join(format!("{unit}.fmu"));
+        units.insert(*unit, crate::info::read_model_description(&path)?);
+        fmus.insert(
+            *unit,
+            std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?,
+        );
+    }
+    let instances: Vec<(&str, &ModelDescription)> = spec
+        .components
+        .iter()
+        .map(|(i, u)| (*i, &units[u]))
+        .collect();
+    let connections = connections_by_name(&instances)?;
+
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "SystemStructure.ssd".into(),
+        ssd(spec, &units, &connections, bound).into_bytes(),
+    )];
+    let mut fixed = Vec::new();
+    for (name, text) in spec.fixed {
+        let (instance, variable) = name.split_once('.').expect("component.variable");
+        let unit = spec
+            .components
+            .iter()
+            .find(|(i, _)| *i == instance)
+            .map(|(_, u)| *u)
+            .expect("a component of the system");
+        let v = units[unit]
+            .variable(variable)
+            .ok_or_else(|| format!("{}: {unit} has no variable {variable}", spec.name))?;
+        fixed.push(((*name).to_owned(), Value::parse(&v.type_name, text)?));
+    }
+    for (unit, bytes) in fmus {
+        entries.push((format!("resources/{unit}.fmu"), bytes));
+    }
+    for set in PARAMETER_SETS {
+        let path = sets_dir.join(format!("{set}.ssv"));
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut parameters = parse_ssv(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        parameters.extend(fixed.iter().cloned());
+        let by_component = split_by_component(&parameters)?;
+        for (instance, unit) in spec.components {
+            let parameters = by_component.get(*instance).cloned().unwrap_or_default();
+            for (variable, _) in &parameters {
+                units[unit].variable(variable).ok_or_else(|| {
+                    format!(
+                        "{}: {instance} ({unit}) has no variable {variable}",
+                        path.display()
+                    )
+                })?;
+            }
+            entries.push((
+                format!("resources/{set}/{instance}.ssv"),
+                ssv(set, &parameters).into_bytes(),
+            ));
+        }
+    }
+
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let path = out.join(format!("{}.ssp", spec.name));
+    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default())
+        .unix_permissions(0o644);
+    for (name, data) in entries {
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| e.to_string())?;
+        zip.write_all(&data).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+/// An SSP package opened for reading.
+pub struct Package {
+    archive: zip::ZipArchive<std::fs::File>,
+    pub ssd: Ssd,
+}
+
+impl Package {
+    pub fn open(path: &Path) -> Result<Package, String> {
+        let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut archive = zip::ZipArchive::new(file)
+            .map_err(|e| format!("{}: not an SSP package ({e})", path.display()))?;
+        let mut xml = String::new();
+        archive
+            .by_name("SystemStructure.ssd")
+            .map_err(|_| format!("{}: no SystemStructure.ssd", path.display()))?
+            .read_to_string(&mut xml)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let ssd = parse_ssd(&xml).map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(Package { archive, ssd })
+    }
+
+    pub fn read(&mut self, name: &str) -> Result<Vec<u8>, String> {
+        let mut entry = self
+            .archive
+            .by_name(name)
+            .map_err(|_| format!("the package has no {name}"))?;
+        let mut data = Vec::new();
+        entry
+            .read_to_end(&mut data)
+            .map_err(|e| format!("{name}: {e}"))?;
+        Ok(data)
+    }
+
+    /// Names of the parameter sets the package carries (`resources/<set>/`).
+    pub fn parameter_sets(&self) -> Vec<String> {
+        let mut sets: Vec<String> = self
+            .archive
+            .file_names()
+            .filter_map(|n| {
+                n.ok()?
+                    .strip_prefix("resources/")?
+                    .split_once('/')
+                    .map(|(set, _)| set.to_owned())
+            })
+            .collect();
+        sets.sort();
+        sets.dedup();
+        sets
+    }
+}
