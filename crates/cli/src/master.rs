@@ -63,12 +63,16 @@ static LAST_ERROR: Mutex<BTreeMap<String, String>> = Mutex::new(BTreeMap::new())
 
 struct FmuLog;
 
+// The fmi crate logs an FMU's OK messages as Info and its Discard messages as Trace.
 impl log::Log for FmuLog {
     fn enabled(&self, m: &log::Metadata) -> bool {
-        m.level() <= log::Level::Warn
+        matches!(
+            m.level(),
+            log::Level::Error | log::Level::Warn | log::Level::Trace
+        )
     }
     fn log(&self, record: &log::Record) {
-        if record.level() <= log::Level::Warn {
+        if self.enabled(record.metadata()) {
             LAST_ERROR
                 .lock()
                 .unwrap()
@@ -200,8 +204,8 @@ fn assignments(
 }
 
 fn load(package: &mut Package) -> Result<Vec<Component>, String> {
-    let _ =
-        log::set_boxed_logger(Box::new(FmuLog)).map(|_| log::set_max_level(log::LevelFilter::Warn));
+    let _ = log::set_boxed_logger(Box::new(FmuLog))
+        .map(|_| log::set_max_level(log::LevelFilter::Trace));
     let mut components = Vec::new();
     for c in package.ssd.components.clone() {
         let bytes = package.read(&c.source)?;
