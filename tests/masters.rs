@@ -53,10 +53,10 @@ fn own(name: &str) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// Runs `tests/masters/<script>` with the package, stop time and columns; parses its rows.
 fn python(script: &str, args: &[&str]) -> Vec<Vec<f64>> {
     let out = Command::new(common::python())
-        .arg("-c")
-        .arg(script)
+        .arg(root().join("tests/masters").join(script))
         .args(args)
         .output()
         .unwrap();
@@ -72,85 +72,11 @@ fn python(script: &str, args: &[&str]) -> Vec<Vec<f64>> {
         .collect()
 }
 
-const FMPY_LOOP: &str = r#"
-import sys, zipfile, tempfile, os, xml.etree.ElementTree as ET
-from fmpy import read_model_description, extract
-from fmpy.fmi2 import FMU2Slave
-ssp, stop, columns = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(',')
-ns = {'ssd': 'http://ssp-standard.org/SSP1/SystemStructureDescription', 'ssv': 'http://ssp-standard.org/SSP1/SystemStructureParameterValues'}
-tmp = tempfile.mkdtemp()
-zipfile.ZipFile(ssp).extractall(tmp)
-root = ET.parse(os.path.join(tmp, 'SystemStructure.ssd')).getroot()
-step = float(root.find('.//{*}FixedStepAlgorithm').get('baseStepSize'))
-units = {}
-order = []
-for c in root.iter('{%s}Component' % ns['ssd']):
-    name, path = c.get('name'), os.path.join(tmp, c.get('source'))
-    md = read_model_description(path)
-    vr = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-    s.instantiate()
-    for b in c.iter('{%s}ParameterBinding' % ns['ssd']):
-        for p in ET.parse(os.path.join(tmp, b.get('source'))).getroot().iter('{%s}Parameter' % ns['ssv']):
-            value = p[0]
-            ref, kind = vr[p.get('name')]
-            text = value.get('value')
-            if kind == 'Real': s.setReal([ref], [float(text)])
-            elif kind == 'Integer': s.setInteger([ref], [int(text)])
-            elif kind == 'Boolean': s.setBoolean([ref], [text == 'true'])
-    s.setupExperiment(startTime=0.0, stopTime=stop)
-    s.enterInitializationMode()
-    units[name] = (s, vr)
-    order.append(name)
-for name in order:
-    units[name][0].exitInitializationMode()
-links = [(k.get('startElement'), k.get('startConnector'), k.get('endElement'), k.get('endConnector')) for k in root.iter('{%s}Connection' % ns['ssd'])]
-n = int(round(stop / step))
-for k in range(n + 1):
-    t = k * step
-    for name in order:  # Gauss-Seidel in the SSD's order, like vifs simulate
-        for a, ac, b, bc in links:
-            if b == name:
-                units[b][0].setReal([units[b][1][bc][0]], units[a][0].getReal([units[a][1][ac][0]]))
-    row = []
-    for col in columns:
-        comp, var = col.split('.', 1)
-        row += units[comp][0].getReal([units[comp][1][var][0]])
-    print(' '.join(repr(x) for x in row))
-    if k < n:
-        for name in order:
-            units[name][0].doStep(t, step)
-"#;
-
-const LIBCOSIM: &str = r#"
-import sys
-from libcosimpy.CosimLogging import log_output_level, CosimLogLevel
-log_output_level(CosimLogLevel.WARNING)
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimObserver import CosimObserver
-ssp, stop, columns = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(',')
-execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=100_000)
-observer = CosimObserver.create_last_value()
-execution.add_observer(observer)
-index = {i.name.decode(): i.index for i in execution.slave_infos()}
-refs = {name: {v.name.decode(): v.reference for v in execution.slave_variables(i)} for name, i in index.items()}
-def row():
-    out = []
-    for col in columns:
-        comp, var = col.split('.', 1)
-        out += observer.last_real_values(index[comp], [refs[comp][var]])
-    return out
-execution.step(1)  # libcosim initialises on the first step
-for k in range(int(round(stop / 1e-4))):
-    print(' '.join(repr(x) for x in row()))
-    execution.step(1)
-"#;
-
 #[test]
 fn own_master_and_an_fmpy_loop_give_the_same_trajectory() {
     let ours = own("free_flight");
     let theirs = python(
-        FMPY_LOOP,
+        "fmpy_loop.py",
         &[
             package("free_flight").to_str().unwrap(),
             &STOP.to_string(),
@@ -175,7 +101,7 @@ fn libcosim_agrees_within_its_one_step_exchange_delay() {
     for name in ["free_flight", "tethered"] {
         let ours = own(name);
         let theirs = python(
-            LIBCOSIM,
+            "libcosim_run.py",
             &[
                 package(name).to_str().unwrap(),
                 &STOP.to_string(),
@@ -205,4 +131,51 @@ fn libcosim_agrees_within_its_one_step_exchange_delay() {
             "{name}: mean lift {l_ours} vs {l_theirs}"
         );
     }
+}
+
+#[test]
+fn fmpy_reads_our_csv_and_its_ssp_reader_runs_the_package() {
+    // fmpy's SSP reader ignores parameter bindings and records only connectors (REFERENCE §7);
+    // free_flight's MFI set equals the FMUs' defaults, so its lift must match ours.
+    let ours = own("free_flight");
+    let csv = root().join("target/test-output/masters-free_flight.csv");
+    let script = r#"
+import sys
+from fmpy.util import read_csv
+from fmpy.ssp.simulation import simulate_ssp
+ours = read_csv(sys.argv[1])
+theirs = simulate_ssp(sys.argv[2], stop_time=float(sys.argv[3]), step_size=1e-4)
+print(len(ours), ours['aero.force.z'].mean(), len(theirs), theirs['aero.force.z'].mean())
+"#;
+    let out = Command::new(common::python())
+        .args([
+            "-c",
+            script,
+            csv.to_str().unwrap(),
+            package("free_flight").to_str().unwrap(),
+            &STOP.to_string(),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Vec<f64> = String::from_utf8(out.stdout)
+        .unwrap()
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(v[0] as usize, ours.len(), "fmpy reads every row of our CSV");
+    let mean: f64 = ours.iter().map(|r| r[3]).sum::<f64>() / ours.len() as f64;
+    assert!(
+        (v[1] / mean - 1.0).abs() < 1e-12,
+        "fmpy reads the values we wrote"
+    );
+    assert!(
+        (v[3] / mean - 1.0).abs() < 0.02,
+        "fmpy's SSP master: mean lift {} vs ours {mean}",
+        v[3]
+    );
 }

@@ -56,6 +56,8 @@ pub struct Instance<M: Model> {
     resource_directory: Option<PathBuf>,
     /// Strings returned by the last `fmi2GetString`, kept alive until the next call (FMI 2.0).
     pub(super) returned_strings: Vec<std::ffi::CString>,
+    /// Slots of the Real outputs, checked to be finite after each computation.
+    real_outputs: Vec<&'static Variable>,
 }
 
 /// Largest difference tolerated between the master's communication point and the FMU's time:
@@ -72,6 +74,11 @@ impl<M: Model> Instance<M> {
             outputs_stale: true,
             resource_directory,
             returned_strings: Vec::new(),
+            real_outputs: M::INTERFACE
+                .variables
+                .iter()
+                .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                .collect(),
         }
     }
 
@@ -190,16 +197,15 @@ impl<M: Model> Instance<M> {
         model
             .calculate_outputs(&mut self.run.values)
             .map_err(error)?;
-        for v in M::INTERFACE.variables {
-            if v.causality == Causality::Output
-                && v.ty == VarType::Real
-                && !self.run.values.real[v.slot].is_finite()
-            {
-                return Err(error(format!(
-                    "output {} is not finite ({})",
-                    v.name, self.run.values.real[v.slot]
-                )));
-            }
+        if let Some(v) = self
+            .real_outputs
+            .iter()
+            .find(|v| !self.run.values.real[v.slot].is_finite())
+        {
+            return Err(error(format!(
+                "output {} is not finite ({})",
+                v.name, self.run.values.real[v.slot]
+            )));
         }
         self.outputs_stale = false;
         Ok(())
@@ -218,57 +224,57 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    /// The variables of `vrs`, after the state and type checks every get shares.
-    fn readable(
-        &mut self,
-        function: &str,
-        vrs: &[fmi2ValueReference],
-        ty: VarType,
-    ) -> Outcome<Vec<usize>> {
+    /// Checks a get of `vrs` (state, known references of type `ty`) and brings the outputs up to
+    /// date; then the caller reads the slots.
+    fn readable(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType) -> Outcome {
         self.check(function, mask::GET)?;
-        let slots = vrs
-            .iter()
-            .map(|&vr| self.variable(vr, ty).map(|v| v.slot))
-            .collect::<Outcome<Vec<_>>>()?;
+        for &vr in vrs {
+            self.variable(vr, ty)?;
+        }
         if self.run.state != State::Error {
             self.update_outputs()?;
         }
-        Ok(slots)
+        Ok(())
     }
 
-    /// The variables of `vrs`, after the checks every set shares: known, of type `ty`, settable in
-    /// the present state (FMI 2.0, section 4.2.4).
-    fn writable(
+    /// Checks a set of `vrs`: known, of type `ty`, settable in the present state (FMI 2.0,
+    /// section 4.2.4), and each value accepted by `accept`. Nothing is written unless all pass.
+    fn writable<T: Copy>(
         &self,
         function: &str,
         vrs: &[fmi2ValueReference],
+        values: &[T],
         ty: VarType,
-    ) -> Outcome<Vec<&'static Variable>> {
+        accept: impl Fn(&Variable, T) -> Outcome,
+    ) -> Outcome {
         self.check(function, mask::SET)?;
-        vrs.iter()
-            .map(|&vr| {
-                let v = self.variable(vr, ty)?;
-                let settable = match self.run.state {
-                    State::Instantiated | State::InitializationMode => {
-                        v.variability != Variability::Constant
-                            && (v.causality == Causality::Input || v.has_start_initial)
-                    }
-                    _ => {
-                        v.causality == Causality::Input
-                            || (v.causality == Causality::Parameter
-                                && v.variability == Variability::Tunable)
-                    }
-                };
-                if settable {
-                    Ok(v)
-                } else {
-                    Err(error(format!(
-                        "variable {} ({:?}, {:?}) may not be set in state {:?}",
-                        v.name, v.causality, v.variability, self.run.state
-                    )))
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let v = self.variable(vr, ty)?;
+            let settable = match self.run.state {
+                State::Instantiated | State::InitializationMode => {
+                    v.variability != Variability::Constant
+                        && (v.causality == Causality::Input || v.has_start_initial)
                 }
-            })
-            .collect()
+                _ => {
+                    v.causality == Causality::Input
+                        || (v.causality == Causality::Parameter
+                            && v.variability == Variability::Tunable)
+                }
+            };
+            if !settable {
+                return Err(error(format!(
+                    "variable {} ({:?}, {:?}) may not be set in state {:?}",
+                    v.name, v.causality, v.variability, self.run.state
+                )));
+            }
+            accept(v, value)?;
+        }
+        Ok(())
+    }
+
+    /// The slot of `vr`, which a check before has found to exist.
+    fn slot(vr: fmi2ValueReference) -> usize {
+        M::INTERFACE.variables[vr as usize].slot
     }
 
     fn check_range(v: &Variable, value: f64) -> Outcome {
@@ -285,75 +291,80 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
-        let slots = self.readable("fmi2GetReal", vrs, VarType::Real)?;
-        for (o, s) in out.iter_mut().zip(slots) {
-            *o = self.run.values.real[s];
+        self.readable("fmi2GetReal", vrs, VarType::Real)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.run.values.real[Self::slot(vr)];
         }
         Ok(())
     }
 
     pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Outcome {
-        let slots = self.readable("fmi2GetInteger", vrs, VarType::Integer)?;
-        for (o, s) in out.iter_mut().zip(slots) {
-            *o = self.run.values.integer[s];
+        self.readable("fmi2GetInteger", vrs, VarType::Integer)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.run.values.integer[Self::slot(vr)];
         }
         Ok(())
     }
 
     pub fn get_boolean(&mut self, vrs: &[fmi2ValueReference], out: &mut [bool]) -> Outcome {
-        let slots = self.readable("fmi2GetBoolean", vrs, VarType::Boolean)?;
-        for (o, s) in out.iter_mut().zip(slots) {
-            *o = self.run.values.boolean[s];
+        self.readable("fmi2GetBoolean", vrs, VarType::Boolean)?;
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = self.run.values.boolean[Self::slot(vr)];
         }
         Ok(())
     }
 
     /// The strings of `vrs`; the caller keeps them alive until the next call (FMI 2.0).
     pub fn get_string(&mut self, vrs: &[fmi2ValueReference]) -> Outcome<Vec<String>> {
-        let slots = self.readable("fmi2GetString", vrs, VarType::String)?;
-        Ok(slots
-            .into_iter()
-            .map(|s| self.run.values.string[s].clone())
+        self.readable("fmi2GetString", vrs, VarType::String)?;
+        Ok(vrs
+            .iter()
+            .map(|&vr| self.run.values.string[Self::slot(vr)].clone())
             .collect())
     }
 
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
-        let vars = self.writable("fmi2SetReal", vrs, VarType::Real)?;
-        for (v, &x) in vars.iter().zip(values) {
-            Self::check_range(v, x)?;
-        }
-        for (v, &x) in vars.iter().zip(values) {
-            self.run.values.real[v.slot] = x;
+        self.writable("fmi2SetReal", vrs, values, VarType::Real, Self::check_range)?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.run.values.real[Self::slot(vr)] = x;
         }
         self.outputs_stale = true;
         Ok(())
     }
 
     pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> Outcome {
-        let vars = self.writable("fmi2SetInteger", vrs, VarType::Integer)?;
-        for (v, &x) in vars.iter().zip(values) {
-            Self::check_range(v, x as f64)?;
-        }
-        for (v, &x) in vars.iter().zip(values) {
-            self.run.values.integer[v.slot] = x;
+        self.writable("fmi2SetInteger", vrs, values, VarType::Integer, |v, x| {
+            Self::check_range(v, x as f64)
+        })?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.run.values.integer[Self::slot(vr)] = x;
         }
         self.outputs_stale = true;
         Ok(())
     }
 
     pub fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[bool]) -> Outcome {
-        let vars = self.writable("fmi2SetBoolean", vrs, VarType::Boolean)?;
-        for (v, &x) in vars.iter().zip(values) {
-            self.run.values.boolean[v.slot] = x;
+        self.writable("fmi2SetBoolean", vrs, values, VarType::Boolean, |_, _| {
+            Ok(())
+        })?;
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.run.values.boolean[Self::slot(vr)] = x;
         }
         self.outputs_stale = true;
         Ok(())
     }
 
     pub fn set_string(&mut self, vrs: &[fmi2ValueReference], values: Vec<String>) -> Outcome {
-        let vars = self.writable("fmi2SetString", vrs, VarType::String)?;
-        for (v, x) in vars.iter().zip(values) {
-            self.run.values.string[v.slot] = x;
+        let placeholders = vec![(); values.len()];
+        self.writable(
+            "fmi2SetString",
+            vrs,
+            &placeholders,
+            VarType::String,
+            |_, _| Ok(()),
+        )?;
+        for (&vr, x) in vrs.iter().zip(values) {
+            self.run.values.string[Self::slot(vr)] = x;
         }
         self.outputs_stale = true;
         Ok(())

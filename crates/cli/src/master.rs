@@ -294,6 +294,19 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
         .collect())
 }
 
+fn step_all(components: &mut [Component], time: f64, step: f64) -> Result<(), String> {
+    for c in components.iter_mut() {
+        c.instance.do_step(time, step, true).map_err(|e| {
+            format!(
+                "{} failed in the step from t = {time} s ({e:?}){}",
+                c.name,
+                reason(&c.name)
+            )
+        })?;
+    }
+    Ok(())
+}
+
 /// Runs the package. Results go to `options.output` (CSV, fmpy's layout: quoted headers, time
 /// first) row by row, so a run that fails keeps what it computed.
 pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
@@ -407,6 +420,14 @@ pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
                     break 'run;
                 }
             }
+        }
+        // without a CSV only the last row is read (for the summary)
+        if csv.is_none() && k < steps {
+            if let Err(e) = step_all(&mut components, time, step) {
+                failure = Some(e);
+                break 'run;
+            }
+            continue;
         }
         row.clear();
         row.push(time);

@@ -1,0 +1,175 @@
+//! Free flight of the MFI for 1 s at a 10 kHz communication step, side by side in one run: the
+//! project's master over the FMUs; the same physics called in-process with no FMI; libcosim
+//! (pinned to one core with taskset: unpinned it is about 10x slower on two cores, REFERENCE §7);
+//! and an fmpy loop over FMU2Slave. Prints each as a ratio to the project's master, and its
+//! real-time factor. Run `cargo run --release -p vifs-cli -- package` first. Asserts nothing.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::Instant;
+
+use vifs_physics::Vector3;
+use vifs_physics::aero::{BladeElementModel, CoefficientModel, Planform};
+use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench};
+use vifs_physics::nalgebra::{Matrix3, UnitQuaternion};
+use vifs_physics::ode::Tolerance;
+use vifs_physics::wing::Side;
+use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
+
+const STOP: f64 = 1.0;
+const STEP: f64 = 1e-4;
+
+/// The free_flight system with the MFI defaults, wired by hand: wings -> aerodynamics -> body.
+fn in_process() -> (f64, f64) {
+    let wing = WingCommand {
+        stroke_amplitude: 2.0943951023931953,
+        stroke_offset: 0.0,
+        split_cycle: 0.0,
+        angle_of_attack: std::f64::consts::FRAC_PI_4,
+        rotation_timing: 0.0,
+    };
+    let command = WingbeatCommand {
+        frequency: 150.0,
+        wings: [wing, wing],
+    };
+    let mut wings = WingbeatGenerator::new(0.0, command, 0.2).unwrap();
+    let aero = BladeElementModel::new(
+        1.2,
+        0.011,
+        0.003,
+        Planform::Beta { r1: 0.5, r2: 0.559 },
+        0.25,
+        Vector3::new(0.0, 0.002, 0.001),
+        0.0,
+        CoefficientModel::Dickinson1999,
+        20,
+    )
+    .unwrap();
+    let damping = BodyDamping {
+        coefficient: 1.0,
+        air_density: 1.2,
+        length: 0.01,
+        radius: 0.002,
+        l1: 0.004,
+    };
+    let body = RigidBody::new(
+        1e-4,
+        Matrix3::from_diagonal(&Vector3::new(2.0e-10, 9.33e-10, 9.33e-10)),
+        9.81,
+        damping,
+    )
+    .unwrap();
+    let mut state = BodyState {
+        position_world: Vector3::zeros(),
+        velocity_body: Vector3::zeros(),
+        attitude: UnitQuaternion::identity(),
+        angular_velocity_body: Vector3::zeros(),
+    };
+    let tolerance = Tolerance {
+        relative: 1e-8,
+        absolute: 1e-12,
+    };
+    let (wind, mut h) = (Vector3::zeros(), 1e-5_f64);
+    let start = Instant::now();
+    let steps = (STOP / STEP).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * STEP;
+        let kinematics = wings.kinematics(t);
+        let air = state.air_velocity_body(&wind);
+        let mut wrench = Wrench::default();
+        for (side, k) in [Side::Left, Side::Right].into_iter().zip(&kinematics) {
+            let f = aero.wing_force(side, k, &air, &state.angular_velocity_body);
+            wrench.force_body += f.force_body;
+            wrench.torque_body += f.torque_body;
+        }
+        wings.advance(t + STEP, &command).unwrap();
+        (state, h) = body
+            .advance(&state, &wrench, &wind, STEP, h.min(STEP), tolerance)
+            .unwrap();
+    }
+    (start.elapsed().as_secs_f64(), state.position_world.z)
+}
+
+fn python_seconds(script: &str, package: &Path, pin: bool) -> Option<f64> {
+    let python = Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/bin/python");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/masters")
+        .join(script);
+    let mut command = if pin {
+        Command::new("taskset")
+    } else {
+        Command::new(&python)
+    };
+    if pin {
+        command.args(["-c", "0"]).arg(&python);
+    }
+    let out = command
+        .arg(script)
+        .arg(package)
+        .arg(STOP.to_string())
+        .arg("--time")
+        .output()
+        .ok()?;
+    String::from_utf8(out.stdout).ok()?.trim().parse().ok()
+}
+
+fn main() {
+    let package = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/ssp/free_flight.ssp");
+    assert!(
+        package.exists(),
+        "run `cargo run --release -p vifs-cli -- package` first"
+    );
+    let options = vifs_cli::master::Options {
+        stop_time: Some(STOP),
+        step: Some(STEP),
+        ..Default::default()
+    };
+    let own = (0..3)
+        .map(|_| {
+            vifs_cli::master::simulate(&package, &options)
+                .unwrap()
+                .wall_seconds
+        })
+        .fold(f64::INFINITY, f64::min);
+    let (direct, z) = (0..3)
+        .map(|_| in_process())
+        .fold((f64::INFINITY, 0.0), |b, x| if x.0 < b.0 { x } else { b });
+    let libcosim = python_seconds("libcosim_run.py", &package, true);
+    let fmpy = python_seconds("fmpy_loop.py", &package, false);
+
+    println!(
+        "free flight, {STOP} s at a {} kHz communication step (best of 3 for the Rust runs; stepping time only)",
+        1e-3 / STEP
+    );
+    // The master's own cost per step is its time minus the physics', which every master pays.
+    let steps = STOP / STEP;
+    let overhead = |s: f64| (s - direct) / steps * 1e6;
+    println!(
+        "{:<34} {:>10} {:>14} {:>18} {:>16}",
+        "master", "seconds", "vs own master", "overhead [us/step]", "vs own overhead"
+    );
+    let line = |name: &str, seconds: Option<f64>| match seconds {
+        Some(s) => println!(
+            "{name:<34} {s:>10.4} {:>13.2}x {:>18.2} {:>15.1}x",
+            s / own,
+            overhead(s),
+            overhead(s) / overhead(own)
+        ),
+        None => println!("{name:<34} {:>10} {:>14}", "-", "(not available)"),
+    };
+    line("vifs master (fmi crate)", Some(own));
+    println!(
+        "{:<34} {direct:>10.4} {:>13.2}x {:>18}",
+        "same physics in-process, no FMI",
+        direct / own,
+        "-"
+    );
+    line("libcosim, pinned to one core", libcosim);
+    line("fmpy loop over FMU2Slave", fmpy);
+    println!(
+        "own master: real-time factor {:.2}; FMI overhead over the in-process physics {:+.1}%",
+        STOP / own,
+        (own / direct - 1.0) * 100.0
+    );
+    println!("(in-process run climbed {:.3} m: the same flight)", z);
+}
