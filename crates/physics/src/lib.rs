@@ -9,6 +9,7 @@ pub mod aero;
 pub mod body;
 pub mod ode;
 pub mod thorax;
+pub mod vision;
 pub mod wing;
 pub mod wingbeat;
 

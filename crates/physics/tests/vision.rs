@@ -1,0 +1,293 @@
+//! The Reichardt eyes against REFERENCE §5: the mean response formula, tuning, direction,
+//! contrast, aliasing, the onset transient, ripple, and the balance in a tunnel.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use nalgebra::{UnitQuaternion, Vector3};
+use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Tunnel, Waveform};
+
+const SPACING: f64 = 1.5 * PI / 180.0;
+const DT: f64 = 2e-4;
+const TAU_DELAY: f64 = 0.035;
+
+fn grating(period: f64, contrast: f64, waveform: Waveform, drift: f64) -> Grating {
+    Grating {
+        period,
+        contrast,
+        mean_luminance: 1.0,
+        waveform,
+        drift_speed: drift,
+    }
+}
+
+/// A tunnel whose walls are `distance` from an insect on the x axis.
+fn tunnel(distance: f64, left: Grating, right: Grating) -> Tunnel {
+    Tunnel {
+        width: 2.0 * distance,
+        left_wall: left,
+        right_wall: right,
+        floor: None,
+        ceiling: None,
+        background: 1.0,
+    }
+}
+
+fn eye(azimuth: f64, detectors: usize) -> Eye {
+    Eye::new(EyeGeometry {
+        azimuth,
+        elevation: 0.0,
+        detectors,
+        spacing: SPACING,
+        acceptance: 0.0,
+    })
+}
+
+const BAND_PASS: Filters = Filters {
+    photoreceptor: Some((1.0 / (TAU * 1.0), 1.0 / (TAU * 40.0))),
+    delay: TAU_DELAY,
+};
+const NO_RECEPTOR_FILTER: Filters = Filters {
+    photoreceptor: None,
+    delay: TAU_DELAY,
+};
+
+/// Summed response every DT for `duration` seconds, the insect at `position(t)`.
+fn respond(
+    eye: &mut Eye,
+    scene: &Tunnel,
+    filters: &Filters,
+    duration: f64,
+    position: impl Fn(f64) -> Vector3<f64>,
+) -> Vec<f64> {
+    let q = UnitQuaternion::identity();
+    (0..(duration / DT).round() as usize)
+        .map(|k| {
+            let t = k as f64 * DT;
+            let l = eye.sample(scene, &position(t), &q, t);
+            eye.step(&l, DT, filters)
+        })
+        .collect()
+}
+
+fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
+}
+
+/// Mean over the last `seconds` (a whole number of stimulus periods).
+fn steady_mean(r: &[f64], seconds: f64) -> f64 {
+    mean(&r[r.len() - (seconds / DT).round() as usize..])
+}
+
+/// The analytic mean of one detector (REFERENCE §5): dI^2 |H|^2 (w tau)/(1 + (w tau)^2) sin(theta),
+/// positive for motion from A (smaller azimuth) to B.
+fn analytic(d_i: f64, omega: f64, filters: &Filters, theta: f64) -> f64 {
+    d_i * d_i * filters.photoreceptor_gain_squared(omega) * (omega * filters.delay)
+        / (1.0 + (omega * filters.delay).powi(2))
+        * theta.sin()
+}
+
+/// Phase lag theta of receptor B behind A for a pattern on the left wall at `distance` moving
+/// backward (-x): 2 pi (x_A - x_B) / P, with x = D cot(azimuth).
+fn wall_theta(eye: &Eye, k: usize, distance: f64, period: f64) -> f64 {
+    let a = eye.receptor_azimuths();
+    TAU * distance * (1.0 / a[k].tan() - 1.0 / a[k + 1].tan()) / period
+}
+
+#[test]
+fn mean_response_matches_the_analytic_formula_within_two_percent() {
+    let (distance, period, contrast) = (0.05, 0.01, 0.8);
+    for speed in [0.02, 0.05, 0.1] {
+        for filters in [BAND_PASS, NO_RECEPTOR_FILTER] {
+            let scene = tunnel(
+                distance,
+                grating(period, contrast, Waveform::Sine, -speed),
+                grating(period, contrast, Waveform::Sine, 0.0),
+            );
+            let mut e = eye(FRAC_PI_2, 1);
+            let f = speed / period;
+            let r = respond(&mut e, &scene, &filters, 3.0 + 2.0 / f, |_| {
+                Vector3::zeros()
+            });
+            let got = steady_mean(&r, 2.0 / f);
+            let expected = analytic(
+                contrast,
+                TAU * f,
+                &filters,
+                wall_theta(&e, 0, distance, period),
+            );
+            assert!(
+                (got / expected - 1.0).abs() < 0.02,
+                "v {speed}: {got} vs {expected}"
+            );
+        }
+    }
+}
+
+#[test]
+fn tuning_peaks_at_omega_tau_one_without_the_receptor_filter() {
+    let (distance, period) = (0.05, 0.01);
+    let mut best = (0.0, f64::MIN);
+    for i in 4..=40 {
+        let f = 0.25 * i as f64; // 1 to 10 Hz
+        let scene = tunnel(
+            distance,
+            grating(period, 1.0, Waveform::Sine, -f * period),
+            grating(period, 1.0, Waveform::Sine, 0.0),
+        );
+        let mut e = eye(FRAC_PI_2, 1);
+        let r = respond(&mut e, &scene, &NO_RECEPTOR_FILTER, 0.5 + 4.0 / f, |_| {
+            Vector3::zeros()
+        });
+        let m = steady_mean(&r, 4.0 / f);
+        if m > best.1 {
+            best = (f, m);
+        }
+    }
+    let peak = 1.0 / (TAU * TAU_DELAY);
+    assert!(
+        (best.0 - peak).abs() <= 0.25,
+        "peak at {} Hz, expected {peak:.2} Hz",
+        best.0
+    );
+}
+
+#[test]
+fn response_reverses_with_direction_scales_with_contrast_squared_and_aliases() {
+    let (distance, period, speed) = (0.05, 0.01, 0.05);
+    let run = |contrast: f64, drift: f64, period: f64| {
+        let scene = tunnel(
+            distance,
+            grating(period, contrast, Waveform::Sine, drift),
+            grating(period, contrast, Waveform::Sine, 0.0),
+        );
+        let mut e = eye(FRAC_PI_2, 1);
+        let f = drift.abs() / period;
+        steady_mean(
+            &respond(&mut e, &scene, &BAND_PASS, 3.0 + 2.0 / f, |_| {
+                Vector3::zeros()
+            }),
+            2.0 / f,
+        )
+    };
+    let leftward = run(0.5, -speed, period);
+    let rightward = run(0.5, speed, period);
+    assert!(
+        leftward > 0.0 && (rightward / leftward + 1.0).abs() < 0.01,
+        "{leftward} {rightward}"
+    );
+    assert!((run(1.0, -speed, period) / leftward - 4.0).abs() < 0.04);
+    // an angular period of 1.5 receptor spacings (below the Nyquist limit of 2) reverses the sign
+    let aliased_period = 1.5 * SPACING * distance;
+    assert!(run(0.5, -speed * aliased_period / period, aliased_period) < 0.0);
+}
+
+#[test]
+fn onset_transient_oscillates_at_the_stimulus_temporal_frequency() {
+    // the seed's Fig. 13: a grating starts drifting; the response rings at its temporal frequency
+    let (distance, period, f) = (0.05, 0.01, 8.0);
+    let scene = tunnel(
+        distance,
+        grating(period, 1.0, Waveform::Sine, -f * period),
+        grating(period, 1.0, Waveform::Sine, 0.0),
+    );
+    let mut e = eye(FRAC_PI_2, 20);
+    let r = respond(&mut e, &scene, &BAND_PASS, 3.0, |_| Vector3::zeros());
+    let settled = steady_mean(&r, 1.0);
+    assert!(settled > 0.0);
+    let window = &r[..(0.5 / DT) as usize];
+    let crossings = window
+        .windows(2)
+        .filter(|w| (w[0] - settled).signum() != (w[1] - settled).signum())
+        .count();
+    let measured = crossings as f64 / (2.0 * 0.5);
+    assert!(
+        (measured - f).abs() <= 0.25 * f,
+        "transient at {measured} Hz, stimulus {f} Hz"
+    );
+}
+
+#[test]
+fn twenty_detectors_cut_the_ripple_of_square_stripes() {
+    let (distance, period, speed) = (0.05, 0.02, 0.1);
+    let ripple = |detectors: usize| {
+        let scene = tunnel(
+            distance,
+            grating(period, 1.0, Waveform::Square, -speed),
+            grating(period, 1.0, Waveform::Square, 0.0),
+        );
+        let mut e = eye(FRAC_PI_2, detectors);
+        let r = respond(&mut e, &scene, &BAND_PASS, 4.0, |_| Vector3::zeros());
+        let tail = &r[r.len() - (1.0 / DT) as usize..];
+        let m = mean(tail);
+        (tail.iter().map(|x| (x - m).powi(2)).sum::<f64>() / tail.len() as f64).sqrt() / m.abs()
+    };
+    let (one, twenty) = (ripple(1), ripple(20));
+    println!("square stripes: ripple/mean {one:.2} with one detector, {twenty:.3} with twenty");
+    assert!(
+        one > 0.5,
+        "a single detector ripples about as strongly as its mean: {one}"
+    );
+    assert!(
+        twenty < 0.15 * one,
+        "twenty detectors: {twenty} vs one: {one}"
+    );
+}
+
+#[test]
+fn in_a_tunnel_the_eyes_balance_on_the_midline_and_weigh_wall_distance() {
+    // forward flight at V between static walls: every receptor sees V/P; the nearer wall has the
+    // smaller angular period, so (for small distances) the smaller response
+    let (half_width, period, speed) = (0.03, 0.02, 0.2);
+    let walls = grating(period, 1.0, Waveform::Sine, 0.0);
+    let scene = Tunnel {
+        width: 2.0 * half_width,
+        left_wall: walls,
+        right_wall: walls,
+        floor: None,
+        ceiling: None,
+        background: 1.0,
+    };
+    let fly = |offset: f64| {
+        let mut left = eye(FRAC_PI_2, 20);
+        let mut right = eye(-FRAC_PI_2, 20);
+        let l = respond(&mut left, &scene, &BAND_PASS, 3.0, |t| {
+            Vector3::new(speed * t, offset, 0.0)
+        });
+        let r = respond(&mut right, &scene, &BAND_PASS, 3.0, |t| {
+            Vector3::new(speed * t, offset, 0.0)
+        });
+        (steady_mean(&l, 1.0), steady_mean(&r, 1.0), left)
+    };
+    let (l, r, _) = fly(0.0);
+    assert!(
+        l > 0.0 && r < 0.0,
+        "image motion is backward on both sides: {l} {r}"
+    );
+    assert!((l + r).abs() < 0.01 * l, "balanced on the midline: {l} {r}");
+    let offset = 0.01; // toward the left wall
+    let (l, r, left_eye) = fly(offset);
+    assert!(
+        l.abs() < r.abs(),
+        "the nearer (left) wall gives the smaller response: {l} {r}"
+    );
+    // as the geometry says: sum over detectors of sin(2 pi dx_k / P) with dx_k = D (cot a_k - cot a_k+1)
+    let omega = TAU * speed / period;
+    let expected = |distance: f64| {
+        (0..20)
+            .map(|k| {
+                analytic(
+                    1.0,
+                    omega,
+                    &BAND_PASS,
+                    wall_theta(&left_eye, k, distance, period),
+                )
+            })
+            .sum::<f64>()
+    };
+    let ratio = l.abs() / r.abs();
+    let expected_ratio = expected(half_width - offset) / expected(half_width + offset);
+    assert!(
+        (ratio / expected_ratio - 1.0).abs() < 0.03,
+        "left/right {ratio} vs {expected_ratio}"
+    );
+}
