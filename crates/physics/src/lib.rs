@@ -8,8 +8,10 @@
 pub mod aero;
 pub mod body;
 pub mod ode;
+pub mod sensors;
 pub mod thorax;
 pub mod vision;
+pub mod wind;
 pub mod wing;
 pub mod wingbeat;
 

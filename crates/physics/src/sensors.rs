@@ -1,0 +1,134 @@
+//! Inertial and light sensors of the insect (REFERENCE §5), with seeded noise so runs repeat.
+//!
+//! The halteres are modelled as an ideal rate gyro with a first-order bandwidth, a bias and
+//! white measurement noise. (A physical haltere, an end-knob beating at 130 Hz whose Coriolis
+//! force is demodulated, needs steps of a few microseconds to resolve the beat and adds nothing a
+//! wingbeat-rate controller can use that the gyro does not give; it is left for later.)
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose whole state is one u64, so a
+/// run repeats exactly from its seed and the state serialises as a number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Noise {
+    pub state: u64,
+}
+
+impl Noise {
+    pub fn new(seed: u64, stream: u64) -> Noise {
+        Noise { state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03) }
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in (0, 1).
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    /// Standard normal, by Box-Muller.
+    pub fn gaussian(&mut self) -> f64 {
+        let (u1, u2) = (self.uniform(), self.uniform());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
+    pub fn vector(&mut self, sigma: f64) -> Vector3<f64> {
+        Vector3::new(self.gaussian(), self.gaussian(), self.gaussian()) * sigma
+    }
+}
+
+/// Bias and standard deviation of the white noise added to each sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Errors {
+    pub bias: Vector3<f64>,
+    pub noise: f64,
+}
+
+/// Halteres as a rate gyro: `tau y' = omega - y`, read as `y + bias + noise`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RateGyro {
+    /// Bandwidth [Hz].
+    pub bandwidth: f64,
+    pub errors: Errors,
+    pub filtered: Vector3<f64>,
+}
+
+impl RateGyro {
+    /// Advances the filter by `dt` with the body rate held (exact discretisation).
+    pub fn step(&mut self, angular_velocity_body: &Vector3<f64>, dt: f64) {
+        let tau = 1.0 / (std::f64::consts::TAU * self.bandwidth);
+        self.filtered += (1.0 - (-dt / tau).exp()) * (angular_velocity_body - self.filtered);
+    }
+
+    pub fn read(&self, noise: &mut Noise) -> Vector3<f64> {
+        self.filtered + self.errors.bias + noise.vector(self.errors.noise)
+    }
+}
+
+/// Three wide-field ocelli: a median one looking forward and two lateral ones looking sideways,
+/// all raised by `elevation`, in a world whose luminance grows linearly from the ground (looking
+/// straight down) to the sky (straight up). For a linear gradient the wide field averages to the
+/// luminance on the optical axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ocelli {
+    pub elevation: f64,
+    pub sky: f64,
+    pub ground: f64,
+    pub noise: f64,
+}
+
+impl Ocelli {
+    fn luminance(&self, direction_world: &Vector3<f64>) -> f64 {
+        self.ground + (self.sky - self.ground) * 0.5 * (1.0 + direction_world.z)
+    }
+
+    /// Roll and pitch read from the light: the lateral ocelli's difference gives roll (right wing
+    /// down brightens the left one), the median one against the lateral mean gives pitch (nose
+    /// down darkens it). Normalised so that a pure roll or a pure pitch reads its angle.
+    pub fn read(&self, attitude: &UnitQuaternion<f64>, noise: &mut Noise) -> (f64, f64) {
+        let (s, c) = self.elevation.sin_cos();
+        let mut see = |d: Vector3<f64>| self.luminance(&(attitude * d)) + self.noise * noise.gaussian();
+        let (left, right, median) = (see(Vector3::new(0.0, c, s)), see(Vector3::new(0.0, -c, s)), see(Vector3::new(c, 0.0, s)));
+        let scale = 0.5 * (self.sky - self.ground) * c;
+        let roll = ((left - right) / (2.0 * scale)).clamp(-1.0, 1.0).asin();
+        let pitch = ((0.5 * (left + right) - median) / scale).clamp(-1.0, 1.0).asin();
+        (roll, pitch)
+    }
+}
+
+/// A magnetic compass: the Earth's field seen in the body frame, and the heading it implies.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Compass {
+    /// Earth's field in the world frame (x toward magnetic north when the declination is 0).
+    pub field_world: Vector3<f64>,
+    pub noise: f64,
+}
+
+impl Compass {
+    /// Field of `strength` [T] with `inclination` below the horizon and `declination` (from +x,
+    /// counterclockwise about z).
+    pub fn earth(strength: f64, inclination: f64, declination: f64, noise: f64) -> Compass {
+        let (si, ci) = inclination.sin_cos();
+        let (sd, cd) = declination.sin_cos();
+        Compass { field_world: strength * Vector3::new(ci * cd, ci * sd, -si), noise }
+    }
+
+    /// The normalised body-frame field and the heading: the angle of the body's x axis from
+    /// magnetic north, counterclockwise about up (equal to yaw when the declination is 0),
+    /// tilt-compensated with `up_body` (the accelerometer's specific force, which points up in
+    /// steady flight; the body z axis if it reads nothing).
+    pub fn read(&self, attitude: &UnitQuaternion<f64>, up_body: &Vector3<f64>, noise: &mut Noise) -> (Vector3<f64>, f64) {
+        let m = (attitude.inverse() * self.field_world).normalize() + noise.vector(self.noise);
+        let up = up_body.try_normalize(1e-9).unwrap_or_else(Vector3::z);
+        let east = m.cross(&up).try_normalize(1e-12).unwrap_or_else(Vector3::y);
+        let north = up.cross(&east);
+        // x's components along north and west (= -east) give the counterclockwise angle
+        (m, (-east.x).atan2(north.x))
+    }
+}
