@@ -111,3 +111,38 @@ fn every_model_description_passes_the_projects_checks() {
         assert_eq!(md.problems(), Vec::<String>::new(), "{}", path.display());
     }
 }
+
+#[test]
+fn every_fmu_repeats_a_run_from_its_serialised_state() {
+    for path in all_fmus() {
+        let unit = Unit::from_path(path.clone());
+        let md = unit.import.model_description();
+        let step = md.default_experiment.as_ref().unwrap().step_size.unwrap();
+        let outputs: Vec<u32> = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == fmi::schema::fmi2::Causality::Output)
+            .map(|v| v.value_reference)
+            .collect();
+        let run = |i: &mut fmi::fmi2::instance::InstanceCS, from: usize| {
+            (from..from + 30)
+                .map(|k| {
+                    i.do_step(k as f64 * step, step, true).unwrap();
+                    let mut y = vec![0.0; outputs.len()];
+                    i.get_real(&outputs, &mut y).unwrap();
+                    y
+                })
+                .collect::<Vec<_>>()
+        };
+        let mut a = unit.ready(&format!("state-a-{}", md.model_name), None);
+        run(&mut a, 0);
+        let state = a.get_fmu_state().unwrap();
+        let bytes = a.serialize_fmu_state(&state).unwrap();
+        let first = run(&mut a, 30);
+        let mut b = unit.ready(&format!("state-b-{}", md.model_name), None);
+        let restored = b.deserialize_fmu_state(&bytes).unwrap();
+        fmi::traits::FmiStatus::ok(b.set_fmu_state(&restored)).unwrap();
+        assert_eq!(first, run(&mut b, 30), "{}", path.display());
+    }
+}

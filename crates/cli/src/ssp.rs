@@ -37,6 +37,17 @@ const OPEN_LOOP: &[(&str, &str)] = &[
 
 pub const SYSTEMS: &[SystemSpec] = &[
     SystemSpec {
+        name: "grating",
+        description: "A fixed insect watching a grating drift leftward along the left wall (the seed's Fig. 13)",
+        components: &[("body", "BodyDynamics"), ("eyes", "OpticFlow")],
+        fixed: &[
+            ("body.tethered", "true"),
+            ("eyes.left_wall.drift_speed", "-0.16"),
+        ],
+        stop_time: 1.0,
+        step: 1e-3,
+    },
+    SystemSpec {
         name: "tethered",
         description: "Tethered insect: wing actuator, aerodynamics and a body held in place (the seed's Fig. 7)",
         components: OPEN_LOOP,

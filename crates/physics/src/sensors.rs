@@ -16,10 +16,12 @@ pub struct Noise {
 
 impl Noise {
     pub fn new(seed: u64, stream: u64) -> Noise {
-        Noise { state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03) }
+        Noise {
+            state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03),
+        }
     }
 
-    fn next_u64(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -93,11 +95,18 @@ impl Ocelli {
     /// down darkens it). Normalised so that a pure roll or a pure pitch reads its angle.
     pub fn read(&self, attitude: &UnitQuaternion<f64>, noise: &mut Noise) -> (f64, f64) {
         let (s, c) = self.elevation.sin_cos();
-        let mut see = |d: Vector3<f64>| self.luminance(&(attitude * d)) + self.noise * noise.gaussian();
-        let (left, right, median) = (see(Vector3::new(0.0, c, s)), see(Vector3::new(0.0, -c, s)), see(Vector3::new(c, 0.0, s)));
+        let mut see =
+            |d: Vector3<f64>| self.luminance(&(attitude * d)) + self.noise * noise.gaussian();
+        let (left, right, median) = (
+            see(Vector3::new(0.0, c, s)),
+            see(Vector3::new(0.0, -c, s)),
+            see(Vector3::new(c, 0.0, s)),
+        );
         let scale = 0.5 * (self.sky - self.ground) * c;
         let roll = ((left - right) / (2.0 * scale)).clamp(-1.0, 1.0).asin();
-        let pitch = ((0.5 * (left + right) - median) / scale).clamp(-1.0, 1.0).asin();
+        let pitch = ((0.5 * (left + right) - median) / scale)
+            .clamp(-1.0, 1.0)
+            .asin();
         (roll, pitch)
     }
 }
@@ -116,14 +125,22 @@ impl Compass {
     pub fn earth(strength: f64, inclination: f64, declination: f64, noise: f64) -> Compass {
         let (si, ci) = inclination.sin_cos();
         let (sd, cd) = declination.sin_cos();
-        Compass { field_world: strength * Vector3::new(ci * cd, ci * sd, -si), noise }
+        Compass {
+            field_world: strength * Vector3::new(ci * cd, ci * sd, -si),
+            noise,
+        }
     }
 
     /// The normalised body-frame field and the heading: the angle of the body's x axis from
     /// magnetic north, counterclockwise about up (equal to yaw when the declination is 0),
     /// tilt-compensated with `up_body` (the accelerometer's specific force, which points up in
     /// steady flight; the body z axis if it reads nothing).
-    pub fn read(&self, attitude: &UnitQuaternion<f64>, up_body: &Vector3<f64>, noise: &mut Noise) -> (Vector3<f64>, f64) {
+    pub fn read(
+        &self,
+        attitude: &UnitQuaternion<f64>,
+        up_body: &Vector3<f64>,
+        noise: &mut Noise,
+    ) -> (Vector3<f64>, f64) {
         let m = (attitude.inverse() * self.field_world).normalize() + noise.vector(self.noise);
         let up = up_body.try_normalize(1e-9).unwrap_or_else(Vector3::z);
         let east = m.cross(&up).try_normalize(1e-12).unwrap_or_else(Vector3::y);

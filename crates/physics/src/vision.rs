@@ -250,3 +250,36 @@ impl Eye {
         self.detector_outputs.iter().sum()
     }
 }
+
+impl Eye {
+    /// The filters' state as numbers (for FMU state serialisation); the geometry is a parameter.
+    pub fn to_state(&self) -> Vec<f64> {
+        let mut x = vec![if self.started { 1.0 } else { 0.0 }];
+        for ((slow, fast), delayed) in self.receptors.iter().zip(&self.delayed) {
+            x.extend([slow.y, fast.y, delayed.y]);
+        }
+        x.extend(&self.signals);
+        x.extend(&self.detector_outputs);
+        x
+    }
+
+    /// Restores what [`Eye::to_state`] gave, on an eye of the same geometry.
+    pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        let n = self.receptors.len();
+        if x.len() != 1 + 4 * n + self.detector_outputs.len() {
+            return Err(format!(
+                "eye state has {} values, expected {}",
+                x.len(),
+                1 + 4 * n + self.detector_outputs.len()
+            ));
+        }
+        self.started = x[0] != 0.0;
+        for i in 0..n {
+            self.receptors[i] = (LowPass { y: x[1 + 3 * i] }, LowPass { y: x[2 + 3 * i] });
+            self.delayed[i] = LowPass { y: x[3 + 3 * i] };
+        }
+        self.signals.copy_from_slice(&x[1 + 3 * n..1 + 4 * n]);
+        self.detector_outputs.copy_from_slice(&x[1 + 4 * n..]);
+        Ok(())
+    }
+}

@@ -30,7 +30,10 @@ impl Wind {
         match self.shape {
             GustShape::None => 0.0,
             _ if !inside => 0.0,
-            GustShape::OneMinusCosine => 0.5 * self.peak * (1.0 - (std::f64::consts::TAU * (t - self.start) / self.duration).cos()),
+            GustShape::OneMinusCosine => {
+                0.5 * self.peak
+                    * (1.0 - (std::f64::consts::TAU * (t - self.start) / self.duration).cos())
+            }
             GustShape::Step => self.peak,
         }
     }

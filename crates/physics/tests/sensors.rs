@@ -8,13 +8,24 @@ use vifs_physics::body::from_euler_zyx;
 use vifs_physics::sensors::{Compass, Errors, Noise, Ocelli, RateGyro};
 use vifs_physics::wind::{GustShape, Wind};
 
-const QUIET: Errors = Errors { bias: Vector3::new(0.0, 0.0, 0.0), noise: 0.0 };
+const QUIET: Errors = Errors {
+    bias: Vector3::new(0.0, 0.0, 0.0),
+    noise: 0.0,
+};
 
 #[test]
 fn the_gyro_reads_steady_rotation_after_its_bandwidth() {
-    let mut gyro = RateGyro { bandwidth: 50.0, errors: QUIET, filtered: Vector3::zeros() };
+    let mut gyro = RateGyro {
+        bandwidth: 50.0,
+        errors: QUIET,
+        filtered: Vector3::zeros(),
+    };
     let mut noise = Noise::new(1, 0);
-    assert_eq!(gyro.read(&mut noise), Vector3::zeros(), "at rest it reads zero");
+    assert_eq!(
+        gyro.read(&mut noise),
+        Vector3::zeros(),
+        "at rest it reads zero"
+    );
     let rate = Vector3::new(1.0, -2.0, 3.0);
     let tau = 1.0 / (2.0 * PI * 50.0);
     gyro.step(&rate, tau);
@@ -24,7 +35,13 @@ fn the_gyro_reads_steady_rotation_after_its_bandwidth() {
         gyro.step(&rate, 1e-3);
     }
     assert!((gyro.read(&mut noise) - rate).norm() < 1e-9);
-    let biased = RateGyro { errors: Errors { bias: Vector3::new(0.1, 0.0, 0.0), noise: 0.0 }, ..gyro };
+    let biased = RateGyro {
+        errors: Errors {
+            bias: Vector3::new(0.1, 0.0, 0.0),
+            noise: 0.0,
+        },
+        ..gyro
+    };
     assert!((biased.read(&mut noise).x - 1.1).abs() < 1e-9);
 }
 
@@ -33,10 +50,18 @@ fn noise_has_the_configured_statistics_and_repeats_from_its_seed() {
     let mut noise = Noise::new(42, 3);
     let samples: Vec<f64> = (0..200_000).map(|_| 0.5 * noise.gaussian()).collect();
     let mean = samples.iter().sum::<f64>() / samples.len() as f64;
-    let sd = (samples.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / samples.len() as f64).sqrt();
-    assert!(mean.abs() < 5e-3 && (sd / 0.5 - 1.0).abs() < 1e-2, "mean {mean}, sd {sd}");
-    let within_one_sigma = samples.iter().filter(|x| x.abs() < 0.5).count() as f64 / samples.len() as f64;
-    assert!((within_one_sigma - 0.6827).abs() < 5e-3, "Gaussian: {within_one_sigma}");
+    let sd =
+        (samples.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / samples.len() as f64).sqrt();
+    assert!(
+        mean.abs() < 5e-3 && (sd / 0.5 - 1.0).abs() < 1e-2,
+        "mean {mean}, sd {sd}"
+    );
+    let within_one_sigma =
+        samples.iter().filter(|x| x.abs() < 0.5).count() as f64 / samples.len() as f64;
+    assert!(
+        (within_one_sigma - 0.6827).abs() < 5e-3,
+        "Gaussian: {within_one_sigma}"
+    );
     let again: Vec<f64> = {
         let mut n = Noise::new(42, 3);
         (0..1000).map(|_| 0.5 * n.gaussian()).collect()
@@ -48,7 +73,12 @@ fn noise_has_the_configured_statistics_and_repeats_from_its_seed() {
 
 #[test]
 fn ocelli_read_roll_and_pitch_from_the_sky() {
-    let ocelli = Ocelli { elevation: PI / 4.0, sky: 1.0, ground: 0.1, noise: 0.0 };
+    let ocelli = Ocelli {
+        elevation: PI / 4.0,
+        sky: 1.0,
+        ground: 0.1,
+        noise: 0.0,
+    };
     let mut noise = Noise::new(0, 0);
     let (roll, pitch) = ocelli.read(&UnitQuaternion::identity(), &mut noise);
     assert!(roll.abs() < 1e-12 && pitch.abs() < 1e-12);
@@ -67,13 +97,21 @@ fn ocelli_read_roll_and_pitch_from_the_sky() {
 fn the_compass_reads_the_field_and_the_heading_tilt_compensated() {
     let compass = Compass::earth(50e-6, 60f64.to_radians(), 0.0, 0.0);
     let mut noise = Noise::new(0, 0);
-    for (roll, pitch, yaw) in [(0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.3, -0.2, -2.5), (-0.5, 0.4, 2.0)] {
+    for (roll, pitch, yaw) in [
+        (0.0, 0.0, 0.0),
+        (0.0, 0.0, 1.0),
+        (0.3, -0.2, -2.5),
+        (-0.5, 0.4, 2.0),
+    ] {
         let q = from_euler_zyx(roll, pitch, yaw);
         // at rest an accelerometer reads +g along world up
         let up_body = q.inverse() * Vector3::new(0.0, 0.0, 9.81);
         let (field, heading) = compass.read(&q, &up_body, &mut noise);
         assert!((field - q.inverse() * compass.field_world.normalize()).norm() < 1e-12);
-        assert!((heading - yaw).abs() < 1e-9, "{roll} {pitch} {yaw}: heading {heading}");
+        assert!(
+            (heading - yaw).abs() < 1e-9,
+            "{roll} {pitch} {yaw}: heading {heading}"
+        );
     }
 }
 
@@ -88,10 +126,34 @@ fn gusts_follow_their_profiles() {
         direction_world: Vector3::y(),
     };
     assert_eq!(base.velocity_world(0.5), Vector3::new(0.5, 0.0, 0.0));
-    assert!((base.velocity_world(1.2) - Vector3::new(0.5, 2.0, 0.0)).norm() < 1e-12, "peak at mid-gust");
-    assert!((base.gust_speed(1.1) - 1.0).abs() < 1e-12, "half way up at a quarter");
+    assert!(
+        (base.velocity_world(1.2) - Vector3::new(0.5, 2.0, 0.0)).norm() < 1e-12,
+        "peak at mid-gust"
+    );
+    assert!(
+        (base.gust_speed(1.1) - 1.0).abs() < 1e-12,
+        "half way up at a quarter"
+    );
     assert_eq!(base.gust_speed(1.4), 0.0);
-    let step = Wind { shape: GustShape::Step, ..base };
-    assert_eq!((step.gust_speed(0.99), step.gust_speed(1.0), step.gust_speed(1.39), step.gust_speed(1.4)), (0.0, 2.0, 2.0, 0.0));
-    assert_eq!(Wind { shape: GustShape::None, ..base }.gust_speed(1.2), 0.0);
+    let step = Wind {
+        shape: GustShape::Step,
+        ..base
+    };
+    assert_eq!(
+        (
+            step.gust_speed(0.99),
+            step.gust_speed(1.0),
+            step.gust_speed(1.39),
+            step.gust_speed(1.4)
+        ),
+        (0.0, 2.0, 2.0, 0.0)
+    );
+    assert_eq!(
+        Wind {
+            shape: GustShape::None,
+            ..base
+        }
+        .gust_speed(1.2),
+        0.0
+    );
 }
