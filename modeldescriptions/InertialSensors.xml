@@ -109,7 +109,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="heading" valueReference="21" description="Heading of the body x axis from magnetic north, counterclockwise about up, tilt-compensated with the accelerometer (equals yaw when the declination is 0)" causality="output" variability="continuous">
+    <ScalarVariable name="heading" valueReference="21" description="Heading of the body x axis from magnetic north, counterclockwise about up, tilt-compensated with the ocelli's roll and pitch (equals yaw when the declination is 0)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- 23 -->
@@ -195,10 +195,10 @@
       <Unknown index="16" dependencies="8 9 10"/>
       <Unknown index="17" dependencies="1 2 3 4"/>
       <Unknown index="18" dependencies="1 2 3 4"/>
-      <Unknown index="19" dependencies="1 2 3 4 8 9 10"/>
-      <Unknown index="20" dependencies="1 2 3 4 8 9 10"/>
-      <Unknown index="21" dependencies="1 2 3 4 8 9 10"/>
-      <Unknown index="22" dependencies="1 2 3 4 8 9 10"/>
+      <Unknown index="19" dependencies="1 2 3 4"/>
+      <Unknown index="20" dependencies="1 2 3 4"/>
+      <Unknown index="21" dependencies="1 2 3 4"/>
+      <Unknown index="22" dependencies="1 2 3 4"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11" dependencies="23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
@@ -209,10 +209,10 @@
       <Unknown index="16" dependencies="8 9 10 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="17" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="18" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="19" dependencies="1 2 3 4 8 9 10 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="20" dependencies="1 2 3 4 8 9 10 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="21" dependencies="1 2 3 4 8 9 10 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="22" dependencies="1 2 3 4 8 9 10 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="19" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="20" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="21" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="22" dependencies="1 2 3 4 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -294,6 +294,29 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
         .collect())
 }
 
+/// Gauss-Seidel: each component's inputs from the freshest outputs, in data-flow order.
+fn exchange(components: &mut [Component], links: &mut [Link]) -> Result<(), String> {
+    for to in 0..components.len() {
+        for link in links.iter_mut().filter(|l| l.to == to) {
+            let name = components[link.from].name.clone();
+            check(
+                components[link.from]
+                    .instance
+                    .get_real(&link.from_vrs, &mut link.buffer),
+                &name,
+                "fmi2GetReal",
+            )?;
+            let name = components[to].name.clone();
+            check(
+                components[to].instance.set_real(&link.to_vrs, &link.buffer),
+                &name,
+                "fmi2SetReal",
+            )?;
+        }
+    }
+    Ok(())
+}
+
 fn step_all(components: &mut [Component], time: f64, step: f64) -> Result<(), String> {
     for c in components.iter_mut() {
         c.instance.do_step(time, step, true).map_err(|e| {
@@ -347,6 +370,10 @@ pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
             "initialization",
         )?;
     }
+    // Initial values flow along the connections before the run starts (in initialization mode
+    // inputs may be set and outputs read); twice, so values pass loops that run against the order.
+    exchange(&mut components, &mut links)?;
+    exchange(&mut components, &mut links)?;
     for c in components.iter_mut() {
         let name = c.name.clone();
         check(
@@ -396,30 +423,9 @@ pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
     let mut failure = None;
     'run: for k in 0..=steps {
         let time = start + k as f64 * step;
-        // Gauss-Seidel: each component's inputs from the freshest outputs, in data-flow order
-        for to in 0..components.len() {
-            for link in links.iter_mut().filter(|l| l.to == to) {
-                let (from, name) = (link.from, components[link.from].name.clone());
-                if let Err(e) = check(
-                    components[from]
-                        .instance
-                        .get_real(&link.from_vrs, &mut link.buffer),
-                    &name,
-                    "fmi2GetReal",
-                ) {
-                    failure = Some(e);
-                    break 'run;
-                }
-                let name = components[to].name.clone();
-                if let Err(e) = check(
-                    components[to].instance.set_real(&link.to_vrs, &link.buffer),
-                    &name,
-                    "fmi2SetReal",
-                ) {
-                    failure = Some(e);
-                    break 'run;
-                }
-            }
+        if let Err(e) = exchange(&mut components, &mut links) {
+            failure = Some(e);
+            break 'run;
         }
         // without a CSV only the last row is read (for the summary)
         if csv.is_none() && k < steps {

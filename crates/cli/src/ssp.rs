@@ -35,6 +35,24 @@ const OPEN_LOOP: &[(&str, &str)] = &[
     ("body", "BodyDynamics"),
 ];
 
+const CLOSED_LOOP: &[(&str, &str)] = &[
+    ("wind", "Wind"),
+    ("controller", "FlightController"),
+    ("wings", "WingActuator"),
+    ("aero", "Aerodynamics"),
+    ("body", "BodyDynamics"),
+    ("sensors", "InertialSensors"),
+];
+const TUNNEL: &[(&str, &str)] = &[
+    ("wind", "Wind"),
+    ("controller", "FlightController"),
+    ("wings", "WingActuator"),
+    ("aero", "Aerodynamics"),
+    ("body", "BodyDynamics"),
+    ("sensors", "InertialSensors"),
+    ("eyes", "OpticFlow"),
+];
+
 pub const SYSTEMS: &[SystemSpec] = &[
     SystemSpec {
         name: "grating",
@@ -53,6 +71,39 @@ pub const SYSTEMS: &[SystemSpec] = &[
         components: OPEN_LOOP,
         fixed: &[("body.tethered", "true")],
         stop_time: 0.02,
+        step: 1e-4,
+    },
+    SystemSpec {
+        name: "hover",
+        description: "Closed-loop hover from the sensors (with their noise) through a side gust",
+        components: CLOSED_LOOP,
+        fixed: &[
+            ("wind.gust.shape", "1"),
+            ("wind.gust.start", "0.3"),
+            ("wind.gust.duration", "0.1"),
+            ("wind.gust.peak", "0.3"),
+        ],
+        stop_time: 1.0,
+        step: 1e-4,
+    },
+    SystemSpec {
+        name: "tunnel",
+        description: "Flight down a striped tunnel, pushed off the midline by a side gust, centring on the eyes' motion detectors (the seed's Fig. 14)",
+        components: TUNNEL,
+        fixed: &[
+            ("controller.mode", "2"),
+            ("controller.reference.speed", "0.2"),
+            ("controller.tunnel.width", "0.1"),
+            ("body.initial.velocity.x", "0.2"),
+            ("eyes.tunnel.width", "0.1"),
+            ("eyes.grating.period", "0.05"),
+            ("eyes.grating.waveform", "2"),
+            ("wind.gust.shape", "1"),
+            ("wind.gust.start", "0.3"),
+            ("wind.gust.duration", "0.2"),
+            ("wind.gust.peak", "0.3"),
+        ],
+        stop_time: 1.5,
         step: 1e-4,
     },
     SystemSpec {

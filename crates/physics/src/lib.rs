@@ -7,6 +7,7 @@
 
 pub mod aero;
 pub mod body;
+pub mod control;
 pub mod ode;
 pub mod sensors;
 pub mod thorax;

@@ -133,19 +133,23 @@ impl Compass {
 
     /// The normalised body-frame field and the heading: the angle of the body's x axis from
     /// magnetic north, counterclockwise about up (equal to yaw when the declination is 0),
-    /// tilt-compensated with `up_body` (the accelerometer's specific force, which points up in
-    /// steady flight; the body z axis if it reads nothing).
+    /// tilt-compensated with the given roll and pitch (the ocelli's: the accelerometer's
+    /// direction swings with every half-stroke in flapping flight and cannot serve as "up").
     pub fn read(
         &self,
         attitude: &UnitQuaternion<f64>,
-        up_body: &Vector3<f64>,
+        roll: f64,
+        pitch: f64,
         noise: &mut Noise,
     ) -> (Vector3<f64>, f64) {
         let m = (attitude.inverse() * self.field_world).normalize() + noise.vector(self.noise);
-        let up = up_body.try_normalize(1e-9).unwrap_or_else(Vector3::z);
-        let east = m.cross(&up).try_normalize(1e-12).unwrap_or_else(Vector3::y);
-        let north = up.cross(&east);
-        // x's components along north and west (= -east) give the counterclockwise angle
-        (m, (-east.x).atan2(north.x))
+        (m, heading(&m, roll, pitch))
     }
+}
+
+/// The heading whose field, rotated by roll and pitch into the level frame, points north:
+/// `m_level = Ry(pitch) Rx(roll) m_body = Rz(-heading) m_world`.
+pub fn heading(field_body: &Vector3<f64>, roll: f64, pitch: f64) -> f64 {
+    let level = UnitQuaternion::from_euler_angles(roll, pitch, 0.0) * field_body;
+    (-level.y).atan2(level.x)
 }

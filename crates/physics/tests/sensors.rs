@@ -104,9 +104,7 @@ fn the_compass_reads_the_field_and_the_heading_tilt_compensated() {
         (-0.5, 0.4, 2.0),
     ] {
         let q = from_euler_zyx(roll, pitch, yaw);
-        // at rest an accelerometer reads +g along world up
-        let up_body = q.inverse() * Vector3::new(0.0, 0.0, 9.81);
-        let (field, heading) = compass.read(&q, &up_body, &mut noise);
+        let (field, heading) = compass.read(&q, roll, pitch, &mut noise);
         assert!((field - q.inverse() * compass.field_world.normalize()).norm() < 1e-12);
         assert!(
             (heading - yaw).abs() < 1e-9,

@@ -112,7 +112,7 @@ impl Model for InertialSensors {
         let accelerometer =
             specific_force + self.accelerometer.bias + noise.vector(self.accelerometer.noise);
         let (roll, pitch) = self.ocelli.read(&q, &mut noise);
-        let (field, heading) = self.compass.read(&q, &accelerometer, &mut noise);
+        let (field, heading) = self.compass.read(&q, roll, pitch, &mut noise);
         write(
             v,
             &[real::GYRO_X, real::GYRO_Y, real::GYRO_Z],

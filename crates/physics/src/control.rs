@@ -1,0 +1,279 @@
+//! Flight control in the VIFS lineage (REFERENCE §6): the wing motion is a few parameters per
+//! wingbeat; averaged over a wingbeat the insect is a time-invariant system, and the controller
+//! reschedules the parameters once per wingbeat by proportional-derivative output feedback on
+//! that averaged, linearised model, with gains computed from the insect's parameters.
+//!
+//! **From forces and torques to wing commands** (wingbeat averages, quasi-steady, alpha fixed at
+//! mid-stroke; `A` peak-to-peak stroke, `f` frequency):
+//! - thrust: each wing lifts `1/2 rho C_L S R^2 r2^2 <phi_dot^2>` with `S = R c` and
+//!   `<phi_dot^2> = (pi f A)^2 / 2`, so both wings give `F = k_T A^2`, `k_T = rho C_L c R^3 r2^2 pi^2 f^2 / 2`;
+//! - roll (x): amplitudes `A +- dA/2` on the left/right wing change each lift by `+-k_T A dA / 2`
+//!   at the lateral arm `y_cp` (hinge plus the spanwise centre of pressure `R r3^3 / r2^2`), so
+//!   `tau_x = k_T A y_cp dA` (positive: right wing down);
+//! - pitch (y): a stroke offset `phi0` moves the lift forward by `r_cp sin(phi0)`, so
+//!   `tau_y = -F r_cp sin(phi0)` (a forward offset raises the nose; positive pitch is nose down);
+//! - yaw (z): a split cycle `s` makes the forward stroke faster; the wing's mean drag becomes
+//!   `k_D (pi f A)^2 s / (2 (1 - s^2)) ~ k_D (pi f A)^2 s / 2` backward, `k_D = rho C_D c R^3 r2^2 / 2`;
+//!   opposite split cycles on the two wings (left `+s`, right `-s`) give `tau_z = y_cp k_D (pi f A)^2 s`.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+use crate::aero::CoefficientModel;
+
+/// What the controller knows of the insect: its wingbeat-averaged model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InsectModel {
+    pub mass: f64,
+    /// Principal moments of inertia (body axes) [kg m^2].
+    pub inertia: Vector3<f64>,
+    pub gravity: f64,
+    pub air_density: f64,
+    pub wing_length: f64,
+    pub mean_chord: f64,
+    pub r2: f64,
+    /// Spanwise centre of pressure over R: r3^3 / r2^2.
+    pub center_of_pressure: f64,
+    pub hinge_y: f64,
+    /// Stroke-plane tilt relative to the body: the body is held at minus this pitch, so the
+    /// stroke plane (and the mean lift) is level in hover.
+    pub stroke_plane_angle: f64,
+    pub frequency: f64,
+    pub angle_of_attack: f64,
+    pub coefficients: CoefficientModel,
+}
+
+/// Mean force and torques the controller asks of the wings, body frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Demand {
+    pub thrust: f64,
+    pub torque: Vector3<f64>,
+}
+
+/// The wing commands of one wingbeat (both wings; frequency fixed).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Commands {
+    pub amplitude: f64,
+    pub differential_amplitude: f64,
+    pub offset: f64,
+    pub split_cycle: f64,
+}
+
+impl InsectModel {
+    fn area_moment(&self) -> f64 {
+        self.air_density * self.mean_chord * self.wing_length.powi(3) * self.r2 * self.r2
+    }
+
+    /// `F = k_T A^2` for both wings.
+    pub fn thrust_coefficient(&self) -> f64 {
+        let (c_l, _) = self.coefficients.lift_drag(self.angle_of_attack);
+        c_l * self.area_moment() * (std::f64::consts::PI * self.frequency).powi(2) / 2.0
+    }
+
+    fn drag_coefficient(&self) -> f64 {
+        self.coefficients.lift_drag(self.angle_of_attack).1 * self.area_moment() / 2.0
+    }
+
+    fn lateral_arm(&self) -> f64 {
+        self.hinge_y + self.center_of_pressure * self.wing_length
+    }
+
+    /// The stroke amplitude whose mean lift carries the weight.
+    pub fn trim_amplitude(&self) -> f64 {
+        (self.mass * self.gravity / self.thrust_coefficient()).sqrt()
+    }
+
+    /// Inverts the map of the module docs, within the actuator's limits.
+    pub fn commands(&self, demand: &Demand) -> Commands {
+        let k_t = self.thrust_coefficient();
+        let amplitude = (demand.thrust.max(0.0) / k_t)
+            .sqrt()
+            .clamp(0.3 * self.trim_amplitude(), std::f64::consts::PI * 0.9);
+        let thrust = k_t * amplitude * amplitude;
+        let arm = self.lateral_arm();
+        // each wing's stroke stays below 180 deg
+        let room = (0.3 * amplitude).min(2.0 * (std::f64::consts::PI - amplitude));
+        let differential_amplitude = (demand.torque.x / (k_t * amplitude * arm)).clamp(-room, room);
+        let offset = (-demand.torque.y / (thrust * self.center_of_pressure * self.wing_length))
+            .clamp(-0.5, 0.5)
+            .asin();
+        let yaw_gain = arm
+            * self.drag_coefficient()
+            * (std::f64::consts::PI * self.frequency * amplitude).powi(2);
+        let split_cycle = (demand.torque.z / yaw_gain).clamp(-0.3, 0.3);
+        Commands {
+            amplitude,
+            differential_amplitude,
+            offset,
+            split_cycle,
+        }
+    }
+}
+
+/// Proportional-derivative gains of second-order loops with natural frequency `w` and damping 0.7.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Loop {
+    pub proportional: f64,
+    pub derivative: f64,
+}
+
+impl Loop {
+    pub fn second_order(natural_frequency: f64) -> Loop {
+        Loop {
+            proportional: natural_frequency * natural_frequency,
+            derivative: 2.0 * 0.7 * natural_frequency,
+        }
+    }
+}
+
+/// The loops, scaled to the wingbeat: attitude at a twentieth of the wingbeat frequency (the
+/// commands change once per wingbeat), the translational loops five times slower.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    pub attitude: Loop,
+    pub position: Loop,
+    pub altitude_integral: f64,
+}
+
+impl Gains {
+    pub fn for_wingbeat(frequency: f64) -> Gains {
+        let attitude = std::f64::consts::TAU * frequency / 12.0;
+        let position = attitude / 5.0;
+        Gains {
+            attitude: Loop::second_order(attitude),
+            position: Loop::second_order(position),
+            altitude_integral: position * position * position / 4.0,
+        }
+    }
+}
+
+/// What the sensors give the controller at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Readings {
+    pub gyro: Vector3<f64>,
+    pub accelerometer: Vector3<f64>,
+    pub ocelli_roll: f64,
+    pub ocelli_pitch: f64,
+    pub heading: f64,
+}
+
+/// State estimate from the sensors alone: the gyro integrated for attitude, corrected toward the
+/// ocelli (roll, pitch) and the compass (yaw) with time constant `correction`; velocity and
+/// position by integrating the accelerometer's specific force rotated to the world, plus gravity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimator {
+    pub attitude: UnitQuaternion<f64>,
+    pub velocity_world: Vector3<f64>,
+    pub position_world: Vector3<f64>,
+    pub correction: f64,
+}
+
+impl Estimator {
+    pub fn step(&mut self, r: &Readings, gravity: f64, dt: f64) {
+        let w = r.gyro;
+        self.attitude *= UnitQuaternion::from_scaled_axis(w * dt);
+        let (roll, pitch, yaw) = self.attitude.euler_angles();
+        let k = (dt / self.correction).min(1.0);
+        self.attitude = UnitQuaternion::from_euler_angles(
+            roll + k * wrap_angle(r.ocelli_roll - roll),
+            pitch + k * wrap_angle(r.ocelli_pitch - pitch),
+            yaw + k * wrap_angle(r.heading - yaw),
+        );
+        let acceleration = self.attitude * r.accelerometer - Vector3::new(0.0, 0.0, gravity);
+        self.position_world += self.velocity_world * dt + 0.5 * acceleration * dt * dt;
+        self.velocity_world += acceleration * dt;
+    }
+}
+
+/// An angle difference brought into (-pi, pi].
+fn wrap_angle(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+}
+
+/// What the controller is asked to hold.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reference {
+    pub position_world: Vector3<f64>,
+    pub yaw: f64,
+    /// Forward speed along world x, used instead of x position hold when `Some`.
+    pub speed: Option<f64>,
+}
+
+/// The hover and tunnel controller: every wingbeat, from the estimate, a demanded thrust and
+/// torques, mapped to wing commands.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Controller {
+    pub model: InsectModel,
+    pub gains: Gains,
+    pub altitude_integral: f64,
+}
+
+impl Controller {
+    pub fn new(model: InsectModel) -> Controller {
+        Controller {
+            model,
+            gains: Gains::for_wingbeat(model.frequency),
+            altitude_integral: 0.0,
+        }
+    }
+
+    /// The wingbeat's commands. `lateral_acceleration` overrides the y position loop (tunnel
+    /// centring from the eyes); `dt` is the wingbeat period (for the integral).
+    pub fn update(
+        &mut self,
+        estimate: &Estimator,
+        angular_velocity: &Vector3<f64>,
+        reference: &Reference,
+        lateral_acceleration: Option<f64>,
+        dt: f64,
+    ) -> Commands {
+        let m = &self.model;
+        let (p, v) = (estimate.position_world, estimate.velocity_world);
+        let pos = self.gains.position;
+        let error = reference.position_world - p;
+        let forward = match reference.speed {
+            Some(speed) => pos.derivative * (speed - v.x),
+            None => pos.proportional * error.x - pos.derivative * v.x,
+        };
+        let lateral =
+            lateral_acceleration.unwrap_or(pos.proportional * error.y - pos.derivative * v.y);
+        self.altitude_integral = (self.altitude_integral + error.z * dt).clamp(-1.0, 1.0);
+        let vertical = pos.proportional * error.z - pos.derivative * v.z
+            + self.gains.altitude_integral * self.altitude_integral;
+        // Attitude is controlled in the stroke-plane frame (the body turned by the stroke-plane
+        // angle about y): the mean lift is along its z axis, and differential amplitude, stroke
+        // offset and split cycle torque it about its x, y and z axes. For an insect that hovers
+        // body-up (Drosophila) this frame is level in hover while the body is not.
+        let to_stroke_plane =
+            UnitQuaternion::from_axis_angle(&Vector3::y_axis(), m.stroke_plane_angle);
+        let attitude = estimate.attitude * to_stroke_plane;
+        let w = to_stroke_plane.inverse() * angular_velocity;
+        let inertia = {
+            let r = to_stroke_plane.to_rotation_matrix();
+            let i =
+                r.matrix().transpose() * nalgebra::Matrix3::from_diagonal(&m.inertia) * r.matrix();
+            Vector3::new(i[(0, 0)], i[(1, 1)], i[(2, 2)])
+        };
+        // tilt the lift: nose down (positive pitch) accelerates forward, right wing down (positive
+        // roll) accelerates right (-y); rotate the demand into the insect's heading
+        let (roll, pitch, yaw) = attitude.euler_angles();
+        let (s, c) = yaw.sin_cos();
+        let (ax, ay) = (c * forward + s * lateral, -s * forward + c * lateral);
+        let limit = 0.35;
+        let pitch_demand = (ax / m.gravity).clamp(-limit, limit);
+        let roll_demand = (-ay / m.gravity).clamp(-limit, limit);
+        let att = self.gains.attitude;
+        let torque = Vector3::new(
+            inertia.x * (att.proportional * (roll_demand - roll) - att.derivative * w.x),
+            inertia.y * (att.proportional * (pitch_demand - pitch) - att.derivative * w.y),
+            inertia.z * (att.proportional * wrap_angle(reference.yaw - yaw) - att.derivative * w.z),
+        );
+        let tilt = (roll.cos() * pitch.cos()).max(0.5);
+        let thrust = m.mass * (m.gravity + vertical) / tilt;
+        m.commands(&Demand { thrust, torque })
+    }
+}
+
+/// A quaternion from its components, normalised (the inputs of a unit may drift from unit norm).
+pub fn attitude_from(w: f64, x: f64, y: f64, z: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z))
+}

@@ -1,0 +1,199 @@
+//! Closed-loop hover of the physics alone (no FMI): wings, aerodynamics, body, ideal sensors,
+//! the estimator and the per-wingbeat controller.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use vifs_physics::aero::{BladeElementModel, CoefficientModel, Planform};
+use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench};
+use vifs_physics::control::{Controller, Estimator, InsectModel, Readings, Reference};
+use vifs_physics::ode::Tolerance;
+use vifs_physics::wing::Side;
+use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
+
+const STEP: f64 = 1e-4;
+
+fn mfi_model() -> InsectModel {
+    let planform = Planform::Beta { r1: 0.5, r2: 0.559 };
+    InsectModel {
+        mass: 1e-4,
+        inertia: Vector3::new(2.0e-10, 9.33e-10, 9.33e-10),
+        gravity: 9.81,
+        air_density: 1.2,
+        wing_length: 0.011,
+        mean_chord: 0.003,
+        r2: 0.559,
+        center_of_pressure: planform.moment(3) / planform.moment(2),
+        hinge_y: 0.002,
+        stroke_plane_angle: 0.0,
+        frequency: 150.0,
+        angle_of_attack: std::f64::consts::FRAC_PI_4,
+        coefficients: CoefficientModel::Dickinson1999,
+    }
+}
+
+/// Flies `seconds`; returns the largest |position| and the final state.
+fn hover(
+    seconds: f64,
+    start_offset: Vector3<f64>,
+    gust: impl Fn(f64) -> Vector3<f64>,
+) -> (f64, BodyState) {
+    let model = mfi_model();
+    let mut controller = Controller::new(model);
+    let wing = |a: f64, offset: f64, split: f64| WingCommand {
+        stroke_amplitude: a,
+        stroke_offset: offset,
+        split_cycle: split,
+        angle_of_attack: model.angle_of_attack,
+        rotation_timing: 0.0,
+    };
+    let a0 = model.trim_amplitude();
+    let mut command = WingbeatCommand {
+        frequency: model.frequency,
+        wings: [wing(a0, 0.0, 0.0), wing(a0, 0.0, 0.0)],
+    };
+    let mut wings = WingbeatGenerator::new(0.0, command, 0.2).unwrap();
+    let aero = BladeElementModel::new(
+        1.2,
+        0.011,
+        0.003,
+        Planform::Beta { r1: 0.5, r2: 0.559 },
+        0.25,
+        Vector3::new(0.0, 0.002, 0.001),
+        0.0,
+        CoefficientModel::Dickinson1999,
+        20,
+    )
+    .unwrap();
+    let damping = BodyDamping {
+        coefficient: 1.0,
+        air_density: 1.2,
+        length: 0.01,
+        radius: 0.002,
+        l1: 0.004,
+    };
+    let body = RigidBody::new(1e-4, Matrix3::from_diagonal(&model.inertia), 9.81, damping).unwrap();
+    let mut state = BodyState {
+        position_world: start_offset,
+        velocity_body: Vector3::zeros(),
+        attitude: UnitQuaternion::identity(),
+        angular_velocity_body: Vector3::zeros(),
+    };
+    let mut estimate = Estimator {
+        attitude: UnitQuaternion::identity(),
+        velocity_world: Vector3::zeros(),
+        position_world: start_offset,
+        correction: 0.2,
+    };
+    let reference = Reference {
+        position_world: Vector3::zeros(),
+        yaw: 0.0,
+        speed: None,
+    };
+    let tolerance = Tolerance {
+        relative: 1e-8,
+        absolute: 1e-12,
+    };
+    let mut h = 1e-5_f64;
+    let period = 1.0 / model.frequency;
+    let mut next_update = period;
+    let (mut gyro_sum, mut n) = (Vector3::zeros(), 0.0);
+    let mut worst: f64 = 0.0;
+    for k in 0..(seconds / STEP).round() as usize {
+        let t = k as f64 * STEP;
+        let wind = gust(t);
+        let kinematics = wings.kinematics(t);
+        let air = state.air_velocity_body(&wind);
+        let mut wrench = Wrench::default();
+        for (side, kin) in [Side::Left, Side::Right].into_iter().zip(&kinematics) {
+            let f = aero.wing_force(side, kin, &air, &state.angular_velocity_body);
+            wrench.force_body += f.force_body;
+            wrench.torque_body += f.torque_body;
+        }
+        let accelerations = body.accelerations(&state, &wrench, &wind);
+        let (roll, pitch, yaw) = state.attitude.euler_angles();
+        let readings = Readings {
+            gyro: state.angular_velocity_body,
+            accelerometer: accelerations.specific_force_body,
+            ocelli_roll: roll,
+            ocelli_pitch: pitch,
+            heading: yaw,
+        };
+        estimate.step(&readings, 9.81, STEP);
+        gyro_sum += readings.gyro;
+        n += 1.0;
+        if t + STEP >= next_update - 1e-12 {
+            let c = controller.update(&estimate, &(gyro_sum / n), &reference, None, period);
+            command.wings = [
+                wing(
+                    c.amplitude + 0.5 * c.differential_amplitude,
+                    c.offset,
+                    c.split_cycle,
+                ),
+                wing(
+                    c.amplitude - 0.5 * c.differential_amplitude,
+                    c.offset,
+                    -c.split_cycle,
+                ),
+            ];
+            (gyro_sum, n) = (Vector3::zeros(), 0.0);
+            next_update += period;
+        }
+        wings.advance(t + STEP, &command).unwrap();
+        (state, h) = body
+            .advance(&state, &wrench, &wind, STEP, h.min(STEP), tolerance)
+            .unwrap();
+        worst = worst.max(state.position_world.norm());
+        if std::env::var("HOVER_TRACE").is_ok() && k % 250 == 0 {
+            let (r, p, y) = state.attitude.euler_angles();
+            let (er, ep, ey) = estimate.attitude.euler_angles();
+            eprintln!(
+                "t {t:.3} pos {:?} est {:?} rpy {:.3} {:.3} {:.3} est {:.3} {:.3} {:.3} A {:.3}/{:.3}",
+                (state.position_world * 1e3).as_slice(),
+                (estimate.position_world * 1e3).as_slice(),
+                r,
+                p,
+                y,
+                er,
+                ep,
+                ey,
+                command.wings[0].stroke_amplitude,
+                command.wings[1].stroke_amplitude
+            );
+        }
+    }
+    (worst, state)
+}
+
+#[test]
+fn the_mfi_hovers_in_place_for_a_second() {
+    let (worst, end) = hover(1.0, Vector3::zeros(), |_| Vector3::zeros());
+    let (roll, pitch, _) = end.attitude.euler_angles();
+    println!(
+        "hover 1 s: largest excursion {:.2} mm, end at {:?} mm, roll {:.1} pitch {:.1} deg",
+        worst * 1e3,
+        end.position_world * 1e3,
+        roll.to_degrees(),
+        pitch.to_degrees()
+    );
+    assert!(worst < 5e-3, "stays within 5 mm: {worst}");
+}
+
+#[test]
+fn the_mfi_returns_after_a_side_gust() {
+    let (worst, end) = hover(1.5, Vector3::zeros(), |t| {
+        if (0.2..0.4).contains(&t) {
+            Vector3::new(0.0, 0.5, 0.0)
+        } else {
+            Vector3::zeros()
+        }
+    });
+    println!(
+        "gust: largest excursion {:.2} mm, end at {:?} mm",
+        worst * 1e3,
+        end.position_world * 1e3
+    );
+    assert!(
+        end.position_world.norm() < 5e-3,
+        "back within 5 mm: {:?}",
+        end.position_world
+    );
+}

@@ -1,0 +1,313 @@
+#![allow(non_snake_case)] // the crate is named after its modelIdentifier, as the FMU library must be
+//! The FlightController unit: binds `vifs_physics::control` to
+//! `modeldescriptions/FlightController.xml`. Every step it updates its estimate from the
+//! sensors; once per wingbeat it turns the wingbeat-averaged readings into new wing commands,
+//! which the WingActuator takes up at its next wingbeat.
+
+use vifs_physics::Vector3;
+use vifs_physics::aero::{CoefficientModel, Planform};
+use vifs_physics::control::{
+    Commands, Controller, Estimator, InsectModel, Readings, Reference, attitude_from,
+};
+use vifs_physics::nalgebra::UnitQuaternion;
+use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real};
+
+#[derive(Clone)]
+pub struct FlightController {
+    controller: Controller,
+    estimator: Option<Estimator>,
+    commands: Commands,
+    tunnel: bool,
+    ground_truth: bool,
+    correction_time: f64,
+    half_width: f64,
+    next_update: f64,
+    /// Sums over the current wingbeat: gyro, eyes (|left|, |right|), sample count.
+    gyro_sum: Vector3<f64>,
+    eye_sum: [f64; 2],
+    samples: f64,
+    imbalance: f64,
+}
+
+fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
+    Vector3::new(v.real[slots[0]], v.real[slots[1]], v.real[slots[2]])
+}
+
+fn readings(v: &Values) -> Readings {
+    Readings {
+        gyro: vector(v, [real::GYRO_X, real::GYRO_Y, real::GYRO_Z]),
+        accelerometer: vector(
+            v,
+            [
+                real::ACCELEROMETER_X,
+                real::ACCELEROMETER_Y,
+                real::ACCELEROMETER_Z,
+            ],
+        ),
+        ocelli_roll: v.real[real::OCELLI_ROLL],
+        ocelli_pitch: v.real[real::OCELLI_PITCH],
+        heading: v.real[real::HEADING],
+    }
+}
+
+fn true_attitude(v: &Values) -> UnitQuaternion<f64> {
+    attitude_from(
+        v.real[real::QUATERNION_W],
+        v.real[real::QUATERNION_X],
+        v.real[real::QUATERNION_Y],
+        v.real[real::QUATERNION_Z],
+    )
+}
+
+impl Model for FlightController {
+    const INTERFACE: &'static Interface = &INTERFACE;
+
+    fn new(v: &Values, start_time: f64) -> Result<Self, String> {
+        let r = |s: usize| v.real[s];
+        let planform = Planform::Beta {
+            r1: r(real::MODEL_WING_R1),
+            r2: r(real::MODEL_WING_R2),
+        };
+        planform.validate()?;
+        let model = InsectModel {
+            mass: r(real::MODEL_MASS),
+            inertia: vector(
+                v,
+                [
+                    real::MODEL_INERTIA_XX,
+                    real::MODEL_INERTIA_YY,
+                    real::MODEL_INERTIA_ZZ,
+                ],
+            ),
+            gravity: r(real::MODEL_GRAVITY),
+            air_density: r(real::MODEL_AIR_DENSITY),
+            wing_length: r(real::MODEL_WING_LENGTH),
+            mean_chord: r(real::MODEL_WING_MEAN_CHORD),
+            r2: r(real::MODEL_WING_R2),
+            center_of_pressure: planform.moment(3) / planform.moment(2),
+            hinge_y: r(real::MODEL_HINGE_Y),
+            stroke_plane_angle: r(real::MODEL_STROKE_PLANE_ANGLE),
+            frequency: r(real::WINGBEAT_FREQUENCY),
+            angle_of_attack: r(real::WINGBEAT_ANGLE_OF_ATTACK),
+            coefficients: CoefficientModel::from_index(v.integer[integer::MODEL_COEFFICIENT_MODEL])
+                .expect("range checked by the runtime"),
+        };
+        let trim = model.trim_amplitude();
+        if !(trim.is_finite() && trim < std::f64::consts::PI) {
+            return Err(format!(
+                "the modelled insect cannot hover: its trim stroke amplitude would be {:.0} deg",
+                trim.to_degrees()
+            ));
+        }
+        Ok(FlightController {
+            controller: Controller::new(model),
+            estimator: None,
+            commands: Commands {
+                amplitude: trim,
+                differential_amplitude: 0.0,
+                offset: 0.0,
+                split_cycle: 0.0,
+            },
+            tunnel: v.integer[integer::MODE] == 2,
+            ground_truth: v.boolean[boolean::USE_GROUND_TRUTH],
+            correction_time: r(real::ESTIMATOR_CORRECTION_TIME),
+            half_width: 0.5 * r(real::TUNNEL_WIDTH),
+            next_update: start_time + 1.0 / model.frequency,
+            gyro_sum: Vector3::zeros(),
+            eye_sum: [0.0; 2],
+            samples: 0.0,
+            imbalance: 0.0,
+        })
+    }
+
+    fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
+        let m = &self.controller.model;
+        let c = &self.commands;
+        v.real[real::CMD_FREQUENCY] = m.frequency;
+        let wings = [
+            (
+                real::CMD_LEFT_STROKE_AMPLITUDE,
+                real::CMD_LEFT_STROKE_OFFSET,
+                real::CMD_LEFT_SPLIT_CYCLE,
+                real::CMD_LEFT_ANGLE_OF_ATTACK,
+                real::CMD_LEFT_ROTATION_TIMING,
+                1.0,
+            ),
+            (
+                real::CMD_RIGHT_STROKE_AMPLITUDE,
+                real::CMD_RIGHT_STROKE_OFFSET,
+                real::CMD_RIGHT_SPLIT_CYCLE,
+                real::CMD_RIGHT_ANGLE_OF_ATTACK,
+                real::CMD_RIGHT_ROTATION_TIMING,
+                -1.0,
+            ),
+        ];
+        for (amplitude, offset, split, alpha, timing, side) in wings {
+            v.real[amplitude] = c.amplitude + side * 0.5 * c.differential_amplitude;
+            v.real[offset] = c.offset;
+            v.real[split] = side * c.split_cycle;
+            v.real[alpha] = m.angle_of_attack;
+            v.real[timing] = 0.0;
+        }
+        let (p, (roll, pitch, yaw)) = match &self.estimator {
+            Some(e) => (e.position_world, e.attitude.euler_angles()),
+            None => (
+                vector(
+                    v,
+                    [
+                        real::REFERENCE_POSITION_X,
+                        real::REFERENCE_POSITION_Y,
+                        real::REFERENCE_POSITION_Z,
+                    ],
+                ),
+                (0.0, 0.0, 0.0),
+            ),
+        };
+        for (slot, value) in [
+            (real::ESTIMATE_POSITION_X, p.x),
+            (real::ESTIMATE_POSITION_Y, p.y),
+            (real::ESTIMATE_POSITION_Z, p.z),
+            (real::ESTIMATE_ROLL, roll),
+            (real::ESTIMATE_PITCH, pitch),
+            (real::ESTIMATE_YAW, yaw),
+            (real::IMBALANCE, self.imbalance),
+        ] {
+            v.real[slot] = value;
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
+        let r = readings(v);
+        let gravity = self.controller.model.gravity;
+        let reference_position = vector(
+            v,
+            [
+                real::REFERENCE_POSITION_X,
+                real::REFERENCE_POSITION_Y,
+                real::REFERENCE_POSITION_Z,
+            ],
+        );
+        let correction_time = self.correction_time;
+        // the estimate starts where the insect is told it is, with the attitude its sensors read
+        let e = self.estimator.get_or_insert_with(|| Estimator {
+            attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
+            velocity_world: Vector3::zeros(),
+            position_world: reference_position,
+            correction: correction_time,
+        });
+        if self.ground_truth {
+            e.attitude = true_attitude(v);
+            e.position_world = vector(v, [real::POSITION_X, real::POSITION_Y, real::POSITION_Z]);
+            e.velocity_world = vector(v, [real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z]);
+        } else {
+            e.step(&r, gravity, step);
+        }
+        self.gyro_sum += r.gyro;
+        self.eye_sum[0] += v.real[real::LEFT_EYE_RESPONSE].abs();
+        self.eye_sum[1] += v.real[real::RIGHT_EYE_RESPONSE].abs();
+        self.samples += 1.0;
+        // Update in the last step before the wingbeat boundary: a Gauss-Seidel master hands the new
+        // commands to the WingActuator for its step across the boundary, where it takes them up.
+        if time + 2.0 * step >= self.next_update - 1e-12 {
+            let period = 1.0 / self.controller.model.frequency;
+            let [left, right] = self.eye_sum.map(|x| x / self.samples);
+            self.imbalance = if left + right > 0.0 {
+                (left - right) / (left + right)
+            } else {
+                0.0
+            };
+            let (mut reference, mut lateral) = (
+                Reference {
+                    position_world: reference_position,
+                    yaw: v.real[real::REFERENCE_YAW],
+                    speed: None,
+                },
+                None,
+            );
+            if self.tunnel {
+                let position_loop = self.controller.gains.position;
+                let speed = v.real[real::REFERENCE_SPEED];
+                let image_motion = v.real[real::REFERENCE_IMAGE_MOTION];
+                // Srinivasan: hold the mean image motion; the response grows with speed below its peak
+                reference.speed = Some(if image_motion > 0.0 {
+                    e.velocity_world.x
+                        + speed * (image_motion - 0.5 * (left + right)) / image_motion
+                } else {
+                    speed
+                });
+                // steer toward the eye with the larger response: the nearer wall's is smaller
+                lateral = Some(
+                    position_loop.proportional * self.half_width * self.imbalance
+                        - position_loop.derivative * e.velocity_world.y,
+                );
+            }
+            let rate = self.gyro_sum / self.samples;
+            self.commands = self
+                .controller
+                .update(e, &rate, &reference, lateral, period);
+            self.gyro_sum = Vector3::zeros();
+            self.eye_sum = [0.0; 2];
+            self.samples = 0.0;
+            self.next_update += period;
+        }
+        Ok(())
+    }
+
+    fn state(&self) -> Vec<f64> {
+        let c = &self.commands;
+        let mut x = vec![
+            c.amplitude,
+            c.differential_amplitude,
+            c.offset,
+            c.split_cycle,
+            self.next_update,
+            self.samples,
+            self.imbalance,
+            self.controller.altitude_integral,
+        ];
+        x.extend(self.gyro_sum.iter());
+        x.extend(self.eye_sum);
+        if let Some(e) = &self.estimator {
+            let q = e.attitude.quaternion();
+            x.extend([q.w, q.i, q.j, q.k]);
+            x.extend(e.velocity_world.iter().chain(e.position_world.iter()));
+        }
+        x
+    }
+
+    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
+        if x.len() != 13 && x.len() != 23 {
+            return Err(format!(
+                "flight controller state has {} values, expected 13 or 23",
+                x.len()
+            ));
+        }
+        self.commands = Commands {
+            amplitude: x[0],
+            differential_amplitude: x[1],
+            offset: x[2],
+            split_cycle: x[3],
+        };
+        (
+            self.next_update,
+            self.samples,
+            self.imbalance,
+            self.controller.altitude_integral,
+        ) = (x[4], x[5], x[6], x[7]);
+        self.gyro_sum = Vector3::new(x[8], x[9], x[10]);
+        self.eye_sum = [x[11], x[12]];
+        self.estimator = (x.len() == 23).then(|| Estimator {
+            attitude: UnitQuaternion::new_unchecked(vifs_physics::nalgebra::Quaternion::new(
+                x[13], x[14], x[15], x[16],
+            )),
+            velocity_world: Vector3::new(x[17], x[18], x[19]),
+            position_world: Vector3::new(x[20], x[21], x[22]),
+            correction: self.correction_time,
+        });
+        Ok(())
+    }
+}
+
+vifs_units::export_fmi2!(FlightController);

@@ -1,0 +1,331 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{6d3a8f1e-4b2c-4e9d-a7f5-1c8e3b6d9a24}"
+  description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
+  author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
+  variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FlightController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/><DisplayUnit name="mg" factor="1000000.0"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000.0"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="State-machine transitions and other events"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="gyro.x" valueReference="0" description="Haltere (rate gyro) reading, body frame, x component" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="gyro.y" valueReference="1" description="Haltere (rate gyro) reading, body frame, y component" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="gyro.z" valueReference="2" description="Haltere (rate gyro) reading, body frame, z component" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="accelerometer.x" valueReference="3" description="Accelerometer reading, body frame, x component" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="accelerometer.y" valueReference="4" description="Accelerometer reading, body frame, y component" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="accelerometer.z" valueReference="5" description="Accelerometer reading, body frame, z component" causality="input" variability="continuous">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="ocelli.roll" valueReference="6" description="Roll from the ocelli (positive right wing down)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="ocelli.pitch" valueReference="7" description="Pitch from the ocelli (positive nose down)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="heading" valueReference="8" description="Compass heading from magnetic north, counterclockwise about up" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="left_eye.response" valueReference="9" description="Summed EMD output of the left eye (tunnel mode)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="right_eye.response" valueReference="10" description="Summed EMD output of the right eye (tunnel mode)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="position.x" valueReference="11" description="True position, world frame, x component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="position.y" valueReference="12" description="True position, world frame, y component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="position.z" valueReference="13" description="True position, world frame, z component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="velocity.x" valueReference="14" description="True velocity, world frame, x component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="velocity.y" valueReference="15" description="True velocity, world frame, y component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="velocity.z" valueReference="16" description="True velocity, world frame, z component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="quaternion.w" valueReference="17" description="True attitude quaternion, w component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="quaternion.x" valueReference="18" description="True attitude quaternion, x component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="quaternion.y" valueReference="19" description="True attitude quaternion, y component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="quaternion.z" valueReference="20" description="True attitude quaternion, z component (used only with use_ground_truth)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="reference.position.x" valueReference="21" description="Position to hold, world frame, x component (hover: x, y, z; tunnel: z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="reference.position.y" valueReference="22" description="Position to hold, world frame, y component (hover: x, y, z; tunnel: z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="reference.position.z" valueReference="23" description="Position to hold, world frame, z component (hover: x, y, z; tunnel: z)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="reference.yaw" valueReference="24" description="Heading to hold" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="reference.speed" valueReference="25" description="Forward speed along world x in tunnel mode" causality="input" variability="continuous">
+      <Real unit="m/s" min="-5.0" max="5.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="reference.image_motion" valueReference="26" description="Tunnel mode: mean EMD response of the two eyes to hold (Srinivasan's constant image motion); 0 regulates reference.speed from the inertial estimate instead" causality="input" variability="continuous">
+      <Real unit="1" min="0.0" max="1000000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="cmd.frequency" valueReference="27" description="Commanded wingbeat frequency" causality="output" variability="continuous">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="cmd.left.stroke_amplitude" valueReference="28" description="Commanded left wing stroke amplitude, peak to peak" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="cmd.left.stroke_offset" valueReference="29" description="Commanded left wing mean stroke angle" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="cmd.left.split_cycle" valueReference="30" description="Commanded left wing split cycle" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="cmd.left.angle_of_attack" valueReference="31" description="Commanded left wing angle of attack at mid-stroke" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="cmd.left.rotation_timing" valueReference="32" description="Commanded left wing rotation timing" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="cmd.right.stroke_amplitude" valueReference="33" description="Commanded right wing stroke amplitude, peak to peak" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="cmd.right.stroke_offset" valueReference="34" description="Commanded right wing mean stroke angle" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="cmd.right.split_cycle" valueReference="35" description="Commanded right wing split cycle" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="cmd.right.angle_of_attack" valueReference="36" description="Commanded right wing angle of attack at mid-stroke" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="cmd.right.rotation_timing" valueReference="37" description="Commanded right wing rotation timing" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="estimate.position.x" valueReference="38" description="Estimated position (dead reckoning of the accelerometer), world x" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="estimate.position.y" valueReference="39" description="Estimated position, world y" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="estimate.position.z" valueReference="40" description="Estimated position, world z" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="estimate.roll" valueReference="41" description="Estimated roll (gyro corrected toward the ocelli)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="estimate.pitch" valueReference="42" description="Estimated pitch (gyro corrected toward the ocelli)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="estimate.yaw" valueReference="43" description="Estimated yaw (gyro corrected toward the compass)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="imbalance" valueReference="44" description="Tunnel mode: (|left| - |right|) / (|left| + |right|) of the eyes' responses, wingbeat-averaged (positive: the left wall is farther)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="mode" valueReference="45" description="1 = hover (hold reference.position), 2 = tunnel (centre between the walls from the eyes, hold the forward speed)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="use_ground_truth" valueReference="46" description="Use the true position, velocity and attitude inputs instead of the estimate from the sensors" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="model.mass" valueReference="47" description="The controller's model of the insect: mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="1e-08" max="10.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="model.inertia.xx" valueReference="48" description="Model principal moment of inertia xx" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-20" max="1.0" start="2e-10"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="model.inertia.yy" valueReference="49" description="Model principal moment of inertia yy" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-20" max="1.0" start="9.33e-10"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="model.inertia.zz" valueReference="50" description="Model principal moment of inertia zz" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="1e-20" max="1.0" start="9.33e-10"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="model.gravity" valueReference="51" description="Model gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="model.air_density" valueReference="52" description="Model air density" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="0.001" max="2000.0" start="1.2"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="model.wing.length" valueReference="53" description="Model wing length" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" max="1.0" start="0.011"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="model.wing.mean_chord" valueReference="54" description="Model mean chord" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-05" max="1.0" start="0.003"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="model.wing.r1" valueReference="55" description="Model non-dimensional first moment radius (beta planform)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.2" max="0.8" start="0.5"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="model.wing.r2" valueReference="56" description="Model non-dimensional second moment radius" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.2" max="0.9" start="0.559"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="model.hinge.y" valueReference="57" description="Model lateral hinge position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.1" start="0.002"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="model.stroke_plane_angle" valueReference="58" description="Stroke-plane tilt relative to the body (the controller holds the body at minus this pitch, so the stroke plane is level)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="model.coefficient_model" valueReference="59" description="Model translational coefficients: 1 = Dickinson 1999, 2 = Deng 2006, 3 = Whitney &amp; Wood 2010, 4 = Wang 2004" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="wingbeat.frequency" valueReference="60" description="Wingbeat frequency the controller commands (and its update rate)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="1.0" max="1000.0" start="150.0"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="wingbeat.angle_of_attack" valueReference="61" description="Angle of attack the controller commands" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="estimator.correction_time" valueReference="62" description="Time constant with which the integrated gyro attitude is pulled toward the ocelli and compass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="100.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="tunnel.width" valueReference="63" description="Tunnel width, for the gain of the centring loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="100.0" start="0.1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="28" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="29" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="30" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="31" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="32" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="33" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="34" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="35" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="36" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="37" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="38" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="39" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="40" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="41" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="42" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="43" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="44" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="45" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
