@@ -101,7 +101,7 @@ pub const SYSTEMS: &[SystemSpec] = &[
             ("wind.gust.shape", "1"),
             ("wind.gust.start", "0.3"),
             ("wind.gust.duration", "0.2"),
-            ("wind.gust.peak", "0.3"),
+            ("wind.gust.peak", "1.0"),
         ],
         stop_time: 1.5,
         step: 1e-4,
