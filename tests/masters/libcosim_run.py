@@ -12,7 +12,10 @@ from libcosimpy.CosimObserver import CosimObserver
 ssp, stop = sys.argv[1], float(sys.argv[2])
 timing = sys.argv[3] == '--time'
 columns = [] if timing else sys.argv[3].split(',')
-execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=100_000)
+import re, zipfile
+ssd = zipfile.ZipFile(ssp).read('SystemStructure.ssd').decode()
+step = float(re.search(r'baseStepSize="([^"]+)"', ssd).group(1))
+execution = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=int(round(step * 1e9)))
 observer = CosimObserver.create_last_value()
 execution.add_observer(observer)
 index = {i.name.decode(): i.index for i in execution.slave_infos()}
@@ -29,6 +32,6 @@ if timing:
     execution.simulate_until(target_time=int(round(stop * 1e9)))
     print(time.perf_counter() - started)
 else:
-    for k in range(int(round(stop / 1e-4))):
+    for k in range(int(round(stop / step))):
         print(' '.join(repr(x) for x in row()))
         execution.step(1)
