@@ -184,15 +184,37 @@ print(len(ours), ours['aero.force.z'].mean(), len(theirs), theirs['aero.force.z'
 fn libcosim_flies_the_closed_loop_systems_too() {
     // hover and tunnel in libcosim (its bound MFI set and the systems' fixed values): the same
     // outcome as the own master within the difference its one-step exchange delay makes
-    for (name, stop, column) in [("hover", 1.0, "body.position.y"), ("tunnel", 1.5, "body.position.y")] {
-        let rows = python("libcosim_run.py", &[package(name).to_str().unwrap(), &stop.to_string(), &format!("body.position.x,{column},body.position.z")]);
-        let worst = rows.iter().map(|r| r[0].abs().max(r[1].abs()).max(r[2].abs())).fold(0.0, f64::max);
+    for (name, stop, column) in [
+        ("hover", 1.0, "body.position.y"),
+        ("tunnel", 1.5, "body.position.y"),
+    ] {
+        let rows = python(
+            "libcosim_run.py",
+            &[
+                package(name).to_str().unwrap(),
+                &stop.to_string(),
+                &format!("body.position.x,{column},body.position.z"),
+            ],
+        );
+        let worst = rows
+            .iter()
+            .map(|r| r[0].abs().max(r[1].abs()).max(r[2].abs()))
+            .fold(0.0, f64::max);
         let last = rows.last().unwrap();
-        println!("libcosim {name}: {} steps, end at ({:.4}, {:.4}, {:.4}) m", rows.len(), last[0], last[1], last[2]);
+        println!(
+            "libcosim {name}: {} steps, end at ({:.4}, {:.4}, {:.4}) m",
+            rows.len(),
+            last[0],
+            last[1],
+            last[2]
+        );
         if name == "hover" {
             assert!(worst < 0.015, "hover within 15 mm in libcosim: {worst}");
         } else {
-            assert!(last[1].abs() < 0.005 && last[0] > 0.3, "back on the midline, down the tunnel: {last:?}");
+            assert!(
+                last[1].abs() < 0.005 && last[0] > 0.3,
+                "back on the midline, down the tunnel: {last:?}"
+            );
         }
     }
 }

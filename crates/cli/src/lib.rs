@@ -1,3 +1,4 @@
+pub mod animate;
 pub mod info;
 pub mod master;
 pub mod package;

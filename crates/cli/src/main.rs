@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{info, master, package, ssp};
+use vifs_cli::{animate, info, master, package, ssp};
 
 #[derive(Parser)]
 #[command(
@@ -44,6 +44,22 @@ enum Command {
         /// Results as CSV (time first, quoted headers: fmpy's layout).
         #[arg(long)]
         output: Option<PathBuf>,
+    },
+    /// Write a glTF 2.0 animation (.glb) of a run: the insect, its flapping wings, force arrows, walls.
+    Animate {
+        /// Results of `vifs simulate` (CSV).
+        csv: PathBuf,
+        /// The package that made them, for the insect's geometry.
+        #[arg(long)]
+        package: PathBuf,
+        /// The parameter set the run used (default: the package's).
+        #[arg(long)]
+        parameter_set: Option<String>,
+        /// Force arrow length per newton [m/N] (default 10: 1 mN is 10 mm).
+        #[arg(long, default_value_t = 10.0)]
+        arrow_scale: f64,
+        #[arg(long, default_value = "flight.glb")]
+        output: PathBuf,
     },
     /// Show a unit's variables, units and defaults, or a package's components and connections.
     Info {
@@ -111,6 +127,25 @@ fn run(cli: Cli) -> Result<(), String> {
             for (name, value) in s.final_values {
                 println!("  {name} = {value:.6}");
             }
+            Ok(())
+        }
+        Command::Animate {
+            csv,
+            package,
+            parameter_set,
+            arrow_scale,
+            output,
+        } => {
+            let geometry =
+                animate::geometry(&mut ssp::Package::open(&package)?, parameter_set.as_deref())?;
+            let a = animate::write_glb(&animate::read_csv(&csv)?, &geometry, arrow_scale, &output)?;
+            println!(
+                "{}: {} frames over {:.3} s, {} kB",
+                output.display(),
+                a.frames,
+                a.duration,
+                a.bytes / 1000
+            );
             Ok(())
         }
         Command::Info { file } => {

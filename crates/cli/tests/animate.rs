@@ -1,0 +1,153 @@
+//! `vifs animate`: the .glb passes the Khronos glTF validator, and its keyframes are the CSV's.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use serde_json::Value;
+
+fn root() -> PathBuf {
+    vifs_cli::package::workspace_root()
+}
+
+/// The JSON chunk and the binary chunk of a .glb.
+fn chunks(glb: &[u8]) -> (Value, Vec<u8>) {
+    assert_eq!(&glb[..4], b"glTF");
+    let u32_at = |i: usize| u32::from_le_bytes(glb[i..i + 4].try_into().unwrap()) as usize;
+    assert_eq!(u32_at(8), glb.len());
+    let json_length = u32_at(12);
+    let json: Value = serde_json::from_slice(&glb[20..20 + json_length]).unwrap();
+    let bin_start = 20 + json_length + 8;
+    (
+        json,
+        glb[bin_start..bin_start + u32_at(20 + json_length)].to_vec(),
+    )
+}
+
+fn accessor(json: &Value, bin: &[u8], index: usize) -> Vec<f32> {
+    let a = &json["accessors"][index];
+    let view = &json["bufferViews"][a["bufferView"].as_u64().unwrap() as usize];
+    let width = match a["type"].as_str().unwrap() {
+        "SCALAR" => 1,
+        "VEC3" => 3,
+        _ => 4,
+    };
+    let offset = view["byteOffset"].as_u64().unwrap() as usize;
+    (0..a["count"].as_u64().unwrap() as usize * width)
+        .map(|i| f32::from_le_bytes(bin[offset + 4 * i..offset + 4 * i + 4].try_into().unwrap()))
+        .collect()
+}
+
+#[test]
+fn the_animation_is_valid_gltf_and_follows_the_results() {
+    let out = root().join("target/test-output/animate");
+    std::fs::create_dir_all(&out).unwrap();
+    let (csv, glb) = (out.join("tunnel.csv"), out.join("tunnel.glb"));
+    let vifs = env!("CARGO_BIN_EXE_vifs");
+    let package = root().join("target/ssp/tunnel.ssp");
+    assert!(package.exists(), "run `vifs package` first");
+    let ok = |c: &mut Command| assert!(c.status().unwrap().success());
+    ok(Command::new(vifs).args([
+        "simulate",
+        package.to_str().unwrap(),
+        "--stop-time",
+        "0.05",
+        "--output",
+        csv.to_str().unwrap(),
+    ]));
+    ok(Command::new(vifs).args([
+        "animate",
+        csv.to_str().unwrap(),
+        "--package",
+        package.to_str().unwrap(),
+        "--output",
+        glb.to_str().unwrap(),
+    ]));
+
+    let report = Command::new("node")
+        .arg(root().join("tests/gltf/validate.js"))
+        .arg(&glb)
+        .output()
+        .expect("node (scripts/setup installs the validator)");
+    let report: Value = serde_json::from_slice(&report.stdout)
+        .unwrap_or_else(|_| panic!("{}", String::from_utf8_lossy(&report.stderr)));
+    assert_eq!(report["errors"], 0, "{report}");
+    assert_eq!(report["warnings"], 0, "{report}");
+
+    let results = vifs_cli::animate::read_csv(&csv).unwrap();
+    let (json, bin) = chunks(&std::fs::read(&glb).unwrap());
+    let node = |name: &str| {
+        json["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|n| n["name"] == name)
+            .unwrap()
+    };
+    let animation = &json["animations"][0];
+    let channel = |node: usize, path: &str| {
+        let c = animation["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["target"]["node"] == node && c["target"]["path"] == path)
+            .unwrap();
+        let sampler = &animation["samplers"][c["sampler"].as_u64().unwrap() as usize];
+        (
+            accessor(&json, &bin, sampler["input"].as_u64().unwrap() as usize),
+            accessor(&json, &bin, sampler["output"].as_u64().unwrap() as usize),
+        )
+    };
+    // one keyframe per row, at the row's time
+    let (times, translation) = channel(node("insect"), "translation");
+    assert_eq!(times.len(), results["time"].len());
+    for (k, t) in times.iter().enumerate() {
+        assert_eq!(*t, results["time"][k] as f32);
+        for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+            assert_eq!(
+                translation[3 * k + i],
+                results[&format!("body.position.{axis}")][k] as f32
+            );
+        }
+    }
+    // the left wing turns with stroke and rotation as WingFrame says
+    let (_, rotation) = channel(node("left wing"), "rotation");
+    let k = times.len() / 2;
+    let frame = vifs_physics::wing::WingFrame::new(
+        vifs_physics::wing::Side::Left,
+        results["wings.left.stroke"][k],
+        results["wings.left.rotation"][k],
+        0.0,
+    );
+    let q = vifs_physics::nalgebra::UnitQuaternion::from_quaternion(
+        vifs_physics::nalgebra::Quaternion::new(
+            rotation[4 * k + 3] as f64,
+            rotation[4 * k] as f64,
+            rotation[4 * k + 1] as f64,
+            rotation[4 * k + 2] as f64,
+        ),
+    );
+    assert!(
+        (q * vifs_physics::Vector3::y() - frame.span).norm() < 1e-5,
+        "span"
+    );
+    assert!(
+        (q * vifs_physics::Vector3::x() - frame.chord).norm() < 1e-5,
+        "chord"
+    );
+    // the force arrow: 10 m/N long, along the force
+    let (_, scale) = channel(node("left force"), "scale");
+    let f = vifs_physics::Vector3::new(
+        results["aero.left.force.x"][k],
+        results["aero.left.force.y"][k],
+        results["aero.left.force.z"][k],
+    );
+    assert!((scale[3 * k + 1] as f64 - 10.0 * f.norm()).abs() < 1e-6 + 1e-5 * f.norm() * 10.0);
+    // the tunnel walls are there
+    assert!(
+        json["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n["name"].as_str().unwrap().starts_with("wall"))
+    );
+}
