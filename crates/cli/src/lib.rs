@@ -2,4 +2,5 @@ pub mod animate;
 pub mod info;
 pub mod master;
 pub mod package;
+pub mod plot;
 pub mod ssp;

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{animate, info, master, package, ssp};
+use vifs_cli::{animate, info, master, package, plot, ssp};
 
 #[derive(Parser)]
 #[command(
@@ -60,6 +60,14 @@ enum Command {
         arrow_scale: f64,
         #[arg(long, default_value = "flight.glb")]
         output: PathBuf,
+    },
+    /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units.
+    Plot {
+        /// Results of `vifs simulate` (CSV).
+        csv: PathBuf,
+        /// Folder for the plots (default: beside the CSV).
+        #[arg(long)]
+        output_dir: Option<PathBuf>,
     },
     /// Show a unit's variables, units and defaults, or a package's components and connections.
     Info {
@@ -146,6 +154,14 @@ fn run(cli: Cli) -> Result<(), String> {
                 a.duration,
                 a.bytes / 1000
             );
+            Ok(())
+        }
+        Command::Plot { csv, output_dir } => {
+            let dir =
+                output_dir.unwrap_or_else(|| csv.parent().map(PathBuf::from).unwrap_or_default());
+            for path in plot::plot(&animate::read_csv(&csv)?, &dir)? {
+                println!("{}", path.display());
+            }
             Ok(())
         }
         Command::Info { file } => {
