@@ -151,3 +151,53 @@ fn the_animation_is_valid_gltf_and_follows_the_results() {
             .any(|n| n["name"].as_str().unwrap().starts_with("wall"))
     );
 }
+
+#[test]
+fn the_browser_viewer_plays_the_animation() {
+    let out = root().join("target/test-output/animate");
+    std::fs::create_dir_all(&out).unwrap();
+    let (csv, glb) = (out.join("viewer.csv"), out.join("viewer.glb"));
+    let vifs = env!("CARGO_BIN_EXE_vifs");
+    let package = root().join("target/ssp/tunnel.ssp");
+    let ok = |c: &mut Command| assert!(c.status().unwrap().success());
+    ok(Command::new(vifs).args([
+        "simulate",
+        package.to_str().unwrap(),
+        "--stop-time",
+        "0.1",
+        "--output",
+        csv.to_str().unwrap(),
+    ]));
+    ok(Command::new(vifs).args([
+        "animate",
+        csv.to_str().unwrap(),
+        "--package",
+        package.to_str().unwrap(),
+        "--output",
+        glb.to_str().unwrap(),
+    ]));
+    ok(Command::new("node").arg(root().join("viewer/build.mjs")));
+    let run = Command::new("node")
+        .arg(root().join("viewer/test.mjs"))
+        .arg(&glb)
+        .output()
+        .expect("node");
+    let report: Value = serde_json::from_slice(&run.stdout)
+        .unwrap_or_else(|_| panic!("{}", String::from_utf8_lossy(&run.stderr)));
+    assert_eq!(
+        report["errors"],
+        serde_json::json!([]),
+        "no console errors: {report}"
+    );
+    assert!((report["duration"].as_f64().unwrap() - 0.1).abs() < 1e-6);
+    for fraction in report["insect"].as_array().unwrap() {
+        assert!(
+            fraction.as_f64().unwrap() > 0.005,
+            "the insect is in the picture: {report}"
+        );
+    }
+    assert_eq!(
+        report["changed"], true,
+        "the picture changes as time advances"
+    );
+}

@@ -218,10 +218,22 @@ fn info_describes_packages_and_units() {
 #[test]
 fn plot_writes_labelled_svgs_of_a_run() {
     let csv = out_dir().join("plot-tunnel.csv");
-    let (ok, _, err) = vifs(&["simulate", package("tunnel").to_str().unwrap(), "--stop-time", "0.05", "--output", csv.to_str().unwrap()]);
+    let (ok, _, err) = vifs(&[
+        "simulate",
+        package("tunnel").to_str().unwrap(),
+        "--stop-time",
+        "0.05",
+        "--output",
+        csv.to_str().unwrap(),
+    ]);
     assert!(ok, "{err}");
     let dir = out_dir().join("plots");
-    let (ok, out, err) = vifs(&["plot", csv.to_str().unwrap(), "--output-dir", dir.to_str().unwrap()]);
+    let (ok, out, err) = vifs(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--output-dir",
+        dir.to_str().unwrap(),
+    ]);
     assert!(ok, "{err}");
     for (file, axis) in [
         ("forces.svg", "force [mN]"),
@@ -234,7 +246,10 @@ fn plot_writes_labelled_svgs_of_a_run() {
     ] {
         assert!(out.contains(file), "{out}");
         let svg = std::fs::read_to_string(dir.join(file)).unwrap();
-        assert!(svg.starts_with("<svg") && svg.contains(axis) && svg.contains("<polyline"), "{file}");
+        assert!(
+            svg.starts_with("<svg") && svg.contains(axis) && svg.contains("<polyline"),
+            "{file}"
+        );
     }
     fails_with(&["plot", "/nonexistent.csv"], "No such file");
 }

@@ -1,0 +1,48 @@
+// Opens the bundled viewer in headless Chromium (Debian's, driven by playwright-core) on a .glb:
+// the page must load without console errors, show the insect, and change as time advances.
+// Writes a screenshot to target/viewer/screenshot.png and prints a JSON report.
+//     node viewer/test.mjs flight.glb
+import { chromium } from 'playwright-core';
+import { createServer } from 'node:http';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const page_html = readFileSync(join(here, '..', 'target', 'viewer', 'viewer.html'));
+const glb = readFileSync(process.argv[2]);
+const server = createServer((req, res) => {
+  if (req.url.startsWith('/flight.glb')) { res.writeHead(200, { 'content-type': 'model/gltf-binary' }); res.end(glb); }
+  else { res.writeHead(200, { 'content-type': 'text/html' }); res.end(page_html); }
+}).listen(0, '127.0.0.1');
+await new Promise((r) => server.once('listening', r));
+const url = `http://127.0.0.1:${server.address().port}/viewer.html?src=flight.glb&paused=1`;
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+});
+const report = { errors: [] };
+try {
+  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  page.on('console', (m) => { if (m.type() === 'error') report.errors.push(m.text()); });
+  page.on('pageerror', (e) => report.errors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.vifs && window.vifs.ready, null, { timeout: 30000 });
+  report.duration = await page.evaluate(() => window.vifs.duration);
+  const frame = async (t) => {
+    await page.evaluate((t) => window.vifs.setTime(t), t);
+    await page.waitForTimeout(200);
+    return { insect: await page.evaluate(() => window.vifs.insectPixelFraction()), png: await page.screenshot() };
+  };
+  const a = await frame(0.3 * report.duration);
+  const b = await frame(0.3 * report.duration + 0.0017);  // a quarter wingbeat later
+  report.insect = [a.insect, b.insect];
+  report.changed = !a.png.equals(b.png);
+  writeFileSync(join(here, '..', 'target', 'viewer', 'screenshot.png'), a.png);
+} finally {
+  await browser.close();
+  server.close();
+}
+console.log(JSON.stringify(report));
