@@ -11,7 +11,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
 use vifs_physics::Vector3;
-use vifs_physics::aero::{BladeElementModel, CoefficientModel, Planform};
+use vifs_physics::mfi;
 use vifs_physics::wing::{Side, WingKinematics};
 
 const STEP: f64 = 1e-4;
@@ -102,18 +102,7 @@ fn main() {
             black_box(&y);
         });
 
-        let model = BladeElementModel::new(
-            1.2,
-            0.011,
-            0.003,
-            Planform::Beta { r1: 0.5, r2: 0.559 },
-            0.25,
-            Vector3::new(0.0, 0.002, 0.001),
-            0.0,
-            CoefficientModel::Dickinson1999,
-            strips as usize,
-        )
-        .unwrap();
+        let model = mfi::wings(strips as usize);
         let zero = Vector3::zeros();
         let direct = time_per_call(n, 5, |k| {
             let kinematics = WingKinematics::from_array(wing(k as f64 * STEP));

@@ -9,9 +9,8 @@ use std::process::Command;
 use std::time::Instant;
 
 use vifs_physics::Vector3;
-use vifs_physics::aero::{BladeElementModel, CoefficientModel, Planform};
-use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench};
-use vifs_physics::nalgebra::{Matrix3, UnitQuaternion};
+use vifs_physics::body::Wrench;
+use vifs_physics::mfi;
 use vifs_physics::ode::Tolerance;
 use vifs_physics::wing::Side;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
@@ -33,38 +32,9 @@ fn in_process() -> (f64, f64) {
         wings: [wing, wing],
     };
     let mut wings = WingbeatGenerator::new(0.0, command, 0.2).unwrap();
-    let aero = BladeElementModel::new(
-        1.2,
-        0.011,
-        0.003,
-        Planform::Beta { r1: 0.5, r2: 0.559 },
-        0.25,
-        Vector3::new(0.0, 0.002, 0.001),
-        0.0,
-        CoefficientModel::Dickinson1999,
-        20,
-    )
-    .unwrap();
-    let damping = BodyDamping {
-        coefficient: 1.0,
-        air_density: 1.2,
-        length: 0.01,
-        radius: 0.002,
-        l1: 0.004,
-    };
-    let body = RigidBody::new(
-        1e-4,
-        Matrix3::from_diagonal(&Vector3::new(2.0e-10, 9.33e-10, 9.33e-10)),
-        9.81,
-        damping,
-    )
-    .unwrap();
-    let mut state = BodyState {
-        position_world: Vector3::zeros(),
-        velocity_body: Vector3::zeros(),
-        attitude: UnitQuaternion::identity(),
-        angular_velocity_body: Vector3::zeros(),
-    };
+    let aero = mfi::wings(20);
+    let body = mfi::body();
+    let mut state = mfi::at_rest();
     let tolerance = Tolerance {
         relative: 1e-8,
         absolute: 1e-12,

@@ -3,24 +3,11 @@
 
 mod common;
 
-use std::process::Command;
-
 use common::*;
 use fmi::fmi2::instance::{CoSimulation, Common};
 
 fn fmpy(args: &[&str]) -> String {
-    let out = Command::new(python())
-        .args(["-m", "fmpy"])
-        .args(args)
-        .output()
-        .unwrap();
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(out.status.success(), "fmpy {args:?} failed:\n{text}");
-    text
+    run_python(&[&["-m", "fmpy"], args].concat())
 }
 
 #[test]
@@ -85,20 +72,12 @@ slave.terminate(); slave.freeInstance()
 #[test]
 fn fmpy_and_the_fmi_crate_give_identical_outputs() {
     let path = fmu("Aerodynamics");
-    let out = Command::new(python())
-        .args(["-c", SCRIPT, path.to_str().unwrap(), &WING_INPUTS.join(",")])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fmpy_rows: Vec<Vec<f64>> = String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let fmpy_rows = rows(&run_python(&[
+        "-c",
+        SCRIPT,
+        path.to_str().unwrap(),
+        &WING_INPUTS.join(","),
+    ]));
 
     let unit = Unit::load("Aerodynamics");
     let mut i = unit.ready("versus-fmpy", None);

@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::process::Command;
-
 use common::*;
 use fmi::fmi2::instance::{CoSimulation, Common};
 
@@ -30,26 +28,16 @@ print(' '.join(repr(x) for x in observer.last_real_values(index, [vr[n] for n in
 
 fn libcosim(fmu: &std::path::Path, outputs: &[&str], inputs: &[(&str, f64)]) -> Vec<f64> {
     let assignments: Vec<String> = inputs.iter().map(|(n, v)| format!("{n}={v:?}")).collect();
-    let out = Command::new(python())
-        .args([
-            "-c",
-            SCRIPT,
-            fmu.to_str().unwrap(),
-            &outputs.join(","),
-            &assignments.join(","),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "libcosim: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .split_whitespace()
-        .map(|x| x.parse().unwrap())
-        .collect()
+    run_python(&[
+        "-c",
+        SCRIPT,
+        fmu.to_str().unwrap(),
+        &outputs.join(","),
+        &assignments.join(","),
+    ])
+    .split_whitespace()
+    .map(|x| x.parse().unwrap())
+    .collect()
 }
 
 #[test]

@@ -4,8 +4,6 @@
 
 mod common;
 
-use std::process::Command;
-
 use common::*;
 
 const COLUMNS: [&str; 4] = [
@@ -55,21 +53,8 @@ fn own(name: &str) -> Vec<Vec<f64>> {
 
 /// Runs `tests/masters/<script>` with the package, stop time and columns; parses its rows.
 fn python(script: &str, args: &[&str]) -> Vec<Vec<f64>> {
-    let out = Command::new(common::python())
-        .arg(root().join("tests/masters").join(script))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout)
-        .unwrap()
-        .lines()
-        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
-        .collect()
+    let path = root().join("tests/masters").join(script);
+    rows(&run_python(&[&[path.to_str().unwrap()], args].concat()))
 }
 
 #[test]
@@ -147,26 +132,16 @@ ours = read_csv(sys.argv[1])
 theirs = simulate_ssp(sys.argv[2], stop_time=float(sys.argv[3]), step_size=1e-4)
 print(len(ours), ours['aero.force.z'].mean(), len(theirs), theirs['aero.force.z'].mean())
 "#;
-    let out = Command::new(common::python())
-        .args([
-            "-c",
-            script,
-            csv.to_str().unwrap(),
-            package("free_flight").to_str().unwrap(),
-            &STOP.to_string(),
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Vec<f64> = String::from_utf8(out.stdout)
-        .unwrap()
-        .split_whitespace()
-        .map(|x| x.parse().unwrap())
-        .collect();
+    let v: Vec<f64> = run_python(&[
+        "-c",
+        script,
+        csv.to_str().unwrap(),
+        package("free_flight").to_str().unwrap(),
+        &STOP.to_string(),
+    ])
+    .split_whitespace()
+    .map(|x| x.parse().unwrap())
+    .collect();
     assert_eq!(v[0] as usize, ours.len(), "fmpy reads every row of our CSV");
     let mean: f64 = ours.iter().map(|r| r[3]).sum::<f64>() / ours.len() as f64;
     assert!(

@@ -190,3 +190,28 @@ pub fn python() -> PathBuf {
     );
     python
 }
+
+/// Runs the project's Python with `args`; returns its standard output, or fails with its errors.
+pub fn run_python<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> String {
+    let out = std::process::Command::new(python())
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "python {:?}:\n{}{}",
+        args.iter()
+            .map(|a| a.as_ref().to_string_lossy().into_owned())
+            .collect::<Vec<_>>(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Whitespace-separated numbers, one row per line.
+pub fn rows(text: &str) -> Vec<Vec<f64>> {
+    text.lines()
+        .map(|l| l.split_whitespace().map(|x| x.parse().unwrap()).collect())
+        .collect()
+}

@@ -13,8 +13,7 @@ use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::path::Path;
 
-use quick_xml::events::{BytesStart, Event};
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{ModelDescription, walk};
 use zip::write::SimpleFileOptions;
 
 /// A system VIFS ships as `target/ssp/<name>.ssp`.
@@ -189,53 +188,6 @@ fn escape(text: &str) -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
-}
-
-fn attributes(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
-    e.attributes()
-        .map(|a| {
-            let a = a.map_err(|err| err.to_string())?;
-            let key = String::from_utf8_lossy(a.key.local_name().as_ref().as_bytes()).into_owned();
-            let value = a
-                .normalized_value(quick_xml::XmlVersion::Explicit1_0)
-                .map_err(|err| err.to_string())?
-                .into_owned();
-            Ok((key, value))
-        })
-        .collect()
-}
-
-/// Walks the elements of `xml`, giving each its local name, attributes and parent's local name.
-fn walk(
-    xml: &str,
-    mut visit: impl FnMut(&str, &str, &BTreeMap<String, String>) -> Result<(), String>,
-) -> Result<(), String> {
-    let mut reader = quick_xml::Reader::from_str(xml);
-    let mut path: Vec<String> = Vec::new();
-    loop {
-        let (e, empty) = match reader
-            .read_event()
-            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?
-        {
-            Event::Start(e) => (e, false),
-            Event::Empty(e) => (e, true),
-            Event::End(_) => {
-                path.pop();
-                continue;
-            }
-            Event::Eof => return Ok(()),
-            _ => continue,
-        };
-        let name = String::from_utf8_lossy(e.local_name().as_ref().as_bytes()).into_owned();
-        visit(
-            &name,
-            path.last().map(String::as_str).unwrap_or(""),
-            &attributes(&e)?,
-        )?;
-        if !empty {
-            path.push(name);
-        }
-    }
 }
 
 /// The parameters of an SSV file, in order.

@@ -2,7 +2,7 @@
 //! on it. `build.rs` uses it to generate each unit's Rust interface and to refuse an XML that
 //! breaks the rules below; the `vifs` command uses it to document and inspect units.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use quick_xml::events::{BytesStart, Event};
 
@@ -81,7 +81,9 @@ impl ScalarVariable {
     }
 }
 
-fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
+type Attributes = BTreeMap<String, String>;
+
+fn attributes(e: &BytesStart) -> Result<Attributes, String> {
     e.attributes()
         .map(|a| {
             let a = a.map_err(|err| err.to_string())?;
@@ -95,14 +97,45 @@ fn attributes(e: &BytesStart) -> Result<Vec<(String, String)>, String> {
         .collect()
 }
 
-fn get<'a>(attrs: &'a [(String, String)], key: &str) -> Option<&'a str> {
-    attrs
-        .iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, v)| v.as_str())
+/// Walks the elements of `xml`, giving each its local name (namespace prefix dropped), its
+/// parent's local name and its attributes. Shared by this crate and the SSD/SSV readers.
+pub fn walk(
+    xml: &str,
+    mut visit: impl FnMut(&str, &str, &Attributes) -> Result<(), String>,
+) -> Result<(), String> {
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let mut path: Vec<String> = Vec::new();
+    loop {
+        let (e, empty) = match reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?
+        {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Eof => return Ok(()),
+            _ => continue,
+        };
+        let name = String::from_utf8_lossy(e.local_name().as_ref().as_bytes()).into_owned();
+        visit(
+            &name,
+            path.last().map(String::as_str).unwrap_or(""),
+            &attributes(&e)?,
+        )?;
+        if !empty {
+            path.push(name);
+        }
+    }
 }
 
-fn number(attrs: &[(String, String)], key: &str) -> Result<Option<f64>, String> {
+fn get<'a>(attrs: &'a Attributes, key: &str) -> Option<&'a str> {
+    attrs.get(key).map(String::as_str)
+}
+
+fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>, String> {
     get(attrs, key)
         .map(|v| {
             v.parse::<f64>()
@@ -112,34 +145,17 @@ fn number(attrs: &[(String, String)], key: &str) -> Result<Option<f64>, String> 
 }
 
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-    let mut reader = quick_xml::Reader::from_str(xml);
     let mut md = ModelDescription::default();
-    let mut path: Vec<String> = Vec::new();
-    loop {
-        let event = reader
-            .read_event()
-            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
-        let (element, empty) = match &event {
-            Event::Start(e) => (e, false),
-            Event::Empty(e) => (e, true),
-            Event::End(_) => {
-                path.pop();
-                continue;
-            }
-            Event::Eof => break,
-            _ => continue,
-        };
-        let name = String::from_utf8_lossy(element.name().as_ref().as_bytes()).into_owned();
-        let attrs = attributes(element)?;
-        let parent = path.last().map(String::as_str).unwrap_or("");
-        match (parent, name.as_str()) {
+    walk(xml, |name, parent, attrs| {
+        let attrs = attrs.clone();
+        match (parent, name) {
             ("", "fmiModelDescription") => {
                 md.fmi_version = get(&attrs, "fmiVersion").unwrap_or_default().to_owned();
                 md.model_name = get(&attrs, "modelName").unwrap_or_default().to_owned();
                 md.guid = get(&attrs, "guid").unwrap_or_default().to_owned();
                 md.description = get(&attrs, "description").unwrap_or_default().to_owned();
                 md.version = get(&attrs, "version").unwrap_or_default().to_owned();
-                md.root_attributes = attrs.iter().map(|(k, _)| k.clone()).collect();
+                md.root_attributes = attrs.keys().cloned().collect();
             }
             ("fmiModelDescription", "CoSimulation") => {
                 md.model_identifier = get(&attrs, "modelIdentifier")
@@ -190,7 +206,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                         .unwrap_or("continuous")
                         .to_owned(),
                     initial: get(&attrs, "initial").map(str::to_owned),
-                    attributes: attrs.iter().map(|(k, _)| k.clone()).collect(),
+                    attributes: attrs.keys().cloned().collect(),
                     ..Default::default()
                 });
             }
@@ -199,7 +215,7 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     .variables
                     .last_mut()
                     .ok_or("type element outside a ScalarVariable")?;
-                v.type_name = name.clone();
+                v.type_name = name.to_owned();
                 v.start = get(&attrs, "start").map(str::to_owned);
                 v.min = number(&attrs, "min")?;
                 v.max = number(&attrs, "max")?;
@@ -233,10 +249,8 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             }
             _ => {}
         }
-        if !empty {
-            path.push(name);
-        }
-    }
+        Ok(())
+    })?;
     Ok(md)
 }
 
@@ -435,6 +449,65 @@ impl ModelDescription {
                     ));
                 }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse;
+
+    const GOOD: &str = r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1}">
+  <CoSimulation modelIdentifier="M"/>
+  <UnitDefinitions><Unit name="m"><BaseUnit m="1"/></Unit></UnitDefinitions>
+  <LogCategories><Category name="logEvents"/><Category name="logStatusWarning"/><Category name="logStatusDiscard"/>
+    <Category name="logStatusError"/><Category name="logStatusFatal"/><Category name="logAll"/></LogCategories>
+  <DefaultExperiment stopTime="1"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" description="in" causality="input" variability="continuous"><Real unit="m" start="0"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" description="out" causality="output" variability="continuous"><Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="p" valueReference="2" description="par" causality="parameter" variability="fixed" initial="exact"><Real unit="m" start="2" min="0" max="3"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies="1"/></Outputs>
+    <InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn a_complete_description_has_no_problems() {
+        assert_eq!(parse(GOOD).unwrap().problems(), Vec::<String>::new());
+    }
+
+    #[test]
+    fn what_the_strict_importer_or_fmi_refuses_is_named() {
+        for (edit, needle) in [
+            (
+                ("fmiVersion=\"2.0\"", "xmlns:xsi=\"x\" fmiVersion=\"2.0\""),
+                "xmlns:xsi",
+            ),
+            (("description=\"out\" ", ""), "no description"),
+            (("<Real unit=\"m\"/>", "<Real/>"), "no unit"),
+            (("start=\"2\" min", "start=\"5\" min"), "above max"),
+            (
+                ("valueReference=\"2\"", "valueReference=\"7\""),
+                "should be 2",
+            ),
+            (("dependencies=\"1\"", "dependencies=\"3\""), "not an input"),
+            (("<Category name=\"logAll\"/>", ""), "logAll"),
+            (
+                (
+                    "causality=\"input\" variability=\"continuous\"><Real unit=\"m\" start=\"0\"/>",
+                    "causality=\"input\" variability=\"continuous\"><Real unit=\"m\"/>",
+                ),
+                "no start value",
+            ),
+        ] {
+            let xml = GOOD.replacen(edit.0, edit.1, 1);
+            let problems = parse(&xml).unwrap().problems();
+            assert!(
+                problems.iter().any(|p| p.contains(needle)),
+                "{needle}: {problems:?}"
+            );
         }
     }
 }

@@ -4,6 +4,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench, euler_zyx, from_euler_zyx};
+use vifs_physics::mfi;
 use vifs_physics::ode::Tolerance;
 
 const TOL: Tolerance = Tolerance {
@@ -20,15 +21,6 @@ const NO_DAMPING: BodyDamping = BodyDamping {
 
 fn body(inertia: Matrix3<f64>, gravity: f64) -> RigidBody {
     RigidBody::new(1e-4, inertia, gravity, NO_DAMPING).unwrap()
-}
-
-fn at_rest() -> BodyState {
-    BodyState {
-        position_world: Vector3::zeros(),
-        velocity_body: Vector3::zeros(),
-        attitude: UnitQuaternion::identity(),
-        angular_velocity_body: Vector3::zeros(),
-    }
 }
 
 /// Runs `n` communication steps of `dt` with a constant wrench and no wind.
@@ -53,7 +45,7 @@ fn run(
 #[test]
 fn free_fall_and_constant_force_match_closed_forms() {
     let b = body(Matrix3::from_diagonal_element(1e-10), 9.81);
-    let s = run(&b, at_rest(), Wrench::default(), 1e-3, 500, |_, _| {});
+    let s = run(&b, mfi::at_rest(), Wrench::default(), 1e-3, 500, |_, _| {});
     assert!(
         (s.position_world.z + 0.5 * 9.81 * 0.25).abs() < 1e-10,
         "{}",
@@ -64,7 +56,7 @@ fn free_fall_and_constant_force_match_closed_forms() {
     let b = body(Matrix3::from_diagonal_element(1e-10), 0.0);
     let start = BodyState {
         attitude: from_euler_zyx(0.0, 30f64.to_radians(), 0.0),
-        ..at_rest()
+        ..mfi::at_rest()
     };
     let f = 2e-3;
     let s = run(
@@ -99,7 +91,7 @@ fn torque_free_symmetric_top_precesses_as_the_closed_form() {
     let omega = (i3 - i1) / i1 * w3; // body-frame precession rate
     let start = BodyState {
         angular_velocity_body: Vector3::new(a, 0.0, w3),
-        ..at_rest()
+        ..mfi::at_rest()
     };
     let l0 = start.attitude * (b.inertia * start.angular_velocity_body);
     let mut worst: f64 = 0.0;
@@ -119,7 +111,7 @@ fn asymmetric_top_conserves_energy_and_angular_momentum_over_a_second() {
     let b = body(inertia, 0.0);
     let start = BodyState {
         angular_velocity_body: Vector3::new(10.0, 30.0, -5.0),
-        ..at_rest()
+        ..mfi::at_rest()
     };
     let energy = |s: &BodyState| {
         0.5 * s
@@ -147,7 +139,7 @@ fn full_turns_about_each_axis_pass_pitch_90_without_singularity() {
     for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
         let start = BodyState {
             angular_velocity_body: axis * (2.0 * PI),
-            ..at_rest()
+            ..mfi::at_rest()
         };
         let mut max_pitch: f64 = 0.0;
         let end = run(&b, start, Wrench::default(), 1e-3, 1000, |t, s| {
@@ -201,7 +193,7 @@ fn damping_opposes_motion_with_the_seeds_magnitudes() {
     let start = BodyState {
         velocity_body: Vector3::new(0.0, 2.0, 0.0),
         angular_velocity_body: Vector3::new(0.0, 0.0, 50.0),
-        ..at_rest()
+        ..mfi::at_rest()
     };
     let mut last = (2.0, 50.0);
     run(&b, start, Wrench::default(), 1e-3, 100, |_, s| {

@@ -1,34 +1,15 @@
 //! Closed-loop hover of the physics alone (no FMI): wings, aerodynamics, body, ideal sensors,
 //! the estimator and the per-wingbeat controller.
 
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use vifs_physics::aero::{BladeElementModel, CoefficientModel, Planform};
-use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench};
-use vifs_physics::control::{Controller, Estimator, InsectModel, Readings, Reference};
+use nalgebra::{UnitQuaternion, Vector3};
+use vifs_physics::body::{BodyState, Wrench};
+use vifs_physics::control::{Controller, Estimator, Readings, Reference};
+use vifs_physics::mfi;
 use vifs_physics::ode::Tolerance;
 use vifs_physics::wing::Side;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
 
 const STEP: f64 = 1e-4;
-
-fn mfi_model() -> InsectModel {
-    let planform = Planform::Beta { r1: 0.5, r2: 0.559 };
-    InsectModel {
-        mass: 1e-4,
-        inertia: Vector3::new(2.0e-10, 9.33e-10, 9.33e-10),
-        gravity: 9.81,
-        air_density: 1.2,
-        wing_length: 0.011,
-        mean_chord: 0.003,
-        r2: 0.559,
-        center_of_pressure: planform.moment(3) / planform.moment(2),
-        hinge_y: 0.002,
-        stroke_plane_angle: 0.0,
-        frequency: 150.0,
-        angle_of_attack: std::f64::consts::FRAC_PI_4,
-        coefficients: CoefficientModel::Dickinson1999,
-    }
-}
 
 /// Flies `seconds`; returns the largest |position| and the final state.
 fn hover(
@@ -36,7 +17,7 @@ fn hover(
     start_offset: Vector3<f64>,
     gust: impl Fn(f64) -> Vector3<f64>,
 ) -> (f64, BodyState) {
-    let model = mfi_model();
+    let model = mfi::insect_model();
     let mut controller = Controller::new(model);
     let wing = |a: f64, offset: f64, split: f64| WingCommand {
         stroke_amplitude: a,
@@ -51,31 +32,11 @@ fn hover(
         wings: [wing(a0, 0.0, 0.0), wing(a0, 0.0, 0.0)],
     };
     let mut wings = WingbeatGenerator::new(0.0, command, 0.2).unwrap();
-    let aero = BladeElementModel::new(
-        1.2,
-        0.011,
-        0.003,
-        Planform::Beta { r1: 0.5, r2: 0.559 },
-        0.25,
-        Vector3::new(0.0, 0.002, 0.001),
-        0.0,
-        CoefficientModel::Dickinson1999,
-        20,
-    )
-    .unwrap();
-    let damping = BodyDamping {
-        coefficient: 1.0,
-        air_density: 1.2,
-        length: 0.01,
-        radius: 0.002,
-        l1: 0.004,
-    };
-    let body = RigidBody::new(1e-4, Matrix3::from_diagonal(&model.inertia), 9.81, damping).unwrap();
+    let aero = mfi::wings(20);
+    let body = mfi::body();
     let mut state = BodyState {
         position_world: start_offset,
-        velocity_body: Vector3::zeros(),
-        attitude: UnitQuaternion::identity(),
-        angular_velocity_body: Vector3::zeros(),
+        ..mfi::at_rest()
     };
     let mut estimate = Estimator {
         attitude: UnitQuaternion::identity(),

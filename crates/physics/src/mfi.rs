@@ -1,0 +1,83 @@
+//! The MFI, the Calliphora-like target insect of VIFS (Deng, Schenato, Wu & Sastry 2006;
+//! REFERENCE §3), ready-made for tests, benchmarks and examples: the same values as the units'
+//! defaults and `ssp/MFI.ssv`, whose comments give each value's source.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+use crate::aero::{BladeElementModel, CoefficientModel, Planform};
+use crate::body::{BodyDamping, BodyState, RigidBody};
+use crate::control::InsectModel;
+
+pub const MASS: f64 = 1e-4;
+pub const WING_LENGTH: f64 = 0.011;
+pub const MEAN_CHORD: f64 = 0.003;
+pub const AIR_DENSITY: f64 = 1.2;
+pub const FREQUENCY: f64 = 150.0;
+pub const PLANFORM: Planform = Planform::Beta { r1: 0.5, r2: 0.559 };
+
+pub fn inertia() -> Vector3<f64> {
+    Vector3::new(2.0e-10, 9.33e-10, 9.33e-10)
+}
+
+pub fn hinge() -> Vector3<f64> {
+    Vector3::new(0.0, 0.002, 0.001)
+}
+
+/// Both wings, quarter-chord rotation axis, horizontal stroke plane, Dickinson's coefficients.
+pub fn wings(strips: usize) -> BladeElementModel {
+    BladeElementModel::new(
+        AIR_DENSITY,
+        WING_LENGTH,
+        MEAN_CHORD,
+        PLANFORM,
+        0.25,
+        hinge(),
+        0.0,
+        CoefficientModel::Dickinson1999,
+        strips,
+    )
+    .expect("valid MFI wings")
+}
+
+pub fn damping() -> BodyDamping {
+    BodyDamping {
+        coefficient: 1.0,
+        air_density: AIR_DENSITY,
+        length: 0.01,
+        radius: 0.002,
+        l1: 0.004,
+    }
+}
+
+pub fn body() -> RigidBody {
+    RigidBody::new(MASS, Matrix3::from_diagonal(&inertia()), 9.81, damping())
+        .expect("valid MFI body")
+}
+
+pub fn at_rest() -> BodyState {
+    BodyState {
+        position_world: Vector3::zeros(),
+        velocity_body: Vector3::zeros(),
+        attitude: UnitQuaternion::identity(),
+        angular_velocity_body: Vector3::zeros(),
+    }
+}
+
+/// The flight controller's model of the MFI.
+pub fn insect_model() -> InsectModel {
+    InsectModel {
+        mass: MASS,
+        inertia: inertia(),
+        gravity: 9.81,
+        air_density: AIR_DENSITY,
+        wing_length: WING_LENGTH,
+        mean_chord: MEAN_CHORD,
+        r2: 0.559,
+        center_of_pressure: PLANFORM.moment(3) / PLANFORM.moment(2),
+        hinge_y: hinge().y,
+        stroke_plane_angle: 0.0,
+        frequency: FREQUENCY,
+        angle_of_attack: std::f64::consts::FRAC_PI_4,
+        coefficients: CoefficientModel::Dickinson1999,
+    }
+}
