@@ -11,32 +11,24 @@ import os
 import sys
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmu import Unit
 
 MODELS = {1: "Dickinson et al. 1999 (RoboFly)", 2: "Deng et al. 2006", 3: "Whitney & Wood 2010", 4: "Wang et al. 2004"}
 STROKE_RATE = 500.0  # rad/s
 
 
 def measure(fmu, model, alphas):
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    start = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="coefficients")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.setInteger([vr["coefficient_model"]], [model])
-    slave.setBoolean([vr["rotational_force"], vr["added_mass"]], [False, False])
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    unit = Unit(fmu, "coefficients")
+    unit.set({"coefficient_model": model, "rotational_force": False, "added_mass": False})
+    unit.slave.exitInitializationMode()
+    slave, vr, start = unit.slave, unit.vr, unit.start
     q = 0.5 * start["air_density"] * start["wing.length"] ** 3 * start["wing.mean_chord"] * start["wing.r2"] ** 2 * STROKE_RATE**2
     rows = []
     for alpha in alphas:
         slave.setReal([vr["left.stroke_rate"], vr["left.rotation"]], [STROKE_RATE, alpha])
         lift, drag = slave.getReal([vr["left.lift"], vr["left.drag"]])
         rows.append((lift / q, drag / q))
-    slave.terminate()
-    slave.freeInstance()
+    unit.close()
     return np.array(rows)
 
 

@@ -15,8 +15,7 @@ import os
 import sys
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmu import Unit
 
 STEP = 1e-4
 FREQUENCY = 150.0
@@ -25,19 +24,6 @@ WING = [f"{side}.{n}" for side in ("left", "right") for n in ("stroke", "stroke_
 MOTION = ["air_velocity.x", "air_velocity.y", "air_velocity.z", "angular_velocity.x", "angular_velocity.y", "angular_velocity.z"]
 WRENCH = ["force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z"]
 RECORD = ["position.x", "position.z", "velocity.x", "velocity.z", "pitch"]
-
-
-class Unit:
-    def __init__(self, path, name):
-        self.md = read_model_description(path)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-        self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=extract(path), modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.slave.instantiate()
-        self.slave.setupExperiment(startTime=0.0)
-        self.slave.enterInitializationMode()
-
-    def refs(self, names):
-        return [self.vr[n] for n in names]
 
 
 def run(fmus, steps, amplitude, tethered):
@@ -60,8 +46,7 @@ def run(fmus, steps, amplitude, tethered):
         for u in (wings, aero, body):
             u.slave.doStep(t, STEP)
     for u in (wings, aero, body):
-        u.slave.terminate()
-        u.slave.freeInstance()
+        u.close()
     return np.array(rows)
 
 

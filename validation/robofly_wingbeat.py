@@ -14,8 +14,7 @@ import os
 import sys
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmu import Unit
 
 FREQUENCY = 150.0  # Hz, the MFI's wingbeat (REFERENCE §3)
 AMPLITUDE = math.radians(120.0)  # stroke, peak to peak
@@ -40,19 +39,10 @@ WING = ["stroke", "stroke_rate", "stroke_acceleration", "rotation", "rotation_ra
 
 
 def run(fmu, parameters):
-    md = read_model_description(fmu)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    start = {v.name: v.start for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="robofly")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    for name, value in parameters.items():
-        if isinstance(value, bool):
-            slave.setBoolean([vr[name]], [value])
-        else:
-            slave.setReal([vr[name]], [value])
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    unit = Unit(fmu, "robofly")
+    unit.set(parameters)
+    unit.slave.exitInitializationMode()
+    slave, vr, start = unit.slave, unit.vr, unit.start
     inputs = [vr[f"{side}.{n}"] for side in ("left", "right") for n in WING]
     outputs = [vr[n] for n in ("left.lift", "left.drag", "left.angle_of_attack")]
     h = 1.0 / (FREQUENCY * STEPS)
@@ -63,9 +53,8 @@ def run(fmu, parameters):
         slave.setReal(inputs, list(wing) + list(wing))
         rows.append([t] + slave.getReal(outputs) + [wing[1]])
         slave.doStep(k * h, h)
-    slave.terminate()
-    slave.freeInstance()
-    return np.array(rows), {name: float(start[name]) for name in ("air_density", "wing.length", "wing.mean_chord", "wing.r2")}
+    unit.close()
+    return np.array(rows), {name: start[name] for name in ("air_density", "wing.length", "wing.mean_chord", "wing.r2")}
 
 
 def dickinson(alpha):
