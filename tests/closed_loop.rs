@@ -109,7 +109,11 @@ fn the_tunnel_flight_returns_to_the_midline_after_the_gust() {
         off * 1e3
     );
     assert!(off < 0.1 * half_width, "{off} m");
-    assert!(rows.last().unwrap()[1] > 0.3, "it flew down the tunnel");
+    let speed = rows.last().unwrap()[1] / 1.5;
+    assert!(
+        (speed - 0.2).abs() < 0.04,
+        "it flew down the tunnel at about the reference 0.2 m/s: {speed}"
+    );
 }
 
 #[test]

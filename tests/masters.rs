@@ -187,7 +187,7 @@ fn libcosim_flies_the_closed_loop_systems_too() {
             assert!(worst < 0.015, "hover within 15 mm in libcosim: {worst}");
         } else {
             assert!(
-                last[1].abs() < 0.005 && last[0] > 0.3,
+                last[1].abs() < 0.005 && last[0] > 0.2,
                 "back on the midline, down the tunnel: {last:?}"
             );
         }

@@ -205,6 +205,8 @@ pub struct Controller {
     pub model: InsectModel,
     pub gains: Gains,
     pub altitude_integral: f64,
+    /// Integral of the forward speed error (tunnel flight), which holds the pitch that balances drag.
+    pub speed_integral: f64,
 }
 
 impl Controller {
@@ -213,6 +215,7 @@ impl Controller {
             model,
             gains: Gains::for_wingbeat(model.frequency),
             altitude_integral: 0.0,
+            speed_integral: 0.0,
         }
     }
 
@@ -231,7 +234,10 @@ impl Controller {
         let pos = self.gains.position;
         let error = reference.position_world - p;
         let forward = match reference.speed {
-            Some(speed) => pos.derivative * (speed - v.x),
+            Some(speed) => {
+                self.speed_integral = (self.speed_integral + (speed - v.x) * dt).clamp(-1.0, 1.0);
+                pos.derivative * (speed - v.x) + pos.proportional * self.speed_integral
+            }
             None => pos.proportional * error.x - pos.derivative * v.x,
         };
         let lateral =

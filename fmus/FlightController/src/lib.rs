@@ -190,10 +190,16 @@ impl Model for FlightController {
             ],
         );
         let correction_time = self.correction_time;
-        // the estimate starts where the insect is told it is, with the attitude its sensors read
+        // the estimate starts where the insect is told it is, with the attitude its sensors read,
+        // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
+        let initial_speed = if self.tunnel {
+            v.real[real::REFERENCE_SPEED]
+        } else {
+            0.0
+        };
         let e = self.estimator.get_or_insert_with(|| Estimator {
             attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
-            velocity_world: Vector3::zeros(),
+            velocity_world: Vector3::new(initial_speed, 0.0, 0.0),
             position_world: reference_position,
             correction: correction_time,
         });
@@ -278,9 +284,9 @@ impl Model for FlightController {
     }
 
     fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        if x.len() != 13 && x.len() != 23 {
+        if x.len() != 14 && x.len() != 24 {
             return Err(format!(
-                "flight controller state has {} values, expected 13 or 23",
+                "flight controller state has {} values, expected 14 or 24",
                 x.len()
             ));
         }
@@ -290,20 +296,19 @@ impl Model for FlightController {
             offset: x[2],
             split_cycle: x[3],
         };
+        (self.next_update, self.samples, self.imbalance) = (x[4], x[5], x[6]);
         (
-            self.next_update,
-            self.samples,
-            self.imbalance,
             self.controller.altitude_integral,
-        ) = (x[4], x[5], x[6], x[7]);
-        self.gyro_sum = Vector3::new(x[8], x[9], x[10]);
-        self.eye_sum = [x[11], x[12]];
-        self.estimator = (x.len() == 23).then(|| Estimator {
+            self.controller.speed_integral,
+        ) = (x[7], x[8]);
+        self.gyro_sum = Vector3::new(x[9], x[10], x[11]);
+        self.eye_sum = [x[12], x[13]];
+        self.estimator = (x.len() == 24).then(|| Estimator {
             attitude: UnitQuaternion::new_unchecked(vifs_physics::nalgebra::Quaternion::new(
-                x[13], x[14], x[15], x[16],
+                x[14], x[15], x[16], x[17],
             )),
-            velocity_world: Vector3::new(x[17], x[18], x[19]),
-            position_world: Vector3::new(x[20], x[21], x[22]),
+            velocity_world: Vector3::new(x[18], x[19], x[20]),
+            position_world: Vector3::new(x[21], x[22], x[23]),
             correction: self.correction_time,
         });
         Ok(())
