@@ -272,6 +272,7 @@ impl Model for FlightController {
             self.samples,
             self.imbalance,
             self.controller.altitude_integral,
+            self.controller.speed_integral,
         ];
         x.extend(self.gyro_sum.iter());
         x.extend(self.eye_sum);
