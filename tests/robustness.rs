@@ -316,3 +316,49 @@ fn every_unit_refuses_an_impossible_configuration_with_a_reason() {
     );
     i.do_step(0.0, 1e-4, true).unwrap();
 }
+
+#[test]
+fn every_fmu_refuses_bad_input_and_keeps_working() {
+    use fmi::schema::fmi2::{Causality, ScalarVariableElement};
+    for path in all_fmus() {
+        let unit = Unit::from_path(path.clone());
+        let md = unit.import.model_description();
+        let name = format!("bad-input-{}", md.model_name);
+        let variables = &md.model_variables.variables;
+        // a parameter with a finite range, pushed past its maximum before initialization
+        let mut i = unit.instantiate(&name);
+        let ranged = variables.iter().find(|v| {
+            v.causality == Causality::Parameter && matches!(v.elem, ScalarVariableElement::Real(_))
+        });
+        if let Some(p) = ranged {
+            assert_error(
+                i.set_real(&[p.value_reference], &[f64::INFINITY]),
+                &name,
+                "not finite",
+            );
+        }
+        FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
+        Common::exit_initialization_mode(&mut i).unwrap();
+        assert_error(
+            i.get_real(&[u32::MAX], &mut [0.0]),
+            &name,
+            "unknown value reference",
+        );
+        if let Some(input) = variables.iter().find(|v| v.causality == Causality::Input) {
+            assert_error(
+                i.set_real(&[input.value_reference], &[f64::NAN]),
+                &name,
+                "not finite",
+            );
+        }
+        assert_error(i.do_step(0.0, -1e-4, true), &name, "not positive");
+        assert_error(
+            i.do_step(1.0, 1e-4, true),
+            &name,
+            "differs from the FMU's time",
+        );
+        i.do_step(0.0, 1e-4, true)
+            .unwrap_or_else(|e| panic!("{}: {e:?}", path.display()));
+        Common::terminate(&mut i).unwrap();
+    }
+}
