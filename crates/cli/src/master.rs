@@ -296,23 +296,21 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
 
 /// Gauss-Seidel: each component's inputs from the freshest outputs, in data-flow order.
 fn exchange(components: &mut [Component], links: &mut [Link]) -> Result<(), String> {
-    for to in 0..components.len() {
-        for link in links.iter_mut().filter(|l| l.to == to) {
-            let name = components[link.from].name.clone();
-            check(
-                components[link.from]
-                    .instance
-                    .get_real(&link.from_vrs, &mut link.buffer),
-                &name,
-                "fmi2GetReal",
-            )?;
-            let name = components[to].name.clone();
-            check(
-                components[to].instance.set_real(&link.to_vrs, &link.buffer),
-                &name,
-                "fmi2SetReal",
-            )?;
-        }
+    // links are sorted by destination (they come from a map keyed by it), so this is the
+    // data-flow order; the fields are borrowed apart so the hot path clones no names
+    for link in links.iter_mut() {
+        let Component { instance, name, .. } = &mut components[link.from];
+        check(
+            instance.get_real(&link.from_vrs, &mut link.buffer),
+            name,
+            "fmi2GetReal",
+        )?;
+        let Component { instance, name, .. } = &mut components[link.to];
+        check(
+            instance.set_real(&link.to_vrs, &link.buffer),
+            name,
+            "fmi2SetReal",
+        )?;
     }
     Ok(())
 }
@@ -438,8 +436,7 @@ pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
         row.clear();
         row.push(time);
         for (c, out) in components.iter_mut().zip(outputs.iter_mut()) {
-            let name = c.name.clone();
-            if let Err(e) = check(c.instance.get_real(&c.outputs, out), &name, "fmi2GetReal") {
+            if let Err(e) = check(c.instance.get_real(&c.outputs, out), &c.name, "fmi2GetReal") {
                 failure = Some(e);
                 break 'run;
             }
