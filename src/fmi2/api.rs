@@ -153,7 +153,7 @@ pub unsafe fn instantiate<M: Model>(
         match checked {
             Ok(resources) => {
                 logger.event(&format!("instantiated; resources: {resources:?}"));
-                Box::into_raw(Box::new(Instance::<M>::new(logger, resources))) as fmi2Component
+                Box::into_raw(Box::new(Instance::<M>::new(logger))) as fmi2Component
             }
             Err(failure) => {
                 logger.status(

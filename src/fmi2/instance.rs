@@ -6,8 +6,6 @@
 //! correct the call and go on. A failure of the physics inside `fmi2DoStep` returns fmi2Discard
 //! and puts the instance in StepFailed (values can still be read, the run terminated or reset).
 
-use std::path::PathBuf;
-
 use super::interface::{Causality, Values, VarType, Variability, Variable};
 use super::logger::Logger;
 use super::model::Model;
@@ -53,7 +51,6 @@ pub struct Instance<M: Model> {
     pub(super) logger: Logger,
     run: Snapshot<M>,
     outputs_stale: bool,
-    resource_directory: Option<PathBuf>,
     /// Strings returned by the last `fmi2GetString`, kept alive until the next call (FMI 2.0).
     pub(super) returned_strings: Vec<std::ffi::CString>,
     /// Slots of the Real outputs, checked to be finite after each computation.
@@ -67,12 +64,11 @@ fn time_tolerance(time: f64) -> f64 {
 }
 
 impl<M: Model> Instance<M> {
-    pub fn new(logger: Logger, resource_directory: Option<PathBuf>) -> Self {
+    pub fn new(logger: Logger) -> Self {
         Instance {
             logger,
             run: Self::fresh_run(),
             outputs_stale: true,
-            resource_directory,
             returned_strings: Vec::new(),
             real_outputs: M::INTERFACE
                 .variables
@@ -96,10 +92,6 @@ impl<M: Model> Instance<M> {
 
     pub fn state(&self) -> State {
         self.run.state
-    }
-
-    pub fn resource_directory(&self) -> Option<&PathBuf> {
-        self.resource_directory.as_ref()
     }
 
     pub fn check(&self, function: &str, allowed: u32) -> Outcome {

@@ -75,10 +75,6 @@ impl Interface {
         self.variables.get(vr as usize)
     }
 
-    pub fn by_name(&self, name: &str) -> Option<&'static Variable> {
-        self.variables.iter().find(|v| v.name == name)
-    }
-
     /// The values every variable takes at instantiation and after `fmi2Reset`.
     pub fn start_values(&self) -> Values {
         let [nr, ni, nb, ns] = self.counts;

@@ -89,10 +89,6 @@ impl BladeElementModel {
         })
     }
 
-    pub fn strips(&self) -> &[Strip] {
-        &self.strips
-    }
-
     pub fn hinge_body(&self, side: Side) -> Vector3<f64> {
         let h = self.hinge_left_body;
         Vector3::new(h.x, side.sign() * h.y, h.z)
