@@ -53,13 +53,7 @@ fn every_fmu_loads_and_runs_its_default_experiment() {
         let (stop, step) = (experiment.stop_time.unwrap(), experiment.step_size.unwrap());
         let mut instance = unit.ready(&format!("default-{}", md.model_name), Some(stop));
         assert_eq!(instance.get_version(), "2.0");
-        let outputs: Vec<u32> = md
-            .model_variables
-            .variables
-            .iter()
-            .filter(|v| v.causality == fmi::schema::fmi2::Causality::Output)
-            .map(|v| v.value_reference)
-            .collect();
+        let outputs = unit.outputs();
         let mut values = vec![0.0; outputs.len()];
         let n = (stop / step).round() as usize;
         for k in 0..n {
@@ -118,13 +112,7 @@ fn every_fmu_repeats_a_run_from_its_serialised_state() {
         let unit = Unit::from_path(path.clone());
         let md = unit.import.model_description();
         let step = md.default_experiment.as_ref().unwrap().step_size.unwrap();
-        let outputs: Vec<u32> = md
-            .model_variables
-            .variables
-            .iter()
-            .filter(|v| v.causality == fmi::schema::fmi2::Causality::Output)
-            .map(|v| v.value_reference)
-            .collect();
+        let outputs = unit.outputs();
         let run = |i: &mut fmi::fmi2::instance::InstanceCS, from: usize| {
             (from..from + 30)
                 .map(|k| {

@@ -74,6 +74,18 @@ impl Unit {
         names.iter().map(|n| self.vr(n)).collect()
     }
 
+    /// Value references of every output.
+    pub fn outputs(&self) -> Vec<u32> {
+        self.import
+            .model_description()
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| v.causality == fmi::schema::fmi2::Causality::Output)
+            .map(|v| v.value_reference)
+            .collect()
+    }
+
     pub fn instantiate(&self, name: &str) -> InstanceCS {
         self.import
             .instantiate_cs(name, false, true)

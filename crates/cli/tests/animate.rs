@@ -37,11 +37,14 @@ fn accessor(json: &Value, bin: &[u8], index: usize) -> Vec<f32> {
         .collect()
 }
 
-#[test]
-fn the_animation_is_valid_gltf_and_follows_the_results() {
+/// Simulates the tunnel for `stop` seconds and animates it; returns the CSV and the .glb.
+fn simulate_and_animate(name: &str, stop: &str) -> (PathBuf, PathBuf) {
     let out = root().join("target/test-output/animate");
     std::fs::create_dir_all(&out).unwrap();
-    let (csv, glb) = (out.join("tunnel.csv"), out.join("tunnel.glb"));
+    let (csv, glb) = (
+        out.join(format!("{name}.csv")),
+        out.join(format!("{name}.glb")),
+    );
     let vifs = env!("CARGO_BIN_EXE_vifs");
     let package = root().join("target/ssp/tunnel.ssp");
     assert!(package.exists(), "run `vifs package` first");
@@ -50,7 +53,7 @@ fn the_animation_is_valid_gltf_and_follows_the_results() {
         "simulate",
         package.to_str().unwrap(),
         "--stop-time",
-        "0.05",
+        stop,
         "--output",
         csv.to_str().unwrap(),
     ]));
@@ -62,6 +65,12 @@ fn the_animation_is_valid_gltf_and_follows_the_results() {
         "--output",
         glb.to_str().unwrap(),
     ]));
+    (csv, glb)
+}
+
+#[test]
+fn the_animation_is_valid_gltf_and_follows_the_results() {
+    let (csv, glb) = simulate_and_animate("tunnel", "0.05");
 
     let report = Command::new("node")
         .arg(root().join("tests/gltf/validate.js"))
@@ -154,29 +163,14 @@ fn the_animation_is_valid_gltf_and_follows_the_results() {
 
 #[test]
 fn the_browser_viewer_plays_the_animation() {
-    let out = root().join("target/test-output/animate");
-    std::fs::create_dir_all(&out).unwrap();
-    let (csv, glb) = (out.join("viewer.csv"), out.join("viewer.glb"));
-    let vifs = env!("CARGO_BIN_EXE_vifs");
-    let package = root().join("target/ssp/tunnel.ssp");
-    let ok = |c: &mut Command| assert!(c.status().unwrap().success());
-    ok(Command::new(vifs).args([
-        "simulate",
-        package.to_str().unwrap(),
-        "--stop-time",
-        "0.1",
-        "--output",
-        csv.to_str().unwrap(),
-    ]));
-    ok(Command::new(vifs).args([
-        "animate",
-        csv.to_str().unwrap(),
-        "--package",
-        package.to_str().unwrap(),
-        "--output",
-        glb.to_str().unwrap(),
-    ]));
-    ok(Command::new("node").arg(root().join("viewer/build.mjs")));
+    let (_, glb) = simulate_and_animate("viewer", "0.1");
+    assert!(
+        Command::new("node")
+            .arg(root().join("viewer/build.mjs"))
+            .status()
+            .unwrap()
+            .success()
+    );
     let run = Command::new("node")
         .arg(root().join("viewer/test.mjs"))
         .arg(&glb)
