@@ -165,11 +165,14 @@ impl log::Log for Capture {
     fn flush(&self) {}
 }
 
+/// Captures the FMUs' messages for `messages`. A test binary that also runs the project's master
+/// may find the master's logger installed first; its tests do not read messages.
 pub fn install_logger() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        log::set_boxed_logger(Box::new(Capture)).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
+        if log::set_boxed_logger(Box::new(Capture)).is_ok() {
+            log::set_max_level(log::LevelFilter::Trace);
+        }
     });
 }
 
