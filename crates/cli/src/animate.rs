@@ -78,6 +78,34 @@ fn parameters(
     Ok(out)
 }
 
+/// The MFI with the units' default parameters (no walls), for results without their package;
+/// the components are found by their columns.
+pub fn default_geometry(csv: &BTreeMap<String, Vec<f64>>) -> Result<Geometry, String> {
+    let prefix = |suffix: &str| {
+        csv.keys()
+            .find_map(|k| k.strip_suffix(suffix).map(str::to_owned))
+            .ok_or_else(|| format!("the results have no column ending in {suffix}"))
+    };
+    use vifs_physics::mfi;
+    Ok(Geometry {
+        body_length: mfi::damping().length,
+        body_radius: mfi::damping().radius,
+        l1: mfi::damping().l1,
+        wing_length: mfi::WING_LENGTH,
+        mean_chord: mfi::MEAN_CHORD,
+        planform: mfi::PLANFORM,
+        rotation_axis: 0.25,
+        hinge: mfi::hinge(),
+        stroke_plane_angle: 0.0,
+        tunnel: None,
+        names: [
+            prefix(".quaternion.w")?,
+            prefix(".left.rotation_acceleration")?,
+            prefix(".left.center_of_pressure.x")?,
+        ],
+    })
+}
+
 pub fn geometry(package: &mut Package, set: Option<&str>) -> Result<Geometry, String> {
     let p = parameters(package, set)?;
     let unit = |u: &str| {

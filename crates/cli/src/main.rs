@@ -49,9 +49,10 @@ enum Command {
     Animate {
         /// Results of `vifs simulate` (CSV).
         csv: PathBuf,
-        /// The package that made them, for the insect's geometry.
+        /// The package that made them, for the insect's geometry and the tunnel (default: the
+        /// MFI with the units' defaults, no walls).
         #[arg(long)]
-        package: PathBuf,
+        package: Option<PathBuf>,
         /// The parameter set the run used (default: the package's).
         #[arg(long)]
         parameter_set: Option<String>,
@@ -144,9 +145,14 @@ fn run(cli: Cli) -> Result<(), String> {
             arrow_scale,
             output,
         } => {
-            let geometry =
-                animate::geometry(&mut ssp::Package::open(&package)?, parameter_set.as_deref())?;
-            let a = animate::write_glb(&animate::read_csv(&csv)?, &geometry, arrow_scale, &output)?;
+            let results = animate::read_csv(&csv)?;
+            let geometry = match package {
+                Some(package) => {
+                    animate::geometry(&mut ssp::Package::open(&package)?, parameter_set.as_deref())?
+                }
+                None => animate::default_geometry(&results)?,
+            };
+            let a = animate::write_glb(&results, &geometry, arrow_scale, &output)?;
             println!(
                 "{}: {} frames over {:.3} s, {} kB",
                 output.display(),

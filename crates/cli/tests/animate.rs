@@ -195,3 +195,69 @@ fn the_browser_viewer_plays_the_animation() {
         "the picture changes as time advances"
     );
 }
+
+#[test]
+fn without_its_package_a_run_is_animated_with_the_mfi_defaults() {
+    let out = root().join("target/test-output/animate");
+    std::fs::create_dir_all(&out).unwrap();
+    let (csv, glb) = (out.join("free.csv"), out.join("free.glb"));
+    let vifs = env!("CARGO_BIN_EXE_vifs");
+    let package = root().join("target/ssp/free_flight.ssp");
+    assert!(
+        Command::new(vifs)
+            .args([
+                "simulate",
+                package.to_str().unwrap(),
+                "--stop-time",
+                "0.02",
+                "--output",
+                csv.to_str().unwrap()
+            ])
+            .status()
+            .unwrap()
+            .success()
+    );
+    assert!(
+        Command::new(vifs)
+            .args([
+                "animate",
+                csv.to_str().unwrap(),
+                "--output",
+                glb.to_str().unwrap()
+            ])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let report = Command::new("node")
+        .arg(root().join("tests/gltf/validate.js"))
+        .arg(&glb)
+        .output()
+        .unwrap();
+    let report: Value = serde_json::from_slice(&report.stdout).unwrap();
+    assert_eq!(
+        (report["errors"].as_u64(), report["warnings"].as_u64()),
+        (Some(0), Some(0)),
+        "{report}"
+    );
+    let (json, _) = chunks(&std::fs::read(&glb).unwrap());
+    assert!(
+        !json["nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n["name"].as_str().unwrap().starts_with("wall"))
+    );
+    // results with no body in them are refused in one line
+    let empty = out.join("empty.csv");
+    std::fs::write(&empty, "\"time\",\"x.y\"\n0,1\n").unwrap();
+    let refused = Command::new(vifs)
+        .args(["animate", empty.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    assert!(
+        String::from_utf8_lossy(&refused.stderr)
+            .starts_with("vifs: the results have no column ending in .quaternion.w")
+    );
+}
