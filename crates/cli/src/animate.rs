@@ -5,7 +5,6 @@
 //! stripes when the system has eyes. glTF is y-up: a root node turns the z-up world into it.
 
 use std::collections::BTreeMap;
-use std::io::Read;
 use std::path::Path;
 
 use serde_json::{Value as Json, json};
@@ -42,16 +41,10 @@ fn parameters(
 ) -> Result<BTreeMap<String, (String, BTreeMap<String, f64>)>, String> {
     let mut out = BTreeMap::new();
     for c in package.ssd.components.clone() {
-        let fmu = package.read(&c.source)?;
-        let mut archive = zip::ZipArchive::new(std::io::Cursor::new(fmu))
-            .map_err(|e| format!("{}: {e}", c.source))?;
-        let mut xml = String::new();
-        archive
-            .by_name("modelDescription.xml")
-            .map_err(|e| format!("{}: {e}", c.source))?
-            .read_to_string(&mut xml)
-            .map_err(|e| e.to_string())?;
-        let md = vifs_modeldescription::parse(&xml)?;
+        let md = crate::info::model_description_of(
+            std::io::Cursor::new(package.read(&c.source)?),
+            &c.source,
+        )?;
         let mut values: BTreeMap<String, f64> = md
             .variables
             .iter()

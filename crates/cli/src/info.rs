@@ -1,21 +1,39 @@
 //! `vifs info`: what a unit offers, read from its modelDescription.
 
-use std::io::Read;
+use std::io::{Read, Seek};
 use std::path::Path;
 
 use vifs_modeldescription::ModelDescription;
 
+/// The text of `entry` in a zip archive (an FMU or an SSP); `origin` names the archive in errors.
+pub fn zip_text<R: Read + Seek>(
+    archive: &mut zip::ZipArchive<R>,
+    entry: &str,
+    origin: &str,
+) -> Result<String, String> {
+    let mut text = String::new();
+    archive
+        .by_name(entry)
+        .map_err(|_| format!("{origin}: no {entry}"))?
+        .read_to_string(&mut text)
+        .map_err(|e| format!("{origin}: {e}"))?;
+    Ok(text)
+}
+
+/// A unit's modelDescription, read from its FMU archive.
+pub fn model_description_of<R: Read + Seek>(
+    fmu: R,
+    origin: &str,
+) -> Result<ModelDescription, String> {
+    let mut archive =
+        zip::ZipArchive::new(fmu).map_err(|e| format!("{origin}: not an FMU archive ({e})"))?;
+    let xml = zip_text(&mut archive, "modelDescription.xml", origin)?;
+    vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))
+}
+
 pub fn read_model_description(fmu: &Path) -> Result<ModelDescription, String> {
     let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut archive = zip::ZipArchive::new(file)
-        .map_err(|e| format!("{}: not an FMU archive ({e})", fmu.display()))?;
-    let mut xml = String::new();
-    archive
-        .by_name("modelDescription.xml")
-        .map_err(|_| format!("{}: no modelDescription.xml", fmu.display()))?
-        .read_to_string(&mut xml)
-        .map_err(|e| format!("{}: {e}", fmu.display()))?;
-    vifs_modeldescription::parse(&xml).map_err(|e| format!("{}: {e}", fmu.display()))
+    model_description_of(file, &fmu.display().to_string())
 }
 
 pub fn describe(md: &ModelDescription) -> String {

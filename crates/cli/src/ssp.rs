@@ -535,12 +535,11 @@ impl Package {
         let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| format!("{}: not an SSP package ({e})", path.display()))?;
-        let mut xml = String::new();
-        archive
-            .by_name("SystemStructure.ssd")
-            .map_err(|_| format!("{}: no SystemStructure.ssd", path.display()))?
-            .read_to_string(&mut xml)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let xml = crate::info::zip_text(
+            &mut archive,
+            "SystemStructure.ssd",
+            &path.display().to_string(),
+        )?;
         let ssd = parse_ssd(&xml).map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(Package { archive, ssd })
     }
