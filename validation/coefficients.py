@@ -5,13 +5,11 @@ translating at a fixed angle of attack and dividing its lift and drag by 1/2 rho
     python validation/coefficients.py [--fmu target/fmu/Aerodynamics.fmu] [--out target/validation]
 """
 
-import argparse
 import math
 import os
-import sys
 
 import numpy as np
-from fmu import Unit
+from fmu import Unit, aerodynamics_arguments
 
 MODELS = {1: "Dickinson et al. 1999 (RoboFly)", 2: "Deng et al. 2006", 3: "Whitney & Wood 2010", 4: "Wang et al. 2004"}
 STROKE_RATE = 500.0  # rad/s
@@ -33,14 +31,7 @@ def measure(fmu, model, alphas):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmu", default=os.path.join(here, "..", "target", "fmu", "Aerodynamics.fmu"))
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
-    args = parser.parse_args()
-    if not os.path.exists(args.fmu):
-        sys.exit(f"{args.fmu} is missing: run `target/release/vifs package` first")
-    os.makedirs(args.out, exist_ok=True)
+    args = aerodynamics_arguments(__doc__)
     import matplotlib
 
     matplotlib.use("Agg")

@@ -31,3 +31,20 @@ class Unit:
     def close(self):
         self.slave.terminate()
         self.slave.freeInstance()
+
+
+def aerodynamics_arguments(doc):
+    """Command-line arguments of a script that drives the Aerodynamics FMU: --fmu and --out (created)."""
+    import argparse
+    import os
+    import sys
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--fmu", default=os.path.join(here, "..", "target", "fmu", "Aerodynamics.fmu"))
+    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
+    args = parser.parse_args()
+    if not os.path.exists(args.fmu):
+        sys.exit(f"{args.fmu} is missing: run `target/release/vifs package` first")
+    os.makedirs(args.out, exist_ok=True)
+    return args

@@ -8,13 +8,11 @@ wing. Plots one wing's lift and drag over the wingbeat beside the quasi-steady c
     python validation/robofly_wingbeat.py [--fmu target/fmu/Aerodynamics.fmu] [--out target/validation]
 """
 
-import argparse
 import math
 import os
-import sys
 
 import numpy as np
-from fmu import Unit
+from fmu import Unit, aerodynamics_arguments
 
 FREQUENCY = 150.0  # Hz, the MFI's wingbeat (REFERENCE §3)
 AMPLITUDE = math.radians(120.0)  # stroke, peak to peak
@@ -63,14 +61,7 @@ def dickinson(alpha):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmu", default=os.path.join(here, "..", "target", "fmu", "Aerodynamics.fmu"))
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
-    args = parser.parse_args()
-    if not os.path.exists(args.fmu):
-        sys.exit(f"{args.fmu} is missing: run `cargo run -p vifs-cli -- package` first")
-    os.makedirs(args.out, exist_ok=True)
+    args = aerodynamics_arguments(__doc__)
 
     full, p = run(args.fmu, {})
     translational, _ = run(args.fmu, {"rotational_force": False, "added_mass": False})
