@@ -231,16 +231,16 @@ fn crafted_blobs_are_checked_like_input() {
     assert_refused(
         &body,
         &Blob(longer).sealed(),
-        "expected 15 state values, got 16",
+        "model state has 16 values, this unit's has 15",
     );
     assert_refused(
         &body,
-        &b.sealed_with(b.model_value_at(6), &2f64.to_le_bytes()),
+        &b.sealed_with(b.model_value_at(8), &2f64.to_le_bytes()),
         "norm",
     );
     assert_refused(
         &body,
-        &b.sealed_with(b.model_value_at(13), &0f64.to_le_bytes()),
+        &b.sealed_with(b.model_value_at(0), &0f64.to_le_bytes()),
         "step 0",
     );
     let mass = b.real_at(body_dynamics::real::MASS);
@@ -278,4 +278,135 @@ fn instances_in_parallel_threads_match_one_alone() {
     assert_eq!(traces[2], reference);
     assert_eq!(traces[1], traces[3]);
     assert_ne!(traces[1], reference);
+}
+
+/// The model state after `steps` steps of 1e-4 s, every Real input `k` at its start value plus
+/// `1e-7 (k + 1) (1.5 + sin(100 (k + 2) t))`: small enough for every unit's ranges and work budgets,
+/// and a different signal per input, so the saved numbers differ from each other.
+fn drive(unit: &Unit, i: &mut InstanceCS, from: usize, steps: usize) -> Vec<f64> {
+    let md = unit.import.model_description();
+    let inputs: Vec<(u32, f64)> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi::schema::fmi2::Causality::Input)
+        .filter_map(|v| match &v.elem {
+            fmi::schema::fmi2::ScalarVariableElement::Real(r) => {
+                Some((v.value_reference, r.start.unwrap_or(0.0)))
+            }
+            _ => None,
+        })
+        .collect();
+    let outputs = unit.outputs();
+    let mut trace = Vec::new();
+    for n in from..from + steps {
+        let t = n as f64 * 1e-4;
+        let (vrs, values): (Vec<u32>, Vec<f64>) = inputs
+            .iter()
+            .enumerate()
+            .map(|(k, &(vr, start))| {
+                let k = k as f64;
+                (
+                    vr,
+                    start + 1e-7 * (k + 1.0) * (1.5 + (100.0 * (k + 2.0) * t).sin()),
+                )
+            })
+            .unzip();
+        let name = fmi::traits::FmiInstance::name(i).to_owned();
+        i.set_real(&vrs, &values)
+            .unwrap_or_else(|e| panic!("{e:?}: {}", last_message(&name)));
+        i.do_step(t, 1e-4, true)
+            .unwrap_or_else(|e| panic!("{e:?}: {}", last_message(&name)));
+        let mut y = vec![0.0; outputs.len()];
+        i.get_real(&outputs, &mut y).unwrap();
+        trace.extend(y.iter().map(|x| x.to_bits()));
+    }
+    trace.into_iter().map(f64::from_bits).collect()
+}
+
+fn blob_of(i: &mut InstanceCS) -> Blob {
+    let state = i.get_fmu_state().unwrap();
+    Blob(i.serialize_fmu_state(&state).unwrap())
+}
+
+/// The model's own numbers in a serialised state.
+fn model_state(blob: &Blob) -> Vec<f64> {
+    let count_at = blob.model_at() + 1;
+    let n = u32::from_le_bytes(blob.0[count_at..count_at + 4].try_into().unwrap()) as usize;
+    (0..n)
+        .map(|k| {
+            let at = blob.model_value_at(k);
+            f64::from_le_bytes(blob.0[at..at + 8].try_into().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn every_unit_state_round_trips_from_distinct_values() {
+    let cases: [(&str, Option<(&str, i32)>); 8] = [
+        ("BodyDynamics", None),
+        ("FlightController", None),
+        ("FlightController", Some(("mode", 2))),
+        ("InertialSensors", None),
+        ("OpticFlow", None),
+        ("Wind", None),
+        ("WingActuator", None),
+        ("WingActuator", Some(("model", 2))),
+    ];
+    for (name, integer) in cases {
+        let unit = Unit::load(name);
+        let instance = |which: &str| {
+            let mut i = unit.instantiate(&format!("distinct-{name}-{integer:?}-{which}"));
+            if let Some((variable, value)) = integer {
+                i.set_integer(&[unit.vr(variable)], &[value]).unwrap();
+            }
+            fmi::traits::FmiInstance::enter_initialization_mode(&mut i, None, 0.0, None).unwrap();
+            Common::exit_initialization_mode(&mut i).unwrap();
+            i
+        };
+        let mut a = instance("a");
+        drive(&unit, &mut a, 0, 150);
+        let bytes = blob_of(&mut a).0;
+        let saved = model_state(&Blob(bytes.clone()));
+        // Where the adapter lays out the whole state, every number differs from every other
+        // (whole numbers aside: flags, counts, a wingbeat's samples), so a field restored into
+        // another's place changes the run. The WingbeatGenerator and the eyes hold repeated
+        // numbers by construction (flips of one duration; a photoreceptor's output kept as the
+        // delay's input) and carry their own round trips (crates/physics/tests).
+        if !matches!(name, "OpticFlow" | "WingActuator") {
+            let numbers: Vec<u64> = saved
+                .iter()
+                .filter(|x| x.fract() != 0.0)
+                .map(|x| x.to_bits())
+                .collect();
+            assert!(numbers.len() * 3 > saved.len(), "{name}: {saved:?}");
+            let mut distinct = numbers.clone();
+            distinct.sort();
+            distinct.dedup();
+            assert_eq!(
+                distinct.len(),
+                numbers.len(),
+                "{name} {integer:?}: {saved:?}"
+            );
+        }
+
+        let mut b = instance("b");
+        let restored = b.deserialize_fmu_state(&bytes).unwrap();
+        b.set_fmu_state(&restored).ok().unwrap();
+        let again = b.get_fmu_state().unwrap();
+        assert_eq!(
+            b.serialize_fmu_state(&again).unwrap(),
+            bytes,
+            "{name} {integer:?}: the restored state saves as it was"
+        );
+        let first = drive(&unit, &mut a, 150, 100);
+        let second = drive(&unit, &mut b, 150, 100);
+        assert!(
+            first
+                .iter()
+                .zip(&second)
+                .all(|(x, y)| x.to_bits() == y.to_bits()),
+            "{name} {integer:?}: the restored run differs"
+        );
+    }
 }

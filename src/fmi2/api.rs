@@ -487,7 +487,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     unsafe {
         with_instance::<M>(c, |i| {
             i.check("fmi2SerializedFMUstateSize", mask::FMU_STATE)?;
-            *out(size, "size")? = serialize::to_bytes(snapshot_mut::<M>(state)?).len();
+            *out(size, "size")? = serialize::to_bytes(snapshot_mut::<M>(state)?)
+                .map_err(error)?
+                .len();
             Ok(())
         })
     }
@@ -502,7 +504,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     unsafe {
         with_instance::<M>(c, |i| {
             i.check("fmi2SerializeFMUstate", mask::FMU_STATE)?;
-            let data = serialize::to_bytes(snapshot_mut::<M>(state)?);
+            let data = serialize::to_bytes(snapshot_mut::<M>(state)?).map_err(error)?;
             if data.len() > size {
                 return Err(error(format!(
                     "buffer of {size} bytes is too small for {} bytes",

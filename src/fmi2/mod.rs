@@ -15,6 +15,7 @@ mod model;
 pub mod model_exchange;
 mod serialize;
 mod state;
+mod state_cursor;
 pub mod types;
 pub mod uri;
 
@@ -25,6 +26,7 @@ pub use interface::{
 };
 pub use model::Model;
 pub use state::State;
+pub use state_cursor::StateCursor;
 
 #[cfg(test)]
 mod model_exchange_tests;

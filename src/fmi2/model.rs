@@ -1,5 +1,6 @@
 use super::input_derivatives::InputDerivatives;
 use super::interface::{Interface, Values};
+use super::state_cursor::StateCursor;
 
 /// What a unit provides: its equations. Everything else (state machine, variable access, range
 /// checks, logging, state copies) is done once by [`super::Instance`].
@@ -59,20 +60,12 @@ pub trait Model: Clone + Send + Sized + 'static {
         Err("providesDirectionalDerivative is false".into())
     }
 
-    /// The internal state not held in [`Values`] (e.g. integrator states), for serialisation.
-    fn state(&self) -> Vec<f64> {
-        Vec::new()
-    }
-
-    /// Restores what [`Model::state`] returned, on a model freshly built by [`Model::new`].
-    fn set_state(&mut self, state: &[f64]) -> Result<(), String> {
-        if state.is_empty() {
-            Ok(())
-        } else {
-            Err(format!(
-                "this unit has no internal state, got {} values",
-                state.len()
-            ))
-        }
+    /// Hands every internal field not held in [`Values`] (integrator states, filters, sums) to
+    /// `cursor`, one function for both directions: saving (on a copy) and restoring (on a model
+    /// freshly built by [`Model::new`] from the saved values). A unit checks what it cannot take
+    /// (e.g. a quaternion of norm other than 1) and rebuilds what it derives from the fields
+    /// when [`StateCursor::restoring`]. Units without internal state keep the default.
+    fn state(&mut self, _cursor: &mut StateCursor) -> Result<(), String> {
+        Ok(())
     }
 }

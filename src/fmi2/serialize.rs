@@ -1,7 +1,7 @@
 //! Serialised FMU states (`fmi2SerializeFMUstate`): a versioned little-endian byte layout that
 //! names the unit's GUID and ends in a checksum, so a blob from another unit, another interface
 //! version or a damaged buffer is refused instead of misread. What it holds is then checked as
-//! input is ([`Snapshot::check`], and the unit's own [`Model::set_state`]) before it is used.
+//! input is ([`Snapshot::check`], and the unit's own [`Model::state`]) before it is used.
 //!
 //! Layout: magic "VIFSFMU\0", format version (u32), GUID (u32 length + bytes), state (u32),
 //! time, start time (f64), stop time flag (u8) + f64, last DoStep status (u32), the Real,
@@ -15,10 +15,12 @@ use super::instance::{Snapshot, check_values};
 use super::interface::Values;
 use super::model::Model;
 use super::state::State;
+use super::state_cursor;
 use super::types::fmi2Status;
 
 const MAGIC: &[u8; 8] = b"VIFSFMU\0";
-const FORMAT_VERSION: u32 = 2;
+/// 3: unit states described by one function through a cursor (flags and lists in new places).
+const FORMAT_VERSION: u32 = 3;
 /// Magic and format version, before the GUID.
 const HEADER_BYTES: usize = 12;
 const CHECKSUM_BYTES: usize = 8;
@@ -30,7 +32,7 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
     })
 }
 
-pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Vec<u8> {
+pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
     let mut w = Writer(Vec::with_capacity(64 + 8 * s.values.real.len()));
     w.0.extend_from_slice(MAGIC);
     w.u32(FORMAT_VERSION);
@@ -55,7 +57,7 @@ pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Vec<u8> {
     match &s.model {
         Some(model) => {
             w.u8(1);
-            let state = model.state();
+            let state = state_cursor::save(model)?;
             w.u32(state.len() as u32);
             state.iter().for_each(|&x| w.f64(x));
         }
@@ -63,7 +65,7 @@ pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Vec<u8> {
     }
     let checksum = fnv1a64(&w.0);
     w.0.extend_from_slice(&checksum.to_le_bytes());
-    w.0
+    Ok(w.0)
 }
 
 /// The snapshot the bytes describe, checked for format (magic, version, checksum, GUID, counts,
@@ -99,12 +101,8 @@ pub fn from_bytes<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     let model = if r.flag("model flag")? {
         let n = r.u32()? as usize;
         let state = (0..n).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?;
-        if let Some(x) = state.iter().find(|x| !x.is_finite()) {
-            return Err(format!("serialised model state holds {x}"));
-        }
         let mut model = M::new(&values, time)?;
-        model
-            .set_state(&state)
+        state_cursor::restore(&mut model, &state)
             .map_err(|reason| format!("serialised model state refused: {reason}"))?;
         Some(model)
     } else {

@@ -11,6 +11,7 @@ use super::interface::*;
 use super::model::Model;
 use super::serialize;
 use super::state::State;
+use super::state_cursor::StateCursor;
 use super::types::*;
 
 static TOY: Interface = Interface {
@@ -96,15 +97,8 @@ impl Model for Toy {
         self.y += h / 6.0 * (u(0.0) + 4.0 * u(0.5 * h) + u(h));
         Ok(())
     }
-    fn state(&self) -> Vec<f64> {
-        vec![self.y]
-    }
-    fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
-        let [y] = s
-            .try_into()
-            .map_err(|_| format!("expected 1 value, got {}", s.len()))?;
-        self.y = y;
-        Ok(())
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.field(&mut self.y)
     }
 }
 
@@ -491,7 +485,7 @@ fn stepped() -> Snapshot<Toy> {
 }
 
 fn refusal(snapshot: &Snapshot<Toy>) -> String {
-    match serialize::from_bytes::<Toy>(&serialize::to_bytes(snapshot)) {
+    match serialize::from_bytes::<Toy>(&serialize::to_bytes(snapshot).unwrap()) {
         Ok(_) => String::new(),
         Err(reason) => reason,
     }
@@ -560,7 +554,7 @@ fn a_deserialised_state_is_checked_like_input() {
 
 #[test]
 fn a_blob_with_any_bit_flipped_or_a_value_too_many_is_refused() {
-    let bytes = serialize::to_bytes(&stepped());
+    let bytes = serialize::to_bytes(&stepped()).unwrap();
     for bit in 0..8 * bytes.len() {
         let mut flipped = bytes.clone();
         flipped[bit / 8] ^= 1 << (bit % 8);
@@ -575,5 +569,8 @@ fn a_blob_with_any_bit_flipped_or_a_value_too_many_is_refused() {
     longer.extend(y);
     longer.extend(serialize::fnv1a64(&longer).to_le_bytes());
     let reason = serialize::from_bytes::<Toy>(&longer).err().unwrap();
-    assert!(reason.contains("expected 1 value, got 2"), "{reason}");
+    assert!(
+        reason.contains("model state has 2 values, this unit's has 1"),
+        "{reason}"
+    );
 }

@@ -313,14 +313,3 @@ pub fn euler_zyx(attitude: &UnitQuaternion<f64>) -> (f64, f64, f64) {
 pub fn from_euler_zyx(roll: f64, pitch: f64, yaw: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::from_euler_angles(roll, pitch, yaw)
 }
-
-/// The attitude `(w, x, y, z)` read back from a saved state: refused unless of unit norm (to a
-/// millionth, which renormalisation after each step keeps far inside), and kept bit for bit so a
-/// restored run repeats the saved one.
-pub fn saved_attitude(w: f64, x: f64, y: f64, z: f64) -> Result<UnitQuaternion<f64>, String> {
-    let q = Quaternion::new(w, x, y, z);
-    if (q.norm() - 1.0).abs() > 1e-6 {
-        return Err(format!("attitude quaternion has norm {}, not 1", q.norm()));
-    }
-    Ok(UnitQuaternion::new_unchecked(q))
-}

@@ -6,13 +6,11 @@
 //! Exchange the host integrates the 13 states (position, body velocity, quaternion, body rates)
 //! from their derivatives. Directional derivatives are exact: the same equations in dual numbers.
 
-use vifs_physics::body::{
-    BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx, saved_attitude,
-};
+use vifs_physics::body::{BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx};
 use vifs_physics::nalgebra::{Matrix3, RealField};
 use vifs_physics::ode::Tolerance;
 use vifs_physics::{Dual64, Vector3};
-use vifs_units::fmi2::{InputDerivatives, Interface, Model, Values};
+use vifs_units::fmi2::{InputDerivatives, Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, real};
 
 #[derive(Clone)]
@@ -268,42 +266,23 @@ impl Model for BodyDynamics {
         Ok(())
     }
 
-    fn state(&self) -> Vec<f64> {
-        let unit = if self.unit_quaternion { 1.0 } else { 0.0 };
-        [&self.y[..], &[self.step, unit]].concat()
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let [
-            px,
-            py,
-            pz,
-            vx,
-            vy,
-            vz,
-            qw,
-            qx,
-            qy,
-            qz,
-            wx,
-            wy,
-            wz,
-            step,
-            unit,
-        ] = x
-            .try_into()
-            .map_err(|_| format!("expected 15 state values, got {}", x.len()))?;
-        if step <= 0.0 {
-            return Err(format!("integrator step {step} is not positive"));
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.field(&mut self.step)?;
+        c.flag(&mut self.unit_quaternion)?;
+        // the quaternion as it is: of unit norm in co-simulation, the host's in Model Exchange
+        let mut s = BodyState::from_unit_array(&self.y);
+        c.vec3(&mut s.position_world)?;
+        c.vec3(&mut s.velocity_body)?;
+        if self.unit_quaternion {
+            c.unit_quaternion(&mut s.attitude)?;
+        } else {
+            c.fields(s.attitude.as_mut_unchecked().coords.as_mut_slice())?;
         }
-        if unit != 0.0 && unit != 1.0 {
-            return Err(format!("unit-quaternion flag {unit} is neither 0 nor 1"));
+        c.vec3(&mut s.angular_velocity_body)?;
+        if self.step <= 0.0 {
+            return Err(format!("integrator step {} is not positive", self.step));
         }
-        let attitude = saved_attitude(qw, qx, qy, qz)?.into_inner();
-        let [qw, qx, qy, qz] = [attitude.w, attitude.i, attitude.j, attitude.k];
-        self.y = [px, py, pz, vx, vy, vz, qw, qx, qy, qz, wx, wy, wz];
-        self.step = step;
-        self.unit_quaternion = unit == 1.0;
+        self.y = s.to_array();
         Ok(())
     }
 }

@@ -6,13 +6,12 @@
 
 use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
-use vifs_physics::body::saved_attitude;
 use vifs_physics::control::{
     Commands, Controller, Estimator, InsectModel, Readings, Reference, attitude_from,
     ventral_height,
 };
 use vifs_physics::nalgebra::UnitQuaternion;
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real};
 
 #[derive(Clone)]
@@ -282,72 +281,38 @@ impl Model for FlightController {
         Ok(())
     }
 
-    fn state(&self) -> Vec<f64> {
-        let c = &self.commands;
-        let mut x = vec![
-            c.amplitude,
-            c.differential_amplitude,
-            c.offset,
-            c.split_cycle,
-            self.next_update,
-            self.samples,
-            self.imbalance,
-            self.controller.altitude_integral,
-            self.controller.speed_integral,
-        ];
-        x.extend(self.gyro_sum.iter());
-        x.extend(self.eye_sum);
-        if let Some(e) = &self.estimator {
-            let q = e.attitude.quaternion();
-            x.extend([q.w, q.i, q.j, q.k]);
-            x.extend(e.velocity_world.iter().chain(e.position_world.iter()));
-            let previous = e.previous_gyro;
-            x.push(if previous.is_some() { 1.0 } else { 0.0 });
-            x.extend(previous.unwrap_or_default().iter());
-            x.extend(e.acceleration_bias_world.iter());
-            x.push(e.corrections);
-        }
-        x
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        if x.len() != 15 && x.len() != 33 {
-            return Err(format!(
-                "flight controller state has {} values, expected 15 or 33",
-                x.len()
-            ));
-        }
-        self.commands = Commands {
-            amplitude: x[0],
-            differential_amplitude: x[1],
-            offset: x[2],
-            split_cycle: x[3],
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        let commands = &mut self.commands;
+        c.field(&mut commands.amplitude)?;
+        c.field(&mut commands.differential_amplitude)?;
+        c.field(&mut commands.offset)?;
+        c.field(&mut commands.split_cycle)?;
+        c.field(&mut self.next_update)?;
+        c.field(&mut self.samples)?;
+        c.field(&mut self.imbalance)?;
+        c.field(&mut self.controller.altitude_integral)?;
+        c.field(&mut self.controller.speed_integral)?;
+        c.vec3(&mut self.gyro_sum)?;
+        c.fields(&mut self.eye_sum)?;
+        let (correction, gyro_time_constant) = (self.correction_time, self.gyro_time_constant);
+        let unstarted = || Estimator {
+            attitude: UnitQuaternion::identity(),
+            velocity_world: Vector3::zeros(),
+            position_world: Vector3::zeros(),
+            correction,
+            corrections: 0.0,
+            gyro_time_constant,
+            previous_gyro: None,
+            acceleration_bias_world: Vector3::zeros(),
         };
-        (self.next_update, self.samples, self.imbalance) = (x[4], x[5], x[6]);
-        (
-            self.controller.altitude_integral,
-            self.controller.speed_integral,
-        ) = (x[7], x[8]);
-        self.gyro_sum = Vector3::new(x[9], x[10], x[11]);
-        self.eye_sum = [x[12], x[13], x[14]];
-        let estimator = |x: &[f64]| -> Result<Estimator, String> {
-            Ok(Estimator {
-                attitude: saved_attitude(x[15], x[16], x[17], x[18])?,
-                velocity_world: Vector3::new(x[19], x[20], x[21]),
-                position_world: Vector3::new(x[22], x[23], x[24]),
-                correction: self.correction_time,
-                corrections: x[32],
-                gyro_time_constant: self.gyro_time_constant,
-                previous_gyro: match x[25] {
-                    0.0 => None,
-                    1.0 => Some(Vector3::new(x[26], x[27], x[28])),
-                    flag => return Err(format!("previous-gyro flag {flag} is not 0 or 1")),
-                },
-                acceleration_bias_world: Vector3::new(x[29], x[30], x[31]),
-            })
-        };
-        self.estimator = (x.len() == 33).then(|| estimator(x)).transpose()?;
-        Ok(())
+        c.option(&mut self.estimator, unstarted, |c, e| {
+            c.unit_quaternion(&mut e.attitude)?;
+            c.vec3(&mut e.velocity_world)?;
+            c.vec3(&mut e.position_world)?;
+            c.option(&mut e.previous_gyro, Vector3::zeros, |c, g| c.vec3(g))?;
+            c.vec3(&mut e.acceleration_bias_world)?;
+            c.field(&mut e.corrections)
+        })
     }
 }
 

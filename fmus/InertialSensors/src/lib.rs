@@ -7,7 +7,7 @@
 use vifs_physics::Vector3;
 use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
 use vifs_physics::sensors::{Compass, Errors, Noise, Ocelli, RateGyro};
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::inertial_sensors::{INTERFACE, integer, real};
 
 #[derive(Clone)]
@@ -157,34 +157,10 @@ impl Model for InertialSensors {
         Ok(())
     }
 
-    /// The noise generators' 64-bit states as two 32-bit halves each: numbers, never NaN.
-    fn state(&self) -> Vec<f64> {
-        let g = self.gyro.filtered;
-        let halves = |s: u64| [(s >> 32) as f64, (s & 0xffff_ffff) as f64];
-        [
-            &[g.x, g.y, g.z][..],
-            &halves(self.generator.state),
-            &halves(self.sample.state),
-        ]
-        .concat()
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let [gx, gy, gz, generator @ ..]: [f64; 7] = x
-            .try_into()
-            .map_err(|_| format!("expected 7 state values, got {}", x.len()))?;
-        let half = |h: f64| {
-            if h.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&h) {
-                Ok(h as u64)
-            } else {
-                Err(format!("noise generator state {h} is not a 32-bit half"))
-            }
-        };
-        let [g_hi, g_lo, s_hi, s_lo] = generator.map(half);
-        self.gyro.filtered = Vector3::new(gx, gy, gz);
-        self.generator.state = g_hi? << 32 | g_lo?;
-        self.sample.state = s_hi? << 32 | s_lo?;
-        Ok(())
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.vec3(&mut self.gyro.filtered)?;
+        c.u64(&mut self.generator.state)?;
+        c.u64(&mut self.sample.state)
     }
 }
 

@@ -6,7 +6,7 @@
 use vifs_physics::Vector3;
 use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
 use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform};
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::optic_flow::{INTERFACE, boolean, integer, real};
 
 const MAX_SUBSTEP: f64 = 1e-3;
@@ -139,30 +139,16 @@ impl Model for OpticFlow {
         Ok(())
     }
 
-    fn state(&self) -> Vec<f64> {
-        let mut x = self.responses.to_vec();
-        for eye in &self.eyes {
-            x.extend(eye.to_state());
+    /// The responses and each eye's filters (the eyes themselves follow from the parameters).
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.fields(&mut self.responses)?;
+        for eye in &mut self.eyes {
+            let mut filters = eye.to_state();
+            c.list(&mut filters)?;
+            if c.restoring() {
+                eye.set_state(&filters)?;
+            }
         }
-        x
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let (responses, rest) = x
-            .split_at_checked(3)
-            .ok_or("optic flow state is truncated")?;
-        // every eye has the same number of receptors, so the same length of state
-        let block = rest.len() / self.eyes.len();
-        if block == 0 || rest.len() % self.eyes.len() != 0 {
-            return Err(format!(
-                "optic flow state has {} values, not one block per eye",
-                x.len()
-            ));
-        }
-        for (eye, block) in self.eyes.iter_mut().zip(rest.chunks(block)) {
-            eye.set_state(block)?;
-        }
-        self.responses.copy_from_slice(responses);
         Ok(())
     }
 }

@@ -3,7 +3,7 @@
 
 use vifs_physics::Vector3;
 use vifs_physics::wind::{GustShape, Wind as WindModel};
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::wind::{INTERFACE, integer, real};
 
 #[derive(Clone)]
@@ -59,16 +59,8 @@ impl Model for Wind {
         Ok(())
     }
 
-    fn state(&self) -> Vec<f64> {
-        vec![self.time]
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let [time] = x
-            .try_into()
-            .map_err(|_| format!("expected 1 state value, got {}", x.len()))?;
-        self.time = time;
-        Ok(())
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.field(&mut self.time)
     }
 }
 

@@ -13,7 +13,7 @@
 use vifs_physics::thorax::{AirLoad, RotationServo, StrokeState, Thorax};
 use vifs_physics::wing::WingKinematics;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::wing_actuator::{INTERFACE, boolean, integer, real};
 
 #[derive(Clone)]
@@ -245,21 +245,24 @@ impl Electromechanical {
         })
     }
 
-    /// Every number that evolves, in one order for [`Model::state`] and [`Model::set_state`].
-    fn numbers(&mut self) -> Vec<&mut f64> {
-        let mut x: Vec<&mut f64> = Vec::new();
-        for s in self.stroke.iter_mut().chain(self.rotation.iter_mut()) {
-            x.extend([&mut s.angle, &mut s.rate]);
+    /// Every number of the drive that evolves (the rest follows from the parameters).
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        for s in self.stroke.iter_mut().chain(&mut self.rotation) {
+            c.field(&mut s.angle)?;
+            c.field(&mut s.rate)?;
         }
         for l in &mut self.load {
-            x.extend([&mut l.moment, &mut l.added_inertia]);
+            c.field(&mut l.moment)?;
+            c.field(&mut l.added_inertia)?;
         }
-        x.extend(self.rotation_moment.iter_mut());
+        c.fields(&mut self.rotation_moment)?;
         for t in &mut self.targets {
-            x.extend([&mut t.required, &mut t.voltage, &mut t.reference]);
+            c.field(&mut t.required)?;
+            c.field(&mut t.voltage)?;
+            c.field(&mut t.reference)?;
         }
-        x.extend([&mut self.power, &mut self.mechanical_power]);
-        x
+        c.field(&mut self.power)?;
+        c.field(&mut self.mechanical_power)
     }
 }
 
@@ -355,36 +358,19 @@ impl Model for WingActuator {
         Ok(())
     }
 
-    fn state(&self) -> Vec<f64> {
-        let mut drive = self.drive.clone();
-        let numbers = drive
-            .iter_mut()
-            .flat_map(|d| d.numbers().into_iter().map(|x| *x));
-        [self.time]
-            .into_iter()
-            .chain(numbers.collect::<Vec<_>>())
-            .chain(self.generator.to_state())
-            .collect()
-    }
-
-    fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let (&time, mut rest) = x.split_first().ok_or("empty wing actuator state")?;
-        let mut drive = self.drive.clone();
-        if let Some(d) = &mut drive {
-            let mut numbers = d.numbers();
-            let (values, generator) = rest
-                .split_at_checked(numbers.len())
-                .ok_or("wing actuator state is truncated")?;
-            if let Some(bad) = values.iter().find(|x| !x.is_finite()) {
-                return Err(format!("wing actuator state holds {bad}"));
-            }
-            for (slot, value) in numbers.iter_mut().zip(values) {
-                **slot = *value;
-            }
-            rest = generator;
+    /// The time, the drive where `model = 2` (the parameters say whether there is one), and
+    /// the generator, whose own state checks it like input.
+    fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+        c.field(&mut self.time)?;
+        if let Some(drive) = &mut self.drive {
+            drive.state(c)?;
         }
-        self.generator = WingbeatGenerator::from_state(self.generator.rotation_duration, rest)?;
-        (self.drive, self.time) = (drive, time);
+        let mut generator = self.generator.to_state();
+        c.list(&mut generator)?;
+        if c.restoring() {
+            self.generator =
+                WingbeatGenerator::from_state(self.generator.rotation_duration, &generator)?;
+        }
         Ok(())
     }
 }

@@ -1,0 +1,257 @@
+//! A unit's internal state described once: [`Model::state`] hands every field that evolves to a
+//! [`StateCursor`], which either saves it (appends its value) or restores it (overwrites it with
+//! the next saved value). The same function serves both directions, so the layout cannot differ
+//! between them. Restored values are checked like input: finite, flags 0 or 1, counts within
+//! what is left, nothing left over.
+
+use super::model::Model;
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+/// Saves or restores the fields handed to it, in the order they come.
+pub struct StateCursor<'a> {
+    direction: Direction<'a>,
+}
+
+enum Direction<'a> {
+    Save(Vec<f64>),
+    Restore { from: &'a [f64], at: usize },
+}
+
+impl StateCursor<'_> {
+    /// True when restoring: a unit rebuilds what it derives from the restored fields.
+    pub fn restoring(&self) -> bool {
+        matches!(self.direction, Direction::Restore { .. })
+    }
+
+    fn value(&mut self, x: f64) -> Result<f64, String> {
+        match &mut self.direction {
+            Direction::Save(saved) => {
+                saved.push(x);
+                Ok(x)
+            }
+            Direction::Restore { from, at } => {
+                let x = *from.get(*at).ok_or("model state is truncated")?;
+                if !x.is_finite() {
+                    return Err(format!("model state holds {x} at value {at}"));
+                }
+                *at += 1;
+                Ok(x)
+            }
+        }
+    }
+
+    pub fn field(&mut self, x: &mut f64) -> Result<(), String> {
+        *x = self.value(*x)?;
+        Ok(())
+    }
+
+    pub fn fields(&mut self, xs: &mut [f64]) -> Result<(), String> {
+        xs.iter_mut().try_for_each(|x| self.field(x))
+    }
+
+    pub fn vec3(&mut self, v: &mut Vector3<f64>) -> Result<(), String> {
+        self.fields(v.as_mut_slice())
+    }
+
+    /// A rotation, refused on restore unless its norm is 1 to within 1e-6 (rounding of the
+    /// saved numbers, nothing more); kept bit for bit, not renormalised.
+    pub fn unit_quaternion(&mut self, q: &mut UnitQuaternion<f64>) -> Result<(), String> {
+        let mut coords = q.into_inner().coords;
+        self.fields(coords.as_mut_slice())?;
+        let restored = Quaternion::from(coords);
+        if (restored.norm() - 1.0).abs() > 1e-6 {
+            return Err(format!(
+                "model state has an attitude quaternion of norm {}, not 1",
+                restored.norm()
+            ));
+        }
+        *q = UnitQuaternion::new_unchecked(restored);
+        Ok(())
+    }
+
+    /// A flag, saved as 0 or 1.
+    pub fn flag(&mut self, b: &mut bool) -> Result<(), String> {
+        *b = match self.value(if *b { 1.0 } else { 0.0 })? {
+            0.0 => false,
+            1.0 => true,
+            x => return Err(format!("model state has a flag {x}, not 0 or 1")),
+        };
+        Ok(())
+    }
+
+    /// A 64-bit integer (a random generator's state), as two exact 32-bit halves.
+    pub fn u64(&mut self, n: &mut u64) -> Result<(), String> {
+        let half = |h: f64| {
+            if h.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&h) {
+                Ok(h as u64)
+            } else {
+                Err(format!("model state has {h} for a 32-bit half"))
+            }
+        };
+        let high = half(self.value((*n >> 32) as f64)?)?;
+        let low = half(self.value((*n & 0xffff_ffff) as f64)?)?;
+        *n = high << 32 | low;
+        Ok(())
+    }
+
+    /// A list of any length (e.g. what a physics type gives as its own state), saved as its
+    /// length and its items.
+    pub fn list(&mut self, xs: &mut Vec<f64>) -> Result<(), String> {
+        let mut n = xs.len() as f64;
+        self.field(&mut n)?;
+        if let Direction::Restore { from, at } = &self.direction {
+            if n.fract() != 0.0 || n < 0.0 || n > (from.len() - at) as f64 {
+                return Err(format!("model state has a list of {n} values"));
+            }
+            xs.resize(n as usize, 0.0);
+        }
+        self.fields(xs)
+    }
+
+    /// A part that may be absent: a flag, then the part's fields through `each`; restored onto
+    /// `make()` where the model holds none.
+    pub fn option<T>(
+        &mut self,
+        x: &mut Option<T>,
+        make: impl FnOnce() -> T,
+        each: impl FnOnce(&mut Self, &mut T) -> Result<(), String>,
+    ) -> Result<(), String> {
+        let mut present = x.is_some();
+        self.flag(&mut present)?;
+        if !present {
+            *x = None;
+            return Ok(());
+        }
+        each(self, x.get_or_insert_with(make))
+    }
+}
+
+/// The model's internal state, from a copy of it (saving goes through the same `&mut` fields).
+pub fn save<M: Model>(model: &M) -> Result<Vec<f64>, String> {
+    let mut cursor = StateCursor {
+        direction: Direction::Save(Vec::new()),
+    };
+    model.clone().state(&mut cursor)?;
+    match cursor.direction {
+        Direction::Save(saved) => Ok(saved),
+        Direction::Restore { .. } => unreachable!("the cursor saves"),
+    }
+}
+
+/// Restores what [`save`] gave onto `model`, every value used.
+pub fn restore<M: Model>(model: &mut M, saved: &[f64]) -> Result<(), String> {
+    let mut cursor = StateCursor {
+        direction: Direction::Restore { from: saved, at: 0 },
+    };
+    model.state(&mut cursor)?;
+    match cursor.direction {
+        Direction::Restore { at, .. } if at < saved.len() => Err(format!(
+            "model state has {} values, this unit's has {at}",
+            saved.len()
+        )),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::{Interface, Values};
+
+    /// A state of every kind the cursor knows.
+    #[derive(Clone, Debug, PartialEq)]
+    struct Parts {
+        x: f64,
+        v: Vector3<f64>,
+        flag: bool,
+        seed: u64,
+        q: UnitQuaternion<f64>,
+        list: Vec<f64>,
+        part: Option<Vector3<f64>>,
+    }
+
+    static NONE: Interface = Interface {
+        model_identifier: "Parts",
+        guid: "{0}",
+        variables: &[],
+        log_categories: &[],
+        can_interpolate_inputs: false,
+        model_exchange: false,
+        provides_directional_derivative: false,
+        continuous_states: &[],
+        counts: [0; 4],
+    };
+
+    impl Model for Parts {
+        const INTERFACE: &'static Interface = &NONE;
+        fn new(_: &Values, _: f64) -> Result<Self, String> {
+            Ok(Parts {
+                x: 0.0,
+                v: Vector3::zeros(),
+                flag: false,
+                seed: 0,
+                q: UnitQuaternion::identity(),
+                list: vec![],
+                part: None,
+            })
+        }
+        fn calculate_outputs(&mut self, _: &mut Values) -> Result<(), String> {
+            Ok(())
+        }
+        fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
+            c.field(&mut self.x)?;
+            c.vec3(&mut self.v)?;
+            c.flag(&mut self.flag)?;
+            c.u64(&mut self.seed)?;
+            c.unit_quaternion(&mut self.q)?;
+            c.list(&mut self.list)?;
+            c.option(&mut self.part, Vector3::zeros, |c, p| c.vec3(p))
+        }
+    }
+
+    fn fresh() -> Parts {
+        Parts::new(&NONE.start_values(), 0.0).unwrap()
+    }
+
+    #[test]
+    fn every_kind_of_field_round_trips() {
+        let parts = Parts {
+            x: 0.5,
+            v: Vector3::new(1.5, -2.5, 3.5),
+            flag: true,
+            seed: 0x0123_4567_89ab_cdef,
+            q: UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3),
+            list: vec![4.5, 5.5],
+            part: Some(Vector3::new(6.5, 7.5, 8.5)),
+        };
+        let saved = save(&parts).unwrap();
+        let mut restored = fresh();
+        restore(&mut restored, &saved).unwrap();
+        assert_eq!(restored, parts);
+        // x, v, flag, seed halves, q: 11 values; then the list's length and items
+        let mut shorter = saved[..13].to_vec();
+        shorter[11] = 1.0; // the list, now of one value
+        shorter.push(0.0); // and no part
+        restore(&mut restored, &shorter).unwrap();
+        assert_eq!((restored.list.len(), restored.part), (1, None));
+    }
+
+    #[test]
+    fn what_a_state_cannot_hold_is_refused() {
+        let saved = save(&fresh()).unwrap();
+        let with = |at: usize, x: f64| {
+            let mut s = saved.clone();
+            s[at] = x;
+            restore(&mut fresh(), &s).err().unwrap_or_default()
+        };
+        assert!(with(0, f64::NAN).contains("holds NaN at value 0"));
+        assert!(with(4, 0.5).contains("flag 0.5"));
+        assert!(with(5, 2f64.powi(32)).contains("32-bit half"));
+        assert!(with(10, 0.5).contains("norm"));
+        assert!(with(11, 3.0).contains("list of 3"));
+        assert!(with(12, 2.0).contains("flag 2"));
+        assert!(restore(&mut fresh(), &saved[..5]).unwrap_err().contains("truncated"));
+        let longer = [&saved[..], &[0.0]].concat();
+        assert!(restore(&mut fresh(), &longer).unwrap_err().contains("has 14 values"));
+    }
+}
