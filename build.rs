@@ -2,7 +2,7 @@
 //! `modeldescriptions/<Unit>.xml`, refuses one that breaks the rules of
 //! `vifs_modeldescription::ModelDescription::problems`, and generates
 //! `$OUT_DIR/interfaces.rs` with, per unit, the variable table and the slot constants the
-//! physics adapter uses. The XML is the one source of truth; nothing here is written by hand.
+//! physics adapter uses, singly and in groups (vectors, quaternions, left-right pairs). The XML is the one source of truth; nothing here is written by hand.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -34,6 +34,91 @@ fn float(x: f64) -> String {
     } else {
         format!("{x:?}")
     }
+}
+
+/// The groups of a unit's Real names, as Rust constants in its `real` module: a vector
+/// `[X, Y, Z]` (`[W, X, Y, Z]` for a quaternion) for every structured name with x, y, z (and w)
+/// children, and in `real::sides` a pair `[LEFT_.., RIGHT_..]` for every name with a `left`
+/// part whose `right` twin exists (vectors too), so no adapter lists slots by hand.
+fn groups(reals: &[&str]) -> String {
+    use std::collections::{BTreeMap, BTreeSet};
+    let names: BTreeSet<&str> = reals.iter().copied().collect();
+    let mut vectors: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for name in &names {
+        if let Some((prefix, axis)) = name.rsplit_once('.')
+            && ["w", "x", "y", "z"].contains(&axis)
+        {
+            vectors.entry(prefix).or_default().push(axis);
+        }
+    }
+    let vectors: BTreeMap<&str, &[&str]> = vectors
+        .into_iter()
+        .filter_map(|(prefix, axes)| match axes.as_slice() {
+            ["x", "y", "z"] => Some((prefix, &["x", "y", "z"][..])),
+            ["w", "x", "y", "z"] => Some((prefix, &["w", "x", "y", "z"][..])),
+            _ => None,
+        })
+        .collect();
+    let mut code = String::new();
+    for (prefix, axes) in &vectors {
+        let slots: Vec<String> = axes
+            .iter()
+            .map(|a| constant_name(&format!("{prefix}.{a}")))
+            .collect();
+        writeln!(
+            code,
+            "        pub const {}: [usize; {}] = [{}];",
+            constant_name(prefix),
+            axes.len(),
+            slots.join(", ")
+        )
+        .unwrap();
+    }
+    let twin = |name: &str| -> Option<(String, String)> {
+        let parts: Vec<&str> = name.split('.').collect();
+        let at = parts.iter().position(|p| *p == "left")?;
+        let mut right = parts.clone();
+        right[at] = "right";
+        let mut shared = parts.clone();
+        shared.remove(at);
+        Some((right.join("."), shared.join(".")))
+    };
+    let mut sides = String::new();
+    for (name, ty) in names
+        .iter()
+        .map(|n| (*n, "usize"))
+        .chain(vectors.iter().map(|(p, a)| {
+            (
+                *p,
+                if a.len() == 3 {
+                    "[usize; 3]"
+                } else {
+                    "[usize; 4]"
+                },
+            )
+        }))
+    {
+        if let Some((right, shared)) = twin(name)
+            && (names.contains(right.as_str()) || vectors.contains_key(right.as_str()))
+        {
+            writeln!(
+                sides,
+                "            pub const {}: [{ty}; 2] = [super::{}, super::{}];",
+                constant_name(&shared),
+                constant_name(name),
+                constant_name(&right)
+            )
+            .unwrap();
+        }
+    }
+    if !sides.is_empty() {
+        writeln!(
+            code,
+            "        /// Pairs of slots, `[left, right]`.\n        pub mod sides {{\n{sides}        }}"
+        )
+        .unwrap();
+    }
+    code
 }
 
 fn generate(unit: &str, md: &vifs_modeldescription::ModelDescription) -> String {
@@ -87,6 +172,12 @@ fn generate(unit: &str, md: &vifs_modeldescription::ModelDescription) -> String 
         )
         .unwrap();
     }
+    let reals: Vec<&str> = md
+        .variables
+        .iter()
+        .filter(|v| v.type_name == "Real")
+        .map(|v| v.name.as_str())
+        .collect();
     let module = module_name(unit);
     writeln!(
         code,
@@ -115,6 +206,9 @@ fn generate(unit: &str, md: &vifs_modeldescription::ModelDescription) -> String 
         writeln!(code, "    pub mod {name} {{").unwrap();
         for (constant, slot) in &slots[kind] {
             writeln!(code, "        pub const {constant}: usize = {slot};").unwrap();
+        }
+        if kind == 0 {
+            code.push_str(&groups(&reals));
         }
         writeln!(code, "    }}").unwrap();
     }

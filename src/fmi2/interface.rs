@@ -1,6 +1,8 @@
 //! A unit's variables as data: the table `build.rs` generates from its modelDescription, and the
 //! storage of their current values.
 
+use nalgebra::{Quaternion, Vector3};
+
 /// Base type of a variable; each type has its own vector of values in [`Values`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarType {
@@ -122,4 +124,22 @@ pub struct Values {
     pub integer: Vec<i32>,
     pub boolean: Vec<bool>,
     pub string: Vec<String>,
+}
+
+impl Values {
+    /// The Real vector at the slots of a generated group (`real::FORCE`).
+    pub fn vec3(&self, slots: [usize; 3]) -> Vector3<f64> {
+        Vector3::from(slots.map(|s| self.real[s]))
+    }
+
+    pub fn set_vec3(&mut self, slots: [usize; 3], x: &Vector3<f64>) {
+        for (slot, value) in slots.into_iter().zip(x.iter()) {
+            self.real[slot] = *value;
+        }
+    }
+
+    /// The quaternion at the slots of a generated `[w, x, y, z]` group, as it is (not normalised).
+    pub fn quaternion(&self, [w, x, y, z]: [usize; 4]) -> Quaternion<f64> {
+        Quaternion::new(self.real[w], self.real[x], self.real[y], self.real[z])
+    }
 }

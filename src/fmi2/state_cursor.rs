@@ -250,8 +250,16 @@ mod tests {
         assert!(with(10, 0.5).contains("norm"));
         assert!(with(11, 3.0).contains("list of 3"));
         assert!(with(12, 2.0).contains("flag 2"));
-        assert!(restore(&mut fresh(), &saved[..5]).unwrap_err().contains("truncated"));
+        assert!(
+            restore(&mut fresh(), &saved[..5])
+                .unwrap_err()
+                .contains("truncated")
+        );
         let longer = [&saved[..], &[0.0]].concat();
-        assert!(restore(&mut fresh(), &longer).unwrap_err().contains("has 14 values"));
+        assert!(
+            restore(&mut fresh(), &longer)
+                .unwrap_err()
+                .contains("has 14 values")
+        );
     }
 }

@@ -28,22 +28,14 @@ pub struct BodyDynamics {
     step: f64,
 }
 
-fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
-    Vector3::new(v.real[slots[0]], v.real[slots[1]], v.real[slots[2]])
-}
-
-const FORCE: [usize; 3] = [real::FORCE_X, real::FORCE_Y, real::FORCE_Z];
-const TORQUE: [usize; 3] = [real::TORQUE_X, real::TORQUE_Y, real::TORQUE_Z];
-const WIND: [usize; 3] = [real::WIND_X, real::WIND_Y, real::WIND_Z];
-
 /// The inputs in scalar `T`, each from `input(slot)`.
 fn inputs<T: RealField + Copy>(input: impl Fn(usize) -> T) -> (Wrench<T>, Vector3<T>) {
     let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
     let wrench = Wrench {
-        force_body: at(FORCE),
-        torque_body: at(TORQUE),
+        force_body: at(real::FORCE),
+        torque_body: at(real::TORQUE),
     };
-    (wrench, at(WIND))
+    (wrench, at(real::WIND))
 }
 
 /// The inputs `tau` seconds into the step, from their derivatives at its start.
@@ -95,34 +87,10 @@ impl BodyDynamics {
                 .zip(x.iter())
                 .for_each(|(&slot, &x)| put(slot, x))
         };
-        put3(
-            [real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z],
-            s.velocity_world(),
-        );
-        put3(
-            [
-                real::AIR_VELOCITY_X,
-                real::AIR_VELOCITY_Y,
-                real::AIR_VELOCITY_Z,
-            ],
-            s.air_velocity_body(&wind),
-        );
-        put3(
-            [
-                real::SPECIFIC_FORCE_X,
-                real::SPECIFIC_FORCE_Y,
-                real::SPECIFIC_FORCE_Z,
-            ],
-            a.specific_force_body,
-        );
-        put3(
-            [
-                real::ANGULAR_ACCELERATION_X,
-                real::ANGULAR_ACCELERATION_Y,
-                real::ANGULAR_ACCELERATION_Z,
-            ],
-            a.angular_acceleration_body,
-        );
+        put3(real::VELOCITY, s.velocity_world());
+        put3(real::AIR_VELOCITY, s.air_velocity_body(&wind));
+        put3(real::SPECIFIC_FORCE, a.specific_force_body);
+        put3(real::ANGULAR_ACCELERATION, a.angular_acceleration_body);
         put3(
             [real::ROLL, real::PITCH, real::YAW],
             Vector3::new(roll, pitch, yaw),
@@ -169,33 +137,11 @@ impl Model for BodyDynamics {
             r(real::INITIAL_PITCH),
             r(real::INITIAL_YAW),
         );
-        let velocity_world = vector(
-            v,
-            [
-                real::INITIAL_VELOCITY_X,
-                real::INITIAL_VELOCITY_Y,
-                real::INITIAL_VELOCITY_Z,
-            ],
-        );
         let state: BodyState = BodyState {
-            position_world: vector(
-                v,
-                [
-                    real::INITIAL_POSITION_X,
-                    real::INITIAL_POSITION_Y,
-                    real::INITIAL_POSITION_Z,
-                ],
-            ),
-            velocity_body: attitude.inverse() * velocity_world,
+            position_world: v.vec3(real::INITIAL_POSITION),
+            velocity_body: attitude.inverse() * v.vec3(real::INITIAL_VELOCITY),
             attitude,
-            angular_velocity_body: vector(
-                v,
-                [
-                    real::INITIAL_ANGULAR_VELOCITY_X,
-                    real::INITIAL_ANGULAR_VELOCITY_Y,
-                    real::INITIAL_ANGULAR_VELOCITY_Z,
-                ],
-            ),
+            angular_velocity_body: v.vec3(real::INITIAL_ANGULAR_VELOCITY),
         };
         let tolerance = Tolerance {
             relative: r(real::TOLERANCE_RELATIVE),

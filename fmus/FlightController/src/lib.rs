@@ -12,7 +12,7 @@ use vifs_physics::control::{
 };
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
-use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real};
+use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]
 pub struct FlightController {
@@ -36,21 +36,10 @@ pub struct FlightController {
     imbalance: f64,
 }
 
-fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
-    Vector3::new(v.real[slots[0]], v.real[slots[1]], v.real[slots[2]])
-}
-
 fn readings(v: &Values) -> Readings {
     Readings {
-        gyro: vector(v, [real::GYRO_X, real::GYRO_Y, real::GYRO_Z]),
-        accelerometer: vector(
-            v,
-            [
-                real::ACCELEROMETER_X,
-                real::ACCELEROMETER_Y,
-                real::ACCELEROMETER_Z,
-            ],
-        ),
+        gyro: v.vec3(real::GYRO),
+        accelerometer: v.vec3(real::ACCELEROMETER),
         ocelli_roll: v.real[real::OCELLI_ROLL],
         ocelli_pitch: v.real[real::OCELLI_PITCH],
         heading: v.real[real::HEADING],
@@ -58,12 +47,8 @@ fn readings(v: &Values) -> Readings {
 }
 
 fn true_attitude(v: &Values) -> UnitQuaternion<f64> {
-    attitude_from(
-        v.real[real::QUATERNION_W],
-        v.real[real::QUATERNION_X],
-        v.real[real::QUATERNION_Y],
-        v.real[real::QUATERNION_Z],
-    )
+    let q = v.quaternion(real::QUATERNION);
+    attitude_from(q.w, q.i, q.j, q.k)
 }
 
 impl Model for FlightController {
@@ -79,13 +64,10 @@ impl Model for FlightController {
         planform.validate()?;
         let model = InsectModel {
             mass: r(real::MODEL_MASS),
-            inertia: vector(
-                v,
-                [
-                    real::MODEL_INERTIA_XX,
-                    real::MODEL_INERTIA_YY,
-                    real::MODEL_INERTIA_ZZ,
-                ],
+            inertia: Vector3::new(
+                r(real::MODEL_INERTIA_XX),
+                r(real::MODEL_INERTIA_YY),
+                r(real::MODEL_INERTIA_ZZ),
             ),
             gravity: r(real::MODEL_GRAVITY),
             air_density: r(real::MODEL_AIR_DENSITY),
@@ -139,49 +121,20 @@ impl Model for FlightController {
         let m = &self.controller.model;
         let c = &self.commands;
         v.real[real::CMD_FREQUENCY] = m.frequency;
-        let wings = [
-            (
-                real::CMD_LEFT_STROKE_AMPLITUDE,
-                real::CMD_LEFT_STROKE_OFFSET,
-                real::CMD_LEFT_SPLIT_CYCLE,
-                real::CMD_LEFT_ANGLE_OF_ATTACK,
-                real::CMD_LEFT_ROTATION_TIMING,
-                1.0,
-            ),
-            (
-                real::CMD_RIGHT_STROKE_AMPLITUDE,
-                real::CMD_RIGHT_STROKE_OFFSET,
-                real::CMD_RIGHT_SPLIT_CYCLE,
-                real::CMD_RIGHT_ANGLE_OF_ATTACK,
-                real::CMD_RIGHT_ROTATION_TIMING,
-                -1.0,
-            ),
-        ];
-        for (amplitude, offset, split, alpha, timing, side) in wings {
-            v.real[amplitude] = c.amplitude + side * 0.5 * c.differential_amplitude;
-            v.real[offset] = c.offset;
-            v.real[split] = side * c.split_cycle;
-            v.real[alpha] = m.angle_of_attack;
-            v.real[timing] = 0.0;
+        for (w, side) in [1.0, -1.0].into_iter().enumerate() {
+            v.real[sides::CMD_STROKE_AMPLITUDE[w]] =
+                c.amplitude + side * 0.5 * c.differential_amplitude;
+            v.real[sides::CMD_STROKE_OFFSET[w]] = c.offset;
+            v.real[sides::CMD_SPLIT_CYCLE[w]] = side * c.split_cycle;
+            v.real[sides::CMD_ANGLE_OF_ATTACK[w]] = m.angle_of_attack;
+            v.real[sides::CMD_ROTATION_TIMING[w]] = 0.0;
         }
         let (p, (roll, pitch, yaw)) = match &self.estimator {
             Some(e) => (e.position_world, e.attitude.euler_angles()),
-            None => (
-                vector(
-                    v,
-                    [
-                        real::REFERENCE_POSITION_X,
-                        real::REFERENCE_POSITION_Y,
-                        real::REFERENCE_POSITION_Z,
-                    ],
-                ),
-                (0.0, 0.0, 0.0),
-            ),
+            None => (v.vec3(real::REFERENCE_POSITION), (0.0, 0.0, 0.0)),
         };
+        v.set_vec3(real::ESTIMATE_POSITION, &p);
         for (slot, value) in [
-            (real::ESTIMATE_POSITION_X, p.x),
-            (real::ESTIMATE_POSITION_Y, p.y),
-            (real::ESTIMATE_POSITION_Z, p.z),
             (real::ESTIMATE_ROLL, roll),
             (real::ESTIMATE_PITCH, pitch),
             (real::ESTIMATE_YAW, yaw),
@@ -195,14 +148,7 @@ impl Model for FlightController {
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
         let r = readings(v);
         let gravity = self.controller.model.gravity;
-        let reference_position = vector(
-            v,
-            [
-                real::REFERENCE_POSITION_X,
-                real::REFERENCE_POSITION_Y,
-                real::REFERENCE_POSITION_Z,
-            ],
-        );
+        let reference_position = v.vec3(real::REFERENCE_POSITION);
         let (correction_time, gyro_time_constant) = (self.correction_time, self.gyro_time_constant);
         // the estimate starts where the insect is told it is, with the attitude its sensors read,
         // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
@@ -223,8 +169,8 @@ impl Model for FlightController {
         });
         if self.ground_truth {
             e.attitude = true_attitude(v);
-            e.position_world = vector(v, [real::POSITION_X, real::POSITION_Y, real::POSITION_Z]);
-            e.velocity_world = vector(v, [real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z]);
+            e.position_world = v.vec3(real::POSITION);
+            e.velocity_world = v.vec3(real::VELOCITY);
         } else {
             e.step(&r, gravity, step);
         }

@@ -4,8 +4,7 @@
 //! per communication step from a generator seeded by `seed`, so reads between steps agree and a
 //! run repeats exactly.
 
-use vifs_physics::Vector3;
-use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
+use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::sensors::{Compass, Errors, Noise, Ocelli, RateGyro};
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::inertial_sensors::{INTERFACE, integer, real};
@@ -21,16 +20,6 @@ pub struct InertialSensors {
     sample: Noise,
 }
 
-fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
-    Vector3::new(v.real[slots[0]], v.real[slots[1]], v.real[slots[2]])
-}
-
-fn write(v: &mut Values, slots: &[usize], x: &[f64]) {
-    for (s, value) in slots.iter().zip(x) {
-        v.real[*s] = *value;
-    }
-}
-
 impl Model for InertialSensors {
     const INTERFACE: &'static Interface = &INTERFACE;
 
@@ -39,27 +28,13 @@ impl Model for InertialSensors {
         let gyro = RateGyro {
             bandwidth: r(real::GYRO_BANDWIDTH),
             errors: Errors {
-                bias: vector(v, [real::GYRO_BIAS_X, real::GYRO_BIAS_Y, real::GYRO_BIAS_Z]),
+                bias: v.vec3(real::GYRO_BIAS),
                 noise: r(real::GYRO_NOISE),
             },
-            filtered: vector(
-                v,
-                [
-                    real::ANGULAR_VELOCITY_X,
-                    real::ANGULAR_VELOCITY_Y,
-                    real::ANGULAR_VELOCITY_Z,
-                ],
-            ),
+            filtered: v.vec3(real::ANGULAR_VELOCITY),
         };
         let accelerometer = Errors {
-            bias: vector(
-                v,
-                [
-                    real::ACCELEROMETER_BIAS_X,
-                    real::ACCELEROMETER_BIAS_Y,
-                    real::ACCELEROMETER_BIAS_Z,
-                ],
-            ),
+            bias: v.vec3(real::ACCELEROMETER_BIAS),
             noise: r(real::ACCELEROMETER_NOISE),
         };
         let ocelli = Ocelli {
@@ -93,66 +68,24 @@ impl Model for InertialSensors {
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let q = UnitQuaternion::from_quaternion(Quaternion::new(
-            v.real[real::QUATERNION_W],
-            v.real[real::QUATERNION_X],
-            v.real[real::QUATERNION_Y],
-            v.real[real::QUATERNION_Z],
-        ));
-        let specific_force = vector(
-            v,
-            [
-                real::SPECIFIC_FORCE_X,
-                real::SPECIFIC_FORCE_Y,
-                real::SPECIFIC_FORCE_Z,
-            ],
-        );
+        let q = UnitQuaternion::from_quaternion(v.quaternion(real::QUATERNION));
+        let specific_force = v.vec3(real::SPECIFIC_FORCE);
         let mut noise = self.sample;
         let gyro = self.gyro.read(&mut noise);
         let accelerometer =
             specific_force + self.accelerometer.bias + noise.vector(self.accelerometer.noise);
         let (roll, pitch) = self.ocelli.read(&q, &mut noise);
         let (field, heading) = self.compass.read(&q, roll, pitch, &mut noise);
-        write(
-            v,
-            &[real::GYRO_X, real::GYRO_Y, real::GYRO_Z],
-            gyro.as_slice(),
-        );
-        write(
-            v,
-            &[
-                real::ACCELEROMETER_X,
-                real::ACCELEROMETER_Y,
-                real::ACCELEROMETER_Z,
-            ],
-            accelerometer.as_slice(),
-        );
-        write(v, &[real::OCELLI_ROLL, real::OCELLI_PITCH], &[roll, pitch]);
-        write(
-            v,
-            &[
-                real::COMPASS_X,
-                real::COMPASS_Y,
-                real::COMPASS_Z,
-                real::HEADING,
-            ],
-            &[field.x, field.y, field.z, heading],
-        );
+        v.set_vec3(real::GYRO, &gyro);
+        v.set_vec3(real::ACCELEROMETER, &accelerometer);
+        v.set_vec3(real::COMPASS, &field);
+        (v.real[real::OCELLI_ROLL], v.real[real::OCELLI_PITCH]) = (roll, pitch);
+        v.real[real::HEADING] = heading;
         Ok(())
     }
 
     fn do_step(&mut self, v: &Values, _: f64, step: f64) -> Result<(), String> {
-        self.gyro.step(
-            &vector(
-                v,
-                [
-                    real::ANGULAR_VELOCITY_X,
-                    real::ANGULAR_VELOCITY_Y,
-                    real::ANGULAR_VELOCITY_Z,
-                ],
-            ),
-            step,
-        );
+        self.gyro.step(&v.vec3(real::ANGULAR_VELOCITY), step);
         self.sample = Noise::new(self.generator.next_u64(), 1);
         Ok(())
     }

@@ -3,8 +3,7 @@
 //! and a ventral one) to `modeldescriptions/OpticFlow.xml`. Inside each communication step the filters advance in
 //! substeps of at most 1 ms, the luminance sampled at each substep's midpoint with the pose held.
 
-use vifs_physics::Vector3;
-use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
+use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform};
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::optic_flow::{INTERFACE, boolean, integer, real};
@@ -105,17 +104,8 @@ impl Model for OpticFlow {
     }
 
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
-        let position = Vector3::new(
-            v.real[real::POSITION_X],
-            v.real[real::POSITION_Y],
-            v.real[real::POSITION_Z],
-        );
-        let q = Quaternion::new(
-            v.real[real::QUATERNION_W],
-            v.real[real::QUATERNION_X],
-            v.real[real::QUATERNION_Y],
-            v.real[real::QUATERNION_Z],
-        );
+        let position = v.vec3(real::POSITION);
+        let q = v.quaternion(real::QUATERNION);
         if q.norm() < 1e-9 {
             return Err("the attitude quaternion is zero".into());
         }

@@ -1,7 +1,6 @@
 #![allow(non_snake_case)] // the crate is named after its modelIdentifier, as the FMU library must be
 //! The Wind unit: binds `vifs_physics::wind::Wind` to `modeldescriptions/Wind.xml`.
 
-use vifs_physics::Vector3;
 use vifs_physics::wind::{GustShape, Wind as WindModel};
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::wind::{INTERFACE, integer, real};
@@ -17,12 +16,8 @@ impl Model for Wind {
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];
-        let direction = Vector3::new(
-            r(real::GUST_DIRECTION_X),
-            r(real::GUST_DIRECTION_Y),
-            r(real::GUST_DIRECTION_Z),
-        );
-        let direction_world = direction
+        let direction_world = v
+            .vec3(real::GUST_DIRECTION)
             .try_normalize(1e-12)
             .ok_or("the gust direction must not be zero")?;
         let shape = match v.integer[integer::GUST_SHAPE] {
@@ -31,7 +26,7 @@ impl Model for Wind {
             _ => GustShape::None,
         };
         let wind = WindModel {
-            steady_world: Vector3::new(r(real::STEADY_X), r(real::STEADY_Y), r(real::STEADY_Z)),
+            steady_world: v.vec3(real::STEADY),
             shape,
             start: r(real::GUST_START),
             duration: r(real::GUST_DURATION),
@@ -45,12 +40,7 @@ impl Model for Wind {
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let w = self.wind.velocity_world(self.time);
-        (
-            v.real[real::WIND_X],
-            v.real[real::WIND_Y],
-            v.real[real::WIND_Z],
-        ) = (w.x, w.y, w.z);
+        v.set_vec3(real::WIND, &self.wind.velocity_world(self.time));
         Ok(())
     }
 

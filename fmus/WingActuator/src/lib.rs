@@ -14,7 +14,7 @@ use vifs_physics::thorax::{AirLoad, RotationServo, StrokeState, Thorax};
 use vifs_physics::wing::WingKinematics;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
-use vifs_units::interfaces::wing_actuator::{INTERFACE, boolean, integer, real};
+use vifs_units::interfaces::wing_actuator::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]
 pub struct WingActuator {
@@ -58,79 +58,39 @@ const SUBSTEPS_PER_WINGBEAT: f64 = 400.0;
 /// Work budget of one communication step of the drive (about 0.1 s): 500 wingbeats.
 const MAX_SUBSTEPS: f64 = 200_000.0;
 
-/// Slots of each wing's five commands and six outputs.
-const COMMANDS: [[usize; 5]; 2] = [
-    [
-        real::CMD_LEFT_STROKE_AMPLITUDE,
-        real::CMD_LEFT_STROKE_OFFSET,
-        real::CMD_LEFT_SPLIT_CYCLE,
-        real::CMD_LEFT_ANGLE_OF_ATTACK,
-        real::CMD_LEFT_ROTATION_TIMING,
-    ],
-    [
-        real::CMD_RIGHT_STROKE_AMPLITUDE,
-        real::CMD_RIGHT_STROKE_OFFSET,
-        real::CMD_RIGHT_SPLIT_CYCLE,
-        real::CMD_RIGHT_ANGLE_OF_ATTACK,
-        real::CMD_RIGHT_ROTATION_TIMING,
-    ],
-];
-const OUTPUTS: [[usize; 6]; 2] = [
-    [
-        real::LEFT_STROKE,
-        real::LEFT_STROKE_RATE,
-        real::LEFT_STROKE_ACCELERATION,
-        real::LEFT_ROTATION,
-        real::LEFT_ROTATION_RATE,
-        real::LEFT_ROTATION_ACCELERATION,
-    ],
-    [
-        real::RIGHT_STROKE,
-        real::RIGHT_STROKE_RATE,
-        real::RIGHT_STROKE_ACCELERATION,
-        real::RIGHT_ROTATION,
-        real::RIGHT_ROTATION_RATE,
-        real::RIGHT_ROTATION_ACCELERATION,
-    ],
+/// Slots of each wing's six kinematic outputs, in the order of `WingKinematics::to_array`.
+const OUTPUTS: [[usize; 2]; 6] = [
+    sides::STROKE,
+    sides::STROKE_RATE,
+    sides::STROKE_ACCELERATION,
+    sides::ROTATION,
+    sides::ROTATION_RATE,
+    sides::ROTATION_ACCELERATION,
 ];
 
 fn command(v: &Values) -> WingbeatCommand {
     WingbeatCommand {
         frequency: v.real[real::CMD_FREQUENCY],
-        wings: COMMANDS.map(|[amplitude, offset, split, alpha, timing]| WingCommand {
-            stroke_amplitude: v.real[amplitude],
-            stroke_offset: v.real[offset],
-            split_cycle: v.real[split],
-            angle_of_attack: v.real[alpha],
-            rotation_timing: v.real[timing],
+        wings: [0, 1].map(|w| WingCommand {
+            stroke_amplitude: v.real[sides::CMD_STROKE_AMPLITUDE[w]],
+            stroke_offset: v.real[sides::CMD_STROKE_OFFSET[w]],
+            split_cycle: v.real[sides::CMD_SPLIT_CYCLE[w]],
+            angle_of_attack: v.real[sides::CMD_ANGLE_OF_ATTACK[w]],
+            rotation_timing: v.real[sides::CMD_ROTATION_TIMING[w]],
         }),
     }
 }
-
-/// Slots of each wing's air inputs: stroke moment, rotation moment, stroke added inertia.
-const AIR: [[usize; 3]; 2] = [
-    [
-        real::LEFT_STROKE_MOMENT,
-        real::LEFT_ROTATION_MOMENT,
-        real::LEFT_STROKE_ADDED_INERTIA,
-    ],
-    [
-        real::RIGHT_STROKE_MOMENT,
-        real::RIGHT_ROTATION_MOMENT,
-        real::RIGHT_STROKE_ADDED_INERTIA,
-    ],
-];
 
 impl Electromechanical {
     /// Takes up the air's inputs for the next step (kept as they are without `air_coupling`).
     fn hold_air(&mut self, v: &Values) {
         if self.air_coupling {
-            for (w, [moment, rotation_moment, inertia]) in AIR.into_iter().enumerate() {
+            for w in 0..2 {
                 self.load[w] = AirLoad {
-                    moment: v.real[moment],
-                    added_inertia: v.real[inertia],
+                    moment: v.real[sides::STROKE_MOMENT[w]],
+                    added_inertia: v.real[sides::STROKE_ADDED_INERTIA[w]],
                 };
-                self.rotation_moment[w] = v.real[rotation_moment];
+                self.rotation_moment[w] = v.real[sides::ROTATION_MOMENT[w]];
             }
         }
     }
@@ -327,19 +287,19 @@ impl Model for WingActuator {
             Some(d) => d.kinematics(),
             None => self.generator.kinematics_ahead(0.0),
         };
-        for (slots, k) in OUTPUTS.iter().zip(kinematics) {
-            for (slot, value) in slots.iter().zip(k.to_array()) {
-                v.real[*slot] = value;
+        for (w, k) in kinematics.iter().enumerate() {
+            for (slots, value) in OUTPUTS.iter().zip(k.to_array()) {
+                v.real[slots[w]] = value;
             }
         }
         let (targets, power, mechanical_power) = match &self.drive {
             Some(d) => (d.targets, d.power, d.mechanical_power),
             None => ([Targets::default(); 2], 0.0, 0.0),
         };
-        v.real[real::LEFT_VOLTAGE] = targets[0].voltage;
-        v.real[real::RIGHT_VOLTAGE] = targets[1].voltage;
-        v.real[real::LEFT_REQUIRED_VOLTAGE] = targets[0].required;
-        v.real[real::RIGHT_REQUIRED_VOLTAGE] = targets[1].required;
+        for (w, t) in targets.iter().enumerate() {
+            v.real[sides::VOLTAGE[w]] = t.voltage;
+            v.real[sides::REQUIRED_VOLTAGE[w]] = t.required;
+        }
         v.real[real::POWER] = power;
         v.real[real::MECHANICAL_POWER] = mechanical_power;
         Ok(())
