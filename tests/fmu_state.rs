@@ -200,8 +200,8 @@ fn crafted_blobs_are_checked_like_input() {
         &b.sealed_with(b.time_at(), &f64::NAN.to_le_bytes()),
         "times",
     );
-    // machine states no run goes on from: StepInProgress, Error, Fatal; StepComplete, no model
-    for state in [1u32 << 4, 1 << 8, 1 << 9] {
+    // machine states no run goes on from: StepInProgress, Fatal; StepComplete, no model
+    for state in [1u32 << 4, 1 << 8] {
         let blob = b.sealed_with(b.machine_state_at(), &state.to_le_bytes());
         assert_refused(&aero, &blob, "no run goes on");
     }

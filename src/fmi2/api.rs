@@ -21,8 +21,8 @@ use super::instance::{Instance, Outcome, Snapshot, error};
 use super::logger::Logger;
 use super::model::Model;
 use super::serialize;
-pub use super::state::mask as masks;
-use super::state::{State, mask};
+pub use super::state::Function;
+use super::state::State;
 use super::types::*;
 use super::uri;
 
@@ -464,7 +464,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, |i| {
-            i.check("fmi2FreeFMUstate", mask::FMU_STATE)?;
+            i.check(Function::FreeFMUstate)?;
             let slot = out(state, "FMUstate")?;
             if !slot.is_null() {
                 snapshot_mut::<M>(*slot)?;
@@ -486,7 +486,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, |i| {
-            i.check("fmi2SerializedFMUstateSize", mask::FMU_STATE)?;
+            i.check(Function::SerializedFMUstateSize)?;
             *out(size, "size")? = serialize::to_bytes(snapshot_mut::<M>(state)?)
                 .map_err(error)?
                 .len();
@@ -503,7 +503,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, |i| {
-            i.check("fmi2SerializeFMUstate", mask::FMU_STATE)?;
+            i.check(Function::SerializeFMUstate)?;
             let data = serialize::to_bytes(snapshot_mut::<M>(state)?).map_err(error)?;
             if data.len() > size {
                 return Err(error(format!(
@@ -525,7 +525,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, |i| {
-            i.check("fmi2DeSerializeFMUstate", mask::FMU_STATE)?;
+            i.check(Function::DeSerializeFMUstate)?;
             let slot = out(state, "FMUstate")?;
             let snapshot =
                 serialize::from_bytes::<M>(slice(bytes as *const u8, size, "serializedState")?)
@@ -560,13 +560,12 @@ pub unsafe fn get_directional_derivative<M: Model>(
 /// steps): a state check, then fmi2Error with the reason.
 pub unsafe fn unsupported<M: Model>(
     c: fmi2Component,
-    function: &str,
-    allowed: u32,
+    function: Function,
     reason: &str,
 ) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, |i| {
-            i.check(function, allowed)?;
+            i.check(function)?;
             Err(error(format!("{function}: {reason}")))
         })
     }
@@ -660,8 +659,7 @@ pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKin
     unsafe {
         unsupported::<M>(
             c,
-            "fmi2GetIntegerStatus",
-            mask::GET_STATUS,
+            Function::GetIntegerStatus,
             &format!("no Integer status kind {kind} in FMI 2.0"),
         )
     }
@@ -673,16 +671,9 @@ pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind
     } else {
         format!("status kind {kind} is not a String query")
     };
-    unsafe { unsupported::<M>(c, "fmi2GetStringStatus", mask::GET_STATUS, &reason) }
+    unsafe { unsupported::<M>(c, Function::GetStringStatus, &reason) }
 }
 
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2CancelStep",
-            mask::CANCEL_STEP,
-            "the units step synchronously",
-        )
-    }
+    unsafe { unsupported::<M>(c, Function::CancelStep, "the units step synchronously") }
 }

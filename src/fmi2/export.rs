@@ -245,8 +245,7 @@ macro_rules! export_fmi2 {
                 unsafe {
                     api::unsupported::<M>(
                         c,
-                        "fmi2GetRealOutputDerivatives",
-                        $crate::fmi2::api::masks::GET_OUTPUT_DERIVATIVES,
+                        api::Function::GetRealOutputDerivatives,
                         "maxOutputDerivativeOrder is 0",
                     )
                 }

@@ -19,7 +19,7 @@ use super::input_derivatives::{self, InputDerivatives};
 use super::interface::{Causality, Interface, Values, VarType, Variability, Variable};
 use super::logger::Logger;
 use super::model::Model;
-use super::state::{State, mask};
+use super::state::{Function, State};
 use super::types::*;
 
 /// Why a call did not succeed: the status to return and the message for the logger.
@@ -182,8 +182,8 @@ impl<M: Model> Instance<M> {
         self.run.state
     }
 
-    pub fn check(&self, function: &str, allowed: u32) -> Outcome {
-        if self.run.state as u32 & allowed == 0 {
+    pub fn check(&self, function: Function) -> Outcome {
+        if self.run.state as u32 & function.allowed() == 0 {
             Err(error(format!(
                 "{function} may not be called in state {:?}",
                 self.run.state
@@ -205,14 +205,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Outcome {
-        self.check("fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING)?;
+        self.check(Function::SetDebugLogging)?;
         self.logger
             .set_debug_logging(logging_on, categories)
             .map_err(error)
     }
 
     pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> Outcome {
-        self.check("fmi2SetupExperiment", mask::SETUP_EXPERIMENT)?;
+        self.check(Function::SetupExperiment)?;
         if !start_time.is_finite() {
             return Err(error(format!("start time {start_time} is not finite")));
         }
@@ -230,10 +230,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Outcome {
-        self.check(
-            "fmi2EnterInitializationMode",
-            mask::ENTER_INITIALIZATION_MODE,
-        )?;
+        self.check(Function::EnterInitializationMode)?;
         self.run.time = self.run.start_time;
         self.outputs_stale = true;
         self.enter(State::InitializationMode);
@@ -241,7 +238,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        self.check("fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE)?;
+        self.check(Function::ExitInitializationMode)?;
         let model = M::new(&self.run.values, self.run.time).map_err(error)?;
         self.run.model = Some(model);
         self.outputs_stale = true;
@@ -255,13 +252,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> Outcome {
-        self.check("fmi2Terminate", mask::TERMINATE)?;
+        self.check(Function::Terminate)?;
         self.enter(State::Terminated);
         Ok(())
     }
 
     pub fn reset(&mut self) -> Outcome {
-        self.check("fmi2Reset", mask::RESET)?;
+        self.check(Function::Reset)?;
         self.run = Self::fresh_run();
         self.outputs_stale = true;
         self.input_derivatives.clear();
@@ -315,15 +312,12 @@ impl<M: Model> Instance<M> {
 
     /// Checks a get of `vrs` (state, known references of type `ty`) and brings the outputs up to
     /// date; then the caller reads the slots.
-    fn readable(&mut self, function: &str, vrs: &[fmi2ValueReference], ty: VarType) -> Outcome {
-        self.check(function, mask::GET)?;
+    fn readable(&mut self, function: Function, vrs: &[fmi2ValueReference], ty: VarType) -> Outcome {
+        self.check(function)?;
         for &vr in vrs {
             self.variable(vr, ty)?;
         }
-        if self.run.state != State::Error {
-            self.update_outputs()?;
-        }
-        Ok(())
+        self.update_outputs()
     }
 
     /// Checks a set of `vrs`: known, of type `ty`, settable in the present state (FMI 2.0,
@@ -331,18 +325,13 @@ impl<M: Model> Instance<M> {
     /// all pass.
     fn writable<T: Copy>(
         &self,
-        function: &str,
+        function: Function,
         vrs: &[fmi2ValueReference],
         values: &[T],
         ty: VarType,
         accept: impl Fn(&Variable, T) -> Outcome,
     ) -> Outcome {
-        let allowed = if ty == VarType::Real {
-            mask::SET
-        } else {
-            mask::SET_DISCRETE
-        };
-        self.check(function, allowed)?;
+        self.check(function)?;
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = self.variable(vr, ty)?;
             let settable = match self.run.state {
@@ -381,7 +370,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
-        self.readable("fmi2GetReal", vrs, VarType::Real)?;
+        self.readable(Function::GetReal, vrs, VarType::Real)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.run.values.real[Self::slot(vr)];
         }
@@ -389,7 +378,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_integer(&mut self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Outcome {
-        self.readable("fmi2GetInteger", vrs, VarType::Integer)?;
+        self.readable(Function::GetInteger, vrs, VarType::Integer)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.run.values.integer[Self::slot(vr)];
         }
@@ -397,7 +386,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_boolean(&mut self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Outcome {
-        self.readable("fmi2GetBoolean", vrs, VarType::Boolean)?;
+        self.readable(Function::GetBoolean, vrs, VarType::Boolean)?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = if self.run.values.boolean[Self::slot(vr)] {
                 FMI2_TRUE
@@ -410,7 +399,7 @@ impl<M: Model> Instance<M> {
 
     /// The strings of `vrs`; the caller keeps them alive until the next call (FMI 2.0).
     pub fn get_string(&mut self, vrs: &[fmi2ValueReference]) -> Outcome<Vec<String>> {
-        self.readable("fmi2GetString", vrs, VarType::String)?;
+        self.readable(Function::GetString, vrs, VarType::String)?;
         Ok(vrs
             .iter()
             .map(|&vr| self.run.values.string[Self::slot(vr)].clone())
@@ -418,7 +407,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
-        self.writable("fmi2SetReal", vrs, values, VarType::Real, Self::check_range)?;
+        self.writable(
+            Function::SetReal,
+            vrs,
+            values,
+            VarType::Real,
+            Self::check_range,
+        )?;
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.real[Self::slot(vr)] = x;
             self.input_derivatives.clear_slot(Self::slot(vr));
@@ -428,9 +423,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[fmi2ValueReference], values: &[i32]) -> Outcome {
-        self.writable("fmi2SetInteger", vrs, values, VarType::Integer, |v, x| {
-            Self::check_range(v, x as f64)
-        })?;
+        self.writable(
+            Function::SetInteger,
+            vrs,
+            values,
+            VarType::Integer,
+            |v, x| Self::check_range(v, x as f64),
+        )?;
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.integer[Self::slot(vr)] = x;
         }
@@ -440,9 +439,13 @@ impl<M: Model> Instance<M> {
 
     /// Any value but fmi2False is true, as C reads it.
     pub fn set_boolean(&mut self, vrs: &[fmi2ValueReference], values: &[fmi2Boolean]) -> Outcome {
-        self.writable("fmi2SetBoolean", vrs, values, VarType::Boolean, |_, _| {
-            Ok(())
-        })?;
+        self.writable(
+            Function::SetBoolean,
+            vrs,
+            values,
+            VarType::Boolean,
+            |_, _| Ok(()),
+        )?;
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.boolean[Self::slot(vr)] = x != FMI2_FALSE;
         }
@@ -453,7 +456,7 @@ impl<M: Model> Instance<M> {
     pub fn set_string(&mut self, vrs: &[fmi2ValueReference], values: Vec<String>) -> Outcome {
         let placeholders = vec![(); values.len()];
         self.writable(
-            "fmi2SetString",
+            Function::SetString,
             vrs,
             &placeholders,
             VarType::String,
@@ -475,8 +478,8 @@ impl<M: Model> Instance<M> {
         orders: &[fmi2Integer],
         values: &[f64],
     ) -> Outcome {
-        const FUNCTION: &str = "fmi2SetRealInputDerivatives";
-        self.check(FUNCTION, mask::SET_INPUT_DERIVATIVES)?;
+        const FUNCTION: Function = Function::SetRealInputDerivatives;
+        self.check(FUNCTION)?;
         if !M::INTERFACE.can_interpolate_inputs {
             return Err(error(format!("{FUNCTION}: canInterpolateInputs is false")));
         }
@@ -510,7 +513,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
-        self.check("fmi2DoStep", mask::DO_STEP)?;
+        self.check(Function::DoStep)?;
         if !(step.is_finite() && step > 0.0) {
             return Err(error(format!(
                 "communication step size {step} is not positive"
@@ -530,11 +533,12 @@ impl<M: Model> Instance<M> {
                 "step from {time} by {step} would pass the stop time {stop}"
             )));
         }
-        let model = self
-            .run
-            .model
-            .as_mut()
-            .ok_or_else(|| error("fmi2DoStep: the instance has no model to step"))?;
+        let model = self.run.model.as_mut().ok_or_else(|| {
+            error(format!(
+                "{}: the instance has no model to step",
+                Function::DoStep
+            ))
+        })?;
         let result =
             model.do_step_interpolated(&self.run.values, &self.input_derivatives, time, step);
         self.input_derivatives.clear();
@@ -563,8 +567,8 @@ impl<M: Model> Instance<M> {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Outcome {
-        const FUNCTION: &str = "fmi2GetDirectionalDerivative";
-        self.check(FUNCTION, mask::DIRECTIONAL_DERIVATIVE)?;
+        const FUNCTION: Function = Function::GetDirectionalDerivative;
+        self.check(FUNCTION)?;
         if !M::INTERFACE.provides_directional_derivative {
             return Err(error(format!(
                 "{FUNCTION}: providesDirectionalDerivative is false"
@@ -629,18 +633,18 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step_status(&self) -> Outcome<fmi2Status> {
-        self.check("fmi2GetStatus", mask::GET_STATUS)?;
+        self.check(Function::GetStatus)?;
         Ok(self.run.last_step_status)
     }
 
     pub fn last_successful_time(&self) -> Outcome<f64> {
-        self.check("fmi2GetRealStatus", mask::GET_STATUS)?;
+        self.check(Function::GetRealStatus)?;
         Ok(self.run.time)
     }
 
     /// fmi2Terminated: true once the stop time is reached.
     pub fn terminated(&self) -> Outcome<bool> {
-        self.check("fmi2GetBooleanStatus", mask::GET_STATUS)?;
+        self.check(Function::GetBooleanStatus)?;
         Ok(self
             .run
             .stop_time
@@ -648,12 +652,12 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn snapshot(&self) -> Outcome<Snapshot<M>> {
-        self.check("fmi2GetFMUstate", mask::FMU_STATE)?;
+        self.check(Function::GetFMUstate)?;
         Ok(self.run.clone())
     }
 
     pub fn restore(&mut self, snapshot: &Snapshot<M>) -> Outcome {
-        self.check("fmi2SetFMUstate", mask::FMU_STATE)?;
+        self.check(Function::SetFMUstate)?;
         if !snapshot.state.belongs_to(self.model_exchange) {
             return Err(error(format!(
                 "FMUstate is in machine state {:?}, which a {} instance cannot be in",

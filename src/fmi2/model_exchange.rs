@@ -18,11 +18,11 @@
 use super::api::{out, slice, slice_mut, with_instance};
 use super::instance::{Failure, Instance, Outcome, error};
 use super::model::Model;
-use super::state::{State, mask};
+use super::state::{Function, State};
 use super::types::*;
 
 impl<M: Model> Instance<M> {
-    fn state_count(&self, function: &str, n: usize) -> Outcome {
+    fn state_count(&self, function: Function, n: usize) -> Outcome {
         let expected = M::INTERFACE.continuous_states.len();
         if n != expected {
             return Err(error(format!(
@@ -33,41 +33,38 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Outcome {
-        self.check("fmi2EnterEventMode", mask::ENTER_EVENT_MODE)?;
+        self.check(Function::EnterEventMode)?;
         self.enter(State::EventMode);
         Ok(())
     }
 
     /// No discrete states, no time events: one call settles the event iteration.
     pub fn new_discrete_states(&mut self) -> Outcome<fmi2EventInfo> {
-        self.check("fmi2NewDiscreteStates", mask::NEW_DISCRETE_STATES)?;
+        self.check(Function::NewDiscreteStates)?;
         Ok(fmi2EventInfo::default())
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Outcome {
-        self.check(
-            "fmi2EnterContinuousTimeMode",
-            mask::ENTER_CONTINUOUS_TIME_MODE,
-        )?;
+        self.check(Function::EnterContinuousTimeMode)?;
         self.enter(State::ContinuousTimeMode);
         Ok(())
     }
 
     /// Returns (enter event mode, terminate simulation): never, as the units have no step events.
     pub fn completed_integrator_step(&mut self) -> Outcome<(bool, bool)> {
-        self.check(
-            "fmi2CompletedIntegratorStep",
-            mask::COMPLETED_INTEGRATOR_STEP,
-        )?;
+        self.check(Function::CompletedIntegratorStep)?;
         Ok((false, false))
     }
 
     /// The units are autonomous (no explicit time in their equations); the time is kept for
     /// the FMU state and for the checks.
     pub fn set_time(&mut self, time: f64) -> Outcome {
-        self.check("fmi2SetTime", mask::SET_TIME)?;
+        self.check(Function::SetTime)?;
         if !time.is_finite() {
-            return Err(error(format!("fmi2SetTime: time {time} is not finite")));
+            return Err(error(format!(
+                "{}: time {time} is not finite",
+                Function::SetTime
+            )));
         }
         self.run.time = time;
         self.outputs_stale = true;
@@ -75,8 +72,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Outcome {
-        const FUNCTION: &str = "fmi2SetContinuousStates";
-        self.check(FUNCTION, mask::SET_CONTINUOUS_STATES)?;
+        const FUNCTION: Function = Function::SetContinuousStates;
+        self.check(FUNCTION)?;
         self.state_count(FUNCTION, x.len())?;
         if let Some((i, value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(error(format!("{FUNCTION}: state {i} is {value}")));
@@ -96,16 +93,13 @@ impl<M: Model> Instance<M> {
     /// Reads the Real slots `pick` chooses from each continuous state, outputs brought up to date.
     fn read_states(
         &mut self,
-        function: &str,
-        allowed: u32,
+        function: Function,
         pick: impl Fn(&super::interface::ContinuousState) -> usize,
         x: &mut [f64],
     ) -> Outcome {
-        self.check(function, allowed)?;
+        self.check(function)?;
         self.state_count(function, x.len())?;
-        if self.run.state != State::Error {
-            self.update_outputs()?;
-        }
+        self.update_outputs()?;
         for (o, s) in x.iter_mut().zip(M::INTERFACE.continuous_states) {
             *o = self.run.values.real[pick(s)];
         }
@@ -113,19 +107,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Outcome {
-        self.read_states(
-            "fmi2GetContinuousStates",
-            mask::GET_CONTINUOUS_STATES,
-            |s| s.state,
-            x,
-        )
+        self.read_states(Function::GetContinuousStates, |s| s.state, x)
     }
 
     /// A derivative that is not finite is fmi2Discard: the integrator tried states outside the
     /// model's domain and may retry with a smaller step (FMI 2.0.4, section 3.2.2).
     pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Outcome {
-        const FUNCTION: &str = "fmi2GetDerivatives";
-        self.read_states(FUNCTION, mask::GET_DERIVATIVES, |s| s.derivative, dx)?;
+        const FUNCTION: Function = Function::GetDerivatives;
+        self.read_states(FUNCTION, |s| s.derivative, dx)?;
         if let Some((i, value)) = dx.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(Failure {
                 status: fmi2Status::Discard,
@@ -136,8 +125,8 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_nominals(&self, x: &mut [f64]) -> Outcome {
-        const FUNCTION: &str = "fmi2GetNominalsOfContinuousStates";
-        self.check(FUNCTION, mask::GET_NOMINALS)?;
+        const FUNCTION: Function = Function::GetNominalsOfContinuousStates;
+        self.check(FUNCTION)?;
         self.state_count(FUNCTION, x.len())?;
         for (o, s) in x.iter_mut().zip(M::INTERFACE.continuous_states) {
             *o = s.nominal;
@@ -146,10 +135,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_event_indicators(&self, n: usize) -> Outcome {
-        self.check("fmi2GetEventIndicators", mask::GET_EVENT_INDICATORS)?;
+        self.check(Function::GetEventIndicators)?;
         if n != 0 {
             return Err(error(format!(
-                "fmi2GetEventIndicators: ni is {n}, this unit has no event indicators"
+                "{}: ni is {n}, this unit has no event indicators",
+                Function::GetEventIndicators
             )));
         }
         Ok(())

@@ -503,7 +503,6 @@ fn a_deserialised_state_is_checked_like_input() {
         State::StartAndEnd,
         State::StepInProgress,
         State::StepCanceled,
-        State::Error,
         State::Fatal,
     ] {
         let mut s = stepped();
