@@ -31,7 +31,7 @@ fn entry_text(fmu: &Path, name: &str) -> String {
 /// Where `vifs package` (the portable build, which scripts/test runs) left the libraries.
 fn packaged_libraries(root: &Path) -> Binaries {
     Build::Portable
-        .binaries(&vifs_cli::package::target_dir(root))
+        .binaries(&vifs_cli::package::target_dir(root).unwrap())
         .unwrap()
 }
 
@@ -203,6 +203,33 @@ fn each_fmu_documentation_stands_on_its_own() {
             !cites || html.contains("<h2>Sources</h2>"),
             "{}: cites works without a list of sources",
             path.display()
+        );
+    }
+}
+
+#[test]
+fn the_units_are_the_workspace_libraries_under_fmus() {
+    let root = vifs_cli::package::workspace_root();
+    let units = vifs_cli::package::units(&root).unwrap();
+    let names: Vec<&str> = units.iter().map(|u| u.name.as_str()).collect();
+    let mut xmls: Vec<String> = std::fs::read_dir(root.join("modeldescriptions"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    xmls.sort();
+    assert_eq!(names, xmls, "one unit per modelDescription");
+    for unit in &units {
+        assert!(unit.model_description.is_file(), "{}", unit.name);
+        assert_eq!(unit.dir.file_name().unwrap(), unit.name.as_str());
+        // the package cargo builds with `-p`, as its manifest names it
+        let manifest = std::fs::read_to_string(unit.dir.join("Cargo.toml")).unwrap();
+        assert!(
+            manifest.contains(&format!("name = \"{}\"", unit.package)),
+            "{}: {}",
+            unit.name,
+            unit.package
         );
     }
 }

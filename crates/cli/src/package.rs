@@ -29,30 +29,57 @@ pub struct Unit {
     pub model_description: PathBuf,
 }
 
+/// What `cargo metadata` says of the workspace at `root` (its own packages only).
+fn metadata(root: &Path) -> Result<serde_json::Value, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let output = Command::new(&cargo)
+        .current_dir(root)
+        .args(["metadata", "--format-version", "1", "--no-deps"])
+        .output()
+        .map_err(|e| format!("cannot run {cargo} metadata: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "{cargo} metadata failed: {}",
+            String::from_utf8_lossy(&output.stderr).trim()
+        ));
+    }
+    serde_json::from_slice(&output.stdout).map_err(|e| format!("{cargo} metadata: {e}"))
+}
+
+/// The workspace's units: each package under `fmus/` whose library is a `cdylib`, named after it
+/// (the library's name is the modelIdentifier, as FMI wants the binary named).
 pub fn units(root: &Path) -> Result<Vec<Unit>, String> {
     let fmus = root.join("fmus");
+    let metadata = metadata(root)?;
     let mut units = Vec::new();
-    for entry in std::fs::read_dir(&fmus).map_err(|e| format!("{}: {e}", fmus.display()))? {
-        let dir = entry.map_err(|e| e.to_string())?.path();
-        let manifest = dir.join("Cargo.toml");
-        let Ok(text) = std::fs::read_to_string(&manifest) else {
+    for package in metadata["packages"].as_array().into_iter().flatten() {
+        let manifest = Path::new(package["manifest_path"].as_str().unwrap_or_default());
+        let Some(dir) = manifest
+            .parent()
+            .filter(|d| d.parent() == Some(fmus.as_path()))
+        else {
             continue;
         };
-        let package = text
-            .lines()
-            .find_map(|l| {
-                l.trim()
-                    .strip_prefix("name = ")
-                    .map(|n| n.trim_matches('"').to_owned())
-            })
-            .ok_or_else(|| format!("{}: no package name", manifest.display()))?;
-        let name = dir.file_name().unwrap().to_string_lossy().into_owned();
-        let model_description = root.join("modeldescriptions").join(format!("{name}.xml"));
+        let library = package["targets"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .find(|t| {
+                t["kind"]
+                    .as_array()
+                    .is_some_and(|k| k.iter().any(|k| k == "cdylib"))
+            });
+        let (Some(name), Some(package)) = (
+            library.and_then(|t| t["name"].as_str()),
+            package["name"].as_str(),
+        ) else {
+            return Err(format!("{}: no cdylib library", manifest.display()));
+        };
         units.push(Unit {
-            name,
-            package,
-            dir,
-            model_description,
+            name: name.to_owned(),
+            package: package.to_owned(),
+            dir: dir.to_path_buf(),
+            model_description: root.join("modeldescriptions").join(format!("{name}.xml")),
         });
     }
     units.sort_by(|a, b| a.name.cmp(&b.name));
@@ -167,11 +194,13 @@ impl Build {
     }
 }
 
-/// The cargo target folder: $CARGO_TARGET_DIR, else `<root>/target`.
-pub fn target_dir(root: &Path) -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
+/// The cargo target folder, as cargo resolves it ($CARGO_TARGET_DIR, a config's
+/// `build.target-dir`, else `<root>/target`).
+pub fn target_dir(root: &Path) -> Result<PathBuf, String> {
+    metadata(root)?["target_directory"]
+        .as_str()
         .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"))
+        .ok_or_else(|| "cargo metadata names no target directory".into())
 }
 
 /// Builds the units' libraries in release mode; returns where they are.
@@ -194,7 +223,7 @@ pub fn build_libraries(root: &Path, units: &[Unit], build: Build) -> Result<Bina
             "{program}: the build of the units failed ({status})"
         ));
     }
-    build.binaries(&target_dir(root))
+    build.binaries(&target_dir(root)?)
 }
 
 /// Writes `<out>/<Unit>.fmu` from the unit's XML, its libraries (one per platform) and its
