@@ -57,7 +57,7 @@ fn chart(
         .iter()
         .map(|s| finite(&s.y))
         .fold((f64::MAX, f64::MIN), |(a, b), (c, d)| (a.min(c), b.max(d)));
-    if !(y1 > y0) {
+    if y1.is_nan() || y0.is_nan() || y1 <= y0 {
         (y0, y1) = (y0 - 1.0, y0 + 1.0);
     }
     let pad = 0.05 * (y1 - y0);

@@ -418,7 +418,9 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
     let depths = depths(&connections, |a, b| {
         a.to == b.from && feeds_through(&components[a.to].md, a.target, b.source)
     })?;
-    let mut grouped: BTreeMap<(usize, usize, usize), (Vec<u32>, Vec<u32>)> = BTreeMap::new();
+    // (sources, targets) of the connections from one component to another at one depth
+    type Group = (Vec<u32>, Vec<u32>);
+    let mut grouped: BTreeMap<(usize, usize, usize), Group> = BTreeMap::new();
     for (k, depth) in connections.iter().zip(depths) {
         let entry = grouped.entry((depth, k.to, k.from)).or_default();
         entry.0.push(k.source);
@@ -551,7 +553,7 @@ fn step_all(
     time_units: bool,
 ) -> Result<(), String> {
     let time = experiment.start + k as f64 * experiment.step;
-    for c in components.iter_mut().filter(|c| k % c.rate == 0) {
+    for c in components.iter_mut().filter(|c| k.is_multiple_of(c.rate)) {
         let steps = c.rate.min(experiment.steps - k);
         let step = steps as f64 * experiment.step;
         let Component {
@@ -742,7 +744,7 @@ impl System {
     ) -> Result<(), String> {
         row.clear();
         for (c, out) in self.components.iter_mut().zip(buffers.iter_mut()) {
-            if k % c.rate == 0 && needed(c.rate) {
+            if k.is_multiple_of(c.rate) && needed(c.rate) {
                 let Component {
                     instance, seconds, ..
                 } = c;
@@ -795,7 +797,7 @@ impl System {
                 || self
                     .components
                     .iter()
-                    .any(|c| k % c.rate == 0 && needed(c.rate))
+                    .any(|c| k.is_multiple_of(c.rate) && needed(c.rate))
             {
                 self.read_outputs(k, needed, last, &mut buffers, time_units)?;
             }

@@ -130,7 +130,7 @@ impl Factor {
             }
             [low, high] => {
                 let (low, high) = (number(low)?, number(high)?);
-                if !(low < high) || type_name == "Boolean" {
+                if low.is_nan() || high.is_nan() || low >= high || type_name == "Boolean" {
                     return Err(bad("a range needs low < high, of a Real or Integer".into()));
                 }
                 Levels::Range(low, high)

@@ -61,7 +61,7 @@ impl Thorax {
             ("maximum voltage", self.max_voltage),
             ("transmission ratio", self.transmission_ratio),
         ] {
-            if !(value > 0.0) {
+            if value.is_nan() || value <= 0.0 {
                 return Err(format!("thorax {name} must be positive, got {value}"));
             }
         }
