@@ -97,6 +97,30 @@ fn the_wheel_in_a_fresh_venv_runs_the_readme_example() {
     assert!(installed.contains("venv/lib"), "{installed}");
 }
 
+/// The wheel installs on every x86_64 Linux since glibc 2.17: tagged manylinux2014 (PEP 599),
+/// and auditwheel (from .venv) finds every versioned symbol its libraries need within that
+/// policy, so the most compatible tag it reports is manylinux_2_17 (PEP 600's name for it) or
+/// an older one.
+#[test]
+fn the_wheel_is_manylinux2014() {
+    let wheel = wheel();
+    let name = wheel.file_name().unwrap().to_string_lossy().into_owned();
+    assert!(name.contains("manylinux2014_x86_64"), "{name}");
+    let report = succeed(
+        Command::new(root().join(".venv/bin/auditwheel"))
+            .arg("show")
+            .arg(&wheel),
+    );
+    // auditwheel wraps its lines
+    let report = report.split_whitespace().collect::<Vec<_>>().join(" ");
+    let tag = report
+        .split_once("consistent with the following platform tag: \"manylinux_2_")
+        .and_then(|(_, rest)| rest.split_once('_'))
+        .and_then(|(minor, _)| minor.parse::<u32>().ok())
+        .unwrap_or_else(|| panic!("no manylinux tag in: {report}"));
+    assert!(tag <= 17, "the wheel needs glibc 2.{tag}: {report}");
+}
+
 /// The design dask_sweep.py sends through Dask, its runs `stop_time` long.
 fn design(stop_time: f64) -> Spec {
     Spec {
