@@ -10,6 +10,7 @@ pub mod body;
 pub mod control;
 pub mod flight;
 pub mod linearize;
+pub mod lqr;
 pub mod mfi;
 pub mod ode;
 pub mod sensors;
