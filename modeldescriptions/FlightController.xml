@@ -309,6 +309,46 @@
     <ScalarVariable name="ventral.start_time" valueReference="69" description="Time after the start from which the ventral eye corrects the height (after the eyes' onset transient: about five photoreceptor high-pass time constants)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="law" valueReference="70" description="Control law: 1 = PD loops on the wingbeat-averaged model (gains from the wingbeat frequency), 2 = LQR: the discrete linear-quadratic regulator of the averaged model's hover linearisation (trim and model from the model.* parameters, sampled once per wingbeat, weights lqr.*), computed at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="model.hinge.z" valueReference="71" description="Model height of the hinges above the centre of mass (LQR law's linear model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-0.1" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="model.wing.rotation_axis" valueReference="72" description="Model rotation axis behind the leading edge over the chord (LQR law's linear model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.25"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="model.rotation_duration" valueReference="73" description="Model fraction of a wingbeat a wing rotation takes (LQR law's linear model)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.01" max="0.5" start="0.2"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="lqr.position" valueReference="74" description="LQR weight (Bryson's rule): the position deviation that costs as much as each of the others" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-09" max="1.0" start="0.001"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="lqr.velocity" valueReference="75" description="LQR weight: the acceptable velocity deviation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="1e-09" max="100.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="lqr.tilt" valueReference="76" description="LQR weight: the acceptable attitude deviation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="1e-09" max="3.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="lqr.angular_velocity" valueReference="77" description="LQR weight: the acceptable body-rate deviation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1e-09" max="10000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="lqr.stroke" valueReference="78" description="LQR weight: the acceptable change of stroke amplitude, differential amplitude and offset from the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="1e-09" max="3.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="lqr.split_cycle" valueReference="79" description="LQR weight: the acceptable split cycle" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-09" max="0.5" start="0.05"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -49,36 +49,71 @@ fn run(
         .collect()
 }
 
+/// The largest excursion from the start over a 1 s hover of `set` under `law` (1 PD, 2 LQR),
+/// and the gust's: the largest sideways (y, along the gust) distance from where the insect was
+/// at the gust's onset (0.3 s).
+fn hover_excursions(set: &str, law: i32) -> (f64, f64) {
+    let options = vifs_master::run::Options {
+        parameter_set: Some(set.into()),
+        assignments: vec![format!("controller.law={law}")],
+        ..Default::default()
+    };
+    let rows = run(
+        "hover",
+        &format!("{set}-law{law}"),
+        options,
+        &[
+            "time",
+            "body.position.x",
+            "body.position.y",
+            "body.position.z",
+        ],
+    );
+    assert!(
+        (rows.last().unwrap()[0] - 1.0).abs() < 1e-9,
+        "{set}: the whole second flown"
+    );
+    let largest = |rows: &[Vec<f64>], axes: std::ops::Range<usize>, from: &[f64]| {
+        rows.iter()
+            .flat_map(|r| axes.clone().map(move |i| (r[i] - from[i]).abs()))
+            .fold(0.0, f64::max)
+    };
+    let onset = rows.iter().position(|r| r[0] >= 0.3 - 1e-9).unwrap();
+    (
+        largest(&rows, 1..4, &[0.0; 4]),
+        largest(&rows[onset..], 2..3, &rows[onset]),
+    )
+}
+
 #[test]
 fn each_insect_hovers_through_sensor_noise_and_a_gust() {
-    // 1 s with the sensors' default noise and a 0.3 m/s side gust at 0.3-0.4 s; gains and trim
-    // come from each parameter set, nothing is tuned per insect. RoboBee's roll follows its
-    // demand sluggishly under the PD law: 43 mm with the true state, 49 mm from the sensors
-    for (set, bound) in [("MFI", 0.015), ("Drosophila", 0.04), ("RoboBee", 0.055)] {
-        let options = vifs_master::run::Options {
-            parameter_set: Some(set.into()),
-            ..Default::default()
-        };
-        let rows = run(
-            "hover",
-            set,
-            options,
-            &[
-                "time",
-                "body.position.x",
-                "body.position.y",
-                "body.position.z",
-            ],
+    // 1 s with the sensors' default noise and a 0.3 m/s side gust at 0.3-0.4 s; gains, trim
+    // and the LQR's linear model come from each parameter set, nothing is tuned per insect.
+    // Under the PD law RoboBee's roll follows its demand sluggishly (42 mm); the LQR law, on
+    // the averaged model's linearisation with the wings' half-wingbeat lag, holds every set
+    // within a few millimetres (the MFI's 1 mm is the start from rest, before the first
+    // update) and through the gust moves sideways a tenth (MFI: 0.10 against 1.15 mm), a
+    // hundredth (RoboBee: 0.45 against 42 mm) and half (Drosophila: 1.07 against 2.10 mm) as far
+    for (set, pd_bound, lqr_bound, gust_ratio) in [
+        ("MFI", 0.015, 0.002, 3.0),
+        ("Drosophila", 0.04, 0.004, 1.5),
+        ("RoboBee", 0.055, 0.003, 3.0),
+    ] {
+        let (pd, pd_gust) = hover_excursions(set, 1);
+        let (lqr, lqr_gust) = hover_excursions(set, 2);
+        println!(
+            "{set}: hover 1 s, largest excursion PD {:.2} mm, LQR {:.2} mm; from the gust's \
+             onset PD {:.2} mm, LQR {:.2} mm",
+            pd * 1e3,
+            lqr * 1e3,
+            pd_gust * 1e3,
+            lqr_gust * 1e3
         );
-        let worst = rows
-            .iter()
-            .map(|r| r[1].abs().max(r[2].abs()).max(r[3].abs()))
-            .fold(0.0, f64::max);
-        println!("{set}: hover 1 s, largest excursion {:.1} mm", worst * 1e3);
-        assert!(worst < bound, "{set}: {worst} m");
+        assert!(pd < pd_bound, "{set} PD: {pd} m");
+        assert!(lqr < lqr_bound, "{set} LQR: {lqr} m");
         assert!(
-            (rows.last().unwrap()[0] - 1.0).abs() < 1e-9,
-            "{set}: the whole second flown"
+            lqr_gust * gust_ratio < pd_gust,
+            "{set}: {lqr_gust} against {pd_gust} m"
         );
     }
 }

@@ -94,6 +94,9 @@ pub const SYSTEMS: &[SystemSpec] = &[
         components: CLOSED_LOOP,
         fixed: &[
             AIR_COUPLING,
+            // the estimator inverts the gyro's lag (InertialSensors' 100 Hz): left in, the lag's
+            // rectified attitude error biases the dead-reckoned climb (+7 mm in 1 s for the MFI)
+            ("controller.estimator.gyro_bandwidth", "100"),
             ("wind.gust.shape", "1"),
             ("wind.gust.start", "0.3"),
             ("wind.gust.duration", "0.1"),

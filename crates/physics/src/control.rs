@@ -18,7 +18,13 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use crate::aero::CoefficientModel;
+use crate::aero::{BladeElementModel, CoefficientModel, Planform};
+use crate::body::{BodyDamping, BodyState, RigidBody};
+use crate::linearize::{
+    FlappingInsect, LinearModel, STATES, StateVector, commands, inputs, state_vector,
+};
+use crate::lqr;
+use crate::wingbeat::{WingCommand, WingbeatCommand};
 use crate::vision::LowPass;
 
 /// What the controller knows of the insect: its wingbeat-averaged model.
@@ -35,6 +41,14 @@ pub struct InsectModel {
     /// Spanwise centre of pressure over R: r3^3 / r2^2.
     pub center_of_pressure: f64,
     pub hinge_y: f64,
+    /// Height of the hinges above the centre of mass [m] (for the linear model of the LQR law).
+    pub hinge_z: f64,
+    /// The wing's planform (for the linear model; `r2` and `center_of_pressure` are its moments).
+    pub planform: Planform,
+    /// Rotation axis behind the leading edge over the chord, and the fraction of a wingbeat a
+    /// wing rotation takes (for the linear model).
+    pub rotation_axis: f64,
+    pub rotation_duration: f64,
     /// Stroke-plane tilt relative to the body: the body is held at minus this pitch, so the
     /// stroke plane (and the mean lift) is level in hover.
     pub stroke_plane_angle: f64,
@@ -86,29 +100,106 @@ impl InsectModel {
     /// Inverts the map of the module docs, within the actuator's limits.
     pub fn commands(&self, demand: &Demand) -> Commands {
         let k_t = self.thrust_coefficient();
-        let amplitude = (demand.thrust.max(0.0) / k_t)
-            .sqrt()
-            .clamp(0.3 * self.trim_amplitude(), std::f64::consts::PI * 0.9);
+        let amplitude = self.limited_amplitude((demand.thrust.max(0.0) / k_t).sqrt());
         let thrust = k_t * amplitude * amplitude;
         let arm = self.lateral_arm();
-        // each wing's stroke stays below 180 deg
-        let room = (0.3 * amplitude).min(2.0 * (std::f64::consts::PI - amplitude));
-        let differential_amplitude = (demand.torque.x / (k_t * amplitude * arm)).clamp(-room, room);
+        let differential_amplitude = demand.torque.x / (k_t * amplitude * arm);
         let offset = (-demand.torque.y / (thrust * self.center_of_pressure * self.wing_length))
             .clamp(-0.5, 0.5)
             .asin();
         let yaw_gain = arm
             * self.drag_coefficient()
             * (std::f64::consts::PI * self.frequency * amplitude).powi(2);
-        let split_cycle = (demand.torque.z / yaw_gain).clamp(-0.3, 0.3);
-        Commands {
+        self.limited(Commands {
             amplitude,
             differential_amplitude,
             offset,
-            split_cycle,
+            split_cycle: demand.torque.z / yaw_gain,
+        })
+    }
+
+    fn limited_amplitude(&self, amplitude: f64) -> f64 {
+        amplitude.clamp(0.3 * self.trim_amplitude(), std::f64::consts::PI * 0.9)
+    }
+
+    /// The commands within the actuator's limits: the amplitude between 0.3 of the trim and
+    /// 162 deg, each wing's stroke below 180 deg and the differential within 0.3 of the
+    /// amplitude, the offset within 30 deg, the split cycle within 0.3.
+    pub fn limited(&self, c: Commands) -> Commands {
+        let amplitude = self.limited_amplitude(c.amplitude);
+        let room = (0.3 * amplitude).min(2.0 * (std::f64::consts::PI - amplitude));
+        let offset_limit = 0.5f64.asin();
+        Commands {
+            amplitude,
+            differential_amplitude: c.differential_amplitude.clamp(-room, room),
+            offset: c.offset.clamp(-offset_limit, offset_limit),
+            split_cycle: c.split_cycle.clamp(-0.3, 0.3),
         }
     }
+
+    /// The controller's model as a flapping insect for [`crate::linearize`]: its wings (blade
+    /// elements with the units' default options, [`MODEL_STRIPS`] strips, hinges at
+    /// `(0, hinge_y, hinge_z)`), its rigid body (principal axes; no body damping, whose
+    /// quadratic terms vanish from the linear model at rest) and its wingbeat.
+    pub fn flapping(&self) -> Result<FlappingInsect, String> {
+        let wings = BladeElementModel::new(
+            self.air_density,
+            self.wing_length,
+            self.mean_chord,
+            self.planform,
+            self.rotation_axis,
+            Vector3::new(0.0, self.hinge_y, self.hinge_z),
+            self.stroke_plane_angle,
+            self.coefficients,
+            MODEL_STRIPS,
+        )?;
+        let damping = BodyDamping {
+            coefficient: 0.0,
+            air_density: self.air_density,
+            length: 1.0,
+            radius: 1.0,
+            l1: 0.5,
+        };
+        let body = RigidBody::new(
+            self.mass,
+            nalgebra::Matrix3::from_diagonal(&self.inertia),
+            self.gravity,
+            damping,
+        )?;
+        let wing = WingCommand {
+            stroke_amplitude: self.trim_amplitude(),
+            stroke_offset: 0.0,
+            split_cycle: 0.0,
+            angle_of_attack: self.angle_of_attack,
+            rotation_timing: 0.0,
+        };
+        Ok(FlappingInsect {
+            wings,
+            body,
+            nominal: WingbeatCommand {
+                frequency: self.frequency,
+                wings: [wing, wing],
+            },
+            rotation_duration: self.rotation_duration,
+        })
+    }
+
+    /// The hover trim of the averaged flapping model and its linearisation there.
+    pub fn linear_model(&self) -> Result<LinearModel, String> {
+        let insect = self.flapping()?;
+        let start = Commands {
+            amplitude: self.trim_amplitude(),
+            differential_amplitude: 0.0,
+            offset: 0.0,
+            split_cycle: 0.0,
+        };
+        let trim = insect.trim(start, -self.stroke_plane_angle)?;
+        insect.linearize(&trim)
+    }
 }
+
+/// Blade-element strips of the controller's model (the Aerodynamics unit's default).
+pub const MODEL_STRIPS: usize = 20;
 
 /// Proportional-derivative gains of second-order loops with natural frequency `w` and damping 0.7.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -151,6 +242,102 @@ impl Gains {
             altitude_integral: position * position * position / 4.0,
             eye_crossover: position / 5.0,
         }
+    }
+}
+
+/// Weights of the LQR law by Bryson's rule (Bryson & Ho, Applied Optimal Control, 1975,
+/// section 5.8): each state and input is weighed by one over the square of the deviation that
+/// is acceptable, so a deviation of that size costs as much in any of them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LqrWeights {
+    pub position: f64,
+    pub velocity: f64,
+    pub tilt: f64,
+    pub angular_velocity: f64,
+    /// For amplitude, differential amplitude and offset [rad].
+    pub stroke: f64,
+    pub split_cycle: f64,
+}
+
+/// The linear-quadratic regulator of the wingbeat-averaged model, sampled once per wingbeat:
+/// `u_k = u_trim - K [x_k; u_k-1 - u_trim]` on the estimated deviation `x_k` from the trim at
+/// the reference, with `K` the discrete LQR gain of the model sampled at the wingbeat period.
+/// The new commands reach the wings' mean wrench late: the wingbeat generator blends each
+/// stroke from the last one's reversal, so over the first [`Lqr::DELAY`] of a wingbeat the
+/// previous commands still act. The sampled model says so (a fractional input delay, Franklin,
+/// Powell & Workman, Digital Control of Dynamic Systems, 3rd ed., 1998, section 4.3.4):
+/// `x_k+1 = Phi(T) x_k + Phi(T - dT) Gamma(dT) u_k-1 + Gamma(T - dT) u_k`, `Gamma(t)` the
+/// zero-order hold's input matrix over `t`; the previous commands become four more states.
+/// The state is the 12-vector of [`crate::linearize`] in the frame of the reference heading,
+/// the body rates the wingbeat's mean gyro reading.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lqr {
+    pub model: LinearModel,
+    pub gain: nalgebra::SMatrix<f64, 4, { STATES + 4 }>,
+}
+
+impl Lqr {
+    /// The fraction of a wingbeat over which the previous commands still act.
+    pub const DELAY: f64 = 0.5;
+
+    pub fn design(model: LinearModel, w: &LqrWeights) -> Result<Lqr, String> {
+        use nalgebra::{DMatrix, DVector};
+        let (n, t) = (STATES, model.period);
+        let a = DMatrix::from_column_slice(n, n, model.a.as_slice());
+        let b = DMatrix::from_column_slice(n, 4, model.b.as_slice());
+        let (phi_late, gamma_early) = lqr::zero_order_hold(&a, &b, Self::DELAY * t);
+        let (phi_early, gamma_late) = lqr::zero_order_hold(&a, &b, (1.0 - Self::DELAY) * t);
+        let mut a_z = DMatrix::zeros(n + 4, n + 4);
+        a_z.view_mut((0, 0), (n, n))
+            .copy_from(&(&phi_early * &phi_late));
+        a_z.view_mut((0, n), (n, 4))
+            .copy_from(&(&phi_early * gamma_early));
+        let mut b_z = DMatrix::zeros(n + 4, 4);
+        b_z.view_mut((0, 0), (n, 4)).copy_from(&gamma_late);
+        b_z.view_mut((n, 0), (4, 4)).fill_with_identity();
+        let scales = [w.position, w.velocity, w.tilt, w.angular_velocity];
+        let q = DVector::from_fn(n + 4, |i, _| if i < n { scales[i / 3].powi(-2) } else { 0.0 });
+        let r = DVector::from_row_slice(&[w.stroke, w.stroke, w.stroke, w.split_cycle])
+            .map(|x| x.powi(-2));
+        let k = lqr::dlqr(
+            &a_z,
+            &b_z,
+            &DMatrix::from_diagonal(&q),
+            &DMatrix::from_diagonal(&r),
+        )?;
+        Ok(Lqr {
+            gain: nalgebra::SMatrix::from_column_slice(k.as_slice()),
+            model,
+        })
+    }
+
+    /// The deviation of the estimated state from the trim at the reference, in the reference
+    /// heading's frame (the model is linearised heading along world x).
+    pub fn deviation(
+        &self,
+        estimate: &Estimator,
+        angular_velocity_body: &Vector3<f64>,
+        reference: &Reference,
+    ) -> StateVector {
+        let heading = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), -reference.yaw);
+        let attitude = heading * estimate.attitude;
+        let state = BodyState {
+            position_world: heading * (estimate.position_world - reference.position_world),
+            velocity_body: estimate.attitude.inverse() * estimate.velocity_world,
+            attitude,
+            angular_velocity_body: *angular_velocity_body,
+        };
+        state_vector(&state, &self.model.trim.attitude)
+    }
+
+    /// The commands for the deviation `x` after the wingbeat flown with `previous`, before the
+    /// actuator's limits.
+    pub fn commands(&self, x: &StateVector, previous: &Commands) -> Commands {
+        let trim = self.model.trim.inputs();
+        let z = nalgebra::SVector::<f64, { STATES + 4 }>::from_iterator(
+            x.iter().copied().chain((inputs(previous) - trim).iter().copied()),
+        );
+        commands(&(trim - self.gain * z))
     }
 }
 
@@ -255,12 +442,14 @@ pub struct Reference {
     pub speed: Option<f64>,
 }
 
-/// The hover and tunnel controller: every wingbeat, from the estimate, a demanded thrust and
-/// torques, mapped to wing commands.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The hover and tunnel controller: every wingbeat, from the estimate, new wing commands: by
+/// the PD loops (a demanded thrust and torques, mapped to wing commands) or by the LQR law.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Controller {
     pub model: InsectModel,
     pub gains: Gains,
+    /// The LQR law, used instead of the PD loops when present.
+    pub lqr: Option<Lqr>,
     pub altitude_integral: f64,
     /// Integral of the forward speed error (tunnel flight), which holds the pitch that balances drag.
     pub speed_integral: f64,
@@ -271,13 +460,49 @@ impl Controller {
         Controller {
             model,
             gains: Gains::for_wingbeat(model.frequency),
+            lqr: None,
             altitude_integral: 0.0,
             speed_integral: 0.0,
         }
     }
 
-    /// The wingbeat's commands; `dt` is the wingbeat period (for the integral).
+    /// The LQR law designed at initialisation on the linear model of `model`.
+    pub fn with_lqr(model: InsectModel, weights: &LqrWeights) -> Result<Controller, String> {
+        Ok(Controller {
+            lqr: Some(Lqr::design(model.linear_model()?, weights)?),
+            ..Controller::new(model)
+        })
+    }
+
+    /// The wingbeat's commands after a wingbeat flown with `previous`; `dt` is the wingbeat
+    /// period (for the integrals).
     pub fn update(
+        &mut self,
+        estimate: &Estimator,
+        angular_velocity: &Vector3<f64>,
+        reference: &Reference,
+        previous: &Commands,
+        dt: f64,
+    ) -> Commands {
+        match &self.lqr {
+            Some(lqr) => {
+                // speed held by its integral: the along-track position error
+                let mut estimate = *estimate;
+                if let Some(speed) = reference.speed {
+                    let v = estimate.velocity_world.x;
+                    self.speed_integral =
+                        (self.speed_integral + (speed - v) * dt).clamp(-1.0, 1.0);
+                    estimate.position_world.x = reference.position_world.x - self.speed_integral;
+                    estimate.velocity_world.x -= speed;
+                }
+                let x = lqr.deviation(&estimate, angular_velocity, reference);
+                self.model.limited(lqr.commands(&x, previous))
+            }
+            None => self.pd(estimate, angular_velocity, reference, dt),
+        }
+    }
+
+    fn pd(
         &mut self,
         estimate: &Estimator,
         angular_velocity: &Vector3<f64>,

@@ -90,17 +90,22 @@ pub struct Trim {
 
 impl Trim {
     pub fn inputs(&self) -> InputVector {
-        let c = &self.commands;
-        InputVector::new(
-            c.amplitude,
-            c.differential_amplitude,
-            c.offset,
-            c.split_cycle,
-        )
+        inputs(&self.commands)
     }
 }
 
-fn commands(u: &InputVector) -> Commands {
+/// The input vector of commands (the inverse of [`commands`]).
+pub fn inputs(c: &Commands) -> InputVector {
+    InputVector::new(
+        c.amplitude,
+        c.differential_amplitude,
+        c.offset,
+        c.split_cycle,
+    )
+}
+
+/// The commands of an input vector (amplitude, differential amplitude, offset, split cycle).
+pub fn commands(u: &InputVector) -> Commands {
     Commands {
         amplitude: u[0],
         differential_amplitude: u[1],

@@ -19,6 +19,12 @@ fn hover(
 ) -> (f64, BodyState) {
     let model = mfi::insect_model();
     let mut controller = Controller::new(model);
+    let mut previous = vifs_physics::control::Commands {
+        amplitude: model.trim_amplitude(),
+        differential_amplitude: 0.0,
+        offset: 0.0,
+        split_cycle: 0.0,
+    };
     let wing = |a: f64, offset: f64, split: f64| WingCommand {
         stroke_amplitude: a,
         stroke_offset: offset,
@@ -86,7 +92,8 @@ fn hover(
         gyro_sum += readings.gyro;
         n += 1.0;
         if t + STEP >= next_update - 1e-12 {
-            let c = controller.update(&estimate, &(gyro_sum / n), &reference, period);
+            let c = controller.update(&estimate, &(gyro_sum / n), &reference, &previous, period);
+            previous = c;
             command.wings = [
                 wing(
                     c.amplitude + 0.5 * c.differential_amplitude,

@@ -8,33 +8,15 @@ use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
 use vifs_physics::body::saved_attitude;
 use vifs_physics::control::{
-    Commands, Controller, Estimator, InsectModel, Readings, Reference, attitude_from,
-    ventral_height,
+    Commands, Controller, Estimator, InsectModel, LqrWeights, Readings, attitude_from,
 };
-use vifs_physics::nalgebra::UnitQuaternion;
+use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
 use vifs_units::fmi2::{Interface, Model, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real};
 
 #[derive(Clone)]
 pub struct FlightController {
-    controller: Controller,
-    estimator: Option<Estimator>,
-    commands: Commands,
-    tunnel: bool,
-    ground_truth: bool,
-    correction_time: f64,
-    gyro_time_constant: f64,
-    half_width: f64,
-    clearance: f64,
-    /// The ventral height correction's crossover [rad/s] and the time it starts.
-    crossover: f64,
-    ventral_start: f64,
-    next_update: f64,
-    /// Sums over the current wingbeat: gyro, eyes (|left|, |right|, ventral), sample count.
-    gyro_sum: Vector3<f64>,
-    eye_sum: [f64; 3],
-    samples: f64,
-    imbalance: f64,
+    pilot: Pilot,
 }
 
 fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
@@ -58,13 +40,48 @@ fn readings(v: &Values) -> Readings {
     }
 }
 
-fn true_attitude(v: &Values) -> UnitQuaternion<f64> {
-    attitude_from(
-        v.real[real::QUATERNION_W],
-        v.real[real::QUATERNION_X],
-        v.real[real::QUATERNION_Y],
-        v.real[real::QUATERNION_Z],
-    )
+fn inputs(v: &Values) -> Inputs {
+    Inputs {
+        readings: readings(v),
+        eyes: [
+            v.real[real::LEFT_EYE_RESPONSE],
+            v.real[real::RIGHT_EYE_RESPONSE],
+            v.real[real::VENTRAL_EYE_RESPONSE],
+        ],
+        reference_position_world: vector(
+            v,
+            [
+                real::REFERENCE_POSITION_X,
+                real::REFERENCE_POSITION_Y,
+                real::REFERENCE_POSITION_Z,
+            ],
+        ),
+        reference_yaw: v.real[real::REFERENCE_YAW],
+        reference_speed: v.real[real::REFERENCE_SPEED],
+        reference_image_motion: v.real[real::REFERENCE_IMAGE_MOTION],
+        reference_ventral_image_motion: v.real[real::REFERENCE_VENTRAL_IMAGE_MOTION],
+        truth: Truth {
+            attitude: attitude_from(
+                v.real[real::QUATERNION_W],
+                v.real[real::QUATERNION_X],
+                v.real[real::QUATERNION_Y],
+                v.real[real::QUATERNION_Z],
+            ),
+            position_world: vector(v, [real::POSITION_X, real::POSITION_Y, real::POSITION_Z]),
+            velocity_world: vector(v, [real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z]),
+        },
+    }
+}
+
+fn lqr_weights(v: &Values) -> LqrWeights {
+    LqrWeights {
+        position: v.real[real::LQR_POSITION],
+        velocity: v.real[real::LQR_VELOCITY],
+        tilt: v.real[real::LQR_TILT],
+        angular_velocity: v.real[real::LQR_ANGULAR_VELOCITY],
+        stroke: v.real[real::LQR_STROKE],
+        split_cycle: v.real[real::LQR_SPLIT_CYCLE],
+    }
 }
 
 impl Model for FlightController {
@@ -95,6 +112,10 @@ impl Model for FlightController {
             r2: r(real::MODEL_WING_R2),
             center_of_pressure: planform.moment(3) / planform.moment(2),
             hinge_y: r(real::MODEL_HINGE_Y),
+            hinge_z: r(real::MODEL_HINGE_Z),
+            planform,
+            rotation_axis: r(real::MODEL_WING_ROTATION_AXIS),
+            rotation_duration: r(real::MODEL_ROTATION_DURATION),
             stroke_plane_angle: r(real::MODEL_STROKE_PLANE_ANGLE),
             frequency: r(real::WINGBEAT_FREQUENCY),
             angle_of_attack: r(real::WINGBEAT_ANGLE_OF_ATTACK),
@@ -108,15 +129,12 @@ impl Model for FlightController {
                 trim.to_degrees()
             ));
         }
-        Ok(FlightController {
-            controller: Controller::new(model),
-            estimator: None,
-            commands: Commands {
-                amplitude: trim,
-                differential_amplitude: 0.0,
-                offset: 0.0,
-                split_cycle: 0.0,
-            },
+        let controller = match v.integer[integer::LAW] {
+            2 => Controller::with_lqr(model, &lqr_weights(v))
+                .map_err(|e| format!("the LQR law has no design for this model: {e}"))?,
+            _ => Controller::new(model),
+        };
+        let settings = Settings {
             tunnel: v.integer[integer::MODE] == 2,
             ground_truth: v.boolean[boolean::USE_GROUND_TRUTH],
             correction_time: r(real::ESTIMATOR_CORRECTION_TIME),
@@ -128,17 +146,24 @@ impl Model for FlightController {
             clearance: r(real::VENTRAL_CLEARANCE),
             crossover: std::f64::consts::TAU * r(real::VENTRAL_CROSSOVER),
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
-            next_update: start_time + 1.0 / model.frequency,
-            gyro_sum: Vector3::zeros(),
-            eye_sum: [0.0; 3],
-            samples: 0.0,
-            imbalance: 0.0,
+        };
+        let commands = match &controller.lqr {
+            Some(lqr) => lqr.model.trim.commands,
+            None => Commands {
+                amplitude: trim,
+                differential_amplitude: 0.0,
+                offset: 0.0,
+                split_cycle: 0.0,
+            },
+        };
+        Ok(FlightController {
+            pilot: Pilot::new(controller, settings, commands, start_time),
         })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let m = &self.controller.model;
-        let c = &self.commands;
+        let m = &self.pilot.controller.model;
+        let c = &self.pilot.commands;
         v.real[real::CMD_FREQUENCY] = m.frequency;
         let wings = [
             (
@@ -165,7 +190,7 @@ impl Model for FlightController {
             v.real[alpha] = m.angle_of_attack;
             v.real[timing] = 0.0;
         }
-        let (p, (roll, pitch, yaw)) = match &self.estimator {
+        let (p, (roll, pitch, yaw)) = match &self.pilot.estimator {
             Some(e) => (e.position_world, e.attitude.euler_angles()),
             None => (
                 vector(
@@ -186,7 +211,7 @@ impl Model for FlightController {
             (real::ESTIMATE_ROLL, roll),
             (real::ESTIMATE_PITCH, pitch),
             (real::ESTIMATE_YAW, yaw),
-            (real::IMBALANCE, self.imbalance),
+            (real::IMBALANCE, self.pilot.imbalance),
         ] {
             v.real[slot] = value;
         }
@@ -194,110 +219,26 @@ impl Model for FlightController {
     }
 
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
-        let r = readings(v);
-        let gravity = self.controller.model.gravity;
-        let reference_position = vector(
-            v,
-            [
-                real::REFERENCE_POSITION_X,
-                real::REFERENCE_POSITION_Y,
-                real::REFERENCE_POSITION_Z,
-            ],
-        );
-        let (correction_time, gyro_time_constant) = (self.correction_time, self.gyro_time_constant);
-        // the estimate starts where the insect is told it is, with the attitude its sensors read,
-        // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
-        let initial_speed = if self.tunnel {
-            v.real[real::REFERENCE_SPEED]
-        } else {
-            0.0
-        };
-        let e = self.estimator.get_or_insert_with(|| Estimator {
-            attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
-            velocity_world: Vector3::new(initial_speed, 0.0, 0.0),
-            position_world: reference_position,
-            correction: correction_time,
-            corrections: 0.0,
-            gyro_time_constant,
-            previous_gyro: None,
-            acceleration_bias_world: Vector3::zeros(),
-        });
-        if self.ground_truth {
-            e.attitude = true_attitude(v);
-            e.position_world = vector(v, [real::POSITION_X, real::POSITION_Y, real::POSITION_Z]);
-            e.velocity_world = vector(v, [real::VELOCITY_X, real::VELOCITY_Y, real::VELOCITY_Z]);
-        } else {
-            e.step(&r, gravity, step);
-        }
-        self.gyro_sum += r.gyro;
-        self.eye_sum[0] += v.real[real::LEFT_EYE_RESPONSE].abs();
-        self.eye_sum[1] += v.real[real::RIGHT_EYE_RESPONSE].abs();
-        self.eye_sum[2] += v.real[real::VENTRAL_EYE_RESPONSE];
-        self.samples += 1.0;
-        // Update in the last step before the wingbeat boundary: a Gauss-Seidel master hands the new
-        // commands to the WingActuator for its step across the boundary, where it takes them up.
-        if time + 2.0 * step >= self.next_update - 1e-12 {
-            let period = 1.0 / self.controller.model.frequency;
-            let [left, right, ventral] = self.eye_sum.map(|x| x / self.samples);
-            self.imbalance = if left + right > 0.0 {
-                (left - right) / (left + right)
-            } else {
-                0.0
-            };
-            let mut reference = Reference {
-                position_world: reference_position,
-                yaw: v.real[real::REFERENCE_YAW],
-                speed: None,
-            };
-            if self.tunnel {
-                let speed = v.real[real::REFERENCE_SPEED];
-                let image_motion = v.real[real::REFERENCE_IMAGE_MOTION];
-                // Srinivasan: hold the mean image motion; the response grows with speed below its peak
-                reference.speed = Some(if image_motion > 0.0 {
-                    e.velocity_world.x
-                        + speed * (image_motion - 0.5 * (left + right)) / image_motion
-                } else {
-                    speed
-                });
-                // centre on the midline (y = 0): the nearer wall's response is the smaller, so the
-                // eyes read the offset as -imbalance half-widths, fused with the accelerometer
-                reference.position_world.y = 0.0;
-                if !self.ground_truth {
-                    let crossover = self.controller.gains.eye_crossover;
-                    e.correct_position(1, -self.half_width * self.imbalance, crossover, period);
-                }
-                let setpoint = v.real[real::REFERENCE_VENTRAL_IMAGE_MOTION];
-                if setpoint > 0.0 && time >= self.ventral_start && !self.ground_truth {
-                    let z = ventral_height(ventral, setpoint, self.clearance, reference_position.z);
-                    e.correct_position(2, z, self.crossover, period);
-                }
-            }
-            let rate = self.gyro_sum / self.samples;
-            self.commands = self.controller.update(e, &rate, &reference, period);
-            self.gyro_sum = Vector3::zeros();
-            self.eye_sum = [0.0; 3];
-            self.samples = 0.0;
-            self.next_update += period;
-        }
+        self.pilot.step(&inputs(v), time, step);
         Ok(())
     }
 
     fn state(&self) -> Vec<f64> {
-        let c = &self.commands;
+        let c = &self.pilot.commands;
         let mut x = vec![
             c.amplitude,
             c.differential_amplitude,
             c.offset,
             c.split_cycle,
-            self.next_update,
-            self.samples,
-            self.imbalance,
-            self.controller.altitude_integral,
-            self.controller.speed_integral,
+            self.pilot.next_update,
+            self.pilot.samples,
+            self.pilot.imbalance,
+            self.pilot.controller.altitude_integral,
+            self.pilot.controller.speed_integral,
         ];
-        x.extend(self.gyro_sum.iter());
-        x.extend(self.eye_sum);
-        if let Some(e) = &self.estimator {
+        x.extend(self.pilot.gyro_sum.iter());
+        x.extend(self.pilot.eye_sum);
+        if let Some(e) = &self.pilot.estimator {
             let q = e.attitude.quaternion();
             x.extend([q.w, q.i, q.j, q.k]);
             x.extend(e.velocity_world.iter().chain(e.position_world.iter()));
@@ -317,27 +258,27 @@ impl Model for FlightController {
                 x.len()
             ));
         }
-        self.commands = Commands {
+        self.pilot.commands = Commands {
             amplitude: x[0],
             differential_amplitude: x[1],
             offset: x[2],
             split_cycle: x[3],
         };
-        (self.next_update, self.samples, self.imbalance) = (x[4], x[5], x[6]);
+        (self.pilot.next_update, self.pilot.samples, self.pilot.imbalance) = (x[4], x[5], x[6]);
         (
-            self.controller.altitude_integral,
-            self.controller.speed_integral,
+            self.pilot.controller.altitude_integral,
+            self.pilot.controller.speed_integral,
         ) = (x[7], x[8]);
-        self.gyro_sum = Vector3::new(x[9], x[10], x[11]);
-        self.eye_sum = [x[12], x[13], x[14]];
+        self.pilot.gyro_sum = Vector3::new(x[9], x[10], x[11]);
+        self.pilot.eye_sum = [x[12], x[13], x[14]];
         let estimator = |x: &[f64]| -> Result<Estimator, String> {
             Ok(Estimator {
                 attitude: saved_attitude(x[15], x[16], x[17], x[18])?,
                 velocity_world: Vector3::new(x[19], x[20], x[21]),
                 position_world: Vector3::new(x[22], x[23], x[24]),
-                correction: self.correction_time,
+                correction: self.pilot.settings.correction_time,
                 corrections: x[32],
-                gyro_time_constant: self.gyro_time_constant,
+                gyro_time_constant: self.pilot.settings.gyro_time_constant,
                 previous_gyro: match x[25] {
                     0.0 => None,
                     1.0 => Some(Vector3::new(x[26], x[27], x[28])),
@@ -346,7 +287,7 @@ impl Model for FlightController {
                 acceleration_bias_world: Vector3::new(x[29], x[30], x[31]),
             })
         };
-        self.estimator = (x.len() == 33).then(|| estimator(x)).transpose()?;
+        self.pilot.estimator = (x.len() == 33).then(|| estimator(x)).transpose()?;
         Ok(())
     }
 }

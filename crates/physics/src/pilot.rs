@@ -1,0 +1,188 @@
+//! The flight controller's schedule (the FlightController unit's behaviour, free of FMI): every
+//! communication step it updates the estimate from the sensors and sums the readings of the
+//! wingbeat; once per wingbeat it turns the wingbeat's means into new wing commands (hover, or
+//! the tunnel's centring on the eyes' imbalance and the speed from the mean image motion).
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventral_height};
+
+/// The commands are computed at the first communication point at least this fraction of a
+/// wingbeat before the wingbeat's end: the WingActuator takes up at a wingbeat boundary the
+/// commands it holds over the step that crosses it, so a master whose steps are shorter than
+/// this lead hands the new commands over in time, whatever its step sizes (a longer step
+/// delays them by a wingbeat).
+pub const LEAD: f64 = 1.0 / 16.0;
+
+/// How the pilot flies, fixed at initialisation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// Tunnel flight (centre between the walls, hold the speed) rather than hover.
+    pub tunnel: bool,
+    /// Take the true state (`Inputs::truth`) instead of the estimate from the sensors.
+    pub ground_truth: bool,
+    /// [`Estimator::correction`] [s] and the gyro's first-order time constant [s] (0: none).
+    pub correction_time: f64,
+    pub gyro_time_constant: f64,
+    /// Half the tunnel's width [m]: the eyes' imbalance times it is the offset from the midline.
+    pub half_width: f64,
+    /// The ventral eye's height correction: clearance [m], crossover [rad/s], start time [s].
+    pub clearance: f64,
+    pub crossover: f64,
+    pub ventral_start: f64,
+}
+
+/// The true state, for a pilot flying on ground truth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Truth {
+    pub attitude: UnitQuaternion<f64>,
+    pub position_world: Vector3<f64>,
+    pub velocity_world: Vector3<f64>,
+}
+
+/// What the pilot reads at one communication point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub readings: Readings,
+    /// Responses of the left, right and ventral eyes.
+    pub eyes: [f64; 3],
+    pub reference_position_world: Vector3<f64>,
+    pub reference_yaw: f64,
+    /// Tunnel: the forward speed, the mean lateral image motion to hold (0: the speed alone)
+    /// and the ventral response at the reference height (0: no height correction).
+    pub reference_speed: f64,
+    pub reference_image_motion: f64,
+    pub reference_ventral_image_motion: f64,
+    pub truth: Truth,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pilot {
+    pub controller: Controller,
+    pub settings: Settings,
+    /// Started at the first step, where the insect is told it is.
+    pub estimator: Option<Estimator>,
+    pub commands: Commands,
+    /// The end of the present wingbeat [s].
+    pub next_update: f64,
+    /// Sums over the present wingbeat: gyro, eyes (|left|, |right|, ventral), sample count.
+    pub gyro_sum: Vector3<f64>,
+    pub eye_sum: [f64; 3],
+    pub samples: f64,
+    /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
+    pub imbalance: f64,
+}
+
+impl Pilot {
+    /// Starts at `start_time` flying `commands` (the trim) until the first wingbeat ends.
+    pub fn new(
+        controller: Controller,
+        settings: Settings,
+        commands: Commands,
+        start_time: f64,
+    ) -> Pilot {
+        let period = 1.0 / controller.model.frequency;
+        Pilot {
+            controller,
+            settings,
+            estimator: None,
+            commands,
+            next_update: start_time + period,
+            gyro_sum: Vector3::zeros(),
+            eye_sum: [0.0; 3],
+            samples: 0.0,
+            imbalance: 0.0,
+        }
+    }
+
+    pub fn period(&self) -> f64 {
+        1.0 / self.controller.model.frequency
+    }
+
+    /// The step from `time` to `time + step` [s]: the estimate, and at the wingbeat's end the
+    /// new commands.
+    pub fn step(&mut self, inputs: &Inputs, time: f64, step: f64) {
+        let s = self.settings;
+        let r = &inputs.readings;
+        // the estimate starts where the insect is told it is, with the attitude its sensors read,
+        // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
+        let initial_speed = if s.tunnel { inputs.reference_speed } else { 0.0 };
+        let e = self.estimator.get_or_insert_with(|| Estimator {
+            attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
+            velocity_world: Vector3::new(initial_speed, 0.0, 0.0),
+            position_world: inputs.reference_position_world,
+            correction: s.correction_time,
+            corrections: 0.0,
+            gyro_time_constant: s.gyro_time_constant,
+            previous_gyro: None,
+            acceleration_bias_world: Vector3::zeros(),
+        });
+        if s.ground_truth {
+            let t = &inputs.truth;
+            (e.attitude, e.position_world, e.velocity_world) =
+                (t.attitude, t.position_world, t.velocity_world);
+        } else {
+            e.step(r, self.controller.model.gravity, step);
+        }
+        self.gyro_sum += r.gyro;
+        let [left, right, ventral] = inputs.eyes;
+        self.eye_sum[0] += left.abs();
+        self.eye_sum[1] += right.abs();
+        self.eye_sum[2] += ventral;
+        self.samples += 1.0;
+        if time + step >= self.next_update - LEAD * self.period() - 1e-12 {
+            self.update(inputs, time);
+        }
+    }
+
+    /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
+    fn update(&mut self, inputs: &Inputs, time: f64) {
+        let (s, period) = (self.settings, self.period());
+        let [left, right, ventral] = self.eye_sum.map(|x| x / self.samples);
+        self.imbalance = if left + right > 0.0 {
+            (left - right) / (left + right)
+        } else {
+            0.0
+        };
+        let e = self.estimator.as_mut().expect("started in this step");
+        let mut reference = Reference {
+            position_world: inputs.reference_position_world,
+            yaw: inputs.reference_yaw,
+            speed: None,
+        };
+        if s.tunnel {
+            let (speed, image_motion) = (inputs.reference_speed, inputs.reference_image_motion);
+            // Srinivasan: hold the mean image motion; the response grows with speed below its peak
+            reference.speed = Some(if image_motion > 0.0 {
+                e.velocity_world.x + speed * (image_motion - 0.5 * (left + right)) / image_motion
+            } else {
+                speed
+            });
+            // centre on the midline (y = 0): the nearer wall's response is the smaller, so the
+            // eyes read the offset as -imbalance half-widths, fused with the accelerometer
+            reference.position_world.y = 0.0;
+            if !s.ground_truth {
+                let crossover = self.controller.gains.eye_crossover;
+                e.correct_position(1, -s.half_width * self.imbalance, crossover, period);
+            }
+            let setpoint = inputs.reference_ventral_image_motion;
+            if setpoint > 0.0 && time >= s.ventral_start && !s.ground_truth {
+                let z = ventral_height(
+                    ventral,
+                    setpoint,
+                    s.clearance,
+                    inputs.reference_position_world.z,
+                );
+                e.correct_position(2, z, s.crossover, period);
+            }
+        }
+        let rate = self.gyro_sum / self.samples;
+        self.commands = self
+            .controller
+            .update(e, &rate, &reference, &self.commands, period);
+        self.gyro_sum = Vector3::zeros();
+        self.eye_sum = [0.0; 3];
+        self.samples = 0.0;
+        self.next_update += period;
+    }
+}
