@@ -186,3 +186,73 @@ impl Pilot {
         self.next_update += period;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mfi;
+
+    #[test]
+    fn the_commands_change_once_per_wingbeat_whatever_the_steps() {
+        // at rest in hover, steps of three sizes in turn (none longer than the lead): each
+        // wingbeat's update comes at the first communication point after the wingbeat's end
+        // less the lead
+        let model = mfi::insect_model();
+        let trim = Commands {
+            amplitude: model.trim_amplitude(),
+            differential_amplitude: 0.0,
+            offset: 0.0,
+            split_cycle: 0.0,
+        };
+        let settings = Settings {
+            tunnel: false,
+            ground_truth: false,
+            correction_time: 0.2,
+            gyro_time_constant: 0.0,
+            half_width: 0.05,
+            clearance: 0.05,
+            crossover: 1.0,
+            ventral_start: 0.0,
+        };
+        let mut pilot = Pilot::new(Controller::new(model), settings, trim, 0.0);
+        let inputs = Inputs {
+            readings: Readings {
+                accelerometer: Vector3::new(0.0, 0.0, model.gravity),
+                ..Default::default()
+            },
+            eyes: [0.0; 3],
+            reference_position_world: Vector3::zeros(),
+            reference_yaw: 0.0,
+            reference_speed: 0.0,
+            reference_image_motion: 0.0,
+            reference_ventral_image_motion: 0.0,
+            truth: Truth {
+                attitude: UnitQuaternion::identity(),
+                position_world: Vector3::zeros(),
+                velocity_world: Vector3::zeros(),
+            },
+        };
+        let period = pilot.period();
+        let steps = [1e-4, 0.37e-4, 2.5e-4];
+        let (mut time, mut updates) = (0.0, Vec::new());
+        for k in 0.. {
+            let step = steps[k % 3];
+            let before = pilot.next_update;
+            pilot.step(&inputs, time, step);
+            time += step;
+            if pilot.next_update != before {
+                updates.push((before, time));
+            }
+            if time > 0.1 {
+                break;
+            }
+        }
+        assert_eq!(updates.len(), 15, "{updates:?}");
+        for (k, (end, at)) in updates.iter().enumerate() {
+            assert!((end - (k + 1) as f64 * period).abs() < 1e-12);
+            let due = end - LEAD * period;
+            assert!(*at >= due - 1e-12 && *at < due + 2.5e-4, "{at} for {due}");
+        }
+        assert_eq!(pilot.commands, trim, "at rest the trim holds");
+    }
+}
