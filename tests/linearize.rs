@@ -83,6 +83,9 @@ fn the_robobee_yaw_mode_parts_from_flapping_through_its_slender_bodys_roll() {
         .iter()
         .find(|(l, _)| (l.re + 58.3).abs() < 1.0)
         .expect("a yaw-rate mode near -58/s");
-    println!("RoboBee with I_xx = I_yy: yaw {:.2} against {:.2} /s", yaw.0.re, yaw.1.re);
+    println!(
+        "RoboBee with I_xx = I_yy: yaw {:.2} against {:.2} /s",
+        yaw.0.re, yaw.1.re
+    );
     assert_eq!(disagreements(&pairs, model.period, f64::INFINITY), vec![]);
 }

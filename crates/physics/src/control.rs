@@ -24,8 +24,8 @@ use crate::linearize::{
     FlappingInsect, LinearModel, STATES, StateVector, commands, inputs, state_vector,
 };
 use crate::lqr;
-use crate::wingbeat::{WingCommand, WingbeatCommand};
 use crate::vision::LowPass;
+use crate::wingbeat::{WingCommand, WingbeatCommand};
 
 /// What the controller knows of the insect: its wingbeat-averaged model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -296,7 +296,10 @@ impl Lqr {
         b_z.view_mut((0, 0), (n, 4)).copy_from(&gamma_late);
         b_z.view_mut((n, 0), (4, 4)).fill_with_identity();
         let scales = [w.position, w.velocity, w.tilt, w.angular_velocity];
-        let q = DVector::from_fn(n + 4, |i, _| if i < n { scales[i / 3].powi(-2) } else { 0.0 });
+        let q = DVector::from_fn(
+            n + 4,
+            |i, _| if i < n { scales[i / 3].powi(-2) } else { 0.0 },
+        );
         let r = DVector::from_row_slice(&[w.stroke, w.stroke, w.stroke, w.split_cycle])
             .map(|x| x.powi(-2));
         let k = lqr::dlqr(
@@ -335,7 +338,9 @@ impl Lqr {
     pub fn commands(&self, x: &StateVector, previous: &Commands) -> Commands {
         let trim = self.model.trim.inputs();
         let z = nalgebra::SVector::<f64, { STATES + 4 }>::from_iterator(
-            x.iter().copied().chain((inputs(previous) - trim).iter().copied()),
+            x.iter()
+                .copied()
+                .chain((inputs(previous) - trim).iter().copied()),
         );
         commands(&(trim - self.gain * z))
     }
@@ -490,8 +495,7 @@ impl Controller {
                 let mut estimate = *estimate;
                 if let Some(speed) = reference.speed {
                     let v = estimate.velocity_world.x;
-                    self.speed_integral =
-                        (self.speed_integral + (speed - v) * dt).clamp(-1.0, 1.0);
+                    self.speed_integral = (self.speed_integral + (speed - v) * dt).clamp(-1.0, 1.0);
                     estimate.position_world.x = reference.position_world.x - self.speed_integral;
                     estimate.velocity_world.x -= speed;
                 }

@@ -72,9 +72,11 @@ pub fn solve_dare(
             return Ok((&h + h.transpose()) * 0.5);
         }
     }
-    Err("the Riccati equation has no stabilising solution: an unstable mode the inputs cannot \
+    Err(
+        "the Riccati equation has no stabilising solution: an unstable mode the inputs cannot \
          move or the weights do not see"
-        .into())
+            .into(),
+    )
 }
 
 /// `K = (R + B'PB)^-1 B'PA` for the DARE's `P`: the law `u = -K x` minimises
@@ -112,7 +114,11 @@ mod tests {
     #[test]
     fn the_scalar_riccati_equation_has_its_closed_form() {
         // P = q + a^2 P - a^2 b^2 P^2 / (r + b^2 P) is b^2 P^2 + (r (1 - a^2) - q b^2) P - q r = 0
-        for (a, b, q, r) in [(1.2f64, 0.5, 1.0, 2.0), (0.5, 1.0, 3.0, 0.1), (-2.0, 0.3, 1.0, 1.0)] {
+        for (a, b, q, r) in [
+            (1.2f64, 0.5, 1.0, 2.0),
+            (0.5, 1.0, 3.0, 0.1),
+            (-2.0, 0.3, 1.0, 1.0),
+        ] {
             let c = r * (1.0 - a * a) - q * b * b;
             let exact = (-c + (c * c + 4.0 * b * b * q * r).sqrt()) / (2.0 * b * b);
             let p = solve_dare(&scalar(a), &scalar(b), &scalar(q), &scalar(r)).unwrap()[(0, 0)];

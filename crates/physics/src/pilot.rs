@@ -106,7 +106,11 @@ impl Pilot {
         let r = &inputs.readings;
         // the estimate starts where the insect is told it is, with the attitude its sensors read,
         // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
-        let initial_speed = if s.tunnel { inputs.reference_speed } else { 0.0 };
+        let initial_speed = if s.tunnel {
+            inputs.reference_speed
+        } else {
+            0.0
+        };
         let e = self.estimator.get_or_insert_with(|| Estimator {
             attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
             velocity_world: Vector3::new(initial_speed, 0.0, 0.0),

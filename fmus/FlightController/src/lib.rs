@@ -264,7 +264,11 @@ impl Model for FlightController {
             offset: x[2],
             split_cycle: x[3],
         };
-        (self.pilot.next_update, self.pilot.samples, self.pilot.imbalance) = (x[4], x[5], x[6]);
+        (
+            self.pilot.next_update,
+            self.pilot.samples,
+            self.pilot.imbalance,
+        ) = (x[4], x[5], x[6]);
         (
             self.pilot.controller.altitude_integral,
             self.pilot.controller.speed_integral,
