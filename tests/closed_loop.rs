@@ -152,6 +152,30 @@ fn the_tunnel_flight_returns_to_the_midline_after_the_gust() {
     );
 }
 
+#[test]
+fn the_lqr_law_flies_the_tunnel_closer_to_the_midline() {
+    // the same flight and eyes, the along-track deviation the integral of the speed error:
+    // the gust's peak offset 0.45 mm against the PD's 5.5 mm, the cruise as close to 0.2 m/s
+    let options = vifs_master::run::Options {
+        assignments: vec!["controller.law=2".into()],
+        ..Default::default()
+    };
+    let rows = run(
+        "tunnel",
+        "tunnel-lqr",
+        options,
+        &["time", "body.position.x", "body.position.y"],
+    );
+    let peak = rows.iter().map(|r| r[2].abs()).fold(0.0, f64::max);
+    let speed = rows.last().unwrap()[1] / 1.5;
+    println!(
+        "tunnel, LQR: largest offset {:.2} mm, {speed:.3} m/s",
+        peak * 1e3
+    );
+    assert!(peak < 0.0015, "{peak} m");
+    assert!((speed - 0.2).abs() < 0.04, "{speed} m/s");
+}
+
 /// Time, y and z of a 3 s tunnel flight with `assignments`.
 fn tunnel_flight(name: &str, assignments: &[&str]) -> Vec<Vec<f64>> {
     let options = vifs_master::run::Options {
