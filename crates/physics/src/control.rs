@@ -1,7 +1,8 @@
 //! Flight control in the VIFS lineage (REFERENCE §6): the wing motion is a few parameters per
 //! wingbeat; averaged over a wingbeat the insect is a time-invariant system, and the controller
 //! reschedules the parameters once per wingbeat by proportional-derivative output feedback on
-//! that averaged, linearised model, with gains computed from the insect's parameters.
+//! that averaged, linearised model, with gains computed from the insect's parameters, or by the
+//! linear-quadratic regulator of its linearisation ([`Lqr`]).
 //!
 //! **From forces and torques to wing commands** (wingbeat averages, quasi-steady, alpha fixed at
 //! mid-stroke; `A` peak-to-peak stroke, `f` frequency):
@@ -280,8 +281,10 @@ impl Lqr {
     /// The fraction of a wingbeat over which the previous commands still act.
     pub const DELAY: f64 = 0.5;
 
-    pub fn design(model: LinearModel, w: &LqrWeights) -> Result<Lqr, String> {
-        use nalgebra::{DMatrix, DVector};
+    /// The model sampled once per wingbeat with the previous commands as four more states:
+    /// `z_k+1 = A_z z_k + B_z u_k`, `z = [x; u_k-1]`.
+    pub fn sampled(model: &LinearModel) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+        use nalgebra::DMatrix;
         let (n, t) = (STATES, model.period);
         let a = DMatrix::from_column_slice(n, n, model.a.as_slice());
         let b = DMatrix::from_column_slice(n, 4, model.b.as_slice());
@@ -295,11 +298,20 @@ impl Lqr {
         let mut b_z = DMatrix::zeros(n + 4, 4);
         b_z.view_mut((0, 0), (n, 4)).copy_from(&gamma_late);
         b_z.view_mut((n, 0), (4, 4)).fill_with_identity();
+        (a_z, b_z)
+    }
+
+    pub fn design(model: LinearModel, w: &LqrWeights) -> Result<Lqr, String> {
+        use nalgebra::{DMatrix, DVector};
+        let (a_z, b_z) = Self::sampled(&model);
         let scales = [w.position, w.velocity, w.tilt, w.angular_velocity];
-        let q = DVector::from_fn(
-            n + 4,
-            |i, _| if i < n { scales[i / 3].powi(-2) } else { 0.0 },
-        );
+        let q = DVector::from_fn(STATES + 4, |i, _| {
+            if i < STATES {
+                scales[i / 3].powi(-2)
+            } else {
+                0.0
+            }
+        });
         let r = DVector::from_row_slice(&[w.stroke, w.stroke, w.stroke, w.split_cycle])
             .map(|x| x.powi(-2));
         let k = lqr::dlqr(

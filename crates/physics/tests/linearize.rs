@@ -41,3 +41,28 @@ fn the_mfi_hovers_on_its_trim_and_its_modes_match_full_flapping() {
     // every mode, the fastest (roll damping, |lambda| T = 0.43) included
     assert_eq!(disagreements(&pairs, model.period, f64::INFINITY), vec![]);
 }
+
+#[test]
+fn the_lqr_of_the_mfi_stabilises_its_sampled_model_and_holds_the_trim_at_rest() {
+    use vifs_physics::control::{Lqr, LqrWeights};
+    use vifs_physics::lqr::spectral_radius;
+    let model = mfi::insect_model().linear_model().unwrap();
+    let weights = LqrWeights {
+        position: 1e-3,
+        velocity: 0.02,
+        tilt: 0.2,
+        angular_velocity: 10.0,
+        stroke: 0.1,
+        split_cycle: 0.05,
+    };
+    let lqr = Lqr::design(model.clone(), &weights).unwrap();
+    let (a, b) = Lqr::sampled(&model);
+    let k = nalgebra::DMatrix::from_column_slice(4, a.ncols(), lqr.gain.as_slice());
+    let (open, closed) = (spectral_radius(&a), spectral_radius(&(&a - &b * &k)));
+    println!("MFI sampled once per wingbeat: |mu| open loop {open:.4}, closed {closed:.4}");
+    // the hover's divergence (12.8/s) and pitch oscillation are unstable in the sampled model
+    assert!(open > 1.05 && closed < 0.95, "{open} {closed}");
+    // at the trim with the trim's commands the law asks for the trim
+    let at_rest = lqr.commands(&nalgebra::SVector::zeros(), &model.trim.commands);
+    assert_eq!(at_rest, model.trim.commands);
+}
