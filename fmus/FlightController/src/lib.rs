@@ -7,33 +7,16 @@
 use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
 use vifs_physics::control::{
-    Commands, Controller, Estimator, InsectModel, Readings, Reference, attitude_from,
-    ventral_height,
+    Commands, Controller, Estimator, InsectModel, LqrWeights, Readings, attitude_from,
 };
 use vifs_physics::nalgebra::UnitQuaternion;
+use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
 use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]
 pub struct FlightController {
-    controller: Controller,
-    estimator: Option<Estimator>,
-    commands: Commands,
-    tunnel: bool,
-    ground_truth: bool,
-    correction_time: f64,
-    gyro_time_constant: f64,
-    half_width: f64,
-    clearance: f64,
-    /// The ventral height correction's crossover [rad/s] and the time it starts.
-    crossover: f64,
-    ventral_start: f64,
-    next_update: f64,
-    /// Sums over the current wingbeat: gyro, eyes (|left|, |right|, ventral), sample count.
-    gyro_sum: Vector3<f64>,
-    eye_sum: [f64; 3],
-    samples: f64,
-    imbalance: f64,
+    pilot: Pilot,
 }
 
 fn readings(v: &Values) -> Readings {
@@ -46,9 +29,39 @@ fn readings(v: &Values) -> Readings {
     }
 }
 
-fn true_attitude(v: &Values) -> UnitQuaternion<f64> {
-    let q = v.quaternion(real::QUATERNION);
-    attitude_from(q.w, q.i, q.j, q.k)
+fn inputs(v: &Values) -> Inputs {
+    Inputs {
+        readings: readings(v),
+        eyes: [
+            v.real[real::LEFT_EYE_RESPONSE],
+            v.real[real::RIGHT_EYE_RESPONSE],
+            v.real[real::VENTRAL_EYE_RESPONSE],
+        ],
+        reference_position_world: v.vec3(real::REFERENCE_POSITION),
+        reference_yaw: v.real[real::REFERENCE_YAW],
+        reference_speed: v.real[real::REFERENCE_SPEED],
+        reference_image_motion: v.real[real::REFERENCE_IMAGE_MOTION],
+        reference_ventral_image_motion: v.real[real::REFERENCE_VENTRAL_IMAGE_MOTION],
+        truth: Truth {
+            attitude: {
+                let q = v.quaternion(real::QUATERNION);
+                attitude_from(q.w, q.i, q.j, q.k)
+            },
+            position_world: v.vec3(real::POSITION),
+            velocity_world: v.vec3(real::VELOCITY),
+        },
+    }
+}
+
+fn lqr_weights(v: &Values) -> LqrWeights {
+    LqrWeights {
+        position: v.real[real::LQR_POSITION],
+        velocity: v.real[real::LQR_VELOCITY],
+        tilt: v.real[real::LQR_TILT],
+        angular_velocity: v.real[real::LQR_ANGULAR_VELOCITY],
+        stroke: v.real[real::LQR_STROKE],
+        split_cycle: v.real[real::LQR_SPLIT_CYCLE],
+    }
 }
 
 impl Model for FlightController {
@@ -76,6 +89,10 @@ impl Model for FlightController {
             r2: r(real::MODEL_WING_R2),
             center_of_pressure: planform.moment(3) / planform.moment(2),
             hinge_y: r(real::MODEL_HINGE_Y),
+            hinge_z: r(real::MODEL_HINGE_Z),
+            planform,
+            rotation_axis: r(real::MODEL_WING_ROTATION_AXIS),
+            rotation_duration: r(real::MODEL_ROTATION_DURATION),
             stroke_plane_angle: r(real::MODEL_STROKE_PLANE_ANGLE),
             frequency: r(real::WINGBEAT_FREQUENCY),
             angle_of_attack: r(real::WINGBEAT_ANGLE_OF_ATTACK),
@@ -89,15 +106,12 @@ impl Model for FlightController {
                 trim.to_degrees()
             ));
         }
-        Ok(FlightController {
-            controller: Controller::new(model),
-            estimator: None,
-            commands: Commands {
-                amplitude: trim,
-                differential_amplitude: 0.0,
-                offset: 0.0,
-                split_cycle: 0.0,
-            },
+        let controller = match v.integer[integer::LAW] {
+            2 => Controller::with_lqr(model, &lqr_weights(v))
+                .map_err(|e| format!("the LQR law has no design for this model: {e}"))?,
+            _ => Controller::new(model),
+        };
+        let settings = Settings {
             tunnel: v.integer[integer::MODE] == 2,
             ground_truth: v.boolean[boolean::USE_GROUND_TRUTH],
             correction_time: r(real::ESTIMATOR_CORRECTION_TIME),
@@ -109,17 +123,24 @@ impl Model for FlightController {
             clearance: r(real::VENTRAL_CLEARANCE),
             crossover: std::f64::consts::TAU * r(real::VENTRAL_CROSSOVER),
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
-            next_update: start_time + 1.0 / model.frequency,
-            gyro_sum: Vector3::zeros(),
-            eye_sum: [0.0; 3],
-            samples: 0.0,
-            imbalance: 0.0,
+        };
+        let commands = match &controller.lqr {
+            Some(lqr) => lqr.model.trim.commands,
+            None => Commands {
+                amplitude: trim,
+                differential_amplitude: 0.0,
+                offset: 0.0,
+                split_cycle: 0.0,
+            },
+        };
+        Ok(FlightController {
+            pilot: Pilot::new(controller, settings, commands, start_time),
         })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let m = &self.controller.model;
-        let c = &self.commands;
+        let m = &self.pilot.controller.model;
+        let c = &self.pilot.commands;
         v.real[real::CMD_FREQUENCY] = m.frequency;
         for (w, side) in [1.0, -1.0].into_iter().enumerate() {
             v.real[sides::CMD_STROKE_AMPLITUDE[w]] =
@@ -129,7 +150,7 @@ impl Model for FlightController {
             v.real[sides::CMD_ANGLE_OF_ATTACK[w]] = m.angle_of_attack;
             v.real[sides::CMD_ROTATION_TIMING[w]] = 0.0;
         }
-        let (p, (roll, pitch, yaw)) = match &self.estimator {
+        let (p, (roll, pitch, yaw)) = match &self.pilot.estimator {
             Some(e) => (e.position_world, e.attitude.euler_angles()),
             None => (v.vec3(real::REFERENCE_POSITION), (0.0, 0.0, 0.0)),
         };
@@ -138,7 +159,7 @@ impl Model for FlightController {
             (real::ESTIMATE_ROLL, roll),
             (real::ESTIMATE_PITCH, pitch),
             (real::ESTIMATE_YAW, yaw),
-            (real::IMBALANCE, self.imbalance),
+            (real::IMBALANCE, self.pilot.imbalance),
         ] {
             v.real[slot] = value;
         }
@@ -146,101 +167,25 @@ impl Model for FlightController {
     }
 
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
-        let r = readings(v);
-        let gravity = self.controller.model.gravity;
-        let reference_position = v.vec3(real::REFERENCE_POSITION);
-        let (correction_time, gyro_time_constant) = (self.correction_time, self.gyro_time_constant);
-        // the estimate starts where the insect is told it is, with the attitude its sensors read,
-        // at rest in hover and at the reference speed in the tunnel (it is launched at cruise)
-        let initial_speed = if self.tunnel {
-            v.real[real::REFERENCE_SPEED]
-        } else {
-            0.0
-        };
-        let e = self.estimator.get_or_insert_with(|| Estimator {
-            attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
-            velocity_world: Vector3::new(initial_speed, 0.0, 0.0),
-            position_world: reference_position,
-            correction: correction_time,
-            corrections: 0.0,
-            gyro_time_constant,
-            previous_gyro: None,
-            acceleration_bias_world: Vector3::zeros(),
-        });
-        if self.ground_truth {
-            e.attitude = true_attitude(v);
-            e.position_world = v.vec3(real::POSITION);
-            e.velocity_world = v.vec3(real::VELOCITY);
-        } else {
-            e.step(&r, gravity, step);
-        }
-        self.gyro_sum += r.gyro;
-        self.eye_sum[0] += v.real[real::LEFT_EYE_RESPONSE].abs();
-        self.eye_sum[1] += v.real[real::RIGHT_EYE_RESPONSE].abs();
-        self.eye_sum[2] += v.real[real::VENTRAL_EYE_RESPONSE];
-        self.samples += 1.0;
-        // Update in the last step before the wingbeat boundary: a Gauss-Seidel master hands the new
-        // commands to the WingActuator for its step across the boundary, where it takes them up.
-        if time + 2.0 * step >= self.next_update - 1e-12 {
-            let period = 1.0 / self.controller.model.frequency;
-            let [left, right, ventral] = self.eye_sum.map(|x| x / self.samples);
-            self.imbalance = if left + right > 0.0 {
-                (left - right) / (left + right)
-            } else {
-                0.0
-            };
-            let mut reference = Reference {
-                position_world: reference_position,
-                yaw: v.real[real::REFERENCE_YAW],
-                speed: None,
-            };
-            if self.tunnel {
-                let speed = v.real[real::REFERENCE_SPEED];
-                let image_motion = v.real[real::REFERENCE_IMAGE_MOTION];
-                // Srinivasan: hold the mean image motion; the response grows with speed below its peak
-                reference.speed = Some(if image_motion > 0.0 {
-                    e.velocity_world.x
-                        + speed * (image_motion - 0.5 * (left + right)) / image_motion
-                } else {
-                    speed
-                });
-                // centre on the midline (y = 0): the nearer wall's response is the smaller, so the
-                // eyes read the offset as -imbalance half-widths, fused with the accelerometer
-                reference.position_world.y = 0.0;
-                if !self.ground_truth {
-                    let crossover = self.controller.gains.eye_crossover;
-                    e.correct_position(1, -self.half_width * self.imbalance, crossover, period);
-                }
-                let setpoint = v.real[real::REFERENCE_VENTRAL_IMAGE_MOTION];
-                if setpoint > 0.0 && time >= self.ventral_start && !self.ground_truth {
-                    let z = ventral_height(ventral, setpoint, self.clearance, reference_position.z);
-                    e.correct_position(2, z, self.crossover, period);
-                }
-            }
-            let rate = self.gyro_sum / self.samples;
-            self.commands = self.controller.update(e, &rate, &reference, period);
-            self.gyro_sum = Vector3::zeros();
-            self.eye_sum = [0.0; 3];
-            self.samples = 0.0;
-            self.next_update += period;
-        }
+        self.pilot.step(&inputs(v), time, step);
         Ok(())
     }
 
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
-        let commands = &mut self.commands;
+        let commands = &mut self.pilot.commands;
         c.field(&mut commands.amplitude)?;
         c.field(&mut commands.differential_amplitude)?;
         c.field(&mut commands.offset)?;
         c.field(&mut commands.split_cycle)?;
-        c.field(&mut self.next_update)?;
-        c.field(&mut self.samples)?;
-        c.field(&mut self.imbalance)?;
-        c.field(&mut self.controller.altitude_integral)?;
-        c.field(&mut self.controller.speed_integral)?;
-        c.vec3(&mut self.gyro_sum)?;
-        c.fields(&mut self.eye_sum)?;
-        let (correction, gyro_time_constant) = (self.correction_time, self.gyro_time_constant);
+        c.field(&mut self.pilot.next_update)?;
+        c.field(&mut self.pilot.samples)?;
+        c.field(&mut self.pilot.imbalance)?;
+        c.field(&mut self.pilot.controller.altitude_integral)?;
+        c.field(&mut self.pilot.controller.speed_integral)?;
+        c.vec3(&mut self.pilot.gyro_sum)?;
+        c.fields(&mut self.pilot.eye_sum)?;
+        let s = self.pilot.settings;
+        let (correction, gyro_time_constant) = (s.correction_time, s.gyro_time_constant);
         let unstarted = || Estimator {
             attitude: UnitQuaternion::identity(),
             velocity_world: Vector3::zeros(),
@@ -251,7 +196,7 @@ impl Model for FlightController {
             previous_gyro: None,
             acceleration_bias_world: Vector3::zeros(),
         };
-        c.option(&mut self.estimator, unstarted, |c, e| {
+        c.option(&mut self.pilot.estimator, unstarted, |c, e| {
             c.unit_quaternion(&mut e.attitude)?;
             c.vec3(&mut e.velocity_world)?;
             c.vec3(&mut e.position_world)?;
