@@ -5,7 +5,7 @@
   variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false"
-    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000.0"/></Unit>
@@ -300,7 +300,7 @@
       <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="25" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="26" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
+      <Unknown index="27" dependencies="1 2 4 13 14 15 16 17 18"/>
       <Unknown index="28" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="29" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="30" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
@@ -309,7 +309,7 @@
       <Unknown index="33" dependencies="1 2 3 4 5 6 13 14 15 16 17 18"/>
       <Unknown index="34" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="35" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
-      <Unknown index="36" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
+      <Unknown index="36" dependencies="7 8 10 13 14 15 16 17 18"/>
       <Unknown index="37" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="38" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
       <Unknown index="39" dependencies="7 8 9 10 11 12 13 14 15 16 17 18"/>
@@ -332,7 +332,7 @@
       <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="25" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="26" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="27" dependencies="1 2 4 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="28" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="29" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="30" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
@@ -341,7 +341,7 @@
       <Unknown index="33" dependencies="1 2 3 4 5 6 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="34" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="35" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
-      <Unknown index="36" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="36" dependencies="7 8 10 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="37" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="38" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="39" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>

@@ -103,3 +103,22 @@ fn body_directional_derivatives_match_central_differences() {
         );
     }
 }
+
+/// Stroke within +-1 rad, rotation within +-1.5 rad (the trailing edge leads on both sides of
+/// zero), rates and accelerations of a 150 Hz wingbeat, body motion of a manoeuvre.
+const AERO_SCALES: &str = r#"{"left.stroke_rate": 1000.0, "right.stroke_rate": 1000.0,
+  "left.stroke_acceleration": 1e6, "right.stroke_acceleration": 1e6,
+  "left.rotation_rate": 3000.0, "right.rotation_rate": 3000.0,
+  "left.rotation_acceleration": 5e6, "right.rotation_acceleration": 5e6,
+  "left.stroke": 1.0, "right.stroke": 1.0, "left.rotation": 1.5, "right.rotation": 1.5,
+  "air_velocity.": 1.0, "angular_velocity.": 20.0}"#;
+
+#[test]
+fn aerodynamics_directional_derivatives_match_central_differences() {
+    // every output moves with some input; an unlisted dependency would come out nonzero in
+    // tests/coupling.rs. A tilted stroke plane and an off-axis hinge make every entry general.
+    let start = r#"{"stroke_plane_angle": 0.3, "hinge.x": 0.0005, "wing.rotation_axis": 0.3}"#;
+    for seed in 1..=3 {
+        check_jacobian("Aerodynamics", "CoSimulation", AERO_SCALES, start, seed, 30);
+    }
+}

@@ -10,7 +10,8 @@ use std::path::Path;
 
 use vifs_physics::Vector3;
 use vifs_physics::aero::{
-    AddedMassModel, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    WingGeometry,
 };
 use vifs_physics::body::{BodyDamping, RigidBody};
 use vifs_physics::control::Commands;
@@ -113,25 +114,26 @@ impl Parameters {
             _ => Planform::Uniform,
         };
         let index = self.integer("aero.coefficient_model")?;
-        let mut wings = BladeElementModel::new(
-            self.real("aero.air_density")?,
-            self.real("aero.wing.length")?,
-            self.real("aero.wing.mean_chord")?,
+        let geometry = WingGeometry {
+            length: self.real("aero.wing.length")?,
+            mean_chord: self.real("aero.wing.mean_chord")?,
             planform,
-            self.real("aero.wing.rotation_axis")?,
-            self.vector("aero.hinge")?,
-            self.real("aero.stroke_plane_angle")?,
-            CoefficientModel::from_index(index)
+            rotation_axis: self.real("aero.wing.rotation_axis")?,
+            hinge_left_body: self.vector("aero.hinge")?,
+            stroke_plane_angle: self.real("aero.stroke_plane_angle")?,
+        };
+        let options = AeroOptions {
+            coefficients: CoefficientModel::from_index(index)
                 .ok_or_else(|| format!("aero.coefficient_model {index} names no model"))?,
-            self.integer("aero.strips")? as usize,
-        )?;
-        wings.rotational_force = self.boolean("aero.rotational_force")?;
-        wings.rotational_model =
-            RotationalModel::from_index(self.integer("aero.rotational_model")?)
-                .ok_or("aero.rotational_model names no model")?;
-        wings.added_mass = self.boolean("aero.added_mass")?;
-        wings.added_mass_model = AddedMassModel::from_index(self.integer("aero.added_mass_model")?)
-            .ok_or("aero.added_mass_model names no model")?;
+            strips: self.integer("aero.strips")? as usize,
+            rotational_force: self.boolean("aero.rotational_force")?,
+            rotational_model: RotationalModel::from_index(self.integer("aero.rotational_model")?)
+                .ok_or("aero.rotational_model names no model")?,
+            added_mass: self.boolean("aero.added_mass")?,
+            added_mass_model: AddedMassModel::from_index(self.integer("aero.added_mass_model")?)
+                .ok_or("aero.added_mass_model names no model")?,
+        };
+        let wings = BladeElementModel::new(self.real("aero.air_density")?, geometry, options)?;
         Ok(wings)
     }
 

@@ -303,7 +303,7 @@ impl FlappingInsect {
             attitude: UnitQuaternion::from_euler_angles(0.0, z[2], 0.0),
         };
         // residual in m/s^2, with the pitch acceleration as the lift's moment arm R times it
-        let arm = self.wings.length;
+        let arm = self.wings.geometry().length;
         let residual = |z: &Vector3<f64>| -> Result<Vector3<f64>, String> {
             let t = at(z);
             let r = self.averaged_rates(&StateVector::zeros(), &t.inputs(), &t.attitude)?;

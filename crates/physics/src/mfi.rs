@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
-use crate::aero::{BladeElementModel, CoefficientModel, Planform};
+use crate::aero::{AeroOptions, BladeElementModel, CoefficientModel, Planform, WingGeometry};
 use crate::body::{BodyDamping, BodyState, RigidBody};
 use crate::control::InsectModel;
 use crate::flight::OpenLoopFlight;
@@ -33,16 +33,22 @@ pub fn hinge() -> Vector3<f64> {
 pub fn wings(strips: usize) -> BladeElementModel {
     BladeElementModel::new(
         AIR_DENSITY,
-        WING_LENGTH,
-        MEAN_CHORD,
-        PLANFORM,
-        0.25,
-        hinge(),
-        0.0,
-        CoefficientModel::Dickinson1999,
-        strips,
+        wing_geometry(),
+        AeroOptions::new(CoefficientModel::Dickinson1999, strips),
     )
     .expect("valid MFI wings")
+}
+
+/// The MFI's wing: quarter-chord rotation axis, horizontal stroke plane.
+pub fn wing_geometry() -> WingGeometry {
+    WingGeometry {
+        length: WING_LENGTH,
+        mean_chord: MEAN_CHORD,
+        planform: PLANFORM,
+        rotation_axis: 0.25,
+        hinge_left_body: hinge(),
+        stroke_plane_angle: 0.0,
+    }
 }
 
 pub fn damping() -> BodyDamping {

@@ -1,6 +1,6 @@
 //! Wing kinematics and the frames they define (INTERFACES.md, "Frames and angles").
 
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
@@ -18,20 +18,21 @@ impl Side {
     }
 }
 
-/// The state of one wing's motion: stroke angle phi and rotation angle psi with their rates.
+/// The state of one wing's motion: stroke angle phi and rotation angle psi with their rates,
+/// in scalar `T` (`f64`, or a dual number for derivatives).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct WingKinematics {
+pub struct WingKinematics<T = f64> {
     /// phi [rad]: span axis in the stroke plane, 0 lateral, positive toward the head.
-    pub stroke: f64,
-    pub stroke_rate: f64,
-    pub stroke_acceleration: f64,
+    pub stroke: T,
+    pub stroke_rate: T,
+    pub stroke_acceleration: T,
     /// psi [rad]: chord line (trailing to leading edge) from the stroke direction, positive dorsal.
-    pub rotation: f64,
-    pub rotation_rate: f64,
-    pub rotation_acceleration: f64,
+    pub rotation: T,
+    pub rotation_rate: T,
+    pub rotation_acceleration: T,
 }
 
-impl WingKinematics {
+impl<T: Copy> WingKinematics<T> {
     /// From `[stroke, stroke_rate, stroke_acceleration, rotation, rotation_rate,
     /// rotation_acceleration]`, the order of the wing ports in INTERFACES.md.
     pub fn from_array(
@@ -42,7 +43,7 @@ impl WingKinematics {
             rotation,
             rotation_rate,
             rotation_acceleration,
-        ]: [f64; 6],
+        ]: [T; 6],
     ) -> Self {
         WingKinematics {
             stroke,
@@ -55,7 +56,7 @@ impl WingKinematics {
     }
 
     /// The inverse of [`WingKinematics::from_array`].
-    pub fn to_array(&self) -> [f64; 6] {
+    pub fn to_array(&self) -> [T; 6] {
         [
             self.stroke,
             self.stroke_rate,
@@ -69,39 +70,60 @@ impl WingKinematics {
 
 /// Unit vectors of a wing in the body frame at one instant.
 #[derive(Clone, Copy, Debug)]
-pub struct WingFrame {
+pub struct WingFrame<T: RealField + Copy = f64> {
     /// Along the span, hinge to tip.
-    pub span: Vector3<f64>,
+    pub span: Vector3<T>,
     /// Direction of increasing stroke angle (the forward stroke).
-    pub stroke: Vector3<f64>,
+    pub stroke: Vector3<T>,
     /// Stroke-plane normal, dorsal side.
-    pub stroke_plane_normal: Vector3<f64>,
+    pub stroke_plane_normal: Vector3<T>,
     /// Chord line, trailing edge to leading edge.
-    pub chord: Vector3<f64>,
+    pub chord: Vector3<T>,
     /// Wing normal: the chord turned +90 deg toward the dorsal side, d(chord)/d(psi).
-    pub normal: Vector3<f64>,
+    pub normal: Vector3<T>,
     /// Axis about which increasing psi turns the chord (= stroke x stroke_plane_normal).
-    pub rotation_axis: Vector3<f64>,
+    pub rotation_axis: Vector3<T>,
 }
 
-impl WingFrame {
+/// The rotation from the stroke-plane frame to the body frame, for a stroke plane tilted by
+/// `stroke_plane_angle` about +y_B (positive tips its forward edge down).
+pub fn body_from_stroke_plane(stroke_plane_angle: f64) -> Matrix3<f64> {
+    Rotation3::from_axis_angle(&Vector3::y_axis(), stroke_plane_angle).into_inner()
+}
+
+impl<T: RealField + Copy> WingFrame<T> {
     /// The frame of a wing at stroke angle `stroke` and rotation `rotation`, for a stroke plane
     /// tilted by `stroke_plane_angle` about +y_B (positive tips its forward edge down).
-    pub fn new(side: Side, stroke: f64, rotation: f64, stroke_plane_angle: f64) -> WingFrame {
-        let body_from_stroke_plane =
-            Rotation3::from_axis_angle(&Vector3::y_axis(), stroke_plane_angle);
-        let s = side.sign();
+    pub fn new(side: Side, stroke: T, rotation: T, stroke_plane_angle: f64) -> WingFrame<T> {
+        Self::tilted(
+            side,
+            stroke,
+            rotation,
+            &body_from_stroke_plane(stroke_plane_angle),
+        )
+    }
+
+    /// [`WingFrame::new`] with the stroke plane's tilt given as its
+    /// [`body_from_stroke_plane`] rotation.
+    pub fn tilted(
+        side: Side,
+        stroke: T,
+        rotation: T,
+        body_from_stroke_plane: &Matrix3<f64>,
+    ) -> WingFrame<T> {
+        let tilt: Matrix3<T> = body_from_stroke_plane.cast();
+        let s: T = nalgebra::convert(side.sign());
         let (sin_phi, cos_phi) = stroke.sin_cos();
         let (sin_psi, cos_psi) = rotation.sin_cos();
-        let span = body_from_stroke_plane * Vector3::new(sin_phi, s * cos_phi, 0.0);
-        let stroke_dir = body_from_stroke_plane * Vector3::new(cos_phi, -s * sin_phi, 0.0);
-        let normal_sp = body_from_stroke_plane * Vector3::z();
+        let span = tilt * Vector3::new(sin_phi, s * cos_phi, T::zero());
+        let stroke_dir = tilt * Vector3::new(cos_phi, -s * sin_phi, T::zero());
+        let normal_sp = tilt * Vector3::z();
         WingFrame {
             span,
             stroke: stroke_dir,
             stroke_plane_normal: normal_sp,
-            chord: cos_psi * stroke_dir + sin_psi * normal_sp,
-            normal: -sin_psi * stroke_dir + cos_psi * normal_sp,
+            chord: stroke_dir * cos_psi + normal_sp * sin_psi,
+            normal: stroke_dir * -sin_psi + normal_sp * cos_psi,
             rotation_axis: stroke_dir.cross(&normal_sp),
         }
     }

@@ -4,7 +4,8 @@ use std::f64::consts::{FRAC_PI_4, PI};
 
 use vifs_physics::Vector3;
 use vifs_physics::aero::{
-    AddedMassModel, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    WingGeometry,
 };
 use vifs_physics::wing::{Side, WingKinematics};
 
@@ -15,19 +16,27 @@ const RHO: f64 = 1.2;
 const R1: f64 = 0.5;
 const R2: f64 = 0.559;
 
-fn mfi(planform: Planform, strips: usize) -> BladeElementModel {
-    BladeElementModel::new(
-        RHO,
-        LENGTH,
-        CHORD,
+fn geometry(planform: Planform) -> WingGeometry {
+    WingGeometry {
+        length: LENGTH,
+        mean_chord: CHORD,
         planform,
-        0.25,
-        Vector3::new(0.0, 0.002, 0.001),
-        0.0,
-        CoefficientModel::Dickinson1999,
-        strips,
-    )
-    .unwrap()
+        rotation_axis: 0.25,
+        hinge_left_body: Vector3::new(0.0, 0.002, 0.001),
+        stroke_plane_angle: 0.0,
+    }
+}
+
+fn options(strips: usize) -> AeroOptions {
+    AeroOptions::new(CoefficientModel::Dickinson1999, strips)
+}
+
+fn model(geometry: WingGeometry, options: AeroOptions) -> BladeElementModel {
+    BladeElementModel::new(RHO, geometry, options).unwrap()
+}
+
+fn mfi(planform: Planform, strips: usize) -> BladeElementModel {
+    model(geometry(planform), options(strips))
 }
 
 /// phi = Phi/2 cos(2 pi f t), psi = 45 deg on the forward and 135 deg on the backward stroke.
@@ -98,8 +107,11 @@ fn hovering_stroke_matches_the_closed_form_within_one_percent() {
 fn rotational_force_follows_its_formula() {
     // A rectangular wing at phi = 0 translating at phi_dot and pitching at psi_dot:
     // F = C_rot rho c^2 phi_dot psi_dot integral(r dr) = pi (3/4 - x0) rho c^2 phi_dot psi_dot R^2 / 2.
-    let mut model = mfi(Planform::Uniform, 20);
-    model.added_mass = false;
+    let no_added_mass = AeroOptions {
+        added_mass: false,
+        ..options(20)
+    };
+    let wing = model(geometry(Planform::Uniform), no_added_mass);
     let (phi_dot, psi_dot) = (400.0, 3000.0);
     let kinematics = WingKinematics {
         stroke_rate: phi_dot,
@@ -107,7 +119,7 @@ fn rotational_force_follows_its_formula() {
         rotation_rate: psi_dot,
         ..Default::default()
     };
-    let w = model.wing_force(Side::Left, &kinematics, &still(), &still());
+    let w = wing.wing_force(Side::Left, &kinematics, &still(), &still());
     let expected =
         PI * (0.75 - 0.25) * RHO * CHORD * CHORD * phi_dot * psi_dot * LENGTH * LENGTH / 2.0;
     assert!((w.terms.rotational.norm() / expected - 1.0).abs() < 1e-12);
@@ -121,16 +133,18 @@ fn rotational_force_follows_its_formula() {
         ..kinematics
     };
     assert!(
-        model
-            .wing_force(Side::Left, &k2, &still(), &still())
+        wing.wing_force(Side::Left, &k2, &still(), &still())
             .terms
             .rotational
             .z
             < 0.0
     );
-    model.rotation_axis = 0.75;
+    let at_three_quarters = WingGeometry {
+        rotation_axis: 0.75,
+        ..geometry(Planform::Uniform)
+    };
     assert!(
-        model
+        model(at_three_quarters, no_added_mass)
             .wing_force(Side::Left, &kinematics, &still(), &still())
             .terms
             .rotational
@@ -144,8 +158,11 @@ fn added_mass_strip_form_matches_sane_and_dickinson() {
     // Sane & Dickinson 2001 for a wing with x0 = 1/4 (rectangular, so integral(r c^2) = c^2 R^2/2
     // and integral(c^3) = c^3 R): F = rho pi/4 c^2 R^2/2 (phi_dd sin psi + phi_d psi_d cos psi)
     //                                + rho pi/16 c^3 R psi_dd.
-    let mut model = mfi(Planform::Uniform, 20);
-    model.added_mass_model = AddedMassModel::SaneDickinson2001;
+    let strip_form = AeroOptions {
+        added_mass_model: AddedMassModel::SaneDickinson2001,
+        ..options(20)
+    };
+    let model = model(geometry(Planform::Uniform), strip_form);
     let k = WingKinematics {
         stroke_rate: 300.0,
         stroke_acceleration: 4e5,
@@ -188,8 +205,11 @@ fn mirror_symmetric_kinematics_give_no_side_force_roll_or_yaw() {
 #[test]
 fn body_motion_changes_the_local_angle_of_attack_as_geometry_says() {
     let beta = 0.5; // stroke plane tipped forward-down
-    let mut model = mfi(Planform::Beta { r1: R1, r2: R2 }, 20);
-    model.stroke_plane_angle = beta;
+    let tipped = WingGeometry {
+        stroke_plane_angle: beta,
+        ..geometry(Planform::Beta { r1: R1, r2: R2 })
+    };
+    let model = model(tipped, options(20));
     let radius = R2 * LENGTH;
     let phi_dot = 300.0;
     let k = WingKinematics {
@@ -238,9 +258,16 @@ fn body_motion_changes_the_local_angle_of_attack_as_geometry_says() {
 fn torques_use_the_spanwise_centre_of_pressure_not_r2() {
     // For constant alpha the translational force's centre of pressure is at R r3^3 / r2^2.
     let planform = Planform::Beta { r1: R1, r2: R2 };
-    let mut model = mfi(planform, 20);
-    model.added_mass = false;
-    model.hinge_left_body = Vector3::zeros();
+    let model = model(
+        WingGeometry {
+            hinge_left_body: Vector3::zeros(),
+            ..geometry(planform)
+        },
+        AeroOptions {
+            added_mass: false,
+            ..options(20)
+        },
+    );
     let k = WingKinematics {
         stroke_rate: 500.0,
         rotation: FRAC_PI_4,
@@ -287,8 +314,19 @@ fn rotational_force_where_the_chordwise_flow_reverses() {
     let (phi_dot, psi_dot) = (400.0, 3000.0);
     let scale = 7.8408e-4;
     let eps = 1e-9;
-    let mut model = mfi(Planform::Uniform, 1);
-    model.added_mass = false;
+    let one_strip = |rotation_axis, rotational_model| {
+        model(
+            WingGeometry {
+                rotation_axis,
+                ..geometry(Planform::Uniform)
+            },
+            AeroOptions {
+                added_mass: false,
+                rotational_model,
+                ..options(1)
+            },
+        )
+    };
     // On the forward stroke at psi < pi/2 the leading edge leads (u_chord = cos psi > 0); past
     // pi/2 the trailing edge does. The normal there is -x (psi = pi/2: normal = -stroke).
     let along_normal = |f: Vector3<f64>| -f.x;
@@ -297,7 +335,6 @@ fn rotational_force_where_the_chordwise_flow_reverses() {
         (0.25, PI / 2.0, 0.0),
         (0.4, PI * 0.35, -PI * 0.15),
     ] {
-        model.rotation_axis = x0;
         for (rotational_model, leading, trailing) in [
             (
                 RotationalModel::KuttaAtTrailingEdge,
@@ -310,7 +347,7 @@ fn rotational_force_where_the_chordwise_flow_reverses() {
                 kutta_leading,
             ),
         ] {
-            model.rotational_model = rotational_model;
+            let model = one_strip(x0, rotational_model);
             let before = along_normal(rotational_force_on_one_strip(
                 &model, phi_dot, psi_dot, -eps,
             ));
@@ -331,8 +368,7 @@ fn rotational_force_where_the_chordwise_flow_reverses() {
     }
     // The backward stroke reverses the flow the other way (psi > pi/2 is then leading-edge
     // first): the same values with the roles of the two sides exchanged.
-    model.rotation_axis = 0.25;
-    model.rotational_model = RotationalModel::KuttaAtTrailingEdge;
+    let model = one_strip(0.25, RotationalModel::KuttaAtTrailingEdge);
     let back = |offset| {
         along_normal(rotational_force_on_one_strip(
             &model, -phi_dot, -psi_dot, offset,
@@ -351,14 +387,21 @@ fn rotational_force_where_the_chordwise_flow_reverses() {
 fn a_plate_pitching_about_its_mid_chord_feels_the_same_force_turned_end_for_end() {
     // Relabelling the edges of a plate rotating about its mid-chord is no physical change: the
     // chord and normal flip (psi -> psi + pi) and the force must not. Only the Kutta model keeps it.
-    let mut model = mfi(Planform::Uniform, 1);
-    model.added_mass = false;
-    model.rotation_axis = 0.5;
     for (rotational_model, symmetric) in [
         (RotationalModel::KuttaAtTrailingEdge, true),
         (RotationalModel::SaneDickinson2002, false),
     ] {
-        model.rotational_model = rotational_model;
+        let model = model(
+            WingGeometry {
+                rotation_axis: 0.5,
+                ..geometry(Planform::Uniform)
+            },
+            AeroOptions {
+                added_mass: false,
+                rotational_model,
+                ..options(1)
+            },
+        );
         let a = rotational_force_on_one_strip(&model, 400.0, 3000.0, -0.6);
         let b = rotational_force_on_one_strip(&model, 400.0, 3000.0, -0.6 + PI);
         assert_eq!((a - b).norm() < 1e-12 * a.norm(), symmetric, "{a:?} {b:?}");
@@ -385,8 +428,16 @@ fn smooth_wingbeat(t: f64, f: f64, amplitude: f64, lead: f64) -> WingKinematics 
 #[test]
 fn added_mass_impulse_form_has_no_mean_over_a_wingbeat() {
     let (f, amplitude) = (150.0, 2.0);
-    let mut model = mfi(Planform::Beta { r1: R1, r2: R2 }, 20);
-    model.rotational_force = false;
+    let with = |added_mass_model| {
+        model(
+            geometry(Planform::Beta { r1: R1, r2: R2 }),
+            AeroOptions {
+                rotational_force: false,
+                added_mass_model,
+                ..options(20)
+            },
+        )
+    };
     let n = 4000;
     let mean_and_peak = |model: &BladeElementModel, lead: f64| {
         let (mut mean, mut peak) = (Vector3::zeros(), 0.0_f64);
@@ -399,16 +450,14 @@ fn added_mass_impulse_form_has_no_mean_over_a_wingbeat() {
         (mean.norm(), peak)
     };
     for lead in [0.0, 0.3, -0.3] {
-        model.added_mass_model = AddedMassModel::Impulse;
-        let (mean, peak) = mean_and_peak(&model, lead);
+        let (mean, peak) = mean_and_peak(&with(AddedMassModel::Impulse), lead);
         println!(
             "impulse form, lead {lead}: |mean| / peak {:.1e}",
             mean / peak
         );
         assert!(mean < 1e-9 * peak, "lead {lead}: mean {mean} peak {peak}");
         // the strip form's mean is what the impulse form removes: the test can fail
-        model.added_mass_model = AddedMassModel::SaneDickinson2001;
-        let (mean, peak) = mean_and_peak(&model, lead);
+        let (mean, peak) = mean_and_peak(&with(AddedMassModel::SaneDickinson2001), lead);
         println!("strip form, lead {lead}: |mean| / peak {:.1e}", mean / peak);
         assert!(mean > 1e-3 * peak, "lead {lead}: strip form mean {mean}");
     }
@@ -419,8 +468,13 @@ fn added_mass_impulse_form_is_minus_the_rate_of_change_of_the_impulse() {
     // P = sum over strips of m_a u_n n, computed here from the strips' geometry; the unit's force
     // must be -dP/dt (checked by a central difference in time, the unit's being analytic).
     let (f, amplitude, lead) = (150.0, 2.0, 0.3);
-    let mut model = mfi(Planform::Uniform, 20);
-    model.rotational_force = false;
+    let model = model(
+        geometry(Planform::Uniform),
+        AeroOptions {
+            rotational_force: false,
+            ..options(20)
+        },
+    );
     let dr = LENGTH / 20.0;
     let impulse = |t: f64| {
         let k = smooth_wingbeat(t, f, amplitude, lead);
@@ -490,9 +544,14 @@ fn the_stroke_moment_is_the_hinge_torque_about_the_stroke_axis_less_the_added_in
 #[test]
 fn a_translating_wing_feels_the_quadratic_damping_and_a_pitching_moment_of_its_centre_of_pressure()
 {
-    let mut model = mfi(Planform::Uniform, 200);
-    model.rotational_force = false;
-    model.added_mass = false;
+    let model = model(
+        geometry(Planform::Uniform),
+        AeroOptions {
+            rotational_force: false,
+            added_mass: false,
+            ..options(200)
+        },
+    );
     let alpha = FRAC_PI_4;
     let c_d = 1.92 - 1.55 * (2.04 * 45.0 - 9.82f64).to_radians().cos();
     for rate in [300.0, -300.0] {
@@ -548,4 +607,140 @@ fn the_added_inertia_is_the_added_mass_of_the_strips_at_their_radius() {
             "{psi}"
         );
     }
+}
+
+#[path = "reference/blade_element.rs"]
+mod reference;
+
+/// Uniform numbers in [0, 1) from a 64-bit linear congruential generator (Knuth's MMIX
+/// constants): reproducible states without a dependency.
+struct Draw(u64);
+
+impl Draw {
+    fn unit(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn within(&mut self, half_width: f64) -> f64 {
+        half_width * (2.0 * self.unit() - 1.0)
+    }
+
+    fn pick<T: Copy>(&mut self, of: &[T]) -> T {
+        of[(self.unit() * of.len() as f64) as usize]
+    }
+}
+
+/// A wing, its options and a state, all drawn: every coefficient and force model, both sides,
+/// tilted stroke planes, body motion, from one strip to a hundred.
+fn drawn_case(
+    d: &mut Draw,
+) -> (
+    WingGeometry,
+    AeroOptions,
+    Side,
+    WingKinematics,
+    [Vector3<f64>; 2],
+) {
+    let geometry = WingGeometry {
+        length: 0.005 + d.unit() * 0.02,
+        mean_chord: 0.001 + d.unit() * 0.005,
+        planform: d.pick(&[
+            Planform::Uniform,
+            Planform::Beta { r1: 0.5, r2: 0.559 },
+            Planform::Beta { r1: 0.45, r2: 0.52 },
+        ]),
+        rotation_axis: d.unit(),
+        hinge_left_body: Vector3::new(d.within(0.003), d.unit() * 0.003, d.within(0.003)),
+        stroke_plane_angle: d.within(1.0),
+    };
+    let options = AeroOptions {
+        coefficients: d.pick(&[
+            CoefficientModel::Dickinson1999,
+            CoefficientModel::Deng2006,
+            CoefficientModel::WhitneyWood2010,
+            CoefficientModel::Wang2004,
+        ]),
+        strips: d.pick(&[1, 2, 7, 20, 100]),
+        rotational_force: d.unit() < 0.8,
+        rotational_model: d.pick(&[
+            RotationalModel::KuttaAtTrailingEdge,
+            RotationalModel::SaneDickinson2002,
+        ]),
+        added_mass: d.unit() < 0.8,
+        added_mass_model: d.pick(&[AddedMassModel::Impulse, AddedMassModel::SaneDickinson2001]),
+    };
+    let side = d.pick(&[Side::Left, Side::Right]);
+    let kinematics = WingKinematics::from_array([
+        d.within(1.2),
+        d.within(1500.0),
+        d.within(1e6),
+        d.unit() * PI,
+        d.within(5000.0),
+        d.within(1e7),
+    ]);
+    // a tenth of the cases in still air, the rest with body motion
+    let motion = if d.unit() < 0.1 { 0.0 } else { 1.0 };
+    let air = Vector3::new(d.within(2.0), d.within(2.0), d.within(2.0)) * motion;
+    let omega = Vector3::new(d.within(50.0), d.within(50.0), d.within(50.0)) * motion;
+    (geometry, options, side, kinematics, [air, omega])
+}
+
+#[test]
+fn the_strip_sum_gives_the_numbers_of_the_plain_equations() {
+    let mut d = Draw(12);
+    let mut worst = [0.0f64; 5];
+    for case in 0..3000 {
+        let (geometry, options, side, k, [air, omega]) = drawn_case(&mut d);
+        let got = model(geometry, options).wing_force(side, &k, &air, &omega);
+        let want = reference::wing_force(RHO, &geometry, &options, side, &k, &air, &omega);
+        // forces relative to their size; the torque, the first moments and the moments about the
+        // wing's axes relative to the size of the force times the wing's length (they are sums
+        // whose terms cancel, a pure pitching moment has no force, so its chord c^4 rho psi_dd
+        // scale joins); the angle (an acos before, an atan2 now) within 1e-12 rad
+        let force_scale = want.force_body.norm();
+        let forces = [
+            (got.force_body - want.force_body).norm(),
+            (got.terms.translational - want.terms.translational).norm(),
+            (got.terms.rotational - want.terms.rotational).norm(),
+            (got.terms.added_mass - want.terms.added_mass).norm(),
+            (got.lift - want.lift).abs(),
+            (got.drag - want.drag).abs(),
+        ];
+        let pitching =
+            RHO * geometry.mean_chord.powi(4) * geometry.length * k.rotation_acceleration.abs();
+        let moment_scale = force_scale * geometry.length + pitching;
+        let moments = [
+            (got.torque_body - want.torque_body).norm(),
+            (got.stroke_moment - want.stroke_moment).abs(),
+            (got.rotation_moment - want.rotation_moment).abs(),
+        ];
+        // a sum of positive terms
+        let inertia = (got.stroke_added_inertia - want.stroke_added_inertia).abs()
+            / want.stroke_added_inertia.max(1e-300);
+        let cop =
+            (got.center_of_pressure_body - want.center_of_pressure_body).norm() / geometry.length;
+        let angle = (got.angle_of_attack - want.angle_of_attack).abs();
+        let errors = [
+            forces.iter().fold(0.0f64, |a, &b| a.max(b)) / force_scale.max(1e-300),
+            moments.iter().fold(0.0f64, |a, &b| a.max(b)) / moment_scale.max(1e-300),
+            cop,
+            angle,
+            inertia,
+        ];
+        for (w, e) in worst.iter_mut().zip(errors) {
+            *w = w.max(e);
+        }
+        assert!(
+            errors.iter().all(|&e| e <= 1e-12),
+            "case {case}: {errors:?}\n{geometry:?}\n{options:?}\n{side:?} {k:?} {air:?} {omega:?}\n{got:?}\n{want:?}"
+        );
+    }
+    println!(
+        "worst relative: force {:e}, moments {:e}, centre of pressure {:e}, angle {:e} rad, added inertia {:e}",
+        worst[0], worst[1], worst[2], worst[3], worst[4]
+    );
 }

@@ -1,12 +1,15 @@
 #![allow(non_snake_case)] // the crate is named after its modelIdentifier, as the FMU library must be
 //! The Aerodynamics unit: binds `vifs_physics::aero::BladeElementModel` to the variables of
-//! `modeldescriptions/Aerodynamics.xml`.
+//! `modeldescriptions/Aerodynamics.xml`. Directional derivatives are exact: the same blade-element
+//! sum in dual numbers.
 
-use vifs_physics::Vector3;
 use vifs_physics::aero::{
-    AddedMassModel, BladeElementModel, CoefficientModel, Planform, RotationalModel, WingForce,
+    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    WingGeometry,
 };
+use vifs_physics::nalgebra::RealField;
 use vifs_physics::wing::{Side, WingKinematics};
+use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{Interface, Model, Values};
 use vifs_units::interfaces::aerodynamics::{INTERFACE, boolean, integer, real};
 
@@ -86,9 +89,77 @@ fn vector(v: &Values, slots: [usize; 3]) -> Vector3<f64> {
     Vector3::new(v.real[slots[0]], v.real[slots[1]], v.real[slots[2]])
 }
 
-fn write_vector(v: &mut Values, slots: [usize; 3], x: &Vector3<f64>) {
-    for (slot, value) in slots.iter().zip(x.iter()) {
-        v.real[*slot] = *value;
+const AIR_VELOCITY: [usize; 3] = [
+    real::AIR_VELOCITY_X,
+    real::AIR_VELOCITY_Y,
+    real::AIR_VELOCITY_Z,
+];
+const ANGULAR_VELOCITY: [usize; 3] = [
+    real::ANGULAR_VELOCITY_X,
+    real::ANGULAR_VELOCITY_Y,
+    real::ANGULAR_VELOCITY_Z,
+];
+
+/// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
+/// velocity and the angular velocity.
+fn inputs<T: RealField + Copy>(
+    input: impl Fn(usize) -> T,
+) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
+    let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
+    let kinematics = WINGS
+        .each_ref()
+        .map(|w| WingKinematics::from_array(w.kinematics.map(&input)));
+    (kinematics, at(AIR_VELOCITY), at(ANGULAR_VELOCITY))
+}
+
+fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: &Vector3<T>) {
+    for (&slot, &x) in slots.iter().zip(x.iter()) {
+        put(slot, x);
+    }
+}
+
+impl Aerodynamics {
+    /// Every output from the inputs, in scalar `T` (`f64`, or a dual number for the directional
+    /// derivatives), each given to `put(slot, x)`.
+    fn evaluate<T: RealField + Copy>(
+        &self,
+        (kinematics, air_velocity, angular_velocity): (
+            [WingKinematics<T>; 2],
+            Vector3<T>,
+            Vector3<T>,
+        ),
+        mut put: impl FnMut(usize, T),
+    ) {
+        let (mut force, mut torque) = (Vector3::zeros(), Vector3::zeros());
+        for (wing, kinematics) in WINGS.iter().zip(&kinematics) {
+            let f = self
+                .wings
+                .wing_force(wing.side, kinematics, &air_velocity, &angular_velocity);
+            put(wing.lift, f.lift);
+            put(wing.drag, f.drag);
+            put(wing.angle_of_attack, f.angle_of_attack);
+            put(wing.stroke_moment, f.stroke_moment);
+            put(wing.rotation_moment, f.rotation_moment);
+            put(wing.stroke_added_inertia, f.stroke_added_inertia);
+            put3(&mut put, wing.force, &f.force_body);
+            put3(
+                &mut put,
+                wing.center_of_pressure,
+                &f.center_of_pressure_body,
+            );
+            force += f.force_body;
+            torque += f.torque_body;
+        }
+        put3(
+            &mut put,
+            [real::FORCE_X, real::FORCE_Y, real::FORCE_Z],
+            &force,
+        );
+        put3(
+            &mut put,
+            [real::TORQUE_X, real::TORQUE_Y, real::TORQUE_Z],
+            &torque,
+        );
     }
 }
 
@@ -106,70 +177,44 @@ impl Model for Aerodynamics {
         let index = v.integer[integer::COEFFICIENT_MODEL];
         let coefficients = CoefficientModel::from_index(index)
             .ok_or_else(|| format!("coefficient_model {index} names no model"))?;
-        let mut wings = BladeElementModel::new(
-            v.real[real::AIR_DENSITY],
-            v.real[real::WING_LENGTH],
-            v.real[real::WING_MEAN_CHORD],
+        let geometry = WingGeometry {
+            length: v.real[real::WING_LENGTH],
+            mean_chord: v.real[real::WING_MEAN_CHORD],
             planform,
-            v.real[real::WING_ROTATION_AXIS],
-            vector(v, [real::HINGE_X, real::HINGE_Y, real::HINGE_Z]),
-            v.real[real::STROKE_PLANE_ANGLE],
+            rotation_axis: v.real[real::WING_ROTATION_AXIS],
+            hinge_left_body: vector(v, [real::HINGE_X, real::HINGE_Y, real::HINGE_Z]),
+            stroke_plane_angle: v.real[real::STROKE_PLANE_ANGLE],
+        };
+        let options = AeroOptions {
             coefficients,
-            v.integer[integer::STRIPS] as usize,
-        )?;
-        wings.rotational_force = v.boolean[boolean::ROTATIONAL_FORCE];
-        wings.rotational_model = RotationalModel::from_index(v.integer[integer::ROTATIONAL_MODEL])
-            .expect("range checked by the runtime");
-        wings.added_mass = v.boolean[boolean::ADDED_MASS];
-        wings.added_mass_model = AddedMassModel::from_index(v.integer[integer::ADDED_MASS_MODEL])
-            .expect("range checked by the runtime");
+            strips: v.integer[integer::STRIPS] as usize,
+            rotational_force: v.boolean[boolean::ROTATIONAL_FORCE],
+            rotational_model: RotationalModel::from_index(v.integer[integer::ROTATIONAL_MODEL])
+                .expect("range checked by the runtime"),
+            added_mass: v.boolean[boolean::ADDED_MASS],
+            added_mass_model: AddedMassModel::from_index(v.integer[integer::ADDED_MASS_MODEL])
+                .expect("range checked by the runtime"),
+        };
+        let wings = BladeElementModel::new(v.real[real::AIR_DENSITY], geometry, options)?;
         Ok(Aerodynamics { wings })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let air_velocity = vector(
-            v,
-            [
-                real::AIR_VELOCITY_X,
-                real::AIR_VELOCITY_Y,
-                real::AIR_VELOCITY_Z,
-            ],
-        );
-        let angular_velocity = vector(
-            v,
-            [
-                real::ANGULAR_VELOCITY_X,
-                real::ANGULAR_VELOCITY_Y,
-                real::ANGULAR_VELOCITY_Z,
-            ],
-        );
-        let mut total = WingForce::default();
-        for wing in &WINGS {
-            let kinematics = WingKinematics::from_array(wing.kinematics.map(|s| v.real[s]));
-            let f = self
-                .wings
-                .wing_force(wing.side, &kinematics, &air_velocity, &angular_velocity);
-            v.real[wing.lift] = f.lift;
-            v.real[wing.drag] = f.drag;
-            v.real[wing.angle_of_attack] = f.angle_of_attack;
-            v.real[wing.stroke_moment] = f.stroke_moment;
-            v.real[wing.rotation_moment] = f.rotation_moment;
-            v.real[wing.stroke_added_inertia] = f.stroke_added_inertia;
-            write_vector(v, wing.force, &f.force_body);
-            write_vector(v, wing.center_of_pressure, &f.center_of_pressure_body);
-            total.force_body += f.force_body;
-            total.torque_body += f.torque_body;
-        }
-        write_vector(
-            v,
-            [real::FORCE_X, real::FORCE_Y, real::FORCE_Z],
-            &total.force_body,
-        );
-        write_vector(
-            v,
-            [real::TORQUE_X, real::TORQUE_Y, real::TORQUE_Z],
-            &total.torque_body,
-        );
+        let input = inputs(|slot| v.real[slot]);
+        self.evaluate(input, |slot, x| v.real[slot] = x);
+        Ok(())
+    }
+
+    /// Forward mode through the same blade-element sum in dual numbers: each input carries its
+    /// seed as the derivative part, each output's derivative part is its directional derivative.
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let input = inputs(|slot| Dual64::new(v.real[slot], seed[slot]));
+        self.evaluate(input, |slot, x| out[slot] = x.eps);
         Ok(())
     }
 }

@@ -2,48 +2,54 @@
 
 use std::f64::consts::{FRAC_PI_4, PI};
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, RealField, Vector3};
 
-use super::{CoefficientModel, Planform, Strip, strips};
-use crate::wing::{Side, WingFrame, WingKinematics};
+use super::{CoefficientModel, Planform, strips};
+use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
 /// Force of one wing split by physical origin, body frame [N].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ForceTerms {
-    pub translational: Vector3<f64>,
-    pub rotational: Vector3<f64>,
-    pub added_mass: Vector3<f64>,
+pub struct ForceTerms<T: RealField + Copy = f64> {
+    pub translational: Vector3<T>,
+    pub rotational: Vector3<T>,
+    pub added_mass: Vector3<T>,
 }
 
-/// What one wing does to the body at one instant.
+/// What one wing does to the body at one instant, in scalar `T` (`f64`, or a dual number whose
+/// derivative parts are the directional derivatives).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct WingForce {
-    pub force_body: Vector3<f64>,
+pub struct WingForce<T: RealField + Copy = f64> {
+    pub force_body: Vector3<T>,
     /// About the centre of mass, summed strip by strip.
-    pub torque_body: Vector3<f64>,
-    pub terms: ForceTerms,
+    pub torque_body: Vector3<T>,
+    pub terms: ForceTerms<T>,
     /// Force along the stroke-plane normal (dorsal positive) [N].
-    pub lift: f64,
+    pub lift: T,
     /// Force against the direction of the stroke motion [N].
-    pub drag: f64,
+    pub drag: T,
     /// Angle between chord line and motion through the air at the radius R r2, in [0, pi] [rad].
-    pub angle_of_attack: f64,
+    pub angle_of_attack: T,
     /// Centre of pressure on the span axis, relative to the centre of mass, body frame [m].
-    pub center_of_pressure_body: Vector3<f64>,
+    pub center_of_pressure_body: Vector3<T>,
     /// Moment about the stroke axis through the hinge, positive along a positive stroke rate,
     /// without the added-mass part `-stroke_added_inertia * stroke_acceleration` [N m].
-    pub stroke_moment: f64,
+    pub stroke_moment: T,
     /// Moment about the span (rotation) axis, positive along a positive rotation rate [N m].
-    pub rotation_moment: f64,
+    pub rotation_moment: T,
     /// Added-mass inertia about the stroke axis, `sum m_a r^2 sin^2 psi` [kg m^2].
-    pub stroke_added_inertia: f64,
+    pub stroke_added_inertia: T,
+}
+
+/// `x` in scalar `T`.
+fn c<T: RealField>(x: f64) -> T {
+    nalgebra::convert(x)
 }
 
 /// Chordwise centre of pressure of the translational force behind the edge that leads, in
 /// chords, at angle of attack `alpha` in [0, pi/2]: `0.05 + 0.82 alpha / pi`, the fit Whitney &
 /// Wood 2010 (J Fluid Mech 660:197) give of Dickinson et al. 1999's measurements.
-fn translational_center_of_pressure(alpha: f64) -> f64 {
-    0.05 + 0.82 * alpha / PI
+fn translational_center_of_pressure<T: RealField + Copy>(alpha: T) -> T {
+    c::<T>(0.05) + alpha * c(0.82 / PI)
 }
 
 /// Which edge the rotational circulation takes as trailing (parameter `rotational_model`).
@@ -116,90 +122,217 @@ impl AddedMassModel {
     }
 }
 
-/// Quasi-steady blade-element model of a pair of mirror-image wings.
-#[derive(Clone, Debug)]
-pub struct BladeElementModel {
-    pub air_density: f64,
+/// The shape of a wing and where it is mounted: the left wing; the right one mirrors it in y.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WingGeometry {
+    /// Wing length R, hinge to tip [m].
     pub length: f64,
+    /// Mean chord c = S/R [m].
+    pub mean_chord: f64,
     pub planform: Planform,
-    /// Non-dimensional distance x0 of the rotation axis behind the leading edge.
+    /// Non-dimensional distance x0 of the rotation (span) axis behind the leading edge.
     pub rotation_axis: f64,
-    /// Left hinge relative to the centre of mass, body frame; the right one mirrors y.
+    /// Left hinge relative to the centre of mass, body frame [m]; the right one mirrors y.
     pub hinge_left_body: Vector3<f64>,
+    /// Tilt of the stroke plane about +y_B [rad], positive tipping its forward edge down.
     pub stroke_plane_angle: f64,
+}
+
+/// Which forces the model includes, in which form, and how finely it divides the span.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AeroOptions {
     pub coefficients: CoefficientModel,
+    /// Spanwise strips (blade elements) per wing.
+    pub strips: usize,
     pub rotational_force: bool,
     pub rotational_model: RotationalModel,
     pub added_mass: bool,
     pub added_mass_model: AddedMassModel,
-    strips: Vec<Strip>,
+}
+
+impl AeroOptions {
+    /// All three forces, each in its first form (Kutta condition at the edge that trails,
+    /// added mass as the impulse); change the others with struct-update syntax.
+    pub fn new(coefficients: CoefficientModel, strips: usize) -> AeroOptions {
+        AeroOptions {
+            coefficients,
+            strips,
+            rotational_force: true,
+            rotational_model: RotationalModel::KuttaAtTrailingEdge,
+            added_mass: true,
+            added_mass_model: AddedMassModel::Impulse,
+        }
+    }
+}
+
+/// Quasi-steady blade-element model of a pair of mirror-image wings.
+#[derive(Clone, Debug)]
+pub struct BladeElementModel {
+    air_density: f64,
+    geometry: WingGeometry,
+    options: AeroOptions,
+    /// [`body_from_stroke_plane`] of the stroke-plane angle.
+    tilt: Matrix3<f64>,
+    strips: StripTable,
+    added_mass: AddedMassMoments,
+    /// The radius of gyration R r2 [m].
+    gyration_radius: f64,
+}
+
+/// What the sum over the strips needs of each, one array per quantity.
+#[derive(Clone, Debug)]
+struct StripTable {
+    /// r [m]
+    radius: Vec<f64>,
+    /// c [m]
+    chord: Vec<f64>,
+    /// `1/2 rho c dr`, the translational force per U^2 and unit coefficient [kg/m].
+    translational: Vec<f64>,
+    /// `rho c^2 dr`, the rotational force per U omega and unit C_rot [kg].
+    rotational: Vec<f64>,
+}
+
+/// Sums over the strips of the added mass `m_a = rho pi/4 c^2 dr` times r and c: the added-mass
+/// force is linear in them, so the strips' sum is taken once, here.
+#[derive(Clone, Copy, Debug)]
+struct AddedMassMoments {
+    /// `sum m_a r` [kg m]
+    r: f64,
+    /// `sum m_a r^2` [kg m^2]
     r2: f64,
+    /// `sum m_a c` [kg m]
+    c: f64,
+    /// `sum m_a c r` [kg m^2]
+    cr: f64,
+    /// `sum m_a c^2` [kg m^2]
+    c2: f64,
 }
 
 /// Velocities below this [m/s] carry no translational or rotational force (avoids 0/0).
 const STILL_AIR: f64 = 1e-12;
 
+/// The velocity through the air of the span axis at radius r, `v0 + r v1`, as its components
+/// along the chord and the normal (along the span it carries no force).
+struct SpanVelocity<T> {
+    chord: (T, T),
+    normal: (T, T),
+}
+
+impl<T: RealField + Copy> SpanVelocity<T> {
+    /// `(u_chord, u_normal)` at radius `r`.
+    fn at(&self, r: f64) -> (T, T) {
+        let r: T = c(r);
+        (
+            self.chord.0 + self.chord.1 * r,
+            self.normal.0 + self.normal.1 * r,
+        )
+    }
+}
+
+/// The translational and rotational forces summed over the strips, as components along the
+/// wing's chord and normal, with their first moments about the hinge.
+#[derive(Clone, Copy)]
+struct StripSums<T> {
+    /// translational force along chord and normal [N]
+    chord: T,
+    normal: T,
+    /// rotational force, along the normal [N]
+    rotational: T,
+    /// `sum r dF` along chord and normal [N m]
+    chord_moment: T,
+    normal_moment: T,
+    /// moment about the span axis [N m]
+    rotation_moment: T,
+}
+
+/// The added-mass force of the strips (see [`AddedMassModel`]), summed through
+/// [`AddedMassMoments`].
+struct AddedMassSum<T: RealField + Copy> {
+    /// The part in the stroke acceleration, `m_a r sin psi phi_dd n`, and its `sum r dF`.
+    from_stroke_acceleration: (Vector3<T>, Vector3<T>),
+    /// The rest, and its `sum r dF`.
+    rest: (Vector3<T>, Vector3<T>),
+    rotation_moment: T,
+    stroke_added_inertia: T,
+}
+
 impl BladeElementModel {
-    #[allow(clippy::too_many_arguments)]
     pub fn new(
         air_density: f64,
-        length: f64,
-        mean_chord: f64,
-        planform: Planform,
-        rotation_axis: f64,
-        hinge_left_body: Vector3<f64>,
-        stroke_plane_angle: f64,
-        coefficients: CoefficientModel,
-        n_strips: usize,
+        geometry: WingGeometry,
+        options: AeroOptions,
     ) -> Result<BladeElementModel, String> {
-        planform.validate()?;
-        if n_strips == 0 {
+        geometry.planform.validate()?;
+        if options.strips == 0 {
             return Err("a wing needs at least one strip".into());
         }
-        if hinge_left_body.y < 0.0 {
+        if geometry.hinge_left_body.y < 0.0 {
             return Err(format!(
                 "the left hinge must lie on the left (y >= 0), got y = {}",
-                hinge_left_body.y
+                geometry.hinge_left_body.y
             ));
         }
+        let strips = strips(
+            &geometry.planform,
+            geometry.length,
+            geometry.mean_chord,
+            options.strips,
+        );
+        let added_mass = |f: &dyn Fn(f64, f64) -> f64| -> f64 {
+            strips
+                .iter()
+                .map(|s| {
+                    air_density * FRAC_PI_4 * s.chord * s.chord * s.width * f(s.radius, s.chord)
+                })
+                .sum()
+        };
         Ok(BladeElementModel {
             air_density,
-            length,
-            planform,
-            rotation_axis,
-            hinge_left_body,
-            stroke_plane_angle,
-            coefficients,
-            rotational_force: true,
-            rotational_model: RotationalModel::KuttaAtTrailingEdge,
-            added_mass: true,
-            added_mass_model: AddedMassModel::Impulse,
-            strips: strips(&planform, length, mean_chord, n_strips),
-            r2: planform.moment(2).sqrt(),
+            geometry,
+            options,
+            tilt: body_from_stroke_plane(geometry.stroke_plane_angle),
+            added_mass: AddedMassMoments {
+                r: added_mass(&|r, _| r),
+                r2: added_mass(&|r, _| r * r),
+                c: added_mass(&|_, c| c),
+                cr: added_mass(&|r, c| c * r),
+                c2: added_mass(&|_, c| c * c),
+            },
+            strips: StripTable {
+                radius: strips.iter().map(|s| s.radius).collect(),
+                chord: strips.iter().map(|s| s.chord).collect(),
+                translational: strips
+                    .iter()
+                    .map(|s| 0.5 * air_density * s.chord * s.width)
+                    .collect(),
+                rotational: strips
+                    .iter()
+                    .map(|s| air_density * s.chord * s.chord * s.width)
+                    .collect(),
+            },
+            gyration_radius: geometry.planform.moment(2).sqrt() * geometry.length,
         })
     }
 
+    pub fn air_density(&self) -> f64 {
+        self.air_density
+    }
+
+    pub fn geometry(&self) -> &WingGeometry {
+        &self.geometry
+    }
+
+    pub fn options(&self) -> &AeroOptions {
+        &self.options
+    }
+
     pub fn hinge_body(&self, side: Side) -> Vector3<f64> {
-        let h = self.hinge_left_body;
+        let h = self.geometry.hinge_left_body;
         Vector3::new(h.x, side.sign() * h.y, h.z)
     }
 
-    /// Velocity through the air of the point at `radius` on the span axis, body frame.
-    fn point_velocity(
-        &self,
-        frame: &WingFrame,
-        position_body: &Vector3<f64>,
-        radius: f64,
-        stroke_rate: f64,
-        air_velocity_body: &Vector3<f64>,
-        angular_velocity_body: &Vector3<f64>,
-    ) -> Vector3<f64> {
-        air_velocity_body
-            + angular_velocity_body.cross(position_body)
-            + frame.stroke * (stroke_rate * radius)
-    }
-
-    /// Force and torque of one wing (REFERENCE §2). Per strip of chord c, width dr at radius r:
+    /// Force and torque of one wing (REFERENCE §2), in scalar `T` (`f64`, or a dual number for
+    /// directional derivatives). Per strip of chord c, width dr at radius r:
     ///
     /// - translational (delayed stall): `dF = 1/2 rho c U^2 dr (C_L e_lift - C_D e_U)`, with U the
     ///   strip's velocity through the air normal to the span (body motion and rotation included)
@@ -229,146 +362,208 @@ impl BladeElementModel {
     /// circulation at the quarter chord behind the edge that leads (thin-airfoil theory's
     /// circulatory lift), the added-mass force at the mid-chord, plus the plate's added inertia
     /// about its mid-chord, `-rho pi c^4 / 128 psi_dd dr` (Lamb 1932 §124: `pi rho b^4 / 8`).
-    pub fn wing_force(
+    ///
+    /// The strip velocities are affine in r, so the per-wing quantities are taken once; the
+    /// added-mass force is linear in the strips' masses and is summed in closed form.
+    pub fn wing_force<T: RealField + Copy>(
         &self,
         side: Side,
-        kinematics: &WingKinematics,
-        air_velocity_body: &Vector3<f64>,
-        angular_velocity_body: &Vector3<f64>,
-    ) -> WingForce {
+        kinematics: &WingKinematics<T>,
+        air_velocity_body: &Vector3<T>,
+        angular_velocity_body: &Vector3<T>,
+    ) -> WingForce<T> {
         let k = kinematics;
-        let frame = WingFrame::new(side, k.stroke, k.rotation, self.stroke_plane_angle);
-        let hinge = self.hinge_body(side);
-        let rho = self.air_density;
-        let x0 = self.rotation_axis;
-        let (c_rot_leading, c_rot_trailing) = self.rotational_model.coefficients(x0);
-        let pitch_rate = k.rotation_rate + angular_velocity_body.dot(&frame.rotation_axis);
-        let (sin_psi, cos_psi) = k.rotation.sin_cos();
-        // The wing is rigid: every strip's normal turns at the same rate.
-        let normal_rate = match self.added_mass_model {
-            AddedMassModel::Impulse => {
-                frame.span * (k.stroke_rate * sin_psi) - frame.chord * k.rotation_rate
-            }
-            AddedMassModel::SaneDickinson2001 => Vector3::zeros(),
+        let frame = WingFrame::tilted(side, k.stroke, k.rotation, &self.tilt);
+        let hinge: Vector3<T> = self.hinge_body(side).cast();
+        let omega = angular_velocity_body;
+        // velocity through the air of the span axis at radius r: v0 + r v1
+        let v0 = air_velocity_body + omega.cross(&hinge);
+        let v1 = omega.cross(&frame.span) + frame.stroke * k.stroke_rate;
+        let velocity = SpanVelocity {
+            chord: (v0.dot(&frame.chord), v1.dot(&frame.chord)),
+            normal: (v0.dot(&frame.normal), v1.dot(&frame.normal)),
         };
+        let pitch_rate = k.rotation_rate + omega.dot(&frame.rotation_axis);
+        let sums = self.strip_sums(side, &velocity, pitch_rate);
+        let added = self.added_mass_sum(&frame, k);
 
-        let mut terms = ForceTerms::default();
-        let mut torque = Vector3::zeros();
-        let (mut stroke_moment, mut rotation_moment, mut stroke_added_inertia) = (0.0, 0.0, 0.0);
-        // sum of r dF, for the centre of pressure
-        let mut first_moment = Vector3::zeros();
-        for strip in &self.strips {
-            let position = hinge + frame.span * strip.radius;
-            let velocity = self.point_velocity(
-                &frame,
-                &position,
-                strip.radius,
-                k.stroke_rate,
-                air_velocity_body,
-                angular_velocity_body,
-            );
-            let (c, dr) = (strip.chord, strip.width);
-            let mut df = ForceTerms::default();
-
-            let u_vec = velocity - frame.span * velocity.dot(&frame.span);
-            let u = u_vec.norm();
-            if u > STILL_AIR {
-                let u_hat = u_vec / u;
-                let (u_chord, u_normal) = (u_hat.dot(&frame.chord), u_hat.dot(&frame.normal));
-                let alpha = u_normal.abs().atan2(u_chord.abs());
-                let (c_l, c_d) = self.coefficients.lift_drag(alpha);
-                // Lift is normal to the motion, on the side the plate's normal force pushes
-                // (against the normal component of its motion).
-                let mut lift_dir = u_hat.cross(&frame.span);
-                if lift_dir.dot(&frame.normal) * u_normal > 0.0 {
-                    lift_dir = -lift_dir;
-                }
-                df.translational = (0.5 * rho * c * u * u * dr) * (c_l * lift_dir - c_d * u_hat);
-                // chordwise points behind the leading edge, in chords, of the translational
-                // centre of pressure and of the quarter chord of the edge that leads
-                let (x_cp, x_quarter) = if u_chord >= 0.0 {
-                    (translational_center_of_pressure(alpha), 0.25)
-                } else {
-                    (1.0 - translational_center_of_pressure(alpha), 0.75)
-                };
-                rotation_moment += (x0 - x_cp) * c * df.translational.dot(&frame.normal);
-                if self.rotational_force {
-                    let c_rot = if u_chord >= 0.0 {
-                        c_rot_leading
-                    } else {
-                        c_rot_trailing
-                    };
-                    df.rotational = frame.normal * (c_rot * rho * c * c * u * pitch_rate * dr);
-                    rotation_moment += (x0 - x_quarter) * c * df.rotational.dot(&frame.normal);
-                }
-            }
-            // the added-mass force in the stroke acceleration is kept apart: it enters the
-            // stroke moment as the added inertia
-            let (mut from_stroke_acceleration, mut added_rest) =
-                (Vector3::zeros(), Vector3::zeros());
-            if self.added_mass {
-                let m_a = rho * FRAC_PI_4 * c * c * dr;
-                let mid_chord_offset = (0.5 - x0) * c;
-                let u_n =
-                    -(strip.radius * k.stroke_rate * sin_psi + mid_chord_offset * k.rotation_rate);
-                let u_n_dot_rest = -(strip.radius * k.stroke_rate * k.rotation_rate * cos_psi
-                    + mid_chord_offset * k.rotation_acceleration);
-                from_stroke_acceleration =
-                    frame.normal * (m_a * strip.radius * sin_psi * k.stroke_acceleration);
-                added_rest = -m_a * (frame.normal * u_n_dot_rest + normal_rate * u_n);
-                df.added_mass = from_stroke_acceleration + added_rest;
-                stroke_added_inertia += m_a * (strip.radius * sin_psi).powi(2);
-                rotation_moment += (x0 - 0.5) * c * df.added_mass.dot(&frame.normal)
-                    - rho * PI / 128.0 * c.powi(4) * dr * k.rotation_acceleration;
-            }
-            let without_stroke_acceleration = df.translational + df.rotational + added_rest;
-            let f = without_stroke_acceleration + from_stroke_acceleration;
-            stroke_moment += strip.radius * without_stroke_acceleration.dot(&frame.stroke);
-            terms.translational += df.translational;
-            terms.rotational += df.rotational;
-            terms.added_mass += df.added_mass;
-            torque += position.cross(&f);
-            first_moment += f * strip.radius;
-        }
+        let terms = ForceTerms {
+            translational: frame.chord * sums.chord + frame.normal * sums.normal,
+            rotational: frame.normal * sums.rotational,
+            added_mass: added.from_stroke_acceleration.0 + added.rest.0,
+        };
         let force = terms.translational + terms.rotational + terms.added_mass;
+        // sum of r dF, without the stroke-acceleration term and with it
+        let moment_rest =
+            frame.chord * sums.chord_moment + frame.normal * sums.normal_moment + added.rest.1;
+        let first_moment = moment_rest + added.from_stroke_acceleration.1;
+        // sum (hinge + r span) x dF
+        let torque = hinge.cross(&force) + frame.span.cross(&first_moment);
 
         // Centre of pressure: the radius at which the total force gives the strips' moment
         // about the hinge (force-weighted along the force direction).
-        let magnitude = force.norm();
-        let cop_radius = if magnitude > 0.0 {
-            first_moment.dot(&force) / (magnitude * magnitude)
+        let magnitude_squared = force.norm_squared();
+        let cop_radius = if magnitude_squared > T::zero() {
+            first_moment.dot(&force) / magnitude_squared
         } else {
-            self.r2 * self.length
+            c(self.gyration_radius)
         };
 
-        let r2_point = hinge + frame.span * (self.r2 * self.length);
-        let v_r2 = self.point_velocity(
-            &frame,
-            &r2_point,
-            self.r2 * self.length,
-            k.stroke_rate,
-            air_velocity_body,
-            angular_velocity_body,
-        );
-        let u_r2 = v_r2 - frame.span * v_r2.dot(&frame.span);
-        let angle_of_attack = if u_r2.norm() > STILL_AIR {
-            u_r2.angle(&frame.chord)
+        let stroke_sense: T = c(if k.stroke_rate >= T::zero() {
+            1.0
         } else {
-            k.rotation.rem_euclid(PI)
-        };
-
-        let stroke_sense = if k.stroke_rate >= 0.0 { 1.0 } else { -1.0 };
+            -1.0
+        });
         WingForce {
             force_body: force,
             torque_body: torque,
             terms,
             lift: force.dot(&frame.stroke_plane_normal),
             drag: -stroke_sense * force.dot(&frame.stroke),
-            angle_of_attack,
+            angle_of_attack: self.angle_of_attack(&velocity, k.rotation),
             center_of_pressure_body: hinge + frame.span * cop_radius,
-            stroke_moment,
+            stroke_moment: moment_rest.dot(&frame.stroke),
+            rotation_moment: sums.rotation_moment + added.rotation_moment,
+            stroke_added_inertia: added.stroke_added_inertia,
+        }
+    }
+
+    /// The angle between the chord and the motion through the air at R r2, in [0, pi]; in still
+    /// air the rotation angle modulo pi.
+    fn angle_of_attack<T: RealField + Copy>(&self, velocity: &SpanVelocity<T>, rotation: T) -> T {
+        let (u_chord, u_normal) = velocity.at(self.gyration_radius);
+        if (u_chord * u_chord + u_normal * u_normal).sqrt() > c(STILL_AIR) {
+            u_normal.abs().atan2(u_chord)
+        } else {
+            let pi: T = c(PI);
+            rotation - (rotation / pi).floor() * pi
+        }
+    }
+
+    /// The translational and rotational forces of the strips.
+    fn strip_sums<T: RealField + Copy>(
+        &self,
+        side: Side,
+        velocity: &SpanVelocity<T>,
+        pitch_rate: T,
+    ) -> StripSums<T> {
+        let x0: T = c(self.geometry.rotation_axis);
+        let (c_rot_leading, c_rot_trailing) = self
+            .options
+            .rotational_model
+            .coefficients(self.geometry.rotation_axis);
+        let rotational_force = self.options.rotational_force;
+        let s = side.sign();
+        let t = &self.strips;
+        let mut sums = StripSums {
+            chord: T::zero(),
+            normal: T::zero(),
+            rotational: T::zero(),
+            chord_moment: T::zero(),
+            normal_moment: T::zero(),
+            rotation_moment: T::zero(),
+        };
+        for i in 0..t.radius.len() {
+            let (u_chord, u_normal) = velocity.at(t.radius[i]);
+            let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
+            if !(speed > c(STILL_AIR)) {
+                continue;
+            }
+            let alpha = u_normal.abs().atan2(u_chord.abs());
+            let (c_l, c_d) = self.options.coefficients.lift_drag(alpha);
+            // Lift is normal to the motion, on the side the plate's normal force pushes (against
+            // the normal component of its motion): e_U x span = s (u_chord n - u_normal chord)/U,
+            // turned round where that is the side the plate moves to.
+            let lift_side: T = c(if c::<T>(s) * u_chord * u_normal > T::zero() {
+                -s
+            } else {
+                s
+            });
+            // 1/2 rho c U^2 dr (C_L e_lift - C_D e_U), e_U = (u_chord, u_normal) / U
+            let q = c::<T>(t.translational[i]) * speed;
+            let f_chord = q * (-c_l * lift_side * u_normal - c_d * u_chord);
+            let f_normal = q * (c_l * lift_side * u_chord - c_d * u_normal);
+            // chordwise points behind the leading edge, in chords, of the translational centre
+            // of pressure and of the quarter chord of the edge that leads
+            let x_cp = translational_center_of_pressure(alpha);
+            let (x_cp, x_quarter, c_rot) = if u_chord >= T::zero() {
+                (x_cp, 0.25, c_rot_leading)
+            } else {
+                (T::one() - x_cp, 0.75, c_rot_trailing)
+            };
+            let chord: T = c(t.chord[i]);
+            let mut rotation_moment = (x0 - x_cp) * chord * f_normal;
+            let mut f_rotational = T::zero();
+            if rotational_force {
+                f_rotational = c::<T>(c_rot * t.rotational[i]) * speed * pitch_rate;
+                rotation_moment += (x0 - c(x_quarter)) * chord * f_rotational;
+            }
+            let r: T = c(t.radius[i]);
+            sums.chord += f_chord;
+            sums.normal += f_normal;
+            sums.rotational += f_rotational;
+            sums.chord_moment += f_chord * r;
+            sums.normal_moment += (f_normal + f_rotational) * r;
+            sums.rotation_moment += rotation_moment;
+        }
+        sums
+    }
+
+    /// The added-mass force summed over the strips through the moments of their masses: each
+    /// strip's `dF` (see [`BladeElementModel::wing_force`]) is `m_a` times terms in r and c.
+    fn added_mass_sum<T: RealField + Copy>(
+        &self,
+        frame: &WingFrame<T>,
+        k: &WingKinematics<T>,
+    ) -> AddedMassSum<T> {
+        let zero = Vector3::zeros();
+        if !self.options.added_mass {
+            return AddedMassSum {
+                from_stroke_acceleration: (zero, zero),
+                rest: (zero, zero),
+                rotation_moment: T::zero(),
+                stroke_added_inertia: T::zero(),
+            };
+        }
+        let (sin_psi, cos_psi) = k.rotation.sin_cos();
+        // The wing is rigid: every strip's normal turns at the same rate.
+        let normal_rate = match self.options.added_mass_model {
+            AddedMassModel::Impulse => {
+                frame.span * (k.stroke_rate * sin_psi) - frame.chord * k.rotation_rate
+            }
+            AddedMassModel::SaneDickinson2001 => zero,
+        };
+        let mid_chord = c::<T>(0.5 - self.geometry.rotation_axis);
+        // sum m_a w (r sin psi phi_dd), and of -u_n_dot's rest and of -u_n, from the sums
+        // `mr = sum m_a w r` and `mc = sum m_a w c` for a weight w
+        let parts = |mr: f64, mc: f64| {
+            let (mr, mc): (T, T) = (c(mr), c(mc));
+            (
+                mr * sin_psi * k.stroke_acceleration,
+                mr * k.stroke_rate * k.rotation_rate * cos_psi
+                    + mc * mid_chord * k.rotation_acceleration,
+                mr * k.stroke_rate * sin_psi + mc * mid_chord * k.rotation_rate,
+            )
+        };
+        let m = &self.added_mass;
+        let vectors = |(stroke_acceleration, rest_normal, rest_rate): (T, T, T)| {
+            (
+                frame.normal * stroke_acceleration,
+                frame.normal * rest_normal + normal_rate * rest_rate,
+            )
+        };
+        let (force_stroke, force_rest) = vectors(parts(m.r, m.c));
+        let (moment_stroke, moment_rest) = vectors(parts(m.r2, m.cr));
+        // along the normal at the mid-chord (n_dot is normal to n), weighted by c; and the
+        // plate's pitching added inertia, rho pi c^4/128 dr = m_a c^2 / 32
+        let (stroke_acceleration, rest_normal, _) = parts(m.cr, m.c2);
+        let rotation_moment = -mid_chord * (stroke_acceleration + rest_normal)
+            - c::<T>(m.c2 / 32.0) * k.rotation_acceleration;
+        AddedMassSum {
+            from_stroke_acceleration: (force_stroke, moment_stroke),
+            rest: (force_rest, moment_rest),
             rotation_moment,
-            stroke_added_inertia,
+            stroke_added_inertia: c::<T>(m.r2) * sin_psi * sin_psi,
         }
     }
 }

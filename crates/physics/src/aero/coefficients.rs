@@ -1,5 +1,9 @@
 //! Translational force coefficients as functions of the angle of attack alpha in [0, pi/2].
 
+use std::f64::consts::FRAC_PI_4;
+
+use nalgebra::RealField;
+
 /// A published fit of the translational lift and drag coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CoefficientModel {
@@ -28,30 +32,33 @@ impl CoefficientModel {
         }
     }
 
-    /// `(C_L, C_D)` at angle of attack `alpha` [rad], 0 <= alpha <= pi/2.
-    pub fn lift_drag(self, alpha: f64) -> (f64, f64) {
+    /// `(C_L, C_D)` at angle of attack `alpha` [rad], 0 <= alpha <= pi/2, in scalar `T` (`f64`,
+    /// or a dual number for derivatives).
+    pub fn lift_drag<T: RealField + Copy>(self, alpha: T) -> (T, T) {
+        let c = |x: f64| -> T { nalgebra::convert(x) };
         match self {
-            CoefficientModel::Dickinson1999 => {
-                let a = alpha.to_degrees();
-                (
-                    0.225 + 1.58 * (2.13 * a - 7.20).to_radians().sin(),
-                    1.92 - 1.55 * (2.04 * a - 9.82).to_radians().cos(),
-                )
-            }
+            CoefficientModel::Dickinson1999 => (
+                c(0.225) + c(1.58) * (alpha * c(2.13) - c(7.20f64.to_radians())).sin(),
+                c(1.92) - c(1.55) * (alpha * c(2.04) - c(9.82f64.to_radians())).cos(),
+            ),
             CoefficientModel::Deng2006 => {
-                let c_n = 3.4 * alpha.sin();
-                let c_t = if alpha <= std::f64::consts::FRAC_PI_4 {
-                    0.4 * (2.0 * alpha).cos().powi(2)
+                let (s, cos) = alpha.sin_cos();
+                let c_n = c(3.4) * s;
+                let c_t = if alpha <= c(FRAC_PI_4) {
+                    c(0.4) * (alpha * c(2.0)).cos().powi(2)
                 } else {
-                    0.0
+                    T::zero()
                 };
-                let (s, c) = alpha.sin_cos();
-                (c_n * c - c_t * s, c_n * s + c_t * c)
+                (c_n * cos - c_t * s, c_n * s + c_t * cos)
             }
             CoefficientModel::WhitneyWood2010 => {
-                (1.8 * (2.0 * alpha).sin(), 1.9 - 1.5 * (2.0 * alpha).cos())
+                let (s, cos) = (alpha * c(2.0)).sin_cos();
+                (c(1.8) * s, c(1.9) - c(1.5) * cos)
             }
-            CoefficientModel::Wang2004 => (1.2 * (2.0 * alpha).sin(), 1.4 - (2.0 * alpha).cos()),
+            CoefficientModel::Wang2004 => {
+                let (s, cos) = (alpha * c(2.0)).sin_cos();
+                (c(1.2) * s, c(1.4) - cos)
+            }
         }
     }
 }

@@ -8,7 +8,8 @@ mod coefficients;
 mod planform;
 
 pub use blade_element::{
-    AddedMassModel, BladeElementModel, ForceTerms, RotationalModel, WingForce,
+    AddedMassModel, AeroOptions, BladeElementModel, ForceTerms, RotationalModel, WingForce,
+    WingGeometry,
 };
 pub use coefficients::CoefficientModel;
 pub use planform::{Planform, Strip, strips};
