@@ -1,8 +1,11 @@
 //! Cost of one Aerodynamics communication step (set the 12 wing inputs, fmi2DoStep, get force and
-//! torque) through the `fmi` importer, beside the same physics called directly, for several strip
-//! counts. Run with `cargo bench` after `cargo run --release -p vifs-cli -- package`. Prints
-//! figures; asserts nothing (the machines are shared and noisy: read the ratios, measured side by
-//! side in one run).
+//! torque) through the `fmi` importer, beside the same physics called directly, beside the plain
+//! equations the library was first written as (crates/physics/tests/reference, one strip at a
+//! time in 3-vectors), and beside one directional derivative (the sum in dual numbers), for 1 to
+//! 200 strips per wing, in a flight with body motion (every strip at its own angle of attack).
+//! Run with `cargo bench --bench aerodynamics` after `cargo run --release -p vifs-cli --
+//! package`. Prints figures; asserts nothing (the machines are shared and noisy: read the
+//! ratios, measured side by side in one run).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -10,9 +13,12 @@ use std::time::Instant;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
-use vifs_physics::Vector3;
 use vifs_physics::mfi;
 use vifs_physics::wing::{Side, WingKinematics};
+use vifs_physics::{Dual64, Vector3};
+
+#[path = "../crates/physics/tests/reference/blade_element.rs"]
+mod reference;
 
 const STEP: f64 = 1e-4;
 
@@ -28,6 +34,11 @@ fn wing(t: f64) -> [f64; 6] {
         q * w * c,
         -q * w * w * s,
     ]
+}
+
+/// Air velocity and angular velocity of a body flying forward while it turns.
+fn body_motion() -> [Vector3<f64>; 2] {
+    [Vector3::new(0.3, 0.05, -0.1), Vector3::new(2.0, -3.0, 1.0)]
 }
 
 /// Best of `repeats` timings of `n` calls, in microseconds per call.
@@ -78,42 +89,98 @@ fn main() {
     .collect();
 
     println!(
-        "Aerodynamics, one communication step (set 12 inputs, fmi2DoStep, get 6 outputs) vs the physics called directly"
+        "Aerodynamics, one communication step (set 12 inputs, fmi2DoStep, get 6 outputs), per strip \
+         (both wings' strips counted), beside the physics called directly, the plain equations, \
+         and one directional derivative of the direct call"
     );
     println!(
-        "{:>7} {:>14} {:>14} {:>10} {:>12}",
-        "strips", "FMU [us]", "direct [us]", "FMU/direct", "overhead[us]"
+        "{:>7} {:>11} {:>11} {:>11} {:>11} {:>10} {:>11}",
+        "strips", "FMU[ns]", "direct[ns]", "plain[ns]", "dual[ns]", "plain/dir", "FMU/direct"
     );
-    let n = 20_000;
-    for strips in [1, 5, 10, 20, 50, 100, 200] {
+    let air = vr("air_velocity.x");
+    for strips in [1, 2, 5, 10, 20, 50, 100, 200] {
         let mut instance = import.instantiate_cs("bench", false, false).unwrap();
         instance.set_integer(&[vr("strips")], &[strips]).unwrap();
         FmiInstance::enter_initialization_mode(&mut instance, None, 0.0, None).unwrap();
         Common::exit_initialization_mode(&mut instance).unwrap();
+        let [air_velocity, angular_velocity] = body_motion();
+        let motion: Vec<f64> = air_velocity
+            .iter()
+            .chain(&angular_velocity)
+            .copied()
+            .collect();
+        instance
+            .set_real(&[air, air + 1, air + 2, air + 3, air + 4, air + 5], &motion)
+            .unwrap();
         let mut time = 0.0;
         let mut y = [0.0; 6];
-        let fmu = time_per_call(n, 5, |k| {
+        let mut u = [0.0; 12];
+        let per_strip = 1e3 / (2 * strips) as f64;
+        // about a millisecond per timing, the best of many: on a shared machine some of them
+        // run without being preempted
+        let (n, repeats) = (2000 / strips as usize + 100, 200);
+        let fmu = time_per_call(n, repeats, |k| {
             let w = wing(k as f64 * STEP);
-            let u: Vec<f64> = w.iter().chain(w.iter()).copied().collect();
+            u[..6].copy_from_slice(&w);
+            u[6..].copy_from_slice(&w);
             instance.set_real(&inputs, &u).unwrap();
             instance.do_step(time, STEP, true).unwrap();
             time += STEP;
             instance.get_real(&outputs, &mut y).unwrap();
             black_box(&y);
-        });
+        }) * per_strip;
 
         let model = mfi::wings(strips as usize);
-        let zero = Vector3::zeros();
-        let direct = time_per_call(n, 5, |k| {
+        let direct = time_per_call(n, repeats, |k| {
             let kinematics = WingKinematics::from_array(wing(k as f64 * STEP));
-            let l = model.wing_force(Side::Left, &kinematics, &zero, &zero);
-            let r = model.wing_force(Side::Right, &kinematics, &zero, &zero);
+            let [a, o] = body_motion();
+            let l = model.wing_force(Side::Left, &kinematics, &a, &o);
+            let r = model.wing_force(Side::Right, &kinematics, &a, &o);
             black_box((l.force_body + r.force_body, l.torque_body + r.torque_body));
-        });
+        }) * per_strip;
+
+        let (geometry, options) = (model.geometry(), model.options());
+        let table = vifs_physics::aero::strips(
+            &geometry.planform,
+            geometry.length,
+            geometry.mean_chord,
+            options.strips,
+        );
+        let plain = time_per_call(n, repeats, |k| {
+            let kinematics = WingKinematics::from_array(wing(k as f64 * STEP));
+            let [a, o] = body_motion();
+            let force = |side| {
+                reference::wing_force(
+                    mfi::AIR_DENSITY,
+                    geometry,
+                    options,
+                    &table,
+                    side,
+                    &kinematics,
+                    &a,
+                    &o,
+                )
+            };
+            let (l, r) = (force(Side::Left), force(Side::Right));
+            black_box((l.force_body + r.force_body, l.torque_body + r.torque_body));
+        }) * per_strip;
+
+        // d/d(stroke rate) of both wings' wrench
+        let dual = time_per_call(n, repeats, |k| {
+            let w = wing(k as f64 * STEP).map(Dual64::from);
+            let kinematics = WingKinematics {
+                stroke_rate: Dual64::new(w[1].re, 1.0),
+                ..WingKinematics::from_array(w)
+            };
+            let [a, o] = body_motion().map(|v| v.map(Dual64::from));
+            let l = model.wing_force(Side::Left, &kinematics, &a, &o);
+            let r = model.wing_force(Side::Right, &kinematics, &a, &o);
+            black_box((l.force_body + r.force_body, l.torque_body + r.torque_body));
+        }) * per_strip;
         println!(
-            "{strips:>7} {fmu:>14.3} {direct:>14.3} {:>10.2} {:>12.3}",
-            fmu / direct,
-            fmu - direct
+            "{strips:>7} {fmu:>11.1} {direct:>11.1} {plain:>11.1} {dual:>11.1} {:>10.2} {:>11.2}",
+            plain / direct,
+            fmu / direct
         );
     }
 }

@@ -136,7 +136,7 @@ mod tests {
 
     #[test]
     fn frames_are_orthonormal_and_mirrored() {
-        for &(phi, psi, beta) in &[(0.3, 0.7, 0.0), (-1.0, 2.0, 0.4), (1.2, -0.5, -0.3)] {
+        for &(phi, psi, beta) in &[(0.3f64, 0.7f64, 0.0), (-1.0, 2.0, 0.4), (1.2, -0.5, -0.3)] {
             let l = WingFrame::new(Side::Left, phi, psi, beta);
             let r = WingFrame::new(Side::Right, phi, psi, beta);
             for f in [l, r] {

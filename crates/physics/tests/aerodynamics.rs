@@ -5,7 +5,7 @@ use std::f64::consts::{FRAC_PI_4, PI};
 use vifs_physics::Vector3;
 use vifs_physics::aero::{
     AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
-    WingGeometry,
+    WingGeometry, strips,
 };
 use vifs_physics::wing::{Side, WingKinematics};
 
@@ -696,7 +696,13 @@ fn the_strip_sum_gives_the_numbers_of_the_plain_equations() {
     for case in 0..3000 {
         let (geometry, options, side, k, [air, omega]) = drawn_case(&mut d);
         let got = model(geometry, options).wing_force(side, &k, &air, &omega);
-        let want = reference::wing_force(RHO, &geometry, &options, side, &k, &air, &omega);
+        let strips = strips(
+            &geometry.planform,
+            geometry.length,
+            geometry.mean_chord,
+            options.strips,
+        );
+        let want = reference::wing_force(RHO, &geometry, &options, &strips, side, &k, &air, &omega);
         // forces relative to their size; the torque, the first moments and the moments about the
         // wing's axes relative to the size of the force times the wing's length (they are sums
         // whose terms cancel, a pure pitching moment has no force, so its chord c^4 rho psi_dd

@@ -4,6 +4,7 @@ use std::f64::consts::{FRAC_PI_4, PI};
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
+use super::angles::first_quadrant_angle;
 use super::{CoefficientModel, Planform, strips};
 use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
@@ -469,7 +470,7 @@ impl BladeElementModel {
             if !(speed > c(STILL_AIR)) {
                 continue;
             }
-            let alpha = u_normal.abs().atan2(u_chord.abs());
+            let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
             let (c_l, c_d) = self.options.coefficients.lift_drag(alpha);
             // Lift is normal to the motion, on the side the plate's normal force pushes (against
             // the normal component of its motion): e_U x span = s (u_chord n - u_normal chord)/U,

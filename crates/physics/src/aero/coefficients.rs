@@ -4,6 +4,8 @@ use std::f64::consts::FRAC_PI_4;
 
 use nalgebra::RealField;
 
+use super::angles::{cos_within_half_turn as cos, sin_within_half_turn as sin};
+
 /// A published fit of the translational lift and drag coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CoefficientModel {
@@ -33,31 +35,31 @@ impl CoefficientModel {
     }
 
     /// `(C_L, C_D)` at angle of attack `alpha` [rad], 0 <= alpha <= pi/2, in scalar `T` (`f64`,
-    /// or a dual number for derivatives).
+    /// or a dual number for derivatives). The sines and cosines are those of [`super::angles`],
+    /// exact to a few units in the last place on this range.
     pub fn lift_drag<T: RealField + Copy>(self, alpha: T) -> (T, T) {
         let c = |x: f64| -> T { nalgebra::convert(x) };
         match self {
             CoefficientModel::Dickinson1999 => (
-                c(0.225) + c(1.58) * (alpha * c(2.13) - c(7.20f64.to_radians())).sin(),
-                c(1.92) - c(1.55) * (alpha * c(2.04) - c(9.82f64.to_radians())).cos(),
+                c(0.225) + c(1.58) * sin(alpha * c(2.13) - c(7.20f64.to_radians())),
+                c(1.92) - c(1.55) * cos(alpha * c(2.04) - c(9.82f64.to_radians())),
             ),
             CoefficientModel::Deng2006 => {
-                let (s, cos) = alpha.sin_cos();
+                let (s, cos_alpha) = (sin(alpha), cos(alpha));
                 let c_n = c(3.4) * s;
                 let c_t = if alpha <= c(FRAC_PI_4) {
-                    c(0.4) * (alpha * c(2.0)).cos().powi(2)
+                    c(0.4) * cos(alpha * c(2.0)).powi(2)
                 } else {
                     T::zero()
                 };
-                (c_n * cos - c_t * s, c_n * s + c_t * cos)
+                (c_n * cos_alpha - c_t * s, c_n * s + c_t * cos_alpha)
             }
-            CoefficientModel::WhitneyWood2010 => {
-                let (s, cos) = (alpha * c(2.0)).sin_cos();
-                (c(1.8) * s, c(1.9) - c(1.5) * cos)
-            }
+            CoefficientModel::WhitneyWood2010 => (
+                c(1.8) * sin(alpha * c(2.0)),
+                c(1.9) - c(1.5) * cos(alpha * c(2.0)),
+            ),
             CoefficientModel::Wang2004 => {
-                let (s, cos) = (alpha * c(2.0)).sin_cos();
-                (c(1.2) * s, c(1.4) - cos)
+                (c(1.2) * sin(alpha * c(2.0)), c(1.4) - cos(alpha * c(2.0)))
             }
         }
     }

@@ -7,15 +7,18 @@ use std::f64::consts::{FRAC_PI_4, PI};
 
 use vifs_physics::Vector3;
 use vifs_physics::aero::{
-    AddedMassModel, AeroOptions, CoefficientModel, ForceTerms, RotationalModel, WingForce,
-    WingGeometry, strips,
+    AddedMassModel, AeroOptions, CoefficientModel, ForceTerms, RotationalModel, Strip, WingForce,
+    WingGeometry,
 };
 use vifs_physics::wing::{Side, WingFrame, WingKinematics};
 
+/// One wing's force with the wing divided into `strips` (from [`vifs_physics::aero::strips`]).
+#[allow(clippy::too_many_arguments)] // the old interface, kept as it was
 pub fn wing_force(
     air_density: f64,
     geometry: &WingGeometry,
     options: &AeroOptions,
+    strips: &[Strip],
     side: Side,
     k: &WingKinematics,
     air_velocity_body: &Vector3<f64>,
@@ -50,13 +53,7 @@ pub fn wing_force(
     let mut torque = Vector3::zeros();
     let (mut stroke_moment, mut rotation_moment, mut stroke_added_inertia) = (0.0, 0.0, 0.0);
     let mut first_moment = Vector3::zeros();
-    let strips = strips(
-        &geometry.planform,
-        geometry.length,
-        geometry.mean_chord,
-        options.strips,
-    );
-    for strip in &strips {
+    for strip in strips {
         let position = hinge + frame.span * strip.radius;
         let velocity = point_velocity(&position, strip.radius);
         let (c, dr) = (strip.chord, strip.width);

@@ -1,0 +1,138 @@
+//! The angle of attack and the sines and cosines of the coefficient fits, as polynomials in the
+//! scalar's own arithmetic: no library call, so the strip loop stays in registers, and a dual
+//! number differentiates them as it does any other arithmetic. Each is good to within a few
+//! units in the last place of f64 on the range it is used on (tested against the library's).
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+
+use nalgebra::RealField;
+
+/// `atan(x) = x P(x^2)` for `|x| <= tan(pi/8)`: the coefficients of P, lowest first, the
+/// Chebyshev interpolant of `atan(x)/x` in `x^2` of degree 10, largest error 2.2e-16 relative
+/// (scripts/atan_polynomial.py computes and checks them).
+const ATAN: [f64; 11] = [
+    1.0,
+    -0.3333333333332844,
+    0.1999999999885511,
+    -0.14285714180976467,
+    0.11111106180455946,
+    -0.09090773074808414,
+    0.07689953496306857,
+    -0.06640233930429408,
+    0.056883492268090106,
+    -0.04348052215716462,
+    0.021135373157693246,
+];
+
+/// `tan(pi/8) = sqrt(2) - 1`.
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+
+/// `(-1)^n / (2n)!` and `(-1)^n / (2n + 1)!`, n = 0..12: the Taylor series of cos and sin
+/// through y^24 and y^25; for |y| < 1.9 the first term left out is below 1e-19.
+const COS: [f64; 13] = taylor(0);
+const SIN: [f64; 13] = taylor(1);
+
+const fn taylor(offset: u32) -> [f64; 13] {
+    let mut terms = [0.0; 13];
+    let (mut term, mut k, mut n) = (1.0, 1u32, 0);
+    while k <= offset {
+        term /= k as f64;
+        k += 1;
+    }
+    while n < 13 {
+        terms[n] = term;
+        term /= -(k as f64) * (k + 1) as f64;
+        k += 2;
+        n += 1;
+    }
+    terms
+}
+
+/// `sum c_k z^k` by Estrin's scheme: neighbours paired as `c_2k + c_2k+1 z`, those pairs
+/// paired in `z^2`, and so on; the same terms as Horner's rule in a chain of dependent operations
+/// log2(N) long instead of N, so that the strips' polynomials overlap in the processor.
+fn polynomial<T: RealField + Copy, const N: usize>(z: T, coefficients: &[f64; N]) -> T {
+    let mut level = [T::zero(); N];
+    for (l, c) in level.iter_mut().zip(coefficients) {
+        *l = nalgebra::convert(*c);
+    }
+    let (mut n, mut power) = (N, z);
+    while n > 1 {
+        for i in 0..n / 2 {
+            level[i] = level[2 * i] + level[2 * i + 1] * power;
+        }
+        if n % 2 == 1 {
+            level[n / 2] = level[n - 1];
+        }
+        n = n.div_ceil(2);
+        power = power * power;
+    }
+    level[0]
+}
+
+/// `atan2(y, x)` for `x, y >= 0`, not both zero: the angle in [0, pi/2]. The ratio of the
+/// smaller to the larger is within [0, 1], and above tan(pi/8) `atan t = pi/4 + atan((t - 1)/(t + 1))`
+/// brings it within `|t| <= tan(pi/8)`.
+pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
+    let steep = y > x;
+    let t = if steep { x / y } else { y / x };
+    let (t, base) = if t > nalgebra::convert(TAN_PI_8) {
+        ((t - T::one()) / (t + T::one()), FRAC_PI_4)
+    } else {
+        (t, 0.0)
+    };
+    let angle = nalgebra::convert::<f64, T>(base) + t * polynomial(t * t, &ATAN);
+    if steep {
+        nalgebra::convert::<f64, T>(FRAC_PI_2) - angle
+    } else {
+        angle
+    }
+}
+
+/// `y = x - pi/2` for x within [-0.3, pi + 0.3] (the coefficient fits' arguments at angles of
+/// attack in [0, pi/2]), where `sin x = cos y` and `cos x = -sin y` by their Taylor series.
+fn from_right_angle<T: RealField + Copy>(x: T) -> T {
+    let y = x - nalgebra::convert(FRAC_PI_2);
+    debug_assert!(y.abs() < nalgebra::convert(1.9), "{x} outside the range");
+    y
+}
+
+/// `sin x` for x within [-0.3, pi + 0.3].
+pub fn sin_within_half_turn<T: RealField + Copy>(x: T) -> T {
+    let y = from_right_angle(x);
+    polynomial(y * y, &COS)
+}
+
+/// `cos x` for x within [-0.3, pi + 0.3].
+pub fn cos_within_half_turn<T: RealField + Copy>(x: T) -> T {
+    let y = from_right_angle(x);
+    -y * polynomial(y * y, &SIN)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_polynomials_agree_with_the_library_functions() {
+        let n = 100_000;
+        let (mut angle, mut sine) = (0.0f64, 0.0f64);
+        for i in 0..=n {
+            let a = FRAC_PI_2 * i as f64 / n as f64;
+            let (y, x) = a.sin_cos();
+            for (y, x) in [(y, x), (3.0 * y, 3.0 * x), (y * 1e-9, x * 1e-9)] {
+                let want = y.atan2(x);
+                angle = angle.max((first_quadrant_angle(y, x) - want).abs() / want.max(1e-300));
+            }
+            let x = -0.3 + (std::f64::consts::PI + 0.6) * i as f64 / n as f64;
+            let (s, c) = (sin_within_half_turn(x), cos_within_half_turn(x));
+            sine = sine.max((s - x.sin()).abs()).max((c - x.cos()).abs());
+        }
+        // a few units in the last place: relative for the angle, absolute for sin and cos
+        assert!(angle < 1e-15, "atan2: {angle:e}");
+        assert!(sine < 1e-15, "sin, cos: {sine:e}");
+        println!("largest error: angle {angle:e} relative, sin and cos {sine:e}");
+        assert_eq!(first_quadrant_angle(0.0, 2.0), 0.0);
+        assert_eq!(first_quadrant_angle(2.0, 0.0), FRAC_PI_2);
+    }
+}
