@@ -27,26 +27,30 @@ const ATAN: [f64; 11] = [
 /// `tan(pi/8) = sqrt(2) - 1`.
 const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
 
-/// `(-1)^n / (2n)!` and `(-1)^n / (2n + 1)!`, n = 0..12: the Taylor series of cos and sin
-/// through y^24 and y^25; for |y| < 1.9 the first term left out is below 1e-19.
-const COS: [f64; 13] = taylor(0);
-const SIN: [f64; 13] = taylor(1);
-
-const fn taylor(offset: u32) -> [f64; 13] {
-    let mut terms = [0.0; 13];
-    let (mut term, mut k, mut n) = (1.0, 1u32, 0);
-    while k <= offset {
-        term /= k as f64;
-        k += 1;
-    }
-    while n < 13 {
-        terms[n] = term;
-        term /= -(k as f64) * (k + 1) as f64;
-        k += 2;
-        n += 1;
-    }
-    terms
-}
+/// `cos y = C(y^2)` and `sin y = y S(y^2)` for `|y| <= 1.9`: the coefficients of C and S, the
+/// Chebyshev interpolants of degree 8 (largest errors 3.9e-16 and 3.1e-16 absolute; same script).
+const COS: [f64; 9] = [
+    0.9999999999999999,
+    -0.49999999999999467,
+    0.041666666666627244,
+    -0.0013888888887767057,
+    2.4801587141620888e-05,
+    -2.75573064041313e-07,
+    2.087615295482412e-09,
+    -1.1454130318907392e-11,
+    4.53197262802266e-14,
+];
+const SIN: [f64; 9] = [
+    1.0,
+    -0.16666666666666638,
+    0.00833333333333125,
+    -0.0001984126984067704,
+    2.7557319139463554e-06,
+    -2.5052101612690093e-08,
+    1.6058724796484007e-10,
+    -7.638391216918484e-13,
+    2.6808834017087852e-15,
+];
 
 /// `sum c_k z^k` by Estrin's scheme: neighbours paired as `c_2k + c_2k+1 z`, those pairs
 /// paired in `z^2`, and so on; the same terms as Horner's rule in a chain of dependent operations
@@ -70,16 +74,16 @@ fn polynomial<T: RealField + Copy, const N: usize>(z: T, coefficients: &[f64; N]
     level[0]
 }
 
-/// `atan2(y, x)` for `x, y >= 0`, not both zero: the angle in [0, pi/2]. The ratio of the
+/// `atan2(y, x)` for `x, y >= 0`, not both zero: the angle in [0, pi/2]. The ratio t of the
 /// smaller to the larger is within [0, 1], and above tan(pi/8) `atan t = pi/4 + atan((t - 1)/(t + 1))`
-/// brings it within `|t| <= tan(pi/8)`.
+/// brings it within `|t| <= tan(pi/8)` (one division either way).
 pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
     let steep = y > x;
-    let t = if steep { x / y } else { y / x };
-    let (t, base) = if t > nalgebra::convert(TAN_PI_8) {
-        ((t - T::one()) / (t + T::one()), FRAC_PI_4)
+    let (small, large) = if steep { (x, y) } else { (y, x) };
+    let (t, base) = if small > large * nalgebra::convert(TAN_PI_8) {
+        ((small - large) / (small + large), FRAC_PI_4)
     } else {
-        (t, 0.0)
+        (small / large, 0.0)
     };
     let angle = nalgebra::convert::<f64, T>(base) + t * polynomial(t * t, &ATAN);
     if steep {
@@ -90,7 +94,7 @@ pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
 }
 
 /// `y = x - pi/2` for x within [-0.3, pi + 0.3] (the coefficient fits' arguments at angles of
-/// attack in [0, pi/2]), where `sin x = cos y` and `cos x = -sin y` by their Taylor series.
+/// attack in [0, pi/2]), where `sin x = cos y` and `cos x = -sin y`.
 fn from_right_angle<T: RealField + Copy>(x: T) -> T {
     let y = x - nalgebra::convert(FRAC_PI_2);
     debug_assert!(y.abs() < nalgebra::convert(1.9), "{x} outside the range");
