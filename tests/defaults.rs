@@ -86,7 +86,8 @@ fn the_mfi_parameter_set_is_the_units_start_values() {
 fn the_physics_preset_is_the_units_start_values() {
     let body = mfi::body();
     let state = mfi::at_rest();
-    let wings = mfi::wings(mfi::STRIPS);
+    let aero = mfi::wings(mfi::STRIPS);
+    let (wings, options) = (aero.geometry(), aero.options());
     let flight = mfi::free_flight();
     let model = mfi::insect_model();
     let (roll, pitch, yaw) = state.attitude.euler_angles();
@@ -114,7 +115,7 @@ fn the_physics_preset_is_the_units_start_values() {
         (b, "initial.roll".into(), roll),
         (b, "initial.pitch".into(), pitch),
         (b, "initial.yaw".into(), yaw),
-        (a, "air_density".into(), wings.air_density),
+        (a, "air_density".into(), aero.air_density()),
         (a, "wing.length".into(), wings.length),
         (a, "wing.mean_chord".into(), mfi::MEAN_CHORD),
         (a, "wing.r1".into(), r1),
@@ -125,9 +126,9 @@ fn the_physics_preset_is_the_units_start_values() {
         (
             a,
             "rotational_force".into(),
-            wings.rotational_force as i32 as f64,
+            options.rotational_force as i32 as f64,
         ),
-        (a, "added_mass".into(), wings.added_mass as i32 as f64),
+        (a, "added_mass".into(), options.added_mass as i32 as f64),
         (w, "rotation_duration".into(), flight.rotation_duration),
         (w, "cmd.frequency".into(), flight.command.frequency),
         (c, "model.mass".into(), model.mass),
@@ -182,17 +183,17 @@ fn the_physics_preset_is_the_units_start_values() {
         ),
         (
             "Aerodynamics.coefficient_model",
-            CoefficientModel::from_index(index(a, "coefficient_model")) == Some(wings.coefficients),
+            CoefficientModel::from_index(index(a, "coefficient_model")) == Some(options.coefficients),
         ),
         (
             "Aerodynamics.rotational_model",
             RotationalModel::from_index(index(a, "rotational_model"))
-                == Some(wings.rotational_model),
+                == Some(options.rotational_model),
         ),
         (
             "Aerodynamics.added_mass_model",
             AddedMassModel::from_index(index(a, "added_mass_model"))
-                == Some(wings.added_mass_model),
+                == Some(options.added_mass_model),
         ),
         (
             "FlightController.model.coefficient_model",
