@@ -183,7 +183,8 @@ fn the_physics_preset_is_the_units_start_values() {
         ),
         (
             "Aerodynamics.coefficient_model",
-            CoefficientModel::from_index(index(a, "coefficient_model")) == Some(options.coefficients),
+            CoefficientModel::from_index(index(a, "coefficient_model"))
+                == Some(options.coefficients),
         ),
         (
             "Aerodynamics.rotational_model",

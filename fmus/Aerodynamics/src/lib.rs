@@ -205,8 +205,7 @@ impl Model for Aerodynamics {
         Ok(())
     }
 
-    /// Forward mode through the same blade-element sum in dual numbers: each input carries its
-    /// seed as the derivative part, each output's derivative part is its directional derivative.
+    /// `evaluate` in dual numbers, each input seeded with its change.
     fn directional_derivative(
         &self,
         v: &Values,

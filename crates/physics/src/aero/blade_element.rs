@@ -467,7 +467,7 @@ impl BladeElementModel {
         for i in 0..t.radius.len() {
             let (u_chord, u_normal) = velocity.at(t.radius[i]);
             let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
-            if !(speed > c(STILL_AIR)) {
+            if speed <= c(STILL_AIR) {
                 continue;
             }
             let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
