@@ -19,7 +19,7 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-use crate::aero::{BladeElementModel, CoefficientModel, Planform};
+use crate::aero::{AeroOptions, BladeElementModel, CoefficientModel, Planform, WingGeometry};
 use crate::body::{BodyDamping, BodyState, RigidBody};
 use crate::linearize::{
     FlappingInsect, LinearModel, STATES, StateVector, commands, inputs, state_vector,
@@ -143,17 +143,16 @@ impl InsectModel {
     /// `(0, hinge_y, hinge_z)`), its rigid body (principal axes; no body damping, whose
     /// quadratic terms vanish from the linear model at rest) and its wingbeat.
     pub fn flapping(&self) -> Result<FlappingInsect, String> {
-        let wings = BladeElementModel::new(
-            self.air_density,
-            self.wing_length,
-            self.mean_chord,
-            self.planform,
-            self.rotation_axis,
-            Vector3::new(0.0, self.hinge_y, self.hinge_z),
-            self.stroke_plane_angle,
-            self.coefficients,
-            MODEL_STRIPS,
-        )?;
+        let geometry = WingGeometry {
+            length: self.wing_length,
+            mean_chord: self.mean_chord,
+            planform: self.planform,
+            rotation_axis: self.rotation_axis,
+            hinge_left_body: Vector3::new(0.0, self.hinge_y, self.hinge_z),
+            stroke_plane_angle: self.stroke_plane_angle,
+        };
+        let options = AeroOptions::new(self.coefficients, MODEL_STRIPS);
+        let wings = BladeElementModel::new(self.air_density, geometry, options)?;
         let damping = BodyDamping {
             coefficient: 0.0,
             air_density: self.air_density,

@@ -1,17 +1,79 @@
 #![allow(non_snake_case)] // the crate is named after its modelIdentifier, as the FMU library must be
 //! The Aerodynamics unit: binds `vifs_physics::aero::BladeElementModel` to the variables of
-//! `modeldescriptions/Aerodynamics.xml`.
+//! `modeldescriptions/Aerodynamics.xml`. Directional derivatives are exact: the same blade-element
+//! sum in dual numbers.
 
 use vifs_physics::aero::{
-    AddedMassModel, BladeElementModel, CoefficientModel, Planform, RotationalModel, WingForce,
+    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
+    WingGeometry,
 };
+use vifs_physics::nalgebra::RealField;
 use vifs_physics::wing::{Side, WingKinematics};
+use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{Interface, Model, Values};
 use vifs_units::interfaces::aerodynamics::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]
 pub struct Aerodynamics {
     wings: BladeElementModel,
+}
+
+const KINEMATICS: [[usize; 2]; 6] = [
+    sides::STROKE,
+    sides::STROKE_RATE,
+    sides::STROKE_ACCELERATION,
+    sides::ROTATION,
+    sides::ROTATION_RATE,
+    sides::ROTATION_ACCELERATION,
+];
+
+/// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
+/// velocity and the angular velocity.
+fn inputs<T: RealField + Copy>(
+    input: impl Fn(usize) -> T,
+) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
+    let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
+    let kinematics = [0, 1].map(|w| WingKinematics::from_array(KINEMATICS.map(|s| input(s[w]))));
+    (kinematics, at(real::AIR_VELOCITY), at(real::ANGULAR_VELOCITY))
+}
+
+fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: &Vector3<T>) {
+    for (&slot, &x) in slots.iter().zip(x.iter()) {
+        put(slot, x);
+    }
+}
+
+impl Aerodynamics {
+    /// Every output from the inputs, in scalar `T` (`f64`, or a dual number for the directional
+    /// derivatives), each given to `put(slot, x)`.
+    fn evaluate<T: RealField + Copy>(
+        &self,
+        (kinematics, air_velocity, angular_velocity): (
+            [WingKinematics<T>; 2],
+            Vector3<T>,
+            Vector3<T>,
+        ),
+        mut put: impl FnMut(usize, T),
+    ) {
+        let (mut force, mut torque) = (Vector3::zeros(), Vector3::zeros());
+        for (w, side) in [Side::Left, Side::Right].into_iter().enumerate() {
+            let f = self
+                .wings
+                .wing_force(side, &kinematics[w], &air_velocity, &angular_velocity);
+            put(sides::LIFT[w], f.lift);
+            put(sides::DRAG[w], f.drag);
+            put(sides::ANGLE_OF_ATTACK[w], f.angle_of_attack);
+            put(sides::STROKE_MOMENT[w], f.stroke_moment);
+            put(sides::ROTATION_MOMENT[w], f.rotation_moment);
+            put(sides::STROKE_ADDED_INERTIA[w], f.stroke_added_inertia);
+            put3(&mut put, sides::FORCE[w], &f.force_body);
+            put3(&mut put, sides::CENTER_OF_PRESSURE[w], &f.center_of_pressure_body);
+            force += f.force_body;
+            torque += f.torque_body;
+        }
+        put3(&mut put, real::FORCE, &force);
+        put3(&mut put, real::TORQUE, &torque);
+    }
 }
 
 impl Model for Aerodynamics {
@@ -28,58 +90,43 @@ impl Model for Aerodynamics {
         let index = v.integer[integer::COEFFICIENT_MODEL];
         let coefficients = CoefficientModel::from_index(index)
             .ok_or_else(|| format!("coefficient_model {index} names no model"))?;
-        let mut wings = BladeElementModel::new(
-            v.real[real::AIR_DENSITY],
-            v.real[real::WING_LENGTH],
-            v.real[real::WING_MEAN_CHORD],
+        let geometry = WingGeometry {
+            length: v.real[real::WING_LENGTH],
+            mean_chord: v.real[real::WING_MEAN_CHORD],
             planform,
-            v.real[real::WING_ROTATION_AXIS],
-            v.vec3(real::HINGE),
-            v.real[real::STROKE_PLANE_ANGLE],
+            rotation_axis: v.real[real::WING_ROTATION_AXIS],
+            hinge_left_body: v.vec3(real::HINGE),
+            stroke_plane_angle: v.real[real::STROKE_PLANE_ANGLE],
+        };
+        let options = AeroOptions {
             coefficients,
-            v.integer[integer::STRIPS] as usize,
-        )?;
-        wings.rotational_force = v.boolean[boolean::ROTATIONAL_FORCE];
-        wings.rotational_model = RotationalModel::from_index(v.integer[integer::ROTATIONAL_MODEL])
-            .expect("range checked by the runtime");
-        wings.added_mass = v.boolean[boolean::ADDED_MASS];
-        wings.added_mass_model = AddedMassModel::from_index(v.integer[integer::ADDED_MASS_MODEL])
-            .expect("range checked by the runtime");
+            strips: v.integer[integer::STRIPS] as usize,
+            rotational_force: v.boolean[boolean::ROTATIONAL_FORCE],
+            rotational_model: RotationalModel::from_index(v.integer[integer::ROTATIONAL_MODEL])
+                .expect("range checked by the runtime"),
+            added_mass: v.boolean[boolean::ADDED_MASS],
+            added_mass_model: AddedMassModel::from_index(v.integer[integer::ADDED_MASS_MODEL])
+                .expect("range checked by the runtime"),
+        };
+        let wings = BladeElementModel::new(v.real[real::AIR_DENSITY], geometry, options)?;
         Ok(Aerodynamics { wings })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let air_velocity = v.vec3(real::AIR_VELOCITY);
-        let angular_velocity = v.vec3(real::ANGULAR_VELOCITY);
-        let mut total = WingForce::default();
-        for (w, side) in [Side::Left, Side::Right].into_iter().enumerate() {
-            let kinematics = WingKinematics::from_array(
-                [
-                    sides::STROKE,
-                    sides::STROKE_RATE,
-                    sides::STROKE_ACCELERATION,
-                    sides::ROTATION,
-                    sides::ROTATION_RATE,
-                    sides::ROTATION_ACCELERATION,
-                ]
-                .map(|slots| v.real[slots[w]]),
-            );
-            let f = self
-                .wings
-                .wing_force(side, &kinematics, &air_velocity, &angular_velocity);
-            v.real[sides::LIFT[w]] = f.lift;
-            v.real[sides::DRAG[w]] = f.drag;
-            v.real[sides::ANGLE_OF_ATTACK[w]] = f.angle_of_attack;
-            v.real[sides::STROKE_MOMENT[w]] = f.stroke_moment;
-            v.real[sides::ROTATION_MOMENT[w]] = f.rotation_moment;
-            v.real[sides::STROKE_ADDED_INERTIA[w]] = f.stroke_added_inertia;
-            v.set_vec3(sides::FORCE[w], &f.force_body);
-            v.set_vec3(sides::CENTER_OF_PRESSURE[w], &f.center_of_pressure_body);
-            total.force_body += f.force_body;
-            total.torque_body += f.torque_body;
-        }
-        v.set_vec3(real::FORCE, &total.force_body);
-        v.set_vec3(real::TORQUE, &total.torque_body);
+        let input = inputs(|slot| v.real[slot]);
+        self.evaluate(input, |slot, x| v.real[slot] = x);
+        Ok(())
+    }
+
+    /// `evaluate` in dual numbers, each input seeded with its change.
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let input = inputs(|slot| Dual64::new(v.real[slot], seed[slot]));
+        self.evaluate(input, |slot, x| out[slot] = x.eps);
         Ok(())
     }
 }

@@ -3,12 +3,14 @@
 //! integrated over spanwise strips so that the local angle of attack and the torques about the
 //! centre of mass are the true local ones.
 
+mod angles;
 mod blade_element;
 mod coefficients;
 mod planform;
 
 pub use blade_element::{
-    AddedMassModel, BladeElementModel, ForceTerms, RotationalModel, WingForce,
+    AddedMassModel, AeroOptions, BladeElementModel, ForceTerms, RotationalModel, WingForce,
+    WingGeometry,
 };
 pub use coefficients::CoefficientModel;
 pub use planform::{Planform, Strip, strips};
