@@ -410,23 +410,85 @@ fn depths(
     Ok(depth)
 }
 
-/// The connections grouped per (depth, destination, source) into links, in order of depth.
+/// The order to apply groups of connections in, each group `(source, destination)` after every
+/// group in `before[group]` (those setting an input its outputs depend on). A unit recomputes all
+/// its outputs when one is read after an input was set, so of the groups free to go, the first
+/// (in their given order) whose read costs no extra computation goes next: its source is settled
+/// (no group still to set one of its inputs), up to date (no input set since it last computed)
+/// or read for the last time. Reading Aerodynamics' added inertia for the wings before the body
+/// set its air velocity cost a second sum over the blade elements each step.
+fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -> Vec<usize> {
+    let (mut to_set, mut to_read) = (vec![0usize; components], vec![0usize; components]);
+    for &(from, to) in ends {
+        to_read[from] += 1;
+        to_set[to] += 1;
+    }
+    let mut stale = vec![true; components];
+    let mut done = vec![false; ends.len()];
+    let mut order = Vec::with_capacity(ends.len());
+    while order.len() < ends.len() {
+        let free = |g: &usize| !done[*g] && before[*g].iter().all(|&b| done[b]);
+        let cheap = |g: &usize| {
+            let from = ends[*g].0;
+            to_set[from] == 0 || !stale[from] || to_read[from] == 1
+        };
+        let next = (0..ends.len())
+            .filter(|g| free(g) && cheap(g))
+            .chain((0..ends.len()).filter(free))
+            .next()
+            .expect("the groups are ordered by depth, so one is always free");
+        let (from, to) = ends[next];
+        stale[from] = false;
+        stale[to] = true;
+        to_set[to] -= 1;
+        to_read[from] -= 1;
+        done[next] = true;
+        order.push(next);
+    }
+    order
+}
+
+/// The connections grouped per (depth, destination, source) into links, in the order of
+/// [`schedule`].
 /// A link interpolates (sends derivatives) only from a source that steps every base step: a slower
 /// one's outputs are held, so a ramp between its points would be made up.
 fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, String> {
     let connections = connections(package, components)?;
-    let depths = depths(&connections, |a, b| {
+    let feeds = |a: &Connection, b: &Connection| {
         a.to == b.from && feeds_through(&components[a.to].md, a.target, b.source)
-    })?;
-    let mut grouped: BTreeMap<(usize, usize, usize), (Vec<u32>, Vec<u32>)> = BTreeMap::new();
-    for (k, depth) in connections.iter().zip(depths) {
-        let entry = grouped.entry((depth, k.to, k.from)).or_default();
-        entry.0.push(k.source);
-        entry.1.push(k.target);
+    };
+    let depths = depths(&connections, feeds)?;
+    let mut grouped: BTreeMap<(usize, usize, usize), Vec<usize>> = BTreeMap::new();
+    for (i, depth) in depths.into_iter().enumerate() {
+        let k = &connections[i];
+        grouped.entry((depth, k.to, k.from)).or_default().push(i);
     }
-    Ok(grouped
+    let groups: Vec<((usize, usize), Vec<usize>)> = grouped
         .into_iter()
-        .map(|((_, to, from), (from_vrs, to_vrs))| {
+        .map(|((_, to, from), members)| ((from, to), members))
+        .collect();
+    let before: Vec<Vec<usize>> = groups
+        .iter()
+        .map(|(_, members)| {
+            (0..groups.len())
+                .filter(|&a| {
+                    groups[a].1.iter().any(|&i| {
+                        members
+                            .iter()
+                            .any(|&j| feeds(&connections[i], &connections[j]))
+                    })
+                })
+                .collect()
+        })
+        .collect();
+    let ends: Vec<(usize, usize)> = groups.iter().map(|(ends, _)| *ends).collect();
+    Ok(schedule(&ends, &before, components.len())
+        .into_iter()
+        .map(|g| {
+            let ((from, to), members) = &groups[g];
+            let (from, to) = (*from, *to);
+            let from_vrs: Vec<u32> = members.iter().map(|&i| connections[i].source).collect();
+            let to_vrs: Vec<u32> = members.iter().map(|&i| connections[i].target).collect();
             let md = &components[to].md;
             let interpolated = components[from].rate == 1
                 && md.co_simulation.get("canInterpolateInputs") == Some(&"true".to_owned())
@@ -966,6 +1028,22 @@ mod tests {
         // is read again at 12 before the destination's next step
         let mixed: Vec<usize> = (0..20).step_by(4).filter(|&k| due(k, 6, 4)).collect();
         assert_eq!(mixed, [0, 4, 12, 16]);
+    }
+
+    #[test]
+    fn a_unit_is_read_once_its_inputs_are_set() {
+        // components 0 wings, 1 aero, 2 body; groups in the order of their depth: the wings'
+        // kinematics to aero (0), aero's added inertia to the wings (1, depending on the
+        // kinematics only), the body's air velocity to aero (2), aero's force to the body (3,
+        // depending on both of aero's inputs)
+        let ends = [(0, 1), (1, 0), (2, 1), (1, 2)];
+        let before = [vec![], vec![0], vec![], vec![0, 2]];
+        let order = schedule(&ends, &before, 3);
+        // every group after those it needs
+        let at = |g: usize| order.iter().position(|&o| o == g).unwrap();
+        assert!((0..4).all(|g| before[g].iter().all(|&b| at(b) < at(g))));
+        // aero is read after both its inputs are set, so it computes once
+        assert!(at(1) > at(0).max(at(2)), "{order:?}");
     }
 
     #[test]
