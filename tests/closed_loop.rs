@@ -328,8 +328,8 @@ fn the_coupled_wing_thorax_balances_its_energy() {
 }
 
 #[test]
-fn the_tunnels_eyes_at_half_a_millisecond_keep_the_recovery_of_the_single_rate_run() {
-    // tunnel.ssp steps the eyes every 5th point (its org.vifs-fmi annotation); `--rate eyes=1`
+fn the_tunnels_eyes_at_one_millisecond_keep_the_recovery_of_the_single_rate_run() {
+    // tunnel.ssp steps the eyes every 10th point (its org.vifs-fmi annotation); `--rate eyes=1`
     // runs them at every point. The peak offset and the time back within 10% of the half-width
     // agree within 2%.
     let recovery = |name: &str, rates: &[&str]| {
@@ -355,7 +355,7 @@ fn the_tunnels_eyes_at_half_a_millisecond_keep_the_recovery_of_the_single_rate_r
     let (peak_1, back_1) = recovery("tunnel-single-rate", &["eyes=1"]);
     let (peak_10, back_10) = recovery("tunnel-multi-rate", &[]);
     println!(
-        "tunnel: peak {:.3} mm single-rate, {:.3} mm eyes at 0.5 ms ({:+.2}%); back after {:.4} s, {:.4} s ({:+.2}%)",
+        "tunnel: peak {:.3} mm single-rate, {:.3} mm eyes at 1 ms ({:+.2}%); back after {:.4} s, {:.4} s ({:+.2}%)",
         peak_1 * 1e3,
         peak_10 * 1e3,
         (peak_10 / peak_1 - 1.0) * 100.0,

@@ -21,6 +21,8 @@ pub struct Slave {
     /// The FMU may keep a pointer to its callbacks, and to their context, for as long as it lives.
     _callbacks: Box<CallbackFunctions>,
     log: Box<InstanceLog>,
+    /// The orders of the last `fmi2SetRealInputDerivatives`.
+    orders: Vec<i32>,
 }
 
 pub type Outcome = Result<Fmi2Res, Fmi2Error>;
@@ -110,6 +112,7 @@ impl Slave {
             name: name.to_owned(),
             _callbacks: callbacks,
             log,
+            orders: Vec::new(),
         })
     }
 
@@ -179,13 +182,15 @@ impl Slave {
     ) -> Outcome {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.component, vrs.len());
-        let orders = vec![order; n];
+        // kept between calls: nothing is allocated while stepping
+        self.orders.clear();
+        self.orders.resize(n, order);
         outcome(unsafe {
             self.binding.fmi2SetRealInputDerivatives(
                 c,
                 vrs.as_ptr(),
                 n,
-                orders.as_ptr(),
+                self.orders.as_ptr(),
                 values.as_ptr(),
             )
         })

@@ -55,12 +55,13 @@ const TUNNEL: &[(&str, &str)] = &[
     ("eyes", "OpticFlow"),
 ];
 
-/// The eyes step every 0.5 ms: the tunnel's peak offset and recovery time move by +0.8% and
-/// +0.2% (at 1 ms, +2.2%: the held response delays the centring loop). The sensors and the
-/// controller stay at the base step: held for 1 ms, the accelerometer's wingbeat swing aliases
-/// into the dead-reckoned velocity (peak offset -15%), and the controller's once per wingbeat
-/// update misses its stroke (-13%).
-const TUNNEL_RATES: &[(&str, usize)] = &[("eyes", 5)];
+/// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
+/// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
+/// within 2.07 mm of the start (2.06 mm). The sensors and the controller stay at the base step:
+/// the sensors at 0.2 ms move the peak offset by only -0.5% but let the altitude wander to 3.3 mm
+/// (the accelerometer's wingbeat swing, sampled, feeds the controller's vertical estimate), at
+/// 0.5 ms the peak by -3.6%; the controller at 0.2 ms moves the peak by -2.8%.
+const TUNNEL_RATES: &[(&str, usize)] = &[("eyes", 10)];
 
 /// Where Aerodynamics feeds the wings' moments back (connected by name), the electromechanical
 /// wings take them instead of their internal damping (the kinematic model ignores them).

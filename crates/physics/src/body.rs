@@ -240,7 +240,15 @@ impl RigidBody {
         applied: &Wrench<T>,
         wind_world: &Vector3<T>,
     ) -> [T; STATE_SIZE] {
-        let a = self.accelerations(s, applied, wind_world);
+        Self::rate_of(y, s, &self.accelerations(s, applied, wind_world))
+    }
+
+    /// The time derivative of the state vector `y` (state `s`) from its accelerations `a`.
+    pub fn rate_of<T: RealField + Copy>(
+        y: &[T; STATE_SIZE],
+        s: &BodyState<T>,
+        a: &Accelerations<T>,
+    ) -> [T; STATE_SIZE] {
         let p_dot = s.attitude * s.velocity_body;
         // q_dot = 1/2 q (0, omega), on the unnormalised quaternion of the state
         let q = Quaternion::new(y[6], y[7], y[8], y[9]);

@@ -57,8 +57,9 @@ const B4: [f64; 7] = [
 /// bounded time (about 20 ms for the rigid body) and its master may retry with a shorter one.
 pub const MAX_STEPS: usize = 10_000;
 
-/// Integrates `dy/dt = f(t, y)` from `t0` to `t1`, starting with step `h` (the last accepted
-/// step is returned for the next call). Fails, rather than returning a wrong answer or running
+/// Integrates `dy/dt = f(t, y)` from `t0` to `t1`, starting with step `h`; returns the state and
+/// the step the controller proposes next (not the last step, which is cut to end at `t1`: started
+/// from that, every call of a fixed communication step would take two steps where one does). Fails, rather than returning a wrong answer or running
 /// without end, if the step size underflows, the state stops being finite or the span needs more
 /// than [`MAX_STEPS`] steps.
 pub fn integrate<const N: usize>(
@@ -75,7 +76,7 @@ pub fn integrate<const N: usize>(
     let mut h = h.min(span).max(span * 1e-12);
     let mut k = [[0.0; N]; 7];
     k[0] = f(t, &y);
-    let mut last_accepted = h;
+    let mut next = h;
     let mut tried = 0;
     while t < t1 {
         tried += 1;
@@ -84,6 +85,7 @@ pub fn integrate<const N: usize>(
                 "{MAX_STEPS} integration steps reached only t = {t:.6e} of {t1:.6e} (step size {h:.3e})"
             ));
         }
+        let planned = h;
         let last = t + h >= t1 - 1e-15 * t1.abs().max(1.0);
         if last {
             h = t1 - t;
@@ -111,11 +113,11 @@ pub fn integrate<const N: usize>(
         if !error.is_finite() || y5.iter().any(|x| !x.is_finite()) {
             return Err(format!("the state is no longer finite at t = {t}"));
         }
-        if error <= 1.0 {
+        let accepted = error <= 1.0;
+        if accepted {
             t = if last { t1 } else { t + h };
             y = y5;
             k[0] = k[6]; // first same as last
-            last_accepted = h;
         }
         let factor = if error == 0.0 {
             5.0
@@ -123,13 +125,16 @@ pub fn integrate<const N: usize>(
             (0.9 * error.powf(-0.2)).clamp(0.2, 5.0)
         };
         h *= factor;
+        if accepted && last {
+            next = h.max(planned);
+        }
         if h < 1e-14 * span.max(1e-300) && t < t1 {
             return Err(format!(
                 "step size underflow at t = {t}: the tolerances cannot be met"
             ));
         }
     }
-    Ok((y, last_accepted))
+    Ok((y, next))
 }
 
 #[cfg(test)]
@@ -155,6 +160,37 @@ mod tests {
         )
         .unwrap();
         assert!((y[0] - (w * 2.0).cos()).abs() < 1e-8 && (y[1] + w * (w * 2.0).sin()).abs() < 1e-7);
+    }
+
+    #[test]
+    fn calls_over_a_fixed_span_go_on_with_the_proposed_step_not_the_cut_one() {
+        // a smooth motion over spans far shorter than the tolerance needs: after the first call
+        // grows the step, each call is one step of seven evaluations (the first and six stages)
+        let tol = Tolerance {
+            relative: 1e-8,
+            absolute: 1e-12,
+        };
+        let (mut y, mut h): ([f64; 2], f64) = ([1.0, 0.0], 1e-5);
+        let mut evaluations = Vec::new();
+        for call in 0..20 {
+            let mut n = 0;
+            let t0 = call as f64 * 1e-4;
+            (y, h) = integrate(
+                |_, y: &[f64; 2]| {
+                    n += 1;
+                    [y[1], -y[0]]
+                },
+                t0,
+                y,
+                t0 + 1e-4,
+                h.min(1e-4),
+                tol,
+            )
+            .unwrap();
+            evaluations.push(n);
+        }
+        assert!(evaluations[2..].iter().all(|&n| n == 7), "{evaluations:?}");
+        assert!((y[0] - 2e-3f64.cos()).abs() < 1e-12);
     }
 
     #[test]

@@ -87,8 +87,8 @@ impl BodyDynamics {
         let (a, rate) = if self.tethered {
             (self.body.held_accelerations(&s), [T::zero(); STATE_SIZE])
         } else {
-            let rate = self.body.state_rate(y, &wrench, &wind);
-            (self.body.accelerations(&s, &wrench, &wind), rate)
+            let a = self.body.accelerations(&s, &wrench, &wind);
+            (a, RigidBody::rate_of(y, &s, &a))
         };
         let (roll, pitch, yaw) = s.attitude.euler_angles();
         let mut put3 = |slots: [usize; 3], x: Vector3<T>| {
