@@ -4,9 +4,11 @@
 //! figures; asserts nothing (the machines are shared and noisy: read the ratios, measured side by
 //! side in one run).
 
-use std::hint::black_box;
-use std::time::Instant;
+mod common;
 
+use std::hint::black_box;
+
+use common::time_per_call;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
@@ -28,19 +30,6 @@ fn wing(t: f64) -> [f64; 6] {
         q * w * c,
         -q * w * w * s,
     ]
-}
-
-/// Best of `repeats` timings of `n` calls, in microseconds per call.
-fn time_per_call(n: usize, repeats: usize, mut f: impl FnMut(usize)) -> f64 {
-    (0..repeats)
-        .map(|_| {
-            let start = Instant::now();
-            for k in 0..n {
-                f(k);
-            }
-            start.elapsed().as_secs_f64() * 1e6 / n as f64
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 fn main() {

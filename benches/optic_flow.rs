@@ -6,9 +6,11 @@
 //! `BASELINE_FMU=path/to/OpticFlow.fmu` to time another build of the unit in the same run (the
 //! ratio is the figure to read: the machines are shared and noisy). Prints figures; asserts nothing.
 
-use std::hint::black_box;
-use std::time::Instant;
+mod common;
 
+use std::hint::black_box;
+
+use common::time_per_call;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
@@ -19,19 +21,6 @@ use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
 use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform};
 
 const STEP: f64 = 1e-4;
-
-/// Best of `repeats` timings of `n` calls, in microseconds per call.
-fn time_per_call(n: usize, repeats: usize, mut f: impl FnMut(usize)) -> f64 {
-    (0..repeats)
-        .map(|_| {
-            let start = Instant::now();
-            for k in 0..n {
-                f(k);
-            }
-            start.elapsed().as_secs_f64() * 1e6 / n as f64
-        })
-        .fold(f64::INFINITY, f64::min)
-}
 
 /// The insect's pose at time t: flying at 0.2 m/s 3 mm off the midline, pitching 0.05 rad peak to
 /// peak at the 150 Hz wingbeat.
