@@ -6,6 +6,8 @@
 //! the same instant (the wind reaches the body's air velocity before Aerodynamics reads it; the
 //! aerodynamic force reaches the body's specific force before the accelerometer reads it). A
 //! cycle in that graph is an algebraic loop, which the master refuses with its connections named.
+//! Where the graph leaves the order open, a unit is read after its last input is set, so it
+//! computes its outputs as few times as possible (see [`schedule`]).
 //! Then every component steps from t to t + h. Inputs of a unit that declares
 //! `canInterpolateInputs` also get their first derivative, extrapolated from the last two
 //! communication points, so the unit follows them as a ramp over the step instead of holding
