@@ -7,9 +7,11 @@
 //! package`. Prints figures; asserts nothing (the machines are shared and noisy: read the
 //! ratios, measured side by side in one run).
 
-use std::hint::black_box;
-use std::time::Instant;
+mod common;
 
+use std::hint::black_box;
+
+use common::time_per_call;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiInstance};
@@ -39,19 +41,6 @@ fn wing(t: f64) -> [f64; 6] {
 /// Air velocity and angular velocity of a body flying forward while it turns.
 fn body_motion() -> [Vector3<f64>; 2] {
     [Vector3::new(0.3, 0.05, -0.1), Vector3::new(2.0, -3.0, 1.0)]
-}
-
-/// Best of `repeats` timings of `n` calls, in microseconds per call.
-fn time_per_call(n: usize, repeats: usize, mut f: impl FnMut(usize)) -> f64 {
-    (0..repeats)
-        .map(|_| {
-            let start = Instant::now();
-            for k in 0..n {
-                f(k);
-            }
-            start.elapsed().as_secs_f64() * 1e6 / n as f64
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 fn main() {
