@@ -223,7 +223,7 @@ fn plot_writes_labelled_svgs_of_a_run() {
         "simulate",
         package("tunnel").to_str().unwrap(),
         "--stop-time",
-        "0.05",
+        "0.1",
         "--output",
         csv.to_str().unwrap(),
     ]);
@@ -252,6 +252,18 @@ fn plot_writes_labelled_svgs_of_a_run() {
             "{file}"
         );
     }
+    // 15 wingbeats: each time plot is the wingbeat mean over a band of the within-wingbeat
+    // range, and a zoom on three wingbeats; the trajectory is drawn as it is
+    for file in ["forces.svg", "gyro.svg", "eyes.svg"] {
+        let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(
+            svg.contains("<polygon") && svg.contains("wingbeat mean"),
+            "{file}"
+        );
+        assert!(svg.contains("zoom: wingbeats 6 to 8 of 14"), "{file}");
+    }
+    let top = std::fs::read_to_string(dir.join("trajectory_top.svg")).unwrap();
+    assert!(!top.contains("<polygon") && !top.contains("zoom"));
     fails_with(&["plot", "/nonexistent.csv"], "No such file");
 }
 
