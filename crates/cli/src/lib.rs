@@ -4,3 +4,4 @@ pub mod info;
 pub mod linearize;
 pub mod package;
 pub mod plot;
+pub mod sweep_plot;

@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{animate, info, linearize, package, plot};
+use vifs_cli::{animate, info, linearize, package, plot, sweep_plot};
 use vifs_master::format::{quantity, significant};
 use vifs_master::{run, ssp, sweep};
 
@@ -139,9 +139,10 @@ enum Command {
         #[arg(long, default_value = "flight.glb")]
         output: PathBuf,
     },
-    /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units.
+    /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units;
+    /// or a sweep's table: heat maps over two varied parameters, lines against one.
     Plot {
-        /// Results of `vifs simulate` (CSV).
+        /// Results of `vifs simulate` (CSV), or a table of `vifs sweep` (CSV or Parquet).
         csv: PathBuf,
         /// Folder for the plots (default: beside the CSV).
         #[arg(long)]
@@ -261,6 +262,17 @@ fn remove_while_in_use(path: &Path) {
         Err(_) => path,
     };
     let _ = std::fs::remove_dir_all(path);
+}
+
+/// A CSV whose header begins with the `run` column of a sweep's table.
+fn is_sweep_csv(path: &Path) -> bool {
+    use std::io::BufRead;
+    let Ok(file) = std::fs::File::open(path) else {
+        return false;
+    };
+    let mut first = String::new();
+    std::io::BufReader::new(file).read_line(&mut first).is_ok()
+        && first.trim_start_matches('"').starts_with("run")
 }
 
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
@@ -425,7 +437,16 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         Command::Plot { csv, output_dir } => {
             let dir =
                 output_dir.unwrap_or_else(|| csv.parent().map(PathBuf::from).unwrap_or_default());
-            for path in plot::plot(&animate::read_csv(&csv)?, &dir)? {
+            let written = if csv.extension().is_some_and(|e| e == "parquet") || is_sweep_csv(&csv) {
+                let table = vifs_master::table::Table::read(&csv)?;
+                if !sweep_plot::is_sweep_table(&table) {
+                    return Err(format!("{}: not a table of vifs sweep", csv.display()).into());
+                }
+                sweep_plot::plot_table(&table, &dir)?
+            } else {
+                plot::plot(&animate::read_csv(&csv)?, &dir)?
+            };
+            for path in written {
                 writeln!(out, "{}", path.display())?;
             }
             Ok(())

@@ -140,7 +140,7 @@ pub fn envelope(t: &[f64], y: &[f64], edges: &[f64]) -> Envelope {
     e
 }
 
-fn failed<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> String + '_ {
+pub(crate) fn failed<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> String + '_ {
     move |e| format!("{}: {e}", path.display())
 }
 

@@ -99,6 +99,29 @@ fn lift_scales_with_the_square_of_the_frequency_and_the_table_resumes() {
     let parquet = std::fs::read(stem.with_extension("parquet")).unwrap();
     assert!(parquet.starts_with(b"PAR1") && parquet.ends_with(b"PAR1"));
 
+    // vifs plot of the table, Parquet or CSV: a heat map per metric over the two parameters,
+    // each of the four cells labelled with its run's value
+    for (table, plots) in [("parquet", "plots"), ("csv", "plots-csv")] {
+        let plots = dir.join(plots);
+        let (ok, printed, err) = vifs(&[
+            "plot",
+            stem.with_extension(table).to_str().unwrap(),
+            "--output-dir",
+            plots.to_str().unwrap(),
+        ]);
+        assert!(ok, "{err}");
+        assert!(
+            printed.contains("lift_weight.svg") && printed.contains("power.svg"),
+            "{printed}"
+        );
+        let svg = std::fs::read_to_string(plots.join("lift_weight.svg")).unwrap();
+        assert!(svg.contains("lift_weight over aero.wing.length and wings.cmd.frequency"));
+        for value in &lift {
+            let label = format!(">\n{}\n<", vifs_master::format::significant(*value, 3));
+            assert!(svg.contains(&label), "{label}");
+        }
+    }
+
     // the same command again runs nothing; with a row lost (a sweep killed), only that row
     let again = sweep(&args);
     assert!(again.contains("(0 new, 4 from the table before"), "{again}");
@@ -155,6 +178,11 @@ fn a_failed_run_is_recorded_with_its_reason_and_the_sweep_goes_on() {
     assert_eq!(run.lines().count(), 102);
     let final_z: f64 = lines[1].split(',').nth(2).unwrap().parse().unwrap();
     assert!(final_z > 0.0);
+    // one parameter: the metric against it, a line through the runs that ran
+    let (ok, printed, err) = vifs(&["plot", stem.with_extension("csv").to_str().unwrap()]);
+    assert!(ok && printed.contains("z.svg"), "{err}");
+    let svg = std::fs::read_to_string(dir.join("z.svg")).unwrap();
+    assert!(svg.contains("z against aero.wing.length") && svg.contains("<polyline"));
 }
 
 #[test]

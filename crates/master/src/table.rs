@@ -141,4 +141,126 @@ impl Table {
             Ok(())
         })
     }
+
+    /// A table as [`Table::write_csv`] or [`Table::write_parquet`] wrote it (by the name's
+    /// extension): from CSV, a column of whole numbers is Int, of numbers Float, else Text.
+    pub fn read(path: &Path) -> Result<Table, String> {
+        if path.extension().is_some_and(|e| e == "parquet") {
+            read_parquet(path)
+        } else {
+            read_csv(path)
+        }
+    }
+}
+
+fn read_csv(path: &Path) -> Result<Table, String> {
+    let failed = |e: csv::Error| format!("{}: {e}", path.display());
+    let mut reader = csv::Reader::from_path(path).map_err(failed)?;
+    let names: Vec<String> = reader
+        .headers()
+        .map_err(failed)?
+        .iter()
+        .map(String::from)
+        .collect();
+    let mut text: Vec<Vec<String>> = vec![Vec::new(); names.len()];
+    for record in reader.records() {
+        for (column, field) in text.iter_mut().zip(record.map_err(failed)?.iter()) {
+            column.push(field.to_owned());
+        }
+    }
+    let columns = text
+        .into_iter()
+        .map(|v| {
+            if let Ok(ints) = v
+                .iter()
+                .map(|t| t.parse::<i64>())
+                .collect::<Result<Vec<_>, _>>()
+            {
+                Column::Int(ints)
+            } else if let Ok(floats) = v
+                .iter()
+                .map(|t| t.parse::<f64>())
+                .collect::<Result<Vec<_>, _>>()
+            {
+                Column::Float(floats)
+            } else {
+                Column::Text(v)
+            }
+        })
+        .collect();
+    Ok(Table { names, columns })
+}
+
+fn read_parquet(path: &Path) -> Result<Table, String> {
+    use parquet::file::reader::{FileReader, SerializedFileReader};
+    use parquet::record::Field;
+    let failed = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let file = std::fs::File::open(path).map_err(|e| failed(&e))?;
+    let reader = SerializedFileReader::new(file).map_err(|e| failed(&e))?;
+    let schema = reader.metadata().file_metadata().schema_descr();
+    let names: Vec<String> = schema
+        .columns()
+        .iter()
+        .map(|c| c.name().to_owned())
+        .collect();
+    let mut columns: Vec<Column> = schema
+        .columns()
+        .iter()
+        .map(|c| match c.physical_type() {
+            Physical::DOUBLE => Column::Float(Vec::new()),
+            Physical::INT64 => Column::Int(Vec::new()),
+            _ => Column::Text(Vec::new()),
+        })
+        .collect();
+    for row in reader.get_row_iter(None).map_err(|e| failed(&e))? {
+        let row = row.map_err(|e| failed(&e))?;
+        for (column, (name, field)) in columns.iter_mut().zip(row.get_column_iter()) {
+            match (column, field) {
+                (Column::Float(v), Field::Double(x)) => v.push(*x),
+                (Column::Int(v), Field::Long(x)) => v.push(*x),
+                (Column::Text(v), Field::Str(x)) => v.push(x.clone()),
+                (_, field) => {
+                    return Err(failed(&format!(
+                        "column {name} holds {field}, not a number or text"
+                    )));
+                }
+            }
+        }
+    }
+    Ok(Table { names, columns })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_table_reads_back_from_csv_and_parquet() {
+        let table = Table {
+            names: vec!["run".into(), "x".into(), "status".into()],
+            columns: vec![
+                Column::Int(vec![0, 1]),
+                Column::Float(vec![0.1 + 0.2, f64::NAN]),
+                Column::Text(vec!["ok".into(), "failed, badly".into()]),
+            ],
+        };
+        let dir = tempfile::tempdir().unwrap();
+        for name in ["t.csv", "t.parquet"] {
+            let path = dir.path().join(name);
+            if name.ends_with("csv") {
+                table.write_csv(&path).unwrap();
+            } else {
+                table.write_parquet(&path).unwrap();
+            }
+            let back = Table::read(&path).unwrap();
+            assert_eq!(back.names, table.names);
+            assert_eq!(back.columns[0], table.columns[0]);
+            assert_eq!(back.columns[2], table.columns[2]);
+            let Column::Float(x) = &back.columns[1] else {
+                panic!("{name}: {:?}", back.columns[1])
+            };
+            assert_eq!(x[0].to_bits(), (0.1f64 + 0.2).to_bits());
+            assert!(x[1].is_nan());
+        }
+    }
 }
