@@ -1,31 +1,42 @@
 // Opens the bundled viewer in headless Chromium (Debian's, driven by playwright-core) on a .glb:
 // the page must load without console errors, show the insect, and change as time advances.
 // Writes a screenshot to target/viewer/screenshot.png and prints a JSON report.
-//     node viewer/test.mjs flight.glb
+//     node viewer/test.mjs flight.glb          the viewer, served with the .glb
+//     node viewer/test.mjs --page flight.html  a page of `vifs animate --html`, opened as a file;
+//                                               any request it makes is refused and reported
 import { chromium } from 'playwright-core';
 import { createServer } from 'node:http';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const page_html = readFileSync(join(here, '..', 'target', 'viewer', 'viewer.html'));
-const glb = readFileSync(process.argv[2]);
-const server = createServer((req, res) => {
-  if (req.url.startsWith('/flight.glb')) { res.writeHead(200, { 'content-type': 'model/gltf-binary' }); res.end(glb); }
-  else { res.writeHead(200, { 'content-type': 'text/html' }); res.end(page_html); }
-}).listen(0, '127.0.0.1');
-await new Promise((r) => server.once('listening', r));
-const url = `http://127.0.0.1:${server.address().port}/viewer.html?src=flight.glb&paused=1`;
+const offline = process.argv[2] === '--page';
+let server = null;
+let url;
+if (offline) {
+  url = `${pathToFileURL(process.argv[3])}?paused=1`;
+} else {
+  const page_html = readFileSync(join(here, '..', 'target', 'viewer', 'viewer.html'));
+  const glb = readFileSync(process.argv[2]);
+  server = createServer((req, res) => {
+    if (req.url.startsWith('/flight.glb')) { res.writeHead(200, { 'content-type': 'model/gltf-binary' }); res.end(glb); }
+    else { res.writeHead(200, { 'content-type': 'text/html' }); res.end(page_html); }
+  }).listen(0, '127.0.0.1');
+  await new Promise((r) => server.once('listening', r));
+  url = `http://127.0.0.1:${server.address().port}/viewer.html?src=flight.glb&paused=1`;
+}
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
   args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking',
     '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
 });
-const report = { errors: [] };
+const report = { errors: [], requests: [] };
 try {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) report.requests.push(r.url()); });
+  if (offline) await page.route(/^(?!file:|data:|blob:)/, (route) => route.abort());
   page.on('console', (m) => { if (m.type() === 'error') report.errors.push(m.text()); });
   page.on('pageerror', (e) => report.errors.push(String(e)));
   await page.goto(url);
@@ -43,6 +54,6 @@ try {
   writeFileSync(join(here, '..', 'target', 'viewer', 'screenshot.png'), a.png);
 } finally {
   await browser.close();
-  server.close();
+  if (server) server.close();
 }
 console.log(JSON.stringify(report));

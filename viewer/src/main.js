@@ -79,7 +79,11 @@ function load(buffer) {
 }
 
 const params = new URLSearchParams(location.search);
-if (params.get('src')) {
+// a page from `vifs animate --html` carries its flight as base64
+const embedded = document.getElementById('vifs-flight');
+if (embedded) {
+  load(Uint8Array.from(atob(embedded.textContent.trim()), (c) => c.charCodeAt(0)).buffer);
+} else if (params.get('src')) {
   fetch(params.get('src')).then((r) => r.arrayBuffer()).then(load).catch((e) => console.error('cannot fetch', params.get('src'), e));
 }
 if (params.get('paused')) state.playing = false;

@@ -5,7 +5,7 @@
 //! stripes when the system has eyes. glTF is y-up: a root node turns the z-up world into it.
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde_json::{Value as Json, json};
 use vifs_physics::Vector3;
@@ -530,6 +530,39 @@ pub struct Animation {
     pub frames: usize,
     pub duration: f64,
     pub bytes: usize,
+}
+
+/// The viewer page `node viewer/build.mjs` writes (three.js bundled in), in this workspace.
+pub fn default_viewer() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/viewer/viewer.html")
+}
+
+/// The id of the element that carries an embedded flight (viewer/src/main.js reads it).
+pub const EMBEDDED_ID: &str = "vifs-flight";
+
+/// Writes one offline page: the viewer page `viewer` with the animation `glb` inside it (base64
+/// in an inert `<script type="application/octet-stream">`, which the viewer plays on load), so
+/// nothing is fetched. Returns the page's size in bytes.
+pub fn write_html(viewer: &Path, glb: &[u8], out: &Path) -> Result<usize, String> {
+    use base64::Engine;
+    let page = std::fs::read_to_string(viewer).map_err(|e| {
+        format!(
+            "no viewer page at {} ({e}): build it with `node viewer/build.mjs`, or give --viewer",
+            viewer.display()
+        )
+    })?;
+    let body = page
+        .find("<body>")
+        .ok_or_else(|| format!("{} is not the viewer page (no <body>)", viewer.display()))?
+        + "<body>".len();
+    let data = base64::engine::general_purpose::STANDARD.encode(glb);
+    let html = format!(
+        "{}\n<script type=\"application/octet-stream\" id=\"{EMBEDDED_ID}\">{data}</script>{}",
+        &page[..body],
+        &page[body..]
+    );
+    std::fs::write(out, &html).map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok(html.len())
 }
 
 /// 1e4 m/N draws 1 mN as 10 m: beyond that no arrow fits a view of the insect.

@@ -138,6 +138,14 @@ enum Command {
         arrow_scale: f64,
         #[arg(long, default_value = "flight.glb")]
         output: PathBuf,
+        /// Also write one offline HTML page that plays the flight (the viewer with the .glb
+        /// inside it: open it in a browser, nothing is fetched).
+        #[arg(long, value_name = "PAGE")]
+        html: Option<PathBuf>,
+        /// The viewer page to put the flight in (default: target/viewer/viewer.html of this
+        /// workspace, from `node viewer/build.mjs`).
+        #[arg(long, requires = "html")]
+        viewer: Option<PathBuf>,
     },
     /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units;
     /// or a sweep's table: heat maps over two varied parameters, lines against one.
@@ -415,6 +423,8 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             parameter_set,
             arrow_scale,
             output,
+            html,
+            viewer,
         } => {
             let results = animate::read_csv(&csv)?;
             let geometry = match package {
@@ -432,6 +442,18 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 quantity(a.duration, "s"),
                 a.bytes / 1000
             )?;
+            if let Some(page) = html {
+                let glb =
+                    std::fs::read(&output).map_err(|e| format!("{}: {e}", output.display()))?;
+                let viewer = viewer.unwrap_or_else(animate::default_viewer);
+                let bytes = animate::write_html(&viewer, &glb, &page)?;
+                writeln!(
+                    out,
+                    "{}: the flight in one offline page, {} kB",
+                    page.display(),
+                    bytes / 1000
+                )?;
+            }
             Ok(())
         }
         Command::Plot { csv, output_dir } => {

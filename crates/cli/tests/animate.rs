@@ -194,6 +194,59 @@ fn the_browser_viewer_plays_the_animation() {
         report["changed"], true,
         "the picture changes as time advances"
     );
+
+    // `--html`: the same flight in one page, opened as a file with every request refused
+    let (csv, glb) = simulate_and_animate("viewer-page", "0.1");
+    let page = glb.with_extension("html");
+    let animated = Command::new(env!("CARGO_BIN_EXE_vifs"))
+        .args(["animate", csv.to_str().unwrap(), "--package"])
+        .arg(root().join("target/ssp/tunnel.ssp"))
+        .args([
+            "--output",
+            glb.to_str().unwrap(),
+            "--html",
+            page.to_str().unwrap(),
+        ])
+        .status()
+        .unwrap();
+    assert!(animated.success());
+    let html = std::fs::read_to_string(&page).unwrap();
+    let start = html
+        .find(r#"id="vifs-flight">"#)
+        .expect("the flight is in the page")
+        + 17;
+    let end = start + html[start..].find("</script>").unwrap();
+    use base64::Engine;
+    let embedded = base64::engine::general_purpose::STANDARD
+        .decode(&html[start..end])
+        .unwrap();
+    assert_eq!(
+        embedded,
+        std::fs::read(&glb).unwrap(),
+        "the page holds the .glb"
+    );
+    let (json, _) = chunks(&embedded);
+    assert!(json["animations"][0]["channels"].as_array().unwrap().len() > 4);
+    assert!(!html.contains("src=\"http") && !html.contains("href=\"http"));
+    let run = Command::new("node")
+        .arg(root().join("viewer/test.mjs"))
+        .arg("--page")
+        .arg(&page)
+        .output()
+        .expect("node");
+    let report: Value = serde_json::from_slice(&run.stdout)
+        .unwrap_or_else(|_| panic!("{}", String::from_utf8_lossy(&run.stderr)));
+    assert_eq!(report["errors"], serde_json::json!([]), "{report}");
+    assert_eq!(
+        report["requests"],
+        serde_json::json!([]),
+        "nothing fetched: {report}"
+    );
+    assert!((report["duration"].as_f64().unwrap() - 0.1).abs() < 1e-6);
+    for fraction in report["insect"].as_array().unwrap() {
+        assert!(fraction.as_f64().unwrap() > 0.005, "{report}");
+    }
+    assert_eq!(report["changed"], true, "{report}");
 }
 
 #[test]
