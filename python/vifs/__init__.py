@@ -10,6 +10,7 @@ converts types (paths, dicts, DataFrames).
     vifs.sweep("tethered", vary={"aero.wing.length": (0.009, 0.013, 5)}, stop_time=0.04)
 """
 
+import atexit
 import functools
 import json
 import os
@@ -112,7 +113,13 @@ def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter
 
 @functools.lru_cache(maxsize=8)
 def _sweep(spec_json):
+    """The checked sweep, kept per process: it unpacks its package's FMUs at its first run and
+    shares them with every later run here, until it is dropped."""
     return _native.Sweep(spec_json)
+
+
+# dropped before the interpreter ends, so their unpacked FMUs leave no temporary folders behind
+atexit.register(_sweep.cache_clear)
 
 
 def _resolved(spec):
@@ -138,7 +145,7 @@ def sweep(package, vary=None, metrics=None, samples=None, seed=0, sampling="lhs"
     or the command line's text. ``metrics``: texts such as ``"max:body.position.y"`` or a
     scenario's name (default: the system's). ``client``: a ``dask.distributed.Client``, a
     scheduler address ("tcp://host:8786"), or None for a LocalCluster on this machine (threads in
-    this process: a run holds no GIL, and each run loads its own copy of the units). A system
+    this process: a run holds no GIL; each process unpacks the units once and its runs share them). A system
     given by name is found in each worker's own vifs, so the workers need the wheel installed."""
     from dask.distributed import Client, LocalCluster
 

@@ -121,6 +121,10 @@ enum Command {
         /// Write each run's trajectory to this folder (run-<n>.csv).
         #[arg(long)]
         trajectories: Option<PathBuf>,
+        /// Run again the rows the table records as failed (kept otherwise: the same point fails
+        /// the same way until the units or the package change).
+        #[arg(long)]
+        retry_failed: bool,
     },
     /// Write a glTF 2.0 animation (.glb) of a run: the insect, its flapping wings, force arrows, walls.
     Animate {
@@ -344,6 +348,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 unpack_dir: Some(folder.path().to_owned()),
                 max_steps: Some(max_steps),
                 time_units: false,
+                unpacked: None,
             };
             let s = run::simulate(&package, &options)?;
             writeln!(
@@ -377,6 +382,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             output,
             jobs,
             trajectories,
+            retry_failed,
         } => {
             let folder = unpack_folder()?;
             let stem = output.unwrap_or_else(|| {
@@ -402,6 +408,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
                 trajectories,
                 unpack_dir: Some(folder.path().to_owned()),
+                retry_failed,
             };
             let r = sweep::run(&design, &stem, &settings)?;
             writeln!(

@@ -178,6 +178,38 @@ fn a_failed_run_is_recorded_with_its_reason_and_the_sweep_goes_on() {
     assert_eq!(run.lines().count(), 102);
     let final_z: f64 = lines[1].split(',').nth(2).unwrap().parse().unwrap();
     assert!(final_z > 0.0);
+    // the same command again keeps the failed row (the same point fails the same way);
+    // --retry-failed runs it again, and only it
+    let args = [
+        package("free_flight"),
+        "--vary".into(),
+        "aero.wing.length=0.011,-0.011".into(),
+        "--stop-time".into(),
+        "0.01".into(),
+        "--metric".into(),
+        "z=final:body.position.z".into(),
+        "--output".into(),
+        stem.to_str().unwrap().into(),
+    ];
+    let mut args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let again = sweep(&args);
+    assert!(
+        again.contains("2 runs (0 new, 2 from the table before, 1 failed)"),
+        "{again}"
+    );
+    args.push("--retry-failed");
+    let retried = sweep(&args);
+    assert!(
+        retried.contains("2 runs (1 new, 1 from the table before, 1 failed)"),
+        "{retried}"
+    );
+    let after = std::fs::read_to_string(stem.with_extension("csv")).unwrap();
+    let without_times = |t: &str| -> Vec<String> {
+        t.lines()
+            .map(|l| l.rsplit_once(',').unwrap().0.to_owned())
+            .collect()
+    };
+    assert_eq!(without_times(&after), without_times(&text));
     // one parameter: the metric against it, a line through the runs that ran
     let (ok, printed, err) = vifs(&["plot", stem.with_extension("csv").to_str().unwrap()]);
     assert!(ok && printed.contains("z.svg"), "{err}");
@@ -259,4 +291,36 @@ fn bad_sweeps_are_refused_in_one_line() {
         stem.to_str().unwrap(),
     ]);
     assert!(!ok && err.contains("holds another sweep"), "{err}");
+}
+
+#[test]
+fn a_sweep_unpacks_its_fmus_once_and_removes_them_with_it() {
+    use vifs_master::sweep::{Settings, Spec, Sweep, run};
+    let dir = out("unpack-once");
+    let unpack = dir.join("unpacked");
+    std::fs::create_dir_all(&unpack).unwrap();
+    let spec = Spec {
+        package: root().join("target/ssp/tethered.ssp"),
+        vary: vec!["wings.cmd.frequency=100:200:6".into()],
+        stop_time: Some(0.002),
+        ..Spec::default()
+    };
+    let design = Sweep::new(spec).unwrap();
+    let settings = Settings {
+        jobs: Some(2),
+        unpack_dir: Some(unpack.clone()),
+        ..Settings::default()
+    };
+    let report = run(&design, &dir.join("t"), &settings).unwrap();
+    assert_eq!((report.runs, report.failed), (6, 0));
+    // six runs on two threads, one folder per FMU of the package, held by the sweep
+    let folders = || std::fs::read_dir(&unpack).unwrap().count();
+    let components = vifs_master::ssp::Package::open(&design.spec.package)
+        .unwrap()
+        .ssd
+        .components
+        .len();
+    assert_eq!(folders(), components);
+    drop(design);
+    assert_eq!(folders(), 0);
 }

@@ -53,6 +53,42 @@ pub struct Options {
     pub rates: Vec<String>,
     /// Time each component's calls (for [`Summary::unit_seconds`]; costs two clock reads a call).
     pub time_units: bool,
+    /// The package's FMUs unpacked once for many runs (a sweep's), instead of per run.
+    pub unpacked: Option<std::sync::Arc<Unpacked>>,
+}
+
+/// A package's FMUs unpacked once and loaded, shared read-only by many runs (a sweep's threads):
+/// each run instantiates fresh instances from them. The folders go when the last run holding
+/// them ends. FMI 2.0 lets a library hold many instances at once (section 2.1.1), each with its
+/// own state; the units keep none of their own outside an instance.
+pub struct Unpacked {
+    package: PathBuf,
+    /// By the component's source in the package (`resources/Aerodynamics.fmu`).
+    fmus: BTreeMap<String, (std::sync::Arc<Fmi2Import>, ModelDescription)>,
+}
+
+impl std::fmt::Debug for Unpacked {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Unpacked({}, {} FMUs)", self.package.display(), self.fmus.len())
+    }
+}
+
+impl Unpacked {
+    /// Unpacks every FMU of the package at `path` into its own temporary folder under `dir`.
+    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, String> {
+        let mut package = Package::open(path)?;
+        let mut fmus = BTreeMap::new();
+        for c in package.ssd.components.clone() {
+            if !fmus.contains_key(&c.source) {
+                let (import, md) = import(&mut package, &c, dir)?;
+                fmus.insert(c.source.clone(), (std::sync::Arc::new(import), md));
+            }
+        }
+        Ok(Unpacked {
+            package: path.to_owned(),
+            fmus,
+        })
+    }
 }
 
 /// 1e8 steps: hours of wall time for the tunnel system; a run beyond is more likely a step typed
@@ -79,7 +115,7 @@ struct Component {
     md: ModelDescription,
     instance: Slave,
     /// Keeps the unpacked FMU (and its library) alive as long as the instance.
-    _import: Fmi2Import,
+    _import: std::sync::Arc<Fmi2Import>,
     outputs: Vec<u32>,
     /// Steps every `rate` base steps, by `rate` base steps; its outputs are held in between.
     rate: usize,
@@ -232,10 +268,19 @@ fn import(
     Ok((import, md))
 }
 
-fn load(package: &mut Package, dir: &Path) -> Result<Vec<Component>, String> {
+/// Instantiates every component, from `unpacked` where it holds the FMU, else unpacked anew
+/// under `dir`.
+fn load(
+    package: &mut Package,
+    dir: &Path,
+    unpacked: Option<&Unpacked>,
+) -> Result<Vec<Component>, String> {
     let mut components = Vec::new();
     for c in package.ssd.components.clone() {
-        let (import, md) = import(package, &c, dir)?;
+        let (import, md) = match unpacked.and_then(|u| u.fmus.get(&c.source)) {
+            Some((import, md)) => (import.clone(), md.clone()),
+            None => import(package, &c, dir).map(|(i, md)| (std::sync::Arc::new(i), md))?,
+        };
         let instance = Slave::instantiate(&import, &c.name)
             .map_err(|e| format!("{}: cannot instantiate {} ({e})", c.name, c.source))?;
         let outputs = md
@@ -670,7 +715,7 @@ impl System {
             .unpack_dir
             .clone()
             .unwrap_or_else(std::env::temp_dir);
-        let mut components = load(package, &unpack_dir)?;
+        let mut components = load(package, &unpack_dir, options.unpacked.as_deref())?;
         for (c, rate) in components.iter_mut().zip(rates(&package.ssd, options)?) {
             c.rate = rate;
         }
@@ -897,6 +942,15 @@ pub fn simulate_observed(
         message,
         stepping: false,
     };
+    if let Some(u) = &options.unpacked
+        && u.package != path
+    {
+        return Err(before(format!(
+            "the unpacked FMUs are of {}, not of {}",
+            u.package.display(),
+            path.display()
+        )));
+    }
     let mut package = Package::open(path).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     let mut system = System::initialise(&mut package, options, &experiment).map_err(before)?;

@@ -17,7 +17,7 @@
 use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use rayon::prelude::*;
@@ -26,7 +26,7 @@ use vifs_modeldescription::ModelDescription;
 
 use crate::metrics::{Accumulator, Metric, preset};
 use crate::record::{Recorder, Selection};
-use crate::run::{Observer, Options, simulate_observed};
+use crate::run::{Observer, Options, Unpacked, simulate_observed};
 use crate::ssp::{Package, Value};
 use crate::table::{Column, Table};
 
@@ -232,6 +232,9 @@ pub struct Sweep {
     factors: Vec<Factor>,
     metrics: Vec<Metric>,
     points: Vec<Vec<f64>>,
+    /// The package's FMUs, unpacked by the first run and shared by every later one (in this
+    /// process: each Dask worker process unpacks once).
+    unpacked: Mutex<Option<Arc<Unpacked>>>,
 }
 
 /// The components' model descriptions, read from the package's FMUs, and the system's name.
@@ -311,6 +314,7 @@ impl Sweep {
             factors,
             metrics,
             points,
+            unpacked: Mutex::new(None),
         })
     }
 
@@ -382,6 +386,20 @@ impl Sweep {
         }
     }
 
+    /// The unpacked FMUs, unpacked under `dir` (default: the system's temporary folder) by the
+    /// first call; the other threads wait for them. A failure is not kept: the next run tries
+    /// again.
+    fn unpacked(&self, dir: Option<&Path>) -> Result<Arc<Unpacked>, String> {
+        let mut shared = self.unpacked.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(u) = shared.as_ref() {
+            return Ok(u.clone());
+        }
+        let dir = dir.map_or_else(std::env::temp_dir, Path::to_owned);
+        let u = Arc::new(Unpacked::new(&self.spec.package, &dir)?);
+        *shared = Some(u.clone());
+        Ok(u)
+    }
+
     fn simulate_point(
         &self,
         index: usize,
@@ -403,6 +421,7 @@ impl Sweep {
             assignments,
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
+            unpacked: Some(self.unpacked(unpack_dir)?),
             max_steps: self.spec.max_steps,
             ..Options::default()
         };
@@ -479,6 +498,9 @@ pub struct Settings {
     /// A folder for each run's trajectory (`run-<n>.csv`).
     pub trajectories: Option<PathBuf>,
     pub unpack_dir: Option<PathBuf>,
+    /// Run the rows the table records as failed again. Without it they are kept: a run is
+    /// deterministic, so the same point fails the same way until the units or the package change.
+    pub retry_failed: bool,
 }
 
 /// What a sweep did.
@@ -593,7 +615,10 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
 pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, String> {
     let csv_path = stem.with_extension("csv");
     let parquet_path = stem.with_extension("parquet");
-    let done = journal(sweep, &csv_path)?;
+    let mut done = journal(sweep, &csv_path)?;
+    if settings.retry_failed {
+        done.retain(|_, row| row.status == "ok");
+    }
     let kept = done.len();
     let kept_rows: Vec<Row> = done.values().cloned().collect();
     // rewritten whole first: a row cut short by a kill must not precede the new ones
