@@ -36,23 +36,8 @@ enum Command {
     },
     /// Run an SSP package with the project's master (fixed step, connections in data-flow order) and write a CSV.
     Simulate {
-        /// The .ssp package, e.g. target/ssp/free_flight.ssp.
-        package: PathBuf,
-        /// Stop time [s] (default: the package's DefaultExperiment).
-        #[arg(long, value_parser = finite)]
-        stop_time: Option<f64>,
-        /// Communication step [s] (default: the package's).
-        #[arg(long, value_parser = positive)]
-        step: Option<f64>,
-        /// The most steps the run may take; more is refused as a likely typo in --step.
-        #[arg(long, default_value_t = run::DEFAULT_MAX_STEPS)]
-        max_steps: u64,
-        /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
-        #[arg(long)]
-        parameter_set: Option<String>,
-        /// component.variable=value, applied after the parameter set; repeatable.
-        #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
-        assignments: Vec<String>,
+        #[command(flatten)]
+        run: RunArgs,
         /// Results: Apache Parquet for a .parquet name, otherwise CSV (time first, quoted
         /// headers: fmpy's layout).
         #[arg(long)]
@@ -73,15 +58,12 @@ enum Command {
         /// between (over the package's own rates); repeatable or comma-separated.
         #[arg(long = "rate", value_name = "COMPONENT=N", value_delimiter = ',')]
         rates: Vec<String>,
-        /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
-        #[arg(long)]
-        hold_inputs: bool,
     },
     /// Run a design of experiments over a package on every core: one row per run (parameters,
     /// metrics, status, wall time) in <output>.csv and <output>.parquet; run again, it resumes.
     Sweep {
-        /// The .ssp package, e.g. target/ssp/tunnel.ssp.
-        package: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
         /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
         /// sampled --samples times); repeatable, grids crossed.
         #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
@@ -100,18 +82,6 @@ enum Command {
         /// Latin hypercube (lhs) or Monte Carlo (mc) sampling of the ranges.
         #[arg(long, default_value = "lhs", value_parser = sampling)]
         sampling: sweep::Sampling,
-        /// Stop time [s] (default: the package's DefaultExperiment).
-        #[arg(long, value_parser = finite)]
-        stop_time: Option<f64>,
-        /// Communication step [s] (default: the package's).
-        #[arg(long, value_parser = positive)]
-        step: Option<f64>,
-        /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
-        #[arg(long)]
-        parameter_set: Option<String>,
-        /// component.variable=value under every run; repeatable.
-        #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
-        assignments: Vec<String>,
         /// The table, without extension (default: <package>-sweep).
         #[arg(long)]
         output: Option<PathBuf>,
@@ -182,6 +152,32 @@ enum Command {
         /// An .fmu or .ssp file.
         file: PathBuf,
     },
+}
+
+/// A run as `simulate` and `sweep` take it: the package, its experiment and its parameters.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The .ssp package, e.g. target/ssp/tunnel.ssp.
+    package: PathBuf,
+    /// Stop time [s] (default: the package's DefaultExperiment).
+    #[arg(long, value_parser = finite)]
+    stop_time: Option<f64>,
+    /// Communication step [s] (default: the package's).
+    #[arg(long, value_parser = positive)]
+    step: Option<f64>,
+    /// The most steps a run may take; more is refused as a likely typo in --step.
+    #[arg(long, default_value_t = run::DEFAULT_MAX_STEPS)]
+    max_steps: u64,
+    /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
+    #[arg(long)]
+    parameter_set: Option<String>,
+    /// component.variable=value, applied after the parameter set (in a sweep, under every
+    /// run); repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    assignments: Vec<String>,
+    /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
+    #[arg(long)]
+    hold_inputs: bool,
 }
 
 fn finite(text: &str) -> Result<f64, String> {
@@ -287,6 +283,30 @@ fn is_sweep_csv(path: &Path) -> bool {
         && first.trim_start_matches('"').starts_with("run")
 }
 
+/// A run's one-screen summary: steps, wall time, and where the system ended.
+fn write_summary(
+    out: &mut impl Write,
+    s: &run::Summary,
+    output: Option<&Path>,
+) -> Result<(), Failure> {
+    writeln!(
+        out,
+        "{}: {} steps to {} in {} wall time (real-time factor {}){}",
+        s.system,
+        s.steps,
+        quantity(s.stop_time, "s"),
+        quantity(s.wall_seconds, "s"),
+        significant(s.stop_time / s.wall_seconds, 3),
+        output
+            .map(|p| format!(", results in {}", p.display()))
+            .unwrap_or_default()
+    )?;
+    for (name, value, unit) in &s.final_values {
+        writeln!(out, "  {name} = {}", quantity(*value, unit))?;
+    }
+    Ok(())
+}
+
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
     match cli.command {
         Command::Package {
@@ -321,64 +341,38 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             Ok(())
         }
         Command::Simulate {
-            package,
-            stop_time,
-            step,
-            max_steps,
-            parameter_set,
-            assignments,
+            run,
             output,
             output_interval,
             variables,
             rates,
-            hold_inputs,
         } => {
             let folder = unpack_folder()?;
             let options = run::Options {
-                stop_time,
-                step,
-                parameter_set,
-                assignments,
+                stop_time: run.stop_time,
+                step: run.step,
+                parameter_set: run.parameter_set,
+                assignments: run.assignments,
                 output: output.clone(),
                 output_interval: output_interval as usize,
                 variables,
                 rates,
                 progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-                hold_inputs,
+                hold_inputs: run.hold_inputs,
                 unpack_dir: Some(folder.path().to_owned()),
-                max_steps: Some(max_steps),
-                time_units: false,
-                unpacked: None,
+                max_steps: Some(run.max_steps),
+                ..run::Options::default()
             };
-            let s = run::simulate(&package, &options)?;
-            writeln!(
-                out,
-                "{}: {} steps to {} in {} wall time (real-time factor {}){}",
-                s.system,
-                s.steps,
-                quantity(s.stop_time, "s"),
-                quantity(s.wall_seconds, "s"),
-                significant(s.stop_time / s.wall_seconds, 3),
-                output
-                    .map(|p| format!(", results in {}", p.display()))
-                    .unwrap_or_default()
-            )?;
-            for (name, value, unit) in s.final_values {
-                writeln!(out, "  {name} = {}", quantity(value, &unit))?;
-            }
-            Ok(())
+            let summary = run::simulate(&run.package, &options)?;
+            write_summary(out, &summary, output.as_deref())
         }
         Command::Sweep {
-            package,
+            run,
             vary,
             metrics,
             samples,
             seed,
             sampling,
-            stop_time,
-            step,
-            parameter_set,
-            assignments,
             output,
             jobs,
             trajectories,
@@ -386,21 +380,26 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         } => {
             let folder = unpack_folder()?;
             let stem = output.unwrap_or_else(|| {
-                let name = package.file_stem().unwrap_or_default().to_string_lossy();
+                let name = run
+                    .package
+                    .file_stem()
+                    .unwrap_or_default()
+                    .to_string_lossy();
                 PathBuf::from(format!("{name}-sweep"))
             });
             let spec = sweep::Spec {
-                package,
+                package: run.package,
                 vary,
                 metrics,
                 samples,
                 seed,
                 sampling,
-                stop_time,
-                step,
-                parameter_set,
-                assignments,
-                ..sweep::Spec::default()
+                stop_time: run.stop_time,
+                step: run.step,
+                parameter_set: run.parameter_set,
+                assignments: run.assignments,
+                hold_inputs: run.hold_inputs,
+                max_steps: Some(run.max_steps),
             };
             let design = sweep::Sweep::new(spec)?;
             let settings = sweep::Settings {

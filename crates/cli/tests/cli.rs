@@ -61,12 +61,30 @@ fn a_run_writes_a_csv_fmpy_reads_and_a_summary() {
         out.contains("tethered: 200 steps to 20 ms") && out.contains("body.position.z = 0 m"),
         "{out}"
     );
-    // values with their unit at three significant digits, never a screenful of digits
-    let force = out
+    // the summary: where the system ended, the outputs that are continuous states of their
+    // unit (the held body's), with their unit at three significant digits
+    let summary: Vec<(&str, &str)> = out
         .lines()
-        .find_map(|l| l.strip_prefix("  aero.force.z = "))
-        .expect("the lift in the summary");
-    assert!(force.ends_with('N') && force.len() <= 12, "{force}");
+        .filter_map(|l| l.strip_prefix("  ")?.split_once(" = "))
+        .collect();
+    let names: Vec<&str> = summary.iter().map(|(n, _)| *n).collect();
+    assert_eq!(
+        names,
+        [
+            "body.position.x",
+            "body.position.y",
+            "body.position.z",
+            "body.quaternion.w",
+            "body.quaternion.x",
+            "body.quaternion.y",
+            "body.quaternion.z",
+            "body.angular_velocity.x",
+            "body.angular_velocity.y",
+            "body.angular_velocity.z"
+        ],
+        "{out}"
+    );
+    assert!(summary.iter().all(|(_, v)| v.len() <= 12), "{out}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let header = text.lines().next().unwrap();
     assert!(

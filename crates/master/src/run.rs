@@ -12,7 +12,7 @@
 //! them (the aerodynamic wrench in BodyDynamics: a first-order coupling error becomes second
 //! order; validation/coupling_error.py).
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -871,36 +871,23 @@ impl System {
         Ok(())
     }
 
-    /// The quantities a summary shows, (name, value, unit), from the outputs of the last point.
+    /// The quantities a summary shows, (name, value, unit): at the last point, every output that
+    /// is a continuous state of its unit (its ModelStructure/Derivatives): where the system ended.
     fn final_values(&self, last: &[f64]) -> Vec<(String, f64, String)> {
-        let last: HashMap<&str, f64> = self
-            .columns
+        self.components
             .iter()
-            .map(String::as_str)
-            .zip(last.iter().copied())
-            .collect();
-        [
-            "body.position.x",
-            "body.position.y",
-            "body.position.z",
-            "body.pitch",
-            "aero.force.z",
-        ]
-        .iter()
-        .filter_map(|n| {
-            let (component, variable) = n.split_once('.')?;
-            let unit = self
-                .components
-                .iter()
-                .find(|c| c.name == component)?
-                .md
-                .variable(variable)?
-                .unit
-                .clone()
-                .unwrap_or_default();
-            last.get(n).map(|v| ((*n).to_owned(), *v, unit))
-        })
-        .collect()
+            .flat_map(|c| {
+                c.md.continuous_states()
+                    .into_iter()
+                    .filter_map(|(state, _)| c.md.variables.get(state - 1))
+                    .filter(|v| v.causality == "output")
+                    .map(|v| (format!("{}.{}", c.name, v.name), v.unit.clone()))
+            })
+            .filter_map(|(name, unit)| {
+                let value = *last.get(self.columns.iter().position(|c| *c == name)?)?;
+                Some((name, value, unit.unwrap_or_default()))
+            })
+            .collect()
     }
 }
 
