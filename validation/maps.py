@@ -69,11 +69,19 @@ def sweep_cli(study, stem):
 
 
 def sweep_dask(study):
+    """The same sweep through vifs.sweep on a LocalCluster as vifs.sweep makes one (threads in
+    this process, one per core); returns the seconds to start the cluster, of the sweep, and the
+    table."""
     import vifs
+    from dask.distributed import Client, LocalCluster
 
     start = time.perf_counter()
-    table = vifs.sweep(study["package"], vary=study["vary"], metrics=study["metrics"], stop_time=study["stop_time"])
-    return time.perf_counter() - start, table
+    with LocalCluster(n_workers=1, threads_per_worker=os.cpu_count() or 1, processes=False) as cluster, \
+            Client(cluster) as client:
+        started = time.perf_counter()
+        table = vifs.sweep(study["package"], vary=study["vary"], metrics=study["metrics"],
+                           stop_time=study["stop_time"], client=client)
+        return started - start, time.perf_counter() - started, table
 
 
 def plot(study, table, path, name):
@@ -123,10 +131,11 @@ def main():
     ok = (table["status"] == "ok").sum()
     print(f"{args.study} map: {len(table)} runs ({ok} ok) by `vifs sweep` on {os.cpu_count()} cores in {wall:.1f} s")
     if args.dask:
-        dask_wall, dask_table = sweep_dask(study)
+        cluster_wall, dask_wall, dask_table = sweep_dask(study)
         same = all(np.array_equal(dask_table[c].to_numpy(), table[c].to_numpy(), equal_nan=True)
                    for c in table.columns if c not in ("wall_time", "status", "error"))
-        print(f"  through vifs.sweep on a Dask LocalCluster: {dask_wall:.1f} s, the same table: {same}")
+        print(f"  through vifs.sweep on a Dask LocalCluster: {dask_wall:.1f} s (and {cluster_wall:.1f} s to start"
+              f" the cluster), the same table: {same}")
     for metric, scale, label in study["panels"]:
         values = table[metric] * scale
         print(f"  {label}: {values.min():.3g} to {values.max():.3g}")
