@@ -141,11 +141,16 @@ fn cluster(py: &Path, dir: &Path) -> Cluster {
     let port = free_port();
     let address = format!("tcp://127.0.0.1:{port}");
     let log = |name: &str| Stdio::from(std::fs::File::create(dir.join(name)).unwrap());
+    // the workers unpack the FMUs once each, into a folder of this test's: the Drop's kill
+    // gives them no chance to remove them
+    let tmp = dir.join("tmp");
+    std::fs::create_dir_all(&tmp).unwrap();
     let dask = |args: &[&str], name: &str| {
         Command::new(py)
             .args(["-m", "dask"])
             .args(args)
             .current_dir(dir)
+            .env("TMPDIR", &tmp)
             .stdout(log(&format!("{name}.out")))
             .stderr(log(&format!("{name}.err")))
             .spawn()
