@@ -75,26 +75,41 @@ fn lift_scales_with_the_square_of_the_frequency_and_the_table_resumes() {
     let lift: Vec<f64> = rows.iter().map(|r| r[3].parse().unwrap()).collect();
     assert!(rows.iter().all(|r| r[5] == "ok"));
     // rows: (R, f) = (10, 100), (10, 200), (12, 100), (12, 200). The quasi-steady forces of the
-    // kinematic wingbeat go with f^2 (velocities with f, accelerations with f^2); measured 4.0067
-    // at this step and 3.9953 at a quarter of it (the flips' sharp forces sampled 50 and 200 times
-    // per wingbeat), so 1%
-    for (slow, fast) in [(0, 1), (2, 3)] {
-        let ratio = lift[fast] / lift[slow];
+    // kinematic wingbeat go with f^2 (velocities with f, accelerations with f^2; sample by sample
+    // at equal phases to 1e-9). The wingbeat mean is a trapezoidal average between interpolated
+    // stroke reversals, second order in the step: 3.9883, 3.9971, 3.9993 at 0.1, 0.05 and
+    // 0.025 ms (100 and 50 samples per wingbeat here), so 0.4% here and 0.05% at a quarter step
+    let f_ratios = |lift: &[f64]| [lift[1] / lift[0], lift[3] / lift[2]];
+    for ratio in f_ratios(&lift) {
         assert!(
-            (ratio - 4.0).abs() < 0.04,
+            (ratio - 4.0).abs() < 0.016,
             "lift at 200 Hz over 100 Hz: {ratio}"
         );
     }
-    // translational lift goes with R^3 at a fixed chord, the rotational and added-mass terms with R^2
-    let ratio = lift[2] / lift[0];
-    assert!(
-        ratio > 1.2f64.powi(2) && ratio < 1.2f64.powi(3) * 1.001,
-        "{ratio}"
-    );
-    assert!(
-        (ratio / 1.2f64.powi(3) - 1.0).abs() < 0.03,
-        "mostly translational: {ratio}"
-    );
+    let fine = dir.join("fine");
+    let mut fine_args = args.to_vec();
+    fine_args.extend(["--step", "2.5e-5"]);
+    *fine_args
+        .iter_mut()
+        .find(|a| **a == stem.to_str().unwrap())
+        .unwrap() = fine.to_str().unwrap();
+    sweep(&fine_args);
+    let (_, fine_rows) = table(&fine.with_extension("csv"));
+    let fine_lift: Vec<f64> = fine_rows.iter().map(|r| r[3].parse().unwrap()).collect();
+    for ratio in f_ratios(&fine_lift) {
+        assert!(
+            (ratio - 4.0).abs() < 0.002,
+            "at a quarter of the step: {ratio}"
+        );
+    }
+    // the mean lift goes with R^3 at a fixed chord: the translational force does, the
+    // added-mass force is the time derivative of a periodic momentum (its wingbeat mean zero),
+    // and the rotational forces of pronation and supination, centred on the reversals, cancel;
+    // measured 1.0003 R^3 at this step, 1.00002 R^3 at a quarter of it
+    for (rows, tolerance) in [(&lift, 1e-3), (&fine_lift, 1e-4)] {
+        let ratio = rows[2] / rows[0] / 1.2f64.powi(3);
+        assert!((ratio - 1.0).abs() < tolerance, "lift over R^3: {ratio}");
+    }
 
     let parquet = std::fs::read(stem.with_extension("parquet")).unwrap();
     assert!(parquet.starts_with(b"PAR1") && parquet.ends_with(b"PAR1"));

@@ -8,7 +8,10 @@
 //! - `mean`, `rms`: over the run's time, by the trapezoidal rule;
 //! - `wingbeat_mean`: the mean over the whole wingbeats in the run, a wingbeat being the time
 //!   between two stroke reversals of the left wing (`wings.left.stroke_rate` falling through
-//!   zero), so the partial wingbeat at either end does not bias it;
+//!   zero), so the partial wingbeat at either end does not bias it: the time average, by the
+//!   trapezoidal rule, from the first reversal to the last, each placed between its samples by
+//!   linear interpolation of the rate (a reversal on a sample, its rate 0 or a rounding either
+//!   side of it, otherwise moves a wingbeat's end by a whole sample);
 //! - `settle:x<b`: the time from which |x| stays below b to the end (NaN if it ends above b);
 //! - `recovery:x<b`: that time less the time of the largest |x| (the time to recover);
 //! - `excursion:prefix`: the largest distance of (prefix.x, prefix.y, prefix.z) from its start.
@@ -174,9 +177,9 @@ struct State {
     extreme: f64,
     /// ∫x dt (or ∫x² dt for rms) so far.
     integral: f64,
-    /// Sum and count of samples since the first wingbeat began, and at the last wingbeat's end.
-    open: (f64, usize),
-    closed: (f64, usize),
+    /// (∫x dt up to it, its time) at the first stroke reversal and at the last so far.
+    first_reversal: Option<(f64, f64)>,
+    last_reversal: Option<(f64, f64)>,
     /// Settling: the time the present stretch below the bound began (None while above).
     inside_since: Option<f64>,
     peak_time: f64,
@@ -188,7 +191,6 @@ pub struct Accumulator {
     states: Vec<State>,
     clock: Option<usize>,
     previous_rate: f64,
-    in_wingbeats: bool,
     start_time: f64,
     previous_time: Option<f64>,
     previous_values: Vec<f64>,
@@ -202,7 +204,6 @@ impl Accumulator {
             states,
             clock: None,
             previous_rate: f64::NAN,
-            in_wingbeats: false,
             start_time: f64::NAN,
             previous_time: None,
             previous_values: Vec::new(),
@@ -228,8 +229,10 @@ impl Accumulator {
                         Some(d) if d > 0.0 => (s.integral / d).sqrt(),
                         _ => s.last.abs(),
                     },
-                    Kind::WingbeatMean if s.closed.1 > 0 => s.closed.0 / s.closed.1 as f64,
-                    Kind::WingbeatMean => f64::NAN,
+                    Kind::WingbeatMean => match (s.first_reversal, s.last_reversal) {
+                        (Some((a, t0)), Some((b, t1))) => (b - a) / (t1 - t0),
+                        _ => f64::NAN,
+                    },
                     Kind::Settle => s.inside_since.unwrap_or(f64::NAN),
                     Kind::Recovery => s
                         .inside_since
@@ -274,12 +277,12 @@ impl Observer for Accumulator {
         if first {
             self.start_time = time;
         }
-        // a stroke reversal (the rate falling through zero) starts a wingbeat at this sample
-        let reversal = self.clock.is_some_and(|c| {
-            let rate = values[c];
-            let falls = self.previous_rate > 0.0 && rate <= 0.0;
+        // a stroke reversal (the rate falling through zero) since the last sample: the fraction
+        // of the step at which it falls
+        let reversal = self.clock.and_then(|c| {
+            let (before, rate) = (self.previous_rate, values[c]);
             self.previous_rate = rate;
-            falls
+            (before > 0.0 && rate <= 0.0).then(|| before / (before - rate))
         });
         let dt = self.previous_time.map_or(0.0, |p| time - p);
         for (i, (m, s)) in self.metrics.iter().zip(self.states.iter_mut()).enumerate() {
@@ -303,13 +306,19 @@ impl Observer for Accumulator {
                 Kind::Mean => s.integral += 0.5 * (previous + x) * dt,
                 Kind::Rms => s.integral += 0.5 * (previous * previous + x * x) * dt,
                 Kind::WingbeatMean => {
-                    if reversal {
-                        s.closed = s.open;
+                    if let Some(w) = reversal {
+                        let at = previous + w * (x - previous);
+                        let mark = (
+                            s.integral + 0.5 * (previous + at) * w * dt,
+                            time - (1.0 - w) * dt,
+                        );
+                        if s.first_reversal.is_none() {
+                            s.first_reversal = Some(mark);
+                        } else {
+                            s.last_reversal = Some(mark);
+                        }
                     }
-                    if self.in_wingbeats || reversal {
-                        s.open.0 += x;
-                        s.open.1 += 1;
-                    }
+                    s.integral += 0.5 * (previous + x) * dt;
                 }
                 Kind::Excursion => {
                     let point: Vec<f64> = s.columns.iter().map(|&c| values[c]).collect();
@@ -328,7 +337,6 @@ impl Observer for Accumulator {
             }
             s.last = x;
         }
-        self.in_wingbeats |= reversal;
         self.previous_values.clear();
         self.previous_values
             .extend(self.states.iter().map(|s| s.last));
@@ -393,6 +401,16 @@ mod tests {
         );
         // no whole wingbeat: no figure
         assert!(run("wingbeat_mean:s.x", signal, f, h, 0.5 / f).is_nan());
+        // 100 Hz at 0.1 ms: each reversal falls on a sample, its rate a rounding either side of
+        // zero; the mean is still over whole periods, to the trapezoidal rule's error
+        // (2 pi f h)^2 / 12 of the amplitude (a wingbeat's end a sample late would be 1/400)
+        let (f, h) = (100.0, 1e-4);
+        let signal = |t: f64| 1.0 + (2.0 * std::f64::consts::PI * f * t + 1.0).sin();
+        let bound = (2.0 * std::f64::consts::PI * f * h).powi(2) / 12.0;
+        for stop in [0.05, 0.0503, 0.0897] {
+            let whole = run("wingbeat_mean:s.x", signal, f, h, stop);
+            assert!((whole - 1.0).abs() < bound, "{stop} s: {whole}");
+        }
     }
 
     #[test]
