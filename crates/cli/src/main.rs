@@ -35,67 +35,10 @@ enum Command {
         add_binaries: Vec<package::Binaries>,
     },
     /// Run an SSP package with the project's master (fixed step, connections in data-flow order) and write a CSV.
-    Simulate {
-        #[command(flatten)]
-        run: RunArgs,
-        /// Results: Apache Parquet for a .parquet name, otherwise CSV (time first, quoted
-        /// headers: fmpy's layout).
-        #[arg(long)]
-        output: Option<PathBuf>,
-        /// Record every N-th communication point (from the first).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
-        output_interval: u32,
-        /// The outputs to record: component.variable names or patterns (`*`, `?`, `[...]`),
-        /// comma-separated (default: all).
-        #[arg(
-            long,
-            value_name = "PATTERN",
-            value_delimiter = ',',
-            requires = "output"
-        )]
-        variables: Vec<String>,
-        /// Step a component every N-th communication point, by N steps, its outputs held in
-        /// between (over the package's own rates); repeatable or comma-separated.
-        #[arg(long = "rate", value_name = "COMPONENT=N", value_delimiter = ',')]
-        rates: Vec<String>,
-    },
+    Simulate(SimulateArgs),
     /// Run a design of experiments over a package on every core: one row per run (parameters,
     /// metrics, status, wall time) in <output>.csv and <output>.parquet; run again, it resumes.
-    Sweep {
-        #[command(flatten)]
-        run: RunArgs,
-        /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
-        /// sampled --samples times); repeatable, grids crossed.
-        #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
-        vary: Vec<String>,
-        /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
-        /// wingbeat_mean, settle, recovery, excursion) or a scenario's set (tunnel, hover,
-        /// tethered); repeatable; default: the package's scenario's.
-        #[arg(long = "metric", value_name = "METRIC")]
-        metrics: Vec<String>,
-        /// Samples of the ranges.
-        #[arg(long)]
-        samples: Option<usize>,
-        /// Seed of the samples.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Latin hypercube (lhs) or Monte Carlo (mc) sampling of the ranges.
-        #[arg(long, default_value = "lhs", value_parser = sampling)]
-        sampling: sweep::Sampling,
-        /// The table, without extension (default: <package>-sweep).
-        #[arg(long)]
-        output: Option<PathBuf>,
-        /// Worker threads (default: every core).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Write each run's trajectory to this folder (run-<n>.csv).
-        #[arg(long)]
-        trajectories: Option<PathBuf>,
-        /// Run again the rows the table records as failed (kept otherwise: the same point fails
-        /// the same way until the units or the package change).
-        #[arg(long)]
-        retry_failed: bool,
-    },
+    Sweep(SweepArgs),
     /// Write a glTF 2.0 animation (.glb) of a run: the insect, its flapping wings, force arrows, walls.
     Animate {
         /// Results of `vifs simulate` (CSV).
@@ -152,6 +95,71 @@ enum Command {
         /// An .fmu or .ssp file.
         file: PathBuf,
     },
+}
+
+// `vifs simulate`: a run and how to record it.
+#[derive(clap::Args)]
+struct SimulateArgs {
+    #[command(flatten)]
+    run: RunArgs,
+    /// Results: Apache Parquet for a .parquet name, otherwise CSV (time first, quoted
+    /// headers: fmpy's layout).
+    #[arg(long)]
+    output: Option<PathBuf>,
+    /// Record every N-th communication point (from the first).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    output_interval: u32,
+    /// The outputs to record: component.variable names or patterns (`*`, `?`, `[...]`),
+    /// comma-separated (default: all).
+    #[arg(
+        long,
+        value_name = "PATTERN",
+        value_delimiter = ',',
+        requires = "output"
+    )]
+    variables: Vec<String>,
+    /// Step a component every N-th communication point, by N steps, its outputs held in
+    /// between (over the package's own rates); repeatable or comma-separated.
+    #[arg(long = "rate", value_name = "COMPONENT=N", value_delimiter = ',')]
+    rates: Vec<String>,
+}
+
+// `vifs sweep`: a run and the design over it.
+#[derive(clap::Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    run: RunArgs,
+    /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
+    /// sampled --samples times); repeatable, grids crossed.
+    #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
+    vary: Vec<String>,
+    /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
+    /// wingbeat_mean, settle, recovery, excursion) or a scenario's set (tunnel, hover,
+    /// tethered); repeatable; default: the package's scenario's.
+    #[arg(long = "metric", value_name = "METRIC")]
+    metrics: Vec<String>,
+    /// Samples of the ranges.
+    #[arg(long)]
+    samples: Option<usize>,
+    /// Seed of the samples.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Latin hypercube (lhs) or Monte Carlo (mc) sampling of the ranges.
+    #[arg(long, default_value = "lhs", value_parser = sampling)]
+    sampling: sweep::Sampling,
+    /// The table, without extension (default: <package>-sweep).
+    #[arg(long)]
+    output: Option<PathBuf>,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Write each run's trajectory to this folder (run-<n>.csv).
+    #[arg(long)]
+    trajectories: Option<PathBuf>,
+    /// Run again the rows the table records as failed (kept otherwise: the same point fails
+    /// the same way until the units or the package change).
+    #[arg(long)]
+    retry_failed: bool,
 }
 
 /// A run as `simulate` and `sweep` take it: the package, its experiment and its parameters.
@@ -283,6 +291,95 @@ fn is_sweep_csv(path: &Path) -> bool {
         && first.trim_start_matches('"').starts_with("run")
 }
 
+/// `vifs simulate`: one run, its summary, its results recorded.
+fn simulate(args: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let SimulateArgs {
+        run,
+        output,
+        output_interval,
+        variables,
+        rates,
+    } = args;
+    let folder = unpack_folder()?;
+    let options = run::Options {
+        stop_time: run.stop_time,
+        step: run.step,
+        parameter_set: run.parameter_set,
+        assignments: run.assignments,
+        output: output.clone(),
+        output_interval: output_interval as usize,
+        variables,
+        rates,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        hold_inputs: run.hold_inputs,
+        unpack_dir: Some(folder.path().to_owned()),
+        max_steps: Some(run.max_steps),
+        ..run::Options::default()
+    };
+    let summary = run::simulate(&run.package, &options)?;
+    write_summary(out, &summary, output.as_deref())
+}
+
+/// `vifs sweep`: the design run on every core into its table.
+fn sweep(args: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let SweepArgs {
+        run,
+        vary,
+        metrics,
+        samples,
+        seed,
+        sampling,
+        output,
+        jobs,
+        trajectories,
+        retry_failed,
+    } = args;
+    let folder = unpack_folder()?;
+    let stem = output.unwrap_or_else(|| {
+        let name = run
+            .package
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy();
+        PathBuf::from(format!("{name}-sweep"))
+    });
+    let spec = sweep::Spec {
+        package: run.package,
+        vary,
+        metrics,
+        samples,
+        seed,
+        sampling,
+        stop_time: run.stop_time,
+        step: run.step,
+        parameter_set: run.parameter_set,
+        assignments: run.assignments,
+        hold_inputs: run.hold_inputs,
+        max_steps: Some(run.max_steps),
+    };
+    let design = sweep::Sweep::new(spec)?;
+    let settings = sweep::Settings {
+        jobs,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        trajectories,
+        unpack_dir: Some(folder.path().to_owned()),
+        retry_failed,
+    };
+    let r = sweep::run(&design, &stem, &settings)?;
+    writeln!(
+        out,
+        "{} runs ({} new, {} from the table before, {} failed) in {} wall time: {} and {}",
+        design.len(),
+        r.runs,
+        r.kept,
+        r.failed,
+        quantity(r.wall_seconds, "s"),
+        r.csv.display(),
+        r.parquet.display()
+    )?;
+    Ok(())
+}
+
 /// A run's one-screen summary: steps, wall time, and where the system ended.
 fn write_summary(
     out: &mut impl Write,
@@ -340,89 +437,8 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             }
             Ok(())
         }
-        Command::Simulate {
-            run,
-            output,
-            output_interval,
-            variables,
-            rates,
-        } => {
-            let folder = unpack_folder()?;
-            let options = run::Options {
-                stop_time: run.stop_time,
-                step: run.step,
-                parameter_set: run.parameter_set,
-                assignments: run.assignments,
-                output: output.clone(),
-                output_interval: output_interval as usize,
-                variables,
-                rates,
-                progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-                hold_inputs: run.hold_inputs,
-                unpack_dir: Some(folder.path().to_owned()),
-                max_steps: Some(run.max_steps),
-                ..run::Options::default()
-            };
-            let summary = run::simulate(&run.package, &options)?;
-            write_summary(out, &summary, output.as_deref())
-        }
-        Command::Sweep {
-            run,
-            vary,
-            metrics,
-            samples,
-            seed,
-            sampling,
-            output,
-            jobs,
-            trajectories,
-            retry_failed,
-        } => {
-            let folder = unpack_folder()?;
-            let stem = output.unwrap_or_else(|| {
-                let name = run
-                    .package
-                    .file_stem()
-                    .unwrap_or_default()
-                    .to_string_lossy();
-                PathBuf::from(format!("{name}-sweep"))
-            });
-            let spec = sweep::Spec {
-                package: run.package,
-                vary,
-                metrics,
-                samples,
-                seed,
-                sampling,
-                stop_time: run.stop_time,
-                step: run.step,
-                parameter_set: run.parameter_set,
-                assignments: run.assignments,
-                hold_inputs: run.hold_inputs,
-                max_steps: Some(run.max_steps),
-            };
-            let design = sweep::Sweep::new(spec)?;
-            let settings = sweep::Settings {
-                jobs,
-                progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-                trajectories,
-                unpack_dir: Some(folder.path().to_owned()),
-                retry_failed,
-            };
-            let r = sweep::run(&design, &stem, &settings)?;
-            writeln!(
-                out,
-                "{} runs ({} new, {} from the table before, {} failed) in {} wall time: {} and {}",
-                design.len(),
-                r.runs,
-                r.kept,
-                r.failed,
-                quantity(r.wall_seconds, "s"),
-                r.csv.display(),
-                r.parquet.display()
-            )?;
-            Ok(())
-        }
+        Command::Simulate(args) => simulate(args, out),
+        Command::Sweep(args) => sweep(args, out),
         Command::Animate {
             csv,
             package,
