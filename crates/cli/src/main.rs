@@ -293,23 +293,17 @@ fn is_sweep_csv(path: &Path) -> bool {
 
 /// `vifs simulate`: one run, its summary, its results recorded.
 fn simulate(args: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let SimulateArgs {
-        run,
-        output,
-        output_interval,
-        variables,
-        rates,
-    } = args;
+    let run = &args.run;
     let folder = unpack_folder()?;
     let options = run::Options {
         stop_time: run.stop_time,
         step: run.step,
-        parameter_set: run.parameter_set,
-        assignments: run.assignments,
-        output: output.clone(),
-        output_interval: output_interval as usize,
-        variables,
-        rates,
+        parameter_set: run.parameter_set.clone(),
+        assignments: run.assignments.clone(),
+        output: args.output.clone(),
+        output_interval: args.output_interval as usize,
+        variables: args.variables,
+        rates: args.rates,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
         hold_inputs: run.hold_inputs,
         unpack_dir: Some(folder.path().to_owned()),
@@ -317,25 +311,14 @@ fn simulate(args: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
         ..run::Options::default()
     };
     let summary = run::simulate(&run.package, &options)?;
-    write_summary(out, &summary, output.as_deref())
+    write_summary(out, &summary, args.output.as_deref())
 }
 
 /// `vifs sweep`: the design run on every core into its table.
 fn sweep(args: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
-    let SweepArgs {
-        run,
-        vary,
-        metrics,
-        samples,
-        seed,
-        sampling,
-        output,
-        jobs,
-        trajectories,
-        retry_failed,
-    } = args;
+    let run = args.run;
     let folder = unpack_folder()?;
-    let stem = output.unwrap_or_else(|| {
+    let stem = args.output.unwrap_or_else(|| {
         let name = run
             .package
             .file_stem()
@@ -345,11 +328,11 @@ fn sweep(args: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     });
     let spec = sweep::Spec {
         package: run.package,
-        vary,
-        metrics,
-        samples,
-        seed,
-        sampling,
+        vary: args.vary,
+        metrics: args.metrics,
+        samples: args.samples,
+        seed: args.seed,
+        sampling: args.sampling,
         stop_time: run.stop_time,
         step: run.step,
         parameter_set: run.parameter_set,
@@ -359,11 +342,11 @@ fn sweep(args: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
     };
     let design = sweep::Sweep::new(spec)?;
     let settings = sweep::Settings {
-        jobs,
+        jobs: args.jobs,
         progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-        trajectories,
+        trajectories: args.trajectories,
         unpack_dir: Some(folder.path().to_owned()),
-        retry_failed,
+        retry_failed: args.retry_failed,
     };
     let r = sweep::run(&design, &stem, &settings)?;
     writeln!(
