@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{animate, info, linearize, package, plot};
+use vifs_cli::{animate, info, linearize, package, plot, sweep_plot};
 use vifs_master::format::{quantity, significant};
 use vifs_master::{run, ssp, sweep};
 
@@ -35,93 +35,10 @@ enum Command {
         add_binaries: Vec<package::Binaries>,
     },
     /// Run an SSP package with the project's master (fixed step, connections in data-flow order) and write a CSV.
-    Simulate {
-        /// The .ssp package, e.g. target/ssp/free_flight.ssp.
-        package: PathBuf,
-        /// Stop time [s] (default: the package's DefaultExperiment).
-        #[arg(long, value_parser = finite)]
-        stop_time: Option<f64>,
-        /// Communication step [s] (default: the package's).
-        #[arg(long, value_parser = positive)]
-        step: Option<f64>,
-        /// The most steps the run may take; more is refused as a likely typo in --step.
-        #[arg(long, default_value_t = run::DEFAULT_MAX_STEPS)]
-        max_steps: u64,
-        /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
-        #[arg(long)]
-        parameter_set: Option<String>,
-        /// component.variable=value, applied after the parameter set; repeatable.
-        #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
-        assignments: Vec<String>,
-        /// Results: Apache Parquet for a .parquet name, otherwise CSV (time first, quoted
-        /// headers: fmpy's layout).
-        #[arg(long)]
-        output: Option<PathBuf>,
-        /// Record every N-th communication point (from the first).
-        #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
-        output_interval: u32,
-        /// The outputs to record: component.variable names or patterns (`*`, `?`, `[...]`),
-        /// comma-separated (default: all).
-        #[arg(
-            long,
-            value_name = "PATTERN",
-            value_delimiter = ',',
-            requires = "output"
-        )]
-        variables: Vec<String>,
-        /// Step a component every N-th communication point, by N steps, its outputs held in
-        /// between (over the package's own rates); repeatable or comma-separated.
-        #[arg(long = "rate", value_name = "COMPONENT=N", value_delimiter = ',')]
-        rates: Vec<String>,
-        /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
-        #[arg(long)]
-        hold_inputs: bool,
-    },
+    Simulate(SimulateArgs),
     /// Run a design of experiments over a package on every core: one row per run (parameters,
     /// metrics, status, wall time) in <output>.csv and <output>.parquet; run again, it resumes.
-    Sweep {
-        /// The .ssp package, e.g. target/ssp/tunnel.ssp.
-        package: PathBuf,
-        /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
-        /// sampled --samples times); repeatable, grids crossed.
-        #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
-        vary: Vec<String>,
-        /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
-        /// wingbeat_mean, settle, recovery, excursion) or a scenario's set (tunnel, hover,
-        /// tethered); repeatable; default: the package's scenario's.
-        #[arg(long = "metric", value_name = "METRIC")]
-        metrics: Vec<String>,
-        /// Samples of the ranges.
-        #[arg(long)]
-        samples: Option<usize>,
-        /// Seed of the samples.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Latin hypercube (lhs) or Monte Carlo (mc) sampling of the ranges.
-        #[arg(long, default_value = "lhs", value_parser = sampling)]
-        sampling: sweep::Sampling,
-        /// Stop time [s] (default: the package's DefaultExperiment).
-        #[arg(long, value_parser = finite)]
-        stop_time: Option<f64>,
-        /// Communication step [s] (default: the package's).
-        #[arg(long, value_parser = positive)]
-        step: Option<f64>,
-        /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
-        #[arg(long)]
-        parameter_set: Option<String>,
-        /// component.variable=value under every run; repeatable.
-        #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
-        assignments: Vec<String>,
-        /// The table, without extension (default: <package>-sweep).
-        #[arg(long)]
-        output: Option<PathBuf>,
-        /// Worker threads (default: every core).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Write each run's trajectory to this folder (run-<n>.csv).
-        #[arg(long)]
-        trajectories: Option<PathBuf>,
-    },
+    Sweep(SweepArgs),
     /// Write a glTF 2.0 animation (.glb) of a run: the insect, its flapping wings, force arrows, walls.
     Animate {
         /// Results of `vifs simulate` (CSV).
@@ -138,10 +55,19 @@ enum Command {
         arrow_scale: f64,
         #[arg(long, default_value = "flight.glb")]
         output: PathBuf,
+        /// Also write one offline HTML page that plays the flight (the viewer with the .glb
+        /// inside it: open it in a browser, nothing is fetched).
+        #[arg(long, value_name = "PAGE")]
+        html: Option<PathBuf>,
+        /// The viewer page to put the flight in (default: target/viewer/viewer.html of this
+        /// workspace, from `node viewer/build.mjs`).
+        #[arg(long, requires = "html")]
+        viewer: Option<PathBuf>,
     },
-    /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units.
+    /// Plot a run (SVG): forces, trajectory, attitude, sensors and wing commands, with units;
+    /// or a sweep's table: heat maps over two varied parameters, lines against one.
     Plot {
-        /// Results of `vifs simulate` (CSV).
+        /// Results of `vifs simulate` (CSV), or a table of `vifs sweep` (CSV or Parquet).
         csv: PathBuf,
         /// Folder for the plots (default: beside the CSV).
         #[arg(long)]
@@ -169,6 +95,97 @@ enum Command {
         /// An .fmu or .ssp file.
         file: PathBuf,
     },
+}
+
+// `vifs simulate`: a run and how to record it.
+#[derive(clap::Args)]
+struct SimulateArgs {
+    #[command(flatten)]
+    run: RunArgs,
+    /// Results: Apache Parquet for a .parquet name, otherwise CSV (time first, quoted
+    /// headers: fmpy's layout).
+    #[arg(long)]
+    output: Option<PathBuf>,
+    /// Record every N-th communication point (from the first).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    output_interval: u32,
+    /// The outputs to record: component.variable names or patterns (`*`, `?`, `[...]`),
+    /// comma-separated (default: all).
+    #[arg(
+        long,
+        value_name = "PATTERN",
+        value_delimiter = ',',
+        requires = "output"
+    )]
+    variables: Vec<String>,
+    /// Step a component every N-th communication point, by N steps, its outputs held in
+    /// between (over the package's own rates); repeatable or comma-separated.
+    #[arg(long = "rate", value_name = "COMPONENT=N", value_delimiter = ',')]
+    rates: Vec<String>,
+}
+
+// `vifs sweep`: a run and the design over it.
+#[derive(clap::Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    run: RunArgs,
+    /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
+    /// sampled --samples times); repeatable, grids crossed.
+    #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
+    vary: Vec<String>,
+    /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
+    /// wingbeat_mean, settle, recovery, excursion) or a scenario's set (tunnel, hover,
+    /// tethered); repeatable; default: the package's scenario's.
+    #[arg(long = "metric", value_name = "METRIC")]
+    metrics: Vec<String>,
+    /// Samples of the ranges.
+    #[arg(long)]
+    samples: Option<usize>,
+    /// Seed of the samples.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Latin hypercube (lhs) or Monte Carlo (mc) sampling of the ranges.
+    #[arg(long, default_value = "lhs", value_parser = sampling)]
+    sampling: sweep::Sampling,
+    /// The table, without extension (default: <package>-sweep).
+    #[arg(long)]
+    output: Option<PathBuf>,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Write each run's trajectory to this folder (run-<n>.csv).
+    #[arg(long)]
+    trajectories: Option<PathBuf>,
+    /// Run again the rows the table records as failed (kept otherwise: the same point fails
+    /// the same way until the units or the package change).
+    #[arg(long)]
+    retry_failed: bool,
+}
+
+/// A run as `simulate` and `sweep` take it: the package, its experiment and its parameters.
+#[derive(clap::Args)]
+struct RunArgs {
+    /// The .ssp package, e.g. target/ssp/tunnel.ssp.
+    package: PathBuf,
+    /// Stop time [s] (default: the package's DefaultExperiment).
+    #[arg(long, value_parser = finite)]
+    stop_time: Option<f64>,
+    /// Communication step [s] (default: the package's).
+    #[arg(long, value_parser = positive)]
+    step: Option<f64>,
+    /// The most steps a run may take; more is refused as a likely typo in --step.
+    #[arg(long, default_value_t = run::DEFAULT_MAX_STEPS)]
+    max_steps: u64,
+    /// A parameter set the package carries (MFI, Drosophila, RoboBee) or a .ssv file.
+    #[arg(long)]
+    parameter_set: Option<String>,
+    /// component.variable=value, applied after the parameter set (in a sweep, under every
+    /// run); repeatable.
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    assignments: Vec<String>,
+    /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
+    #[arg(long)]
+    hold_inputs: bool,
 }
 
 fn finite(text: &str) -> Result<f64, String> {
@@ -263,6 +280,113 @@ fn remove_while_in_use(path: &Path) {
     let _ = std::fs::remove_dir_all(path);
 }
 
+/// A CSV whose header begins with the `run` column of a sweep's table.
+fn is_sweep_csv(path: &Path) -> bool {
+    use std::io::BufRead;
+    let Ok(file) = std::fs::File::open(path) else {
+        return false;
+    };
+    let mut first = String::new();
+    std::io::BufReader::new(file).read_line(&mut first).is_ok()
+        && first.trim_start_matches('"').starts_with("run")
+}
+
+/// `vifs simulate`: one run, its summary, its results recorded.
+fn simulate(args: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let run = &args.run;
+    let folder = unpack_folder()?;
+    let options = run::Options {
+        stop_time: run.stop_time,
+        step: run.step,
+        parameter_set: run.parameter_set.clone(),
+        assignments: run.assignments.clone(),
+        output: args.output.clone(),
+        output_interval: args.output_interval as usize,
+        variables: args.variables,
+        rates: args.rates,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        hold_inputs: run.hold_inputs,
+        unpack_dir: Some(folder.path().to_owned()),
+        max_steps: Some(run.max_steps),
+        ..run::Options::default()
+    };
+    let summary = run::simulate(&run.package, &options)?;
+    write_summary(out, &summary, args.output.as_deref())
+}
+
+/// `vifs sweep`: the design run on every core into its table.
+fn sweep(args: SweepArgs, out: &mut impl Write) -> Result<(), Failure> {
+    let run = args.run;
+    let folder = unpack_folder()?;
+    let stem = args.output.unwrap_or_else(|| {
+        let name = run
+            .package
+            .file_stem()
+            .unwrap_or_default()
+            .to_string_lossy();
+        PathBuf::from(format!("{name}-sweep"))
+    });
+    let spec = sweep::Spec {
+        package: run.package,
+        vary: args.vary,
+        metrics: args.metrics,
+        samples: args.samples,
+        seed: args.seed,
+        sampling: args.sampling,
+        stop_time: run.stop_time,
+        step: run.step,
+        parameter_set: run.parameter_set,
+        assignments: run.assignments,
+        hold_inputs: run.hold_inputs,
+        max_steps: Some(run.max_steps),
+    };
+    let design = sweep::Sweep::new(spec)?;
+    let settings = sweep::Settings {
+        jobs: args.jobs,
+        progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
+        trajectories: args.trajectories,
+        unpack_dir: Some(folder.path().to_owned()),
+        retry_failed: args.retry_failed,
+    };
+    let r = sweep::run(&design, &stem, &settings)?;
+    writeln!(
+        out,
+        "{} runs ({} new, {} from the table before, {} failed) in {} wall time: {} and {}",
+        design.len(),
+        r.runs,
+        r.kept,
+        r.failed,
+        quantity(r.wall_seconds, "s"),
+        r.csv.display(),
+        r.parquet.display()
+    )?;
+    Ok(())
+}
+
+/// A run's one-screen summary: steps, wall time, and where the system ended.
+fn write_summary(
+    out: &mut impl Write,
+    s: &run::Summary,
+    output: Option<&Path>,
+) -> Result<(), Failure> {
+    writeln!(
+        out,
+        "{}: {} steps to {} in {} wall time (real-time factor {}){}",
+        s.system,
+        s.steps,
+        quantity(s.stop_time, "s"),
+        quantity(s.wall_seconds, "s"),
+        significant(s.stop_time / s.wall_seconds, 3),
+        output
+            .map(|p| format!(", results in {}", p.display()))
+            .unwrap_or_default()
+    )?;
+    for (name, value, unit) in &s.final_values {
+        writeln!(out, "  {name} = {}", quantity(*value, unit))?;
+    }
+    Ok(())
+}
+
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
     match cli.command {
         Command::Package {
@@ -296,113 +420,16 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             }
             Ok(())
         }
-        Command::Simulate {
-            package,
-            stop_time,
-            step,
-            max_steps,
-            parameter_set,
-            assignments,
-            output,
-            output_interval,
-            variables,
-            rates,
-            hold_inputs,
-        } => {
-            let folder = unpack_folder()?;
-            let options = run::Options {
-                stop_time,
-                step,
-                parameter_set,
-                assignments,
-                output: output.clone(),
-                output_interval: output_interval as usize,
-                variables,
-                rates,
-                progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-                hold_inputs,
-                unpack_dir: Some(folder.path().to_owned()),
-                max_steps: Some(max_steps),
-                time_units: false,
-            };
-            let s = run::simulate(&package, &options)?;
-            writeln!(
-                out,
-                "{}: {} steps to {} in {} wall time (real-time factor {}){}",
-                s.system,
-                s.steps,
-                quantity(s.stop_time, "s"),
-                quantity(s.wall_seconds, "s"),
-                significant(s.stop_time / s.wall_seconds, 3),
-                output
-                    .map(|p| format!(", results in {}", p.display()))
-                    .unwrap_or_default()
-            )?;
-            for (name, value, unit) in s.final_values {
-                writeln!(out, "  {name} = {}", quantity(value, &unit))?;
-            }
-            Ok(())
-        }
-        Command::Sweep {
-            package,
-            vary,
-            metrics,
-            samples,
-            seed,
-            sampling,
-            stop_time,
-            step,
-            parameter_set,
-            assignments,
-            output,
-            jobs,
-            trajectories,
-        } => {
-            let folder = unpack_folder()?;
-            let stem = output.unwrap_or_else(|| {
-                let name = package.file_stem().unwrap_or_default().to_string_lossy();
-                PathBuf::from(format!("{name}-sweep"))
-            });
-            let spec = sweep::Spec {
-                package,
-                vary,
-                metrics,
-                samples,
-                seed,
-                sampling,
-                stop_time,
-                step,
-                parameter_set,
-                assignments,
-                ..sweep::Spec::default()
-            };
-            let design = sweep::Sweep::new(spec)?;
-            let settings = sweep::Settings {
-                jobs,
-                progress: std::io::IsTerminal::is_terminal(&std::io::stderr()),
-                trajectories,
-                unpack_dir: Some(folder.path().to_owned()),
-            };
-            let r = sweep::run(&design, &stem, &settings)?;
-            writeln!(
-                out,
-                "{} runs ({} new, {} from the table before, {} failed) in {} wall time: {} and {}",
-                design.len(),
-                r.runs,
-                r.kept,
-                r.failed,
-                quantity(r.wall_seconds, "s"),
-                r.csv.display(),
-                r.parquet.display()
-            )?;
-            Ok(())
-        }
+        Command::Simulate(args) => simulate(args, out),
+        Command::Sweep(args) => sweep(args, out),
         Command::Animate {
             csv,
             package,
             parameter_set,
             arrow_scale,
             output,
+            html,
+            viewer,
         } => {
             let results = animate::read_csv(&csv)?;
             let geometry = match package {
@@ -420,12 +447,33 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 quantity(a.duration, "s"),
                 a.bytes / 1000
             )?;
+            if let Some(page) = html {
+                let glb =
+                    std::fs::read(&output).map_err(|e| format!("{}: {e}", output.display()))?;
+                let viewer = viewer.unwrap_or_else(animate::default_viewer);
+                let bytes = animate::write_html(&viewer, &glb, &page)?;
+                writeln!(
+                    out,
+                    "{}: the flight in one offline page, {} kB",
+                    page.display(),
+                    bytes / 1000
+                )?;
+            }
             Ok(())
         }
         Command::Plot { csv, output_dir } => {
             let dir =
                 output_dir.unwrap_or_else(|| csv.parent().map(PathBuf::from).unwrap_or_default());
-            for path in plot::plot(&animate::read_csv(&csv)?, &dir)? {
+            let written = if csv.extension().is_some_and(|e| e == "parquet") || is_sweep_csv(&csv) {
+                let table = vifs_master::table::Table::read(&csv)?;
+                if !sweep_plot::is_sweep_table(&table) {
+                    return Err(format!("{}: not a table of vifs sweep", csv.display()).into());
+                }
+                sweep_plot::plot_table(&table, &dir)?
+            } else {
+                plot::plot(&animate::read_csv(&csv)?, &dir)?
+            };
+            for path in written {
                 writeln!(out, "{}", path.display())?;
             }
             Ok(())

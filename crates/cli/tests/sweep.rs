@@ -75,29 +75,67 @@ fn lift_scales_with_the_square_of_the_frequency_and_the_table_resumes() {
     let lift: Vec<f64> = rows.iter().map(|r| r[3].parse().unwrap()).collect();
     assert!(rows.iter().all(|r| r[5] == "ok"));
     // rows: (R, f) = (10, 100), (10, 200), (12, 100), (12, 200). The quasi-steady forces of the
-    // kinematic wingbeat go with f^2 (velocities with f, accelerations with f^2); measured 4.0067
-    // at this step and 3.9953 at a quarter of it (the flips' sharp forces sampled 50 and 200 times
-    // per wingbeat), so 1%
-    for (slow, fast) in [(0, 1), (2, 3)] {
-        let ratio = lift[fast] / lift[slow];
+    // kinematic wingbeat go with f^2 (velocities with f, accelerations with f^2; sample by sample
+    // at equal phases to 1e-9). The wingbeat mean is a trapezoidal average between interpolated
+    // stroke reversals, second order in the step: 3.9883, 3.9971, 3.9993 at 0.1, 0.05 and
+    // 0.025 ms (100 and 50 samples per wingbeat here), so 0.4% here and 0.05% at a quarter step
+    let f_ratios = |lift: &[f64]| [lift[1] / lift[0], lift[3] / lift[2]];
+    for ratio in f_ratios(&lift) {
         assert!(
-            (ratio - 4.0).abs() < 0.04,
+            (ratio - 4.0).abs() < 0.016,
             "lift at 200 Hz over 100 Hz: {ratio}"
         );
     }
-    // translational lift goes with R^3 at a fixed chord, the rotational and added-mass terms with R^2
-    let ratio = lift[2] / lift[0];
-    assert!(
-        ratio > 1.2f64.powi(2) && ratio < 1.2f64.powi(3) * 1.001,
-        "{ratio}"
-    );
-    assert!(
-        (ratio / 1.2f64.powi(3) - 1.0).abs() < 0.03,
-        "mostly translational: {ratio}"
-    );
+    let fine = dir.join("fine");
+    let mut fine_args = args.to_vec();
+    fine_args.extend(["--step", "2.5e-5"]);
+    *fine_args
+        .iter_mut()
+        .find(|a| **a == stem.to_str().unwrap())
+        .unwrap() = fine.to_str().unwrap();
+    sweep(&fine_args);
+    let (_, fine_rows) = table(&fine.with_extension("csv"));
+    let fine_lift: Vec<f64> = fine_rows.iter().map(|r| r[3].parse().unwrap()).collect();
+    for ratio in f_ratios(&fine_lift) {
+        assert!(
+            (ratio - 4.0).abs() < 0.002,
+            "at a quarter of the step: {ratio}"
+        );
+    }
+    // the mean lift goes with R^3 at a fixed chord: the translational force does, the
+    // added-mass force is the time derivative of a periodic momentum (its wingbeat mean zero),
+    // and the rotational forces of pronation and supination, centred on the reversals, cancel;
+    // measured 1.0003 R^3 at this step, 1.00002 R^3 at a quarter of it
+    for (rows, tolerance) in [(&lift, 1e-3), (&fine_lift, 1e-4)] {
+        let ratio = rows[2] / rows[0] / 1.2f64.powi(3);
+        assert!((ratio - 1.0).abs() < tolerance, "lift over R^3: {ratio}");
+    }
 
     let parquet = std::fs::read(stem.with_extension("parquet")).unwrap();
     assert!(parquet.starts_with(b"PAR1") && parquet.ends_with(b"PAR1"));
+
+    // vifs plot of the table, Parquet or CSV: a heat map per metric over the two parameters,
+    // each of the four cells labelled with its run's value
+    for (table, plots) in [("parquet", "plots"), ("csv", "plots-csv")] {
+        let plots = dir.join(plots);
+        let (ok, printed, err) = vifs(&[
+            "plot",
+            stem.with_extension(table).to_str().unwrap(),
+            "--output-dir",
+            plots.to_str().unwrap(),
+        ]);
+        assert!(ok, "{err}");
+        assert!(
+            printed.contains("lift_weight.svg") && printed.contains("power.svg"),
+            "{printed}"
+        );
+        let svg = std::fs::read_to_string(plots.join("lift_weight.svg")).unwrap();
+        assert!(svg.contains("lift_weight over aero.wing.length and wings.cmd.frequency"));
+        for value in &lift {
+            let label = format!(">\n{}\n<", vifs_master::format::significant(*value, 3));
+            assert!(svg.contains(&label), "{label}");
+        }
+    }
 
     // the same command again runs nothing; with a row lost (a sweep killed), only that row
     let again = sweep(&args);
@@ -155,6 +193,43 @@ fn a_failed_run_is_recorded_with_its_reason_and_the_sweep_goes_on() {
     assert_eq!(run.lines().count(), 102);
     let final_z: f64 = lines[1].split(',').nth(2).unwrap().parse().unwrap();
     assert!(final_z > 0.0);
+    // the same command again keeps the failed row (the same point fails the same way);
+    // --retry-failed runs it again, and only it
+    let args = [
+        package("free_flight"),
+        "--vary".into(),
+        "aero.wing.length=0.011,-0.011".into(),
+        "--stop-time".into(),
+        "0.01".into(),
+        "--metric".into(),
+        "z=final:body.position.z".into(),
+        "--output".into(),
+        stem.to_str().unwrap().into(),
+    ];
+    let mut args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let again = sweep(&args);
+    assert!(
+        again.contains("2 runs (0 new, 2 from the table before, 1 failed)"),
+        "{again}"
+    );
+    args.push("--retry-failed");
+    let retried = sweep(&args);
+    assert!(
+        retried.contains("2 runs (1 new, 1 from the table before, 1 failed)"),
+        "{retried}"
+    );
+    let after = std::fs::read_to_string(stem.with_extension("csv")).unwrap();
+    let without_times = |t: &str| -> Vec<String> {
+        t.lines()
+            .map(|l| l.rsplit_once(',').unwrap().0.to_owned())
+            .collect()
+    };
+    assert_eq!(without_times(&after), without_times(&text));
+    // one parameter: the metric against it, a line through the runs that ran
+    let (ok, printed, err) = vifs(&["plot", stem.with_extension("csv").to_str().unwrap()]);
+    assert!(ok && printed.contains("z.svg"), "{err}");
+    let svg = std::fs::read_to_string(dir.join("z.svg")).unwrap();
+    assert!(svg.contains("z against aero.wing.length") && svg.contains("<polyline"));
 }
 
 #[test]
@@ -231,4 +306,36 @@ fn bad_sweeps_are_refused_in_one_line() {
         stem.to_str().unwrap(),
     ]);
     assert!(!ok && err.contains("holds another sweep"), "{err}");
+}
+
+#[test]
+fn a_sweep_unpacks_its_fmus_once_and_removes_them_with_it() {
+    use vifs_master::sweep::{Settings, Spec, Sweep, run};
+    let dir = out("unpack-once");
+    let unpack = dir.join("unpacked");
+    std::fs::create_dir_all(&unpack).unwrap();
+    let spec = Spec {
+        package: root().join("target/ssp/tethered.ssp"),
+        vary: vec!["wings.cmd.frequency=100:200:6".into()],
+        stop_time: Some(0.002),
+        ..Spec::default()
+    };
+    let design = Sweep::new(spec).unwrap();
+    let settings = Settings {
+        jobs: Some(2),
+        unpack_dir: Some(unpack.clone()),
+        ..Settings::default()
+    };
+    let report = run(&design, &dir.join("t"), &settings).unwrap();
+    assert_eq!((report.runs, report.failed), (6, 0));
+    // six runs on two threads, one folder per FMU of the package, held by the sweep
+    let folders = || std::fs::read_dir(&unpack).unwrap().count();
+    let components = vifs_master::ssp::Package::open(&design.spec.package)
+        .unwrap()
+        .ssd
+        .components
+        .len();
+    assert_eq!(folders(), components);
+    drop(design);
+    assert_eq!(folders(), 0);
 }

@@ -14,7 +14,7 @@
 //! them (the aerodynamic wrench in BodyDynamics: a first-order coupling error becomes second
 //! order; validation/coupling_error.py).
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -55,6 +55,42 @@ pub struct Options {
     pub rates: Vec<String>,
     /// Time each component's calls (for [`Summary::unit_seconds`]; costs two clock reads a call).
     pub time_units: bool,
+    /// The package's FMUs unpacked once for many runs (a sweep's), instead of per run.
+    pub unpacked: Option<std::sync::Arc<Unpacked>>,
+}
+
+/// A package's FMUs unpacked once and loaded, shared read-only by many runs (a sweep's threads):
+/// each run instantiates fresh instances from them. The folders go when the last run holding
+/// them ends. FMI 2.0 lets a library hold many instances at once (section 2.1.1), each with its
+/// own state; the units keep none of their own outside an instance.
+pub struct Unpacked {
+    package: PathBuf,
+    /// By the component's source in the package (`resources/Aerodynamics.fmu`).
+    fmus: BTreeMap<String, (std::sync::Arc<Fmi2Import>, ModelDescription)>,
+}
+
+impl std::fmt::Debug for Unpacked {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Unpacked({}, {} FMUs)", self.package.display(), self.fmus.len())
+    }
+}
+
+impl Unpacked {
+    /// Unpacks every FMU of the package at `path` into its own temporary folder under `dir`.
+    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, String> {
+        let mut package = Package::open(path)?;
+        let mut fmus = BTreeMap::new();
+        for c in package.ssd.components.clone() {
+            if !fmus.contains_key(&c.source) {
+                let (import, md) = import(&mut package, &c, dir)?;
+                fmus.insert(c.source.clone(), (std::sync::Arc::new(import), md));
+            }
+        }
+        Ok(Unpacked {
+            package: path.to_owned(),
+            fmus,
+        })
+    }
 }
 
 /// 1e8 steps: hours of wall time for the tunnel system; a run beyond is more likely a step typed
@@ -81,7 +117,7 @@ struct Component {
     md: ModelDescription,
     instance: Slave,
     /// Keeps the unpacked FMU (and its library) alive as long as the instance.
-    _import: Fmi2Import,
+    _import: std::sync::Arc<Fmi2Import>,
     outputs: Vec<u32>,
     /// Steps every `rate` base steps, by `rate` base steps; its outputs are held in between.
     rate: usize,
@@ -234,10 +270,19 @@ fn import(
     Ok((import, md))
 }
 
-fn load(package: &mut Package, dir: &Path) -> Result<Vec<Component>, String> {
+/// Instantiates every component, from `unpacked` where it holds the FMU, else unpacked anew
+/// under `dir`.
+fn load(
+    package: &mut Package,
+    dir: &Path,
+    unpacked: Option<&Unpacked>,
+) -> Result<Vec<Component>, String> {
     let mut components = Vec::new();
     for c in package.ssd.components.clone() {
-        let (import, md) = import(package, &c, dir)?;
+        let (import, md) = match unpacked.and_then(|u| u.fmus.get(&c.source)) {
+            Some((import, md)) => (import.clone(), md.clone()),
+            None => import(package, &c, dir).map(|(i, md)| (std::sync::Arc::new(i), md))?,
+        };
         let instance = Slave::instantiate(&import, &c.name)
             .map_err(|e| format!("{}: cannot instantiate {} ({e})", c.name, c.source))?;
         let outputs = md
@@ -734,7 +779,7 @@ impl System {
             .unpack_dir
             .clone()
             .unwrap_or_else(std::env::temp_dir);
-        let mut components = load(package, &unpack_dir)?;
+        let mut components = load(package, &unpack_dir, options.unpacked.as_deref())?;
         for (c, rate) in components.iter_mut().zip(rates(&package.ssd, options)?) {
             c.rate = rate;
         }
@@ -890,36 +935,23 @@ impl System {
         Ok(())
     }
 
-    /// The quantities a summary shows, (name, value, unit), from the outputs of the last point.
+    /// The quantities a summary shows, (name, value, unit): at the last point, every output that
+    /// is a continuous state of its unit (its ModelStructure/Derivatives): where the system ended.
     fn final_values(&self, last: &[f64]) -> Vec<(String, f64, String)> {
-        let last: HashMap<&str, f64> = self
-            .columns
+        self.components
             .iter()
-            .map(String::as_str)
-            .zip(last.iter().copied())
-            .collect();
-        [
-            "body.position.x",
-            "body.position.y",
-            "body.position.z",
-            "body.pitch",
-            "aero.force.z",
-        ]
-        .iter()
-        .filter_map(|n| {
-            let (component, variable) = n.split_once('.')?;
-            let unit = self
-                .components
-                .iter()
-                .find(|c| c.name == component)?
-                .md
-                .variable(variable)?
-                .unit
-                .clone()
-                .unwrap_or_default();
-            last.get(n).map(|v| ((*n).to_owned(), *v, unit))
-        })
-        .collect()
+            .flat_map(|c| {
+                c.md.continuous_states()
+                    .into_iter()
+                    .filter_map(|(state, _)| c.md.variables.get(state - 1))
+                    .filter(|v| v.causality == "output")
+                    .map(|v| (format!("{}.{}", c.name, v.name), v.unit.clone()))
+            })
+            .filter_map(|(name, unit)| {
+                let value = *last.get(self.columns.iter().position(|c| *c == name)?)?;
+                Some((name, value, unit.unwrap_or_default()))
+            })
+            .collect()
     }
 }
 
@@ -961,6 +993,15 @@ pub fn simulate_observed(
         message,
         stepping: false,
     };
+    if let Some(u) = &options.unpacked
+        && u.package != path
+    {
+        return Err(before(format!(
+            "the unpacked FMUs are of {}, not of {}",
+            u.package.display(),
+            path.display()
+        )));
+    }
     let mut package = Package::open(path).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     let mut system = System::initialise(&mut package, options, &experiment).map_err(before)?;
