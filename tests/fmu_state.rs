@@ -368,27 +368,32 @@ fn every_unit_state_round_trips_from_distinct_values() {
         drive(&unit, &mut a, 0, 150);
         let bytes = blob_of(&mut a).0;
         let saved = model_state(&Blob(bytes.clone()));
-        // Where the adapter lays out the whole state, every number differs from every other
-        // (whole numbers aside: flags, counts, a wingbeat's samples), so a field restored into
-        // another's place changes the run. The WingbeatGenerator and the eyes hold repeated
-        // numbers by construction (flips of one duration; a photoreceptor's output kept as the
-        // delay's input) and carry their own round trips (crates/physics/tests).
-        if !matches!(name, "OpticFlow" | "WingActuator") {
-            let numbers: Vec<u64> = saved
-                .iter()
-                .filter(|x| x.fract() != 0.0)
-                .map(|x| x.to_bits())
-                .collect();
-            assert!(numbers.len() * 3 > saved.len(), "{name}: {saved:?}");
-            let mut distinct = numbers.clone();
-            distinct.sort();
-            distinct.dedup();
-            assert_eq!(
-                distinct.len(),
-                numbers.len(),
-                "{name} {integer:?}: {saved:?}"
-            );
-        }
+        // Every number differs from every other (whole numbers aside: flags, counts, a
+        // wingbeat's samples), so a field restored into another's place changes the run. One
+        // number repeats by construction: each flip a wingbeat schedules lasts the rotation
+        // duration times its period, and it stands once for each flip.
+        let flip_duration = match name {
+            "WingActuator" => {
+                let mut d = [0.0];
+                a.get_real(&[unit.vr("rotation_duration")], &mut d).unwrap();
+                saved.iter().map(|f| d[0] * (1.0 / f)).collect()
+            }
+            _ => vec![],
+        };
+        let numbers: Vec<u64> = saved
+            .iter()
+            .filter(|x| x.fract() != 0.0 && !flip_duration.contains(x))
+            .map(|x| x.to_bits())
+            .collect();
+        assert!(numbers.len() * 3 > saved.len(), "{name}: {saved:?}");
+        let mut distinct = numbers.clone();
+        distinct.sort();
+        distinct.dedup();
+        assert_eq!(
+            distinct.len(),
+            numbers.len(),
+            "{name} {integer:?}: {saved:?}"
+        );
 
         let mut b = instance("b");
         let restored = b.deserialize_fmu_state(&bytes).unwrap();

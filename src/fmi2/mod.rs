@@ -26,7 +26,7 @@ pub use interface::{
 };
 pub use model::Model;
 pub use state::State;
-pub use state_cursor::StateCursor;
+pub use state_cursor::{StateCursor, StateVisitor};
 
 #[cfg(test)]
 mod model_exchange_tests;

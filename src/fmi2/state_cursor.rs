@@ -2,10 +2,12 @@
 //! [`StateCursor`], which either saves it (appends its value) or restores it (overwrites it with
 //! the next saved value). The same function serves both directions, so the layout cannot differ
 //! between them. Restored values are checked like input: finite, flags 0 or 1, counts within
-//! what is left, nothing left over.
+//! their bounds, nothing left over. The cursor is the physics crate's [`StateVisitor`], so a
+//! physics type describes its own state once for both directions too.
 
 use super::model::Model;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+pub use vifs_physics::StateVisitor;
 
 /// Saves or restores the fields handed to it, in the order they come.
 pub struct StateCursor<'a> {
@@ -17,38 +19,28 @@ enum Direction<'a> {
     Restore { from: &'a [f64], at: usize },
 }
 
-impl StateCursor<'_> {
-    /// True when restoring: a unit rebuilds what it derives from the restored fields.
-    pub fn restoring(&self) -> bool {
-        matches!(self.direction, Direction::Restore { .. })
-    }
-
-    fn value(&mut self, x: f64) -> Result<f64, String> {
+impl StateVisitor for StateCursor<'_> {
+    fn field(&mut self, x: &mut f64) -> Result<(), String> {
         match &mut self.direction {
-            Direction::Save(saved) => {
-                saved.push(x);
-                Ok(x)
-            }
+            Direction::Save(saved) => saved.push(*x),
             Direction::Restore { from, at } => {
-                let x = *from.get(*at).ok_or("model state is truncated")?;
-                if !x.is_finite() {
-                    return Err(format!("model state holds {x} at value {at}"));
+                let restored = *from.get(*at).ok_or("model state is truncated")?;
+                if !restored.is_finite() {
+                    return Err(format!("model state holds {restored} at value {at}"));
                 }
                 *at += 1;
-                Ok(x)
+                *x = restored;
             }
         }
-    }
-
-    pub fn field(&mut self, x: &mut f64) -> Result<(), String> {
-        *x = self.value(*x)?;
         Ok(())
     }
 
-    pub fn fields(&mut self, xs: &mut [f64]) -> Result<(), String> {
-        xs.iter_mut().try_for_each(|x| self.field(x))
+    fn restoring(&self) -> bool {
+        matches!(self.direction, Direction::Restore { .. })
     }
+}
 
+impl StateCursor<'_> {
     pub fn vec3(&mut self, v: &mut Vector3<f64>) -> Result<(), String> {
         self.fields(v.as_mut_slice())
     }
@@ -69,16 +61,6 @@ impl StateCursor<'_> {
         Ok(())
     }
 
-    /// A flag, saved as 0 or 1.
-    pub fn flag(&mut self, b: &mut bool) -> Result<(), String> {
-        *b = match self.value(if *b { 1.0 } else { 0.0 })? {
-            0.0 => false,
-            1.0 => true,
-            x => return Err(format!("model state has a flag {x}, not 0 or 1")),
-        };
-        Ok(())
-    }
-
     /// A 64-bit integer (a random generator's state), as two exact 32-bit halves.
     pub fn u64(&mut self, n: &mut u64) -> Result<(), String> {
         let half = |h: f64| {
@@ -88,24 +70,11 @@ impl StateCursor<'_> {
                 Err(format!("model state has {h} for a 32-bit half"))
             }
         };
-        let high = half(self.value((*n >> 32) as f64)?)?;
-        let low = half(self.value((*n & 0xffff_ffff) as f64)?)?;
-        *n = high << 32 | low;
+        let (mut high, mut low) = ((*n >> 32) as f64, (*n & 0xffff_ffff) as f64);
+        self.field(&mut high)?;
+        self.field(&mut low)?;
+        *n = half(high)? << 32 | half(low)?;
         Ok(())
-    }
-
-    /// A list of any length (e.g. what a physics type gives as its own state), saved as its
-    /// length and its items.
-    pub fn list(&mut self, xs: &mut Vec<f64>) -> Result<(), String> {
-        let mut n = xs.len() as f64;
-        self.field(&mut n)?;
-        if let Direction::Restore { from, at } = &self.direction {
-            if n.fract() != 0.0 || n < 0.0 || n > (from.len() - at) as f64 {
-                return Err(format!("model state has a list of {n} values"));
-            }
-            xs.resize(n as usize, 0.0);
-        }
-        self.fields(xs)
     }
 
     /// A part that may be absent: a flag, then the part's fields through `each`; restored onto
@@ -204,7 +173,10 @@ mod tests {
             c.flag(&mut self.flag)?;
             c.u64(&mut self.seed)?;
             c.unit_quaternion(&mut self.q)?;
-            c.list(&mut self.list)?;
+            let mut n = self.list.len();
+            c.count(&mut n, 2)?;
+            self.list.resize(n, 0.0);
+            c.fields(&mut self.list)?;
             c.option(&mut self.part, Vector3::zeros, |c, p| c.vec3(p))
         }
     }
@@ -248,7 +220,7 @@ mod tests {
         assert!(with(4, 0.5).contains("flag 0.5"));
         assert!(with(5, 2f64.powi(32)).contains("32-bit half"));
         assert!(with(10, 0.5).contains("norm"));
-        assert!(with(11, 3.0).contains("list of 3"));
+        assert!(with(11, 3.0).contains("count 3"));
         assert!(with(12, 2.0).contains("flag 2"));
         assert!(
             restore(&mut fresh(), &saved[..5])

@@ -11,7 +11,7 @@ use super::interface::*;
 use super::model::Model;
 use super::serialize;
 use super::state::State;
-use super::state_cursor::StateCursor;
+use super::state_cursor::{StateCursor, StateVisitor};
 use super::types::*;
 
 static TOY: Interface = Interface {

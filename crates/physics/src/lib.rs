@@ -15,6 +15,7 @@ pub mod mfi;
 pub mod ode;
 pub mod pilot;
 pub mod sensors;
+pub mod state;
 pub mod thorax;
 pub mod vision;
 pub mod wind;
@@ -25,3 +26,4 @@ pub use nalgebra;
 pub use nalgebra::Vector3;
 /// Dual numbers for forward-mode differentiation of the generic physics (`Dual64::new(x, dx)`).
 pub use num_dual::{Dual64, DualNum};
+pub use state::StateVisitor;

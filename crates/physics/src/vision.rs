@@ -13,6 +13,8 @@ use std::f64::consts::{PI, SQRT_2, TAU};
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use crate::state::StateVisitor;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Waveform {
     Sine,
@@ -254,7 +256,8 @@ pub struct Eye {
     receptors: Vec<(LowPass, LowPass)>,
     /// Per receptor: the detector delay of its signal.
     delayed: Vec<LowPass>,
-    /// Latest luminances, filtered receptor signals and detector outputs.
+    /// Scratch of each step, not state: latest luminances, filtered receptor signals and detector
+    /// outputs.
     luminance: Vec<f64>,
     signals: Vec<f64>,
     pub detector_outputs: Vec<f64>,
@@ -359,7 +362,6 @@ impl Eye {
                     l
                 };
                 self.delayed[i] = LowPass { y: s };
-                self.signals[i] = s;
             }
             self.started = true;
         }
@@ -388,34 +390,15 @@ impl Eye {
 }
 
 impl Eye {
-    /// The filters' state as numbers (for FMU state serialisation); the geometry is a parameter.
-    pub fn to_state(&self) -> Vec<f64> {
-        let mut x = vec![if self.started { 1.0 } else { 0.0 }];
-        for ((slow, fast), delayed) in self.receptors.iter().zip(&self.delayed) {
-            x.extend([slow.y, fast.y, delayed.y]);
+    /// The filters' state (the geometry is a parameter; signals and detector outputs are worked
+    /// out afresh from it every step).
+    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.flag(&mut self.started)?;
+        for ((slow, fast), delayed) in self.receptors.iter_mut().zip(&mut self.delayed) {
+            [&mut slow.y, &mut fast.y, &mut delayed.y]
+                .into_iter()
+                .try_for_each(|y| v.field(y))?;
         }
-        x.extend(&self.signals);
-        x.extend(&self.detector_outputs);
-        x
-    }
-
-    /// Restores what [`Eye::to_state`] gave, on an eye of the same geometry.
-    pub fn set_state(&mut self, x: &[f64]) -> Result<(), String> {
-        let n = self.receptors.len();
-        if x.len() != 1 + 4 * n + self.detector_outputs.len() {
-            return Err(format!(
-                "eye state has {} values, expected {}",
-                x.len(),
-                1 + 4 * n + self.detector_outputs.len()
-            ));
-        }
-        self.started = x[0] != 0.0;
-        for i in 0..n {
-            self.receptors[i] = (LowPass { y: x[1 + 3 * i] }, LowPass { y: x[2 + 3 * i] });
-            self.delayed[i] = LowPass { y: x[3 + 3 * i] };
-        }
-        self.signals.copy_from_slice(&x[1 + 3 * n..1 + 4 * n]);
-        self.detector_outputs.copy_from_slice(&x[1 + 4 * n..]);
         Ok(())
     }
 }

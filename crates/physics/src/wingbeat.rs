@@ -24,6 +24,7 @@
 
 use std::f64::consts::PI;
 
+use crate::state::StateVisitor;
 use crate::wing::WingKinematics;
 
 /// The commanded wingbeat of one wing.
@@ -402,162 +403,108 @@ impl WingbeatGenerator {
 }
 
 impl WingbeatGenerator {
-    /// Everything that evolves, as numbers (for FMU state serialisation).
-    pub fn to_state(&self) -> Vec<f64> {
-        let mut x = vec![self.time, self.phase, self.command.frequency];
-        for (w, c) in self.wings.iter().zip(&self.command.wings) {
-            x.extend([
-                c.stroke_amplitude,
-                c.stroke_offset,
-                c.split_cycle,
-                c.angle_of_attack,
-                c.rotation_timing,
-            ]);
-            x.extend([
-                w.stroke.from,
-                w.stroke.peak,
-                w.stroke.back,
-                w.stroke.forward_fraction,
-                w.stroke.from_acceleration,
-                w.stroke.peak_acceleration,
-                w.stroke.back_acceleration,
-                w.rotation,
-            ]);
-            match w.flip {
-                Some(f) => x.extend([1.0, f.start, f.duration, f.from, f.to]),
-                None => x.extend([0.0; 5]),
-            }
-            x.push(w.pending.len() as f64);
-            for &(start, duration, toward) in &w.pending {
-                x.extend([
-                    start,
-                    duration,
-                    if toward == Toward::Forward { 1.0 } else { 0.0 },
-                ]);
-            }
+    /// Everything that evolves (the rotation duration is a parameter), restored checked like
+    /// input: a command [`check`](Self::check) accepts, forward fractions within (0, 1), no flip
+    /// of negative duration, no more flips pending than a cycle schedules, the phase within the
+    /// cycle.
+    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.field(&mut self.time)?;
+        v.field(&mut self.phase)?;
+        v.field(&mut self.command.frequency)?;
+        for (w, c) in self.wings.iter_mut().zip(&mut self.command.wings) {
+            c.state(v)?;
+            w.state(v)?;
         }
-        x
+        if v.restoring() {
+            self.check_restored()?;
+        }
+        Ok(())
     }
 
-    /// The generator [`to_state`](Self::to_state) described, checked like input: finite
-    /// numbers, a command [`check`](Self::check) accepts, the phase within the cycle, flags 0 or
-    /// 1, no more flips pending than a cycle schedules, nothing left over.
-    pub fn from_state(rotation_duration: f64, x: &[f64]) -> Result<WingbeatGenerator, String> {
-        let mut x = StateReader(x.iter());
-        let (time, phase, frequency) = (x.next()?, x.next()?, x.next()?);
-        let mut commands = [None; 2];
-        let mut wings = [None, None];
-        for w in 0..2 {
-            commands[w] = Some(WingCommand {
-                stroke_amplitude: x.next()?,
-                stroke_offset: x.next()?,
-                split_cycle: x.next()?,
-                angle_of_attack: x.next()?,
-                rotation_timing: x.next()?,
-            });
-            let stroke = StrokeCycle {
-                from: x.next()?,
-                peak: x.next()?,
-                back: x.next()?,
-                forward_fraction: x.next()?,
-                from_acceleration: x.next()?,
-                peak_acceleration: x.next()?,
-                back_acceleration: x.next()?,
-            };
-            if !(stroke.forward_fraction > 0.0 && stroke.forward_fraction < 1.0) {
+    fn check_restored(&mut self) -> Result<(), String> {
+        Self::check(&self.command)?;
+        for w in &self.wings {
+            let fraction = w.stroke.forward_fraction;
+            if !(fraction > 0.0 && fraction < 1.0) {
                 return Err(format!(
-                    "wingbeat state has a forward fraction {} outside (0, 1)",
-                    stroke.forward_fraction
+                    "wingbeat state has a forward fraction {fraction} outside (0, 1)"
                 ));
             }
-            let rotation = x.next()?;
-            let has_flip = x.flag()?;
-            let flip = Flip {
-                start: x.next()?,
-                duration: x.next()?,
-                from: x.next()?,
-                to: x.next()?,
-            };
-            // each cycle schedules two flips per wing; one may still wait from the cycle before
-            let pending = (0..x.count(4)?)
-                .map(|_| {
-                    let (start, duration) = (x.next()?, x.next()?);
-                    let toward = if x.flag()? {
-                        Toward::Forward
-                    } else {
-                        Toward::Backward
-                    };
-                    Ok((start, duration, toward))
-                })
-                .collect::<Result<Vec<_>, String>>()?;
-            if flip.duration < 0.0 || pending.iter().any(|p| p.1 < 0.0) {
+            if w.flip.is_some_and(|f| f.duration < 0.0) || w.pending.iter().any(|p| p.1 < 0.0) {
                 return Err("wingbeat state has a flip of negative duration".into());
             }
-            wings[w] = Some(WingState {
-                stroke,
-                rotation,
-                flip: has_flip.then_some(flip),
-                pending,
-            });
         }
-        x.finish()?;
-        let command = WingbeatCommand {
-            frequency,
-            wings: commands.map(|c| c.expect("read above")),
-        };
-        Self::check(&command)?;
-        let period = 1.0 / frequency;
-        if !(0.0..period).contains(&phase) {
+        self.period = 1.0 / self.command.frequency;
+        if !(0.0..self.period).contains(&self.phase) {
             return Err(format!(
-                "wingbeat state has a phase {phase} s outside its cycle of {period} s"
+                "wingbeat state has a phase {} s outside its cycle of {} s",
+                self.phase, self.period
             ));
         }
-        Ok(WingbeatGenerator {
-            rotation_duration,
-            time,
-            phase,
-            period,
-            command,
-            wings: wings.map(|w| w.expect("read above")),
-        })
+        Ok(())
     }
 }
 
-/// Reads a generator state number by number, each checked to be finite.
-struct StateReader<'a>(std::slice::Iter<'a, f64>);
-
-impl StateReader<'_> {
-    fn next(&mut self) -> Result<f64, String> {
-        match self.0.next() {
-            Some(x) if x.is_finite() => Ok(*x),
-            Some(x) => Err(format!("wingbeat state holds {x}")),
-            None => Err("wingbeat state is truncated".into()),
-        }
+impl WingCommand {
+    fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        [
+            &mut self.stroke_amplitude,
+            &mut self.stroke_offset,
+            &mut self.split_cycle,
+            &mut self.angle_of_attack,
+            &mut self.rotation_timing,
+        ]
+        .into_iter()
+        .try_for_each(|x| v.field(x))
     }
+}
 
-    fn flag(&mut self) -> Result<bool, String> {
-        match self.next()? {
-            0.0 => Ok(false),
-            1.0 => Ok(true),
-            x => Err(format!("wingbeat state has a flag {x}, not 0 or 1")),
+impl WingState {
+    fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        let s = &mut self.stroke;
+        [
+            &mut s.from,
+            &mut s.peak,
+            &mut s.back,
+            &mut s.forward_fraction,
+            &mut s.from_acceleration,
+            &mut s.peak_acceleration,
+            &mut s.back_acceleration,
+            &mut self.rotation,
+        ]
+        .into_iter()
+        .try_for_each(|x| v.field(x))?;
+        let mut flipping = self.flip.is_some();
+        v.flag(&mut flipping)?;
+        match (flipping, &mut self.flip) {
+            (false, flip) => *flip = None,
+            (true, flip) => {
+                let f = flip.get_or_insert(Flip {
+                    start: 0.0,
+                    duration: 0.0,
+                    from: 0.0,
+                    to: 0.0,
+                });
+                [&mut f.start, &mut f.duration, &mut f.from, &mut f.to]
+                    .into_iter()
+                    .try_for_each(|x| v.field(x))?;
+            }
         }
-    }
-
-    fn count(&mut self, max: usize) -> Result<usize, String> {
-        let n = self.next()?;
-        if n.fract() == 0.0 && (0.0..=max as f64).contains(&n) {
-            Ok(n as usize)
-        } else {
-            Err(format!(
-                "wingbeat state has {n} pending flips, at most {max} expected"
-            ))
+        // each cycle schedules two flips per wing; one may still wait from the cycle before
+        let mut pending = self.pending.len();
+        v.count(&mut pending, 4)?;
+        self.pending.resize(pending, (0.0, 0.0, Toward::Forward));
+        for (start, duration, toward) in &mut self.pending {
+            v.field(start)?;
+            v.field(duration)?;
+            let mut forward = *toward == Toward::Forward;
+            v.flag(&mut forward)?;
+            *toward = if forward {
+                Toward::Forward
+            } else {
+                Toward::Backward
+            };
         }
-    }
-
-    fn finish(&mut self) -> Result<(), String> {
-        match self.0.len() {
-            0 => Ok(()),
-            n => Err(format!("wingbeat state has {n} values too many")),
-        }
+        Ok(())
     }
 }

@@ -2,6 +2,7 @@
 
 use std::f64::consts::PI;
 
+use vifs_physics::StateVisitor;
 use vifs_physics::wing::WingKinematics;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
 
@@ -223,14 +224,59 @@ fn a_steady_symmetric_wingbeat_is_a_cosine() {
     }
 }
 
+/// A visitor that saves into, or restores from, a list of numbers.
+enum Saved<'a> {
+    Save(Vec<f64>),
+    Restore(std::slice::Iter<'a, f64>),
+}
+
+impl StateVisitor for Saved<'_> {
+    fn field(&mut self, x: &mut f64) -> Result<(), String> {
+        match self {
+            Saved::Save(saved) => saved.push(*x),
+            Saved::Restore(from) => match from.next() {
+                Some(y) if y.is_finite() => *x = *y,
+                y => return Err(format!("state holds {y:?}")),
+            },
+        }
+        Ok(())
+    }
+
+    fn restoring(&self) -> bool {
+        matches!(self, Saved::Restore(_))
+    }
+}
+
+fn saved(g: &WingbeatGenerator) -> Vec<f64> {
+    let mut v = Saved::Save(Vec::new());
+    g.clone().state(&mut v).unwrap();
+    match v {
+        Saved::Save(x) => x,
+        Saved::Restore(_) => unreachable!(),
+    }
+}
+
+/// `x` restored onto a fresh generator, every value used.
+fn restored(c: WingbeatCommand, x: &[f64]) -> Result<WingbeatGenerator, String> {
+    let mut g = WingbeatGenerator::new(0.0, c, 0.2).unwrap();
+    let mut v = Saved::Restore(x.iter());
+    g.state(&mut v)?;
+    match v {
+        Saved::Restore(rest) if rest.len() > 0 => Err("values left over".into()),
+        _ => Ok(g),
+    }
+}
+
 #[test]
 fn the_state_round_trips_mid_rotation() {
     let c = command(2.0, 0.1, 0.1, 0.6, 0.03, 150.0);
     let mut g = WingbeatGenerator::new(0.0, c, 0.2).unwrap();
     g.advance(0.0031, &c).unwrap(); // inside the supination
-    let copy = WingbeatGenerator::from_state(0.2, &g.to_state()).unwrap();
+    // restored onto a generator of another command, still in its first cycle
+    let other = command(1.0, 0.0, 0.0, 0.5, 0.0, 200.0);
+    let copy = restored(other, &saved(&g)).unwrap();
     assert_eq!(copy, g);
-    assert!(WingbeatGenerator::from_state(0.2, &g.to_state()[..10]).is_err());
+    assert!(restored(other, &saved(&g)[..10]).is_err());
 }
 
 #[test]
@@ -274,26 +320,42 @@ fn a_damaged_state_is_refused() {
     let c = command(2.0, 0.1, 0.1, 0.6, 0.03, 150.0);
     let mut g = WingbeatGenerator::new(0.0, c, 0.2).unwrap();
     g.advance(0.0031, &c).unwrap();
-    let state = g.to_state();
+    let state = saved(&g);
     let changed = |at: usize, x: f64| {
         let mut s = state.clone();
         s[at] = x;
         s
     };
-    for (what, bad) in [
-        ("NaN time", changed(0, f64::NAN)),
-        ("phase past the cycle", changed(1, 0.5)),
-        ("zero frequency", changed(2, 0.0)),
-        ("split cycle past 0.5", changed(5, 0.9)),
-        ("forward fraction 0", changed(11, 0.0)),
-        ("flag 2", changed(16, 2.0)),
-        ("one value too many", [state.clone(), vec![0.0]].concat()),
+    // time, phase, frequency; per wing its command (5), stroke and rotation (8), a flip flag
+    // and, flipping, the flip (4), then the pending count
+    let flag_at = 3 + 5 + 8;
+    assert_eq!(state[flag_at], 1.0, "mid-rotation: {state:?}");
+    let count_at = flag_at + 1 + 4;
+    for (what, bad, needle) in [
+        ("NaN time", changed(0, f64::NAN), "NaN"),
+        ("phase past the cycle", changed(1, 0.5), "phase"),
+        ("zero frequency", changed(2, 0.0), "frequency"),
+        ("split cycle past 0.5", changed(5, 0.9), "split"),
+        ("forward fraction 0", changed(11, 0.0), "forward fraction"),
+        ("flag 2", changed(flag_at, 2.0), "flag 2"),
+        (
+            "negative flip",
+            changed(flag_at + 2, -1e-3),
+            "negative duration",
+        ),
+        // a pending count of 2^31 is refused at once, not read value by value
+        (
+            "2^31 pending",
+            changed(count_at, 2f64.powi(31)),
+            "at most 4",
+        ),
+        (
+            "one value too many",
+            [state.clone(), vec![0.0]].concat(),
+            "left over",
+        ),
     ] {
-        assert!(WingbeatGenerator::from_state(0.2, &bad).is_err(), "{what}");
+        let message = restored(c, &bad).unwrap_err();
+        assert!(message.contains(needle), "{what}: {message}");
     }
-    // a pending count of 2^31 is refused at once, not read value by value
-    let count_at = 3 + 5 + 8 + 5;
-    let message =
-        WingbeatGenerator::from_state(0.2, &changed(count_at, 2f64.powi(31))).unwrap_err();
-    assert!(message.contains("pending flips"), "{message}");
 }

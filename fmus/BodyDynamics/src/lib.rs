@@ -10,7 +10,7 @@ use vifs_physics::body::{BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, 
 use vifs_physics::nalgebra::{Matrix3, RealField};
 use vifs_physics::ode::Tolerance;
 use vifs_physics::{Dual64, Vector3};
-use vifs_units::fmi2::{InputDerivatives, Interface, Model, StateCursor, Values};
+use vifs_units::fmi2::{InputDerivatives, Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, real};
 
 #[derive(Clone)]

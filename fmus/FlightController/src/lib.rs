@@ -11,7 +11,7 @@ use vifs_physics::control::{
 };
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
-use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]

@@ -5,7 +5,7 @@
 
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform};
-use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::optic_flow::{INTERFACE, boolean, integer, real};
 
 const MAX_SUBSTEP: f64 = 1e-3;
@@ -132,14 +132,7 @@ impl Model for OpticFlow {
     /// The responses and each eye's filters (the eyes themselves follow from the parameters).
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
         c.fields(&mut self.responses)?;
-        for eye in &mut self.eyes {
-            let mut filters = eye.to_state();
-            c.list(&mut filters)?;
-            if c.restoring() {
-                eye.set_state(&filters)?;
-            }
-        }
-        Ok(())
+        self.eyes.iter_mut().try_for_each(|eye| eye.state(c))
     }
 }
 

@@ -2,7 +2,7 @@
 //! The Wind unit: binds `vifs_physics::wind::Wind` to `modeldescriptions/Wind.xml`.
 
 use vifs_physics::wind::{GustShape, Wind as WindModel};
-use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::wind::{INTERFACE, integer, real};
 
 #[derive(Clone)]

@@ -13,7 +13,7 @@
 use vifs_physics::thorax::{AirLoad, RotationServo, StrokeState, Thorax};
 use vifs_physics::wing::WingKinematics;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand, WingbeatGenerator};
-use vifs_units::fmi2::{Interface, Model, StateCursor, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::wing_actuator::{INTERFACE, boolean, integer, real, real::sides};
 
 #[derive(Clone)]
@@ -205,7 +205,8 @@ impl Electromechanical {
         })
     }
 
-    /// Every number of the drive that evolves (the rest follows from the parameters).
+    /// Every number of the drive that evolves (the rest follows from the parameters; the
+    /// targets, from the generator: see [`WingActuator::state`]).
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
         for s in self.stroke.iter_mut().chain(&mut self.rotation) {
             c.field(&mut s.angle)?;
@@ -216,11 +217,6 @@ impl Electromechanical {
             c.field(&mut l.added_inertia)?;
         }
         c.fields(&mut self.rotation_moment)?;
-        for t in &mut self.targets {
-            c.field(&mut t.required)?;
-            c.field(&mut t.voltage)?;
-            c.field(&mut t.reference)?;
-        }
         c.field(&mut self.power)?;
         c.field(&mut self.mechanical_power)
     }
@@ -319,17 +315,18 @@ impl Model for WingActuator {
     }
 
     /// The time, the drive where `model = 2` (the parameters say whether there is one), and
-    /// the generator, whose own state checks it like input.
+    /// the generator, which checks its own state like input.
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
         c.field(&mut self.time)?;
         if let Some(drive) = &mut self.drive {
             drive.state(c)?;
         }
-        let mut generator = self.generator.to_state();
-        c.list(&mut generator)?;
-        if c.restoring() {
-            self.generator =
-                WingbeatGenerator::from_state(self.generator.rotation_duration, &generator)?;
+        self.generator.state(c)?;
+        if let Some(drive) = &mut self.drive
+            && c.restoring()
+        {
+            // the targets the last step ended with: the generator's kinematics under the air held
+            drive.targets = drive.targets(&self.generator.kinematics_ahead(0.0));
         }
         Ok(())
     }
