@@ -36,10 +36,21 @@ fn float(x: f64) -> String {
     }
 }
 
+/// The wing ports of INTERFACES.md, in their order there (and `WingKinematics::from_array`'s).
+const WING_KINEMATICS: [&str; 6] = [
+    "stroke",
+    "stroke_rate",
+    "stroke_acceleration",
+    "rotation",
+    "rotation_rate",
+    "rotation_acceleration",
+];
+
 /// The groups of a unit's Real names, as Rust constants in its `real` module: a vector
 /// `[X, Y, Z]` (`[W, X, Y, Z]` for a quaternion) for every structured name with x, y, z (and w)
 /// children, and in `real::sides` a pair `[LEFT_.., RIGHT_..]` for every name with a `left`
-/// part whose `right` twin exists (vectors too), so no adapter lists slots by hand.
+/// part whose `right` twin exists (vectors too), and `real::sides::KINEMATICS` where both wings'
+/// kinematics are ports, so no adapter lists slots by hand.
 fn groups(reals: &[&str]) -> String {
     use std::collections::{BTreeMap, BTreeSet};
     let names: BTreeSet<&str> = reals.iter().copied().collect();
@@ -110,6 +121,19 @@ fn groups(reals: &[&str]) -> String {
             )
             .unwrap();
         }
+    }
+    let kinematics = WING_KINEMATICS.map(|n| format!("left.{n}"));
+    if kinematics
+        .iter()
+        .all(|n| twin(n).is_some_and(|(r, _)| names.contains(r.as_str())))
+    {
+        writeln!(
+            sides,
+            "            /// Each wing's kinematics, in the order of `WingKinematics::from_array`.\n            \
+             pub const KINEMATICS: [[usize; 2]; 6] = [{}];",
+            WING_KINEMATICS.map(constant_name).join(", ")
+        )
+        .unwrap();
     }
     if !sides.is_empty() {
         writeln!(

@@ -18,22 +18,14 @@ pub struct Aerodynamics {
     wings: BladeElementModel,
 }
 
-const KINEMATICS: [[usize; 2]; 6] = [
-    sides::STROKE,
-    sides::STROKE_RATE,
-    sides::STROKE_ACCELERATION,
-    sides::ROTATION,
-    sides::ROTATION_RATE,
-    sides::ROTATION_ACCELERATION,
-];
-
 /// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
 /// velocity and the angular velocity.
 fn inputs<T: RealField + Copy>(
     input: impl Fn(usize) -> T,
 ) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
     let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
-    let kinematics = [0, 1].map(|w| WingKinematics::from_array(KINEMATICS.map(|s| input(s[w]))));
+    let kinematics =
+        [0, 1].map(|w| WingKinematics::from_array(sides::KINEMATICS.map(|s| input(s[w]))));
     (
         kinematics,
         at(real::AIR_VELOCITY),

@@ -58,16 +58,6 @@ const SUBSTEPS_PER_WINGBEAT: f64 = 400.0;
 /// Work budget of one communication step of the drive (about 0.1 s): 500 wingbeats.
 const MAX_SUBSTEPS: f64 = 200_000.0;
 
-/// Slots of each wing's six kinematic outputs, in the order of `WingKinematics::to_array`.
-const OUTPUTS: [[usize; 2]; 6] = [
-    sides::STROKE,
-    sides::STROKE_RATE,
-    sides::STROKE_ACCELERATION,
-    sides::ROTATION,
-    sides::ROTATION_RATE,
-    sides::ROTATION_ACCELERATION,
-];
-
 fn command(v: &Values) -> WingbeatCommand {
     WingbeatCommand {
         frequency: v.real[real::CMD_FREQUENCY],
@@ -284,7 +274,7 @@ impl Model for WingActuator {
             None => self.generator.kinematics_ahead(0.0),
         };
         for (w, k) in kinematics.iter().enumerate() {
-            for (slots, value) in OUTPUTS.iter().zip(k.to_array()) {
+            for (slots, value) in sides::KINEMATICS.iter().zip(k.to_array()) {
                 v.real[slots[w]] = value;
             }
         }
