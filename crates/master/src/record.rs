@@ -3,12 +3,11 @@
 //! the output's extension. A run that fails keeps what it computed: the master finishes every
 //! observer either way.
 
+use crate::run::Observer;
+use crate::table::{self, Column};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-
-use crate::run::Observer;
 
 /// Which values to record and how often.
 #[derive(Clone, Debug, Default)]
@@ -172,47 +171,26 @@ impl<W: Write> Table for Csv<W> {
 /// 8 MB for 100 columns.
 const ROWS_PER_GROUP: usize = 10_000;
 
-/// Apache Parquet: one required DOUBLE column per name, plain encoding, uncompressed (doubles of
-/// a simulation hardly compress, and the codecs would add to the build).
+/// Apache Parquet ([`table::Parquet`]): one DOUBLE column per name, written a row group at a time.
 pub struct Parquet<W: Write + Send> {
-    writer: Option<parquet::file::writer::SerializedFileWriter<W>>,
-    columns: Vec<Vec<f64>>,
+    writer: Option<table::Parquet<W>>,
+    columns: Vec<Column>,
 }
 
 impl<W: Write + Send> Parquet<W> {
     pub fn new(out: W, names: &[&str]) -> parquet::errors::Result<Parquet<W>> {
-        use parquet::basic::{Repetition, Type as Physical};
-        use parquet::schema::types::Type;
-        let fields = names
-            .iter()
-            .map(|name| {
-                Type::primitive_type_builder(name, Physical::DOUBLE)
-                    .with_repetition(Repetition::REQUIRED)
-                    .build()
-                    .map(Arc::new)
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let schema = Type::group_type_builder("schema")
-            .with_fields(fields)
-            .build()?;
-        let properties = parquet::file::properties::WriterProperties::builder()
-            .set_dictionary_enabled(false)
-            .set_created_by(format!("vifs {}", env!("CARGO_PKG_VERSION")))
-            .build();
-        let writer = parquet::file::writer::SerializedFileWriter::new(
-            out,
-            Arc::new(schema),
-            Arc::new(properties),
-        )?;
+        let columns = vec![Column::Float(Vec::with_capacity(ROWS_PER_GROUP)); names.len()];
         Ok(Parquet {
-            writer: Some(writer),
-            columns: vec![Vec::with_capacity(ROWS_PER_GROUP); names.len()],
+            writer: Some(table::Parquet::new(out, names, &columns)?),
+            columns,
         })
     }
 
     pub fn write_row(&mut self, row: &[f64]) -> parquet::errors::Result<()> {
         for (column, &x) in self.columns.iter_mut().zip(row) {
-            column.push(x);
+            if let Column::Float(v) = column {
+                v.push(x);
+            }
         }
         if self.columns[0].len() >= ROWS_PER_GROUP {
             self.write_group()?;
@@ -222,17 +200,12 @@ impl<W: Write + Send> Parquet<W> {
 
     fn write_group(&mut self) -> parquet::errors::Result<()> {
         let writer = self.writer.as_mut().expect("open until closed");
-        let mut group = writer.next_row_group()?;
-        let mut columns = self.columns.iter_mut();
-        while let Some(mut column) = group.next_column()? {
-            let values = columns.next().expect("one buffer per schema column");
-            column
-                .typed::<parquet::data_type::DoubleType>()
-                .write_batch(values, None, None)?;
-            column.close()?;
-            values.clear();
+        writer.write_group(&self.columns)?;
+        for column in &mut self.columns {
+            if let Column::Float(v) = column {
+                v.clear();
+            }
         }
-        group.close()?;
         Ok(())
     }
 

@@ -86,59 +86,11 @@ impl Table {
 
     pub fn write_parquet(&self, path: &Path) -> Result<(), String> {
         let failed = |e: parquet::errors::ParquetError| format!("{}: {e}", path.display());
-        let fields = self
-            .names
-            .iter()
-            .zip(&self.columns)
-            .map(|(name, column)| {
-                let (physical, logical) = match column {
-                    Column::Float(_) => (Physical::DOUBLE, None),
-                    Column::Int(_) => (Physical::INT64, None),
-                    Column::Text(_) => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
-                };
-                Type::primitive_type_builder(name, physical)
-                    .with_repetition(Repetition::REQUIRED)
-                    .with_logical_type(logical)
-                    .build()
-                    .map(Arc::new)
-            })
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(failed)?;
-        let schema = Arc::new(
-            Type::group_type_builder("table")
-                .with_fields(fields)
-                .build()
-                .map_err(failed)?,
-        );
-        let properties = Arc::new(WriterProperties::builder().build());
         replace(path, |file| {
-            let mut writer = SerializedFileWriter::new(
-                file.try_clone().map_err(|e| e.to_string())?,
-                schema,
-                properties,
-            )
-            .map_err(failed)?;
-            let mut group = writer.next_row_group().map_err(failed)?;
-            for column in &self.columns {
-                let mut w = group
-                    .next_column()
-                    .map_err(failed)?
-                    .ok_or("parquet: fewer columns in the schema than in the table")?;
-                match column {
-                    Column::Float(v) => w.typed::<DoubleType>().write_batch(v, None, None),
-                    Column::Int(v) => w.typed::<Int64Type>().write_batch(v, None, None),
-                    Column::Text(v) => {
-                        let bytes: Vec<ByteArray> =
-                            v.iter().map(|s| ByteArray::from(s.as_str())).collect();
-                        w.typed::<ByteArrayType>().write_batch(&bytes, None, None)
-                    }
-                }
-                .map_err(failed)?;
-                w.close().map_err(failed)?;
-            }
-            group.close().map_err(failed)?;
-            writer.close().map_err(failed)?;
-            Ok(())
+            let file = file.try_clone().map_err(|e| e.to_string())?;
+            let mut writer = Parquet::new(file, &self.names, &self.columns).map_err(failed)?;
+            writer.write_group(&self.columns).map_err(failed)?;
+            writer.close().map_err(failed)
         })
     }
 
@@ -150,6 +102,75 @@ impl Table {
         } else {
             read_csv(path)
         }
+    }
+}
+
+/// Apache Parquet, a row group at a time: one required column per name, of the kind of its
+/// [`Column`], plain encoding, uncompressed (doubles of a simulation hardly compress, and the
+/// codecs would add to the build).
+pub struct Parquet<W: std::io::Write + Send> {
+    writer: SerializedFileWriter<W>,
+}
+
+impl<W: std::io::Write + Send> Parquet<W> {
+    /// A file of columns named `names`, each of the kind of its `kinds` column.
+    pub fn new(
+        out: W,
+        names: &[impl AsRef<str>],
+        kinds: &[Column],
+    ) -> parquet::errors::Result<Parquet<W>> {
+        let fields = names
+            .iter()
+            .zip(kinds)
+            .map(|(name, column)| {
+                let (physical, logical) = match column {
+                    Column::Float(_) => (Physical::DOUBLE, None),
+                    Column::Int(_) => (Physical::INT64, None),
+                    Column::Text(_) => (Physical::BYTE_ARRAY, Some(LogicalType::String)),
+                };
+                Type::primitive_type_builder(name.as_ref(), physical)
+                    .with_repetition(Repetition::REQUIRED)
+                    .with_logical_type(logical)
+                    .build()
+                    .map(Arc::new)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let schema = Type::group_type_builder("table")
+            .with_fields(fields)
+            .build()?;
+        let properties = WriterProperties::builder()
+            .set_dictionary_enabled(false)
+            .set_created_by(format!("vifs {}", env!("CARGO_PKG_VERSION")))
+            .build();
+        let writer = SerializedFileWriter::new(out, Arc::new(schema), Arc::new(properties))?;
+        Ok(Parquet { writer })
+    }
+
+    /// One row group of `columns`, of the kinds the file was made with.
+    pub fn write_group(&mut self, columns: &[Column]) -> parquet::errors::Result<()> {
+        let mut group = self.writer.next_row_group()?;
+        for column in columns {
+            let mut w = group.next_column()?.ok_or_else(|| {
+                parquet::errors::ParquetError::General("more columns than in the schema".into())
+            })?;
+            match column {
+                Column::Float(v) => w.typed::<DoubleType>().write_batch(v, None, None),
+                Column::Int(v) => w.typed::<Int64Type>().write_batch(v, None, None),
+                Column::Text(v) => {
+                    let bytes: Vec<ByteArray> =
+                        v.iter().map(|s| ByteArray::from(s.as_str())).collect();
+                    w.typed::<ByteArrayType>().write_batch(&bytes, None, None)
+                }
+            }?;
+            w.close()?;
+        }
+        group.close()?;
+        Ok(())
+    }
+
+    /// Writes the footer.
+    pub fn close(self) -> parquet::errors::Result<()> {
+        self.writer.close().map(|_| ())
     }
 }
 
