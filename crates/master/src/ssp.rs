@@ -37,14 +37,7 @@ const OPEN_LOOP: &[(&str, &str)] = &[
     ("body", "BodyDynamics"),
 ];
 
-const CLOSED_LOOP: &[(&str, &str)] = &[
-    ("wind", "Wind"),
-    ("controller", "FlightController"),
-    ("wings", "WingActuator"),
-    ("aero", "Aerodynamics"),
-    ("body", "BodyDynamics"),
-    ("sensors", "InertialSensors"),
-];
+/// The closed loop and, last, the eyes.
 const TUNNEL: &[(&str, &str)] = &[
     ("wind", "Wind"),
     ("controller", "FlightController"),
@@ -54,6 +47,7 @@ const TUNNEL: &[(&str, &str)] = &[
     ("sensors", "InertialSensors"),
     ("eyes", "OpticFlow"),
 ];
+const CLOSED_LOOP: &[(&str, &str)] = TUNNEL.split_at(TUNNEL.len() - 1).0;
 
 /// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
 /// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
