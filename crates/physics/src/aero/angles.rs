@@ -52,45 +52,38 @@ const SIN: [f64; 9] = [
     2.6808834017087852e-15,
 ];
 
-/// `sum c_k z^k` by Estrin's scheme: neighbours paired as `c_2k + c_2k+1 z`, those pairs
-/// paired in `z^2`, and so on; the same terms as Horner's rule in a chain of dependent operations
-/// log2(N) long instead of N, so that the strips' polynomials overlap in the processor.
+/// `sum c_k z^k`: neighbours paired as `c_2k + c_2k+1 z` (independent of each other), the pairs
+/// summed by Horner's rule in `z^2`, a chain of dependent operations N/2 long. The loop's count is
+/// a constant, so the compiler unrolls it and the strip loop around it stays a loop without loops
+/// inside, which it can vectorise.
+#[inline(always)]
 fn polynomial<T: RealField + Copy, const N: usize>(z: T, coefficients: &[f64; N]) -> T {
-    let mut level = [T::zero(); N];
-    for (l, c) in level.iter_mut().zip(coefficients) {
-        *l = nalgebra::convert(*c);
+    let square = z * z;
+    let mut sum = T::zero();
+    for k in (0..N.div_ceil(2)).rev() {
+        let odd = coefficients.get(2 * k + 1).copied().unwrap_or(0.0);
+        let pair =
+            nalgebra::convert::<f64, T>(coefficients[2 * k]) + nalgebra::convert::<f64, T>(odd) * z;
+        sum = sum * square + pair;
     }
-    let (mut n, mut power) = (N, z);
-    while n > 1 {
-        for i in 0..n / 2 {
-            level[i] = level[2 * i] + level[2 * i + 1] * power;
-        }
-        if n % 2 == 1 {
-            level[n / 2] = level[n - 1];
-        }
-        n = n.div_ceil(2);
-        power = power * power;
-    }
-    level[0]
+    sum
 }
 
 /// `atan2(y, x)` for `x, y >= 0`, not both zero: the angle in [0, pi/2]. The ratio t of the
 /// smaller to the larger is within [0, 1], and above tan(pi/8) `atan t = pi/4 + atan((t - 1)/(t + 1))`
-/// brings it within `|t| <= tan(pi/8)` (one division either way).
+/// brings it within `|t| <= tan(pi/8)` (one division either way). Written as selects, not
+/// branches, so that the strips' angles vectorise (see [`super::blade_element`]).
+#[inline(always)]
 pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
     let steep = y > x;
-    let (small, large) = if steep { (x, y) } else { (y, x) };
-    let (t, base) = if small > large * nalgebra::convert(TAN_PI_8) {
-        ((small - large) / (small + large), FRAC_PI_4)
-    } else {
-        (small / large, 0.0)
-    };
-    let angle = nalgebra::convert::<f64, T>(base) + t * polynomial(t * t, &ATAN);
-    if steep {
-        nalgebra::convert::<f64, T>(FRAC_PI_2) - angle
-    } else {
-        angle
-    }
+    let small = if steep { x } else { y };
+    let large = if steep { y } else { x };
+    let wide = small > large * nalgebra::convert(TAN_PI_8);
+    let t = (if wide { small - large } else { small }) / (if wide { small + large } else { large });
+    let base = nalgebra::convert::<f64, T>(if wide { FRAC_PI_4 } else { 0.0 });
+    let angle = base + t * polynomial(t * t, &ATAN);
+    let right_angle = nalgebra::convert::<f64, T>(FRAC_PI_2);
+    if steep { right_angle - angle } else { angle }
 }
 
 /// `y = x - pi/2` for x within [-0.3, pi + 0.3] (the coefficient fits' arguments at angles of
@@ -102,12 +95,14 @@ fn from_right_angle<T: RealField + Copy>(x: T) -> T {
 }
 
 /// `sin x` for x within [-0.3, pi + 0.3].
+#[inline(always)]
 pub fn sin_within_half_turn<T: RealField + Copy>(x: T) -> T {
     let y = from_right_angle(x);
     polynomial(y * y, &COS)
 }
 
 /// `cos x` for x within [-0.3, pi + 0.3].
+#[inline(always)]
 pub fn cos_within_half_turn<T: RealField + Copy>(x: T) -> T {
     let y = from_right_angle(x);
     -y * polynomial(y * y, &SIN)

@@ -246,6 +246,96 @@ struct StripSums<T> {
     rotation_moment: T,
 }
 
+/// Strips whose forces are computed in one pass before they are added (see
+/// [`BladeElementModel::sum_strips`]); a block lives on the stack, so nothing is allocated per call.
+const BLOCK: usize = 32;
+
+/// What one strip adds to [`StripSums`] besides its moments about the hinge.
+#[derive(Clone, Copy)]
+struct StripForce<T> {
+    chord: T,
+    normal: T,
+    rotational: T,
+    rotation_moment: T,
+}
+
+/// What every strip of a wing shares.
+struct WingConstants<T> {
+    velocity: SpanVelocity<T>,
+    pitch_rate: T,
+    /// rotation axis behind the leading edge [chords]
+    x0: T,
+    /// `C_rot` while the leading edge leads and while the trailing edge leads
+    c_rot_leading: f64,
+    c_rot_trailing: f64,
+    rotational_force: bool,
+    /// +1 for the left wing, -1 for the right
+    side: f64,
+}
+
+impl<T: RealField + Copy> WingConstants<T> {
+    /// The force of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
+    /// `rotational` its entries of [`StripTable`]. Every choice is a select between values
+    /// computed either way, so that strips run side by side in SIMD lanes; a strip in still air
+    /// computes an angle it does not use and gives zero.
+    #[inline(always)]
+    fn strip_force(
+        &self,
+        lift_drag: impl Fn(T) -> (T, T),
+        r: f64,
+        chord: f64,
+        translational: f64,
+        rotational: f64,
+    ) -> StripForce<T> {
+        let (u_chord, u_normal) = self.velocity.at(r);
+        let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
+        let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
+        let (c_l, c_d) = lift_drag(alpha);
+        // Lift is normal to the motion, on the side the plate's normal force pushes (against
+        // the normal component of its motion): e_U x span = s (u_chord n - u_normal chord)/U,
+        // turned round where that is the side the plate moves to.
+        let s = self.side;
+        let lift_side: T = c(if c::<T>(s) * u_chord * u_normal > T::zero() {
+            -s
+        } else {
+            s
+        });
+        // 1/2 rho c U^2 dr (C_L e_lift - C_D e_U), e_U = (u_chord, u_normal) / U
+        let q = c::<T>(translational) * speed;
+        let f_chord = q * (-c_l * lift_side * u_normal - c_d * u_chord);
+        let f_normal = q * (c_l * lift_side * u_chord - c_d * u_normal);
+        // chordwise points behind the leading edge, in chords, of the translational centre
+        // of pressure and of the quarter chord of the edge that leads
+        let x_cp = translational_center_of_pressure(alpha);
+        let leading = u_chord >= T::zero();
+        let x_cp = if leading { x_cp } else { T::one() - x_cp };
+        let x_quarter: T = c(if leading { 0.25 } else { 0.75 });
+        let c_rot = if leading {
+            self.c_rot_leading
+        } else {
+            self.c_rot_trailing
+        };
+        let chord: T = c(chord);
+        let f_rotational = c::<T>(c_rot * rotational) * speed * self.pitch_rate;
+        let f_rotational = if self.rotational_force {
+            f_rotational
+        } else {
+            T::zero()
+        };
+        let rotation_moment =
+            (self.x0 - x_cp) * chord * f_normal + (self.x0 - x_quarter) * chord * f_rotational;
+        // velocities below STILL_AIR carry no force (the angle above is 0/0 at rest)
+        let moving = speed > c(STILL_AIR);
+        let or_zero = |x: T| if moving { x } else { T::zero() };
+        StripForce {
+            chord: or_zero(f_chord),
+            normal: or_zero(f_normal),
+            rotational: or_zero(f_rotational),
+            rotation_moment: or_zero(rotation_moment),
+        }
+    }
+}
+
 /// The added-mass force of the strips (see [`AddedMassModel`]), summed through
 /// [`AddedMassMoments`].
 struct AddedMassSum<T: RealField + Copy> {
@@ -443,20 +533,56 @@ impl BladeElementModel {
         }
     }
 
-    /// The translational and rotational forces of the strips.
+    /// The translational and rotational forces of the strips: one loop per coefficient fit, so
+    /// that the fit's choice is made once, outside the loop.
     fn strip_sums<T: RealField + Copy>(
         &self,
         side: Side,
         velocity: &SpanVelocity<T>,
         pitch_rate: T,
     ) -> StripSums<T> {
-        let x0: T = c(self.geometry.rotation_axis);
+        use CoefficientModel::*;
+        let wing = self.wing_constants(side, velocity, pitch_rate);
+        match self.options.coefficients {
+            Dickinson1999 => self.sum_strips(&wing, |a| Dickinson1999.lift_drag(a)),
+            Deng2006 => self.sum_strips(&wing, |a| Deng2006.lift_drag(a)),
+            WhitneyWood2010 => self.sum_strips(&wing, |a| WhitneyWood2010.lift_drag(a)),
+            Wang2004 => self.sum_strips(&wing, |a| Wang2004.lift_drag(a)),
+        }
+    }
+
+    fn wing_constants<T: RealField + Copy>(
+        &self,
+        side: Side,
+        velocity: &SpanVelocity<T>,
+        pitch_rate: T,
+    ) -> WingConstants<T> {
         let (c_rot_leading, c_rot_trailing) = self
             .options
             .rotational_model
             .coefficients(self.geometry.rotation_axis);
-        let rotational_force = self.options.rotational_force;
-        let s = side.sign();
+        WingConstants {
+            velocity: SpanVelocity {
+                chord: velocity.chord,
+                normal: velocity.normal,
+            },
+            pitch_rate,
+            x0: c(self.geometry.rotation_axis),
+            c_rot_leading,
+            c_rot_trailing,
+            rotational_force: self.options.rotational_force,
+            side: side.sign(),
+        }
+    }
+
+    /// The strips' forces a block at a time: first every strip's force into the block's arrays
+    /// (no strip depends on another and there is no branch, so the compiler computes them in SIMD
+    /// lanes), then their sum in the strips' order, as the strips would be summed one by one.
+    fn sum_strips<T: RealField + Copy>(
+        &self,
+        wing: &WingConstants<T>,
+        lift_drag: impl Fn(T) -> (T, T) + Copy,
+    ) -> StripSums<T> {
         let t = &self.strips;
         let mut sums = StripSums {
             chord: T::zero(),
@@ -466,48 +592,38 @@ impl BladeElementModel {
             normal_moment: T::zero(),
             rotation_moment: T::zero(),
         };
-        for i in 0..t.radius.len() {
-            let (u_chord, u_normal) = velocity.at(t.radius[i]);
-            let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
-            if speed <= c(STILL_AIR) {
-                continue;
+        let zero = T::zero();
+        let mut block = [StripForce {
+            chord: zero,
+            normal: zero,
+            rotational: zero,
+            rotation_moment: zero,
+        }; BLOCK];
+        for start in (0..t.radius.len()).step_by(BLOCK) {
+            let len = BLOCK.min(t.radius.len() - start);
+            let radius = &t.radius[start..][..len];
+            let chord = &t.chord[start..][..len];
+            let translational = &t.translational[start..][..len];
+            let rotational = &t.rotational[start..][..len];
+            let forces = &mut block[..len];
+            for j in 0..len {
+                forces[j] = wing.strip_force(
+                    lift_drag,
+                    radius[j],
+                    chord[j],
+                    translational[j],
+                    rotational[j],
+                );
             }
-            let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
-            let (c_l, c_d) = self.options.coefficients.lift_drag(alpha);
-            // Lift is normal to the motion, on the side the plate's normal force pushes (against
-            // the normal component of its motion): e_U x span = s (u_chord n - u_normal chord)/U,
-            // turned round where that is the side the plate moves to.
-            let lift_side: T = c(if c::<T>(s) * u_chord * u_normal > T::zero() {
-                -s
-            } else {
-                s
-            });
-            // 1/2 rho c U^2 dr (C_L e_lift - C_D e_U), e_U = (u_chord, u_normal) / U
-            let q = c::<T>(t.translational[i]) * speed;
-            let f_chord = q * (-c_l * lift_side * u_normal - c_d * u_chord);
-            let f_normal = q * (c_l * lift_side * u_chord - c_d * u_normal);
-            // chordwise points behind the leading edge, in chords, of the translational centre
-            // of pressure and of the quarter chord of the edge that leads
-            let x_cp = translational_center_of_pressure(alpha);
-            let (x_cp, x_quarter, c_rot) = if u_chord >= T::zero() {
-                (x_cp, 0.25, c_rot_leading)
-            } else {
-                (T::one() - x_cp, 0.75, c_rot_trailing)
-            };
-            let chord: T = c(t.chord[i]);
-            let mut rotation_moment = (x0 - x_cp) * chord * f_normal;
-            let mut f_rotational = T::zero();
-            if rotational_force {
-                f_rotational = c::<T>(c_rot * t.rotational[i]) * speed * pitch_rate;
-                rotation_moment += (x0 - c(x_quarter)) * chord * f_rotational;
+            for (f, &r) in forces.iter().zip(radius) {
+                let r: T = c(r);
+                sums.chord += f.chord;
+                sums.normal += f.normal;
+                sums.rotational += f.rotational;
+                sums.chord_moment += f.chord * r;
+                sums.normal_moment += (f.normal + f.rotational) * r;
+                sums.rotation_moment += f.rotation_moment;
             }
-            let r: T = c(t.radius[i]);
-            sums.chord += f_chord;
-            sums.normal += f_normal;
-            sums.rotational += f_rotational;
-            sums.chord_moment += f_chord * r;
-            sums.normal_moment += (f_normal + f_rotational) * r;
-            sums.rotation_moment += rotation_moment;
         }
         sums
     }

@@ -36,7 +36,9 @@ impl CoefficientModel {
 
     /// `(C_L, C_D)` at angle of attack `alpha` [rad], 0 <= alpha <= pi/2, in scalar `T` (`f64`,
     /// or a dual number for derivatives). The sines and cosines are those of [`super::angles`],
-    /// exact to a few units in the last place on this range.
+    /// exact to a few units in the last place on this range. Free of branches on `alpha`, so
+    /// that the strip loop vectorises.
+    #[inline(always)]
     pub fn lift_drag<T: RealField + Copy>(self, alpha: T) -> (T, T) {
         let c = |x: f64| -> T { nalgebra::convert(x) };
         match self {
@@ -47,8 +49,9 @@ impl CoefficientModel {
             CoefficientModel::Deng2006 => {
                 let (s, cos_alpha) = (sin(alpha), cos(alpha));
                 let c_n = c(3.4) * s;
+                let c_t = c(0.4) * cos(alpha * c(2.0)).powi(2);
                 let c_t = if alpha <= c(FRAC_PI_4) {
-                    c(0.4) * cos(alpha * c(2.0)).powi(2)
+                    c_t
                 } else {
                     T::zero()
                 };
