@@ -1,5 +1,7 @@
 //! The blade-element sum over one wing.
 
+#[cfg(target_arch = "x86_64")]
+use std::any::Any;
 use std::f64::consts::{FRAC_PI_4, PI};
 
 use nalgebra::{Matrix3, RealField, Vector3};
@@ -533,21 +535,45 @@ impl BladeElementModel {
         }
     }
 
-    /// The translational and rotational forces of the strips: one loop per coefficient fit, so
-    /// that the fit's choice is made once, outside the loop.
+    /// The translational and rotational forces of the strips. In f64 on x86-64 with AVX2 the
+    /// same loop is compiled a second time for AVX2's 4 lanes (SSE2's 2 are the baseline the
+    /// FMUs are built for) and chosen at run time; the results are the same to the bit, since
+    /// Rust never fuses a multiply and an add into an FMA.
     fn strip_sums<T: RealField + Copy>(
         &self,
         side: Side,
         velocity: &SpanVelocity<T>,
         pitch_rate: T,
     ) -> StripSums<T> {
-        use CoefficientModel::*;
         let wing = self.wing_constants(side, velocity, pitch_rate);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(wing) = (&wing as &dyn Any).downcast_ref::<WingConstants<f64>>()
+            && std::arch::is_x86_feature_detected!("avx2")
+        {
+            // SAFETY: the processor has AVX2, just checked
+            let sums = unsafe { self.sum_strips_avx2(wing) };
+            return *(&sums as &dyn Any)
+                .downcast_ref::<StripSums<T>>()
+                .expect("T is f64");
+        }
+        self.sum_strips_of_fit(&wing)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sum_strips_avx2(&self, wing: &WingConstants<f64>) -> StripSums<f64> {
+        self.sum_strips_of_fit(wing)
+    }
+
+    /// One loop per coefficient fit, so that the fit's choice is made once, outside the loop.
+    #[inline(always)]
+    fn sum_strips_of_fit<T: RealField + Copy>(&self, wing: &WingConstants<T>) -> StripSums<T> {
+        use CoefficientModel::*;
         match self.options.coefficients {
-            Dickinson1999 => self.sum_strips(&wing, |a| Dickinson1999.lift_drag(a)),
-            Deng2006 => self.sum_strips(&wing, |a| Deng2006.lift_drag(a)),
-            WhitneyWood2010 => self.sum_strips(&wing, |a| WhitneyWood2010.lift_drag(a)),
-            Wang2004 => self.sum_strips(&wing, |a| Wang2004.lift_drag(a)),
+            Dickinson1999 => self.sum_strips(wing, |a| Dickinson1999.lift_drag(a)),
+            Deng2006 => self.sum_strips(wing, |a| Deng2006.lift_drag(a)),
+            WhitneyWood2010 => self.sum_strips(wing, |a| WhitneyWood2010.lift_drag(a)),
+            Wang2004 => self.sum_strips(wing, |a| Wang2004.lift_drag(a)),
         }
     }
 
@@ -578,6 +604,7 @@ impl BladeElementModel {
     /// The strips' forces a block at a time: first every strip's force into the block's arrays
     /// (no strip depends on another and there is no branch, so the compiler computes them in SIMD
     /// lanes), then their sum in the strips' order, as the strips would be summed one by one.
+    #[inline(always)]
     fn sum_strips<T: RealField + Copy>(
         &self,
         wing: &WingConstants<T>,
@@ -683,6 +710,57 @@ impl BladeElementModel {
             rest: (force_rest, moment_rest),
             rotation_moment,
             stroke_added_inertia: c::<T>(m.r2) * sin_psi * sin_psi,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mfi;
+
+    /// The AVX2 build of the strip loop gives the baseline's sums to the bit, for every fit and
+    /// both rotational models, with the chordwise flow of one sign along the span and with it
+    /// reversing part way along.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_avx2_loop_equals_the_baseline_loop() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        use CoefficientModel::*;
+        for coefficients in [Dickinson1999, Deng2006, WhitneyWood2010, Wang2004] {
+            for rotational_model in [
+                RotationalModel::KuttaAtTrailingEdge,
+                RotationalModel::SaneDickinson2002,
+            ] {
+                let options = AeroOptions {
+                    rotational_model,
+                    ..AeroOptions::new(coefficients, 37)
+                };
+                let model = BladeElementModel::new(mfi::AIR_DENSITY, mfi::wing_geometry(), options)
+                    .unwrap();
+                for (chord, normal) in [((0.0, 40.0), (0.0, -25.0)), ((0.3, -60.0), (-0.1, 7.0))] {
+                    let velocity = SpanVelocity { chord, normal };
+                    let wing = model.wing_constants(Side::Right, &velocity, 900.0);
+                    let baseline = model.sum_strips_of_fit(&wing);
+                    // SAFETY: the processor has AVX2, checked above
+                    let avx2 = unsafe { model.sum_strips_avx2(&wing) };
+                    let bits = |s: &StripSums<f64>| {
+                        [
+                            s.chord,
+                            s.normal,
+                            s.rotational,
+                            s.chord_moment,
+                            s.normal_moment,
+                            s.rotation_moment,
+                        ]
+                        .map(f64::to_bits)
+                    };
+                    assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
+                    assert_ne!(baseline.chord, 0.0);
+                }
+            }
         }
     }
 }
