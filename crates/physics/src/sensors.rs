@@ -9,15 +9,19 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose whole state is one u64, so a
 /// run repeats exactly from its seed and the state serialises as a number.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Noise {
     pub state: u64,
+    /// The second value of the last Box-Muller pair, the next [`Noise::gaussian`]; none in a new
+    /// generator, so one that only makes seeds (`next_u64`) is its state alone.
+    spare: Option<f64>,
 }
 
 impl Noise {
     pub fn new(seed: u64, stream: u64) -> Noise {
         Noise {
             state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03),
+            spare: None,
         }
     }
 
@@ -34,10 +38,17 @@ impl Noise {
         ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
 
-    /// Standard normal, by Box-Muller.
+    /// Standard normal, by Box-Muller: each pair of uniforms gives two independent values, the
+    /// sine's kept for the next call.
     pub fn gaussian(&mut self) -> f64 {
+        if let Some(x) = self.spare.take() {
+            return x;
+        }
         let (u1, u2) = (self.uniform(), self.uniform());
-        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+        let radius = (-2.0 * u1.ln()).sqrt();
+        let (sin, cos) = (std::f64::consts::TAU * u2).sin_cos();
+        self.spare = Some(radius * sin);
+        radius * cos
     }
 
     pub fn vector(&mut self, sigma: f64) -> Vector3<f64> {

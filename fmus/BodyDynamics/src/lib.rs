@@ -26,6 +26,11 @@ pub struct BodyDynamics {
     tolerance: Tolerance,
     /// Step size the integrator tries next.
     step: f64,
+    /// The outputs of the state alone (the state, the world velocity, the Euler angles) are in
+    /// the values: the state has not changed since the last `calculate_outputs`, which the host
+    /// calls again after setting an input (the force comes back from Aerodynamics after it read
+    /// the air velocity).
+    state_outputs_current: bool,
 }
 
 /// The inputs in scalar `T`, each from `input(slot)`.
@@ -41,6 +46,14 @@ fn inputs<T: RealField + Copy>(input: impl Fn(usize) -> T) -> (Wrench<T>, Vector
 /// The inputs `tau` seconds into the step, from their derivatives at its start.
 fn inputs_at(v: &Values, d: &InputDerivatives, tau: f64) -> (Wrench, Vector3<f64>) {
     inputs(|s| d.value_at(v, s, tau))
+}
+
+/// The three components of `x` to `put`, into `slots`.
+fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: Vector3<T>) {
+    slots
+        .iter()
+        .zip(x.iter())
+        .for_each(|(&slot, &x)| put(slot, x))
 }
 
 /// The slots of the state variables and of their derivatives, in the order of the state vector
@@ -62,11 +75,13 @@ impl BodyDynamics {
     }
 
     /// Every Real the unit computes, from the state vector `y` and the inputs, in scalar `T`
-    /// (`f64`, or a dual number for the directional derivatives), each given to `put(slot, x)`.
+    /// (`f64`, or a dual number for the directional derivatives), each given to `put(slot, x)`;
+    /// those of the state alone only if `of_state`.
     fn evaluate<T: RealField + Copy>(
         &self,
         y: &[T; STATE_SIZE],
         (wrench, wind): (Wrench<T>, Vector3<T>),
+        of_state: bool,
         mut put: impl FnMut(usize, T),
     ) {
         let s = if self.unit_quaternion {
@@ -80,25 +95,29 @@ impl BodyDynamics {
             let a = self.body.accelerations(&s, &wrench, &wind);
             (a, RigidBody::rate_of(y, &s, &a))
         };
-        let (roll, pitch, yaw) = s.attitude.euler_angles();
-        let mut put3 = |slots: [usize; 3], x: Vector3<T>| {
-            slots
-                .iter()
-                .zip(x.iter())
-                .for_each(|(&slot, &x)| put(slot, x))
-        };
-        put3(real::VELOCITY, s.velocity_world());
-        put3(real::AIR_VELOCITY, s.air_velocity_body(&wind));
-        put3(real::SPECIFIC_FORCE, a.specific_force_body);
-        put3(real::ANGULAR_ACCELERATION, a.angular_acceleration_body);
+        for ((_, derivative), &dx) in state_slots().zip(&rate) {
+            put(derivative, dx);
+        }
+        put3(&mut put, real::AIR_VELOCITY, s.air_velocity_body(&wind));
+        put3(&mut put, real::SPECIFIC_FORCE, a.specific_force_body);
         put3(
+            &mut put,
+            real::ANGULAR_ACCELERATION,
+            a.angular_acceleration_body,
+        );
+        if !of_state {
+            return;
+        }
+        put3(&mut put, real::VELOCITY, s.velocity_world());
+        let (roll, pitch, yaw) = s.attitude.euler_angles();
+        put3(
+            &mut put,
             [real::ROLL, real::PITCH, real::YAW],
             Vector3::new(roll, pitch, yaw),
         );
         // position, velocity_body, quaternion and angular_velocity are the state itself
-        for ((state, derivative), (&x, &dx)) in state_slots().zip(y.iter().zip(&rate)) {
+        for ((state, _), &x) in state_slots().zip(y) {
             put(state, x);
-            put(derivative, dx);
         }
     }
 }
@@ -154,12 +173,15 @@ impl Model for BodyDynamics {
             tethered: v.boolean[boolean::TETHERED],
             tolerance,
             step: 1e-5,
+            state_outputs_current: false,
         })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
         let input = inputs(|slot| v.real[slot]);
-        self.evaluate(&self.y, input, |slot, x| v.real[slot] = x);
+        let of_state = !self.state_outputs_current;
+        self.evaluate(&self.y, input, of_state, |slot, x| v.real[slot] = x);
+        self.state_outputs_current = true;
         Ok(())
     }
 
@@ -177,7 +199,7 @@ impl Model for BodyDynamics {
             *y = dual(state, x);
         }
         let input = inputs(|slot| dual(slot, v.real[slot]));
-        self.evaluate(&y, input, |slot, x| out[slot] = x.eps);
+        self.evaluate(&y, input, true, |slot, x| out[slot] = x.eps);
         Ok(())
     }
 
@@ -186,6 +208,7 @@ impl Model for BodyDynamics {
             .try_into()
             .map_err(|_| format!("expected {STATE_SIZE} states, got {}", x.len()))?;
         self.unit_quaternion = false;
+        self.state_outputs_current = false;
         Ok(())
     }
 
@@ -209,6 +232,7 @@ impl Model for BodyDynamics {
         self.y = state.to_array();
         self.unit_quaternion = true;
         self.step = next;
+        self.state_outputs_current = false;
         Ok(())
     }
 
@@ -229,6 +253,7 @@ impl Model for BodyDynamics {
             return Err(format!("integrator step {} is not positive", self.step));
         }
         self.y = s.to_array();
+        self.state_outputs_current = false;
         Ok(())
     }
 }
