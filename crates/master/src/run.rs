@@ -71,7 +71,12 @@ pub struct Unpacked {
 
 impl std::fmt::Debug for Unpacked {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Unpacked({}, {} FMUs)", self.package.display(), self.fmus.len())
+        write!(
+            f,
+            "Unpacked({}, {} FMUs)",
+            self.package.display(),
+            self.fmus.len()
+        )
     }
 }
 

@@ -34,7 +34,11 @@ fn inputs<T: RealField + Copy>(
 ) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
     let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
     let kinematics = [0, 1].map(|w| WingKinematics::from_array(KINEMATICS.map(|s| input(s[w]))));
-    (kinematics, at(real::AIR_VELOCITY), at(real::ANGULAR_VELOCITY))
+    (
+        kinematics,
+        at(real::AIR_VELOCITY),
+        at(real::ANGULAR_VELOCITY),
+    )
 }
 
 fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: &Vector3<T>) {
@@ -67,7 +71,11 @@ impl Aerodynamics {
             put(sides::ROTATION_MOMENT[w], f.rotation_moment);
             put(sides::STROKE_ADDED_INERTIA[w], f.stroke_added_inertia);
             put3(&mut put, sides::FORCE[w], &f.force_body);
-            put3(&mut put, sides::CENTER_OF_PRESSURE[w], &f.center_of_pressure_body);
+            put3(
+                &mut put,
+                sides::CENTER_OF_PRESSURE[w],
+                &f.center_of_pressure_body,
+            );
             force += f.force_body;
             torque += f.torque_body;
         }
