@@ -14,10 +14,12 @@ use std::hint::black_box;
 use common::time_per_call;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::{FmiImport, FmiInstance};
+use fmi::traits::FmiInstance;
 use vifs_physics::mfi;
 use vifs_physics::wing::{Side, WingKinematics};
 use vifs_physics::{Dual64, Vector3};
+use vifs_units::fmi2::VarType;
+use vifs_units::interfaces::aerodynamics::{INTERFACE, integer, real};
 
 #[path = "../crates/physics/tests/reference/blade_element.rs"]
 mod reference;
@@ -47,35 +49,24 @@ fn main() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Aerodynamics.fmu");
     let import: Fmi2Import = fmi::import::from_path(&path)
         .expect("run `cargo run --release -p vifs-cli -- package` first");
-    let vr = |name: &str| {
-        import
-            .model_description()
-            .model_variables
+    // value references of the unit's Real slots, from the tables build.rs generates
+    let vr_of = |ty: VarType, slot: usize| {
+        INTERFACE
             .variables
             .iter()
-            .find(|v| v.name == name)
-            .unwrap()
+            .find(|v| v.ty == ty && v.slot == slot)
+            .expect("a variable per slot")
             .value_reference
     };
-    let names = [
-        "stroke",
-        "stroke_rate",
-        "stroke_acceleration",
-        "rotation",
-        "rotation_rate",
-        "rotation_acceleration",
-    ];
-    let inputs: Vec<u32> = ["left", "right"]
-        .iter()
-        .flat_map(|s| names.iter().map(move |n| format!("{s}.{n}")))
-        .map(|n| vr(&n))
+    let vr = |slot: usize| vr_of(VarType::Real, slot);
+    let inputs: Vec<u32> = (0..2)
+        .flat_map(|w| real::sides::KINEMATICS.map(|sides| vr(sides[w])))
         .collect();
-    let outputs: Vec<u32> = [
-        "force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z",
-    ]
-    .iter()
-    .map(|n| vr(n))
-    .collect();
+    let outputs: Vec<u32> = real::FORCE
+        .into_iter()
+        .chain(real::TORQUE)
+        .map(vr)
+        .collect();
 
     println!(
         "Aerodynamics, one communication step (set 12 inputs, fmi2DoStep, get 6 outputs), per strip \
@@ -86,10 +77,16 @@ fn main() {
         "{:>7} {:>11} {:>11} {:>11} {:>11} {:>10} {:>11}",
         "strips", "FMU[ns]", "direct[ns]", "plain[ns]", "dual[ns]", "plain/dir", "FMU/direct"
     );
-    let air = vr("air_velocity.x");
+    let motion_vrs: Vec<u32> = real::AIR_VELOCITY
+        .into_iter()
+        .chain(real::ANGULAR_VELOCITY)
+        .map(vr)
+        .collect();
     for strips in [1, 2, 5, 10, 20, 50, 100, 200] {
         let mut instance = import.instantiate_cs("bench", false, false).unwrap();
-        instance.set_integer(&[vr("strips")], &[strips]).unwrap();
+        instance
+            .set_integer(&[vr_of(VarType::Integer, integer::STRIPS)], &[strips])
+            .unwrap();
         FmiInstance::enter_initialization_mode(&mut instance, None, 0.0, None).unwrap();
         Common::exit_initialization_mode(&mut instance).unwrap();
         let [air_velocity, angular_velocity] = body_motion();
@@ -98,9 +95,7 @@ fn main() {
             .chain(&angular_velocity)
             .copied()
             .collect();
-        instance
-            .set_real(&[air, air + 1, air + 2, air + 3, air + 4, air + 5], &motion)
-            .unwrap();
+        instance.set_real(&motion_vrs, &motion).unwrap();
         let mut time = 0.0;
         let mut y = [0.0; 6];
         let mut u = [0.0; 12];
