@@ -1,8 +1,12 @@
 """An FMU instance for the validation scripts: fmpy's FMU2Slave, instantiated, set up at t = 0 and
 put into initialization mode, with its value references by name."""
 
+import os
+
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 class Unit:
@@ -33,18 +37,40 @@ class Unit:
         self.slave.freeInstance()
 
 
-def aerodynamics_arguments(doc):
-    """Command-line arguments of a script that drives the Aerodynamics FMU: --fmu and --out (created)."""
+def _arguments(doc, add_input, missing):
+    """Parses --out (created) beside the input argument `add_input` adds; exits if `missing(args)`
+    names a missing file."""
     import argparse
-    import os
     import sys
 
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=doc.splitlines()[0])
-    parser.add_argument("--fmu", default=os.path.join(here, "..", "target", "fmu", "Aerodynamics.fmu"))
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
+    add_input(parser)
+    parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
     args = parser.parse_args()
-    if not os.path.exists(args.fmu):
-        sys.exit(f"{args.fmu} is missing: run `target/release/vifs package` first")
+    absent = missing(args)
+    if absent:
+        sys.exit(f"{absent} is missing: run `target/release/vifs package` first")
     os.makedirs(args.out, exist_ok=True)
     return args
+
+
+def aerodynamics_arguments(doc):
+    """Command-line arguments of a script that drives the Aerodynamics FMU: --fmu and --out (created)."""
+    default = os.path.join(HERE, "..", "target", "fmu", "Aerodynamics.fmu")
+    return _arguments(
+        doc,
+        lambda p: p.add_argument("--fmu", default=default),
+        lambda args: None if os.path.exists(args.fmu) else args.fmu,
+    )
+
+
+def fmus_arguments(doc, needed):
+    """Command-line arguments of a script that drives several packaged FMUs: --fmus (the folder,
+    which must hold `needed`) and --out (created)."""
+
+    def missing(args):
+        path = os.path.join(args.fmus, needed)
+        return None if os.path.exists(path) else path
+
+    default = os.path.join(HERE, "..", "target", "fmu")
+    return _arguments(doc, lambda p: p.add_argument("--fmus", default=default), missing)

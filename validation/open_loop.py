@@ -9,13 +9,11 @@ Writes to target/validation/:
     python validation/open_loop.py [--fmus target/fmu] [--out target/validation]
 """
 
-import argparse
 import math
 import os
-import sys
 
 import numpy as np
-from fmu import Unit
+from fmu import Unit, fmus_arguments
 
 STEP = 1e-4
 FREQUENCY = 150.0
@@ -55,14 +53,7 @@ def columns(r):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--fmus", default=os.path.join(here, "..", "target", "fmu"))
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
-    args = parser.parse_args()
-    if not os.path.exists(os.path.join(args.fmus, "BodyDynamics.fmu")):
-        sys.exit(f"no FMUs in {args.fmus}: run `cargo run -p vifs-cli -- package` first")
-    os.makedirs(args.out, exist_ok=True)
+    args = fmus_arguments(__doc__, "BodyDynamics.fmu")
     import matplotlib
 
     matplotlib.use("Agg")
