@@ -268,12 +268,17 @@ pub struct LqrWeights {
 /// Powell & Workman, Digital Control of Dynamic Systems, 3rd ed., 1998, section 4.3.4):
 /// `x_k+1 = Phi(T) x_k + Phi(T - dT) Gamma(dT) u_k-1 + Gamma(T - dT) u_k`, `Gamma(t)` the
 /// zero-order hold's input matrix over `t`; the previous commands become four more states.
-/// The state is the 12-vector of [`crate::linearize`] in the frame of the reference heading,
-/// the body rates the wingbeat's mean gyro reading.
+/// The state is the 12-vector of [`crate::linearize`] in the frame of the reference heading.
+/// The law is given the wingbeat's mean state (the averaged model's state is the flapping one's
+/// mean over a wingbeat), which is that of the wingbeat's middle, half a wingbeat before the
+/// update; the model carries it over that half-wingbeat, under the previous commands:
+/// `z_k = [Phi(T/2), Gamma(T/2); 0, I] [x_mean; u_k-1]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lqr {
     pub model: LinearModel,
     pub gain: nalgebra::SMatrix<f64, 4, { STATES + 4 }>,
+    /// `[x_mean; u_k-1] -> z_k`, from the middle of the wingbeat to the update.
+    pub from_mean: nalgebra::SMatrix<f64, { STATES + 4 }, { STATES + 4 }>,
 }
 
 impl Lqr {
@@ -321,8 +326,20 @@ impl Lqr {
         )?;
         Ok(Lqr {
             gain: nalgebra::SMatrix::from_column_slice(k.as_slice()),
+            from_mean: Self::from_mean(&model),
             model,
         })
+    }
+
+    fn from_mean(model: &LinearModel) -> nalgebra::SMatrix<f64, { STATES + 4 }, { STATES + 4 }> {
+        use nalgebra::DMatrix;
+        let a = DMatrix::from_column_slice(STATES, STATES, model.a.as_slice());
+        let b = DMatrix::from_column_slice(STATES, 4, model.b.as_slice());
+        let (phi, gamma) = lqr::zero_order_hold(&a, &b, 0.5 * model.period);
+        let mut m = nalgebra::SMatrix::<f64, { STATES + 4 }, { STATES + 4 }>::identity();
+        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&phi);
+        m.fixed_view_mut::<STATES, 4>(0, STATES).copy_from(&gamma);
+        m
     }
 
     /// The deviation of the estimated state from the trim at the reference, in the reference
@@ -344,16 +361,16 @@ impl Lqr {
         state_vector(&state, &self.model.trim.attitude)
     }
 
-    /// The commands for the deviation `x` after the wingbeat flown with `previous`, before the
-    /// actuator's limits.
+    /// The commands for the wingbeat's mean deviation `x` after the wingbeat flown with
+    /// `previous`, before the actuator's limits.
     pub fn commands(&self, x: &StateVector, previous: &Commands) -> Commands {
         let trim = self.model.trim.inputs();
-        let z = nalgebra::SVector::<f64, { STATES + 4 }>::from_iterator(
+        let z_mean = nalgebra::SVector::<f64, { STATES + 4 }>::from_iterator(
             x.iter()
                 .copied()
                 .chain((inputs(previous) - trim).iter().copied()),
         );
-        commands(&(trim - self.gain * z))
+        commands(&(trim - self.gain * (self.from_mean * z_mean)))
     }
 }
 
@@ -422,7 +439,15 @@ impl Estimator {
             pitch + k * wrap_angle(r.ocelli_pitch - pitch),
             yaw + k * wrap_angle(r.heading - yaw),
         );
-        let acceleration = self.attitude * r.accelerometer
+        // The accelerometer reads the specific force of this instant, the gyro the rate of the
+        // step before (a sensor filter advances over a step with the rate at its start; the lag
+        // inverted, the rate is that one). Summed by left rectangles, the attitude so far lags the
+        // instant's by half a step of the rate: the force is rotated by the attitude half a step
+        // on. Rotated by the lagging one, the wingbeat's pitch-rate ripple times its horizontal
+        // force ripple rectified into a vertical bias (-0.004 m/s^2 for Drosophila: 2 mm in 1 s).
+        let specific_force_world =
+            self.attitude * UnitQuaternion::from_scaled_axis(w * (0.5 * dt)) * r.accelerometer;
+        let acceleration = specific_force_world
             - Vector3::new(0.0, 0.0, gravity)
             - self.acceleration_bias_world;
         self.position_world += self.velocity_world * dt + 0.5 * acceleration * dt * dt;

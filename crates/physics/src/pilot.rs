@@ -3,9 +3,10 @@
 //! wingbeat; once per wingbeat it turns the wingbeat's means into new wing commands (hover, or
 //! the tunnel's centring on the eyes' imbalance and the speed from the mean image motion).
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
 
 use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventral_height};
+use crate::state::StateVisitor;
 
 /// The commands are computed at the first communication point at least this fraction of a
 /// wingbeat before the wingbeat's end: the WingActuator takes up at a wingbeat boundary the
@@ -56,6 +57,53 @@ pub struct Inputs {
     pub truth: Truth,
 }
 
+/// Time integrals of the estimate over the present wingbeat, for the LQR law. Its model is the
+/// wingbeat-averaged insect, whose state is the flapping state's mean over a wingbeat; the
+/// estimate at the update instead carries the wingbeat's ripple at the update's phase, which is
+/// the same in every wingbeat and so reads as a steady deviation (the MFI's forward velocity
+/// ripples by +-16 mm/s: answered as a steady 16 mm/s, it held the insect a millimetre back).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WingbeatMean {
+    pub position_world: Vector3<f64>,
+    pub velocity_world: Vector3<f64>,
+    /// The attitude quaternions' components, each signed toward the sum so far (q and -q are
+    /// one rotation); normalised, the sum is the mean rotation to second order in the ripple.
+    pub attitude: Vector4<f64>,
+    pub duration: f64,
+}
+
+impl WingbeatMean {
+    fn add(&mut self, e: &Estimator, dt: f64) {
+        let q = e.attitude.into_inner().coords;
+        let sign = if q.dot(&self.attitude) < 0.0 { -1.0 } else { 1.0 };
+        self.position_world += e.position_world * dt;
+        self.velocity_world += e.velocity_world * dt;
+        self.attitude += q * (sign * dt);
+        self.duration += dt;
+    }
+
+    /// The estimate with the wingbeat's means for position, velocity and attitude.
+    fn of(&self, e: &Estimator) -> Estimator {
+        Estimator {
+            position_world: self.position_world / self.duration,
+            velocity_world: self.velocity_world / self.duration,
+            attitude: UnitQuaternion::from_quaternion(Quaternion::from(self.attitude)),
+            ..*e
+        }
+    }
+
+    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.fields(self.position_world.as_mut_slice())?;
+        v.fields(self.velocity_world.as_mut_slice())?;
+        v.fields(self.attitude.as_mut_slice())?;
+        v.field(&mut self.duration)?;
+        if self.duration < 0.0 {
+            return Err(format!("model state has a wingbeat of {} s so far", self.duration));
+        }
+        Ok(())
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pilot {
     pub controller: Controller,
@@ -69,6 +117,7 @@ pub struct Pilot {
     pub gyro_sum: Vector3<f64>,
     pub eye_sum: [f64; 3],
     pub samples: f64,
+    pub mean: WingbeatMean,
     /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
     pub imbalance: f64,
 }
@@ -91,6 +140,7 @@ impl Pilot {
             gyro_sum: Vector3::zeros(),
             eye_sum: [0.0; 3],
             samples: 0.0,
+            mean: WingbeatMean::default(),
             imbalance: 0.0,
         }
     }
@@ -128,6 +178,7 @@ impl Pilot {
         } else {
             e.step(r, self.controller.model.gravity, step);
         }
+        self.mean.add(e, step);
         self.gyro_sum += r.gyro;
         let [left, right, ventral] = inputs.eyes;
         self.eye_sum[0] += left.abs();
@@ -181,9 +232,15 @@ impl Pilot {
             }
         }
         let rate = self.gyro_sum / self.samples;
-        self.commands = self
-            .controller
-            .update(e, &rate, &reference, &self.commands, period);
+        // the LQR acts on the wingbeat's means (its model's state), the PD loops on the estimate
+        let estimate = match self.controller.lqr {
+            Some(_) => self.mean.of(e),
+            None => *e,
+        };
+        self.commands =
+            self.controller
+                .update(&estimate, &rate, &reference, &self.commands, period);
+        self.mean = WingbeatMean::default();
         self.gyro_sum = Vector3::zeros();
         self.eye_sum = [0.0; 3];
         self.samples = 0.0;

@@ -184,6 +184,7 @@ impl Model for FlightController {
         c.field(&mut self.pilot.controller.speed_integral)?;
         c.vec3(&mut self.pilot.gyro_sum)?;
         c.fields(&mut self.pilot.eye_sum)?;
+        self.pilot.mean.state(c)?;
         let s = self.pilot.settings;
         let (correction, gyro_time_constant) = (s.correction_time, s.gyro_time_constant);
         let unstarted = || Estimator {
