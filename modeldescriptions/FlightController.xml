@@ -327,7 +327,7 @@
     </ScalarVariable>
     <!-- 75 -->
     <ScalarVariable name="lqr.position" valueReference="74" description="LQR weight (Bryson's rule): the position deviation that costs as much as each of the others" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="1e-09" max="1.0" start="0.001"/>
+      <Real unit="m" min="1e-09" max="1.0" start="0.0005"/>
     </ScalarVariable>
     <!-- 76 -->
     <ScalarVariable name="lqr.velocity" valueReference="75" description="LQR weight: the acceptable velocity deviation" causality="parameter" variability="fixed" initial="exact">
@@ -343,7 +343,7 @@
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="lqr.stroke" valueReference="78" description="LQR weight: the acceptable change of stroke amplitude, differential amplitude and offset from the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="1e-09" max="3.0" start="0.1"/>
+      <Real unit="rad" min="1e-09" max="3.0" start="0.07"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="lqr.split_cycle" valueReference="79" description="LQR weight: the acceptable split cycle" causality="parameter" variability="fixed" initial="exact">

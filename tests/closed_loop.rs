@@ -90,14 +90,16 @@ fn each_insect_hovers_through_sensor_noise_and_a_gust() {
     // 1 s with the sensors' default noise and a 0.3 m/s side gust at 0.3-0.4 s; gains, trim
     // and the LQR's linear model come from each parameter set, nothing is tuned per insect.
     // Under the PD law RoboBee's roll follows its demand sluggishly (42 mm); the LQR law, on
-    // the averaged model's linearisation with the wings' half-wingbeat lag, holds every set
-    // within a few millimetres (the MFI's 1 mm is the start from rest, before the first
-    // update) and through the gust moves sideways a tenth (MFI: 0.10 against 1.15 mm), a
-    // hundredth (RoboBee: 0.45 against 42 mm) and half (Drosophila: 1.07 against 2.10 mm) as far
+    // the averaged model's linearisation with the wings' half-wingbeat lag and the wingbeat's
+    // mean estimate, holds every set within a third of the PD's largest excursion (issue 14:
+    // MFI 0.45 against 1.44 mm, the start from rest; Drosophila 1.34 against 4.81 mm; RoboBee
+    // 0.76 against 42 mm) and through the gust moves sideways a quarter as far or less (MFI,
+    // RoboBee) and 0.6 as far (Drosophila: 1.30 against 2.14 mm). The noise is seeded, so the
+    // runs repeat exactly; the ratios hold with a margin of 6% (MFI), 20% and 18x.
     for (set, pd_bound, lqr_bound, gust_ratio) in [
-        ("MFI", 0.015, 0.002, 3.0),
-        ("Drosophila", 0.04, 0.004, 1.5),
-        ("RoboBee", 0.055, 0.003, 3.0),
+        ("MFI", 0.015, 0.0006, 3.0),
+        ("Drosophila", 0.04, 0.0016, 1.5),
+        ("RoboBee", 0.055, 0.0012, 3.0),
     ] {
         let (pd, pd_gust) = hover_excursions(set, 1);
         let (lqr, lqr_gust) = hover_excursions(set, 2);
@@ -111,6 +113,7 @@ fn each_insect_hovers_through_sensor_noise_and_a_gust() {
         );
         assert!(pd < pd_bound, "{set} PD: {pd} m");
         assert!(lqr < lqr_bound, "{set} LQR: {lqr} m");
+        assert!(3.0 * lqr <= pd, "{set}: LQR {lqr} m, not a third of the PD's {pd} m");
         assert!(
             lqr_gust * gust_ratio < pd_gust,
             "{set}: {lqr_gust} against {pd_gust} m"

@@ -75,3 +75,58 @@ fn the_attitude_starts_from_the_mean_of_the_first_readings() {
         estimated.to_degrees()
     );
 }
+
+#[test]
+fn the_wingbeats_ripple_gives_the_dead_reckoned_climb_no_bias() {
+    // A body at hover trim whose wingbeat shakes it along x (the drag's ripple, 16 mm/s as the
+    // MFI's) and in pitch (0.01 rad) at 125 Hz, in quadrature so that the pitch rate follows the
+    // horizontal force: its vertical acceleration is zero at every instant. The sensors as the
+    // InertialSensors unit makes them: the specific force of the instant, the gyro's 100 Hz filter
+    // advanced over each step with the rate at its start. An attitude half a step late (the
+    // left-rectangle sum of that rate) rotates the force ripple into a mean vertical
+    // acceleration of theta0 X Omega^3 h / 4 (2.5e-3 m/s^2 here); the estimator must stay
+    // within a twentieth of it.
+    let (h, frequency) = (1e-4, 125.0);
+    let omega = std::f64::consts::TAU * frequency;
+    let (x0, theta0) = (0.016 / omega, 0.01);
+    let pitch = |t: f64| theta0 * (omega * t).cos();
+    let pitch_rate = |t: f64| -theta0 * omega * (omega * t).sin();
+    let specific_force_world = |t: f64| Vector3::new(-x0 * omega * omega * (omega * t).sin(), 0.0, G);
+    let bandwidth = 100.0;
+    let tau = 1.0 / (std::f64::consts::TAU * bandwidth);
+    let mut gyro = vifs_physics::sensors::RateGyro {
+        bandwidth,
+        errors: vifs_physics::sensors::Errors {
+            bias: Vector3::zeros(),
+            noise: 0.0,
+        },
+        filtered: Vector3::zeros(),
+    };
+    let mut noise = vifs_physics::sensors::Noise::new(1, 0);
+    let mut e = Estimator {
+        attitude: UnitQuaternion::from_euler_angles(0.0, pitch(0.0), 0.0),
+        velocity_world: Vector3::new(x0 * omega, 0.0, 0.0),
+        gyro_time_constant: tau,
+        ..at_rest()
+    };
+    let steps = 200 * (1.0 / (frequency * h)).round() as usize;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        if k > 0 {
+            gyro.step(&Vector3::new(0.0, pitch_rate(t - h), 0.0), h);
+        }
+        let attitude = UnitQuaternion::from_euler_angles(0.0, pitch(t), 0.0);
+        let r = Readings {
+            gyro: gyro.read(&mut noise),
+            accelerometer: attitude.inverse() * specific_force_world(t),
+            ocelli_pitch: pitch(t),
+            ..Default::default()
+        };
+        e.step(&r, G, h);
+    }
+    let rectified = theta0 * x0 * omega.powi(3) * h / 4.0;
+    let mean_vertical = e.velocity_world.z / (steps as f64 * h);
+    println!("mean vertical acceleration {mean_vertical:.2e} m/s^2, half a step late {rectified:.2e}");
+    assert!(rectified > 2e-3);
+    assert!(mean_vertical.abs() < rectified / 20.0, "{mean_vertical}");
+}

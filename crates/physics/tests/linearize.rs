@@ -48,11 +48,11 @@ fn the_lqr_of_the_mfi_stabilises_its_sampled_model_and_holds_the_trim_at_rest() 
     use vifs_physics::lqr::spectral_radius;
     let model = mfi::insect_model().linear_model().unwrap();
     let weights = LqrWeights {
-        position: 1e-3,
+        position: 5e-4,
         velocity: 0.02,
         tilt: 0.2,
         angular_velocity: 10.0,
-        stroke: 0.1,
+        stroke: 0.07,
         split_cycle: 0.05,
     };
     let lqr = Lqr::design(model.clone(), &weights).unwrap();
