@@ -447,9 +447,8 @@ impl Estimator {
         // force ripple rectified into a vertical bias (-0.004 m/s^2 for Drosophila: 2 mm in 1 s).
         let specific_force_world =
             self.attitude * UnitQuaternion::from_scaled_axis(w * (0.5 * dt)) * r.accelerometer;
-        let acceleration = specific_force_world
-            - Vector3::new(0.0, 0.0, gravity)
-            - self.acceleration_bias_world;
+        let acceleration =
+            specific_force_world - Vector3::new(0.0, 0.0, gravity) - self.acceleration_bias_world;
         self.position_world += self.velocity_world * dt + 0.5 * acceleration * dt * dt;
         self.velocity_world += acceleration * dt;
     }

@@ -75,11 +75,21 @@ pub struct WingbeatMean {
 impl WingbeatMean {
     fn add(&mut self, e: &Estimator, dt: f64) {
         let q = e.attitude.into_inner().coords;
-        let sign = if q.dot(&self.attitude) < 0.0 { -1.0 } else { 1.0 };
+        let sign = if q.dot(&self.attitude) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
         self.position_world += e.position_world * dt;
         self.velocity_world += e.velocity_world * dt;
         self.attitude += q * (sign * dt);
         self.duration += dt;
+    }
+
+    /// Moves the whole wingbeat's estimate by a correction made at its end.
+    fn shift(&mut self, position_world: Vector3<f64>, velocity_world: Vector3<f64>) {
+        self.position_world += position_world * self.duration;
+        self.velocity_world += velocity_world * self.duration;
     }
 
     /// The estimate with the wingbeat's means for position, velocity and attitude.
@@ -97,8 +107,13 @@ impl WingbeatMean {
         v.fields(self.velocity_world.as_mut_slice())?;
         v.fields(self.attitude.as_mut_slice())?;
         v.field(&mut self.duration)?;
-        if self.duration < 0.0 {
-            return Err(format!("model state has a wingbeat of {} s so far", self.duration));
+        // a wingbeat begun has a mean attitude
+        if self.duration < 0.0 || (self.duration > 0.0 && self.attitude.norm() == 0.0) {
+            return Err(format!(
+                "model state has a wingbeat of {} s so far with attitudes summing to {}",
+                self.duration,
+                self.attitude.norm()
+            ));
         }
         Ok(())
     }
@@ -205,11 +220,19 @@ impl Pilot {
             yaw: inputs.reference_yaw,
             speed: None,
         };
+        let uncorrected = (e.position_world, e.velocity_world);
+        // the LQR acts on the wingbeat's means (its model's state), the PD loops on the estimate
+        let averaged = self.controller.lqr.is_some();
         if s.tunnel {
             let (speed, image_motion) = (inputs.reference_speed, inputs.reference_image_motion);
             // Srinivasan: hold the mean image motion; the response grows with speed below its peak
             reference.speed = Some(if image_motion > 0.0 {
-                e.velocity_world.x + speed * (image_motion - 0.5 * (left + right)) / image_motion
+                let forward = if averaged {
+                    self.mean.of(e).velocity_world.x
+                } else {
+                    e.velocity_world.x
+                };
+                forward + speed * (image_motion - 0.5 * (left + right)) / image_motion
             } else {
                 speed
             });
@@ -231,12 +254,13 @@ impl Pilot {
                 e.correct_position(2, z, s.crossover, period);
             }
         }
+        // the eyes' corrections move the estimate of the wingbeat as a whole
+        self.mean.shift(
+            e.position_world - uncorrected.0,
+            e.velocity_world - uncorrected.1,
+        );
         let rate = self.gyro_sum / self.samples;
-        // the LQR acts on the wingbeat's means (its model's state), the PD loops on the estimate
-        let estimate = match self.controller.lqr {
-            Some(_) => self.mean.of(e),
-            None => *e,
-        };
+        let estimate = if averaged { self.mean.of(e) } else { *e };
         self.commands =
             self.controller
                 .update(&estimate, &rate, &reference, &self.commands, period);

@@ -91,7 +91,8 @@ fn the_wingbeats_ripple_gives_the_dead_reckoned_climb_no_bias() {
     let (x0, theta0) = (0.016 / omega, 0.01);
     let pitch = |t: f64| theta0 * (omega * t).cos();
     let pitch_rate = |t: f64| -theta0 * omega * (omega * t).sin();
-    let specific_force_world = |t: f64| Vector3::new(-x0 * omega * omega * (omega * t).sin(), 0.0, G);
+    let specific_force_world =
+        |t: f64| Vector3::new(-x0 * omega * omega * (omega * t).sin(), 0.0, G);
     let bandwidth = 100.0;
     let tau = 1.0 / (std::f64::consts::TAU * bandwidth);
     let mut gyro = vifs_physics::sensors::RateGyro {
@@ -126,7 +127,9 @@ fn the_wingbeats_ripple_gives_the_dead_reckoned_climb_no_bias() {
     }
     let rectified = theta0 * x0 * omega.powi(3) * h / 4.0;
     let mean_vertical = e.velocity_world.z / (steps as f64 * h);
-    println!("mean vertical acceleration {mean_vertical:.2e} m/s^2, half a step late {rectified:.2e}");
+    println!(
+        "mean vertical acceleration {mean_vertical:.2e} m/s^2, half a step late {rectified:.2e}"
+    );
     assert!(rectified > 2e-3);
     assert!(mean_vertical.abs() < rectified / 20.0, "{mean_vertical}");
 }
