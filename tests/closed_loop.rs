@@ -158,7 +158,7 @@ fn the_tunnel_flight_returns_to_the_midline_after_the_gust() {
 #[test]
 fn the_lqr_law_flies_the_tunnel_closer_to_the_midline() {
     // the same flight and eyes, the along-track deviation the integral of the speed error:
-    // the gust's peak offset 0.45 mm against the PD's 5.5 mm, the cruise as close to 0.2 m/s
+    // the gust's peak offset 1.36 mm against the PD's 5.5 mm, the cruise at 0.198 m/s
     let options = vifs_master::run::Options {
         assignments: vec!["controller.law=2".into()],
         ..Default::default()

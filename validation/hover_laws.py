@@ -3,8 +3,9 @@
 Runs `vifs simulate target/ssp/hover.ssp` for MFI, Drosophila and RoboBee under `controller.law`
 1 (PD) and 2 (LQR), sensor noise on, the 0.3 m/s side gust at 0.3-0.4 s; prints the largest
 excursion from the start and the largest sideways distance from where the insect was at the
-gust's onset, and writes hover_laws.png (sideways position and distance from the start over
-time). tests/closed_loop.rs checks the same figures.
+gust's onset, the PD's excursion over the LQR's (issue 14's target: 3 or more), and writes
+hover_laws.png (sideways position and distance from the start over time). tests/closed_loop.rs
+checks the same figures.
 
     python validation/hover_laws.py [--out target/validation]
 """
@@ -59,16 +60,20 @@ def main():
     print("hover 1 s through the 0.3 m/s side gust, sensor noise on")
     print(f"  {'set':<11} {'law':<4} {'excursion [mm]':>15} {'sideways from the gust onset [mm]':>35}")
     for column, parameter_set in enumerate(SETS):
+        largest = {}
         for law, name in LAWS.items():
             r = run(vifs, package, args.out, parameter_set, law)
             whole, gust = excursions(r)
+            largest[name] = whole
             print(f"  {parameter_set:<11} {name:<4} {whole * 1e3:15.2f} {gust * 1e3:35.2f}")
             t = r["time"]
             distance = np.sqrt(r["body.position.x"] ** 2 + r["body.position.y"] ** 2 + r["body.position.z"] ** 2)
             label = f"{name}: {gust * 1e3:.2f} mm"
             axes[0, column].plot(t, r["body.position.y"] * 1e3, label=label)
             axes[1, column].plot(t, distance * 1e3, label=f"{name}: {distance.max() * 1e3:.2f} mm")
-        axes[0, column].set_title(parameter_set)
+        ratio = largest["PD"] / largest["LQR"]
+        print(f"  {parameter_set:<11} PD/LQR excursion {ratio:.1f}")
+        axes[0, column].set_title(f"{parameter_set}: excursion PD/LQR {ratio:.1f}")
         for row in axes[:, column]:
             row.axvspan(*GUST, color="C3", alpha=0.12)
             row.legend(fontsize=8)
