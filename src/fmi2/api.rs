@@ -58,9 +58,14 @@ fn install_panic_hook() {
 /// Runs `call`, containing a panic: its message and place as the error.
 fn contained<R>(call: impl FnOnce() -> R) -> Result<R, String> {
     install_panic_hook();
-    let outer = IN_CALL.replace(true);
-    let result = catch_unwind(AssertUnwindSafe(call));
-    IN_CALL.set(outer);
+    // one look-up of the thread-local per call (in a dlopen'ed library each is a call to
+    // `__tls_get_addr`), its flag set and restored through the reference
+    let result = IN_CALL.with(|in_call| {
+        let outer = in_call.replace(true);
+        let result = catch_unwind(AssertUnwindSafe(call));
+        in_call.set(outer);
+        result
+    });
     result.map_err(|payload| match PANIC_AT.take() {
         Some(at) => format!("{} at {at}", panic_message(&*payload)),
         None => panic_message(&*payload),

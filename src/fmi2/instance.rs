@@ -69,7 +69,67 @@ pub struct Instance<M: Model> {
     /// Strings returned by the last `fmi2GetString`, kept alive until the next call (FMI 2.0).
     pub(super) returned_strings: Vec<std::ffi::CString>,
     /// Slots of the Real outputs, checked to be finite after each computation.
-    real_outputs: Vec<&'static Variable>,
+    real_output_slots: Vec<usize>,
+    /// By value reference, what a Real get or set checks.
+    real_access: Vec<RealAccess>,
+}
+
+/// What `fmi2GetReal` and `fmi2SetReal` check of one value reference, packed so a call checks
+/// all its references in one pass over a small table; a call that fails it goes through the
+/// checks one by one ([`Instance::writable`]), which name the reason. Derived from the same
+/// rules ([`settable`], [`check_range`]), so both accept the same calls.
+#[derive(Clone, Copy)]
+struct RealAccess {
+    /// The variable is a Real, in this Real slot.
+    real: bool,
+    slot: usize,
+    /// The states (bits of [`State`]) in which it may be set.
+    settable: u32,
+    min: f64,
+    max: f64,
+}
+
+impl RealAccess {
+    fn of(v: &Variable) -> RealAccess {
+        let states = (0..u32::BITS).filter_map(|bit| State::from_bits(1 << bit));
+        RealAccess {
+            real: v.ty == VarType::Real,
+            slot: v.slot,
+            settable: match v.ty {
+                VarType::Real => states.filter(|&s| settable(v, s)).map(|s| s as u32).sum(),
+                _ => 0,
+            },
+            min: v.min,
+            max: v.max,
+        }
+    }
+
+    /// Whether `value` may be set in `state`: every check of [`Instance::writable`] with
+    /// [`check_range`] passes.
+    fn accepts(&self, state: State, value: f64) -> bool {
+        self.settable & state as u32 != 0
+            && value.is_finite()
+            && self.min <= value
+            && value <= self.max
+    }
+}
+
+/// Whether variable `v` may be set in `state` (FMI 2.0, sections 3.2.3 and 4.2.4).
+fn settable(v: &Variable, state: State) -> bool {
+    match state {
+        State::Instantiated | State::InitializationMode => {
+            v.variability != Variability::Constant
+                && (v.causality == Causality::Input || v.has_start_initial)
+        }
+        // between events only continuous inputs may change
+        State::ContinuousTimeMode => {
+            v.causality == Causality::Input && v.variability == Variability::Continuous
+        }
+        _ => {
+            v.causality == Causality::Input
+                || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        }
+    }
 }
 
 /// Largest difference tolerated between the master's communication point and the FMU's time:
@@ -158,11 +218,13 @@ impl<M: Model> Instance<M> {
             outputs_stale: true,
             input_derivatives: InputDerivatives::new(M::INTERFACE.counts[0]),
             returned_strings: Vec::new(),
-            real_outputs: M::INTERFACE
+            real_output_slots: M::INTERFACE
                 .variables
                 .iter()
                 .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                .map(|v| v.slot)
                 .collect(),
+            real_access: M::INTERFACE.variables.iter().map(RealAccess::of).collect(),
         }
     }
 
@@ -279,14 +341,19 @@ impl<M: Model> Instance<M> {
         model
             .calculate_outputs(&mut self.run.values)
             .map_err(error)?;
-        if let Some(v) = self
-            .real_outputs
+        let real = &self.run.values.real;
+        if let Some(&slot) = self
+            .real_output_slots
             .iter()
-            .find(|v| !self.run.values.real[v.slot].is_finite())
+            .find(|&&s| !real[s].is_finite())
         {
+            let v = M::INTERFACE.variables.iter().find(|v| {
+                v.causality == Causality::Output && v.ty == VarType::Real && v.slot == slot
+            });
             return Err(error(format!(
                 "output {} is not finite ({})",
-                v.name, self.run.values.real[v.slot]
+                v.map_or("?", |v| v.name),
+                real[slot]
             )));
         }
         self.outputs_stale = false;
@@ -334,22 +401,7 @@ impl<M: Model> Instance<M> {
         self.check(function)?;
         for (&vr, &value) in vrs.iter().zip(values) {
             let v = self.variable(vr, ty)?;
-            let settable = match self.run.state {
-                State::Instantiated | State::InitializationMode => {
-                    v.variability != Variability::Constant
-                        && (v.causality == Causality::Input || v.has_start_initial)
-                }
-                // between events only continuous inputs may change
-                State::ContinuousTimeMode => {
-                    v.causality == Causality::Input && v.variability == Variability::Continuous
-                }
-                _ => {
-                    v.causality == Causality::Input
-                        || (v.causality == Causality::Parameter
-                            && v.variability == Variability::Tunable)
-                }
-            };
-            if !settable {
+            if !settable(v, self.run.state) {
                 return Err(error(format!(
                     "variable {} ({:?}, {:?}) may not be set in state {:?}",
                     v.name, v.causality, v.variability, self.run.state
@@ -370,9 +422,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
-        self.readable(Function::GetReal, vrs, VarType::Real)?;
+        let known = |vr: &u32| self.real_access.get(*vr as usize).is_some_and(|a| a.real);
+        if self.check(Function::GetReal).is_ok() && vrs.iter().all(known) {
+            self.update_outputs()?;
+        } else {
+            self.readable(Function::GetReal, vrs, VarType::Real)?;
+        }
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.run.values.real[Self::slot(vr)];
+            *o = self.run.values.real[self.real_access[vr as usize].slot];
         }
         Ok(())
     }
@@ -407,16 +464,25 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
-        self.writable(
-            Function::SetReal,
-            vrs,
-            values,
-            VarType::Real,
-            Self::check_range,
-        )?;
+        let state = self.run.state;
+        let accepted = |(vr, x): (&u32, &f64)| {
+            self.real_access
+                .get(*vr as usize)
+                .is_some_and(|a| a.accepts(state, *x))
+        };
+        if !(self.check(Function::SetReal).is_ok() && vrs.iter().zip(values).all(accepted)) {
+            self.writable(
+                Function::SetReal,
+                vrs,
+                values,
+                VarType::Real,
+                Self::check_range,
+            )?;
+        }
         for (&vr, &x) in vrs.iter().zip(values) {
-            self.run.values.real[Self::slot(vr)] = x;
-            self.input_derivatives.clear_slot(Self::slot(vr));
+            let slot = self.real_access[vr as usize].slot;
+            self.run.values.real[slot] = x;
+            self.input_derivatives.clear_slot(slot);
         }
         self.outputs_stale = true;
         Ok(())

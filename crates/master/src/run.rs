@@ -568,7 +568,13 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
 /// is and whose next point is `window` base steps later is needed before then by one that looks
 /// every `period` base steps.
 fn due(k: usize, period: usize, window: usize) -> bool {
-    k.div_ceil(period) * period < k + window
+    // most components look every base step: no division on the hot path
+    period == 1 || k.div_ceil(period) * period < k + window
+}
+
+/// Whether base step `k` is a point of a component stepping every `rate` base steps.
+fn at_point(k: usize, rate: usize) -> bool {
+    rate == 1 || k.is_multiple_of(rate)
 }
 
 /// Where a run is: the base step k and the base step size h; `None` in initialization, where
@@ -607,7 +613,7 @@ fn exchange(
 ) -> Result<(), String> {
     for link in links.iter_mut() {
         let (rate_from, rate_to) = (components[link.from].rate, components[link.to].rate);
-        let at = |rate: usize| point.is_none_or(|p| p.k % rate == 0);
+        let at = |rate: usize| point.is_none_or(|p| at_point(p.k, rate));
         if at(rate_from) && point.is_none_or(|p| due(p.k, rate_to, rate_from)) {
             // the fields are borrowed apart so the hot path clones no names
             let Component {
@@ -665,7 +671,7 @@ fn step_all(
     time_units: bool,
 ) -> Result<(), String> {
     let time = experiment.start + k as f64 * experiment.step;
-    for c in components.iter_mut().filter(|c| k.is_multiple_of(c.rate)) {
+    for c in components.iter_mut().filter(|c| at_point(k, c.rate)) {
         let steps = c.rate.min(experiment.steps - k);
         let step = steps as f64 * experiment.step;
         let Component {
@@ -856,7 +862,7 @@ impl System {
     ) -> Result<(), String> {
         row.clear();
         for (c, out) in self.components.iter_mut().zip(buffers.iter_mut()) {
-            if k.is_multiple_of(c.rate) && needed(c.rate) {
+            if at_point(k, c.rate) && needed(c.rate) {
                 let Component {
                     instance, seconds, ..
                 } = c;
@@ -909,12 +915,12 @@ impl System {
                 || self
                     .components
                     .iter()
-                    .any(|c| k.is_multiple_of(c.rate) && needed(c.rate))
+                    .any(|c| at_point(k, c.rate) && needed(c.rate))
             {
                 self.read_outputs(k, needed, last, &mut buffers, time_units)?;
             }
             for (o, &e) in observers.iter_mut().zip(&every) {
-                if k % e == 0 {
+                if at_point(k, e) {
                     o.observe(time, last)?;
                 }
             }

@@ -28,6 +28,10 @@ pub struct Slave {
 pub type Outcome = Result<Fmi2Res, Fmi2Error>;
 
 fn outcome(status: binding::fmi2Status) -> Outcome {
+    // the call of every step, inline (the crate's conversion is not)
+    if status == binding::fmi2Status_fmi2OK {
+        return Ok(Fmi2Res::OK);
+    }
     Fmi2Status::from(status).ok()
 }
 
@@ -132,8 +136,14 @@ impl Slave {
     }
 
     /// `result` of a call, or the error "<instance>: <what> failed (<status>): <reason>".
+    #[inline]
     pub fn check(&self, result: Outcome, what: &str) -> Result<Fmi2Res, String> {
-        result.map_err(|e| format!("{}: {what} failed ({e:?}){}", self.name, self.reason()))
+        result.map_err(|e| self.failure(e, what))
+    }
+
+    #[cold]
+    fn failure(&self, e: Fmi2Error, what: &str) -> String {
+        format!("{}: {what} failed ({e:?}){}", self.name, self.reason())
     }
 
     /// `fmi2SetupExperiment` (no tolerance) and `fmi2EnterInitializationMode`.
@@ -183,8 +193,10 @@ impl Slave {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.component, vrs.len());
         // kept between calls: nothing is allocated while stepping
-        self.orders.clear();
-        self.orders.resize(n, order);
+        if self.orders.len() != n || self.orders.first() != Some(&order) {
+            self.orders.clear();
+            self.orders.resize(n, order);
+        }
         outcome(unsafe {
             self.binding.fmi2SetRealInputDerivatives(
                 c,
