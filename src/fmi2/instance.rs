@@ -85,6 +85,8 @@ struct RealAccess {
     slot: usize,
     /// The states (bits of [`State`]) in which it may be set.
     settable: u32,
+    /// A continuous input: it takes derivatives.
+    continuous_input: bool,
     min: f64,
     max: f64,
 }
@@ -99,6 +101,9 @@ impl RealAccess {
                 VarType::Real => states.filter(|&s| settable(v, s)).map(|s| s as u32).sum(),
                 _ => 0,
             },
+            continuous_input: v.ty == VarType::Real
+                && v.causality == Causality::Input
+                && v.variability == Variability::Continuous,
             min: v.min,
             max: v.max,
         }
@@ -545,6 +550,34 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Outcome {
         const FUNCTION: Function = Function::SetRealInputDerivatives;
+        let accepted = |((vr, order), value): ((&u32, &fmi2Integer), &f64)| {
+            self.real_access
+                .get(*vr as usize)
+                .is_some_and(|a| a.continuous_input)
+                && (1..=input_derivatives::MAX_ORDER as fmi2Integer).contains(order)
+                && value.is_finite()
+        };
+        let all_accepted = M::INTERFACE.can_interpolate_inputs
+            && self.check(FUNCTION).is_ok()
+            && vrs.iter().zip(orders).zip(values).all(accepted);
+        if !all_accepted {
+            self.derivatives_refused(vrs, orders, values)?;
+        }
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let slot = self.real_access[vr as usize].slot;
+            self.input_derivatives.set(slot, order as usize, value);
+        }
+        Ok(())
+    }
+
+    /// The checks of `fmi2SetRealInputDerivatives` one by one, for the reason of a refusal.
+    fn derivatives_refused(
+        &self,
+        vrs: &[fmi2ValueReference],
+        orders: &[fmi2Integer],
+        values: &[f64],
+    ) -> Outcome {
+        const FUNCTION: Function = Function::SetRealInputDerivatives;
         self.check(FUNCTION)?;
         if !M::INTERFACE.can_interpolate_inputs {
             return Err(error(format!("{FUNCTION}: canInterpolateInputs is false")));
@@ -570,10 +603,6 @@ impl<M: Model> Instance<M> {
                     v.name
                 )));
             }
-        }
-        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            self.input_derivatives
-                .set(Self::slot(vr), order as usize, value);
         }
         Ok(())
     }

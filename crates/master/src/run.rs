@@ -145,6 +145,10 @@ struct Link {
     derivatives: Vec<f64>,
     /// The buffer holds values read since they were last set.
     pending: bool,
+    /// The values last set, None before the first: a point that brings the same bits again
+    /// sets nothing (an FMU keeps an input until it is set, FMI 2.0 section 2.1.4; the commands
+    /// change once a wingbeat, the wind not at all), and its derivative stays zero.
+    sent: Option<Vec<f64>>,
 }
 
 fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
@@ -556,6 +560,7 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
                 derivatives: vec![0.0; from_vrs.len()],
                 previous: None,
                 pending: false,
+                sent: None,
                 interpolated,
                 from_vrs,
                 to_vrs,
@@ -600,6 +605,24 @@ fn timed<T>(seconds: Option<&mut f64>, call: impl FnOnce() -> T) -> T {
     }
 }
 
+impl Link {
+    /// The buffer holds the values last set, bit for bit.
+    fn unchanged(&self) -> bool {
+        self.sent.as_ref().is_some_and(|sent| {
+            sent.iter()
+                .zip(&self.buffer)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        })
+    }
+
+    fn remember_sent(&mut self) {
+        match &mut self.sent {
+            Some(sent) => sent.copy_from_slice(&self.buffer),
+            None => self.sent = Some(self.buffer.clone()),
+        }
+    }
+}
+
 /// Sets inputs from their sources' outputs, in the order of [`links`]. A source is read at its own
 /// communication points, when a destination steps before its next one; a destination is set at
 /// its own points (so a slower unit's outputs are held between its steps, and its inputs wait
@@ -629,6 +652,13 @@ fn exchange(
             continue;
         }
         link.pending = false;
+        if point.is_some() && link.unchanged() {
+            // a derivative would be zero, as after every step; the values are this point's
+            if link.interpolated && link.previous.is_none() {
+                link.previous = Some(link.buffer.clone());
+            }
+            continue;
+        }
         let Component {
             instance, seconds, ..
         } = &mut components[link.to];
@@ -637,6 +667,7 @@ fn exchange(
             instance.set_real(&link.to_vrs, &link.buffer)
         });
         instance.check(result, "fmi2SetReal")?;
+        link.remember_sent();
         let Some(p) = point.filter(|p| p.derivatives && link.interpolated) else {
             continue;
         };
