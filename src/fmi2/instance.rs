@@ -770,3 +770,69 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod packed_checks {
+    use super::*;
+    use crate::interfaces::*;
+
+    /// The packed table accepts a Real set exactly where the checks one by one do (a settable
+    /// Real in the state, a finite value in its range), for every variable of every unit, in
+    /// every state, at values inside, at and beyond each end of its range and not finite.
+    #[test]
+    fn the_packed_table_accepts_what_the_checks_one_by_one_accept() {
+        let interfaces = [
+            &aerodynamics::INTERFACE,
+            &body_dynamics::INTERFACE,
+            &flight_controller::INTERFACE,
+            &inertial_sensors::INTERFACE,
+            &optic_flow::INTERFACE,
+            &wind::INTERFACE,
+            &wing_actuator::INTERFACE,
+        ];
+        let states: Vec<State> = (0..u32::BITS)
+            .filter_map(|bit| State::from_bits(1 << bit))
+            .collect();
+        let (mut accepted, mut refused) = (0, 0);
+        for v in interfaces.iter().flat_map(|i| i.variables) {
+            let access = RealAccess::of(v);
+            let ends = [v.min, v.max].into_iter().filter(|x| x.is_finite());
+            let values: Vec<f64> = ends
+                .flat_map(|x| [x, x - 1.0, x + 1.0, x.next_down(), x.next_up()])
+                .chain([
+                    0.0,
+                    -0.0,
+                    1e300,
+                    -1e300,
+                    f64::NAN,
+                    f64::INFINITY,
+                    -f64::INFINITY,
+                ])
+                .collect();
+            for &state in &states {
+                for &x in &values {
+                    let one_by_one =
+                        v.ty == VarType::Real && settable(v, state) && check_range(v, x).is_ok();
+                    assert_eq!(
+                        access.accepts(state, x),
+                        one_by_one,
+                        "{} in {state:?} = {x}",
+                        v.name
+                    );
+                    if one_by_one {
+                        accepted += 1
+                    } else {
+                        refused += 1
+                    }
+                }
+            }
+            // between events only continuous inputs may change
+            let continuous_input = v.ty == VarType::Real && settable(v, State::ContinuousTimeMode);
+            assert_eq!(access.continuous_input, continuous_input, "{}", v.name);
+        }
+        assert!(
+            accepted > 1000 && refused > 1000,
+            "{accepted} accepted, {refused} refused"
+        );
+    }
+}
