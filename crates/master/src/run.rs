@@ -147,7 +147,8 @@ struct Link {
     pending: bool,
     /// The values last set, None before the first: a point that brings the same bits again
     /// sets nothing (an FMU keeps an input until it is set, FMI 2.0 section 2.1.4; the commands
-    /// change once a wingbeat, the wind not at all), and its derivative stays zero.
+    /// change once a wingbeat, the wind not at all), and its derivative stays zero. Nothing
+    /// else sets these inputs: the master neither resets nor restores an FMU state.
     sent: Option<Vec<f64>>,
 }
 
