@@ -145,6 +145,11 @@ struct Link {
     derivatives: Vec<f64>,
     /// The buffer holds values read since they were last set.
     pending: bool,
+    /// The values last set, None before the first: a point that brings the same bits again
+    /// sets nothing (an FMU keeps an input until it is set, FMI 2.0 section 2.1.4; the commands
+    /// change once a wingbeat, the wind not at all), and its derivative stays zero. Nothing
+    /// else sets these inputs: the master neither resets nor restores an FMU state.
+    sent: Option<Vec<f64>>,
 }
 
 fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
@@ -556,6 +561,7 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
                 derivatives: vec![0.0; from_vrs.len()],
                 previous: None,
                 pending: false,
+                sent: None,
                 interpolated,
                 from_vrs,
                 to_vrs,
@@ -568,7 +574,13 @@ fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, Strin
 /// is and whose next point is `window` base steps later is needed before then by one that looks
 /// every `period` base steps.
 fn due(k: usize, period: usize, window: usize) -> bool {
-    k.div_ceil(period) * period < k + window
+    // most components look every base step: no division on the hot path
+    period == 1 || k.div_ceil(period) * period < k + window
+}
+
+/// Whether base step `k` is a point of a component stepping every `rate` base steps.
+fn at_point(k: usize, rate: usize) -> bool {
+    rate == 1 || k.is_multiple_of(rate)
 }
 
 /// Where a run is: the base step k and the base step size h; `None` in initialization, where
@@ -594,6 +606,24 @@ fn timed<T>(seconds: Option<&mut f64>, call: impl FnOnce() -> T) -> T {
     }
 }
 
+impl Link {
+    /// The buffer holds the values last set, bit for bit.
+    fn unchanged(&self) -> bool {
+        self.sent.as_ref().is_some_and(|sent| {
+            sent.iter()
+                .zip(&self.buffer)
+                .all(|(a, b)| a.to_bits() == b.to_bits())
+        })
+    }
+
+    fn remember_sent(&mut self) {
+        match &mut self.sent {
+            Some(sent) => sent.copy_from_slice(&self.buffer),
+            None => self.sent = Some(self.buffer.clone()),
+        }
+    }
+}
+
 /// Sets inputs from their sources' outputs, in the order of [`links`]. A source is read at its own
 /// communication points, when a destination steps before its next one; a destination is set at
 /// its own points (so a slower unit's outputs are held between its steps, and its inputs wait
@@ -607,7 +637,7 @@ fn exchange(
 ) -> Result<(), String> {
     for link in links.iter_mut() {
         let (rate_from, rate_to) = (components[link.from].rate, components[link.to].rate);
-        let at = |rate: usize| point.is_none_or(|p| p.k % rate == 0);
+        let at = |rate: usize| point.is_none_or(|p| at_point(p.k, rate));
         if at(rate_from) && point.is_none_or(|p| due(p.k, rate_to, rate_from)) {
             // the fields are borrowed apart so the hot path clones no names
             let Component {
@@ -623,6 +653,13 @@ fn exchange(
             continue;
         }
         link.pending = false;
+        if point.is_some() && link.unchanged() {
+            // a derivative would be zero, as after every step; the values are this point's
+            if link.interpolated && link.previous.is_none() {
+                link.previous = Some(link.buffer.clone());
+            }
+            continue;
+        }
         let Component {
             instance, seconds, ..
         } = &mut components[link.to];
@@ -631,6 +668,7 @@ fn exchange(
             instance.set_real(&link.to_vrs, &link.buffer)
         });
         instance.check(result, "fmi2SetReal")?;
+        link.remember_sent();
         let Some(p) = point.filter(|p| p.derivatives && link.interpolated) else {
             continue;
         };
@@ -665,7 +703,7 @@ fn step_all(
     time_units: bool,
 ) -> Result<(), String> {
     let time = experiment.start + k as f64 * experiment.step;
-    for c in components.iter_mut().filter(|c| k.is_multiple_of(c.rate)) {
+    for c in components.iter_mut().filter(|c| at_point(k, c.rate)) {
         let steps = c.rate.min(experiment.steps - k);
         let step = steps as f64 * experiment.step;
         let Component {
@@ -856,7 +894,7 @@ impl System {
     ) -> Result<(), String> {
         row.clear();
         for (c, out) in self.components.iter_mut().zip(buffers.iter_mut()) {
-            if k.is_multiple_of(c.rate) && needed(c.rate) {
+            if at_point(k, c.rate) && needed(c.rate) {
                 let Component {
                     instance, seconds, ..
                 } = c;
@@ -909,12 +947,12 @@ impl System {
                 || self
                     .components
                     .iter()
-                    .any(|c| k.is_multiple_of(c.rate) && needed(c.rate))
+                    .any(|c| at_point(k, c.rate) && needed(c.rate))
             {
                 self.read_outputs(k, needed, last, &mut buffers, time_units)?;
             }
             for (o, &e) in observers.iter_mut().zip(&every) {
-                if k % e == 0 {
+                if at_point(k, e) {
                     o.observe(time, last)?;
                 }
             }
