@@ -23,6 +23,7 @@
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
     <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/><DisplayUnit name="deg/s2" factor="57.29577951308232"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/><DisplayUnit name="ms" factor="1000.0"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="State-machine transitions and other events"/>
@@ -271,12 +272,12 @@
       <Real unit="rad/s" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="tolerance.relative" valueReference="59" description="Relative error tolerance of the Dormand-Prince 5(4) integration inside each step" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-14" max="0.01" start="1e-08"/>
+    <ScalarVariable name="integration.max_step" valueReference="59" description="Longest step of the classical fourth-order Runge-Kutta integration inside each communication step: a longer communication step is split into equal steps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-09" max="1.0" start="0.0001"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="tolerance.absolute" valueReference="60" description="Absolute error tolerance (in the state's SI units) of the integration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-20" max="0.01" start="1e-12"/>
+    <ScalarVariable name="integration.max_steps" valueReference="60" description="Work budget of one communication step: one needing more integration steps is refused (fmi2Discard) with the reason" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="10000000" start="100000"/>
     </ScalarVariable>
     <!-- 62 -->
     <ScalarVariable name="tethered" valueReference="61" description="Hold the body fixed at its initial state (a tethered insect); forces are still read, specific_force reads the tether's reaction to gravity" causality="parameter" variability="fixed" initial="exact">

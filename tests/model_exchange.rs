@@ -12,8 +12,7 @@ path = sys.argv[1]
 # a body thrown sideways and spun, under a lift short of its weight, a torque and a side wind:
 # every state moves
 start = {'force.z': 8e-4, 'force.x': 1e-4, 'torque.x': 2e-8, 'torque.y': -1e-8, 'torque.z': 5e-9,
-         'wind.y': 0.3, 'initial.angular_velocity.x': 1.0, 'initial.velocity.x': 0.1,
-         'tolerance.relative': 1e-9, 'tolerance.absolute': 1e-12}
+         'wind.y': 0.3, 'initial.angular_velocity.x': 1.0, 'initial.velocity.x': 0.1}
 names = ['position.x', 'position.y', 'position.z', 'velocity.x', 'velocity.y', 'velocity.z',
          'roll', 'pitch', 'yaw', 'angular_velocity.x', 'angular_velocity.y', 'angular_velocity.z',
          'specific_force.z']
@@ -36,8 +35,8 @@ fn cvode_integrates_the_model_exchange_body_as_the_co_simulation_does() {
         };
         let (error, span): (f64, f64) = (error.parse().unwrap(), span.parse().unwrap());
         assert!(span > 0.0, "{name} does not move");
-        // Dormand-Prince and CVode (BDF), both at rtol 1e-9, over 0.2 s: measured 1e-8 to 1e-7
-        // of each variable's range
+        // the classical Runge-Kutta at 0.1 ms steps (ten in each 1 ms communication step) and
+        // CVode (BDF) at rtol 1e-9, over 0.2 s: measured 1e-8 to 1e-7 of each variable's range
         assert!(error < 1e-6, "{name}: {error:e} of its range");
     }
     assert_eq!(rows.lines().count(), 13);

@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3};
 
-use crate::ode::{self, Tolerance};
+use crate::ode::{self, FixedStep, Tolerance};
 
 /// The seed's viscous damping of the body (Schenato et al. 2001, "Virtual insect flight
 /// simulator", section on body dynamics), each term opposing the motion:
@@ -290,25 +290,53 @@ impl RigidBody {
         tolerance: Tolerance,
     ) -> Result<(BodyState, f64), String> {
         let (y, h) = ode::integrate(
-            |tau, y| {
-                let s = BodyState::from_array(y);
-                let (applied, wind_world) = inputs(tau, &s);
-                self.rate_at(y, &s, &applied, &wind_world)
-            },
+            self.rate_with(inputs),
             0.0,
             state.to_array(),
             dt,
             h,
             tolerance,
         )
-        .map_err(|reason| {
-            format!(
-                "the body spins at {:.3e} rad/s and moves at {:.3e} m/s: {reason}",
-                state.angular_velocity_body.norm(),
-                state.velocity_body.norm()
-            )
-        })?;
+        .map_err(|reason| Self::stuck(state, &reason))?;
         Ok((BodyState::from_array(&y), h))
+    }
+
+    /// As [`advance_with`](Self::advance_with), by the classical Runge-Kutta in equal steps of
+    /// at most `fixed.max_step`: four evaluations a step where Dormand-Prince takes seven. At the
+    /// communication step of 0.1 ms, one step each, the MFI's open-loop free flight ends 1 s
+    /// from rest 1.26 m away, within 1e-9 of that of Dormand-Prince at rtol 1e-9 (and its
+    /// attitude within 1e-9 rad, its rates 3e-8; crates/physics/tests/body.rs).
+    pub fn advance_fixed_with(
+        &self,
+        state: &BodyState,
+        inputs: impl Fn(f64, &BodyState) -> (Wrench, Vector3<f64>),
+        dt: f64,
+        fixed: FixedStep,
+    ) -> Result<BodyState, String> {
+        let y = ode::rk4(self.rate_with(inputs), 0.0, state.to_array(), dt, fixed)
+            .map_err(|reason| Self::stuck(state, &reason))?;
+        Ok(BodyState::from_array(&y))
+    }
+
+    /// The rate of the state vector with the inputs of each instant and state.
+    fn rate_with(
+        &self,
+        inputs: impl Fn(f64, &BodyState) -> (Wrench, Vector3<f64>),
+    ) -> impl FnMut(f64, &[f64; STATE_SIZE]) -> [f64; STATE_SIZE] {
+        move |tau, y| {
+            let s = BodyState::from_array(y);
+            let (applied, wind_world) = inputs(tau, &s);
+            self.rate_at(y, &s, &applied, &wind_world)
+        }
+    }
+
+    /// Why a span could not be crossed, with the body's rates, which are what make it hard.
+    fn stuck(state: &BodyState, reason: &str) -> String {
+        format!(
+            "the body spins at {:.3e} rad/s and moves at {:.3e} m/s: {reason}",
+            state.angular_velocity_body.norm(),
+            state.velocity_body.norm()
+        )
     }
 }
 

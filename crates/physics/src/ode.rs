@@ -1,6 +1,8 @@
 //! Dormand-Prince 5(4) with error control (Dormand & Prince 1980; the method of Matlab's ode45,
 //! which the seed used): fifth-order steps, the embedded fourth-order solution for the error
 //! estimate, step size from the usual controller (Hairer, Norsett & Wanner, Solving ODEs I, II.4).
+//! And the classical fourth-order Runge-Kutta at a fixed step (Kutta 1901; Hairer et al. II.1),
+//! four evaluations a step, for spans that are short against the motion (a communication step).
 
 /// Error tolerances: a step is accepted when every component's error is below
 /// `absolute + relative * |y|`.
@@ -137,9 +139,128 @@ pub fn integrate<const N: usize>(
     Ok((y, next))
 }
 
+/// Equal steps of at most `max_step` over a span, at most `max_steps` of them: the work budget
+/// of one call of [`rk4`], so that a long span fails with the reason instead of running on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FixedStep {
+    pub max_step: f64,
+    pub max_steps: usize,
+}
+
+impl FixedStep {
+    /// The number of equal steps that cover `span`: a span within a part in 1e9 of a multiple of
+    /// the step (a communication step computed as a difference of times) takes that multiple.
+    pub fn steps(&self, span: f64) -> Result<usize, String> {
+        let n = (span / self.max_step * (1.0 - 1e-9)).ceil().max(1.0);
+        if !(n <= self.max_steps as f64) {
+            return Err(format!(
+                "a span of {span:.6e} s needs {n:.3e} steps of at most {:.3e} s, beyond the budget of {}",
+                self.max_step, self.max_steps
+            ));
+        }
+        Ok(n as usize)
+    }
+}
+
+/// Integrates `dy/dt = f(t, y)` from `t0` to `t1` by the classical Runge-Kutta in equal steps of
+/// at most `fixed.max_step`. Fails if the span is beyond the budget or the state stops being finite.
+pub fn rk4<const N: usize>(
+    mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    fixed: FixedStep,
+) -> Result<[f64; N], String> {
+    let n = fixed.steps(t1 - t0)?;
+    let h = (t1 - t0) / n as f64;
+    let along = |y: &[f64; N], k: &[f64; N], a: f64| -> [f64; N] {
+        std::array::from_fn(|i| y[i] + a * k[i])
+    };
+    let mut y = y0;
+    for step in 0..n {
+        let t = t0 + step as f64 * h;
+        let k1 = f(t, &y);
+        let k2 = f(t + 0.5 * h, &along(&y, &k1, 0.5 * h));
+        let k3 = f(t + 0.5 * h, &along(&y, &k2, 0.5 * h));
+        let k4 = f(t + h, &along(&y, &k3, h));
+        y = std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        if y.iter().any(|x| !x.is_finite()) {
+            return Err(format!("the state is no longer finite at t = {}", t + h));
+        }
+    }
+    Ok(y)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    const ONE_STEP: FixedStep = FixedStep {
+        max_step: 1e-3,
+        max_steps: 1000,
+    };
+
+    #[test]
+    fn rk4_is_fourth_order_on_the_harmonic_oscillator() {
+        // the global error of a fourth-order method falls 16-fold when the step halves
+        let w = 7.0;
+        let error = |max_step: f64| {
+            let fixed = FixedStep {
+                max_step,
+                max_steps: 100_000,
+            };
+            let y = rk4(
+                |_, y: &[f64; 2]| [y[1], -w * w * y[0]],
+                0.0,
+                [1.0, 0.0],
+                2.0,
+                fixed,
+            );
+            (y.unwrap()[0] - (w * 2.0).cos()).abs()
+        };
+        let ratio = error(1e-2) / error(5e-3);
+        assert!((15.0..17.0).contains(&ratio), "error ratio {ratio}");
+        assert!(error(1e-3) < 1e-9, "{}", error(1e-3));
+    }
+
+    #[test]
+    fn rk4_integrates_a_cubic_in_time_exactly_and_splits_long_spans_equally() {
+        // Simpson's rule: exact for a rate cubic in t, whatever the step
+        let mut times = Vec::new();
+        let y = rk4(
+            |t, _: &[f64; 1]| {
+                times.push(t);
+                [4.0 * t * t * t - 3.0 * t * t]
+            },
+            0.0,
+            [0.0],
+            0.0105,
+            ONE_STEP,
+        )
+        .unwrap();
+        let exact = 0.0105f64.powi(4) - 0.0105f64.powi(3);
+        assert!(
+            (y[0] - exact).abs() <= 1e-14 * exact.abs(),
+            "{} vs {exact}",
+            y[0]
+        );
+        // 11 steps of 0.955 ms, four evaluations each; a span a rounding above 1 ms is one step
+        assert_eq!(times.len(), 44);
+        assert_eq!(ONE_STEP.steps(1e-3 * (1.0 + 1e-15)).unwrap(), 1);
+    }
+
+    #[test]
+    fn rk4_beyond_its_budget_or_blowing_up_fails_with_the_reason() {
+        let message = rk4(|_, y: &[f64; 1]| [-y[0]], 0.0, [1.0], 2.0, ONE_STEP).unwrap_err();
+        assert!(message.contains("beyond the budget of 1000"), "{message}");
+        // y = 1 / (1 - t): the steps pass the pole at 1 s and overflow
+        let fixed = FixedStep {
+            max_steps: 10_000,
+            ..ONE_STEP
+        };
+        let message = rk4(|_, y: &[f64; 1]| [y[0] * y[0]], 0.0, [1.0], 1.5, fixed).unwrap_err();
+        assert!(message.contains("no longer finite"), "{message}");
+    }
 
     #[test]
     fn exponential_decay_and_harmonic_oscillator_to_tolerance() {

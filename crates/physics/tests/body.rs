@@ -5,7 +5,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench, euler_zyx, from_euler_zyx};
 use vifs_physics::mfi;
-use vifs_physics::ode::Tolerance;
+use vifs_physics::ode::{FixedStep, Tolerance};
 
 const TOL: Tolerance = Tolerance {
     relative: 1e-10,
@@ -269,4 +269,67 @@ fn a_held_body_reads_the_tethers_reaction() {
     );
     assert_eq!(a.velocity_body_rate, Vector3::zeros());
     assert_eq!(a.angular_acceleration_body, Vector3::zeros());
+}
+
+/// The MFI's open-loop free flight from rest for `seconds` at the 0.1 ms communication step, the
+/// aerodynamic wrench held over each step, the body advanced over each step by `advance`.
+fn free_flight(
+    seconds: f64,
+    mut advance: impl FnMut(&RigidBody, &BodyState, &Wrench) -> BodyState,
+) -> BodyState {
+    use vifs_physics::flight::aerodynamic_wrench;
+    use vifs_physics::wingbeat::WingbeatGenerator;
+    const STEP: f64 = 1e-4;
+    let flight = mfi::free_flight();
+    let mut wings = WingbeatGenerator::new(0.0, flight.command, flight.rotation_duration).unwrap();
+    let mut state = mfi::at_rest();
+    for k in 0..(seconds / STEP).round() as usize {
+        let t = k as f64 * STEP;
+        let air = state.air_velocity_body(&flight.wind_world);
+        let wrench = aerodynamic_wrench(
+            &flight.wings,
+            &wings.kinematics(t),
+            &air,
+            &state.angular_velocity_body,
+        );
+        wings.advance(t + STEP, &flight.command).unwrap();
+        state = advance(&flight.body, &state, &wrench);
+    }
+    state
+}
+
+#[test]
+fn runge_kutta_at_the_communication_step_follows_dormand_prince_in_free_flight() {
+    let fixed = FixedStep {
+        max_step: 1e-4,
+        max_steps: 1,
+    };
+    let rk4 = free_flight(1.0, |body, s, wrench| {
+        body.advance_fixed_with(s, |_, _| (*wrench, Vector3::zeros()), 1e-4, fixed)
+            .unwrap()
+    });
+    let mut h: f64 = 1e-5;
+    let tolerance = Tolerance {
+        relative: 1e-9,
+        absolute: 1e-14,
+    };
+    let dp5 = free_flight(1.0, |body, s, wrench| {
+        let next;
+        (next, h) = body
+            .advance(s, wrench, &Vector3::zeros(), 1e-4, h.min(1e-4), tolerance)
+            .unwrap();
+        next
+    });
+    let displacement = dp5.position_world.norm();
+    let position = (rk4.position_world - dp5.position_world).norm() / displacement;
+    let attitude = rk4.attitude.angle_to(&dp5.attitude);
+    let rate = (rk4.angular_velocity_body - dp5.angular_velocity_body).norm()
+        / dp5.angular_velocity_body.norm();
+    println!(
+        "after 1 s ({displacement:.4} m): position {position:.2e} of the displacement, attitude {attitude:.2e} rad, rates {rate:.2e}"
+    );
+    // measured 9e-10, 7e-10 rad and 3e-8: far inside the coupling error of the held wrench (1%
+    // of the displacement, tests/coupling.rs)
+    assert!(displacement > 0.05, "the insect flies: {displacement} m");
+    assert!(position < 1e-8 && attitude < 1e-8 && rate < 3e-7);
 }

@@ -1,17 +1,19 @@
 #![allow(non_snake_case)] // the crate is named after its modelIdentifier, as the FMU library must be
 //! The BodyDynamics unit: binds `vifs_physics::body::RigidBody` to the variables of
 //! `modeldescriptions/BodyDynamics.xml`. In co-simulation the state is integrated inside each
-//! communication step by Dormand-Prince 5(4), the inputs following the polynomials of their
+//! communication step by the classical Runge-Kutta in equal steps of at most `integration.max_step`
+//! (one at the default 0.1 ms communication step; its error against Dormand-Prince 5(4) at rtol
+//! 1e-9 is in `RigidBody::advance_fixed_with`), the inputs following the polynomials of their
 //! derivatives where the master gives them (`canInterpolateInputs`), held otherwise. As Model
 //! Exchange the host integrates the 13 states (position, body velocity, quaternion, body rates)
 //! from their derivatives. Directional derivatives are exact: the same equations in dual numbers.
 
 use vifs_physics::body::{BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx};
 use vifs_physics::nalgebra::{Matrix3, RealField};
-use vifs_physics::ode::Tolerance;
+use vifs_physics::ode::FixedStep;
 use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{InputDerivatives, Interface, Model, StateCursor, StateVisitor, Values};
-use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, real};
+use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, integer, real};
 
 #[derive(Clone)]
 pub struct BodyDynamics {
@@ -23,9 +25,7 @@ pub struct BodyDynamics {
     /// integrator (Model Exchange) lets it drift, and the equations normalise it.
     unit_quaternion: bool,
     tethered: bool,
-    tolerance: Tolerance,
-    /// Step size the integrator tries next.
-    step: f64,
+    integration: FixedStep,
     /// The outputs of the state alone (the state, the world velocity, the Euler angles) are in
     /// the values: the state has not changed since the last `calculate_outputs`, which the host
     /// calls again after setting an input (the force comes back from Aerodynamics after it read
@@ -162,17 +162,16 @@ impl Model for BodyDynamics {
             attitude,
             angular_velocity_body: v.vec3(real::INITIAL_ANGULAR_VELOCITY),
         };
-        let tolerance = Tolerance {
-            relative: r(real::TOLERANCE_RELATIVE),
-            absolute: r(real::TOLERANCE_ABSOLUTE),
+        let integration = FixedStep {
+            max_step: r(real::INTEGRATION_MAX_STEP),
+            max_steps: v.integer[integer::INTEGRATION_MAX_STEPS] as usize,
         };
         Ok(BodyDynamics {
             body,
             y: state.to_array(),
             unit_quaternion: true,
             tethered: v.boolean[boolean::TETHERED],
-            tolerance,
-            step: 1e-5,
+            integration,
             state_outputs_current: false,
         })
     }
@@ -222,22 +221,19 @@ impl Model for BodyDynamics {
         if self.tethered {
             return Ok(());
         }
-        let (state, next) = self.body.advance_with(
+        let state = self.body.advance_fixed_with(
             &self.body_state(),
             |tau, _| inputs_at(v, d, tau),
             step,
-            self.step.min(step),
-            self.tolerance,
+            self.integration,
         )?;
         self.y = state.to_array();
         self.unit_quaternion = true;
-        self.step = next;
         self.state_outputs_current = false;
         Ok(())
     }
 
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
-        c.field(&mut self.step)?;
         c.flag(&mut self.unit_quaternion)?;
         // the quaternion as it is: of unit norm in co-simulation, the host's in Model Exchange
         let mut s = BodyState::from_unit_array(&self.y);
@@ -249,9 +245,6 @@ impl Model for BodyDynamics {
             c.fields(s.attitude.as_mut_unchecked().coords.as_mut_slice())?;
         }
         c.vec3(&mut s.angular_velocity_body)?;
-        if self.step <= 0.0 {
-            return Err(format!("integrator step {} is not positive", self.step));
-        }
         self.y = s.to_array();
         self.state_outputs_current = false;
         Ok(())
