@@ -6,22 +6,20 @@
 //! wingbeat-rate controller can use that the gyro does not give; it is left for later.)
 
 use nalgebra::{UnitQuaternion, Vector3};
+use rand_core::{Infallible, TryRng};
+use rand_distr::{Distribution, StandardNormal};
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose whole state is one u64, so a
 /// run repeats exactly from its seed and the state serialises as a number.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Noise {
     pub state: u64,
-    /// The second value of the last Box-Muller pair, the next [`Noise::gaussian`]; none in a new
-    /// generator, so one that only makes seeds (`next_u64`) is its state alone.
-    spare: Option<f64>,
 }
 
 impl Noise {
     pub fn new(seed: u64, stream: u64) -> Noise {
         Noise {
             state: seed ^ stream.wrapping_mul(0xD1B5_4A32_D192_ED03),
-            spare: None,
         }
     }
 
@@ -33,26 +31,32 @@ impl Noise {
         z ^ (z >> 31)
     }
 
-    /// Uniform in (0, 1).
-    fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    /// Standard normal, by Box-Muller: each pair of uniforms gives two independent values, the
-    /// sine's kept for the next call.
+    /// Standard normal, by the ziggurat of Marsaglia & Tsang (2000) as `rand_distr` implements
+    /// it: one u64 a value but for about 1% of draws, and no logarithm or sine but in the tail
+    /// (Box-Muller took a logarithm, a square root and a sine and cosine a pair).
     pub fn gaussian(&mut self) -> f64 {
-        if let Some(x) = self.spare.take() {
-            return x;
-        }
-        let (u1, u2) = (self.uniform(), self.uniform());
-        let radius = (-2.0 * u1.ln()).sqrt();
-        let (sin, cos) = (std::f64::consts::TAU * u2).sin_cos();
-        self.spare = Some(radius * sin);
-        radius * cos
+        StandardNormal.sample(self)
     }
 
     pub fn vector(&mut self, sigma: f64) -> Vector3<f64> {
         Vector3::new(self.gaussian(), self.gaussian(), self.gaussian()) * sigma
+    }
+}
+
+/// What `rand_distr` draws from: the generator's u64s.
+impl TryRng for Noise {
+    type Error = Infallible;
+
+    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
+        Ok((self.next_u64() >> 32) as u32)
+    }
+
+    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
+        Ok(self.next_u64())
+    }
+
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
+        rand_core::utils::fill_bytes_via_next_word(dst, || self.try_next_u64())
     }
 }
 

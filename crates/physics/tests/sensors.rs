@@ -56,12 +56,24 @@ fn noise_has_the_configured_statistics_and_repeats_from_its_seed() {
         mean.abs() < 5e-3 && (sd / 0.5 - 1.0).abs() < 1e-2,
         "mean {mean}, sd {sd}"
     );
-    let within_one_sigma =
-        samples.iter().filter(|x| x.abs() < 0.5).count() as f64 / samples.len() as f64;
-    assert!(
-        (within_one_sigma - 0.6827).abs() < 5e-3,
-        "Gaussian: {within_one_sigma}"
-    );
+    // the normal's mass within 1, 2 and 3 sigma and its kurtosis, to a few standard errors of
+    // 200,000 samples (the ziggurat's tail starts at 3.44 sigma)
+    let within =
+        |k: f64| samples.iter().filter(|x| x.abs() < k * 0.5).count() as f64 / samples.len() as f64;
+    for (k, mass, tolerance) in [
+        (1.0, 0.6827, 5e-3),
+        (2.0, 0.9545, 2e-3),
+        (3.0, 0.9973, 5e-4),
+    ] {
+        assert!(
+            (within(k) - mass).abs() < tolerance,
+            "Gaussian: {} within {k} sigma",
+            within(k)
+        );
+    }
+    let kurtosis =
+        samples.iter().map(|x| (x - mean).powi(4)).sum::<f64>() / samples.len() as f64 / sd.powi(4);
+    assert!((kurtosis - 3.0).abs() < 0.06, "kurtosis {kurtosis}");
     let again: Vec<f64> = {
         let mut n = Noise::new(42, 3);
         (0..1000).map(|_| 0.5 * n.gaussian()).collect()

@@ -92,8 +92,7 @@ impl Model for InertialSensors {
 
     fn state(&mut self, c: &mut StateCursor) -> Result<(), String> {
         c.vec3(&mut self.gyro.filtered)?;
-        // neither draws a gaussian (`calculate_outputs` draws from a copy of `sample`), so each
-        // is its u64 alone
+        // `calculate_outputs` draws from a copy of `sample`: each generator is its u64
         c.u64(&mut self.generator.state)?;
         c.u64(&mut self.sample.state)
     }
