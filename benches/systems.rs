@@ -2,7 +2,9 @@
 //! cost per step, each system's real-time factor under vifs (single-rate, and with the package's
 //! rates), libcosim (pinned to one core, REFERENCE §7) and an fmpy loop over FMU2Slave on the
 //! same SSP and step, recording's cost, and the per-step cost over 10 s of flight. Run
-//! `cargo run --release -p vifs-cli -- package` first. Asserts nothing.
+//! `cargo run --release -p vifs-cli -- package` first. `BASELINE_SSP=dir` (packages of another
+//! build, e.g. a copy of target/ssp made before a change) times those too in the same run, each
+//! unit's cost and the vifs real-time factors, beside this build's. Asserts nothing.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -17,6 +19,13 @@ fn package(name: &str) -> PathBuf {
         "run `cargo run --release -p vifs-cli -- package` first"
     );
     path
+}
+
+/// The package `name` of the baseline build, if `BASELINE_SSP` names its directory.
+fn baseline(name: &str) -> Option<PathBuf> {
+    let path = PathBuf::from(std::env::var_os("BASELINE_SSP")?).join(format!("{name}.ssp"));
+    assert!(path.exists(), "no baseline package {}", path.display());
+    Some(path)
 }
 
 /// Every component at the base step, whatever rates the package declares.
@@ -69,7 +78,7 @@ impl Observer for Clock {
     }
 }
 
-fn per_unit(tunnel: &Path) {
+fn per_unit(tunnel: &Path, title: &str) {
     let options = |rates: Vec<String>| Options {
         rates,
         time_units: true,
@@ -78,7 +87,9 @@ fn per_unit(tunnel: &Path) {
     let single = best(tunnel, &options(single_rate(tunnel)));
     let multi = best(tunnel, &options(Vec::new()));
     let per_step = |s: &Summary, i: usize| s.unit_seconds[i].1 / s.steps as f64 * 1e6;
-    println!("\ntunnel.ssp, 1.5 s at 0.1 ms: each unit's calls per base step (timed; best of 3)");
+    println!(
+        "\n{title}tunnel.ssp, 1.5 s at 0.1 ms: each unit's calls per base step (timed; best of 3)"
+    );
     println!(
         "{:<12} {:>14} {:>18}",
         "unit", "single-rate us", "package rates us"
@@ -99,6 +110,31 @@ fn per_unit(tunnel: &Path) {
     );
 }
 
+/// The real-time factor of `package` run to `stop` (best of 3).
+fn factor(package: &Path, stop: f64, options: Options) -> f64 {
+    let s = best(
+        package,
+        &Options {
+            stop_time: Some(stop),
+            ..options
+        },
+    );
+    s.stop_time / s.wall_seconds
+}
+
+/// The real-time factors single-rate and at the package's rates.
+fn single_and_rated(package: &Path, stop: f64) -> (f64, f64) {
+    let single = factor(
+        package,
+        stop,
+        Options {
+            rates: single_rate(package),
+            ..Default::default()
+        },
+    );
+    (single, factor(package, stop, Options::default()))
+}
+
 fn real_time_factors() {
     println!("\nreal-time factors (simulated over wall seconds of the stepping; vifs best of 3)");
     println!(
@@ -109,21 +145,8 @@ fn real_time_factors() {
     std::fs::create_dir_all(&dir).unwrap();
     for (name, stop) in [("tunnel", 1.5), ("hover", 1.0), ("free_flight", 1.0)] {
         let path = package(name);
-        let factor = |options: Options| {
-            let s = best(
-                &path,
-                &Options {
-                    stop_time: Some(stop),
-                    ..options
-                },
-            );
-            s.stop_time / s.wall_seconds
-        };
-        let single = factor(Options {
-            rates: single_rate(&path),
-            ..Default::default()
-        });
-        let rated = factor(Options::default());
+        let factor = |options: Options| factor(&path, stop, options);
+        let (single, rated) = single_and_rated(&path, stop);
         let recorded = |file: &str| {
             factor(Options {
                 output: Some(dir.join(file)),
@@ -140,6 +163,10 @@ fn real_time_factors() {
             show(libcosim),
             show(fmpy)
         );
+        if let Some(path) = baseline(name) {
+            let (single, rated) = single_and_rated(&path, stop);
+            println!("{:<16} {single:>9.2} {rated:>11.2}", "  baseline");
+        }
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -167,7 +194,10 @@ fn stable_with_length(tunnel: &Path) {
 
 fn main() {
     let tunnel = package("tunnel");
-    per_unit(&tunnel);
+    if let Some(old) = baseline("tunnel") {
+        per_unit(&old, "baseline: ");
+    }
+    per_unit(&tunnel, "");
     real_time_factors();
     stable_with_length(&tunnel);
 }

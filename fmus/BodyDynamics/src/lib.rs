@@ -35,7 +35,7 @@ pub struct BodyDynamics {
 
 /// The inputs in scalar `T`, each from `input(slot)`.
 fn inputs<T: RealField + Copy>(input: impl Fn(usize) -> T) -> (Wrench<T>, Vector3<T>) {
-    let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
+    let at = |[x, y, z]: [usize; 3]| Vector3::new(input(x), input(y), input(z));
     let wrench = Wrench {
         force_body: at(real::FORCE),
         torque_body: at(real::TORQUE),
