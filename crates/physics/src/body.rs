@@ -136,8 +136,12 @@ impl<T: RealField + Copy> BodyState<T> {
         BodyState {
             position_world: Vector3::new(y[0], y[1], y[2]),
             velocity_body: Vector3::new(y[3], y[4], y[5]),
-            // the integrator does not keep |q| = 1; normalising here keeps R a rotation
-            attitude: UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9])),
+            // the integrator does not keep |q| = 1; normalising here keeps R a rotation (by one
+            // division, not four: this runs at every evaluation of the rates)
+            attitude: {
+                let q = Quaternion::new(y[6], y[7], y[8], y[9]);
+                UnitQuaternion::new_unchecked(q * (T::one() / q.norm()))
+            },
             angular_velocity_body: Vector3::new(y[10], y[11], y[12]),
         }
     }
@@ -191,16 +195,16 @@ impl RigidBody {
         let (damping_force, damping_torque) = self
             .damping
             .wrench(&state.air_velocity_body(wind_world), &w);
-        let mass: T = nalgebra::convert(self.mass);
-        let contact_force = applied.force_body + damping_force;
+        let inverse_mass: T = nalgebra::convert(1.0 / self.mass);
+        let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
         let gravity_body = state.attitude.inverse() * self.gravity_world();
         let torque = applied.torque_body + damping_torque;
         let inertia: Matrix3<T> = self.inertia.cast();
         Accelerations {
-            velocity_body_rate: contact_force / mass + gravity_body - w.cross(&state.velocity_body),
+            velocity_body_rate: specific_force_body + gravity_body - w.cross(&state.velocity_body),
             angular_acceleration_body: self.inverse_inertia.cast::<T>()
                 * (torque - w.cross(&(inertia * w))),
-            specific_force_body: contact_force / mass,
+            specific_force_body,
         }
     }
 
