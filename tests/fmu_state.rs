@@ -223,25 +223,20 @@ fn crafted_blobs_are_checked_like_input() {
     let b = blob(&body);
     let mut longer = b.0.clone();
     let count = b.model_at() + 1;
-    longer[count..count + 4].copy_from_slice(&16u32.to_le_bytes());
+    longer[count..count + 4].copy_from_slice(&15u32.to_le_bytes());
     longer.splice(
-        b.model_value_at(15)..b.model_value_at(15),
+        b.model_value_at(14)..b.model_value_at(14),
         0f64.to_le_bytes(),
     );
     assert_refused(
         &body,
         &Blob(longer).sealed(),
-        "model state has 16 values, this unit's has 15",
+        "model state has 15 values, this unit's has 14",
     );
     assert_refused(
         &body,
-        &b.sealed_with(b.model_value_at(8), &2f64.to_le_bytes()),
+        &b.sealed_with(b.model_value_at(7), &2f64.to_le_bytes()),
         "norm",
-    );
-    assert_refused(
-        &body,
-        &b.sealed_with(b.model_value_at(0), &0f64.to_le_bytes()),
-        "step 0",
     );
     let mass = b.real_at(body_dynamics::real::MASS);
     assert_refused(&body, &b.sealed_with(mass, &0f64.to_le_bytes()), "mass");

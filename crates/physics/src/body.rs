@@ -96,6 +96,11 @@ pub struct Accelerations<T: RealField + Copy = f64> {
     pub specific_force_body: Vector3<T>,
 }
 
+/// Largest turn of the body in one step of [`RigidBody::advance_fixed_with`] [rad]: the classical
+/// Runge-Kutta's error in the attitude over a step is then about 1e-14 rad (a fifth power of it);
+/// at the MFI's rates in flight (tens of rad/s) the 0.1 ms step turns it by a few mrad.
+pub const MAX_TURN_PER_STEP: f64 = 0.01;
+
 /// Length of the state vector `(position_world, velocity_body, quaternion (w, x, y, z),
 /// angular_velocity_body)`: the integrator's, and the continuous states of Model Exchange.
 pub const STATE_SIZE: usize = 13;
@@ -306,7 +311,10 @@ impl RigidBody {
     }
 
     /// As [`advance_with`](Self::advance_with), by the classical Runge-Kutta in equal steps of
-    /// at most `fixed.max_step`: four evaluations a step where Dormand-Prince takes seven. At the
+    /// at most `fixed.max_step`, and short enough that the body turns by at most
+    /// [`MAX_TURN_PER_STEP`] at the rate it has at the start (so a fast spin takes shorter steps,
+    /// where Dormand-Prince's error control shortened them): four evaluations a step where
+    /// Dormand-Prince takes seven. At the
     /// communication step of 0.1 ms, one step each, the MFI's open-loop free flight ends 1 s
     /// from rest 1.26 m away, within 1e-9 of that of Dormand-Prince at rtol 1e-9 (and its
     /// attitude within 1e-9 rad, its rates 3e-8; crates/physics/tests/body.rs).
@@ -317,6 +325,11 @@ impl RigidBody {
         dt: f64,
         fixed: FixedStep,
     ) -> Result<BodyState, String> {
+        let turn_step = MAX_TURN_PER_STEP / state.angular_velocity_body.norm();
+        let fixed = FixedStep {
+            max_step: fixed.max_step.min(turn_step),
+            ..fixed
+        };
         let y = ode::rk4(self.rate_with(inputs), 0.0, state.to_array(), dt, fixed)
             .map_err(|reason| Self::stuck(state, &reason))?;
         Ok(BodyState::from_array(&y))

@@ -154,7 +154,7 @@ impl FixedStep {
         let n = (span / self.max_step * (1.0 - 1e-9)).ceil().max(1.0);
         if !(n <= self.max_steps as f64) {
             return Err(format!(
-                "a span of {span:.6e} s needs {n:.3e} steps of at most {:.3e} s, beyond the budget of {}",
+                "a span of {span:.6e} s needs {n:.3e} integration steps of at most {:.3e} s, beyond the budget of {}",
                 self.max_step, self.max_steps
             ));
         }

@@ -333,3 +333,59 @@ fn runge_kutta_at_the_communication_step_follows_dormand_prince_in_free_flight()
     assert!(displacement > 0.05, "the insect flies: {displacement} m");
     assert!(position < 1e-8 && attitude < 1e-8 && rate < 3e-7);
 }
+
+#[test]
+fn runge_kutta_shortens_its_steps_for_a_fast_spin() {
+    // 1000 rad/s about the body's z axis (a principal axis): in one 1 ms communication step the
+    // body turns by 1 rad, in steps of at most 0.01 rad, not by the ten 0.1 ms steps the
+    // longest step alone would take (0.1 rad each)
+    let b = body(
+        Matrix3::from_diagonal(&Vector3::new(1e-10, 2e-10, 3e-10)),
+        0.0,
+    );
+    let start = BodyState {
+        angular_velocity_body: Vector3::new(0.0, 0.0, 1000.0),
+        ..mfi::at_rest()
+    };
+    let fixed = FixedStep {
+        max_step: 1e-4,
+        max_steps: 1000,
+    };
+    let evaluations = std::cell::Cell::new(0);
+    let end = b
+        .advance_fixed_with(
+            &start,
+            |_, _| {
+                evaluations.set(evaluations.get() + 1);
+                (Wrench::default(), Vector3::zeros())
+            },
+            1e-3,
+            fixed,
+        )
+        .unwrap();
+    let exact = UnitQuaternion::from_euler_angles(0.0, 0.0, 1.0);
+    // measured 5e-12 rad: 100 steps of about 5e-14
+    assert!(
+        end.attitude.angle_to(&exact) < 2e-11,
+        "{}",
+        end.attitude.angle_to(&exact)
+    );
+    assert_eq!(evaluations.get(), 4 * 100);
+    // ten times faster, twice the span is beyond a budget of 1000 steps
+    let faster = BodyState {
+        angular_velocity_body: Vector3::new(0.0, 0.0, 1e4),
+        ..start
+    };
+    let message = b
+        .advance_fixed_with(
+            &faster,
+            |_, _| (Wrench::default(), Vector3::zeros()),
+            2e-3,
+            fixed,
+        )
+        .unwrap_err();
+    assert!(
+        message.contains("spins at 1.000e4 rad/s") && message.contains("budget"),
+        "{message}"
+    );
+}
