@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use vifs_physics::flight::aerodynamic_wrench;
 use vifs_physics::mfi;
-use vifs_physics::ode::Tolerance;
+use vifs_physics::ode::FixedStep;
 use vifs_physics::wingbeat::WingbeatGenerator;
 
 const STOP: f64 = 1.0;
@@ -22,11 +22,12 @@ fn in_process() -> (f64, f64) {
     let flight = mfi::free_flight();
     let mut wings = WingbeatGenerator::new(0.0, flight.command, flight.rotation_duration).unwrap();
     let mut state = mfi::at_rest();
-    let tolerance = Tolerance {
-        relative: 1e-8,
-        absolute: 1e-12,
+    // BodyDynamics' integration at its defaults: one Runge-Kutta step per communication step
+    let integration = FixedStep {
+        max_step: STEP,
+        max_steps: 100_000,
     };
-    let (wind, mut h) = (flight.wind_world, 1e-5_f64);
+    let wind = flight.wind_world;
     let start = Instant::now();
     let steps = (STOP / STEP).round() as usize;
     for k in 0..steps {
@@ -39,9 +40,9 @@ fn in_process() -> (f64, f64) {
             &state.angular_velocity_body,
         );
         wings.advance(t + STEP, &flight.command).unwrap();
-        (state, h) = flight
+        state = flight
             .body
-            .advance(&state, &wrench, &wind, STEP, h.min(STEP), tolerance)
+            .advance_fixed_with(&state, |_, _| (wrench, wind), STEP, integration)
             .unwrap();
     }
     (start.elapsed().as_secs_f64(), state.position_world.z)
