@@ -191,25 +191,22 @@ fn an_fmu_failing_in_a_step_is_named_and_the_csv_kept() {
     let csv = out_dir().join("failing.csv");
     let _ = std::fs::remove_file(&csv);
     let ff = package("free_flight");
-    // a metre-long wing in dense fluid on a 10 ug body: the state overflows in the first steps
+    // a body spinning at 1000 rad/s needs ten Runge-Kutta steps in each 0.1 ms (10 mrad each),
+    // beyond a budget of one
     let args = [
         "simulate",
         ff.to_str().unwrap(),
         "--set",
-        "aero.air_density=2000",
+        "body.initial.angular_velocity.x=1000",
         "--set",
-        "aero.wing.length=1",
-        "--set",
-        "aero.wing.mean_chord=1",
-        "--set",
-        "body.mass=1e-8",
+        "body.integration.max_steps=1",
         "--output",
         csv.to_str().unwrap(),
     ];
     fails_with(&args, "body failed in the step from t = ");
     let (_, _, err) = vifs(&args);
     assert!(
-        err.contains("no longer finite") && err.contains("failing.csv"),
+        err.contains("beyond the budget") && err.contains("failing.csv"),
         "{err}"
     );
     let rows = std::fs::read_to_string(&csv).unwrap().lines().count();
