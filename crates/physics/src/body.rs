@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3};
 
-use crate::ode::{self, Tolerance};
+use crate::ode::{self, FixedStep, Tolerance};
 
 /// The seed's viscous damping of the body (Schenato et al. 2001, "Virtual insect flight
 /// simulator", section on body dynamics), each term opposing the motion:
@@ -96,6 +96,11 @@ pub struct Accelerations<T: RealField + Copy = f64> {
     pub specific_force_body: Vector3<T>,
 }
 
+/// Largest turn of the body in one step of [`RigidBody::advance_fixed_with`] [rad]: the classical
+/// Runge-Kutta's error in the attitude over a step is then about 1e-14 rad (a fifth power of it);
+/// at the MFI's rates in flight (tens of rad/s) the 0.1 ms step turns it by a few mrad.
+pub const MAX_TURN_PER_STEP: f64 = 0.01;
+
 /// Length of the state vector `(position_world, velocity_body, quaternion (w, x, y, z),
 /// angular_velocity_body)`: the integrator's, and the continuous states of Model Exchange.
 pub const STATE_SIZE: usize = 13;
@@ -136,8 +141,12 @@ impl<T: RealField + Copy> BodyState<T> {
         BodyState {
             position_world: Vector3::new(y[0], y[1], y[2]),
             velocity_body: Vector3::new(y[3], y[4], y[5]),
-            // the integrator does not keep |q| = 1; normalising here keeps R a rotation
-            attitude: UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9])),
+            // the integrator does not keep |q| = 1; normalising here keeps R a rotation (by one
+            // division, not four: this runs at every evaluation of the rates)
+            attitude: {
+                let q = Quaternion::new(y[6], y[7], y[8], y[9]);
+                UnitQuaternion::new_unchecked(q * (T::one() / q.norm()))
+            },
             angular_velocity_body: Vector3::new(y[10], y[11], y[12]),
         }
     }
@@ -191,16 +200,16 @@ impl RigidBody {
         let (damping_force, damping_torque) = self
             .damping
             .wrench(&state.air_velocity_body(wind_world), &w);
-        let mass: T = nalgebra::convert(self.mass);
-        let contact_force = applied.force_body + damping_force;
+        let inverse_mass: T = nalgebra::convert(1.0 / self.mass);
+        let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
         let gravity_body = state.attitude.inverse() * self.gravity_world();
         let torque = applied.torque_body + damping_torque;
         let inertia: Matrix3<T> = self.inertia.cast();
         Accelerations {
-            velocity_body_rate: contact_force / mass + gravity_body - w.cross(&state.velocity_body),
+            velocity_body_rate: specific_force_body + gravity_body - w.cross(&state.velocity_body),
             angular_acceleration_body: self.inverse_inertia.cast::<T>()
                 * (torque - w.cross(&(inertia * w))),
-            specific_force_body: contact_force / mass,
+            specific_force_body,
         }
     }
 
@@ -290,25 +299,61 @@ impl RigidBody {
         tolerance: Tolerance,
     ) -> Result<(BodyState, f64), String> {
         let (y, h) = ode::integrate(
-            |tau, y| {
-                let s = BodyState::from_array(y);
-                let (applied, wind_world) = inputs(tau, &s);
-                self.rate_at(y, &s, &applied, &wind_world)
-            },
+            self.rate_with(inputs),
             0.0,
             state.to_array(),
             dt,
             h,
             tolerance,
         )
-        .map_err(|reason| {
-            format!(
-                "the body spins at {:.3e} rad/s and moves at {:.3e} m/s: {reason}",
-                state.angular_velocity_body.norm(),
-                state.velocity_body.norm()
-            )
-        })?;
+        .map_err(|reason| Self::stuck(state, &reason))?;
         Ok((BodyState::from_array(&y), h))
+    }
+
+    /// As [`advance_with`](Self::advance_with), by the classical Runge-Kutta in equal steps of
+    /// at most `fixed.max_step`, and short enough that the body turns by at most
+    /// [`MAX_TURN_PER_STEP`] at the rate it has at the start (so a fast spin takes shorter steps,
+    /// where Dormand-Prince's error control shortened them): four evaluations a step where
+    /// Dormand-Prince takes seven. At the
+    /// communication step of 0.1 ms, one step each, the MFI's open-loop free flight ends 1 s
+    /// from rest 1.26 m away, within 1e-9 of that of Dormand-Prince at rtol 1e-9 (and its
+    /// attitude within 1e-9 rad, its rates 3e-8; crates/physics/tests/body.rs).
+    pub fn advance_fixed_with(
+        &self,
+        state: &BodyState,
+        inputs: impl Fn(f64, &BodyState) -> (Wrench, Vector3<f64>),
+        dt: f64,
+        fixed: FixedStep,
+    ) -> Result<BodyState, String> {
+        let turn_step = MAX_TURN_PER_STEP / state.angular_velocity_body.norm();
+        let fixed = FixedStep {
+            max_step: fixed.max_step.min(turn_step),
+            ..fixed
+        };
+        let y = ode::rk4(self.rate_with(inputs), 0.0, state.to_array(), dt, fixed)
+            .map_err(|reason| Self::stuck(state, &reason))?;
+        Ok(BodyState::from_array(&y))
+    }
+
+    /// The rate of the state vector with the inputs of each instant and state.
+    fn rate_with(
+        &self,
+        inputs: impl Fn(f64, &BodyState) -> (Wrench, Vector3<f64>),
+    ) -> impl FnMut(f64, &[f64; STATE_SIZE]) -> [f64; STATE_SIZE] {
+        move |tau, y| {
+            let s = BodyState::from_array(y);
+            let (applied, wind_world) = inputs(tau, &s);
+            self.rate_at(y, &s, &applied, &wind_world)
+        }
+    }
+
+    /// Why a span could not be crossed, with the body's rates, which are what make it hard.
+    fn stuck(state: &BodyState, reason: &str) -> String {
+        format!(
+            "the body spins at {:.3e} rad/s and moves at {:.3e} m/s: {reason}",
+            state.angular_velocity_body.norm(),
+            state.velocity_body.norm()
+        )
     }
 }
 
