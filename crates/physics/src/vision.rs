@@ -9,7 +9,7 @@
 //! at the smaller azimuth, so image motion toward larger azimuth (leftward, counterclockwise seen
 //! from above) is positive.
 
-use std::f64::consts::{PI, SQRT_2, TAU};
+use std::f64::consts::{FRAC_1_PI, PI, SQRT_2, TAU};
 
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -54,40 +54,67 @@ impl Grating {
     }
 }
 
-/// `sign(sin(phase))` convolved with a Gaussian of standard deviation `s` (in phase). For a blur
-/// of up to a radian, the nearby edges (at multiples of pi, within 8.5 s, beyond which the
-/// Gaussian's tail is below 1e-16) each add `J (Phi(z) - H(z))` to the sharp wave (J the jump,
-/// z the distance from the edge over s); for a wider blur, the Fourier series
-/// `4/pi sum_odd sin(j phase) exp(-(j s)^2 / 2) / j` converges in a few terms.
+/// The Gaussian's reach in standard deviations: an edge farther away changes a blurred square
+/// wave by `erfc(8.5 / sqrt 2)`, below 1e-16.
+const REACH: f64 = 8.5;
+
+/// Up to this blur (in phase) a square wave's blur is summed over its edges, beyond it over its
+/// harmonics: about where the two cost the same (two error functions against some 15 terms).
+/// Below `pi / REACH`, only the two edges nearest a point count.
+const EDGES_UP_TO: f64 = 0.25;
+const _: () = assert!(EDGES_UP_TO < PI / REACH);
+
+/// `sign(sin(phase))` convolved with a Gaussian of standard deviation `s` (in phase). Write
+/// `phase = m pi + r` with `|r| <= pi/2`: the sharp wave there is `(-1)^m sign(r)`, and pairing
+/// the edges at `+-n pi` about the nearest one gives, for `a = |r|` and `c = s sqrt 2`,
+/// `erf(a / c) + sum_{n >= 1} (-1)^n [erfc((n pi - a) / c) - erfc((n pi + a) / c)]`; up to
+/// [`EDGES_UP_TO`] only `erf(a / c) - erfc((pi - a) / c)` is within [`REACH`] s, and the second
+/// term only if `a > pi - REACH s` (never below s = 0.18). For a wider blur, the Fourier series
+/// `4/pi sum_{j odd} sin(j phase) exp(-(j s)^2 / 2) / j` converges in a few terms.
 fn blurred_square_wave(phase: f64, s: f64) -> f64 {
-    const REACH: f64 = 8.5;
     if s <= 0.0 {
         return phase.sin().signum();
     }
-    if s > 1.0 {
-        let terms = (REACH / s).ceil() as usize;
-        return 4.0 / PI
-            * (0..terms)
-                .map(|i| (2 * i + 1) as f64)
-                .map(|j| (j * phase).sin() * (-0.5 * (j * s).powi(2)).exp() / j)
-                .sum::<f64>();
+    if s > EDGES_UP_TO {
+        return blurred_square_wave_by_harmonics(phase, s);
     }
-    let u = phase - TAU * (phase / TAU).floor(); // in [0, 2 pi] (cheaper than fmod)
-    // the sharp wave with H(0) = 1 at every edge: +1 from an even multiple of pi
-    let sharp = if (u / PI).floor() as i64 % 2 == 0 {
-        1.0
+    let q = phase * FRAC_1_PI;
+    // the nearest multiple of pi (rounding half away from zero; cheaper than f64::round)
+    let m = (q + 0.5f64.copysign(q)) as i64;
+    let r = phase - m as f64 * PI;
+    let (a, c) = (r.abs(), s * SQRT_2);
+    let mut blurred = libm::erf(a / c);
+    if PI - a < REACH * s {
+        blurred -= libm::erfc((PI - a) / c);
+    }
+    if (m % 2 == 0) == (r >= 0.0) {
+        blurred
     } else {
-        -1.0
-    };
-    let first = ((u - REACH * s) / PI).floor() as i64;
-    let last = ((u + REACH * s) / PI).ceil() as i64;
-    (first..=last)
-        .map(|n| ((u - n as f64 * PI) / s, if n % 2 == 0 { 2.0 } else { -2.0 }))
-        .filter(|(z, _)| z.abs() < REACH)
-        // J (Phi(z) - H(z)), from the complementary error function of |z| (no cancellation)
-        .map(|(z, jump)| -0.5 * jump * z.signum() * libm::erfc(z.abs() / SQRT_2))
-        .sum::<f64>()
-        + sharp
+        -blurred
+    }
+}
+
+/// The Fourier series of [`blurred_square_wave`] to the harmonic `REACH / s`, each term from the
+/// last by recurrences (no trigonometric function or exponential per term): `sin((j + 2) phase)
+/// = 2 cos(2 phase) sin(j phase) - sin((j - 2) phase)` and, with `g = exp(-s^2 / 2)`, the
+/// attenuation `g^(j^2)` times `g^(4 j + 4)`, itself times `g^8` from one odd j to the next.
+fn blurred_square_wave_by_harmonics(phase: f64, s: f64) -> f64 {
+    let (sin, cos) = phase.sin_cos();
+    let twice_cos_2 = 2.0 * (cos * cos - sin * sin);
+    let g = (-0.5 * s * s).exp();
+    let g8 = g.powi(8);
+    let (mut sin_j, mut sin_before) = (sin, -sin);
+    let (mut attenuation, mut ratio) = (g, g8);
+    let mut sum = 0.0;
+    let mut j = 1.0;
+    while j * s < REACH {
+        sum += sin_j * attenuation / j;
+        (sin_j, sin_before) = (twice_cos_2 * sin_j - sin_before, sin_j);
+        attenuation *= ratio;
+        ratio *= g8;
+        j += 2.0;
+    }
+    4.0 / PI * sum
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,32 +138,36 @@ struct Hit<'a> {
 }
 
 impl Tunnel {
+    /// The nearest of the surfaces the ray faces (each plane is met only by a ray heading toward
+    /// it; a tie goes to the walls).
     fn hit(&self, o: &Vector3<f64>, d: &Vector3<f64>) -> Option<Hit<'_>> {
-        let plane = |height: f64, grating, axis: usize| {
-            let distance = (height - o[axis]) / d[axis];
-            (distance > 0.0).then_some(Hit {
-                distance,
-                grating,
-                normal_axis: axis,
-            })
+        let mut nearest: Option<Hit<'_>> = None;
+        let mut meet = |height: f64, grating, normal_axis: usize| {
+            let distance = (height - o[normal_axis]) / d[normal_axis];
+            if distance > 0.0 && nearest.as_ref().is_none_or(|h| distance < h.distance) {
+                nearest = Some(Hit {
+                    distance,
+                    grating,
+                    normal_axis,
+                });
+            }
         };
-        let walls = [
-            (d.y > 0.0).then(|| plane(0.5 * self.width, &self.left_wall, 1)),
-            (d.y < 0.0).then(|| plane(-0.5 * self.width, &self.right_wall, 1)),
-            self.floor
-                .as_ref()
-                .filter(|_| d.z < 0.0)
-                .map(|(h, g)| plane(*h, g, 2)),
-            self.ceiling
-                .as_ref()
-                .filter(|_| d.z > 0.0)
-                .map(|(h, g)| plane(*h, g, 2)),
-        ];
-        walls
-            .into_iter()
-            .flatten()
-            .flatten()
-            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+        if d.y > 0.0 {
+            meet(0.5 * self.width, &self.left_wall, 1);
+        } else if d.y < 0.0 {
+            meet(-0.5 * self.width, &self.right_wall, 1);
+        }
+        let plane = if d.z < 0.0 {
+            self.floor.as_ref()
+        } else if d.z > 0.0 {
+            self.ceiling.as_ref()
+        } else {
+            None
+        };
+        if let Some((height, grating)) = plane {
+            meet(*height, grating, 2);
+        }
+        nearest
     }
 
     /// Luminance seen along the ray from `origin_world` in direction `direction_world` at time t.

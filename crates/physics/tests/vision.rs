@@ -330,6 +330,41 @@ fn the_closed_form_blur_equals_a_quadrature_of_the_gaussian() {
     }
 }
 
+/// A square wave of unit amplitude blurred by a Gaussian of standard deviation `s` (both in
+/// phase), summed over its harmonics with a sine and an exponential each, to harmonic `10 / s`.
+fn blurred_square_by_harmonics(phase: f64, s: f64) -> f64 {
+    let phase = phase % TAU; // exact: keeps the arguments j phase small
+    let terms = (10.0 / s / 2.0).ceil() as usize;
+    4.0 / PI
+        * (0..terms)
+            .map(|i| (2 * i + 1) as f64)
+            .map(|j| (j * phase).sin() * (-0.5 * (j * s).powi(2)).exp() / j)
+            .sum::<f64>()
+}
+
+#[test]
+fn the_square_blur_from_its_nearest_edges_equals_the_fourier_series_to_1e_13() {
+    // a period of 2 pi m: the phase is x and the blur in phase is sigma; blurs in both regimes
+    // (edges up to s = 0.25, harmonics beyond) and at the switch, phases over two periods either
+    // side of 0, on and near the edges and the quarter periods between them
+    let g = grating(TAU, 1.0, Waveform::Square, 0.0);
+    let mut worst: f64 = 0.0;
+    for s in [
+        0.02, 0.05, 0.1, 0.18, 0.2, 0.2499, 0.25, 0.2501, 0.3, 0.37, 0.5, 1.0, 2.0, 5.0,
+    ] {
+        let edges = (-4..=4).map(|n| n as f64 * FRAC_PI_2);
+        let near = edges.flat_map(|e| [-1e-3, -1e-9, 0.0, 1e-9, 1e-3, 0.3 * s].map(|d| e + d));
+        let grid = (0..=1000).map(|i| -4.0 * PI + 8.0 * PI * i as f64 / 1000.0);
+        for phase in grid.chain(near) {
+            let got = g.blurred_luminance(phase, s, 0.0) - 1.0;
+            let error = (got - blurred_square_by_harmonics(phase, s)).abs();
+            assert!(error < 1e-13, "s {s} phase {phase}: {got} off by {error:e}");
+            worst = worst.max(error);
+        }
+    }
+    println!("blurred square wave: at most {worst:.1e} from its Fourier series");
+}
+
 #[test]
 fn a_receptors_blur_equals_its_gaussian_acceptance_traced_ray_by_ray() {
     // a tilted, rolled eye 3 mm off the midline: the closed form (the acceptance mapped onto the
