@@ -83,9 +83,9 @@ fn blurred_square_wave(phase: f64, s: f64) -> f64 {
     let m = (q + 0.5f64.copysign(q)) as i64;
     let r = phase - m as f64 * PI;
     let (a, c) = (r.abs(), s * SQRT_2);
-    let mut blurred = libm::erf(a / c);
+    let mut blurred = erf(a / c);
     if PI - a < REACH * s {
-        blurred -= libm::erfc((PI - a) / c);
+        blurred -= 1.0 - erf((PI - a) / c);
     }
     if (m % 2 == 0) == (r >= 0.0) {
         blurred
@@ -93,6 +93,85 @@ fn blurred_square_wave(phase: f64, s: f64) -> f64 {
         -blurred
     }
 }
+
+/// The error function of `x >= 0` to 4e-16 (absolute), by W. J. Cody's rational Chebyshev
+/// approximations (Math. Comp. 23 (1969) 631-637, the coefficients of SPECFUN's CALERF): on
+/// [0, 0.5] erf itself, up to 4 `erfc = exp(-x^2) P(x) / Q(x)`, beyond
+/// `exp(-x^2) / x (1/sqrt(pi) - P(1/x^2) / (x^2 Q(1/x^2)))`. One exponential (CALERF splits it in
+/// two for erfc's relative accuracy in the far tail, which a difference from 1 does not need):
+/// a few times faster than `libm::erf`.
+fn erf(x: f64) -> f64 {
+    let polynomial = |c: &[f64], x: f64| c.iter().fold(0.0, |sum, &c| sum * x + c);
+    if x < 0.5 {
+        const P: [f64; 5] = [
+            1.857_777_061_846_031_53e-1,
+            3.161_123_743_870_565_60,
+            1.138_641_541_510_501_56e2,
+            3.774_852_376_853_020_21e2,
+            3.209_377_589_138_469_47e3,
+        ];
+        const Q: [f64; 5] = [
+            1.0,
+            2.360_129_095_234_412_09e1,
+            2.440_246_379_344_441_73e2,
+            1.282_616_526_077_372_28e3,
+            2.844_236_833_439_170_62e3,
+        ];
+        let t = x * x;
+        return x * polynomial(&P, t) / polynomial(&Q, t);
+    }
+    if x >= 6.0 {
+        return 1.0; // erfc(6) = 2e-17, below half an ulp of 1
+    }
+    let erfc = if x < 4.0 {
+        const P: [f64; 9] = [
+            2.153_115_354_744_038_46e-8,
+            5.641_884_969_886_700_89e-1,
+            8.883_149_794_388_375_94,
+            6.611_919_063_714_162_95e1,
+            2.986_351_381_974_001_31e2,
+            8.819_522_212_417_690_90e2,
+            1.712_047_612_634_070_58e3,
+            2.051_078_377_826_071_47e3,
+            1.230_339_354_797_997_25e3,
+        ];
+        const Q: [f64; 9] = [
+            1.0,
+            1.574_492_611_070_983_47e1,
+            1.176_939_508_913_124_99e2,
+            5.371_811_018_620_098_58e2,
+            1.621_389_574_566_690_19e3,
+            3.290_799_235_733_459_63e3,
+            4.362_619_090_143_247_16e3,
+            3.439_367_674_143_721_64e3,
+            1.230_339_354_803_749_42e3,
+        ];
+        (-x * x).exp() * polynomial(&P, x) / polynomial(&Q, x)
+    } else {
+        const P: [f64; 6] = [
+            1.631_538_713_730_209_78e-2,
+            3.053_266_349_612_323_44e-1,
+            3.603_448_999_498_044_39e-1,
+            1.257_817_261_112_292_46e-1,
+            1.608_378_514_874_227_66e-2,
+            6.587_491_615_298_378_03e-4,
+        ];
+        const Q: [f64; 6] = [
+            1.0,
+            2.568_520_192_289_822_42,
+            1.872_952_849_923_467_25,
+            5.279_051_029_514_284_12e-1,
+            6.051_834_131_244_131_91e-2,
+            2.335_204_976_268_691_85e-3,
+        ];
+        let z = 1.0 / (x * x);
+        (-x * x).exp() / x * (FRAC_1_SQRT_PI - z * polynomial(&P, z) / polynomial(&Q, z))
+    };
+    1.0 - erfc
+}
+
+/// `1 / sqrt(pi)`.
+const FRAC_1_SQRT_PI: f64 = 0.564_189_583_547_756_286_95;
 
 /// The Fourier series of [`blurred_square_wave`] to the harmonic `REACH / s`, each term from the
 /// last by recurrences (no trigonometric function or exponential per term): `sin((j + 2) phase)
@@ -431,5 +510,18 @@ impl Eye {
                 .try_for_each(|y| v.field(y))?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn erf_is_within_4e_16_of_libm_from_0_to_7() {
+        let worst = (0..=7_000_000)
+            .map(|i| i as f64 * 1e-6)
+            .map(|x| (super::erf(x) - libm::erf(x)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 4e-16, "{worst:e}");
+        assert!(super::erf(f64::NAN).is_nan());
     }
 }
