@@ -1,13 +1,17 @@
 //! Recording a run: an observer of the stepping loop ([`Observer`]) that keeps the chosen columns
 //! at every n-th communication point and writes them as CSV (fmpy's layout) or Apache Parquet, by
-//! the output's extension. A run that fails keeps what it computed: the master finishes every
-//! observer either way.
+//! the output's extension. The stepping thread only copies each row into a block; a writer thread
+//! beside it formats and writes the blocks, so recording costs the run little more than the copy
+//! on a machine with a core to spare. A run that fails keeps what it computed: the master finishes
+//! every observer either way.
 
 use crate::run::Observer;
 use crate::table::{self, Column};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::mpsc::{Receiver, SyncSender, channel, sync_channel};
+use std::thread::JoinHandle;
 
 /// Which values to record and how often.
 #[derive(Clone, Debug, Default)]
@@ -47,19 +51,80 @@ impl Selection {
     }
 }
 
-/// The columns a [`Selection`] keeps, written by a [`Table`] writer.
+/// Rows handed to the writer thread at a time: few hand-overs, blocks of some 90 KB at 110 columns.
+const ROWS_PER_BLOCK: usize = 100;
+/// Blocks on their way to the writer: a writer slower than the run holds the run back rather
+/// than fill the memory.
+const BLOCKS_IN_FLIGHT: usize = 4;
+
+/// The columns a [`Selection`] keeps, written by a [`Table`] writer on its own thread.
 pub struct Recorder {
     selection: Selection,
     path: PathBuf,
-    table: Option<Box<dyn Table>>,
+    writer: Option<Writer>,
     indices: Vec<usize>,
-    row: Vec<f64>,
+    /// Rows not yet handed over, one after the other: time, then the selected columns.
+    block: Vec<f64>,
 }
 
 /// A file of rows: time first, then the selected columns.
-trait Table {
+trait Table: Send {
     fn row(&mut self, row: &[f64]) -> Result<(), String>;
     fn finish(&mut self) -> Result<(), String>;
+}
+
+/// The thread that writes a [`Table`]: full blocks go to it, emptied ones come back for reuse
+/// (nothing is allocated per row).
+struct Writer {
+    full: SyncSender<Vec<f64>>,
+    empty: Receiver<Vec<f64>>,
+    thread: JoinHandle<Result<(), String>>,
+}
+
+impl Writer {
+    fn spawn(mut table: Box<dyn Table>, width: usize) -> std::io::Result<Writer> {
+        let (full, full_blocks) = sync_channel::<Vec<f64>>(BLOCKS_IN_FLIGHT);
+        let (emptied, empty) = channel();
+        let thread = std::thread::Builder::new()
+            .name("vifs-recorder".into())
+            .spawn(move || {
+                // a failed write ends the thread, and with it the channel: the next hand-over
+                // (or the finish) fails and joins it for the reason
+                for mut block in full_blocks {
+                    block
+                        .chunks_exact(width)
+                        .try_for_each(|row| table.row(row))?;
+                    block.clear();
+                    let _ = emptied.send(block); // the recorder may be finishing
+                }
+                table.finish()
+            })?;
+        Ok(Writer {
+            full,
+            empty,
+            thread,
+        })
+    }
+
+    /// Hands `block` over and leaves an empty one in its place.
+    fn hand_over(&mut self, block: &mut Vec<f64>) -> Result<(), ()> {
+        let capacity = block.capacity();
+        let next = self
+            .empty
+            .try_recv()
+            .unwrap_or_else(|_| Vec::with_capacity(capacity));
+        self.full
+            .send(std::mem::replace(block, next))
+            .map_err(|_| ())
+    }
+
+    /// Waits for the thread to write what it has and close the file.
+    fn finish(self) -> Result<(), String> {
+        drop(self.full);
+        self.thread
+            .join()
+            .unwrap_or_else(|_| Err("the writer thread panicked".into()))
+    }
 }
 
 impl Recorder {
@@ -69,14 +134,24 @@ impl Recorder {
         Recorder {
             selection,
             path: path.to_owned(),
-            table: None,
+            writer: None,
             indices: Vec::new(),
-            row: Vec::new(),
+            block: Vec::new(),
         }
     }
 
     fn error(&self, e: impl std::fmt::Display) -> String {
         format!("{}: {e}", self.path.display())
+    }
+
+    /// Hands the rows kept so far to the writer; if it has stopped, its reason.
+    fn hand_over(&mut self) -> Result<(), String> {
+        let writer = self.writer.as_mut().expect("started");
+        if writer.hand_over(&mut self.block).is_ok() {
+            return Ok(());
+        }
+        let stopped = self.writer.take().expect("handed over just now").finish();
+        Err(self.error(stopped.err().unwrap_or("the writer stopped".into())))
     }
 }
 
@@ -92,11 +167,13 @@ impl Observer for Recorder {
             .chain(self.indices.iter().map(|&i| columns[i].as_str()))
             .collect();
         let file = File::create(&self.path).map_err(|e| self.error(e))?;
-        self.table = Some(if is_parquet(&self.path) {
+        let table: Box<dyn Table> = if is_parquet(&self.path) {
             Box::new(Parquet::new(file, &names).map_err(|e| self.error(e))?)
         } else {
             Box::new(Csv::new(file, &names).map_err(|e| self.error(e))?)
-        });
+        };
+        self.block = Vec::with_capacity(ROWS_PER_BLOCK * names.len());
+        self.writer = Some(Writer::spawn(table, names.len()).map_err(|e| self.error(e))?);
         Ok(())
     }
 
@@ -105,19 +182,26 @@ impl Observer for Recorder {
     }
 
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
-        self.row.clear();
-        self.row.push(time);
-        self.row.extend(self.indices.iter().map(|&i| values[i]));
-        let table = self.table.as_mut().ok_or("recording before the start")?;
-        let result = table.row(&self.row);
-        result.map_err(|e| self.error(e))
+        if self.writer.is_none() {
+            return Err("recording before the start".into());
+        }
+        self.block.push(time);
+        self.block.extend(self.indices.iter().map(|&i| values[i]));
+        if self.block.len() >= ROWS_PER_BLOCK * (1 + self.indices.len()) {
+            self.hand_over()?;
+        }
+        Ok(())
     }
 
     fn finish(&mut self) -> Result<(), String> {
-        match self.table.take() {
-            Some(mut table) => table.finish().map_err(|e| self.error(e)),
-            None => Ok(()),
+        if self.writer.is_none() {
+            return Ok(()); // never started, or stopped with its reason already given
         }
+        if !self.block.is_empty() {
+            self.hand_over()?;
+        }
+        let writer = self.writer.take().expect("checked above");
+        writer.finish().map_err(|e| self.error(e))
     }
 }
 
@@ -157,7 +241,7 @@ impl<W: Write> Csv<W> {
     }
 }
 
-impl<W: Write> Table for Csv<W> {
+impl<W: Write + Send> Table for Csv<W> {
     fn row(&mut self, row: &[f64]) -> Result<(), String> {
         self.write_row(row).map_err(|e| e.to_string())
     }
@@ -309,5 +393,45 @@ mod tests {
             ]
         );
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn every_row_reaches_the_file_across_blocks() {
+        let dir = std::env::temp_dir().join(format!("vifs-record-blocks-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for name in ["rows.csv", "rows.parquet"] {
+            let path = dir.join(name);
+            let mut recorder = Recorder::new(&path, Selection::default());
+            recorder.start(&columns()).unwrap();
+            let rows = 2 * ROWS_PER_BLOCK * BLOCKS_IN_FLIGHT + 7;
+            for k in 0..rows {
+                let x = k as f64;
+                recorder.observe(1e-4 * x, &[x, -x, 0.5 * x]).unwrap();
+            }
+            recorder.finish().unwrap();
+            let table = table::Table::read(&path).unwrap();
+            assert_eq!(table.rows(), rows, "{name}");
+            let last = rows as f64 - 1.0;
+            let value = |c: usize| match &table.columns[c] {
+                Column::Float(v) => v[rows - 1],
+                Column::Int(v) => v[rows - 1] as f64,
+                Column::Text(_) => f64::NAN,
+            };
+            assert_eq!([1, 2, 3].map(value), [last, -last, 0.5 * last], "{name}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_failed_write_stops_the_run_with_the_reason() {
+        // /dev/full takes the file's creation and refuses every write (ENOSPC)
+        let path = Path::new("/dev/full");
+        let mut recorder = Recorder::new(path, Selection::default());
+        recorder.start(&columns()).unwrap();
+        let observed = (0..100_000).try_for_each(|k| recorder.observe(k as f64, &[1.0, 2.0, 3.0]));
+        let e = observed.and_then(|()| recorder.finish()).unwrap_err();
+        assert!(e.starts_with("/dev/full: ") && e.contains("space"), "{e}");
+        assert!(recorder.finish().is_ok(), "the reason is given once");
     }
 }
