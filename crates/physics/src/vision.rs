@@ -59,9 +59,9 @@ impl Grating {
 const REACH: f64 = 8.5;
 
 /// Up to this blur (in phase) a square wave's blur is summed over its edges, beyond it over its
-/// harmonics: about where the two cost the same (two error functions against some 15 terms).
+/// harmonics: about where the two cost the same (two error functions against some 12 terms).
 /// Below `pi / REACH`, only the two edges nearest a point count.
-const EDGES_UP_TO: f64 = 0.25;
+const EDGES_UP_TO: f64 = 0.35;
 const _: () = assert!(EDGES_UP_TO < PI / REACH);
 
 /// `sign(sin(phase))` convolved with a Gaussian of standard deviation `s` (in phase). Write

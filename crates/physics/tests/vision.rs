@@ -345,12 +345,12 @@ fn blurred_square_by_harmonics(phase: f64, s: f64) -> f64 {
 #[test]
 fn the_square_blur_from_its_nearest_edges_equals_the_fourier_series_to_1e_13() {
     // a period of 2 pi m: the phase is x and the blur in phase is sigma; blurs in both regimes
-    // (edges up to s = 0.25, harmonics beyond) and at the switch, phases over two periods either
+    // (edges up to s = 0.35, harmonics beyond) and at the switch, phases over two periods either
     // side of 0, on and near the edges and the quarter periods between them
     let g = grating(TAU, 1.0, Waveform::Square, 0.0);
     let mut worst: f64 = 0.0;
     for s in [
-        0.02, 0.05, 0.1, 0.18, 0.2, 0.2499, 0.25, 0.2501, 0.3, 0.37, 0.5, 1.0, 2.0, 5.0,
+        0.02, 0.05, 0.1, 0.18, 0.2, 0.25, 0.3, 0.3499, 0.35, 0.3501, 0.37, 0.5, 1.0, 2.0, 5.0,
     ] {
         let edges = (-4..=4).map(|n| n as f64 * FRAC_PI_2);
         let near = edges.flat_map(|e| [-1e-3, -1e-9, 0.0, 1e-9, 1e-3, 0.3 * s].map(|d| e + d));
