@@ -9,7 +9,7 @@
 //! at the smaller azimuth, so image motion toward larger azimuth (leftward, counterclockwise seen
 //! from above) is positive.
 
-use std::f64::consts::{PI, SQRT_2, TAU};
+use std::f64::consts::{FRAC_1_PI, PI, SQRT_2, TAU};
 
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -54,40 +54,146 @@ impl Grating {
     }
 }
 
-/// `sign(sin(phase))` convolved with a Gaussian of standard deviation `s` (in phase). For a blur
-/// of up to a radian, the nearby edges (at multiples of pi, within 8.5 s, beyond which the
-/// Gaussian's tail is below 1e-16) each add `J (Phi(z) - H(z))` to the sharp wave (J the jump,
-/// z the distance from the edge over s); for a wider blur, the Fourier series
-/// `4/pi sum_odd sin(j phase) exp(-(j s)^2 / 2) / j` converges in a few terms.
+/// The Gaussian's reach in standard deviations: an edge farther away changes a blurred square
+/// wave by `erfc(8.5 / sqrt 2)`, below 1e-16.
+const REACH: f64 = 8.5;
+
+/// Up to this blur (in phase) a square wave's blur is summed over its edges, beyond it over its
+/// harmonics: about where the two cost the same (two error functions against some 12 terms).
+/// Below `pi / REACH`, only the two edges nearest a point count.
+const EDGES_UP_TO: f64 = 0.35;
+const _: () = assert!(EDGES_UP_TO < PI / REACH);
+
+/// `sign(sin(phase))` convolved with a Gaussian of standard deviation `s` (in phase). Write
+/// `phase = m pi + r` with `|r| <= pi/2`: the sharp wave there is `(-1)^m sign(r)`, and pairing
+/// the edges at `+-n pi` about the nearest one gives, for `a = |r|` and `c = s sqrt 2`,
+/// `erf(a / c) + sum_{n >= 1} (-1)^n [erfc((n pi - a) / c) - erfc((n pi + a) / c)]`; up to
+/// [`EDGES_UP_TO`] only `erf(a / c) - erfc((pi - a) / c)` is within [`REACH`] s, and the second
+/// term only if `a > pi - REACH s` (never below s = 0.18). For a wider blur, the Fourier series
+/// `4/pi sum_{j odd} sin(j phase) exp(-(j s)^2 / 2) / j` converges in a few terms.
 fn blurred_square_wave(phase: f64, s: f64) -> f64 {
-    const REACH: f64 = 8.5;
     if s <= 0.0 {
         return phase.sin().signum();
     }
-    if s > 1.0 {
-        let terms = (REACH / s).ceil() as usize;
-        return 4.0 / PI
-            * (0..terms)
-                .map(|i| (2 * i + 1) as f64)
-                .map(|j| (j * phase).sin() * (-0.5 * (j * s).powi(2)).exp() / j)
-                .sum::<f64>();
+    if s > EDGES_UP_TO {
+        return blurred_square_wave_by_harmonics(phase, s);
     }
-    let u = phase - TAU * (phase / TAU).floor(); // in [0, 2 pi] (cheaper than fmod)
-    // the sharp wave with H(0) = 1 at every edge: +1 from an even multiple of pi
-    let sharp = if (u / PI).floor() as i64 % 2 == 0 {
-        1.0
+    let q = phase * FRAC_1_PI;
+    // the nearest multiple of pi (rounding half away from zero; cheaper than f64::round)
+    let m = (q + 0.5f64.copysign(q)) as i64;
+    let r = phase - m as f64 * PI;
+    let (a, c) = (r.abs(), s * SQRT_2);
+    let mut blurred = erf(a / c);
+    if PI - a < REACH * s {
+        blurred -= 1.0 - erf((PI - a) / c);
+    }
+    if (m % 2 == 0) == (r >= 0.0) {
+        blurred
     } else {
-        -1.0
+        -blurred
+    }
+}
+
+/// The error function of `x >= 0` to 4e-16 (absolute), by W. J. Cody's rational Chebyshev
+/// approximations (Math. Comp. 23 (1969) 631-637, the coefficients of SPECFUN's CALERF): on
+/// [0, 0.5] erf itself, up to 4 `erfc = exp(-x^2) P(x) / Q(x)`, beyond
+/// `exp(-x^2) / x (1/sqrt(pi) - P(1/x^2) / (x^2 Q(1/x^2)))`. One exponential (CALERF splits it in
+/// two for erfc's relative accuracy in the far tail, which a difference from 1 does not need):
+/// a few times faster than `libm::erf`.
+fn erf(x: f64) -> f64 {
+    let polynomial = |c: &[f64], x: f64| c.iter().fold(0.0, |sum, &c| sum * x + c);
+    if x < 0.5 {
+        const P: [f64; 5] = [
+            1.857_777_061_846_031_53e-1,
+            3.161_123_743_870_565_60,
+            1.138_641_541_510_501_56e2,
+            3.774_852_376_853_020_21e2,
+            3.209_377_589_138_469_47e3,
+        ];
+        const Q: [f64; 5] = [
+            1.0,
+            2.360_129_095_234_412_09e1,
+            2.440_246_379_344_441_73e2,
+            1.282_616_526_077_372_28e3,
+            2.844_236_833_439_170_62e3,
+        ];
+        let t = x * x;
+        return x * polynomial(&P, t) / polynomial(&Q, t);
+    }
+    if x >= 6.0 {
+        return 1.0; // erfc(6) = 2e-17, below half an ulp of 1
+    }
+    let erfc = if x < 4.0 {
+        const P: [f64; 9] = [
+            2.153_115_354_744_038_46e-8,
+            5.641_884_969_886_700_89e-1,
+            8.883_149_794_388_375_94,
+            6.611_919_063_714_162_95e1,
+            2.986_351_381_974_001_31e2,
+            8.819_522_212_417_690_90e2,
+            1.712_047_612_634_070_58e3,
+            2.051_078_377_826_071_47e3,
+            1.230_339_354_797_997_25e3,
+        ];
+        const Q: [f64; 9] = [
+            1.0,
+            1.574_492_611_070_983_47e1,
+            1.176_939_508_913_124_99e2,
+            5.371_811_018_620_098_58e2,
+            1.621_389_574_566_690_19e3,
+            3.290_799_235_733_459_63e3,
+            4.362_619_090_143_247_16e3,
+            3.439_367_674_143_721_64e3,
+            1.230_339_354_803_749_42e3,
+        ];
+        (-x * x).exp() * polynomial(&P, x) / polynomial(&Q, x)
+    } else {
+        const P: [f64; 6] = [
+            1.631_538_713_730_209_78e-2,
+            3.053_266_349_612_323_44e-1,
+            3.603_448_999_498_044_39e-1,
+            1.257_817_261_112_292_46e-1,
+            1.608_378_514_874_227_66e-2,
+            6.587_491_615_298_378_03e-4,
+        ];
+        const Q: [f64; 6] = [
+            1.0,
+            2.568_520_192_289_822_42,
+            1.872_952_849_923_467_25,
+            5.279_051_029_514_284_12e-1,
+            6.051_834_131_244_131_91e-2,
+            2.335_204_976_268_691_85e-3,
+        ];
+        let z = 1.0 / (x * x);
+        (-x * x).exp() / x * (FRAC_1_SQRT_PI - z * polynomial(&P, z) / polynomial(&Q, z))
     };
-    let first = ((u - REACH * s) / PI).floor() as i64;
-    let last = ((u + REACH * s) / PI).ceil() as i64;
-    (first..=last)
-        .map(|n| ((u - n as f64 * PI) / s, if n % 2 == 0 { 2.0 } else { -2.0 }))
-        .filter(|(z, _)| z.abs() < REACH)
-        // J (Phi(z) - H(z)), from the complementary error function of |z| (no cancellation)
-        .map(|(z, jump)| -0.5 * jump * z.signum() * libm::erfc(z.abs() / SQRT_2))
-        .sum::<f64>()
-        + sharp
+    1.0 - erfc
+}
+
+/// `1 / sqrt(pi)`.
+const FRAC_1_SQRT_PI: f64 = 0.564_189_583_547_756_286_95;
+
+/// The Fourier series of [`blurred_square_wave`] to the harmonic `REACH / s`, each term from the
+/// last by recurrences (no trigonometric function or exponential per term): `sin((j + 2) phase)
+/// = 2 cos(2 phase) sin(j phase) - sin((j - 2) phase)` and, with `g = exp(-s^2 / 2)`, the
+/// attenuation `g^(j^2)` times `g^(4 j + 4)`, itself times `g^8` from one odd j to the next.
+fn blurred_square_wave_by_harmonics(phase: f64, s: f64) -> f64 {
+    let (sin, cos) = phase.sin_cos();
+    let twice_cos_2 = 2.0 * (cos * cos - sin * sin);
+    let g = (-0.5 * s * s).exp();
+    let g8 = g.powi(8);
+    let (mut sin_j, mut sin_before) = (sin, -sin);
+    let (mut attenuation, mut ratio) = (g, g8);
+    let mut sum = 0.0;
+    let mut j = 1.0;
+    while j * s < REACH {
+        sum += sin_j * attenuation / j;
+        (sin_j, sin_before) = (twice_cos_2 * sin_j - sin_before, sin_j);
+        attenuation *= ratio;
+        ratio *= g8;
+        j += 2.0;
+    }
+    4.0 / PI * sum
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,32 +217,36 @@ struct Hit<'a> {
 }
 
 impl Tunnel {
+    /// The nearest of the surfaces the ray faces (each plane is met only by a ray heading toward
+    /// it; a tie goes to the walls).
     fn hit(&self, o: &Vector3<f64>, d: &Vector3<f64>) -> Option<Hit<'_>> {
-        let plane = |height: f64, grating, axis: usize| {
-            let distance = (height - o[axis]) / d[axis];
-            (distance > 0.0).then_some(Hit {
-                distance,
-                grating,
-                normal_axis: axis,
-            })
+        let mut nearest: Option<Hit<'_>> = None;
+        let mut meet = |height: f64, grating, normal_axis: usize| {
+            let distance = (height - o[normal_axis]) / d[normal_axis];
+            if distance > 0.0 && nearest.as_ref().is_none_or(|h| distance < h.distance) {
+                nearest = Some(Hit {
+                    distance,
+                    grating,
+                    normal_axis,
+                });
+            }
         };
-        let walls = [
-            (d.y > 0.0).then(|| plane(0.5 * self.width, &self.left_wall, 1)),
-            (d.y < 0.0).then(|| plane(-0.5 * self.width, &self.right_wall, 1)),
-            self.floor
-                .as_ref()
-                .filter(|_| d.z < 0.0)
-                .map(|(h, g)| plane(*h, g, 2)),
-            self.ceiling
-                .as_ref()
-                .filter(|_| d.z > 0.0)
-                .map(|(h, g)| plane(*h, g, 2)),
-        ];
-        walls
-            .into_iter()
-            .flatten()
-            .flatten()
-            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+        if d.y > 0.0 {
+            meet(0.5 * self.width, &self.left_wall, 1);
+        } else if d.y < 0.0 {
+            meet(-0.5 * self.width, &self.right_wall, 1);
+        }
+        let plane = if d.z < 0.0 {
+            self.floor.as_ref()
+        } else if d.z > 0.0 {
+            self.ceiling.as_ref()
+        } else {
+            None
+        };
+        if let Some((height, grating)) = plane {
+            meet(*height, grating, 2);
+        }
+        nearest
     }
 
     /// Luminance seen along the ray from `origin_world` in direction `direction_world` at time t.
@@ -400,5 +510,18 @@ impl Eye {
                 .try_for_each(|y| v.field(y))?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn erf_is_within_4e_16_of_libm_from_0_to_7() {
+        let worst = (0..=7_000_000)
+            .map(|i| i as f64 * 1e-6)
+            .map(|x| (super::erf(x) - libm::erf(x)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 4e-16, "{worst:e}");
+        assert!(super::erf(f64::NAN).is_nan());
     }
 }
