@@ -116,7 +116,10 @@ fn each_insect_hovers_through_sensor_noise_and_a_gust() {
         );
         assert!(pd < pd_bound, "{set} PD: {pd} m");
         assert!(lqr < lqr_bound, "{set} LQR: {lqr} m");
-        assert!(ratio * lqr <= pd, "{set}: LQR {lqr} m against the PD's {pd} m");
+        assert!(
+            ratio * lqr <= pd,
+            "{set}: LQR {lqr} m against the PD's {pd} m"
+        );
         assert!(
             lqr_gust * gust_ratio < pd_gust,
             "{set}: {lqr_gust} against {pd_gust} m"

@@ -152,7 +152,8 @@ impl FixedStep {
     /// the step (a communication step computed as a difference of times) takes that multiple.
     pub fn steps(&self, span: f64) -> Result<usize, String> {
         let n = (span / self.max_step * (1.0 - 1e-9)).ceil().max(1.0);
-        if !(n <= self.max_steps as f64) {
+        // also refuses a NaN count (a NaN span or step)
+        if n.is_nan() || n > self.max_steps as f64 {
             return Err(format!(
                 "a span of {span:.6e} s needs {n:.3e} integration steps of at most {:.3e} s, beyond the budget of {}",
                 self.max_step, self.max_steps

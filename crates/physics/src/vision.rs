@@ -99,7 +99,8 @@ fn blurred_square_wave(phase: f64, s: f64) -> f64 {
 /// [0, 0.5] erf itself, up to 4 `erfc = exp(-x^2) P(x) / Q(x)`, beyond
 /// `exp(-x^2) / x (1/sqrt(pi) - P(1/x^2) / (x^2 Q(1/x^2)))`. One exponential (CALERF splits it in
 /// two for erfc's relative accuracy in the far tail, which a difference from 1 does not need):
-/// a few times faster than `libm::erf`.
+/// a few times faster than `libm::erf`. The coefficients are CALERF's digits as published.
+#[allow(clippy::excessive_precision)]
 fn erf(x: f64) -> f64 {
     let polynomial = |c: &[f64], x: f64| c.iter().fold(0.0, |sum, &c| sum * x + c);
     if x < 0.5 {
@@ -170,8 +171,8 @@ fn erf(x: f64) -> f64 {
     1.0 - erfc
 }
 
-/// `1 / sqrt(pi)`.
-const FRAC_1_SQRT_PI: f64 = 0.564_189_583_547_756_286_95;
+/// `1 / sqrt(pi)` (halving is exact).
+const FRAC_1_SQRT_PI: f64 = std::f64::consts::FRAC_2_SQRT_PI / 2.0;
 
 /// The Fourier series of [`blurred_square_wave`] to the harmonic `REACH / s`, each term from the
 /// last by recurrences (no trigonometric function or exponential per term): `sin((j + 2) phase)
