@@ -19,26 +19,30 @@ pub const MAX_ORDER: usize = 2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputDerivatives {
     by_slot: Vec<[f64; MAX_ORDER]>,
-    any: bool,
+    /// The slots given a derivative since the last clear (each once), so that clearing after
+    /// every step touches those few, not every Real slot.
+    set_slots: Vec<usize>,
+    listed: Vec<bool>,
 }
 
 impl InputDerivatives {
     pub fn new(real_slots: usize) -> Self {
         InputDerivatives {
             by_slot: vec![[0.0; MAX_ORDER]; real_slots],
-            any: false,
+            set_slots: Vec::with_capacity(real_slots),
+            listed: vec![false; real_slots],
         }
     }
 
     /// No derivative is set: every input is held over the step.
     pub fn all_zero(&self) -> bool {
-        !self.any
+        self.set_slots.is_empty()
     }
 
     pub fn clear(&mut self) {
-        if self.any {
-            self.by_slot.fill([0.0; MAX_ORDER]);
-            self.any = false;
+        for slot in self.set_slots.drain(..) {
+            self.by_slot[slot] = [0.0; MAX_ORDER];
+            self.listed[slot] = false;
         }
     }
 
@@ -49,7 +53,10 @@ impl InputDerivatives {
     /// Sets derivative `order` (1..=MAX_ORDER, checked by the caller) of the input in `slot`.
     pub fn set(&mut self, slot: usize, order: usize, value: f64) {
         self.by_slot[slot][order - 1] = value;
-        self.any = true;
+        if !self.listed[slot] {
+            self.listed[slot] = true;
+            self.set_slots.push(slot);
+        }
     }
 
     /// The input in `slot` at `tau` seconds after the communication point.
