@@ -34,9 +34,13 @@ fn single_rate(package: &Path) -> Vec<String> {
     ssd.rates.iter().map(|(c, _)| format!("{c}=1")).collect()
 }
 
-/// The best of three runs (wall time of the stepping only).
+/// Runs each vifs figure is the best of: on this shared machine the same run's wall time moves
+/// by 20-30% from one run to the next, and the best is the least disturbed.
+const RUNS: usize = 7;
+
+/// The best of [`RUNS`] runs (wall time of the stepping only).
 fn best(package: &Path, options: &Options) -> Summary {
-    (0..3)
+    (0..RUNS)
         .map(|_| simulate(package, options).unwrap())
         .min_by(|a, b| a.wall_seconds.total_cmp(&b.wall_seconds))
         .unwrap()
@@ -88,7 +92,7 @@ fn per_unit(tunnel: &Path, title: &str) {
     let multi = best(tunnel, &options(Vec::new()));
     let per_step = |s: &Summary, i: usize| s.unit_seconds[i].1 / s.steps as f64 * 1e6;
     println!(
-        "\n{title}tunnel.ssp, 1.5 s at 0.1 ms: each unit's calls per base step (timed; best of 3)"
+        "\n{title}tunnel.ssp, 1.5 s at 0.1 ms: each unit's calls per base step (timed; best of {RUNS})"
     );
     println!(
         "{:<12} {:>14} {:>18}",
@@ -110,7 +114,7 @@ fn per_unit(tunnel: &Path, title: &str) {
     );
 }
 
-/// The real-time factor of `package` run to `stop` (best of 3).
+/// The real-time factor of `package` run to `stop` (best of [`RUNS`]).
 fn factor(package: &Path, stop: f64, options: Options) -> f64 {
     let s = best(
         package,
@@ -136,7 +140,9 @@ fn single_and_rated(package: &Path, stop: f64) -> (f64, f64) {
 }
 
 fn real_time_factors() {
-    println!("\nreal-time factors (simulated over wall seconds of the stepping; vifs best of 3)");
+    println!(
+        "\nreal-time factors (simulated over wall seconds of the stepping; vifs best of {RUNS})"
+    );
     println!(
         "{:<16} {:>9} {:>11} {:>11} {:>11} {:>10} {:>8}",
         "system", "vifs", "vifs rates", "+CSV 1 kHz", "+Parquet", "libcosim", "fmpy"
