@@ -8,10 +8,8 @@ use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
 
-use vifs_physics::flight::aerodynamic_wrench;
 use vifs_physics::mfi;
 use vifs_physics::ode::FixedStep;
-use vifs_physics::wingbeat::WingbeatGenerator;
 
 const STOP: f64 = 1.0;
 const STEP: f64 = 1e-4;
@@ -20,8 +18,6 @@ const STEP: f64 = 1e-4;
 /// the wrench held over each step.
 fn in_process() -> (f64, f64) {
     let flight = mfi::free_flight();
-    let mut wings = WingbeatGenerator::new(0.0, flight.command, flight.rotation_duration).unwrap();
-    let mut state = mfi::at_rest();
     // BodyDynamics' integration at its defaults: one Runge-Kutta step per communication step
     let integration = FixedStep {
         max_step: STEP,
@@ -29,22 +25,17 @@ fn in_process() -> (f64, f64) {
     };
     let wind = flight.wind_world;
     let start = Instant::now();
-    let steps = (STOP / STEP).round() as usize;
-    for k in 0..steps {
-        let t = k as f64 * STEP;
-        let air = state.air_velocity_body(&wind);
-        let wrench = aerodynamic_wrench(
-            &flight.wings,
-            &wings.kinematics(t),
-            &air,
-            &state.angular_velocity_body,
-        );
-        wings.advance(t + STEP, &flight.command).unwrap();
-        state = flight
-            .body
-            .advance_fixed_with(&state, |_, _| (wrench, wind), STEP, integration)
-            .unwrap();
-    }
+    let state = flight
+        .held_wrench(
+            mfi::at_rest(),
+            (STOP / STEP).round() as usize,
+            STEP,
+            |body, state, wrench| {
+                body.advance_fixed_with(state, |_, _| (*wrench, wind), STEP, integration)
+                    .unwrap()
+            },
+        )
+        .unwrap();
     (start.elapsed().as_secs_f64(), state.position_world.z)
 }
 

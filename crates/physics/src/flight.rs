@@ -44,6 +44,32 @@ pub struct OpenLoopFlight {
 const PIECE: f64 = 1e-4;
 
 impl OpenLoopFlight {
+    /// The state after `steps` communication steps of `step` from `state` at time 0, co-simulated
+    /// in-process as the free_flight system is: the wrench evaluated at each communication point
+    /// and held over the step, the body advanced over it by `advance`.
+    pub fn held_wrench(
+        &self,
+        mut state: BodyState,
+        steps: usize,
+        step: f64,
+        mut advance: impl FnMut(&RigidBody, &BodyState, &Wrench) -> BodyState,
+    ) -> Result<BodyState, String> {
+        let mut generator = WingbeatGenerator::new(0.0, self.command, self.rotation_duration)?;
+        for k in 0..steps {
+            let t = k as f64 * step;
+            let air = state.air_velocity_body(&self.wind_world);
+            let wrench = aerodynamic_wrench(
+                &self.wings,
+                &generator.kinematics(t),
+                &air,
+                &state.angular_velocity_body,
+            );
+            generator.advance(t + step, &self.command)?;
+            state = advance(&self.body, &state, &wrench);
+        }
+        Ok(state)
+    }
+
     /// The state after `duration` seconds from `state` at time 0 (the generator starts there too).
     pub fn monolithic(
         &self,

@@ -275,27 +275,13 @@ fn a_held_body_reads_the_tethers_reaction() {
 /// aerodynamic wrench held over each step, the body advanced over each step by `advance`.
 fn free_flight(
     seconds: f64,
-    mut advance: impl FnMut(&RigidBody, &BodyState, &Wrench) -> BodyState,
+    advance: impl FnMut(&RigidBody, &BodyState, &Wrench) -> BodyState,
 ) -> BodyState {
-    use vifs_physics::flight::aerodynamic_wrench;
-    use vifs_physics::wingbeat::WingbeatGenerator;
     const STEP: f64 = 1e-4;
-    let flight = mfi::free_flight();
-    let mut wings = WingbeatGenerator::new(0.0, flight.command, flight.rotation_duration).unwrap();
-    let mut state = mfi::at_rest();
-    for k in 0..(seconds / STEP).round() as usize {
-        let t = k as f64 * STEP;
-        let air = state.air_velocity_body(&flight.wind_world);
-        let wrench = aerodynamic_wrench(
-            &flight.wings,
-            &wings.kinematics(t),
-            &air,
-            &state.angular_velocity_body,
-        );
-        wings.advance(t + STEP, &flight.command).unwrap();
-        state = advance(&flight.body, &state, &wrench);
-    }
-    state
+    let steps = (seconds / STEP).round() as usize;
+    mfi::free_flight()
+        .held_wrench(mfi::at_rest(), steps, STEP, advance)
+        .unwrap()
 }
 
 #[test]
