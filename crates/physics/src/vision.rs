@@ -85,7 +85,7 @@ fn blurred_square_wave(phase: f64, s: f64) -> f64 {
     let (a, c) = (r.abs(), s * SQRT_2);
     let mut blurred = erf(a / c);
     if PI - a < REACH * s {
-        blurred -= 1.0 - erf((PI - a) / c);
+        blurred -= erfc((PI - a) / c);
     }
     if (m % 2 == 0) == (r >= 0.0) {
         blurred
@@ -94,15 +94,17 @@ fn blurred_square_wave(phase: f64, s: f64) -> f64 {
     }
 }
 
+/// Evaluates the polynomial with coefficients `c`, highest power first, at `x` (Horner).
+fn polynomial(c: &[f64], x: f64) -> f64 {
+    c.iter().fold(0.0, |sum, &c| sum * x + c)
+}
+
 /// The error function of `x >= 0` to 4e-16 (absolute), by W. J. Cody's rational Chebyshev
 /// approximations (Math. Comp. 23 (1969) 631-637, the coefficients of SPECFUN's CALERF): on
-/// [0, 0.5] erf itself, up to 4 `erfc = exp(-x^2) P(x) / Q(x)`, beyond
-/// `exp(-x^2) / x (1/sqrt(pi) - P(1/x^2) / (x^2 Q(1/x^2)))`. One exponential (CALERF splits it in
-/// two for erfc's relative accuracy in the far tail, which a difference from 1 does not need):
-/// a few times faster than `libm::erf`. The coefficients are CALERF's digits as published.
+/// [0, 0.5] erf itself, beyond it `1 - erfc` ([`erfc`]). A few times faster than `libm::erf`.
+/// The coefficients are CALERF's digits as published.
 #[allow(clippy::excessive_precision)]
 fn erf(x: f64) -> f64 {
-    let polynomial = |c: &[f64], x: f64| c.iter().fold(0.0, |sum, &c| sum * x + c);
     if x < 0.5 {
         const P: [f64; 5] = [
             1.857_777_061_846_031_53e-1,
@@ -121,10 +123,18 @@ fn erf(x: f64) -> f64 {
         let t = x * x;
         return x * polynomial(&P, t) / polynomial(&Q, t);
     }
-    if x >= 6.0 {
-        return 1.0; // erfc(6) = 2e-17, below half an ulp of 1
-    }
-    let erfc = if x < 4.0 {
+    1.0 - erfc(x)
+}
+
+/// The complementary error function of `x >= 0.5` (its cancellation-free range, where [`erf`]
+/// takes it), Cody's: up to 4 `exp(-x^2) P(x) / Q(x)`, beyond
+/// `exp(-x^2) / x (1/sqrt(pi) - P(1/x^2) / (x^2 Q(1/x^2)))`. One exponential (CALERF splits it in
+/// two for erfc's relative accuracy in the far tail, which the blur, adding it to values of order
+/// one, does not need).
+#[allow(clippy::excessive_precision)]
+fn erfc(x: f64) -> f64 {
+    debug_assert!(x >= 0.5 || x.is_nan(), "erfc({x}) is taken from 0.5 on");
+    if x < 4.0 {
         const P: [f64; 9] = [
             2.153_115_354_744_038_46e-8,
             5.641_884_969_886_700_89e-1,
@@ -167,8 +177,7 @@ fn erf(x: f64) -> f64 {
         ];
         let z = 1.0 / (x * x);
         (-x * x).exp() / x * (FRAC_1_SQRT_PI - z * polynomial(&P, z) / polynomial(&Q, z))
-    };
-    1.0 - erfc
+    }
 }
 
 /// `1 / sqrt(pi)` (halving is exact).
@@ -524,5 +533,11 @@ mod tests {
             .fold(0.0, f64::max);
         assert!(worst < 4e-16, "{worst:e}");
         assert!(super::erf(f64::NAN).is_nan());
+        // the complementary function where the blur takes it directly, past erf's 1 - erfc
+        let worst = (500_000..=7_000_000)
+            .map(|i| i as f64 * 1e-6)
+            .map(|x| (super::erfc(x) - libm::erfc(x)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 4e-16, "{worst:e}");
     }
 }
