@@ -112,10 +112,7 @@ impl RealAccess {
     /// Whether `value` may be set in `state`: every check of [`Instance::writable`] with
     /// [`check_range`] passes.
     fn accepts(&self, state: State, value: f64) -> bool {
-        self.settable & state as u32 != 0
-            && value.is_finite()
-            && self.min <= value
-            && value <= self.max
+        self.settable & state as u32 != 0 && within(value, self.min, self.max)
     }
 }
 
@@ -143,17 +140,22 @@ fn time_tolerance(time: f64) -> f64 {
     1e-9 * time.abs().max(1.0)
 }
 
+/// Whether `value` may be set to a Real of range `[min, max]`: finite and within it.
+fn within(value: f64, min: f64, max: f64) -> bool {
+    value.is_finite() && min <= value && value <= max
+}
+
 fn check_range(v: &Variable, value: f64) -> Result<(), String> {
+    if within(value, v.min, v.max) {
+        return Ok(());
+    }
     if !value.is_finite() {
         return Err(format!("value {value} for {} is not finite", v.name));
     }
-    if value < v.min || value > v.max {
-        return Err(format!(
-            "value {value} for {} is outside its range [{}, {}] {}",
-            v.name, v.min, v.max, v.unit
-        ));
-    }
-    Ok(())
+    Err(format!(
+        "value {value} for {} is outside its range [{}, {}] {}",
+        v.name, v.min, v.max, v.unit
+    ))
 }
 
 /// Checks values read back from bytes as the setters check input: every Real finite, every
