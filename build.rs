@@ -3,6 +3,9 @@
 //! `vifs_modeldescription::ModelDescription::problems`, and generates
 //! `$OUT_DIR/interfaces.rs` with, per unit, the variable table and the slot constants the
 //! physics adapter uses, singly and in groups (vectors, quaternions, left-right pairs). The XML is the one source of truth; nothing here is written by hand.
+//! Each XML's guid must be the fingerprint of its content (`vifs_modeldescription::derived_guid`):
+//! an XML edited without its guid is refused with the value to write, so a changed interface
+//! never ships under the GUID of the old one.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -320,6 +323,14 @@ fn main() {
             }
         };
         let mut problems = md.problems();
+        match vifs_modeldescription::derived_guid(&xml) {
+            Ok(guid) if guid == md.guid => {}
+            Ok(guid) => problems.push(format!(
+                "guid {} is not the fingerprint of this XML's content, which changed: write guid=\"{guid}\"",
+                md.guid
+            )),
+            Err(e) => problems.push(e),
+        }
         if md.model_identifier != unit {
             problems.push(format!(
                 "modelIdentifier {} differs from the file name",

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="BodyDynamics" guid="{3c9a1f6e-5d2b-4b8e-9a47-2f1e8c0d7b31}"
+<fmiModelDescription fmiVersion="2.0" modelName="BodyDynamics" guid="{fcdd943c-53be-8b2e-b587-1ec79bf934cc}"
   description="Six-degree-of-freedom rigid body of a flapping insect: Newton-Euler in the body frame, unit-quaternion attitude, gravity and viscous body damping"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{6d3a8f1e-4b2c-4e9d-a7f5-1c8e3b6d9a24}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{5e49c050-cb09-894a-ba8e-31389e5ee1c1}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InertialSensors" guid="{8c4d2e6f-3a1b-4f7e-a5d9-0b6c3e8f2a17}"
+<fmiModelDescription fmiVersion="2.0" modelName="InertialSensors" guid="{028277e9-82f1-80c5-8c45-7abcf0b87921}"
   description="Inertial and light sensors of a flying insect: halteres as a rate gyro, accelerometer, ocelli and magnetic compass, with seeded noise"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

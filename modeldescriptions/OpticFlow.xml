@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{5b7e9c2a-1d4f-4a8b-9e3c-6f2a8d1b7c45}"
+<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{785a51eb-c6f0-859e-9632-908db2d9c87d}"
   description="Visual environment (a striped tunnel) and the insect's two arrays of Hassenstein-Reichardt motion detectors"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

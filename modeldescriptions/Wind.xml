@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{2e9f4b7c-6a3d-4c1e-8b5f-9d7a2c4e6b83}"
+<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{353db467-80e8-8c0d-b9e8-8d73a8440017}"
   description="Wind: a steady wind plus a one-minus-cosine or step gust along a fixed direction"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

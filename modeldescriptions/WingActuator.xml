@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WingActuator" guid="{4df813d3-980d-45ae-80d3-e4c01101d746}"
+<fmiModelDescription fmiVersion="2.0" modelName="WingActuator" guid="{8915148b-0db8-8cbf-a011-d294e545ca3f}"
   description="Wing actuator and thorax of a flapping insect: turns wingbeat commands into the stroke and rotation of both wings, rescheduled once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">

@@ -140,6 +140,77 @@ pub fn walk(
     }
 }
 
+/// The GUID this modelDescription's content gives (FMI 2.0 section 2.2.1: the guid is "a
+/// fingerprint of the relevant information stored in the XML file", checking that XML and
+/// binary belong together): the SHA-256 of its elements, their attributes (sorted, values
+/// normalised as XML reads them) and their text, with the root's `guid` left out, as an RFC 9562
+/// version 8 UUID (the first 128 bits, the version and variant bits set) in braces. Comments,
+/// the declaration, layout between elements and line endings are not content: reformatting
+/// keeps the GUID, any change of a name, description, range, start value or structure changes
+/// it. Each item goes into the hash tagged and length-prefixed, so no two documents share a
+/// stream.
+pub fn derived_guid(xml: &str) -> Result<String, String> {
+    use sha2::{Digest, Sha256};
+    let mut hash = Sha256::new();
+    let mut put = |tag: u8, text: &str| {
+        let bytes = text.as_bytes();
+        hash.update([tag]);
+        hash.update((bytes.len() as u64).to_le_bytes());
+        hash.update(bytes);
+    };
+    let xml = xml.replace("\r\n", "\n");
+    let mut reader = quick_xml::Reader::from_str(&xml);
+    let mut depth = 0usize;
+    loop {
+        let event = reader
+            .read_event()
+            .map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+        match event {
+            Event::Start(ref e) | Event::Empty(ref e) => {
+                put(b'<', e.name().as_ref());
+                for (key, value) in attributes(e)? {
+                    if !(depth == 0 && key == "guid") {
+                        put(b'k', &key);
+                        put(b'v', &value);
+                    }
+                }
+                if matches!(event, Event::Empty(_)) {
+                    put(b'>', "");
+                } else {
+                    depth += 1;
+                }
+            }
+            Event::End(_) => {
+                depth = depth.saturating_sub(1);
+                put(b'>', "");
+            }
+            Event::Text(t) => {
+                let text = t.as_ref().trim();
+                if !text.is_empty() {
+                    put(b't', text);
+                }
+            }
+            Event::CData(t) => put(b'c', t.as_ref()),
+            Event::GeneralRef(r) => put(b'&', r.as_ref()),
+            Event::Eof => break,
+            Event::Comment(_) | Event::Decl(_) | Event::PI(_) | Event::DocType(_) => {}
+        }
+    }
+    let digest = hash.finalize();
+    let mut b: [u8; 16] = digest[..16].try_into().expect("SHA-256 has 32 bytes");
+    b[6] = (b[6] & 0x0f) | 0x80; // version 8: custom, here name-based on SHA-256
+    b[8] = (b[8] & 0x3f) | 0x80; // the RFC 4122/9562 variant
+    let hex = |bytes: &[u8]| bytes.iter().map(|x| format!("{x:02x}")).collect::<String>();
+    Ok(format!(
+        "{{{}-{}-{}-{}-{}}}",
+        hex(&b[..4]),
+        hex(&b[4..6]),
+        hex(&b[6..8]),
+        hex(&b[8..10]),
+        hex(&b[10..])
+    ))
+}
+
 fn get<'a>(attrs: &'a Attributes, key: &str) -> Option<&'a str> {
     attrs.get(key).map(String::as_str)
 }
@@ -568,7 +639,7 @@ impl ModelDescription {
 
 #[cfg(test)]
 mod tests {
-    use super::parse;
+    use super::{derived_guid, parse};
 
     const GOOD: &str = r#"<?xml version="1.0"?>
 <fmiModelDescription fmiVersion="2.0" modelName="M" guid="{1}">
@@ -625,5 +696,57 @@ mod tests {
                 "{needle}: {problems:?}"
             );
         }
+    }
+
+    #[test]
+    fn the_guid_follows_the_content_and_not_the_layout() {
+        let guid = derived_guid(GOOD).unwrap();
+        // pinned: the same content gives this GUID on every platform and Rust version
+        assert_eq!(guid, "{ddbcd8c6-eab4-8d7a-bfaf-5c6ca65d297b}");
+        let same = [
+            GOOD.replace("guid=\"{1}\"", "guid=\"{anything}\""),
+            GOOD.replace('\n', "\r\n"),
+            GOOD.replace("<ModelVariables>", "<ModelVariables>\n    <!-- 1 -->\n"),
+            GOOD.replace("causality=\"input\" variability", "variability=\"continuous\" causality=\"input\" x")
+                .replace("x=\"continuous\"", ""),
+            GOOD.replace("<Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>", "<Unit name=\"m\">\n  <BaseUnit m=\"1\"></BaseUnit>\n</Unit>"),
+        ];
+        for xml in &same {
+            assert_eq!(derived_guid(xml).unwrap(), guid, "{xml}");
+        }
+        let changed = [
+            GOOD.replace("description=\"par\"", "description=\"parameter\""),
+            GOOD.replace("max=\"3\"", "max=\"4\""),
+            GOOD.replace("start=\"2\"", "start=\"2.5\""),
+            GOOD.replace("dependencies=\"1 3\"", "dependencies=\"1\""),
+            GOOD.replace("<Real unit=\"m\"/>", "<Real unit=\"m\"></Real><Real/>"),
+            GOOD.replace("modelName=\"M\"", "modelName=\"N\""),
+        ];
+        for xml in &changed {
+            assert_ne!(derived_guid(xml).unwrap(), guid, "{xml}");
+        }
+    }
+
+    #[test]
+    fn each_units_guid_is_its_derived_one() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../modeldescriptions");
+        let mut units = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            let xml = std::fs::read_to_string(&path).unwrap();
+            let guid = derived_guid(&xml).unwrap();
+            assert_eq!(parse(&xml).unwrap().guid, guid, "{}", path.display());
+            // a version 8 UUID of the RFC variant, in braces
+            let b = guid.as_bytes();
+            assert!(guid.len() == 38 && b[15] == b'8' && b"89ab".contains(&b[20]), "{guid}");
+            // one variable's description or range changed in a copy: another GUID
+            for (from, to) in [("description=\"", "description=\"Changed: "), (" max=\"", " max=\"1")] {
+                let copy = xml.replacen(from, to, 1);
+                assert_ne!(copy, xml);
+                assert_ne!(derived_guid(&copy).unwrap(), guid, "{}: {to}", path.display());
+            }
+            units += 1;
+        }
+        assert_eq!(units, 7);
     }
 }
