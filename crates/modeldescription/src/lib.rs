@@ -707,9 +707,15 @@ mod tests {
             GOOD.replace("guid=\"{1}\"", "guid=\"{anything}\""),
             GOOD.replace('\n', "\r\n"),
             GOOD.replace("<ModelVariables>", "<ModelVariables>\n    <!-- 1 -->\n"),
-            GOOD.replace("causality=\"input\" variability", "variability=\"continuous\" causality=\"input\" x")
-                .replace("x=\"continuous\"", ""),
-            GOOD.replace("<Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>", "<Unit name=\"m\">\n  <BaseUnit m=\"1\"></BaseUnit>\n</Unit>"),
+            GOOD.replace(
+                "causality=\"input\" variability",
+                "variability=\"continuous\" causality=\"input\" x",
+            )
+            .replace("x=\"continuous\"", ""),
+            GOOD.replace(
+                "<Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>",
+                "<Unit name=\"m\">\n  <BaseUnit m=\"1\"></BaseUnit>\n</Unit>",
+            ),
         ];
         for xml in &same {
             assert_eq!(derived_guid(xml).unwrap(), guid, "{xml}");
@@ -738,12 +744,23 @@ mod tests {
             assert_eq!(parse(&xml).unwrap().guid, guid, "{}", path.display());
             // a version 8 UUID of the RFC variant, in braces
             let b = guid.as_bytes();
-            assert!(guid.len() == 38 && b[15] == b'8' && b"89ab".contains(&b[20]), "{guid}");
+            assert!(
+                guid.len() == 38 && b[15] == b'8' && b"89ab".contains(&b[20]),
+                "{guid}"
+            );
             // one variable's description or range changed in a copy: another GUID
-            for (from, to) in [("description=\"", "description=\"Changed: "), (" max=\"", " max=\"1")] {
+            for (from, to) in [
+                ("description=\"", "description=\"Changed: "),
+                (" max=\"", " max=\"1"),
+            ] {
                 let copy = xml.replacen(from, to, 1);
                 assert_ne!(copy, xml);
-                assert_ne!(derived_guid(&copy).unwrap(), guid, "{}: {to}", path.display());
+                assert_ne!(
+                    derived_guid(&copy).unwrap(),
+                    guid,
+                    "{}: {to}",
+                    path.display()
+                );
             }
             units += 1;
         }
