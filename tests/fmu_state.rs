@@ -103,7 +103,17 @@ fn a_foreign_or_damaged_blob_is_refused() {
     };
     let mut newer = bytes.clone();
     newer[8] = 99;
-    let cases: [(&str, Vec<u8>, &str); 6] = [
+    let blob = Blob(bytes.clone());
+    let other_layout = blob.sealed_with(blob.state_layout_at(), &7u32.to_le_bytes());
+    let wind = Unit::load("Wind");
+    let mut w = wind.ready("blobs-wind", None);
+    let wind_state = w.get_fmu_state().unwrap();
+    let of_wind = w.serialize_fmu_state(&wind_state).unwrap();
+    let not_wind = format!(
+        "is of the unit Wind (GUID {}), this FMU is Aerodynamics (GUID {guid})",
+        wind.import.model_description().guid
+    );
+    let cases: [(&str, Vec<u8>, &str); 8] = [
         (
             "garbage",
             b"not a state at all".to_vec(),
@@ -112,7 +122,21 @@ fn a_foreign_or_damaged_blob_is_refused() {
         ("header only", bytes[..14].to_vec(), "truncated"),
         ("truncated", bytes[..bytes.len() - 3].to_vec(), "checksum"),
         ("trailing", [bytes.clone(), vec![0]].concat(), "checksum"),
-        ("other GUID", Blob(other_guid).sealed(), "GUID"),
+        (
+            "other GUID",
+            Blob(other_guid).sealed(),
+            "another interface of Aerodynamics than this FMU's, GUID",
+        ),
+        (
+            "other unit",
+            of_wind,
+            &not_wind,
+        ),
+        (
+            "other state layout",
+            other_layout,
+            "lays out Aerodynamics's internal state in version 7, this FMU in version 1",
+        ),
         ("newer format", newer, "format version 99"),
     ];
     for (what, blob, needle) in cases {

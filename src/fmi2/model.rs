@@ -11,6 +11,12 @@ use super::state_cursor::StateCursor;
 pub trait Model: Clone + Send + Sized + 'static {
     const INTERFACE: &'static Interface;
 
+    /// The version of the layout [`Model::state`] gives the internal state, written into a
+    /// serialised FMU state and compared on reading it back, so a state saved by another layout
+    /// is refused by name (a change of the interface changes the GUID instead). Raise it with
+    /// every change of what `state` hands to the cursor, or in which order.
+    const STATE_LAYOUT: u32;
+
     /// Builds the model from its parameters and initial state; a parameter combination that the
     /// declared ranges cannot express (e.g. `r2 <= r1`) is refused here with a message.
     fn new(values: &Values, start_time: f64) -> Result<Self, String>;

@@ -53,6 +53,7 @@ struct Decay {
 
 impl Model for Decay {
     const INTERFACE: &'static Interface = &DECAY;
+    const STATE_LAYOUT: u32 = 1;
     fn new(_: &Values, _: f64) -> Result<Self, String> {
         Ok(Decay { x: 1.0 })
     }

@@ -1,9 +1,12 @@
 //! Serialised FMU states (`fmi2SerializeFMUstate`): a versioned little-endian byte layout that
-//! names the unit's GUID and ends in a checksum, so a blob from another unit, another interface
-//! version or a damaged buffer is refused instead of misread. What it holds is then checked as
-//! input is ([`Snapshot::check`], and the unit's own [`Model::state`]) before it is used.
+//! names the unit, its GUID (derived from its modelDescription, so another interface has
+//! another) and the version of its internal state's layout ([`Model::STATE_LAYOUT`]), and ends
+//! in a checksum, so a blob from another unit, another interface, another layout of the same
+//! unit's state or a damaged buffer is refused by name instead of misread. What it holds is then
+//! checked as input is ([`Snapshot::check`], and the unit's own [`Model::state`]) before it is used.
 //!
-//! Layout: magic "VIFSFMU\0", format version (u32), GUID (u32 length + bytes), state (u32),
+//! Layout: magic "VIFSFMU\0", format version (u32), modelIdentifier and GUID (each a u32 length
+//! + bytes), state layout (u32), machine state (u32),
 //! time, start time (f64), stop time flag (u8) + f64, last DoStep status (u32), the Real,
 //! Integer, Boolean (0 or 1) and String values (each a u32 count and the items; strings as a u32
 //! length and bytes), a model flag (u8), the model's internal state (u32 count + f64s), and the FNV-1a
@@ -12,7 +15,7 @@
 //! single-bit flip) changes the hash; written here, as it is five lines.
 
 use super::instance::{Snapshot, check_values};
-use super::interface::Values;
+use super::interface::{Interface, Values};
 use super::model::Model;
 use super::state::State;
 use super::state_cursor;
@@ -20,8 +23,9 @@ use super::types::fmi2Status;
 
 const MAGIC: &[u8; 8] = b"VIFSFMU\0";
 /// 3: unit states described by one function through a cursor (flags and lists in new places).
-const FORMAT_VERSION: u32 = 3;
-/// Magic and format version, before the GUID.
+/// 4: the unit's name and its state layout version after the GUID.
+const FORMAT_VERSION: u32 = 4;
+/// Magic and format version, before the unit's name.
 const HEADER_BYTES: usize = 12;
 const CHECKSUM_BYTES: usize = 8;
 
@@ -36,7 +40,9 @@ pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
     let mut w = Writer(Vec::with_capacity(64 + 8 * s.values.real.len()));
     w.0.extend_from_slice(MAGIC);
     w.u32(FORMAT_VERSION);
+    w.bytes(M::INTERFACE.model_identifier.as_bytes());
     w.bytes(M::INTERFACE.guid.as_bytes());
+    w.u32(M::STATE_LAYOUT);
     w.u32(s.state as u32);
     w.f64(s.time);
     w.f64(s.start_time);
@@ -68,22 +74,15 @@ pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
     Ok(w.0)
 }
 
-/// The snapshot the bytes describe, checked for format (magic, version, checksum, GUID, counts,
-/// flags) and then for content like input: values, machine state, times, and the model state
+/// The snapshot the bytes describe, checked for format (magic, version, checksum, unit, GUID,
+/// state layout, counts, flags) and then for content like input: values, machine state, times, and the model state
 /// by the unit itself.
 pub fn from_bytes<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     let mut r = Reader {
         bytes: payload(bytes)?,
         at: HEADER_BYTES,
     };
-    let guid = r.bytes()?;
-    if guid != M::INTERFACE.guid.as_bytes() {
-        return Err(format!(
-            "serialised state belongs to GUID {}, this FMU is {}",
-            String::from_utf8_lossy(guid),
-            M::INTERFACE.guid
-        ));
-    }
+    same_unit::<M>(&mut r)?;
     let state =
         State::from_bits(r.u32()?).ok_or("serialised state has an unknown machine state")?;
     let time = r.f64()?;
@@ -125,6 +124,38 @@ pub fn from_bytes<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     };
     snapshot.check_resumable().map_err(refused)?;
     Ok(snapshot)
+}
+
+/// The unit, its interface and its state layout of the bytes are this FMU's, or the message
+/// names which differs.
+fn same_unit<M: Model>(r: &mut Reader) -> Result<(), String> {
+    let (identifier, guid) = (r.bytes()?, r.bytes()?);
+    let layout = r.u32()?;
+    let Interface {
+        model_identifier: ours,
+        guid: our_guid,
+        ..
+    } = M::INTERFACE;
+    let (identifier, guid) = (
+        String::from_utf8_lossy(identifier),
+        String::from_utf8_lossy(guid),
+    );
+    if identifier != *ours {
+        Err(format!(
+            "serialised state is of the unit {identifier} (GUID {guid}), this FMU is {ours} (GUID {our_guid})"
+        ))
+    } else if guid != *our_guid {
+        Err(format!(
+            "serialised state belongs to GUID {guid}, another interface of {ours} than this FMU's, GUID {our_guid}"
+        ))
+    } else if layout != M::STATE_LAYOUT {
+        Err(format!(
+            "serialised state lays out {ours}'s internal state in version {layout}, this FMU in version {}",
+            M::STATE_LAYOUT
+        ))
+    } else {
+        Ok(())
+    }
 }
 
 fn refused(reason: String) -> String {

@@ -153,6 +153,7 @@ mod tests {
 
     impl Model for Parts {
         const INTERFACE: &'static Interface = &NONE;
+        const STATE_LAYOUT: u32 = 1;
         fn new(_: &Values, _: f64) -> Result<Self, String> {
             Ok(Parts {
                 x: 0.0,

@@ -70,6 +70,7 @@ pub(super) struct Toy {
 
 impl Model for Toy {
     const INTERFACE: &'static Interface = &TOY;
+    const STATE_LAYOUT: u32 = 1;
     fn new(_: &Values, _: f64) -> Result<Self, String> {
         Ok(Toy { y: 0.0 })
     }
@@ -107,6 +108,7 @@ struct Other(Toy);
 
 impl Model for Other {
     const INTERFACE: &'static Interface = &OTHER;
+    const STATE_LAYOUT: u32 = 1;
     fn new(v: &Values, t: f64) -> Result<Self, String> {
         Toy::new(v, t).map(Other)
     }

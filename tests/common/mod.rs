@@ -251,17 +251,22 @@ impl Blob {
     fn u32_at(&self, at: usize) -> usize {
         u32::from_le_bytes(self.0[at..at + 4].try_into().unwrap()) as usize
     }
-    fn guid_end(&self) -> usize {
+    /// Where the GUID is (after magic, format version and the modelIdentifier).
+    fn guid_at(&self) -> usize {
         16 + self.u32_at(12)
     }
+    /// Where the unit's state layout version is.
+    pub fn state_layout_at(&self) -> usize {
+        self.guid_at() + 4 + self.u32_at(self.guid_at())
+    }
     pub fn machine_state_at(&self) -> usize {
-        self.guid_end()
+        self.state_layout_at() + 4
     }
     pub fn time_at(&self) -> usize {
-        self.guid_end() + 4
+        self.machine_state_at() + 4
     }
     fn reals_at(&self) -> usize {
-        self.guid_end() + 4 + 8 + 8 + 1 + 8 + 4
+        self.machine_state_at() + 4 + 8 + 8 + 1 + 8 + 4
     }
     pub fn real_at(&self, slot: usize) -> usize {
         self.reals_at() + 4 + 8 * slot

@@ -78,6 +78,7 @@ impl Aerodynamics {
 
 impl Model for Aerodynamics {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1; // no internal state: the layout of nothing
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
         let planform = match v.integer[integer::WING_PLANFORM] {

@@ -124,6 +124,7 @@ impl BodyDynamics {
 
 impl Model for BodyDynamics {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
         let r = |slot: usize| v.real[slot];

@@ -66,6 +66,7 @@ fn lqr_weights(v: &Values) -> LqrWeights {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];

@@ -22,6 +22,7 @@ pub struct InertialSensors {
 
 impl Model for InertialSensors {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];

@@ -24,6 +24,7 @@ pub struct OpticFlow {
 
 impl Model for OpticFlow {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];

@@ -13,6 +13,7 @@ pub struct Wind {
 
 impl Model for Wind {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];

@@ -214,6 +214,7 @@ impl Electromechanical {
 
 impl Model for WingActuator {
     const INTERFACE: &'static Interface = &INTERFACE;
+    const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let generator =
