@@ -127,11 +127,7 @@ fn a_foreign_or_damaged_blob_is_refused() {
             Blob(other_guid).sealed(),
             "another interface of Aerodynamics than this FMU's, GUID",
         ),
-        (
-            "other unit",
-            of_wind,
-            &not_wind,
-        ),
+        ("other unit", of_wind, &not_wind),
         (
             "other state layout",
             other_layout,

@@ -13,6 +13,7 @@ pub mod interface;
 mod logger;
 mod model;
 pub mod model_exchange;
+mod named;
 mod serialize;
 mod state;
 mod state_cursor;
@@ -25,6 +26,7 @@ pub use interface::{
     Causality, ContinuousState, Interface, Start, Values, VarType, Variability, Variable,
 };
 pub use model::Model;
+pub use named::Named;
 pub use state::State;
 pub use state_cursor::{StateCursor, StateVisitor};
 

@@ -8,18 +8,13 @@ use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::Path;
 
-use vifs_physics::Vector3;
-use vifs_physics::aero::{
-    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
-    WingGeometry,
-};
-use vifs_physics::body::{BodyDamping, RigidBody};
+use vifs_physics::aero::BladeElementModel;
+use vifs_physics::body::RigidBody;
 use vifs_physics::control::Commands;
 use vifs_physics::linearize::{
     FlappingInsect, INPUT_NAMES, INPUT_UNITS, LinearModel, STATE_NAMES, STATE_UNITS, StateVector,
     against_flapping,
 };
-use vifs_physics::nalgebra::Matrix3;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand};
 
 use vifs_master::format::significant;
@@ -97,70 +92,6 @@ impl Parameters {
         }
     }
 
-    fn vector(&self, prefix: &str) -> Result<Vector3<f64>, String> {
-        Ok(Vector3::new(
-            self.real(&format!("{prefix}.x"))?,
-            self.real(&format!("{prefix}.y"))?,
-            self.real(&format!("{prefix}.z"))?,
-        ))
-    }
-
-    fn wings(&self) -> Result<BladeElementModel, String> {
-        let planform = match self.integer("aero.wing.planform")? {
-            1 => Planform::Beta {
-                r1: self.real("aero.wing.r1")?,
-                r2: self.real("aero.wing.r2")?,
-            },
-            _ => Planform::Uniform,
-        };
-        let index = self.integer("aero.coefficient_model")?;
-        let geometry = WingGeometry {
-            length: self.real("aero.wing.length")?,
-            mean_chord: self.real("aero.wing.mean_chord")?,
-            planform,
-            rotation_axis: self.real("aero.wing.rotation_axis")?,
-            hinge_left_body: self.vector("aero.hinge")?,
-            stroke_plane_angle: self.real("aero.stroke_plane_angle")?,
-        };
-        let options = AeroOptions {
-            coefficients: CoefficientModel::from_index(index)
-                .ok_or_else(|| format!("aero.coefficient_model {index} names no model"))?,
-            strips: self.integer("aero.strips")? as usize,
-            rotational_force: self.boolean("aero.rotational_force")?,
-            rotational_model: RotationalModel::from_index(self.integer("aero.rotational_model")?)
-                .ok_or("aero.rotational_model names no model")?,
-            added_mass: self.boolean("aero.added_mass")?,
-            added_mass_model: AddedMassModel::from_index(self.integer("aero.added_mass_model")?)
-                .ok_or("aero.added_mass_model names no model")?,
-        };
-        let wings = BladeElementModel::new(self.real("aero.air_density")?, geometry, options)?;
-        Ok(wings)
-    }
-
-    fn body(&self) -> Result<RigidBody, String> {
-        let r = |n: &str| self.real(&format!("body.{n}"));
-        let (xy, xz, yz) = (r("inertia.xy")?, r("inertia.xz")?, r("inertia.yz")?);
-        let inertia = Matrix3::new(
-            r("inertia.xx")?,
-            xy,
-            xz,
-            xy,
-            r("inertia.yy")?,
-            yz,
-            xz,
-            yz,
-            r("inertia.zz")?,
-        );
-        let damping = BodyDamping {
-            coefficient: r("damping.coefficient")?,
-            air_density: r("air_density")?,
-            length: r("shape.length")?,
-            radius: r("shape.radius")?,
-            l1: r("shape.l1")?,
-        };
-        RigidBody::new(r("mass")?, inertia, r("gravity")?, damping)
-    }
-
     fn wingbeat(&self) -> Result<WingbeatCommand, String> {
         let wing = |side: &str| -> Result<WingCommand, String> {
             let r = |n: &str| self.real(&format!("wings.cmd.{side}.{n}"));
@@ -178,13 +109,40 @@ impl Parameters {
         })
     }
 
+    /// The parameters of one component, by the names of its unit's variables.
+    fn component<'a>(&'a self, name: &'a str) -> Component<'a> {
+        Component {
+            parameters: self,
+            name,
+        }
+    }
+
     pub fn insect(&self) -> Result<FlappingInsect, String> {
         Ok(FlappingInsect {
-            wings: self.wings()?,
-            body: self.body()?,
+            wings: BladeElementModel::from_parameters(&self.component("aero"))?,
+            body: RigidBody::from_parameters(&self.component("body"))?,
             nominal: self.wingbeat()?,
             rotation_duration: self.real("wings.rotation_duration")?,
         })
+    }
+}
+
+/// One component's parameters, for the physics' constructors (`vifs_physics::parameters`): the
+/// units build their models from the same values by the same functions.
+struct Component<'a> {
+    parameters: &'a Parameters,
+    name: &'a str,
+}
+
+impl vifs_physics::parameters::Parameters for Component<'_> {
+    fn real(&self, name: &str) -> Result<f64, String> {
+        self.parameters.real(&format!("{}.{name}", self.name))
+    }
+    fn integer(&self, name: &str) -> Result<i32, String> {
+        self.parameters.integer(&format!("{}.{name}", self.name))
+    }
+    fn boolean(&self, name: &str) -> Result<bool, String> {
+        self.parameters.boolean(&format!("{}.{name}", self.name))
     }
 }
 

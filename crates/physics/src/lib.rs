@@ -13,6 +13,7 @@ pub mod linearize;
 pub mod lqr;
 pub mod mfi;
 pub mod ode;
+pub mod parameters;
 pub mod pilot;
 pub mod sensors;
 pub mod state;

@@ -3,15 +3,12 @@
 //! `modeldescriptions/Aerodynamics.xml`. Directional derivatives are exact: the same blade-element
 //! sum in dual numbers.
 
-use vifs_physics::aero::{
-    AddedMassModel, AeroOptions, BladeElementModel, CoefficientModel, Planform, RotationalModel,
-    WingGeometry,
-};
+use vifs_physics::aero::BladeElementModel;
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::wing::{Side, WingKinematics};
 use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{Interface, Model, Values};
-use vifs_units::interfaces::aerodynamics::{INTERFACE, boolean, integer, real, real::sides};
+use vifs_units::interfaces::aerodynamics::{INTERFACE, real, real::sides};
 
 #[derive(Clone)]
 pub struct Aerodynamics {
@@ -81,35 +78,7 @@ impl Model for Aerodynamics {
     const STATE_LAYOUT: u32 = 1; // no internal state: the layout of nothing
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
-        let planform = match v.integer[integer::WING_PLANFORM] {
-            1 => Planform::Beta {
-                r1: v.real[real::WING_R1],
-                r2: v.real[real::WING_R2],
-            },
-            _ => Planform::Uniform,
-        };
-        let index = v.integer[integer::COEFFICIENT_MODEL];
-        let coefficients = CoefficientModel::from_index(index)
-            .ok_or_else(|| format!("coefficient_model {index} names no model"))?;
-        let geometry = WingGeometry {
-            length: v.real[real::WING_LENGTH],
-            mean_chord: v.real[real::WING_MEAN_CHORD],
-            planform,
-            rotation_axis: v.real[real::WING_ROTATION_AXIS],
-            hinge_left_body: v.vec3(real::HINGE),
-            stroke_plane_angle: v.real[real::STROKE_PLANE_ANGLE],
-        };
-        let options = AeroOptions {
-            coefficients,
-            strips: v.integer[integer::STRIPS] as usize,
-            rotational_force: v.boolean[boolean::ROTATIONAL_FORCE],
-            rotational_model: RotationalModel::from_index(v.integer[integer::ROTATIONAL_MODEL])
-                .expect("range checked by the runtime"),
-            added_mass: v.boolean[boolean::ADDED_MASS],
-            added_mass_model: AddedMassModel::from_index(v.integer[integer::ADDED_MASS_MODEL])
-                .expect("range checked by the runtime"),
-        };
-        let wings = BladeElementModel::new(v.real[real::AIR_DENSITY], geometry, options)?;
+        let wings = BladeElementModel::from_parameters(&INTERFACE.named(v))?;
         Ok(Aerodynamics { wings })
     }
 

@@ -8,8 +8,8 @@
 //! Exchange the host integrates the 13 states (position, body velocity, quaternion, body rates)
 //! from their derivatives. Directional derivatives are exact: the same equations in dual numbers.
 
-use vifs_physics::body::{BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx};
-use vifs_physics::nalgebra::{Matrix3, RealField};
+use vifs_physics::body::{BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx};
+use vifs_physics::nalgebra::RealField;
 use vifs_physics::ode::FixedStep;
 use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{InputDerivatives, Interface, Model, StateCursor, StateVisitor, Values};
@@ -128,30 +128,7 @@ impl Model for BodyDynamics {
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
         let r = |slot: usize| v.real[slot];
-        let (xy, xz, yz) = (
-            r(real::INERTIA_XY),
-            r(real::INERTIA_XZ),
-            r(real::INERTIA_YZ),
-        );
-        let inertia = Matrix3::new(
-            r(real::INERTIA_XX),
-            xy,
-            xz,
-            xy,
-            r(real::INERTIA_YY),
-            yz,
-            xz,
-            yz,
-            r(real::INERTIA_ZZ),
-        );
-        let damping = BodyDamping {
-            coefficient: r(real::DAMPING_COEFFICIENT),
-            air_density: r(real::AIR_DENSITY),
-            length: r(real::SHAPE_LENGTH),
-            radius: r(real::SHAPE_RADIUS),
-            l1: r(real::SHAPE_L1),
-        };
-        let body = RigidBody::new(r(real::MASS), inertia, r(real::GRAVITY), damping)?;
+        let body = RigidBody::from_parameters(&INTERFACE.named(v))?;
         let attitude = from_euler_zyx(
             r(real::INITIAL_ROLL),
             r(real::INITIAL_PITCH),
