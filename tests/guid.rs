@@ -19,7 +19,11 @@ fn each_guid_is_its_model_descriptions_fingerprint() {
         .args(&fmus)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let derived = String::from_utf8(out.stdout).unwrap();
     let derived: Vec<&str> = derived.lines().collect();
     assert_eq!(derived.len(), fmus.len());
@@ -28,7 +32,10 @@ fn each_guid_is_its_model_descriptions_fingerprint() {
         let unit = Unit::from_path(path.clone());
         let guid = unit.import.model_description().guid.clone();
         assert_eq!(guid, derived, "{}", path.display());
-        unit.instantiate(&format!("guid-{}", unit.import.model_description().model_name));
+        unit.instantiate(&format!(
+            "guid-{}",
+            unit.import.model_description().model_name
+        ));
         guids.push(guid);
     }
     guids.sort();

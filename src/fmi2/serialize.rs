@@ -6,7 +6,7 @@
 //! checked as input is ([`Snapshot::check`], and the unit's own [`Model::state`]) before it is used.
 //!
 //! Layout: magic "VIFSFMU\0", format version (u32), modelIdentifier and GUID (each a u32 length
-//! + bytes), state layout (u32), machine state (u32),
+//! and the bytes), state layout (u32), machine state (u32),
 //! time, start time (f64), stop time flag (u8) + f64, last DoStep status (u32), the Real,
 //! Integer, Boolean (0 or 1) and String values (each a u32 count and the items; strings as a u32
 //! length and bytes), a model flag (u8), the model's internal state (u32 count + f64s), and the FNV-1a
