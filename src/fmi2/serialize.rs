@@ -75,8 +75,8 @@ pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {
 }
 
 /// The snapshot the bytes describe, checked for format (magic, version, checksum, unit, GUID,
-/// state layout, counts, flags) and then for content like input: values, machine state, times, and the model state
-/// by the unit itself.
+/// state layout, counts, flags) and then for content like input: values, machine state, times,
+/// and the model state by the unit itself.
 pub fn from_bytes<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     let mut r = Reader {
         bytes: payload(bytes)?,
