@@ -41,6 +41,7 @@ thread_local! {
     static PANIC_AT: Cell<Option<String>> = const { Cell::new(None) };
 }
 
+#[inline] // after the first call, one load of a flag in every call
 fn install_panic_hook() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
@@ -101,7 +102,7 @@ pub(super) unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Outcom
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
-        Err(error(format!("{what} is NULL but its length is {n}")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
     }
@@ -111,10 +112,17 @@ pub(super) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Outc
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
-        Err(error(format!("{what} is NULL but its length is {n}")))
+        Err(null_array(what, n))
     } else {
         Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
     }
+}
+
+/// Out of line, so that the calls that pass arrays prepare no message on their way.
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: usize) -> super::instance::Failure {
+    error(format!("{what} is NULL but its length is {n}"))
 }
 
 unsafe fn string(ptr: fmi2String, what: &str) -> Outcome<String> {

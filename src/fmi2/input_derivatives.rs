@@ -35,10 +35,12 @@ impl InputDerivatives {
     }
 
     /// No derivative is set: every input is held over the step.
+    #[inline]
     pub fn all_zero(&self) -> bool {
         self.set_slots.is_empty()
     }
 
+    #[inline]
     pub fn clear(&mut self) {
         for slot in self.set_slots.drain(..) {
             self.by_slot[slot] = [0.0; MAX_ORDER];
@@ -46,11 +48,13 @@ impl InputDerivatives {
         }
     }
 
+    #[inline]
     pub fn clear_slot(&mut self, slot: usize) {
         self.by_slot[slot] = [0.0; MAX_ORDER];
     }
 
     /// Sets derivative `order` (1..=MAX_ORDER, checked by the caller) of the input in `slot`.
+    #[inline]
     pub fn set(&mut self, slot: usize, order: usize, value: f64) {
         self.by_slot[slot][order - 1] = value;
         if !self.listed[slot] {

@@ -68,8 +68,10 @@ pub struct Instance<M: Model> {
     input_derivatives: InputDerivatives,
     /// Strings returned by the last `fmi2GetString`, kept alive until the next call (FMI 2.0).
     pub(super) returned_strings: Vec<std::ffi::CString>,
-    /// Slots of the Real outputs, checked to be finite after each computation.
-    real_output_slots: Vec<usize>,
+    /// Slots of the Real outputs as runs of consecutive slots (build.rs numbers a unit's
+    /// outputs mostly together), checked to be finite after each computation: a run is checked
+    /// in one pass with no branch per value.
+    real_output_runs: Vec<std::ops::Range<usize>>,
     /// By value reference, what a Real get or set checks.
     real_access: Vec<RealAccess>,
 }
@@ -87,8 +89,11 @@ struct RealAccess {
     settable: u32,
     /// A continuous input: it takes derivatives.
     continuous_input: bool,
-    min: f64,
-    max: f64,
+    /// The range `[min, max]` narrowed to the finite numbers, so that one pair of comparisons
+    /// refuses NaN (every comparison false), the infinities and the values out of range:
+    /// `lowest <= x <= highest` exactly where [`within`]`(x, min, max)`.
+    lowest: f64,
+    highest: f64,
 }
 
 impl RealAccess {
@@ -104,15 +109,15 @@ impl RealAccess {
             continuous_input: v.ty == VarType::Real
                 && v.causality == Causality::Input
                 && v.variability == Variability::Continuous,
-            min: v.min,
-            max: v.max,
+            lowest: v.min.max(-f64::MAX),
+            highest: v.max.min(f64::MAX),
         }
     }
 
     /// Whether `value` may be set in `state`: every check of [`Instance::writable`] with
     /// [`check_range`] passes.
     fn accepts(&self, state: State, value: f64) -> bool {
-        self.settable & state as u32 != 0 && within(value, self.min, self.max)
+        self.settable & state as u32 != 0 && self.lowest <= value && value <= self.highest
     }
 }
 
@@ -143,6 +148,31 @@ fn time_tolerance(time: f64) -> f64 {
 /// Whether `value` may be set to a Real of range `[min, max]`: finite and within it.
 fn within(value: f64, min: f64, max: f64) -> bool {
     value.is_finite() && min <= value && value <= max
+}
+
+/// Whether every value is finite, in one pass with no branch per value (the compiler
+/// vectorises it): a value is not finite where its exponent bits are all ones, and only then
+/// does adding one to the exponent carry into the sign bit.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    const EXPONENT_ONE: u64 = 1 << 52;
+    let carries = values.iter().fold(0, |carries, x| {
+        carries | ((x.to_bits() & EXPONENT) + EXPONENT_ONE)
+    });
+    carries >> 63 == 0
+}
+
+/// `slots` in order as runs of consecutive slots.
+fn runs(slots: impl IntoIterator<Item = usize>) -> Vec<std::ops::Range<usize>> {
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for slot in slots {
+        match runs.last_mut() {
+            Some(run) if run.end == slot => run.end += 1,
+            _ => runs.push(slot..slot + 1),
+        }
+    }
+    runs
 }
 
 fn check_range(v: &Variable, value: f64) -> Result<(), String> {
@@ -225,12 +255,13 @@ impl<M: Model> Instance<M> {
             outputs_stale: true,
             input_derivatives: InputDerivatives::new(M::INTERFACE.counts[0]),
             returned_strings: Vec::new(),
-            real_output_slots: M::INTERFACE
-                .variables
-                .iter()
-                .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-                .map(|v| v.slot)
-                .collect(),
+            real_output_runs: runs(
+                M::INTERFACE
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                    .map(|v| v.slot),
+            ),
             real_access: M::INTERFACE.variables.iter().map(RealAccess::of).collect(),
         }
     }
@@ -348,12 +379,8 @@ impl<M: Model> Instance<M> {
         model
             .calculate_outputs(&mut self.run.values)
             .map_err(error)?;
-        let real = &self.run.values.real;
-        if let Some(&slot) = self
-            .real_output_slots
-            .iter()
-            .find(|&&s| !real[s].is_finite())
-        {
+        if let Some(slot) = self.non_finite_output() {
+            let real = &self.run.values.real;
             let v = M::INTERFACE.variables.iter().find(|v| {
                 v.causality == Causality::Output && v.ty == VarType::Real && v.slot == slot
             });
@@ -365,6 +392,19 @@ impl<M: Model> Instance<M> {
         }
         self.outputs_stale = false;
         Ok(())
+    }
+
+    /// The first Real output slot whose value is not finite, if any.
+    fn non_finite_output(&self) -> Option<usize> {
+        let real = &self.run.values.real;
+        let runs = &self.real_output_runs;
+        if runs.iter().all(|run| all_finite(&real[run.clone()])) {
+            return None;
+        }
+        runs.iter()
+            .cloned()
+            .flatten()
+            .find(|&s| !real[s].is_finite())
     }
 
     pub(super) fn variable(
@@ -435,8 +475,9 @@ impl<M: Model> Instance<M> {
         } else {
             self.readable(Function::GetReal, vrs, VarType::Real)?;
         }
+        let (real, access): (&[f64], &[RealAccess]) = (&self.run.values.real, &self.real_access);
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.run.values.real[self.real_access[vr as usize].slot];
+            *o = real[access[vr as usize].slot];
         }
         Ok(())
     }
@@ -486,10 +527,17 @@ impl<M: Model> Instance<M> {
                 Self::check_range,
             )?;
         }
+        // slices, so that their bounds stay in registers across the stores
+        let (real, access): (&mut [f64], &[RealAccess]) =
+            (&mut self.run.values.real, &self.real_access);
         for (&vr, &x) in vrs.iter().zip(values) {
-            let slot = self.real_access[vr as usize].slot;
-            self.run.values.real[slot] = x;
-            self.input_derivatives.clear_slot(slot);
+            real[access[vr as usize].slot] = x;
+        }
+        // a new value is held over the step unless a derivative is set after it
+        if !self.input_derivatives.all_zero() {
+            for &vr in vrs {
+                self.input_derivatives.clear_slot(access[vr as usize].slot);
+            }
         }
         self.outputs_stale = true;
         Ok(())
@@ -836,5 +884,46 @@ mod packed_checks {
             accepted > 1000 && refused > 1000,
             "{accepted} accepted, {refused} refused"
         );
+    }
+
+    /// The branch-free check finds a value that is not finite wherever `f64::is_finite` does,
+    /// at each place of runs of every length up to two vector widths and a tail.
+    #[test]
+    fn all_finite_agrees_with_is_finite() {
+        let finite = [
+            0.0,
+            -0.0,
+            1.0,
+            -f64::MAX,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -5e-324,
+        ];
+        let not_finite = [
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(0xfff8_dead_beef_0000),
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for n in 0..=9 {
+            let values: Vec<f64> = finite.iter().cycle().take(n).copied().collect();
+            assert!(all_finite(&values), "{values:?}");
+            for k in 0..n {
+                for &bad in &not_finite {
+                    let mut values = values.clone();
+                    values[k] = bad;
+                    assert!(!all_finite(&values), "{values:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn runs_join_consecutive_slots_in_order() {
+        assert_eq!(runs([3, 4, 5, 9, 10, 2]), vec![3..6, 9..11, 2..3]);
+        assert_eq!(runs([]), Vec::<std::ops::Range<usize>>::new());
     }
 }

@@ -16,6 +16,7 @@ use fmi::traits::{FmiImport, FmiStatus};
 
 pub struct Slave {
     binding: binding::Fmi2Binding,
+    step: StepFunctions,
     component: binding::fmi2Component,
     name: String,
     /// The FMU may keep a pointer to its callbacks, and to their context, for as long as it lives.
@@ -26,6 +27,48 @@ pub struct Slave {
 }
 
 pub type Outcome = Result<Fmi2Res, Fmi2Error>;
+
+type Component = binding::fmi2Component;
+type ValueReference = binding::fmi2ValueReference;
+type Status = binding::fmi2Status;
+
+/// The functions a co-simulation calls every step, looked up once: the binding checks at each
+/// call that the library has the function (and panics if not).
+struct StepFunctions {
+    get_real: unsafe extern "C" fn(Component, *const ValueReference, usize, *mut f64) -> Status,
+    set_real: unsafe extern "C" fn(Component, *const ValueReference, usize, *const f64) -> Status,
+    do_step: unsafe extern "C" fn(Component, f64, f64, i32) -> Status,
+    /// Only units that can interpolate inputs are given derivatives.
+    set_real_input_derivatives: Option<
+        unsafe extern "C" fn(
+            Component,
+            *const ValueReference,
+            usize,
+            *const i32,
+            *const f64,
+        ) -> Status,
+    >,
+}
+
+impl StepFunctions {
+    fn of(binding: &binding::Fmi2Binding) -> Result<StepFunctions, String> {
+        fn required<F: Copy, E: std::fmt::Display>(
+            function: &Result<F, E>,
+            name: &str,
+        ) -> Result<F, String> {
+            function
+                .as_ref()
+                .copied()
+                .map_err(|e| format!("the FMU's library has no {name}: {e}"))
+        }
+        Ok(StepFunctions {
+            get_real: required(&binding.fmi2GetReal, "fmi2GetReal")?,
+            set_real: required(&binding.fmi2SetReal, "fmi2SetReal")?,
+            do_step: required(&binding.fmi2DoStep, "fmi2DoStep")?,
+            set_real_input_derivatives: binding.fmi2SetRealInputDerivatives.as_ref().ok().copied(),
+        })
+    }
+}
 
 fn outcome(status: binding::fmi2Status) -> Outcome {
     // the call of every step, inline (the crate's conversion is not)
@@ -67,10 +110,17 @@ extern "C" fn vifs_master_record(environment: *mut c_void, status: c_int, messag
         let text = unsafe { CStr::from_ptr(message) }
             .to_string_lossy()
             .into_owned();
-        if let Ok(mut last) = log.last_problem.lock() {
-            *last = Some(text);
-        }
+        log.tell(text);
     });
+}
+
+impl InstanceLog {
+    /// Keeps `problem` as the last one.
+    fn tell(&self, problem: impl Into<String>) {
+        if let Ok(mut last) = self.last_problem.lock() {
+            *last = Some(problem.into());
+        }
+    }
 }
 
 impl Slave {
@@ -83,6 +133,7 @@ impl Slave {
             .ok_or("not a co-simulation FMU")?
             .model_identifier;
         let binding = import.binding(identifier).map_err(|e| e.to_string())?;
+        let step = StepFunctions::of(&binding)?;
         let log = Box::<InstanceLog>::default();
         let callbacks = Box::new(CallbackFunctions {
             logger: Some(vifs_master_fmi2_logger),
@@ -112,6 +163,7 @@ impl Slave {
         }
         Ok(Slave {
             binding,
+            step,
             component,
             name: name.to_owned(),
             _callbacks: callbacks,
@@ -162,25 +214,19 @@ impl Slave {
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
-        outcome(unsafe { self.binding.fmi2DoStep(self.component, time, step, 1) })
+        outcome(unsafe { (self.step.do_step)(self.component, time, step, 1) })
     }
 
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Outcome {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.component, vrs.len());
-        outcome(unsafe {
-            self.binding
-                .fmi2GetReal(c, vrs.as_ptr(), n, values.as_mut_ptr())
-        })
+        outcome(unsafe { (self.step.get_real)(c, vrs.as_ptr(), n, values.as_mut_ptr()) })
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Outcome {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.component, vrs.len());
-        outcome(unsafe {
-            self.binding
-                .fmi2SetReal(c, vrs.as_ptr(), n, values.as_ptr())
-        })
+        outcome(unsafe { (self.step.set_real)(c, vrs.as_ptr(), n, values.as_ptr()) })
     }
 
     /// Derivatives of the order `order` of Real inputs (FMI 2.0 section 4.2.1).
@@ -192,20 +238,18 @@ impl Slave {
     ) -> Outcome {
         assert_eq!(vrs.len(), values.len());
         let (c, n) = (self.component, vrs.len());
+        let Some(set_real_input_derivatives) = self.step.set_real_input_derivatives else {
+            self.log
+                .tell("the FMU's library has no fmi2SetRealInputDerivatives");
+            return Err(Fmi2Error::Error);
+        };
         // kept between calls: nothing is allocated while stepping
         if self.orders.len() != n || self.orders.first() != Some(&order) {
             self.orders.clear();
             self.orders.resize(n, order);
         }
-        outcome(unsafe {
-            self.binding.fmi2SetRealInputDerivatives(
-                c,
-                vrs.as_ptr(),
-                n,
-                self.orders.as_ptr(),
-                values.as_ptr(),
-            )
-        })
+        let orders = self.orders.as_ptr();
+        outcome(unsafe { set_real_input_derivatives(c, vrs.as_ptr(), n, orders, values.as_ptr()) })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Outcome {
