@@ -367,11 +367,19 @@ impl<M: Model> Instance<M> {
     }
 
     /// Recomputes the outputs if an input, parameter or the state changed since they were last
-    /// computed. In initialization mode the model is rebuilt, since parameters may still change.
+    /// computed (the test inline: most gets after the first of a step find them current).
+    #[inline]
     pub(super) fn update_outputs(&mut self) -> Outcome {
-        if !self.outputs_stale {
-            return Ok(());
+        if self.outputs_stale {
+            self.compute_outputs()
+        } else {
+            Ok(())
         }
+    }
+
+    /// Computes the outputs; in initialization mode the model is rebuilt, since parameters may
+    /// still change.
+    fn compute_outputs(&mut self) -> Outcome {
         if self.run.state == State::InitializationMode || self.run.model.is_none() {
             self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
         }
@@ -659,7 +667,8 @@ impl<M: Model> Instance<M> {
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
         self.check(Function::DoStep)?;
-        if !(step.is_finite() && step > 0.0) {
+        // NaN fails both comparisons
+        if !(step > 0.0 && step < f64::INFINITY) {
             return Err(error(format!(
                 "communication step size {step} is not positive"
             )));
