@@ -6,6 +6,7 @@
 
 use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3};
 
+use crate::angles::atan2;
 use crate::ode::{self, FixedStep, Tolerance};
 
 /// The seed's viscous damping of the body (Schenato et al. 2001, "Virtual insect flight
@@ -357,10 +358,36 @@ impl RigidBody {
     }
 }
 
-/// ZYX Euler angles `(roll, pitch, yaw)` of `R = Rz(yaw) Ry(pitch) Rx(roll)`. With y to the left
-/// and z up, positive pitch is nose down and positive roll is right wing down.
-pub fn euler_zyx(attitude: &UnitQuaternion<f64>) -> (f64, f64, f64) {
-    attitude.euler_angles()
+/// How near pitch +-pi/2 [rad] [`euler_zyx`] takes it as there: the rotation its angles give is
+/// then within that of the attitude, as it is (within R's rounding / cos(pitch)) outside.
+pub const GIMBAL_LOCK: f64 = 1e-8;
+
+/// ZYX Euler angles `(roll, pitch, yaw)` of `R = Rz(yaw) Ry(pitch) Rx(roll)`, in scalar `T`. With
+/// y to the left and z up, positive pitch is nose down and positive roll is right wing down.
+/// From the rotation matrix (Slabaugh, "Computing Euler angles from a rotation matrix"):
+/// `roll = atan2(R32, R33)`, `pitch = -asin(R31)`, taken as `atan2(-R31, sqrt(R32^2 + R33^2))`,
+/// which keeps its precision near +-pi/2, `yaw = atan2(R21, R11)`. At pitch +-pi/2 roll and yaw
+/// turn about the same axis and apart carry R's rounding divided by cos(pitch): within
+/// [`GIMBAL_LOCK`] of it, pitch is +-pi/2, yaw 0 and roll carries the turn.
+pub fn euler_zyx<T: RealField + Copy>(attitude: &UnitQuaternion<T>) -> (T, T, T) {
+    let r = attitude.to_rotation_matrix().into_inner();
+    let cos_pitch = (r[(2, 1)] * r[(2, 1)] + r[(2, 2)] * r[(2, 2)]).sqrt();
+    if cos_pitch > nalgebra::convert(GIMBAL_LOCK) {
+        (
+            atan2(r[(2, 1)], r[(2, 2)]),
+            atan2(-r[(2, 0)], cos_pitch),
+            atan2(r[(1, 0)], r[(0, 0)]),
+        )
+    } else {
+        let pitch = if r[(2, 0)] < T::zero() {
+            T::frac_pi_2()
+        } else {
+            -T::frac_pi_2()
+        };
+        // with s = sin(pitch) = +-1: R12 = s sin(roll - s yaw), R13 = s cos(roll - s yaw)
+        let sign = pitch.signum();
+        (atan2(sign * r[(0, 1)], sign * r[(0, 2)]), pitch, T::zero())
+    }
 }
 
 pub fn from_euler_zyx(roll: f64, pitch: f64, yaw: f64) -> UnitQuaternion<f64> {

@@ -6,6 +6,7 @@
 //! (`velocity_body`, `force_body`).
 
 pub mod aero;
+mod angles;
 pub mod body;
 pub mod control;
 pub mod flight;

@@ -2,6 +2,8 @@
 
 use nalgebra::{Matrix3, RealField, Rotation3, Vector3};
 
+use crate::angles::sin_cos;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
     Left,
@@ -113,8 +115,8 @@ impl<T: RealField + Copy> WingFrame<T> {
     ) -> WingFrame<T> {
         let tilt: Matrix3<T> = body_from_stroke_plane.cast();
         let s: T = nalgebra::convert(side.sign());
-        let (sin_phi, cos_phi) = stroke.sin_cos();
-        let (sin_psi, cos_psi) = rotation.sin_cos();
+        let (sin_phi, cos_phi) = sin_cos(stroke);
+        let (sin_psi, cos_psi) = sin_cos(rotation);
         let span = tilt * Vector3::new(sin_phi, s * cos_phi, T::zero());
         let stroke_dir = tilt * Vector3::new(cos_phi, -s * sin_phi, T::zero());
         let normal_sp = tilt * Vector3::z();

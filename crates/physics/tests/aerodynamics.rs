@@ -706,7 +706,7 @@ fn the_strip_sum_gives_the_numbers_of_the_plain_equations() {
         // forces relative to their size; the torque, the first moments and the moments about the
         // wing's axes relative to the size of the force times the wing's length (they are sums
         // whose terms cancel, a pure pitching moment has no force, so its chord c^4 rho psi_dd
-        // scale joins); the angle (an acos before, an atan2 now) within 1e-12 rad
+        // scale joins); the angle within 1e-12 rad
         let force_scale = want.force_body.norm();
         let forces = [
             (got.force_body - want.force_body).norm(),

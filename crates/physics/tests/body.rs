@@ -3,7 +3,9 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use vifs_physics::body::{BodyDamping, BodyState, RigidBody, Wrench, euler_zyx, from_euler_zyx};
+use vifs_physics::body::{
+    BodyDamping, BodyState, GIMBAL_LOCK, RigidBody, Wrench, euler_zyx, from_euler_zyx,
+};
 use vifs_physics::mfi;
 use vifs_physics::ode::{FixedStep, Tolerance};
 
@@ -223,6 +225,37 @@ fn frames_round_trip() {
     // positive pitch is nose down, positive roll is right wing down (y left, z up)
     assert!((from_euler_zyx(0.0, 0.3, 0.0) * Vector3::x()).z < 0.0);
     assert!((from_euler_zyx(0.3, 0.0, 0.0) * -Vector3::y()).z < 0.0);
+}
+
+#[test]
+fn euler_angles_recover_those_of_the_rotation_and_rebuild_it_at_gimbal_lock() {
+    // against the angles the rotation was made from: within 1e-14 rad up to 86 deg of pitch
+    // (nalgebra's `euler_angles`, an asin, loses digits toward +-90 deg: printed beside)
+    let (mut largest, mut nalgebras): (f64, f64) = (0.0, 0.0);
+    for i in 0..2000 {
+        let k = i as f64;
+        let angles = [(0.37 * k).sin() * 3.1, (0.91 * k).sin() * 1.5, (0.53 * k).cos() * 3.1];
+        let q = from_euler_zyx(angles[0], angles[1], angles[2]);
+        let error = |(r, p, y): (f64, f64, f64)| {
+            [r, p, y].iter().zip(&angles).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
+        };
+        largest = largest.max(error(euler_zyx(&q)));
+        nalgebras = nalgebras.max(error(q.euler_angles()));
+    }
+    println!("largest error: {largest:e} rad (nalgebra's euler_angles {nalgebras:e})");
+    assert!(largest < 1e-14, "{largest:e}");
+    // at pitch +-pi/2 roll and yaw turn about one axis: whatever the split, the same rotation
+    for pitch in [FRAC_PI_2, -FRAC_PI_2] {
+        let q = from_euler_zyx(0.4, pitch, 1.1);
+        let (r, p, y) = euler_zyx(&q);
+        assert!((p - pitch).abs() < 1e-7, "{r} {p} {y}");
+        assert!(from_euler_zyx(r, p, y).angle_to(&q) < 2.0 * GIMBAL_LOCK);
+    }
+    // exactly there (R32 = R33 = 0)
+    let q = UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(0.5, -0.5, 0.5, 0.5));
+    let (r, p, y) = euler_zyx(&q);
+    assert_eq!((p, y), (FRAC_PI_2, 0.0));
+    assert!(from_euler_zyx(r, p, y).angle_to(&q) < 1e-15, "{r}");
 }
 
 #[test]

@@ -8,7 +8,9 @@
 //! Exchange the host integrates the 13 states (position, body velocity, quaternion, body rates)
 //! from their derivatives. Directional derivatives are exact: the same equations in dual numbers.
 
-use vifs_physics::body::{BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, from_euler_zyx};
+use vifs_physics::body::{
+    BodyDamping, BodyState, RigidBody, STATE_SIZE, Wrench, euler_zyx, from_euler_zyx,
+};
 use vifs_physics::nalgebra::{Matrix3, RealField};
 use vifs_physics::ode::FixedStep;
 use vifs_physics::{Dual64, Vector3};
@@ -109,7 +111,7 @@ impl BodyDynamics {
             return;
         }
         put3(&mut put, real::VELOCITY, s.velocity_world());
-        let (roll, pitch, yaw) = s.attitude.euler_angles();
+        let (roll, pitch, yaw) = euler_zyx(&s.attitude);
         put3(
             &mut put,
             [real::ROLL, real::PITCH, real::YAW],

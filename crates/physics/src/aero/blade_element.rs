@@ -6,7 +6,7 @@ use std::f64::consts::{FRAC_PI_4, PI};
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
-use super::angles::first_quadrant_angle;
+use crate::angles::{atan2, first_quadrant_angle, sin_cos};
 use super::{CoefficientModel, Planform, strips};
 use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
@@ -526,7 +526,7 @@ impl BladeElementModel {
     fn angle_of_attack<T: RealField + Copy>(&self, velocity: &SpanVelocity<T>, rotation: T) -> T {
         let (u_chord, u_normal) = velocity.at(self.gyration_radius);
         if (u_chord * u_chord + u_normal * u_normal).sqrt() > c(STILL_AIR) {
-            u_normal.abs().atan2(u_chord)
+            atan2(u_normal.abs(), u_chord)
         } else {
             // whole half-turns from the real part: a dual number has no floor, and the count is
             // constant where the angle is differentiable
@@ -671,7 +671,7 @@ impl BladeElementModel {
                 stroke_added_inertia: T::zero(),
             };
         }
-        let (sin_psi, cos_psi) = k.rotation.sin_cos();
+        let (sin_psi, cos_psi) = sin_cos(k.rotation);
         // The wing is rigid: every strip's normal turns at the same rate.
         let normal_rate = match self.options.added_mass_model {
             AddedMassModel::Impulse => {

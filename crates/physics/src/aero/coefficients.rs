@@ -4,7 +4,7 @@ use std::f64::consts::FRAC_PI_4;
 
 use nalgebra::RealField;
 
-use super::angles::{cos_within_half_turn as cos, sin_within_half_turn as sin};
+use crate::angles::{cos_within_half_turn as cos, sin_within_half_turn as sin};
 
 /// A published fit of the translational lift and drag coefficients.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,7 +3,6 @@
 //! integrated over spanwise strips so that the local angle of attack and the torques about the
 //! centre of mass are the true local ones.
 
-mod angles;
 mod blade_element;
 mod coefficients;
 mod planform;

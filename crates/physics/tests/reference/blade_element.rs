@@ -145,7 +145,9 @@ pub fn wing_force(
     let v_r2 = point_velocity(&(hinge + frame.span * r2), r2);
     let u_r2 = v_r2 - frame.span * v_r2.dot(&frame.span);
     let angle_of_attack = if u_r2.norm() > 1e-12 {
-        u_r2.angle(&frame.chord)
+        // the angle between the two as atan2 of the sine and cosine parts, well conditioned at
+        // every angle (nalgebra's `angle`, an acos, is off by 1e-16 / angle near 0 and pi)
+        u_r2.cross(&frame.chord).norm().atan2(u_r2.dot(&frame.chord))
     } else {
         k.rotation.rem_euclid(PI)
     };

@@ -1,9 +1,10 @@
-//! The angle of attack and the sines and cosines of the coefficient fits, as polynomials in the
-//! scalar's own arithmetic: no library call, so the strip loop stays in registers, and a dual
-//! number differentiates them as it does any other arithmetic. Each is good to within a few
-//! units in the last place of f64 on the range it is used on (tested against the library's).
+//! atan2, sin and cos as polynomials in the scalar's own arithmetic: no library call, so the
+//! aerodynamics' strip loop stays in registers and the frames and angles of each step cost a
+//! few dozen operations, and a dual number differentiates them as it does any other arithmetic.
+//! Each is good to within a few units in the last place of f64 on the range it is used on
+//! (tested against the library's).
 
-use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 use nalgebra::RealField;
 
@@ -86,6 +87,52 @@ pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
     if steep { right_angle - angle } else { angle }
 }
 
+/// `atan2(y, x)` for any `x, y` not both zero, in [-pi, pi]: the [`first_quadrant_angle`] of
+/// `|y|, |x|`, reflected into the quadrant of `(x, y)`.
+pub fn atan2<T: RealField + Copy>(y: T, x: T) -> T {
+    let angle = first_quadrant_angle(y.abs(), x.abs());
+    let angle = if x < T::zero() {
+        nalgebra::convert::<f64, T>(PI) - angle
+    } else {
+        angle
+    };
+    if y < T::zero() { -angle } else { angle }
+}
+
+/// pi as `PI_HEAD + PI_TAIL`: the head has pi's leading 33 bits, so that its product with an
+/// integer below 2^20 is exact (Cody & Waite 1980, Software Manual for the Elementary
+/// Functions, ch. 8), and the tail is the rest rounded.
+const PI_HEAD: f64 = 3.1415926534682512;
+const PI_TAIL: f64 = 1.2154201013012384e-10;
+
+/// Beyond this [rad] the reduction by multiples of pi below is no longer exact: the library's.
+const REDUCIBLE: f64 = 1e5;
+
+/// `(sin x, cos x)` for any x: `x = n pi + y` with `|y| <= pi/2`, where `sin x = (-1)^n sin y`
+/// and `cos x = (-1)^n cos y`; beyond 1e5 rad (and for NaN or infinity) the library's. The
+/// half-turn count n is taken from the real part (constant where the result is differentiable).
+pub fn sin_cos<T: RealField + Copy>(x: T) -> (T, T) {
+    let real = nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
+    if !(real.abs() < REDUCIBLE) {
+        return x.sin_cos();
+    }
+    let q = real / PI;
+    // rounded to the nearest integer; |q| < 2^16, so it fits
+    let n = (q + 0.5f64.copysign(q)) as i32;
+    let y = x - nalgebra::convert::<f64, T>(n as f64 * PI_HEAD)
+        - nalgebra::convert::<f64, T>(n as f64 * PI_TAIL);
+    let (cos_y, sin_y) = cos_sin_near_zero(y);
+    let sign: T = nalgebra::convert(if n % 2 == 0 { 1.0 } else { -1.0 });
+    (sign * sin_y, sign * cos_y)
+}
+
+/// `(cos y, sin y)` for `|y| <= 1.9`.
+#[inline(always)]
+fn cos_sin_near_zero<T: RealField + Copy>(y: T) -> (T, T) {
+    let square = y * y;
+    (polynomial(square, &COS), y * polynomial(square, &SIN))
+}
+
 /// `y = x - pi/2` for x within [-0.3, pi + 0.3] (the coefficient fits' arguments at angles of
 /// attack in [0, pi/2]), where `sin x = cos y` and `cos x = -sin y`.
 fn from_right_angle<T: RealField + Copy>(x: T) -> T {
@@ -97,15 +144,13 @@ fn from_right_angle<T: RealField + Copy>(x: T) -> T {
 /// `sin x` for x within [-0.3, pi + 0.3].
 #[inline(always)]
 pub fn sin_within_half_turn<T: RealField + Copy>(x: T) -> T {
-    let y = from_right_angle(x);
-    polynomial(y * y, &COS)
+    cos_sin_near_zero(from_right_angle(x)).0
 }
 
 /// `cos x` for x within [-0.3, pi + 0.3].
 #[inline(always)]
 pub fn cos_within_half_turn<T: RealField + Copy>(x: T) -> T {
-    let y = from_right_angle(x);
-    -y * polynomial(y * y, &SIN)
+    -cos_sin_near_zero(from_right_angle(x)).1
 }
 
 #[cfg(test)]
@@ -133,5 +178,39 @@ mod tests {
         println!("largest error: angle {angle:e} relative, sin and cos {sine:e}");
         assert_eq!(first_quadrant_angle(0.0, 2.0), 0.0);
         assert_eq!(first_quadrant_angle(2.0, 0.0), FRAC_PI_2);
+    }
+
+    #[test]
+    fn atan2_sin_and_cos_of_any_angle_agree_with_the_library_functions() {
+        let n = 200_000;
+        let (mut angle, mut sine, mut far) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..=n {
+            // every quadrant, the axes included
+            let a = -PI + 2.0 * PI * i as f64 / n as f64;
+            let (y, x) = a.sin_cos();
+            angle = angle.max((atan2(y, x) - y.atan2(x)).abs());
+            // a few turns either way, and far out where the reduction is still exact
+            for x in [4.0 * a, 1e3 * a + 0.1, 3e4 * a] {
+                let (s, c) = sin_cos(x);
+                let error = (s - x.sin()).abs().max((c - x.cos()).abs());
+                if x.abs() < 20.0 {
+                    sine = sine.max(error);
+                } else {
+                    far = far.max(error);
+                }
+            }
+        }
+        assert!(angle < 1e-15, "atan2: {angle:e}");
+        assert!(sine < 1e-15, "sin, cos: {sine:e}");
+        // the library rounds x's own ulp (up to 1.5e-11 at 1e5) the same way: only y's error
+        assert!(far < 1e-15, "sin, cos far out: {far:e}");
+        println!("largest error: atan2 {angle:e}, sin and cos {sine:e} (far out {far:e})");
+        assert_eq!(atan2(0.0, -1.0), PI);
+        assert_eq!(atan2(-1.0, 0.0), -FRAC_PI_2);
+        assert_eq!(sin_cos(0.0).0, 0.0);
+        assert!((sin_cos(0.0f64).1 - 1.0).abs() <= f64::EPSILON);
+        let (s, c) = sin_cos(1e9);
+        assert_eq!((s, c), 1e9f64.sin_cos());
+        assert!(sin_cos(f64::NAN).0.is_nan());
     }
 }
