@@ -119,7 +119,7 @@ impl<T: RealField + Copy> WingFrame<T> {
         let (sin_psi, cos_psi) = sin_cos(rotation);
         let span = tilt * Vector3::new(sin_phi, s * cos_phi, T::zero());
         let stroke_dir = tilt * Vector3::new(cos_phi, -s * sin_phi, T::zero());
-        let normal_sp = tilt * Vector3::z();
+        let normal_sp: Vector3<T> = tilt.column(2).into();
         WingFrame {
             span,
             stroke: stroke_dir,
