@@ -111,6 +111,20 @@ impl<T: RealField + Copy> BodyState<T> {
         self.attitude * self.velocity_body
     }
 
+    /// The world's z axis (up) in the body frame, `R^T e_z`: the third row of the rotation
+    /// matrix of the unit quaternion `(w, x, y, z)`, `(2 (xz - wy), 2 (yz + wx), 1 - 2 (x^2 + y^2))`,
+    /// without turning a whole vector.
+    pub fn up_body(&self) -> Vector3<T> {
+        let q = self.attitude.quaternion();
+        let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+        let two: T = nalgebra::convert(2.0);
+        Vector3::new(
+            two * (x * z - w * y),
+            two * (y * z + w * x),
+            T::one() - two * (x * x + y * y),
+        )
+    }
+
     /// Velocity of the centre of mass relative to the air, body frame.
     pub fn air_velocity_body(&self, wind_world: &Vector3<T>) -> Vector3<T> {
         self.velocity_body - self.attitude.inverse() * wind_world
@@ -203,7 +217,7 @@ impl RigidBody {
             .wrench(&state.air_velocity_body(wind_world), &w);
         let inverse_mass: T = nalgebra::convert(1.0 / self.mass);
         let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
-        let gravity_body = state.attitude.inverse() * self.gravity_world();
+        let gravity_body = self.gravity_body(state);
         let torque = applied.torque_body + damping_torque;
         let inertia: Matrix3<T> = self.inertia.cast();
         Accelerations {
@@ -214,8 +228,9 @@ impl RigidBody {
         }
     }
 
-    fn gravity_world<T: RealField + Copy>(&self) -> Vector3<T> {
-        Vector3::new(T::zero(), T::zero(), nalgebra::convert(-self.gravity))
+    /// Gravity's acceleration `R^T (0, 0, -g)` in the body frame.
+    fn gravity_body<T: RealField + Copy>(&self, state: &BodyState<T>) -> Vector3<T> {
+        state.up_body() * nalgebra::convert::<f64, T>(-self.gravity)
     }
 
     /// A body held by a rigid tether: it does not move, so the tether carries the applied and
@@ -227,7 +242,7 @@ impl RigidBody {
         Accelerations {
             velocity_body_rate: Vector3::zeros(),
             angular_acceleration_body: Vector3::zeros(),
-            specific_force_body: -(state.attitude.inverse() * self.gravity_world()),
+            specific_force_body: -self.gravity_body(state),
         }
     }
 

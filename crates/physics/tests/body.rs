@@ -259,6 +259,19 @@ fn euler_angles_recover_those_of_the_rotation_and_rebuild_it_at_gimbal_lock() {
 }
 
 #[test]
+fn the_world_up_axis_in_the_body_frame_is_that_of_the_rotation() {
+    for i in 0..200 {
+        let k = i as f64;
+        let state = BodyState {
+            attitude: from_euler_zyx((0.37 * k).sin() * 3.1, (0.91 * k).sin() * 1.5, 0.53 * k),
+            ..mfi::at_rest()
+        };
+        let error = (state.up_body() - state.attitude.inverse() * Vector3::z()).norm();
+        assert!(error < 1e-15, "{error:e}");
+    }
+}
+
+#[test]
 fn impossible_bodies_are_refused() {
     assert!(
         RigidBody::new(
