@@ -88,15 +88,16 @@ pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
 }
 
 /// `atan2(y, x)` for any `x, y` not both zero, in [-pi, pi]: the [`first_quadrant_angle`] of
-/// `|y|, |x|`, reflected into the quadrant of `(x, y)`.
+/// `|y|, |x|`, reflected into the quadrant of `(x, y)`, a zero's sign taken as the library
+/// takes it (`atan2(-0, -1) = -pi`).
 pub fn atan2<T: RealField + Copy>(y: T, x: T) -> T {
     let angle = first_quadrant_angle(y.abs(), x.abs());
-    let angle = if x < T::zero() {
+    let angle = if x.is_sign_negative() {
         nalgebra::convert::<f64, T>(PI) - angle
     } else {
         angle
     };
-    if y < T::zero() { -angle } else { angle }
+    if y.is_sign_negative() { -angle } else { angle }
 }
 
 /// pi as `PI_HEAD + PI_TAIL`: the head has pi's leading 33 bits, so that its product with an
@@ -207,6 +208,9 @@ mod tests {
         println!("largest error: atan2 {angle:e}, sin and cos {sine:e} (far out {far:e})");
         assert_eq!(atan2(0.0, -1.0), PI);
         assert_eq!(atan2(-1.0, 0.0), -FRAC_PI_2);
+        for (y, x) in [(0.0f64, -1.0f64), (-0.0, -1.0), (-0.0, 1.0), (1.0, -0.0)] {
+            assert_eq!(atan2(y, x).to_bits(), y.atan2(x).to_bits(), "{y} {x}");
+        }
         assert_eq!(sin_cos(0.0).0, 0.0);
         assert!((sin_cos(0.0f64).1 - 1.0).abs() <= f64::EPSILON);
         let (s, c) = sin_cos(1e9);

@@ -24,7 +24,7 @@
 
 use std::f64::consts::PI;
 
-use crate::angles::{cos_within_half_turn, sin_within_half_turn};
+use crate::angles::sin_cos;
 use crate::state::StateVisitor;
 use crate::wing::WingKinematics;
 
@@ -98,7 +98,7 @@ fn half_stroke(
         ]
     };
     let (a, b) = (q(x), q(1.0 - x));
-    let (sin, cos) = (sin_within_half_turn(PI * x), cos_within_half_turn(PI * x));
+    let (sin, cos) = sin_cos(PI * x);
     let shape = [
         0.5 * span * (1.0 - cos) + e0 * a[0] + e1 * b[0],
         0.5 * span * PI * sin + e0 * a[1] - e1 * b[1],
