@@ -114,13 +114,15 @@ const REDUCIBLE: f64 = 1e5;
 /// half-turn count n is taken from the real part (constant where the result is differentiable).
 pub fn sin_cos<T: RealField + Copy>(x: T) -> (T, T) {
     let real = nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
-    if !(real.abs() < REDUCIBLE) {
+    // also NaN and infinity
+    if real.is_nan() || real.abs() >= REDUCIBLE {
         return x.sin_cos();
     }
     let q = real / PI;
     // rounded to the nearest integer; |q| < 2^16, so it fits
     let n = (q + 0.5f64.copysign(q)) as i32;
-    let y = x - nalgebra::convert::<f64, T>(n as f64 * PI_HEAD)
+    let y = x
+        - nalgebra::convert::<f64, T>(n as f64 * PI_HEAD)
         - nalgebra::convert::<f64, T>(n as f64 * PI_TAIL);
     let (cos_y, sin_y) = cos_sin_near_zero(y);
     let sign: T = nalgebra::convert(if n % 2 == 0 { 1.0 } else { -1.0 });

@@ -234,10 +234,17 @@ fn euler_angles_recover_those_of_the_rotation_and_rebuild_it_at_gimbal_lock() {
     let (mut largest, mut nalgebras): (f64, f64) = (0.0, 0.0);
     for i in 0..2000 {
         let k = i as f64;
-        let angles = [(0.37 * k).sin() * 3.1, (0.91 * k).sin() * 1.5, (0.53 * k).cos() * 3.1];
+        let angles = [
+            (0.37 * k).sin() * 3.1,
+            (0.91 * k).sin() * 1.5,
+            (0.53 * k).cos() * 3.1,
+        ];
         let q = from_euler_zyx(angles[0], angles[1], angles[2]);
         let error = |(r, p, y): (f64, f64, f64)| {
-            [r, p, y].iter().zip(&angles).fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
+            [r, p, y]
+                .iter()
+                .zip(&angles)
+                .fold(0.0f64, |e, (a, b)| e.max((a - b).abs()))
         };
         largest = largest.max(error(euler_zyx(&q)));
         nalgebras = nalgebras.max(error(q.euler_angles()));

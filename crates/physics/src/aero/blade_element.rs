@@ -6,8 +6,8 @@ use std::f64::consts::{FRAC_PI_4, PI};
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
-use crate::angles::{atan2, first_quadrant_angle, sin_cos};
 use super::{CoefficientModel, Planform, strips};
+use crate::angles::{atan2, first_quadrant_angle, sin_cos};
 use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
 /// Force of one wing split by physical origin, body frame [N].

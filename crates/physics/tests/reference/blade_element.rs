@@ -147,7 +147,9 @@ pub fn wing_force(
     let angle_of_attack = if u_r2.norm() > 1e-12 {
         // the angle between the two as atan2 of the sine and cosine parts, well conditioned at
         // every angle (nalgebra's `angle`, an acos, is off by 1e-16 / angle near 0 and pi)
-        u_r2.cross(&frame.chord).norm().atan2(u_r2.dot(&frame.chord))
+        u_r2.cross(&frame.chord)
+            .norm()
+            .atan2(u_r2.dot(&frame.chord))
     } else {
         k.rotation.rem_euclid(PI)
     };
