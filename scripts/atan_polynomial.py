@@ -1,4 +1,4 @@
-"""Coefficients of the polynomials of crates/physics/src/aero/angles.rs: each the Chebyshev
+"""Coefficients of the polynomials of crates/physics/src/angles.rs: each the Chebyshev
 interpolant, in z = x^2, of
     ATAN: atan(x)/x for |x| <= tan(pi/8),
     COS:  cos(y) for |y| <= 1.9,
