@@ -6,6 +6,7 @@
 
 use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3};
 
+use crate::angles::atan2;
 use crate::ode::{self, FixedStep, Tolerance};
 
 /// The seed's viscous damping of the body (Schenato et al. 2001, "Virtual insect flight
@@ -110,6 +111,20 @@ impl<T: RealField + Copy> BodyState<T> {
         self.attitude * self.velocity_body
     }
 
+    /// The world's z axis (up) in the body frame, `R^T e_z`: the third row of the rotation
+    /// matrix of the unit quaternion `(w, x, y, z)`, `(2 (xz - wy), 2 (yz + wx), 1 - 2 (x^2 + y^2))`,
+    /// without turning a whole vector.
+    pub fn up_body(&self) -> Vector3<T> {
+        let q = self.attitude.quaternion();
+        let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+        let two: T = nalgebra::convert(2.0);
+        Vector3::new(
+            two * (x * z - w * y),
+            two * (y * z + w * x),
+            T::one() - two * (x * x + y * y),
+        )
+    }
+
     /// Velocity of the centre of mass relative to the air, body frame.
     pub fn air_velocity_body(&self, wind_world: &Vector3<T>) -> Vector3<T> {
         self.velocity_body - self.attitude.inverse() * wind_world
@@ -202,7 +217,7 @@ impl RigidBody {
             .wrench(&state.air_velocity_body(wind_world), &w);
         let inverse_mass: T = nalgebra::convert(1.0 / self.mass);
         let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
-        let gravity_body = state.attitude.inverse() * self.gravity_world();
+        let gravity_body = self.gravity_body(state);
         let torque = applied.torque_body + damping_torque;
         let inertia: Matrix3<T> = self.inertia.cast();
         Accelerations {
@@ -213,8 +228,9 @@ impl RigidBody {
         }
     }
 
-    fn gravity_world<T: RealField + Copy>(&self) -> Vector3<T> {
-        Vector3::new(T::zero(), T::zero(), nalgebra::convert(-self.gravity))
+    /// Gravity's acceleration `R^T (0, 0, -g)` in the body frame.
+    fn gravity_body<T: RealField + Copy>(&self, state: &BodyState<T>) -> Vector3<T> {
+        state.up_body() * nalgebra::convert::<f64, T>(-self.gravity)
     }
 
     /// A body held by a rigid tether: it does not move, so the tether carries the applied and
@@ -226,7 +242,7 @@ impl RigidBody {
         Accelerations {
             velocity_body_rate: Vector3::zeros(),
             angular_acceleration_body: Vector3::zeros(),
-            specific_force_body: -(state.attitude.inverse() * self.gravity_world()),
+            specific_force_body: -self.gravity_body(state),
         }
     }
 
@@ -357,10 +373,36 @@ impl RigidBody {
     }
 }
 
-/// ZYX Euler angles `(roll, pitch, yaw)` of `R = Rz(yaw) Ry(pitch) Rx(roll)`. With y to the left
-/// and z up, positive pitch is nose down and positive roll is right wing down.
-pub fn euler_zyx(attitude: &UnitQuaternion<f64>) -> (f64, f64, f64) {
-    attitude.euler_angles()
+/// How near pitch +-pi/2 [rad] [`euler_zyx`] takes it as there: the rotation its angles give is
+/// then within that of the attitude, as it is (within R's rounding / cos(pitch)) outside.
+pub const GIMBAL_LOCK: f64 = 1e-8;
+
+/// ZYX Euler angles `(roll, pitch, yaw)` of `R = Rz(yaw) Ry(pitch) Rx(roll)`, in scalar `T`. With
+/// y to the left and z up, positive pitch is nose down and positive roll is right wing down.
+/// From the rotation matrix (Slabaugh, "Computing Euler angles from a rotation matrix"):
+/// `roll = atan2(R32, R33)`, `pitch = -asin(R31)`, taken as `atan2(-R31, sqrt(R32^2 + R33^2))`,
+/// which keeps its precision near +-pi/2, `yaw = atan2(R21, R11)`. At pitch +-pi/2 roll and yaw
+/// turn about the same axis and apart carry R's rounding divided by cos(pitch): within
+/// [`GIMBAL_LOCK`] of it, pitch is +-pi/2, yaw 0 and roll carries the turn.
+pub fn euler_zyx<T: RealField + Copy>(attitude: &UnitQuaternion<T>) -> (T, T, T) {
+    let r = attitude.to_rotation_matrix().into_inner();
+    let cos_pitch = (r[(2, 1)] * r[(2, 1)] + r[(2, 2)] * r[(2, 2)]).sqrt();
+    if cos_pitch > nalgebra::convert(GIMBAL_LOCK) {
+        (
+            atan2(r[(2, 1)], r[(2, 2)]),
+            atan2(-r[(2, 0)], cos_pitch),
+            atan2(r[(1, 0)], r[(0, 0)]),
+        )
+    } else {
+        let pitch = if r[(2, 0)] < T::zero() {
+            T::frac_pi_2()
+        } else {
+            -T::frac_pi_2()
+        };
+        // with s = sin(pitch) = +-1: R12 = s sin(roll - s yaw), R13 = s cos(roll - s yaw)
+        let sign = pitch.signum();
+        (atan2(sign * r[(0, 1)], sign * r[(0, 2)]), pitch, T::zero())
+    }
 }
 
 pub fn from_euler_zyx(roll: f64, pitch: f64, yaw: f64) -> UnitQuaternion<f64> {
