@@ -404,6 +404,9 @@ pub struct Readings {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Estimator {
     pub attitude: UnitQuaternion<f64>,
+    /// The attitude's roll, pitch and yaw (ZYX) [rad] as the last [`Estimator::step`] set them
+    /// (the correction works on the angles; kept, the outputs need not take them afresh).
+    pub angles: Vector3<f64>,
     pub velocity_world: Vector3<f64>,
     pub position_world: Vector3<f64>,
     pub correction: f64,
@@ -418,6 +421,21 @@ pub struct Estimator {
 }
 
 impl Estimator {
+    /// Level at the origin, at rest, uncorrected.
+    pub fn at_rest(correction: f64, gyro_time_constant: f64) -> Estimator {
+        Estimator {
+            attitude: UnitQuaternion::identity(),
+            angles: Vector3::zeros(),
+            velocity_world: Vector3::zeros(),
+            position_world: Vector3::zeros(),
+            correction,
+            corrections: 0.0,
+            gyro_time_constant,
+            previous_gyro: None,
+            acceleration_bias_world: Vector3::zeros(),
+        }
+    }
+
     /// The body rate that, through the gyro's lag, gives this step's reading.
     fn body_rate(&mut self, gyro: &Vector3<f64>, dt: f64) -> Vector3<f64> {
         let previous = self.previous_gyro.replace(*gyro).unwrap_or(*gyro);
@@ -428,25 +446,34 @@ impl Estimator {
         }
     }
 
+    /// Sets the attitude, and its [`Estimator::angles`].
+    pub fn set_attitude(&mut self, attitude: UnitQuaternion<f64>) {
+        let (roll, pitch, yaw) = attitude.euler_angles();
+        (self.attitude, self.angles) = (attitude, Vector3::new(roll, pitch, yaw));
+    }
+
     pub fn step(&mut self, r: &Readings, gravity: f64, dt: f64) {
         let w = self.body_rate(&r.gyro, dt);
-        self.attitude *= UnitQuaternion::from_scaled_axis(w * dt);
+        let half_step = UnitQuaternion::from_scaled_axis(w * (0.5 * dt));
+        self.attitude *= half_step * half_step;
         let (roll, pitch, yaw) = self.attitude.euler_angles();
         self.corrections += 1.0;
         let k = (dt / self.correction).max(1.0 / self.corrections).min(1.0);
-        self.attitude = UnitQuaternion::from_euler_angles(
-            roll + k * wrap_angle(r.ocelli_roll - roll),
+        // pitch stays within +-pi/2 (so do the ocelli's), roll and yaw are wrapped back
+        self.angles = Vector3::new(
+            wrap_angle(roll + k * wrap_angle(r.ocelli_roll - roll)),
             pitch + k * wrap_angle(r.ocelli_pitch - pitch),
-            yaw + k * wrap_angle(r.heading - yaw),
+            wrap_angle(yaw + k * wrap_angle(r.heading - yaw)),
         );
+        let [roll, pitch, yaw] = self.angles.into();
+        self.attitude = UnitQuaternion::from_euler_angles(roll, pitch, yaw);
         // The accelerometer reads the specific force of this instant, the gyro the rate of the
         // step before (a sensor filter advances over a step with the rate at its start; the lag
         // inverted, the rate is that one). Summed by left rectangles, the attitude so far lags the
         // instant's by half a step of the rate: the force is rotated by the attitude half a step
         // on. Rotated by the lagging one, the wingbeat's pitch-rate ripple times its horizontal
         // force ripple rectified into a vertical bias (-0.004 m/s^2 for Drosophila: 2 mm in 1 s).
-        let specific_force_world =
-            self.attitude * UnitQuaternion::from_scaled_axis(w * (0.5 * dt)) * r.accelerometer;
+        let specific_force_world = self.attitude * half_step * r.accelerometer;
         let acceleration =
             specific_force_world - Vector3::new(0.0, 0.0, gravity) - self.acceleration_bias_world;
         self.position_world += self.velocity_world * dt + 0.5 * acceleration * dt * dt;
@@ -468,9 +495,15 @@ impl Estimator {
     }
 }
 
-/// An angle difference brought into (-pi, pi].
+/// An angle (difference) brought into (-pi, pi]; one within it is returned as it is (most are,
+/// and the remainder is a division's cost).
 fn wrap_angle(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    use std::f64::consts::{PI, TAU};
+    if a > -PI && a <= PI {
+        a
+    } else {
+        (a + PI).rem_euclid(TAU) - PI
+    }
 }
 
 /// What the controller is asked to hold.

@@ -57,13 +57,17 @@ pub struct Inputs {
     pub truth: Truth,
 }
 
-/// Time integrals of the estimate over the present wingbeat, for the LQR law. Its model is the
+/// Time integrals over the present wingbeat: of the gyro and the eyes (the controller's rate and
+/// the eyes' balance are wingbeat means), and of the estimate, for the LQR law. Its model is the
 /// wingbeat-averaged insect, whose state is the flapping state's mean over a wingbeat; the
 /// estimate at the update instead carries the wingbeat's ripple at the update's phase, which is
 /// the same in every wingbeat and so reads as a steady deviation (the MFI's forward velocity
 /// ripples by +-16 mm/s: answered as a steady 16 mm/s, it held the insect a millimetre back).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WingbeatMean {
+    pub gyro: Vector3<f64>,
+    /// The eyes' |left|, |right| and ventral responses.
+    pub eyes: [f64; 3],
     pub position_world: Vector3<f64>,
     pub velocity_world: Vector3<f64>,
     /// The attitude quaternions' components, each signed toward the sum so far (q and -q are
@@ -73,17 +77,32 @@ pub struct WingbeatMean {
 }
 
 impl WingbeatMean {
-    fn add(&mut self, e: &Estimator, dt: f64) {
+    fn add(&mut self, e: &Estimator, inputs: &Inputs, dt: f64) {
         let q = e.attitude.into_inner().coords;
         let sign = if q.dot(&self.attitude) < 0.0 {
             -1.0
         } else {
             1.0
         };
+        let [left, right, ventral] = inputs.eyes;
+        self.gyro += inputs.readings.gyro * dt;
+        for (sum, x) in self.eyes.iter_mut().zip([left.abs(), right.abs(), ventral]) {
+            *sum += x * dt;
+        }
         self.position_world += e.position_world * dt;
         self.velocity_world += e.velocity_world * dt;
         self.attitude += q * (sign * dt);
         self.duration += dt;
+    }
+
+    /// The wingbeat's mean gyro reading.
+    fn rate(&self) -> Vector3<f64> {
+        self.gyro / self.duration
+    }
+
+    /// The wingbeat's mean |left|, |right| and ventral responses.
+    fn eyes(&self) -> [f64; 3] {
+        self.eyes.map(|x| x / self.duration)
     }
 
     /// Moves the whole wingbeat's estimate by a correction made at its end.
@@ -94,15 +113,20 @@ impl WingbeatMean {
 
     /// The estimate with the wingbeat's means for position, velocity and attitude.
     fn of(&self, e: &Estimator) -> Estimator {
-        Estimator {
+        let mut mean = Estimator {
             position_world: self.position_world / self.duration,
             velocity_world: self.velocity_world / self.duration,
-            attitude: UnitQuaternion::from_quaternion(Quaternion::from(self.attitude)),
             ..*e
-        }
+        };
+        mean.set_attitude(UnitQuaternion::from_quaternion(Quaternion::from(
+            self.attitude,
+        )));
+        mean
     }
 
     pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.fields(self.gyro.as_mut_slice())?;
+        v.fields(&mut self.eyes)?;
         v.fields(self.position_world.as_mut_slice())?;
         v.fields(self.velocity_world.as_mut_slice())?;
         v.fields(self.attitude.as_mut_slice())?;
@@ -128,10 +152,6 @@ pub struct Pilot {
     pub commands: Commands,
     /// The end of the present wingbeat [s].
     pub next_update: f64,
-    /// Sums over the present wingbeat: gyro, eyes (|left|, |right|, ventral), sample count.
-    pub gyro_sum: Vector3<f64>,
-    pub eye_sum: [f64; 3],
-    pub samples: f64,
     pub mean: WingbeatMean,
     /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
     pub imbalance: f64,
@@ -152,9 +172,6 @@ impl Pilot {
             estimator: None,
             commands,
             next_update: start_time + period,
-            gyro_sum: Vector3::zeros(),
-            eye_sum: [0.0; 3],
-            samples: 0.0,
             mean: WingbeatMean::default(),
             imbalance: 0.0,
         }
@@ -176,30 +193,25 @@ impl Pilot {
         } else {
             0.0
         };
-        let e = self.estimator.get_or_insert_with(|| Estimator {
-            attitude: UnitQuaternion::from_euler_angles(r.ocelli_roll, r.ocelli_pitch, r.heading),
-            velocity_world: Vector3::new(initial_speed, 0.0, 0.0),
-            position_world: inputs.reference_position_world,
-            correction: s.correction_time,
-            corrections: 0.0,
-            gyro_time_constant: s.gyro_time_constant,
-            previous_gyro: None,
-            acceleration_bias_world: Vector3::zeros(),
+        let e = self.estimator.get_or_insert_with(|| {
+            let mut e = Estimator::at_rest(s.correction_time, s.gyro_time_constant);
+            e.set_attitude(UnitQuaternion::from_euler_angles(
+                r.ocelli_roll,
+                r.ocelli_pitch,
+                r.heading,
+            ));
+            e.velocity_world = Vector3::new(initial_speed, 0.0, 0.0);
+            e.position_world = inputs.reference_position_world;
+            e
         });
         if s.ground_truth {
             let t = &inputs.truth;
-            (e.attitude, e.position_world, e.velocity_world) =
-                (t.attitude, t.position_world, t.velocity_world);
+            e.set_attitude(t.attitude);
+            (e.position_world, e.velocity_world) = (t.position_world, t.velocity_world);
         } else {
             e.step(r, self.controller.model.gravity, step);
         }
-        self.mean.add(e, step);
-        self.gyro_sum += r.gyro;
-        let [left, right, ventral] = inputs.eyes;
-        self.eye_sum[0] += left.abs();
-        self.eye_sum[1] += right.abs();
-        self.eye_sum[2] += ventral;
-        self.samples += 1.0;
+        self.mean.add(e, inputs, step);
         if time + step >= self.next_update - LEAD * self.period() - 1e-12 {
             self.update(inputs, time);
         }
@@ -208,7 +220,7 @@ impl Pilot {
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
-        let [left, right, ventral] = self.eye_sum.map(|x| x / self.samples);
+        let [left, right, ventral] = self.mean.eyes();
         self.imbalance = if left + right > 0.0 {
             (left - right) / (left + right)
         } else {
@@ -259,15 +271,12 @@ impl Pilot {
             e.position_world - uncorrected.0,
             e.velocity_world - uncorrected.1,
         );
-        let rate = self.gyro_sum / self.samples;
+        let rate = self.mean.rate();
         let estimate = if averaged { self.mean.of(e) } else { *e };
         self.commands =
             self.controller
                 .update(&estimate, &rate, &reference, &self.commands, period);
         self.mean = WingbeatMean::default();
-        self.gyro_sum = Vector3::zeros();
-        self.eye_sum = [0.0; 3];
-        self.samples = 0.0;
         self.next_update += period;
     }
 }

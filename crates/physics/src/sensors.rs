@@ -94,13 +94,23 @@ impl RateGyro {
 /// luminance on the optical axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ocelli {
-    pub elevation: f64,
+    /// Sine and cosine of the elevation.
+    elevation: (f64, f64),
     pub sky: f64,
     pub ground: f64,
     pub noise: f64,
 }
 
 impl Ocelli {
+    pub fn new(elevation: f64, sky: f64, ground: f64, noise: f64) -> Ocelli {
+        Ocelli {
+            elevation: elevation.sin_cos(),
+            sky,
+            ground,
+            noise,
+        }
+    }
+
     fn luminance(&self, direction_world: &Vector3<f64>) -> f64 {
         self.ground + (self.sky - self.ground) * 0.5 * (1.0 + direction_world.z)
     }
@@ -113,7 +123,7 @@ impl Ocelli {
     /// `(left + right)/2 - ground = k (1 + s up_z)` (c, s: cosine and sine of the elevation);
     /// then `roll = atan2(up_y, up_z)`, `pitch = atan2(-up_x, |(up_y, up_z)|)`.
     pub fn read(&self, attitude: &UnitQuaternion<f64>, noise: &mut Noise) -> (f64, f64) {
-        let (s, c) = self.elevation.sin_cos();
+        let (s, c) = self.elevation;
         let mut see =
             |d: Vector3<f64>| self.luminance(&(attitude * d)) + self.noise * noise.gaussian();
         let (left, right, median) = (
@@ -167,8 +177,11 @@ impl Compass {
 }
 
 /// The heading whose field, rotated by roll and pitch into the level frame, points north:
-/// `m_level = Ry(pitch) Rx(roll) m_body = Rz(-heading) m_world`.
+/// `m_level = Ry(pitch) Rx(roll) m_body = Rz(-heading) m_world` (of `m_level` only x and y).
 pub fn heading(field_body: &Vector3<f64>, roll: f64, pitch: f64) -> f64 {
-    let level = UnitQuaternion::from_euler_angles(roll, pitch, 0.0) * field_body;
-    (-level.y).atan2(level.x)
+    let m = field_body;
+    let ((sr, cr), (sp, cp)) = (roll.sin_cos(), pitch.sin_cos());
+    let level_x = cp * m.x + sp * (sr * m.y + cr * m.z);
+    let level_y = cr * m.y - sr * m.z;
+    (-level_y).atan2(level_x)
 }

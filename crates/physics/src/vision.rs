@@ -123,6 +123,11 @@ fn erf(x: f64) -> f64 {
         let t = x * x;
         return x * polynomial(&P, t) / polynomial(&Q, t);
     }
+    if x >= 6.0 {
+        // 1 - erfc(x) rounds to 1 from x = 5.93 on (erfc below half an ulp of 1): the same
+        // number, without the exponential (most receptors see no edge within 6 blur widths)
+        return 1.0;
+    }
     1.0 - erfc(x)
 }
 

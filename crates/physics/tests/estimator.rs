@@ -7,16 +7,7 @@ use vifs_physics::control::{Estimator, Readings};
 const G: f64 = 9.81;
 
 fn at_rest() -> Estimator {
-    Estimator {
-        attitude: UnitQuaternion::identity(),
-        velocity_world: Vector3::zeros(),
-        position_world: Vector3::zeros(),
-        correction: 0.2,
-        corrections: 0.0,
-        gyro_time_constant: 0.0,
-        previous_gyro: None,
-        acceleration_bias_world: Vector3::zeros(),
-    }
+    Estimator::at_rest(0.2, 0.0)
 }
 
 #[test]

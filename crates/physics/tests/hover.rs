@@ -1,7 +1,7 @@
 //! Closed-loop hover of the physics alone (no FMI): wings, aerodynamics, body, ideal sensors,
 //! the estimator and the per-wingbeat controller.
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use vifs_physics::body::{BodyState, Wrench};
 use vifs_physics::control::{Controller, Estimator, Readings, Reference};
 use vifs_physics::mfi;
@@ -45,14 +45,8 @@ fn hover(
         ..mfi::at_rest()
     };
     let mut estimate = Estimator {
-        attitude: UnitQuaternion::identity(),
-        velocity_world: Vector3::zeros(),
         position_world: start_offset,
-        correction: 0.2,
-        corrections: 0.0,
-        gyro_time_constant: 0.0,
-        previous_gyro: None,
-        acceleration_bias_world: Vector3::zeros(),
+        ..Estimator::at_rest(0.2, 0.0)
     };
     let reference = Reference {
         position_world: Vector3::zeros(),

@@ -85,12 +85,7 @@ fn noise_has_the_configured_statistics_and_repeats_from_its_seed() {
 
 #[test]
 fn ocelli_read_roll_and_pitch_from_the_sky() {
-    let ocelli = Ocelli {
-        elevation: PI / 4.0,
-        sky: 1.0,
-        ground: 0.1,
-        noise: 0.0,
-    };
+    let ocelli = Ocelli::new(PI / 4.0, 1.0, 0.1, 0.0);
     let mut noise = Noise::new(0, 0);
     let (roll, pitch) = ocelli.read(&UnitQuaternion::identity(), &mut noise);
     assert!(roll.abs() < 1e-12 && pitch.abs() < 1e-12);

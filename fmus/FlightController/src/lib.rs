@@ -151,7 +151,7 @@ impl Model for FlightController {
             v.real[sides::CMD_ROTATION_TIMING[w]] = 0.0;
         }
         let (p, (roll, pitch, yaw)) = match &self.pilot.estimator {
-            Some(e) => (e.position_world, e.attitude.euler_angles()),
+            Some(e) => (e.position_world, e.angles.into()),
             None => (v.vec3(real::REFERENCE_POSITION), (0.0, 0.0, 0.0)),
         };
         v.set_vec3(real::ESTIMATE_POSITION, &p);
@@ -178,32 +178,28 @@ impl Model for FlightController {
         c.field(&mut commands.offset)?;
         c.field(&mut commands.split_cycle)?;
         c.field(&mut self.pilot.next_update)?;
-        c.field(&mut self.pilot.samples)?;
         c.field(&mut self.pilot.imbalance)?;
         c.field(&mut self.pilot.controller.altitude_integral)?;
         c.field(&mut self.pilot.controller.speed_integral)?;
-        c.vec3(&mut self.pilot.gyro_sum)?;
-        c.fields(&mut self.pilot.eye_sum)?;
         self.pilot.mean.state(c)?;
         let s = self.pilot.settings;
-        let (correction, gyro_time_constant) = (s.correction_time, s.gyro_time_constant);
-        let unstarted = || Estimator {
-            attitude: UnitQuaternion::identity(),
-            velocity_world: Vector3::zeros(),
-            position_world: Vector3::zeros(),
-            correction,
-            corrections: 0.0,
-            gyro_time_constant,
-            previous_gyro: None,
-            acceleration_bias_world: Vector3::zeros(),
-        };
+        let unstarted = || Estimator::at_rest(s.correction_time, s.gyro_time_constant);
         c.option(&mut self.pilot.estimator, unstarted, |c, e| {
             c.unit_quaternion(&mut e.attitude)?;
+            c.vec3(&mut e.angles)?;
             c.vec3(&mut e.velocity_world)?;
             c.vec3(&mut e.position_world)?;
             c.option(&mut e.previous_gyro, Vector3::zeros, |c, g| c.vec3(g))?;
             c.vec3(&mut e.acceleration_bias_world)?;
-            c.field(&mut e.corrections)
+            c.field(&mut e.corrections)?;
+            let [roll, pitch, yaw] = e.angles.into();
+            let apart = UnitQuaternion::from_euler_angles(roll, pitch, yaw).angle_to(&e.attitude);
+            if apart > 1e-6 {
+                return Err(format!(
+                    "model state has estimated angles {roll}, {pitch}, {yaw} rad {apart:.1e} rad away from its attitude"
+                ));
+            }
+            Ok(())
         })
     }
 }

@@ -37,12 +37,12 @@ impl Model for InertialSensors {
             bias: v.vec3(real::ACCELEROMETER_BIAS),
             noise: r(real::ACCELEROMETER_NOISE),
         };
-        let ocelli = Ocelli {
-            elevation: r(real::OCELLI_ELEVATION),
-            sky: r(real::OCELLI_SKY_LUMINANCE),
-            ground: r(real::OCELLI_GROUND_LUMINANCE),
-            noise: r(real::OCELLI_NOISE),
-        };
+        let ocelli = Ocelli::new(
+            r(real::OCELLI_ELEVATION),
+            r(real::OCELLI_SKY_LUMINANCE),
+            r(real::OCELLI_GROUND_LUMINANCE),
+            r(real::OCELLI_NOISE),
+        );
         if ocelli.sky <= ocelli.ground {
             return Err(format!(
                 "the sky ({}) must be brighter than the ground ({}) for the ocelli",
