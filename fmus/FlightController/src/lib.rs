@@ -150,9 +150,9 @@ impl Model for FlightController {
             v.real[sides::CMD_ANGLE_OF_ATTACK[w]] = m.angle_of_attack;
             v.real[sides::CMD_ROTATION_TIMING[w]] = 0.0;
         }
-        let (p, (roll, pitch, yaw)) = match &self.pilot.estimator {
+        let (p, [roll, pitch, yaw]) = match &self.pilot.estimator {
             Some(e) => (e.position_world, e.angles.into()),
-            None => (v.vec3(real::REFERENCE_POSITION), (0.0, 0.0, 0.0)),
+            None => (v.vec3(real::REFERENCE_POSITION), [0.0; 3]),
         };
         v.set_vec3(real::ESTIMATE_POSITION, &p);
         for (slot, value) in [
