@@ -410,3 +410,25 @@ fn every_unit_state_round_trips_from_distinct_values() {
         );
     }
 }
+
+#[test]
+fn the_controller_state_holds_the_wingbeat_means_and_checks_the_estimate_angles() {
+    let unit = Unit::load("FlightController");
+    let mut i = unit.ready("controller-layout", None);
+    drive(&unit, &mut i, 0, 20);
+    let b = blob_of(&mut i);
+    let saved = model_state(&b);
+    // commands (4), next update, imbalance, two integrals; the wingbeat's time integrals: gyro,
+    // eyes (3 each), position, velocity (3 each), attitude (4), duration; the estimator: its
+    // flag, attitude (4), angles, velocity, position (3 each), previous gyro (flag, 3), bias (3),
+    // corrections
+    assert_eq!(saved.len(), 47, "{saved:?}");
+    const DURATION: usize = 24;
+    assert!((saved[DURATION] - 20e-4).abs() < 1e-15, "{saved:?}");
+    // the gyro's integral over the 20 steps (its mean times the duration) is nonzero, in place
+    assert!(saved[8..11].iter().all(|&x| x != 0.0 && x.abs() < 1.0), "{saved:?}");
+    let put = |k: usize, x: f64| b.sealed_with(b.model_value_at(k), &x.to_le_bytes());
+    assert_refused(&unit, &put(DURATION, -1e-4), "wingbeat of -0.0001 s");
+    const ROLL: usize = 30;
+    assert_refused(&unit, &put(ROLL, saved[ROLL] + 0.1), "away from its attitude");
+}
