@@ -186,7 +186,12 @@ impl Observer for Recorder {
             return Err("recording before the start".into());
         }
         self.block.push(time);
-        self.block.extend(self.indices.iter().map(|&i| values[i]));
+        if self.indices.len() == values.len() {
+            // every column, in order (the indices are increasing): one copy
+            self.block.extend_from_slice(values);
+        } else {
+            self.block.extend(self.indices.iter().map(|&i| values[i]));
+        }
         if self.block.len() >= ROWS_PER_BLOCK * (1 + self.indices.len()) {
             self.hand_over()?;
         }
