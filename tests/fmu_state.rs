@@ -426,9 +426,16 @@ fn the_controller_state_holds_the_wingbeat_means_and_checks_the_estimate_angles(
     const DURATION: usize = 24;
     assert!((saved[DURATION] - 20e-4).abs() < 1e-15, "{saved:?}");
     // the gyro's integral over the 20 steps (its mean times the duration) is nonzero, in place
-    assert!(saved[8..11].iter().all(|&x| x != 0.0 && x.abs() < 1.0), "{saved:?}");
+    assert!(
+        saved[8..11].iter().all(|&x| x != 0.0 && x.abs() < 1.0),
+        "{saved:?}"
+    );
     let put = |k: usize, x: f64| b.sealed_with(b.model_value_at(k), &x.to_le_bytes());
     assert_refused(&unit, &put(DURATION, -1e-4), "wingbeat of -0.0001 s");
     const ROLL: usize = 30;
-    assert_refused(&unit, &put(ROLL, saved[ROLL] + 0.1), "away from its attitude");
+    assert_refused(
+        &unit,
+        &put(ROLL, saved[ROLL] + 0.1),
+        "away from its attitude",
+    );
 }
