@@ -63,9 +63,18 @@ impl InputDerivatives {
         }
     }
 
+    /// The input in `slot` and its derivatives at the communication point, `[u, u', u'']`: the
+    /// coefficients of its polynomial over the step, for a unit that reads them once a step and
+    /// evaluates them at each stage of its integrator.
+    #[inline]
+    pub fn taylor(&self, values: &Values, slot: usize) -> [f64; MAX_ORDER + 1] {
+        let [first, second] = self.by_slot[slot];
+        [values.real[slot], first, second]
+    }
+
     /// The input in `slot` at `tau` seconds after the communication point.
     pub fn value_at(&self, values: &Values, slot: usize, tau: f64) -> f64 {
-        let [first, second] = self.by_slot[slot];
-        values.real[slot] + tau * (first + 0.5 * tau * second)
+        let [value, first, second] = self.taylor(values, slot);
+        value + tau * (first + 0.5 * tau * second)
     }
 }

@@ -8,6 +8,8 @@
 //! Exchange the host integrates the 13 states (position, body velocity, quaternion, body rates)
 //! from their derivatives. Directional derivatives are exact: the same equations in dual numbers.
 
+use std::cell::Cell;
+
 use vifs_physics::body::{BodyState, RigidBody, STATE_SIZE, Wrench, euler_zyx, from_euler_zyx};
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::ode::FixedStep;
@@ -33,19 +35,42 @@ pub struct BodyDynamics {
     state_outputs_current: bool,
 }
 
+/// The slots of the inputs: force, torque (body frame), wind (world frame).
+const INPUT_SLOTS: [usize; 9] = {
+    let ([f0, f1, f2], [t0, t1, t2], [w0, w1, w2]) = (real::FORCE, real::TORQUE, real::WIND);
+    [f0, f1, f2, t0, t1, t2, w0, w1, w2]
+};
+
 /// The inputs in scalar `T`, each from `input(slot)`.
 fn inputs<T: RealField + Copy>(input: impl Fn(usize) -> T) -> (Wrench<T>, Vector3<T>) {
-    let at = |[x, y, z]: [usize; 3]| Vector3::new(input(x), input(y), input(z));
-    let wrench = Wrench {
-        force_body: at(real::FORCE),
-        torque_body: at(real::TORQUE),
-    };
-    (wrench, at(real::WIND))
+    inputs_of(INPUT_SLOTS.map(input))
 }
 
-/// The inputs `tau` seconds into the step, from their derivatives at its start.
-fn inputs_at(v: &Values, d: &InputDerivatives, tau: f64) -> (Wrench, Vector3<f64>) {
-    inputs(|s| d.value_at(v, s, tau))
+/// The inputs from their values in the order of [`INPUT_SLOTS`].
+fn inputs_of<T: RealField + Copy>(u: [T; 9]) -> (Wrench<T>, Vector3<T>) {
+    let wrench = Wrench {
+        force_body: Vector3::new(u[0], u[1], u[2]),
+        torque_body: Vector3::new(u[3], u[4], u[5]),
+    };
+    (wrench, Vector3::new(u[6], u[7], u[8]))
+}
+
+/// The inputs over a communication step, `u + u' tau + u'' tau^2 / 2`, from their values and
+/// derivatives at its start (read once a step, evaluated at each stage of the integrator).
+struct InputsOverStep([[f64; 3]; 9]);
+
+impl InputsOverStep {
+    fn read(v: &Values, d: &InputDerivatives) -> Self {
+        InputsOverStep(INPUT_SLOTS.map(|slot| d.taylor(v, slot)))
+    }
+
+    /// The inputs `tau` seconds into the step.
+    fn at(&self, tau: f64) -> (Wrench, Vector3<f64>) {
+        inputs_of(
+            self.0
+                .map(|[value, first, second]| value + tau * (first + 0.5 * tau * second)),
+        )
+    }
 }
 
 /// The three components of `x` to `put`, into `slots`.
@@ -199,9 +224,17 @@ impl Model for BodyDynamics {
         if self.tethered {
             return Ok(());
         }
+        let over_step = InputsOverStep::read(v, d);
+        // the Runge-Kutta's two middle stages share their time: the inputs of the last one
+        let last = Cell::new((f64::NAN, over_step.at(0.0)));
         let state = self.body.advance_fixed_with(
             &self.body_state(),
-            |tau, _| inputs_at(v, d, tau),
+            |tau, _| {
+                if last.get().0 != tau {
+                    last.set((tau, over_step.at(tau)));
+                }
+                last.get().1
+            },
             step,
             self.integration,
         )?;
