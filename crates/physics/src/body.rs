@@ -35,7 +35,12 @@ impl BodyDamping {
         air_velocity_body: &Vector3<T>,
         angular_velocity_body: &Vector3<T>,
     ) -> (Vector3<T>, Vector3<T>) {
-        let quadratic = |x: T| x * x.abs();
+        self.coefficients()
+            .wrench(air_velocity_body, angular_velocity_body)
+    }
+
+    /// The two coefficients of the damping law, computed once for a body.
+    fn coefficients(&self) -> DampingCoefficients {
         let (c, rho, l, r, l1) = (
             self.coefficient,
             self.air_density,
@@ -43,8 +48,30 @@ impl BodyDamping {
             self.radius,
             self.l1,
         );
-        let side: T = nalgebra::convert(0.5 * c * rho * 2.0 * r * l);
-        let turn: T = nalgebra::convert(0.25 * c * rho * r * (l1.powi(4) + (l - l1).powi(4)));
+        DampingCoefficients {
+            side: 0.5 * c * rho * 2.0 * r * l,
+            turn: 0.25 * c * rho * r * (l1.powi(4) + (l - l1).powi(4)),
+        }
+    }
+}
+
+/// [`BodyDamping`]'s law, `f = -side v|v|`, `tau = -turn omega|omega|` (pitch and yaw), with
+/// its coefficients.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct DampingCoefficients {
+    side: f64,
+    turn: f64,
+}
+
+impl DampingCoefficients {
+    fn wrench<T: RealField + Copy>(
+        &self,
+        air_velocity_body: &Vector3<T>,
+        angular_velocity_body: &Vector3<T>,
+    ) -> (Vector3<T>, Vector3<T>) {
+        let quadratic = |x: T| x * x.abs();
+        let side: T = nalgebra::convert(self.side);
+        let turn: T = nalgebra::convert(self.turn);
         (
             Vector3::new(
                 T::zero(),
@@ -65,7 +92,10 @@ pub struct RigidBody {
     pub mass: f64,
     /// Inertia tensor about the centre of mass, body frame [kg m^2].
     pub inertia: Matrix3<f64>,
+    // constants of the equations, computed by `new` rather than at each evaluation of the rates
+    inverse_mass: f64,
     inverse_inertia: Matrix3<f64>,
+    damping_coefficients: DampingCoefficients,
     /// g [m/s^2], acting along -z of the world.
     pub gravity: f64,
     pub damping: BodyDamping,
@@ -196,7 +226,9 @@ impl RigidBody {
         Ok(RigidBody {
             mass,
             inertia,
+            inverse_mass: 1.0 / mass,
             inverse_inertia: inertia.try_inverse().expect("positive definite"),
+            damping_coefficients: damping.coefficients(),
             gravity,
             damping,
         })
@@ -213,9 +245,9 @@ impl RigidBody {
     ) -> Accelerations<T> {
         let w = state.angular_velocity_body;
         let (damping_force, damping_torque) = self
-            .damping
+            .damping_coefficients
             .wrench(&state.air_velocity_body(wind_world), &w);
-        let inverse_mass: T = nalgebra::convert(1.0 / self.mass);
+        let inverse_mass: T = nalgebra::convert(self.inverse_mass);
         let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
         let gravity_body = self.gravity_body(state);
         let torque = applied.torque_body + damping_torque;
