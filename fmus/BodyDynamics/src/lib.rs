@@ -225,8 +225,8 @@ impl Model for BodyDynamics {
             return Ok(());
         }
         let over_step = InputsOverStep::read(v, d);
-        // the Runge-Kutta's two middle stages share their time: the inputs of the last one
-        let last = Cell::new((f64::NAN, over_step.at(0.0)));
+        // the inputs of the last time asked: the Runge-Kutta's two middle stages share theirs
+        let last = Cell::new((0.0, over_step.at(0.0)));
         let state = self.body.advance_fixed_with(
             &self.body_state(),
             |tau, _| {
