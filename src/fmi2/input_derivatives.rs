@@ -19,32 +19,31 @@ pub const MAX_ORDER: usize = 2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputDerivatives {
     by_slot: Vec<[f64; MAX_ORDER]>,
-    /// The slots given a derivative since the last clear (each once), so that clearing after
-    /// every step touches those few, not every Real slot.
-    set_slots: Vec<usize>,
-    listed: Vec<bool>,
+    /// Whether a derivative was set since the last clear: a unit that is given none clears
+    /// nothing after its steps, one that is, all its slots in one fill (cheaper than keeping a
+    /// list of the few slots set, which costs a test and a push per value set).
+    any_set: bool,
 }
 
 impl InputDerivatives {
     pub fn new(real_slots: usize) -> Self {
         InputDerivatives {
             by_slot: vec![[0.0; MAX_ORDER]; real_slots],
-            set_slots: Vec::with_capacity(real_slots),
-            listed: vec![false; real_slots],
+            any_set: false,
         }
     }
 
     /// No derivative is set: every input is held over the step.
     #[inline]
     pub fn all_zero(&self) -> bool {
-        self.set_slots.is_empty()
+        !self.any_set
     }
 
     #[inline]
     pub fn clear(&mut self) {
-        for slot in self.set_slots.drain(..) {
-            self.by_slot[slot] = [0.0; MAX_ORDER];
-            self.listed[slot] = false;
+        if self.any_set {
+            self.by_slot.fill([0.0; MAX_ORDER]);
+            self.any_set = false;
         }
     }
 
@@ -57,10 +56,7 @@ impl InputDerivatives {
     #[inline]
     pub fn set(&mut self, slot: usize, order: usize, value: f64) {
         self.by_slot[slot][order - 1] = value;
-        if !self.listed[slot] {
-            self.listed[slot] = true;
-            self.set_slots.push(slot);
-        }
+        self.any_set = true;
     }
 
     /// The input in `slot` at `tau` seconds after the communication point.

@@ -608,22 +608,22 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Outcome {
         const FUNCTION: Function = Function::SetRealInputDerivatives;
-        let accepted = |((vr, order), value): ((&u32, &fmi2Integer), &f64)| {
-            self.real_access
-                .get(*vr as usize)
-                .is_some_and(|a| a.continuous_input)
-                && (1..=input_derivatives::MAX_ORDER as fmi2Integer).contains(order)
-                && value.is_finite()
+        let access = &self.real_access;
+        // every value tested, with no branch per value, as most calls pass
+        let accepted = |ok: bool, ((vr, order), value): ((&u32, &fmi2Integer), &f64)| {
+            ok & access.get(*vr as usize).is_some_and(|a| a.continuous_input)
+                & (1..=input_derivatives::MAX_ORDER as fmi2Integer).contains(order)
+                & value.is_finite()
         };
         let all_accepted = M::INTERFACE.can_interpolate_inputs
             && self.check(FUNCTION).is_ok()
-            && vrs.iter().zip(orders).zip(values).all(accepted);
+            && vrs.iter().zip(orders).zip(values).fold(true, accepted);
         if !all_accepted {
             self.derivatives_refused(vrs, orders, values)?;
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let slot = self.real_access[vr as usize].slot;
-            self.input_derivatives.set(slot, order as usize, value);
+            self.input_derivatives
+                .set(access[vr as usize].slot, order as usize, value);
         }
         Ok(())
     }
