@@ -19,16 +19,20 @@ pub const MAX_ORDER: usize = 2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputDerivatives {
     by_slot: Vec<[f64; MAX_ORDER]>,
+    /// The slots that may be given a derivative (the continuous inputs') lie in this range.
+    inputs: std::ops::Range<usize>,
     /// Whether a derivative was set since the last clear: a unit that is given none clears
-    /// nothing after its steps, one that is, all its slots in one fill (cheaper than keeping a
-    /// list of the few slots set, which costs a test and a push per value set).
+    /// nothing after its steps, one that is, its input slots in one fill (cheaper than keeping
+    /// a list of the few slots set, which costs a test and a push per value set).
     any_set: bool,
 }
 
 impl InputDerivatives {
-    pub fn new(real_slots: usize) -> Self {
+    /// For `real_slots` Real slots, of which those in `inputs` may be given derivatives.
+    pub fn new(real_slots: usize, inputs: std::ops::Range<usize>) -> Self {
         InputDerivatives {
             by_slot: vec![[0.0; MAX_ORDER]; real_slots],
+            inputs,
             any_set: false,
         }
     }
@@ -42,7 +46,7 @@ impl InputDerivatives {
     #[inline]
     pub fn clear(&mut self) {
         if self.any_set {
-            self.by_slot.fill([0.0; MAX_ORDER]);
+            self.by_slot[self.inputs.clone()].fill([0.0; MAX_ORDER]);
             self.any_set = false;
         }
     }
@@ -55,6 +59,10 @@ impl InputDerivatives {
     /// Sets derivative `order` (1..=MAX_ORDER, checked by the caller) of the input in `slot`.
     #[inline]
     pub fn set(&mut self, slot: usize, order: usize, value: f64) {
+        debug_assert!(
+            self.inputs.contains(&slot),
+            "slot {slot} takes no derivative"
+        );
         self.by_slot[slot][order - 1] = value;
         self.any_set = true;
     }

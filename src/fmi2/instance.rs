@@ -175,6 +175,33 @@ fn runs(slots: impl IntoIterator<Item = usize>) -> Vec<std::ops::Range<usize>> {
     runs
 }
 
+/// Reads the Real values of `vrs` into `out` in one pass that checks each reference as it goes;
+/// whether all are known Reals (else `out` holds no result).
+#[inline]
+fn read_reals(
+    real: &[f64],
+    access: &[RealAccess],
+    vrs: &[fmi2ValueReference],
+    out: &mut [f64],
+) -> bool {
+    let mut known = true;
+    for (o, &vr) in out.iter_mut().zip(vrs) {
+        match access.get(vr as usize) {
+            Some(a) if a.real => *o = real[a.slot],
+            _ => known = false,
+        }
+    }
+    known
+}
+
+/// The smallest range that holds every one of `slots` (empty if none).
+fn slot_range(slots: impl Iterator<Item = usize> + Clone) -> std::ops::Range<usize> {
+    match (slots.clone().min(), slots.max()) {
+        (Some(first), Some(last)) => first..last + 1,
+        _ => 0..0,
+    }
+}
+
 fn check_range(v: &Variable, value: f64) -> Result<(), String> {
     if within(value, v.min, v.max) {
         return Ok(());
@@ -253,7 +280,16 @@ impl<M: Model> Instance<M> {
             model_exchange,
             run: Self::fresh_run(),
             outputs_stale: true,
-            input_derivatives: InputDerivatives::new(M::INTERFACE.counts[0]),
+            input_derivatives: InputDerivatives::new(
+                M::INTERFACE.counts[0],
+                slot_range(
+                    M::INTERFACE
+                        .variables
+                        .iter()
+                        .filter(|&v| RealAccess::of(v).continuous_input)
+                        .map(|v| v.slot),
+                ),
+            ),
             returned_strings: Vec::new(),
             real_output_runs: runs(
                 M::INTERFACE
@@ -477,16 +513,18 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
-        let known = |vr: &u32| self.real_access.get(*vr as usize).is_some_and(|a| a.real);
-        if self.check(Function::GetReal).is_ok() && vrs.iter().all(known) {
+        // one pass that reads and checks, once the outputs are current; but where computing them
+        // builds the model, which may fail on a parameter, the references are checked first, so
+        // that a wrong one is the reason given
+        let model_built = self.run.model.is_some() && self.run.state != State::InitializationMode;
+        if model_built && self.check(Function::GetReal).is_ok() {
             self.update_outputs()?;
-        } else {
-            self.readable(Function::GetReal, vrs, VarType::Real)?;
+            if read_reals(&self.run.values.real, &self.real_access, vrs, out) {
+                return Ok(());
+            }
         }
-        let (real, access): (&[f64], &[RealAccess]) = (&self.run.values.real, &self.real_access);
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = real[access[vr as usize].slot];
-        }
+        self.readable(Function::GetReal, vrs, VarType::Real)?;
+        read_reals(&self.run.values.real, &self.real_access, vrs, out);
         Ok(())
     }
 

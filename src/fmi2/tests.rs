@@ -303,6 +303,58 @@ fn wrong_guid_and_missing_callbacks_give_no_instance() {
     }
 }
 
+/// A set that fails writes nothing, whichever value fails, in a short call or a long one, with a
+/// reference given many times; a get refuses an unknown reference among known ones.
+#[test]
+fn a_refused_set_real_leaves_every_value_as_it_was() {
+    let c = instance();
+    let get_u = || {
+        let mut u = [0.0];
+        assert_eq!(
+            unsafe { api::get_real::<Toy>(c, [0].as_ptr(), 1, u.as_mut_ptr()) },
+            fmi2Status::OK
+        );
+        u[0]
+    };
+    let set = |vrs: &[u32], values: &[f64]| unsafe {
+        api::set_real::<Toy>(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+    };
+    unsafe {
+        assert_eq!(api::enter_initialization_mode::<Toy>(c), fmi2Status::OK);
+        assert_eq!(api::exit_initialization_mode::<Toy>(c), fmi2Status::OK);
+    }
+    assert_eq!(set(&[0], &[50.0]), fmi2Status::OK);
+    for n in [3, 40] {
+        let vrs = vec![0; n];
+        let mut values: Vec<f64> = (0..n).map(|i| i as f64).collect();
+        for bad in [f64::NAN, 101.0, f64::NEG_INFINITY] {
+            values[n - 1] = bad;
+            assert_eq!(set(&vrs, &values), fmi2Status::Error, "{n} {bad}");
+            assert_eq!(get_u(), 50.0, "{n} values, the last {bad}");
+        }
+        let mut refs = vrs.clone();
+        refs[n - 1] = 1; // an output
+        values[n - 1] = 0.0;
+        assert_eq!(set(&refs, &values), fmi2Status::Error, "{n}");
+        refs[n - 1] = 9; // unknown
+        assert_eq!(set(&refs, &values), fmi2Status::Error, "{n}");
+        assert_eq!(get_u(), 50.0, "{n} values, the last not settable");
+        // the last of a reference given many times is the one set
+        assert_eq!(set(&vrs, &values), fmi2Status::OK, "{n}");
+        assert_eq!(get_u(), 0.0);
+        assert_eq!(set(&[0], &[50.0]), fmi2Status::OK);
+    }
+    // a get that reads as it checks refuses an unknown reference after good ones
+    let mut out = [0.0; 3];
+    let get = |vrs: &[u32], out: &mut [f64]| unsafe {
+        api::get_real::<Toy>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+    };
+    assert_eq!(get(&[0, 1, 9], &mut out), fmi2Status::Error);
+    assert_eq!(get(&[0, 1, 0], &mut out), fmi2Status::OK);
+    assert_eq!(out, [50.0, 0.0, 50.0]);
+    unsafe { api::free_instance::<Toy>(c) };
+}
+
 #[test]
 fn input_derivatives_shape_one_step_and_are_checked() {
     let c = instance();
