@@ -175,6 +175,66 @@ fn runs(slots: impl IntoIterator<Item = usize>) -> Vec<std::ops::Range<usize>> {
     runs
 }
 
+/// Reads the Real values of `vrs` into `out` in one pass that checks each reference as it goes;
+/// whether all are known Reals (else `out` holds no result).
+#[inline]
+fn read_reals(
+    real: &[f64],
+    access: &[RealAccess],
+    vrs: &[fmi2ValueReference],
+    out: &mut [f64],
+) -> bool {
+    let mut known = true;
+    for (o, &vr) in out.iter_mut().zip(vrs) {
+        match access.get(vr as usize) {
+            Some(a) if a.real => *o = real[a.slot],
+            _ => known = false,
+        }
+    }
+    known
+}
+
+/// The most values of a `fmi2SetReal` set in one pass ([`write_or_undo`]); a longer call checks
+/// all its values before it writes any.
+const UNDO: usize = 32;
+
+/// Sets the Real slots of `vrs` to `values` (at most [`UNDO`] of them) in one pass that checks
+/// each value as it goes ([`RealAccess::accepts`]); at the first one refused, puts back what it
+/// has written (in reverse, so a reference given twice gets its first value back) and returns
+/// false: FMI writes nothing of a call that fails.
+#[inline]
+fn write_or_undo(
+    real: &mut [f64],
+    access: &[RealAccess],
+    state: State,
+    vrs: &[fmi2ValueReference],
+    values: &[f64],
+) -> bool {
+    let n = vrs.len().min(values.len()).min(UNDO);
+    let mut previous = [0.0; UNDO];
+    for i in 0..n {
+        let x = values[i];
+        let Some(a) = access.get(vrs[i] as usize).filter(|a| a.accepts(state, x)) else {
+            for j in (0..i).rev() {
+                real[access[vrs[j] as usize].slot] = previous[j];
+            }
+            return false;
+        };
+        let slot = &mut real[a.slot];
+        previous[i] = *slot;
+        *slot = x;
+    }
+    true
+}
+
+/// The smallest range that holds every one of `slots` (empty if none).
+fn slot_range(slots: impl Iterator<Item = usize> + Clone) -> std::ops::Range<usize> {
+    match (slots.clone().min(), slots.max()) {
+        (Some(first), Some(last)) => first..last + 1,
+        _ => 0..0,
+    }
+}
+
 fn check_range(v: &Variable, value: f64) -> Result<(), String> {
     if within(value, v.min, v.max) {
         return Ok(());
@@ -253,7 +313,16 @@ impl<M: Model> Instance<M> {
             model_exchange,
             run: Self::fresh_run(),
             outputs_stale: true,
-            input_derivatives: InputDerivatives::new(M::INTERFACE.counts[0]),
+            input_derivatives: InputDerivatives::new(
+                M::INTERFACE.counts[0],
+                slot_range(
+                    M::INTERFACE
+                        .variables
+                        .iter()
+                        .filter(|&v| RealAccess::of(v).continuous_input)
+                        .map(|v| v.slot),
+                ),
+            ),
             returned_strings: Vec::new(),
             real_output_runs: runs(
                 M::INTERFACE
@@ -477,16 +546,18 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Outcome {
-        let known = |vr: &u32| self.real_access.get(*vr as usize).is_some_and(|a| a.real);
-        if self.check(Function::GetReal).is_ok() && vrs.iter().all(known) {
+        // one pass that reads and checks, once the outputs are current; but where computing them
+        // builds the model, which may fail on a parameter, the references are checked first, so
+        // that a wrong one is the reason given
+        let model_built = self.run.model.is_some() && self.run.state != State::InitializationMode;
+        if model_built && self.check(Function::GetReal).is_ok() {
             self.update_outputs()?;
-        } else {
-            self.readable(Function::GetReal, vrs, VarType::Real)?;
+            if read_reals(&self.run.values.real, &self.real_access, vrs, out) {
+                return Ok(());
+            }
         }
-        let (real, access): (&[f64], &[RealAccess]) = (&self.run.values.real, &self.real_access);
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = real[access[vr as usize].slot];
-        }
+        self.readable(Function::GetReal, vrs, VarType::Real)?;
+        read_reals(&self.run.values.real, &self.real_access, vrs, out);
         Ok(())
     }
 
@@ -521,26 +592,34 @@ impl<M: Model> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
         let state = self.run.state;
-        let accepted = |(vr, x): (&u32, &f64)| {
-            self.real_access
-                .get(*vr as usize)
-                .is_some_and(|a| a.accepts(state, *x))
-        };
-        if !(self.check(Function::SetReal).is_ok() && vrs.iter().zip(values).all(accepted)) {
-            self.writable(
-                Function::SetReal,
-                vrs,
-                values,
-                VarType::Real,
-                Self::check_range,
-            )?;
-        }
-        // slices, so that their bounds stay in registers across the stores
         let (real, access): (&mut [f64], &[RealAccess]) =
             (&mut self.run.values.real, &self.real_access);
-        for (&vr, &x) in vrs.iter().zip(values) {
-            real[access[vr as usize].slot] = x;
+        let written = state as u32 & Function::SetReal.allowed() != 0
+            && vrs.len() <= UNDO
+            && write_or_undo(real, access, state, vrs, values);
+        if !written {
+            let accepted = |(vr, x): (&u32, &f64)| {
+                access
+                    .get(*vr as usize)
+                    .is_some_and(|a| a.accepts(state, *x))
+            };
+            if !(self.check(Function::SetReal).is_ok() && vrs.iter().zip(values).all(accepted)) {
+                self.writable(
+                    Function::SetReal,
+                    vrs,
+                    values,
+                    VarType::Real,
+                    Self::check_range,
+                )?;
+            }
+            // slices, so that their bounds stay in registers across the stores
+            let (real, access): (&mut [f64], &[RealAccess]) =
+                (&mut self.run.values.real, &self.real_access);
+            for (&vr, &x) in vrs.iter().zip(values) {
+                real[access[vr as usize].slot] = x;
+            }
         }
+        let access = &self.real_access;
         // a new value is held over the step unless a derivative is set after it
         if !self.input_derivatives.all_zero() {
             for &vr in vrs {
@@ -608,22 +687,22 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Outcome {
         const FUNCTION: Function = Function::SetRealInputDerivatives;
-        let accepted = |((vr, order), value): ((&u32, &fmi2Integer), &f64)| {
-            self.real_access
-                .get(*vr as usize)
-                .is_some_and(|a| a.continuous_input)
-                && (1..=input_derivatives::MAX_ORDER as fmi2Integer).contains(order)
-                && value.is_finite()
+        let access = &self.real_access;
+        // every value tested, with no branch per value, as most calls pass
+        let accepted = |ok: bool, ((vr, order), value): ((&u32, &fmi2Integer), &f64)| {
+            ok & access.get(*vr as usize).is_some_and(|a| a.continuous_input)
+                & (1..=input_derivatives::MAX_ORDER as fmi2Integer).contains(order)
+                & value.is_finite()
         };
         let all_accepted = M::INTERFACE.can_interpolate_inputs
             && self.check(FUNCTION).is_ok()
-            && vrs.iter().zip(orders).zip(values).all(accepted);
+            && vrs.iter().zip(orders).zip(values).fold(true, accepted);
         if !all_accepted {
             self.derivatives_refused(vrs, orders, values)?;
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let slot = self.real_access[vr as usize].slot;
-            self.input_derivatives.set(slot, order as usize, value);
+            self.input_derivatives
+                .set(access[vr as usize].slot, order as usize, value);
         }
         Ok(())
     }
