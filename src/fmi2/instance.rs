@@ -194,39 +194,6 @@ fn read_reals(
     known
 }
 
-/// The most values of a `fmi2SetReal` set in one pass ([`write_or_undo`]); a longer call checks
-/// all its values before it writes any.
-const UNDO: usize = 32;
-
-/// Sets the Real slots of `vrs` to `values` (at most [`UNDO`] of them) in one pass that checks
-/// each value as it goes ([`RealAccess::accepts`]); at the first one refused, puts back what it
-/// has written (in reverse, so a reference given twice gets its first value back) and returns
-/// false: FMI writes nothing of a call that fails.
-#[inline]
-fn write_or_undo(
-    real: &mut [f64],
-    access: &[RealAccess],
-    state: State,
-    vrs: &[fmi2ValueReference],
-    values: &[f64],
-) -> bool {
-    let n = vrs.len().min(values.len()).min(UNDO);
-    let mut previous = [0.0; UNDO];
-    for i in 0..n {
-        let x = values[i];
-        let Some(a) = access.get(vrs[i] as usize).filter(|a| a.accepts(state, x)) else {
-            for j in (0..i).rev() {
-                real[access[vrs[j] as usize].slot] = previous[j];
-            }
-            return false;
-        };
-        let slot = &mut real[a.slot];
-        previous[i] = *slot;
-        *slot = x;
-    }
-    true
-}
-
 /// The smallest range that holds every one of `slots` (empty if none).
 fn slot_range(slots: impl Iterator<Item = usize> + Clone) -> std::ops::Range<usize> {
     match (slots.clone().min(), slots.max()) {
@@ -592,34 +559,26 @@ impl<M: Model> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[fmi2ValueReference], values: &[f64]) -> Outcome {
         let state = self.run.state;
+        let accepted = |(vr, x): (&u32, &f64)| {
+            self.real_access
+                .get(*vr as usize)
+                .is_some_and(|a| a.accepts(state, *x))
+        };
+        if !(self.check(Function::SetReal).is_ok() && vrs.iter().zip(values).all(accepted)) {
+            self.writable(
+                Function::SetReal,
+                vrs,
+                values,
+                VarType::Real,
+                Self::check_range,
+            )?;
+        }
+        // slices, so that their bounds stay in registers across the stores
         let (real, access): (&mut [f64], &[RealAccess]) =
             (&mut self.run.values.real, &self.real_access);
-        let written = state as u32 & Function::SetReal.allowed() != 0
-            && vrs.len() <= UNDO
-            && write_or_undo(real, access, state, vrs, values);
-        if !written {
-            let accepted = |(vr, x): (&u32, &f64)| {
-                access
-                    .get(*vr as usize)
-                    .is_some_and(|a| a.accepts(state, *x))
-            };
-            if !(self.check(Function::SetReal).is_ok() && vrs.iter().zip(values).all(accepted)) {
-                self.writable(
-                    Function::SetReal,
-                    vrs,
-                    values,
-                    VarType::Real,
-                    Self::check_range,
-                )?;
-            }
-            // slices, so that their bounds stay in registers across the stores
-            let (real, access): (&mut [f64], &[RealAccess]) =
-                (&mut self.run.values.real, &self.real_access);
-            for (&vr, &x) in vrs.iter().zip(values) {
-                real[access[vr as usize].slot] = x;
-            }
+        for (&vr, &x) in vrs.iter().zip(values) {
+            real[access[vr as usize].slot] = x;
         }
-        let access = &self.real_access;
         // a new value is held over the step unless a derivative is set after it
         if !self.input_derivatives.all_zero() {
             for &vr in vrs {
