@@ -66,11 +66,11 @@ fn the_robobee_yaw_mode_parts_from_flapping_through_its_slender_bodys_roll() {
     // within 2%; with the hinges at the centre of mass' height 25% off.
     let package = root().join("target/ssp/hover.ssp");
     let (mut insect, _) = vifs_cli::linearize::linearize(&package, Some("RoboBee")).unwrap();
-    let mut inertia = insect.body.inertia;
+    let mut inertia = insect.body.inertia();
     inertia[(0, 0)] = inertia[(1, 1)];
     let b = &insect.body;
     insect.body =
-        vifs_physics::body::RigidBody::new(b.mass, inertia, b.gravity, b.damping).unwrap();
+        vifs_physics::body::RigidBody::new(b.mass(), inertia, b.gravity(), b.damping()).unwrap();
     let start = vifs_physics::control::Commands {
         amplitude: insect.nominal.wings[0].stroke_amplitude,
         differential_amplitude: 0.0,

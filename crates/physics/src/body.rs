@@ -87,18 +87,18 @@ impl DampingCoefficients {
     }
 }
 
+/// A rigid body's parameters, checked by [`RigidBody::new`] and read-only after it, since the
+/// constants of its equations are derived from them once there.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RigidBody {
-    pub mass: f64,
-    /// Inertia tensor about the centre of mass, body frame [kg m^2].
-    pub inertia: Matrix3<f64>,
+    mass: f64,
+    inertia: Matrix3<f64>,
+    gravity: f64,
+    damping: BodyDamping,
     // constants of the equations, computed by `new` rather than at each evaluation of the rates
     inverse_mass: f64,
     inverse_inertia: Matrix3<f64>,
     damping_coefficients: DampingCoefficients,
-    /// g [m/s^2], acting along -z of the world.
-    pub gravity: f64,
-    pub damping: BodyDamping,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -232,6 +232,26 @@ impl RigidBody {
             gravity,
             damping,
         })
+    }
+
+    /// Mass m [kg].
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Inertia tensor about the centre of mass, body frame [kg m^2].
+    pub fn inertia(&self) -> Matrix3<f64> {
+        self.inertia
+    }
+
+    /// g [m/s^2], acting along -z of the world.
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// The viscous damping of the body's shape.
+    pub fn damping(&self) -> BodyDamping {
+        self.damping
     }
 
     /// Newton-Euler in the body frame: `m (v_dot + omega x v) = f`,

@@ -314,7 +314,7 @@ impl FlappingInsect {
             let r = self.averaged_rates(&StateVector::zeros(), &t.inputs(), &t.attitude)?;
             Ok(Vector3::new(r[3], r[5], r[10] * arm))
         };
-        let tolerance = 1e-10 * self.body.gravity;
+        let tolerance = 1e-10 * self.body.gravity();
         for _ in 0..30 {
             let r = residual(&z)?;
             if r.norm() < tolerance {

@@ -95,13 +95,13 @@ fn torque_free_symmetric_top_precesses_as_the_closed_form() {
         angular_velocity_body: Vector3::new(a, 0.0, w3),
         ..mfi::at_rest()
     };
-    let l0 = start.attitude * (b.inertia * start.angular_velocity_body);
+    let l0 = start.attitude * (b.inertia() * start.angular_velocity_body);
     let mut worst: f64 = 0.0;
     run(&b, start, Wrench::default(), 1e-3, 1000, |t, s| {
         let expected = Vector3::new(a * (omega * t).cos(), a * (omega * t).sin(), w3);
         worst = worst.max((s.angular_velocity_body - expected).norm() / expected.norm());
         // angular momentum is fixed in space
-        let l = s.attitude * (b.inertia * s.angular_velocity_body);
+        let l = s.attitude * (b.inertia() * s.angular_velocity_body);
         assert!((l - l0).norm() < 1e-8 * l0.norm());
     });
     assert!(worst < 1e-8, "{worst}");
