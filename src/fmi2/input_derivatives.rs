@@ -78,7 +78,13 @@ impl InputDerivatives {
 
     /// The input in `slot` at `tau` seconds after the communication point.
     pub fn value_at(&self, values: &Values, slot: usize, tau: f64) -> f64 {
-        let [value, first, second] = self.taylor(values, slot);
+        Self::polynomial_at(self.taylor(values, slot), tau)
+    }
+
+    /// An input `tau` seconds after the communication point from its [`Self::taylor`]
+    /// coefficients: `u + u' tau + u'' tau^2 / 2`.
+    #[inline]
+    pub fn polynomial_at([value, first, second]: [f64; MAX_ORDER + 1], tau: f64) -> f64 {
         value + tau * (first + 0.5 * tau * second)
     }
 }

@@ -55,8 +55,8 @@ fn inputs_of<T: RealField + Copy>(u: [T; 9]) -> (Wrench<T>, Vector3<T>) {
     (wrench, Vector3::new(u[6], u[7], u[8]))
 }
 
-/// The inputs over a communication step, `u + u' tau + u'' tau^2 / 2`, from their values and
-/// derivatives at its start (read once a step, evaluated at each stage of the integrator).
+/// The inputs over a communication step from their values and derivatives at its start (read
+/// once a step, evaluated at each stage of the integrator).
 struct InputsOverStep([[f64; 3]; 9]);
 
 impl InputsOverStep {
@@ -68,7 +68,7 @@ impl InputsOverStep {
     fn at(&self, tau: f64) -> (Wrench, Vector3<f64>) {
         inputs_of(
             self.0
-                .map(|[value, first, second]| value + tau * (first + 0.5 * tau * second)),
+                .map(|taylor| InputDerivatives::polynomial_at(taylor, tau)),
         )
     }
 }
