@@ -303,19 +303,22 @@ fn wrong_guid_and_missing_callbacks_give_no_instance() {
     }
 }
 
+/// The Real of value reference `vr` of the Toy instance `c`, read with fmi2OK.
+fn real(c: fmi2Component, vr: u32) -> f64 {
+    let mut x = [0.0];
+    assert_eq!(
+        unsafe { api::get_real::<Toy>(c, [vr].as_ptr(), 1, x.as_mut_ptr()) },
+        fmi2Status::OK
+    );
+    x[0]
+}
+
 /// A set that fails writes nothing, whichever value fails, in a short call or a long one, with a
 /// reference given many times; a get refuses an unknown reference among known ones.
 #[test]
 fn a_refused_set_real_leaves_every_value_as_it_was() {
     let c = instance();
-    let get_u = || {
-        let mut u = [0.0];
-        assert_eq!(
-            unsafe { api::get_real::<Toy>(c, [0].as_ptr(), 1, u.as_mut_ptr()) },
-            fmi2Status::OK
-        );
-        u[0]
-    };
+    let get_u = || real(c, 0);
     let set = |vrs: &[u32], values: &[f64]| unsafe {
         api::set_real::<Toy>(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
     };
@@ -358,14 +361,7 @@ fn a_refused_set_real_leaves_every_value_as_it_was() {
 #[test]
 fn input_derivatives_shape_one_step_and_are_checked() {
     let c = instance();
-    let get_y = || {
-        let mut y = [0.0];
-        assert_eq!(
-            unsafe { api::get_real::<Toy>(c, [1].as_ptr(), 1, y.as_mut_ptr()) },
-            fmi2Status::OK
-        );
-        y[0]
-    };
+    let get_y = || real(c, 1);
     let set_derivatives = |vr: u32, order: i32, value: f64| unsafe {
         api::set_real_input_derivatives::<Toy>(
             c,
