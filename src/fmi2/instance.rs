@@ -62,7 +62,7 @@ pub struct Instance<M: Model> {
     /// Instantiated as Model Exchange (else co-simulation), for the life of the instance.
     pub(super) model_exchange: bool,
     pub(super) run: Snapshot<M>,
-    pub(super) outputs_stale: bool,
+    pub(super) outputs: Outputs,
     /// Derivatives of the inputs for the next step only, so not part of an FMU state: restoring a
     /// state or resetting clears them, as a step does.
     input_derivatives: InputDerivatives,
@@ -76,6 +76,28 @@ pub struct Instance<M: Model> {
     real_access: Vec<RealAccess>,
 }
 
+/// How far the outputs in the values are those of the present inputs, parameters, state and time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Outputs {
+    Current,
+    /// Only inputs were set since they were computed: the outputs of the state alone still
+    /// hold, the others are computed again by [`Model::calculate_feedthrough`].
+    InputsChanged,
+    /// Something else changed (a step, a parameter, the state, the time): all are computed again.
+    Stale,
+}
+
+impl Outputs {
+    /// After values were set: inputs alone leave the outputs of the state alone as they were.
+    fn after_set(self, inputs_only: bool) -> Outputs {
+        if inputs_only && self != Outputs::Stale {
+            Outputs::InputsChanged
+        } else {
+            Outputs::Stale
+        }
+    }
+}
+
 /// What `fmi2GetReal` and `fmi2SetReal` check of one value reference, packed so a call checks
 /// all its references in one pass over a small table; a call that fails it goes through the
 /// checks one by one ([`Instance::writable`]), which name the reason. Derived from the same
@@ -87,6 +109,8 @@ struct RealAccess {
     slot: usize,
     /// The states (bits of [`State`]) in which it may be set.
     settable: u32,
+    /// An input: setting it leaves the outputs of the state alone as they were.
+    input: bool,
     /// A continuous input: it takes derivatives.
     continuous_input: bool,
     /// The range `[min, max]` narrowed to the finite numbers, so that one pair of comparisons
@@ -106,6 +130,7 @@ impl RealAccess {
                 VarType::Real => states.filter(|&s| settable(v, s)).map(|s| s as u32).sum(),
                 _ => 0,
             },
+            input: v.causality == Causality::Input,
             continuous_input: v.ty == VarType::Real
                 && v.causality == Causality::Input
                 && v.variability == Variability::Continuous,
@@ -279,7 +304,7 @@ impl<M: Model> Instance<M> {
             logger,
             model_exchange,
             run: Self::fresh_run(),
-            outputs_stale: true,
+            outputs: Outputs::Stale,
             input_derivatives: InputDerivatives::new(
                 M::INTERFACE.counts[0],
                 slot_range(
@@ -368,7 +393,7 @@ impl<M: Model> Instance<M> {
     pub fn enter_initialization_mode(&mut self) -> Outcome {
         self.check(Function::EnterInitializationMode)?;
         self.run.time = self.run.start_time;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.enter(State::InitializationMode);
         Ok(())
     }
@@ -377,7 +402,7 @@ impl<M: Model> Instance<M> {
         self.check(Function::ExitInitializationMode)?;
         let model = M::new(&self.run.values, self.run.time).map_err(error)?;
         self.run.model = Some(model);
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.update_outputs()?;
         self.enter(if self.model_exchange {
             State::EventMode
@@ -396,7 +421,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> Outcome {
         self.check(Function::Reset)?;
         self.run = Self::fresh_run();
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.input_derivatives.clear();
         self.logger.event("reset to start values");
         Ok(())
@@ -406,23 +431,28 @@ impl<M: Model> Instance<M> {
     /// computed (the test inline: most gets after the first of a step find them current).
     #[inline]
     pub(super) fn update_outputs(&mut self) -> Outcome {
-        if self.outputs_stale {
+        if self.outputs != Outputs::Current {
             self.compute_outputs()
         } else {
             Ok(())
         }
     }
 
-    /// Computes the outputs; in initialization mode the model is rebuilt, since parameters may
-    /// still change.
+    /// Computes the outputs, after a change of inputs alone those that depend on them; in
+    /// initialization mode the model is rebuilt, since parameters may still change.
     fn compute_outputs(&mut self) -> Outcome {
-        if self.run.state == State::InitializationMode || self.run.model.is_none() {
+        let rebuild = self.run.state == State::InitializationMode || self.run.model.is_none();
+        if rebuild {
             self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
         }
         let model = self.run.model.as_mut().expect("built above");
-        model
-            .calculate_outputs(&mut self.run.values)
-            .map_err(error)?;
+        let values = &mut self.run.values;
+        if rebuild || self.outputs == Outputs::Stale {
+            model.calculate_outputs(values)
+        } else {
+            model.calculate_feedthrough(values)
+        }
+        .map_err(error)?;
         if let Some(slot) = self.non_finite_output() {
             let real = &self.run.values.real;
             let v = M::INTERFACE.variables.iter().find(|v| {
@@ -434,7 +464,7 @@ impl<M: Model> Instance<M> {
                 real[slot]
             )));
         }
-        self.outputs_stale = false;
+        self.outputs = Outputs::Current;
         Ok(())
     }
 
@@ -576,8 +606,11 @@ impl<M: Model> Instance<M> {
         // slices, so that their bounds stay in registers across the stores
         let (real, access): (&mut [f64], &[RealAccess]) =
             (&mut self.run.values.real, &self.real_access);
+        let mut inputs_only = true;
         for (&vr, &x) in vrs.iter().zip(values) {
-            real[access[vr as usize].slot] = x;
+            let a = &access[vr as usize];
+            real[a.slot] = x;
+            inputs_only &= a.input;
         }
         // a new value is held over the step unless a derivative is set after it
         if !self.input_derivatives.all_zero() {
@@ -585,7 +618,7 @@ impl<M: Model> Instance<M> {
                 self.input_derivatives.clear_slot(access[vr as usize].slot);
             }
         }
-        self.outputs_stale = true;
+        self.outputs = self.outputs.after_set(inputs_only);
         Ok(())
     }
 
@@ -600,7 +633,7 @@ impl<M: Model> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.integer[Self::slot(vr)] = x;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -616,7 +649,7 @@ impl<M: Model> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.boolean[Self::slot(vr)] = x != FMI2_FALSE;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -632,7 +665,7 @@ impl<M: Model> Instance<M> {
         for (&vr, x) in vrs.iter().zip(values) {
             self.run.values.string[Self::slot(vr)] = x;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -743,7 +776,7 @@ impl<M: Model> Instance<M> {
         }
         self.run.time = time + step;
         self.run.last_step_status = fmi2Status::OK;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -862,7 +895,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         self.run = snapshot.clone();
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.input_derivatives.clear();
         Ok(())
     }
@@ -972,5 +1005,129 @@ mod packed_checks {
     fn runs_join_consecutive_slots_in_order() {
         assert_eq!(runs([3, 4, 5, 9, 10, 2]), vec![3..6, 9..11, 2..3]);
         assert_eq!(runs([]), Vec::<std::ops::Range<usize>>::new());
+    }
+}
+
+#[cfg(test)]
+mod feedthrough {
+    use super::*;
+    use crate::fmi2::interface::Start;
+
+    const fn variable(
+        name: &'static str,
+        slot: usize,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        let output = matches!(causality, Causality::Output);
+        Variable {
+            name,
+            value_reference: slot as u32,
+            ty: VarType::Real,
+            slot,
+            causality,
+            variability,
+            has_start_initial: matches!(causality, Causality::Parameter),
+            start: if output {
+                Start::None
+            } else {
+                Start::Real(0.0)
+            },
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+            unit: "1",
+            description: "",
+        }
+    }
+
+    static FEED: Interface = Interface {
+        model_identifier: "Feed",
+        guid: "{feed}",
+        variables: &[
+            variable("u", 0, Causality::Input, Variability::Continuous),
+            variable("p", 1, Causality::Parameter, Variability::Tunable),
+            variable("x", 2, Causality::Output, Variability::Continuous),
+            variable("y", 3, Causality::Output, Variability::Continuous),
+        ],
+        log_categories: &[],
+        can_interpolate_inputs: false,
+        model_exchange: false,
+        provides_directional_derivative: false,
+        continuous_states: &[],
+        counts: [4, 0, 0, 0],
+    };
+
+    /// x, the time integral of 1, is of the state alone; y = x + u + p depends on the input u
+    /// (and the parameter p). Counts its calls of each kind.
+    #[derive(Clone)]
+    struct Feed {
+        x: f64,
+        all: usize,
+        feedthrough: usize,
+    }
+
+    impl Model for Feed {
+        const INTERFACE: &'static Interface = &FEED;
+        const STATE_LAYOUT: u32 = 1;
+        fn new(_: &Values, _: f64) -> Result<Self, String> {
+            Ok(Feed {
+                x: 0.0,
+                all: 0,
+                feedthrough: 0,
+            })
+        }
+        fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
+            self.all += 1;
+            v.real[2] = self.x;
+            v.real[3] = self.x + v.real[0] + v.real[1];
+            Ok(())
+        }
+        fn calculate_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
+            self.feedthrough += 1;
+            v.real[3] = self.x + v.real[0] + v.real[1];
+            Ok(())
+        }
+        fn do_step(&mut self, _: &Values, _: f64, h: f64) -> Result<(), String> {
+            self.x += h;
+            Ok(())
+        }
+    }
+
+    /// (x, y) read back, and the calls (all outputs, feedthrough only) since the model was built.
+    fn read(i: &mut Instance<Feed>) -> ([f64; 2], [usize; 2]) {
+        let mut out = [0.0; 2];
+        i.get_real(&[2, 3], &mut out).unwrap();
+        let m = i.run.model.as_ref().unwrap();
+        (out, [m.all, m.feedthrough])
+    }
+
+    /// Inputs set alone after the outputs were computed ask the model for the feedthrough only;
+    /// a step, a parameter, a restored state or initialization for all of them.
+    #[test]
+    fn only_the_feedthrough_is_computed_after_inputs_alone_changed() {
+        let logger = Logger::new(None, std::ptr::null_mut(), "feed", &[], false);
+        let mut i = Instance::<Feed>::new(logger, false);
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        // in initialization the model is built anew for each computation: all outputs
+        i.set_real(&[0], &[1.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 1.0], [1, 0]));
+        i.exit_initialization_mode().unwrap();
+        assert_eq!(read(&mut i), ([0.0, 1.0], [1, 0]));
+        i.set_real(&[0], &[2.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 2.0], [1, 1]));
+        assert_eq!(read(&mut i), ([0.0, 2.0], [1, 1]), "current: no call");
+        i.set_real(&[0], &[3.0]).unwrap();
+        i.set_real(&[0], &[4.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 4.0], [1, 2]));
+        i.set_real(&[0, 1], &[5.0, 0.5]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 5.5], [2, 2]), "a parameter set");
+        let before = i.snapshot().unwrap();
+        i.do_step(0.0, 0.25).unwrap();
+        i.set_real(&[0], &[6.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.25, 6.75], [3, 2]), "a step");
+        i.restore(&before).unwrap();
+        i.set_real(&[0], &[7.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 7.5], [3, 2]), "a restored state");
     }
 }

@@ -24,6 +24,17 @@ pub trait Model: Clone + Send + Sized + 'static {
     /// Writes the outputs for the present inputs and internal state (at the current time).
     fn calculate_outputs(&mut self, values: &mut Values) -> Result<(), String>;
 
+    /// Writes the outputs that depend on inputs (direct feedthrough: an input among their
+    /// ModelStructure dependencies), and in Model Exchange the state derivatives that do, when
+    /// only inputs changed since the last [`Model::calculate_outputs`]: the internal state, the
+    /// parameters and the time are what they were then, and the other outputs still hold what
+    /// it wrote. The default writes them all again; a unit whose outputs of the state alone cost
+    /// something worth saving writes only the others (BodyDynamics, whose accelerations depend
+    /// on the force the master sets after reading its state).
+    fn calculate_feedthrough(&mut self, values: &mut Values) -> Result<(), String> {
+        self.calculate_outputs(values)
+    }
+
     /// Advances the internal state from `time` to `time + step` with the inputs held, substepping
     /// as the physics needs. Units without internal state keep the default.
     fn do_step(&mut self, _values: &Values, _time: f64, _step: f64) -> Result<(), String> {

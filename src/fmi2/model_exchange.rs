@@ -16,7 +16,7 @@
 #![allow(clippy::missing_safety_doc)] // one contract for all, stated above
 
 use super::api::{out, slice, slice_mut, with_instance};
-use super::instance::{Failure, Instance, Outcome, error};
+use super::instance::{Failure, Instance, Outcome, Outputs, error};
 use super::model::Model;
 use super::state::{Function, State};
 use super::types::*;
@@ -67,7 +67,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         self.run.time = time;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -86,7 +86,7 @@ impl<M: Model> Instance<M> {
         model
             .set_continuous_states(x)
             .map_err(|e| error(format!("{FUNCTION}: {e}")))?;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 

@@ -127,6 +127,23 @@ pub struct Accelerations<T: RealField + Copy = f64> {
     pub specific_force_body: Vector3<T>,
 }
 
+/// The terms of Newton-Euler that the state and the wind set, apart from the applied wrench:
+/// computed once where only the wrench changes (a master sets the aerodynamic force after it
+/// read the body's state).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateTerms<T: RealField + Copy = f64> {
+    /// Velocity of the centre of mass relative to the air, body frame.
+    pub air_velocity_body: Vector3<T>,
+    damping_force: Vector3<T>,
+    damping_torque: Vector3<T>,
+    /// Gravity's acceleration `R^T (0, 0, -g)`.
+    gravity_body: Vector3<T>,
+    /// `omega x v_body`, what the turning body frame adds to `v_dot`.
+    transport: Vector3<T>,
+    /// `omega x I omega`.
+    gyroscopic: Vector3<T>,
+}
+
 /// Largest turn of the body in one step of [`RigidBody::advance_fixed_with`] [rad]: the classical
 /// Runge-Kutta's error in the attitude over a step is then about 1e-14 rad (a fifth power of it);
 /// at the MFI's rates in flight (tens of rad/s) the 0.1 ms step turns it by a few mrad.
@@ -263,19 +280,43 @@ impl RigidBody {
         applied: &Wrench<T>,
         wind_world: &Vector3<T>,
     ) -> Accelerations<T> {
+        self.accelerations_with(&self.state_terms(state, wind_world), applied)
+    }
+
+    /// The terms of [`accelerations`](Self::accelerations) that the state and the wind set.
+    pub fn state_terms<T: RealField + Copy>(
+        &self,
+        state: &BodyState<T>,
+        wind_world: &Vector3<T>,
+    ) -> StateTerms<T> {
         let w = state.angular_velocity_body;
-        let (damping_force, damping_torque) = self
-            .damping_coefficients
-            .wrench(&state.air_velocity_body(wind_world), &w);
-        let inverse_mass: T = nalgebra::convert(self.inverse_mass);
-        let specific_force_body = (applied.force_body + damping_force) * inverse_mass;
-        let gravity_body = self.gravity_body(state);
-        let torque = applied.torque_body + damping_torque;
+        let air_velocity_body = state.air_velocity_body(wind_world);
+        let (damping_force, damping_torque) =
+            self.damping_coefficients.wrench(&air_velocity_body, &w);
         let inertia: Matrix3<T> = self.inertia.cast();
+        StateTerms {
+            air_velocity_body,
+            damping_force,
+            damping_torque,
+            gravity_body: self.gravity_body(state),
+            transport: w.cross(&state.velocity_body),
+            gyroscopic: w.cross(&(inertia * w)),
+        }
+    }
+
+    /// [`accelerations`](Self::accelerations) from the terms of the state and the applied wrench.
+    pub fn accelerations_with<T: RealField + Copy>(
+        &self,
+        terms: &StateTerms<T>,
+        applied: &Wrench<T>,
+    ) -> Accelerations<T> {
+        let inverse_mass: T = nalgebra::convert(self.inverse_mass);
+        let specific_force_body = (applied.force_body + terms.damping_force) * inverse_mass;
+        let torque = applied.torque_body + terms.damping_torque;
         Accelerations {
-            velocity_body_rate: specific_force_body + gravity_body - w.cross(&state.velocity_body),
+            velocity_body_rate: specific_force_body + terms.gravity_body - terms.transport,
             angular_acceleration_body: self.inverse_inertia.cast::<T>()
-                * (torque - w.cross(&(inertia * w))),
+                * (torque - terms.gyroscopic),
             specific_force_body,
         }
     }
@@ -326,17 +367,27 @@ impl RigidBody {
         s: &BodyState<T>,
         a: &Accelerations<T>,
     ) -> [T; STATE_SIZE] {
-        let p_dot = s.attitude * s.velocity_body;
-        // q_dot = 1/2 q (0, omega), on the unnormalised quaternion of the state
-        let q = Quaternion::new(y[6], y[7], y[8], y[9]);
-        let w = s.angular_velocity_body;
-        let half: T = nalgebra::convert(0.5);
-        let q_dot = q * Quaternion::new(T::zero(), w.x, w.y, w.z) * half;
+        let (p_dot, q_dot) = Self::kinematic_rates(y, s);
         let (v, o) = (a.velocity_body_rate, a.angular_acceleration_body);
         [
             p_dot.x, p_dot.y, p_dot.z, v.x, v.y, v.z, q_dot.w, q_dot.i, q_dot.j, q_dot.k, o.x, o.y,
             o.z,
         ]
+    }
+
+    /// The rates the state alone sets: `p_dot = R v_body` (the world velocity) and
+    /// `q_dot = 1/2 q (0, omega)`, on the unnormalised quaternion of the state vector `y`.
+    pub fn kinematic_rates<T: RealField + Copy>(
+        y: &[T; STATE_SIZE],
+        s: &BodyState<T>,
+    ) -> (Vector3<T>, Quaternion<T>) {
+        let q = Quaternion::new(y[6], y[7], y[8], y[9]);
+        let w = s.angular_velocity_body;
+        let half: T = nalgebra::convert(0.5);
+        (
+            s.velocity_world(),
+            q * Quaternion::new(T::zero(), w.x, w.y, w.z) * half,
+        )
     }
 
     /// Advances `state` by `dt` with the wrench and wind held, by Dormand-Prince 5(4) starting

@@ -10,7 +10,9 @@
 
 use std::cell::Cell;
 
-use vifs_physics::body::{BodyState, RigidBody, STATE_SIZE, Wrench, euler_zyx, from_euler_zyx};
+use vifs_physics::body::{
+    BodyState, RigidBody, STATE_SIZE, StateTerms, Wrench, euler_zyx, from_euler_zyx,
+};
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::ode::FixedStep;
 use vifs_physics::{Dual64, Vector3};
@@ -28,11 +30,10 @@ pub struct BodyDynamics {
     unit_quaternion: bool,
     tethered: bool,
     integration: FixedStep,
-    /// The outputs of the state alone (the state, the world velocity, the Euler angles) are in
-    /// the values: the state has not changed since the last `calculate_outputs`, which the host
-    /// calls again after setting an input (the force comes back from Aerodynamics after it read
-    /// the air velocity).
-    state_outputs_current: bool,
+    /// The terms of the equations that the state sets, as the last `calculate_outputs` computed
+    /// them, with the wind they are for: `calculate_feedthrough` starts from them (the force
+    /// comes back from Aerodynamics after it read the state).
+    terms: Option<(Vector3<f64>, StateTerms)>,
 }
 
 /// The slots of the inputs: force, torque (body frame), wind (world frame).
@@ -73,77 +74,139 @@ impl InputsOverStep {
     }
 }
 
-/// The three components of `x` to `put`, into `slots`.
-fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: Vector3<T>) {
+/// The components of `x` to `put`, into `slots`.
+fn put_all<T: Copy, const N: usize>(
+    put: &mut impl FnMut(usize, T),
+    slots: [usize; N],
+    x: impl Into<[T; N]>,
+) {
     slots
-        .iter()
-        .zip(x.iter())
-        .for_each(|(&slot, &x)| put(slot, x))
+        .into_iter()
+        .zip(x.into())
+        .for_each(|(slot, x)| put(slot, x))
 }
 
-/// The slots of the state variables and of their derivatives, in the order of the state vector
-/// (the XML's ModelStructure/Derivatives).
-fn state_slots() -> impl Iterator<Item = (usize, usize)> {
-    INTERFACE
-        .continuous_states
-        .iter()
-        .map(|s| (s.state, s.derivative))
+/// The slots of the state vector's components (`vifs_physics::body::STATE_SIZE`): the order of
+/// the XML's ModelStructure/Derivatives (a test checks it), named so that they are constants.
+const STATE: [usize; STATE_SIZE] = {
+    let (p, v, q, w) = (
+        real::POSITION,
+        real::VELOCITY_BODY,
+        real::QUATERNION,
+        real::ANGULAR_VELOCITY,
+    );
+    [
+        p[0], p[1], p[2], v[0], v[1], v[2], q[0], q[1], q[2], q[3], w[0], w[1], w[2],
+    ]
+};
+const DER_POSITION: [usize; 3] = [
+    real::DER_POSITION_X,
+    real::DER_POSITION_Y,
+    real::DER_POSITION_Z,
+];
+const DER_VELOCITY_BODY: [usize; 3] = [
+    real::DER_VELOCITY_BODY_X,
+    real::DER_VELOCITY_BODY_Y,
+    real::DER_VELOCITY_BODY_Z,
+];
+const DER_QUATERNION: [usize; 4] = [
+    real::DER_QUATERNION_W,
+    real::DER_QUATERNION_X,
+    real::DER_QUATERNION_Y,
+    real::DER_QUATERNION_Z,
+];
+const DER_ANGULAR_VELOCITY: [usize; 3] = [
+    real::DER_ANGULAR_VELOCITY_X,
+    real::DER_ANGULAR_VELOCITY_Y,
+    real::DER_ANGULAR_VELOCITY_Z,
+];
+
+/// The number of Real slots (a test checks it against the interface's count): the Reals as an
+/// array of it, the writes to the named slots need no bounds checks.
+const REALS: usize = real::DER_ANGULAR_VELOCITY_Z + 1;
+
+fn reals(v: &mut Values) -> Result<&mut [f64; REALS], String> {
+    let n = v.real.len();
+    v.real
+        .first_chunk_mut()
+        .ok_or_else(|| format!("expected {REALS} Real values, got {n}"))
 }
 
 impl BodyDynamics {
     fn body_state(&self) -> BodyState {
+        self.state_of(&self.y)
+    }
+
+    fn state_of<T: RealField + Copy>(&self, y: &[T; STATE_SIZE]) -> BodyState<T> {
         if self.unit_quaternion {
-            BodyState::from_unit_array(&self.y)
+            BodyState::from_unit_array(y)
         } else {
-            BodyState::from_array(&self.y)
+            BodyState::from_array(y)
         }
     }
 
     /// Every Real the unit computes, from the state vector `y` and the inputs, in scalar `T`
     /// (`f64`, or a dual number for the directional derivatives), each given to `put(slot, x)`;
-    /// those of the state alone only if `of_state`.
+    /// returns the terms of the state for the inputs' wind.
     fn evaluate<T: RealField + Copy>(
         &self,
         y: &[T; STATE_SIZE],
         (wrench, wind): (Wrench<T>, Vector3<T>),
-        of_state: bool,
         mut put: impl FnMut(usize, T),
+    ) -> StateTerms<T> {
+        let s = self.state_of(y);
+        let terms = self.body.state_terms(&s, &wind);
+        self.put_of_state(y, &s, &mut put);
+        self.put_feedthrough(&s, &terms, &wrench, &mut put);
+        terms
+    }
+
+    /// The Reals of the state alone: the world velocity, the Euler angles, the state itself and
+    /// the rates of the position and the quaternion (zero on a tether).
+    fn put_of_state<T: RealField + Copy>(
+        &self,
+        y: &[T; STATE_SIZE],
+        s: &BodyState<T>,
+        put: &mut impl FnMut(usize, T),
     ) {
-        let s = if self.unit_quaternion {
-            BodyState::from_unit_array(y)
-        } else {
-            BodyState::from_array(y)
-        };
-        let (a, rate) = if self.tethered {
-            (self.body.held_accelerations(&s), [T::zero(); STATE_SIZE])
-        } else {
-            let a = self.body.accelerations(&s, &wrench, &wind);
-            (a, RigidBody::rate_of(y, &s, &a))
-        };
-        for ((_, derivative), &dx) in state_slots().zip(&rate) {
-            put(derivative, dx);
-        }
-        put3(&mut put, real::AIR_VELOCITY, s.air_velocity_body(&wind));
-        put3(&mut put, real::SPECIFIC_FORCE, a.specific_force_body);
-        put3(
-            &mut put,
-            real::ANGULAR_ACCELERATION,
-            a.angular_acceleration_body,
-        );
-        if !of_state {
-            return;
-        }
-        put3(&mut put, real::VELOCITY, s.velocity_world());
+        let (velocity_world, q_dot) = RigidBody::kinematic_rates(y, s);
+        put_all(put, real::VELOCITY, velocity_world);
         let (roll, pitch, yaw) = euler_zyx(&s.attitude);
-        put3(
-            &mut put,
+        put_all(
+            put,
             [real::ROLL, real::PITCH, real::YAW],
-            Vector3::new(roll, pitch, yaw),
+            [roll, pitch, yaw],
         );
-        // position, velocity_body, quaternion and angular_velocity are the state itself
-        for ((state, _), &x) in state_slots().zip(y) {
-            put(state, x);
-        }
+        put_all(put, STATE, *y);
+        let (p_dot, q_dot) = if self.tethered {
+            (Vector3::zeros(), [T::zero(); 4])
+        } else {
+            (velocity_world, [q_dot.w, q_dot.i, q_dot.j, q_dot.k])
+        };
+        put_all(put, DER_POSITION, p_dot);
+        put_all(put, DER_QUATERNION, q_dot);
+    }
+
+    /// The Reals that depend on the inputs (the force, the torque, the wind), from the terms of
+    /// the state `s` for the wind: air velocity, accelerations and the rates of the velocity and
+    /// the angular velocity (zero on a tether, which reads the reaction to gravity).
+    fn put_feedthrough<T: RealField + Copy>(
+        &self,
+        s: &BodyState<T>,
+        terms: &StateTerms<T>,
+        wrench: &Wrench<T>,
+        put: &mut impl FnMut(usize, T),
+    ) {
+        let a = if self.tethered {
+            self.body.held_accelerations(s)
+        } else {
+            self.body.accelerations_with(terms, wrench)
+        };
+        put_all(put, real::AIR_VELOCITY, terms.air_velocity_body);
+        put_all(put, real::SPECIFIC_FORCE, a.specific_force_body);
+        put_all(put, real::ANGULAR_ACCELERATION, a.angular_acceleration_body);
+        put_all(put, DER_VELOCITY_BODY, a.velocity_body_rate);
+        put_all(put, DER_ANGULAR_VELOCITY, a.angular_acceleration_body);
     }
 }
 
@@ -175,15 +238,31 @@ impl Model for BodyDynamics {
             unit_quaternion: true,
             tethered: v.boolean[boolean::TETHERED],
             integration,
-            state_outputs_current: false,
+            terms: None,
         })
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let input = inputs(|slot| v.real[slot]);
-        let of_state = !self.state_outputs_current;
-        self.evaluate(&self.y, input, of_state, |slot, x| v.real[slot] = x);
-        self.state_outputs_current = true;
+        let real = reals(v)?;
+        let input = inputs(|slot| real[slot]);
+        let wind = input.1;
+        let terms = self.evaluate(&self.y, input, |slot, x| real[slot] = x);
+        self.terms = Some((wind, terms));
+        Ok(())
+    }
+
+    /// The state is that of the last `calculate_outputs`, so are its terms unless the wind
+    /// changed (compared bit for bit: the terms are then those computed from it).
+    fn calculate_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
+        let real = reals(v)?;
+        let (wrench, wind) = inputs(|slot| real[slot]);
+        let s = self.body_state();
+        let same_wind = |then: &Vector3<f64>| then.map(f64::to_bits) == wind.map(f64::to_bits);
+        if !matches!(&self.terms, Some((then, _)) if same_wind(then)) {
+            self.terms = Some((wind, self.body.state_terms(&s, &wind)));
+        }
+        let (_, terms) = self.terms.as_ref().expect("set above");
+        self.put_feedthrough(&s, terms, &wrench, &mut |slot, x| real[slot] = x);
         Ok(())
     }
 
@@ -196,12 +275,9 @@ impl Model for BodyDynamics {
         out: &mut [f64],
     ) -> Result<(), String> {
         let dual = |slot: usize, x: f64| Dual64::new(x, seed[slot]);
-        let mut y = [Dual64::from(0.0); STATE_SIZE];
-        for ((state, _), (y, &x)) in state_slots().zip(y.iter_mut().zip(&self.y)) {
-            *y = dual(state, x);
-        }
+        let y = std::array::from_fn(|i| dual(STATE[i], self.y[i]));
         let input = inputs(|slot| dual(slot, v.real[slot]));
-        self.evaluate(&y, input, true, |slot, x| out[slot] = x.eps);
+        self.evaluate(&y, input, |slot, x| out[slot] = x.eps);
         Ok(())
     }
 
@@ -210,7 +286,6 @@ impl Model for BodyDynamics {
             .try_into()
             .map_err(|_| format!("expected {STATE_SIZE} states, got {}", x.len()))?;
         self.unit_quaternion = false;
-        self.state_outputs_current = false;
         Ok(())
     }
 
@@ -240,7 +315,6 @@ impl Model for BodyDynamics {
         )?;
         self.y = state.to_array();
         self.unit_quaternion = true;
-        self.state_outputs_current = false;
         Ok(())
     }
 
@@ -257,10 +331,39 @@ impl Model for BodyDynamics {
         }
         c.vec3(&mut s.angular_velocity_body)?;
         self.y = s.to_array();
-        self.state_outputs_current = false;
         Ok(())
     }
 }
 
 vifs_units::export_fmi2!(BodyDynamics);
 vifs_units::export_fmi2_model_exchange!(BodyDynamics);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The named slots of the state vector and of its derivative are the XML's continuous
+    /// states in their order, which Model Exchange gives the state vector in.
+    #[test]
+    fn the_named_state_slots_are_the_continuous_states_in_order() {
+        let derivatives = [
+            &DER_POSITION[..],
+            &DER_VELOCITY_BODY,
+            &DER_QUATERNION,
+            &DER_ANGULAR_VELOCITY,
+        ]
+        .concat();
+        let named: Vec<(usize, usize)> = STATE.into_iter().zip(derivatives).collect();
+        let declared: Vec<(usize, usize)> = INTERFACE
+            .continuous_states
+            .iter()
+            .map(|s| (s.state, s.derivative))
+            .collect();
+        assert_eq!(named, declared);
+    }
+
+    #[test]
+    fn the_reals_are_as_many_as_the_interface_has() {
+        assert_eq!(REALS, INTERFACE.counts[0]);
+    }
+}
