@@ -74,6 +74,10 @@ pub struct Instance<M: Model> {
     real_output_runs: Vec<std::ops::Range<usize>>,
     /// By value reference, what a Real get or set checks.
     real_access: Vec<RealAccess>,
+    /// The states (bits of [`State`]) in which the only Reals that may be set are inputs (all
+    /// but initialization where the unit has no tunable parameter): a set there leaves the
+    /// outputs of the state alone as they were, with no test per value.
+    real_inputs_only: u32,
 }
 
 /// How far the outputs in the values are those of the present inputs, parameters, state and time.
@@ -109,8 +113,6 @@ struct RealAccess {
     slot: usize,
     /// The states (bits of [`State`]) in which it may be set.
     settable: u32,
-    /// An input: setting it leaves the outputs of the state alone as they were.
-    input: bool,
     /// A continuous input: it takes derivatives.
     continuous_input: bool,
     /// The range `[min, max]` narrowed to the finite numbers, so that one pair of comparisons
@@ -122,7 +124,7 @@ struct RealAccess {
 
 impl RealAccess {
     fn of(v: &Variable) -> RealAccess {
-        let states = (0..u32::BITS).filter_map(|bit| State::from_bits(1 << bit));
+        let states = states();
         RealAccess {
             real: v.ty == VarType::Real,
             slot: v.slot,
@@ -130,7 +132,6 @@ impl RealAccess {
                 VarType::Real => states.filter(|&s| settable(v, s)).map(|s| s as u32).sum(),
                 _ => 0,
             },
-            input: v.causality == Causality::Input,
             continuous_input: v.ty == VarType::Real
                 && v.causality == Causality::Input
                 && v.variability == Variability::Continuous,
@@ -144,6 +145,11 @@ impl RealAccess {
     fn accepts(&self, state: State, value: f64) -> bool {
         self.settable & state as u32 != 0 && self.lowest <= value && value <= self.highest
     }
+}
+
+/// Every state of the machine.
+fn states() -> impl Iterator<Item = State> {
+    (0..u32::BITS).filter_map(|bit| State::from_bits(1 << bit))
 }
 
 /// Whether variable `v` may be set in `state` (FMI 2.0, sections 3.2.3 and 4.2.4).
@@ -324,6 +330,16 @@ impl<M: Model> Instance<M> {
                     .map(|v| v.slot),
             ),
             real_access: M::INTERFACE.variables.iter().map(RealAccess::of).collect(),
+            real_inputs_only: states()
+                .filter(|&state| {
+                    M::INTERFACE.variables.iter().all(|v| {
+                        v.ty != VarType::Real
+                            || v.causality == Causality::Input
+                            || !settable(v, state)
+                    })
+                })
+                .map(|state| state as u32)
+                .sum(),
         }
     }
 
@@ -606,11 +622,8 @@ impl<M: Model> Instance<M> {
         // slices, so that their bounds stay in registers across the stores
         let (real, access): (&mut [f64], &[RealAccess]) =
             (&mut self.run.values.real, &self.real_access);
-        let mut inputs_only = true;
         for (&vr, &x) in vrs.iter().zip(values) {
-            let a = &access[vr as usize];
-            real[a.slot] = x;
-            inputs_only &= a.input;
+            real[access[vr as usize].slot] = x;
         }
         // a new value is held over the step unless a derivative is set after it
         if !self.input_derivatives.all_zero() {
@@ -618,7 +631,9 @@ impl<M: Model> Instance<M> {
                 self.input_derivatives.clear_slot(access[vr as usize].slot);
             }
         }
-        self.outputs = self.outputs.after_set(inputs_only);
+        self.outputs = self
+            .outputs
+            .after_set(self.real_inputs_only & state as u32 != 0);
         Ok(())
     }
 
@@ -920,9 +935,7 @@ mod packed_checks {
             &wind::INTERFACE,
             &wing_actuator::INTERFACE,
         ];
-        let states: Vec<State> = (0..u32::BITS)
-            .filter_map(|bit| State::from_bits(1 << bit))
-            .collect();
+        let states: Vec<State> = states().collect();
         let (mut accepted, mut refused) = (0, 0);
         for v in interfaces.iter().flat_map(|i| i.variables) {
             let access = RealAccess::of(v);
@@ -1040,14 +1053,18 @@ mod feedthrough {
         }
     }
 
-    static FEED: Interface = Interface {
+    const U: Variable = variable("u", 0, Causality::Input, Variability::Continuous);
+    const X: Variable = variable("x", 2, Causality::Output, Variability::Continuous);
+    const Y: Variable = variable("y", 3, Causality::Output, Variability::Continuous);
+
+    static FIXED: Interface = Interface {
         model_identifier: "Feed",
         guid: "{feed}",
         variables: &[
-            variable("u", 0, Causality::Input, Variability::Continuous),
-            variable("p", 1, Causality::Parameter, Variability::Tunable),
-            variable("x", 2, Causality::Output, Variability::Continuous),
-            variable("y", 3, Causality::Output, Variability::Continuous),
+            U,
+            variable("p", 1, Causality::Parameter, Variability::Fixed),
+            X,
+            Y,
         ],
         log_categories: &[],
         can_interpolate_inputs: false,
@@ -1057,17 +1074,28 @@ mod feedthrough {
         counts: [4, 0, 0, 0],
     };
 
+    /// The same with the parameter tunable: it may be set with the inputs.
+    static TUNABLE: Interface = Interface {
+        variables: &[
+            U,
+            variable("p", 1, Causality::Parameter, Variability::Tunable),
+            X,
+            Y,
+        ],
+        ..FIXED
+    };
+
     /// x, the time integral of 1, is of the state alone; y = x + u + p depends on the input u
     /// (and the parameter p). Counts its calls of each kind.
     #[derive(Clone)]
-    struct Feed {
+    struct Feed<const P_TUNABLE: bool> {
         x: f64,
         all: usize,
         feedthrough: usize,
     }
 
-    impl Model for Feed {
-        const INTERFACE: &'static Interface = &FEED;
+    impl<const P_TUNABLE: bool> Model for Feed<P_TUNABLE> {
+        const INTERFACE: &'static Interface = if P_TUNABLE { &TUNABLE } else { &FIXED };
         const STATE_LAYOUT: u32 = 1;
         fn new(_: &Values, _: f64) -> Result<Self, String> {
             Ok(Feed {
@@ -1093,8 +1121,20 @@ mod feedthrough {
         }
     }
 
+    fn initialised<const P_TUNABLE: bool>(u: f64, p: f64) -> Instance<Feed<P_TUNABLE>> {
+        let logger = Logger::new(None, std::ptr::null_mut(), "feed", &[], false);
+        let mut i = Instance::new(logger, false);
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set_real(&[0, 1], &[u, p]).unwrap();
+        // in initialization the model is built anew for each computation, of all outputs
+        assert_eq!(read(&mut i), ([0.0, u + p], [1, 0]));
+        i.exit_initialization_mode().unwrap();
+        i
+    }
+
     /// (x, y) read back, and the calls (all outputs, feedthrough only) since the model was built.
-    fn read(i: &mut Instance<Feed>) -> ([f64; 2], [usize; 2]) {
+    fn read<const P_TUNABLE: bool>(i: &mut Instance<Feed<P_TUNABLE>>) -> ([f64; 2], [usize; 2]) {
         let mut out = [0.0; 2];
         i.get_real(&[2, 3], &mut out).unwrap();
         let m = i.run.model.as_ref().unwrap();
@@ -1102,32 +1142,33 @@ mod feedthrough {
     }
 
     /// Inputs set alone after the outputs were computed ask the model for the feedthrough only;
-    /// a step, a parameter, a restored state or initialization for all of them.
+    /// a step, a restored state or initialization for all of them.
     #[test]
     fn only_the_feedthrough_is_computed_after_inputs_alone_changed() {
-        let logger = Logger::new(None, std::ptr::null_mut(), "feed", &[], false);
-        let mut i = Instance::<Feed>::new(logger, false);
-        i.setup_experiment(0.0, None).unwrap();
-        i.enter_initialization_mode().unwrap();
-        // in initialization the model is built anew for each computation: all outputs
-        i.set_real(&[0], &[1.0]).unwrap();
-        assert_eq!(read(&mut i), ([0.0, 1.0], [1, 0]));
-        i.exit_initialization_mode().unwrap();
-        assert_eq!(read(&mut i), ([0.0, 1.0], [1, 0]));
+        let mut i = initialised::<false>(1.0, 0.5);
+        assert_eq!(read(&mut i), ([0.0, 1.5], [1, 0]));
         i.set_real(&[0], &[2.0]).unwrap();
-        assert_eq!(read(&mut i), ([0.0, 2.0], [1, 1]));
-        assert_eq!(read(&mut i), ([0.0, 2.0], [1, 1]), "current: no call");
+        assert_eq!(read(&mut i), ([0.0, 2.5], [1, 1]));
+        assert_eq!(read(&mut i), ([0.0, 2.5], [1, 1]), "current: no call");
         i.set_real(&[0], &[3.0]).unwrap();
         i.set_real(&[0], &[4.0]).unwrap();
-        assert_eq!(read(&mut i), ([0.0, 4.0], [1, 2]));
-        i.set_real(&[0, 1], &[5.0, 0.5]).unwrap();
-        assert_eq!(read(&mut i), ([0.0, 5.5], [2, 2]), "a parameter set");
+        assert_eq!(read(&mut i), ([0.0, 4.5], [1, 2]));
         let before = i.snapshot().unwrap();
         i.do_step(0.0, 0.25).unwrap();
         i.set_real(&[0], &[6.0]).unwrap();
-        assert_eq!(read(&mut i), ([0.25, 6.75], [3, 2]), "a step");
+        assert_eq!(read(&mut i), ([0.25, 6.75], [2, 2]), "a step");
         i.restore(&before).unwrap();
         i.set_real(&[0], &[7.0]).unwrap();
-        assert_eq!(read(&mut i), ([0.0, 7.5], [3, 2]), "a restored state");
+        assert_eq!(read(&mut i), ([0.0, 7.5], [2, 2]), "a restored state");
+    }
+
+    /// Where a parameter may be set with the inputs, every set asks for all outputs.
+    #[test]
+    fn a_unit_with_a_tunable_parameter_computes_all_outputs_after_a_set() {
+        let mut i = initialised::<true>(1.0, 0.5);
+        i.set_real(&[0], &[2.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 2.5], [2, 0]));
+        i.set_real(&[1], &[1.5]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 3.5], [3, 0]));
     }
 }
