@@ -284,6 +284,7 @@ impl RigidBody {
     }
 
     /// The terms of [`accelerations`](Self::accelerations) that the state and the wind set.
+    #[inline(always)]
     pub fn state_terms<T: RealField + Copy>(
         &self,
         state: &BodyState<T>,
