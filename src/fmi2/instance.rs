@@ -91,17 +91,6 @@ pub(super) enum Outputs {
     Stale,
 }
 
-impl Outputs {
-    /// After values were set: inputs alone leave the outputs of the state alone as they were.
-    fn after_set(self, inputs_only: bool) -> Outputs {
-        if inputs_only && self != Outputs::Stale {
-            Outputs::InputsChanged
-        } else {
-            Outputs::Stale
-        }
-    }
-}
-
 /// What `fmi2GetReal` and `fmi2SetReal` check of one value reference, packed so a call checks
 /// all its references in one pass over a small table; a call that fails it goes through the
 /// checks one by one ([`Instance::writable`]), which name the reason. Derived from the same
@@ -463,10 +452,11 @@ impl<M: Model> Instance<M> {
         }
         let model = self.run.model.as_mut().expect("built above");
         let values = &mut self.run.values;
-        if rebuild || self.outputs == Outputs::Stale {
-            model.calculate_outputs(values)
+        let feedthrough = !rebuild && self.outputs == Outputs::InputsChanged;
+        if feedthrough && let Some(result) = model.calculate_feedthrough(values) {
+            result
         } else {
-            model.calculate_feedthrough(values)
+            model.calculate_outputs(values)
         }
         .map_err(error)?;
         if let Some(slot) = self.non_finite_output() {
@@ -631,9 +621,15 @@ impl<M: Model> Instance<M> {
                 self.input_derivatives.clear_slot(access[vr as usize].slot);
             }
         }
-        self.outputs = self
-            .outputs
-            .after_set(self.real_inputs_only & state as u32 != 0);
+        // inputs alone leave the outputs of the state alone as they were (stale, after a step,
+        // at most sets)
+        if self.outputs != Outputs::Stale {
+            self.outputs = if self.real_inputs_only & state as u32 != 0 {
+                Outputs::InputsChanged
+            } else {
+                Outputs::Stale
+            };
+        }
         Ok(())
     }
 
@@ -1110,10 +1106,10 @@ mod feedthrough {
             v.real[3] = self.x + v.real[0] + v.real[1];
             Ok(())
         }
-        fn calculate_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
+        fn calculate_feedthrough(&mut self, v: &mut Values) -> Option<Result<(), String>> {
             self.feedthrough += 1;
             v.real[3] = self.x + v.real[0] + v.real[1];
-            Ok(())
+            Some(Ok(()))
         }
         fn do_step(&mut self, _: &Values, _: f64, h: f64) -> Result<(), String> {
             self.x += h;

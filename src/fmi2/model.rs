@@ -28,11 +28,12 @@ pub trait Model: Clone + Send + Sized + 'static {
     /// ModelStructure dependencies), and in Model Exchange the state derivatives that do, when
     /// only inputs changed since the last [`Model::calculate_outputs`]: the internal state, the
     /// parameters and the time are what they were then, and the other outputs still hold what
-    /// it wrote. The default writes them all again; a unit whose outputs of the state alone cost
-    /// something worth saving writes only the others (BodyDynamics, whose accelerations depend
-    /// on the force the master sets after reading its state).
-    fn calculate_feedthrough(&mut self, values: &mut Values) -> Result<(), String> {
-        self.calculate_outputs(values)
+    /// it wrote. A unit whose outputs of the state alone cost something worth saving writes the
+    /// others only and returns `Some` (BodyDynamics, whose accelerations depend on the force the
+    /// master sets after reading its state); the default, `None`, has the runtime call
+    /// [`Model::calculate_outputs`] (one call site, which the compiler may inline).
+    fn calculate_feedthrough(&mut self, _values: &mut Values) -> Option<Result<(), String>> {
+        None
     }
 
     /// Advances the internal state from `time` to `time + step` with the inputs held, substepping

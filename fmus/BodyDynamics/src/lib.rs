@@ -187,6 +187,24 @@ impl BodyDynamics {
         put_all(put, DER_QUATERNION, q_dot);
     }
 
+    /// [`Model::calculate_feedthrough`]: the state is that of the last `calculate_outputs`, so
+    /// are its terms unless the wind changed (compared bit for bit: the terms are then those
+    /// computed from it). Kept apart (not inlined into the runtime's computation of the
+    /// outputs, whose every call of the state's outputs it would make dearer).
+    #[inline(never)]
+    fn write_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
+        let real = reals(v)?;
+        let (wrench, wind) = inputs(|slot| real[slot]);
+        let s = self.body_state();
+        let same_wind = |then: &Vector3<f64>| then.map(f64::to_bits) == wind.map(f64::to_bits);
+        if !matches!(&self.terms, Some((then, _)) if same_wind(then)) {
+            self.terms = Some((wind, self.body.state_terms(&s, &wind)));
+        }
+        let (_, terms) = self.terms.as_ref().expect("set above");
+        self.put_feedthrough(&s, terms, &wrench, &mut |slot, x| real[slot] = x);
+        Ok(())
+    }
+
     /// The Reals that depend on the inputs (the force, the torque, the wind), from the terms of
     /// the state `s` for the wind: air velocity, accelerations and the rates of the velocity and
     /// the angular velocity (zero on a tether, which reads the reaction to gravity).
@@ -251,19 +269,8 @@ impl Model for BodyDynamics {
         Ok(())
     }
 
-    /// The state is that of the last `calculate_outputs`, so are its terms unless the wind
-    /// changed (compared bit for bit: the terms are then those computed from it).
-    fn calculate_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
-        let real = reals(v)?;
-        let (wrench, wind) = inputs(|slot| real[slot]);
-        let s = self.body_state();
-        let same_wind = |then: &Vector3<f64>| then.map(f64::to_bits) == wind.map(f64::to_bits);
-        if !matches!(&self.terms, Some((then, _)) if same_wind(then)) {
-            self.terms = Some((wind, self.body.state_terms(&s, &wind)));
-        }
-        let (_, terms) = self.terms.as_ref().expect("set above");
-        self.put_feedthrough(&s, terms, &wrench, &mut |slot, x| real[slot] = x);
-        Ok(())
+    fn calculate_feedthrough(&mut self, v: &mut Values) -> Option<Result<(), String>> {
+        Some(self.write_feedthrough(v))
     }
 
     /// Forward mode through the same equations in dual numbers: each known carries its seed
