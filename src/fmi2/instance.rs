@@ -62,7 +62,7 @@ pub struct Instance<M: Model> {
     /// Instantiated as Model Exchange (else co-simulation), for the life of the instance.
     pub(super) model_exchange: bool,
     pub(super) run: Snapshot<M>,
-    pub(super) outputs_stale: bool,
+    pub(super) outputs: Outputs,
     /// Derivatives of the inputs for the next step only, so not part of an FMU state: restoring a
     /// state or resetting clears them, as a step does.
     input_derivatives: InputDerivatives,
@@ -74,6 +74,21 @@ pub struct Instance<M: Model> {
     real_output_runs: Vec<std::ops::Range<usize>>,
     /// By value reference, what a Real get or set checks.
     real_access: Vec<RealAccess>,
+    /// The states (bits of [`State`]) in which the only Reals that may be set are inputs (all
+    /// but initialization where the unit has no tunable parameter): a set there leaves the
+    /// outputs of the state alone as they were, with no test per value.
+    real_inputs_only: u32,
+}
+
+/// How far the outputs in the values are those of the present inputs, parameters, state and time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Outputs {
+    Current,
+    /// Only inputs were set since they were computed: the outputs of the state alone still
+    /// hold, the others are computed again by [`Model::calculate_feedthrough`].
+    InputsChanged,
+    /// Something else changed (a step, a parameter, the state, the time): all are computed again.
+    Stale,
 }
 
 /// What `fmi2GetReal` and `fmi2SetReal` check of one value reference, packed so a call checks
@@ -98,7 +113,7 @@ struct RealAccess {
 
 impl RealAccess {
     fn of(v: &Variable) -> RealAccess {
-        let states = (0..u32::BITS).filter_map(|bit| State::from_bits(1 << bit));
+        let states = states();
         RealAccess {
             real: v.ty == VarType::Real,
             slot: v.slot,
@@ -119,6 +134,11 @@ impl RealAccess {
     fn accepts(&self, state: State, value: f64) -> bool {
         self.settable & state as u32 != 0 && self.lowest <= value && value <= self.highest
     }
+}
+
+/// Every state of the machine.
+fn states() -> impl Iterator<Item = State> {
+    (0..u32::BITS).filter_map(|bit| State::from_bits(1 << bit))
 }
 
 /// Whether variable `v` may be set in `state` (FMI 2.0, sections 3.2.3 and 4.2.4).
@@ -279,7 +299,7 @@ impl<M: Model> Instance<M> {
             logger,
             model_exchange,
             run: Self::fresh_run(),
-            outputs_stale: true,
+            outputs: Outputs::Stale,
             input_derivatives: InputDerivatives::new(
                 M::INTERFACE.counts[0],
                 slot_range(
@@ -299,6 +319,16 @@ impl<M: Model> Instance<M> {
                     .map(|v| v.slot),
             ),
             real_access: M::INTERFACE.variables.iter().map(RealAccess::of).collect(),
+            real_inputs_only: states()
+                .filter(|&state| {
+                    M::INTERFACE.variables.iter().all(|v| {
+                        v.ty != VarType::Real
+                            || v.causality == Causality::Input
+                            || !settable(v, state)
+                    })
+                })
+                .map(|state| state as u32)
+                .sum(),
         }
     }
 
@@ -368,7 +398,7 @@ impl<M: Model> Instance<M> {
     pub fn enter_initialization_mode(&mut self) -> Outcome {
         self.check(Function::EnterInitializationMode)?;
         self.run.time = self.run.start_time;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.enter(State::InitializationMode);
         Ok(())
     }
@@ -377,7 +407,7 @@ impl<M: Model> Instance<M> {
         self.check(Function::ExitInitializationMode)?;
         let model = M::new(&self.run.values, self.run.time).map_err(error)?;
         self.run.model = Some(model);
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.update_outputs()?;
         self.enter(if self.model_exchange {
             State::EventMode
@@ -396,7 +426,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> Outcome {
         self.check(Function::Reset)?;
         self.run = Self::fresh_run();
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.input_derivatives.clear();
         self.logger.event("reset to start values");
         Ok(())
@@ -406,23 +436,29 @@ impl<M: Model> Instance<M> {
     /// computed (the test inline: most gets after the first of a step find them current).
     #[inline]
     pub(super) fn update_outputs(&mut self) -> Outcome {
-        if self.outputs_stale {
+        if self.outputs != Outputs::Current {
             self.compute_outputs()
         } else {
             Ok(())
         }
     }
 
-    /// Computes the outputs; in initialization mode the model is rebuilt, since parameters may
-    /// still change.
+    /// Computes the outputs, after a change of inputs alone those that depend on them; in
+    /// initialization mode the model is rebuilt, since parameters may still change.
     fn compute_outputs(&mut self) -> Outcome {
-        if self.run.state == State::InitializationMode || self.run.model.is_none() {
+        let rebuild = self.run.state == State::InitializationMode || self.run.model.is_none();
+        if rebuild {
             self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
         }
         let model = self.run.model.as_mut().expect("built above");
-        model
-            .calculate_outputs(&mut self.run.values)
-            .map_err(error)?;
+        let values = &mut self.run.values;
+        let feedthrough = !rebuild && self.outputs == Outputs::InputsChanged;
+        if feedthrough && let Some(result) = model.calculate_feedthrough(values) {
+            result
+        } else {
+            model.calculate_outputs(values)
+        }
+        .map_err(error)?;
         if let Some(slot) = self.non_finite_output() {
             let real = &self.run.values.real;
             let v = M::INTERFACE.variables.iter().find(|v| {
@@ -434,7 +470,7 @@ impl<M: Model> Instance<M> {
                 real[slot]
             )));
         }
-        self.outputs_stale = false;
+        self.outputs = Outputs::Current;
         Ok(())
     }
 
@@ -585,7 +621,15 @@ impl<M: Model> Instance<M> {
                 self.input_derivatives.clear_slot(access[vr as usize].slot);
             }
         }
-        self.outputs_stale = true;
+        // inputs alone leave the outputs of the state alone as they were (stale, after a step,
+        // at most sets)
+        if self.outputs != Outputs::Stale {
+            self.outputs = if self.real_inputs_only & state as u32 != 0 {
+                Outputs::InputsChanged
+            } else {
+                Outputs::Stale
+            };
+        }
         Ok(())
     }
 
@@ -600,7 +644,7 @@ impl<M: Model> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.integer[Self::slot(vr)] = x;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -616,7 +660,7 @@ impl<M: Model> Instance<M> {
         for (&vr, &x) in vrs.iter().zip(values) {
             self.run.values.boolean[Self::slot(vr)] = x != FMI2_FALSE;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -632,7 +676,7 @@ impl<M: Model> Instance<M> {
         for (&vr, x) in vrs.iter().zip(values) {
             self.run.values.string[Self::slot(vr)] = x;
         }
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -743,7 +787,7 @@ impl<M: Model> Instance<M> {
         }
         self.run.time = time + step;
         self.run.last_step_status = fmi2Status::OK;
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         Ok(())
     }
 
@@ -862,7 +906,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         self.run = snapshot.clone();
-        self.outputs_stale = true;
+        self.outputs = Outputs::Stale;
         self.input_derivatives.clear();
         Ok(())
     }
@@ -887,9 +931,7 @@ mod packed_checks {
             &wind::INTERFACE,
             &wing_actuator::INTERFACE,
         ];
-        let states: Vec<State> = (0..u32::BITS)
-            .filter_map(|bit| State::from_bits(1 << bit))
-            .collect();
+        let states: Vec<State> = states().collect();
         let (mut accepted, mut refused) = (0, 0);
         for v in interfaces.iter().flat_map(|i| i.variables) {
             let access = RealAccess::of(v);
@@ -972,5 +1014,157 @@ mod packed_checks {
     fn runs_join_consecutive_slots_in_order() {
         assert_eq!(runs([3, 4, 5, 9, 10, 2]), vec![3..6, 9..11, 2..3]);
         assert_eq!(runs([]), Vec::<std::ops::Range<usize>>::new());
+    }
+}
+
+#[cfg(test)]
+mod feedthrough {
+    use super::*;
+    use crate::fmi2::interface::Start;
+
+    const fn variable(
+        name: &'static str,
+        slot: usize,
+        causality: Causality,
+        variability: Variability,
+    ) -> Variable {
+        let output = matches!(causality, Causality::Output);
+        Variable {
+            name,
+            value_reference: slot as u32,
+            ty: VarType::Real,
+            slot,
+            causality,
+            variability,
+            has_start_initial: matches!(causality, Causality::Parameter),
+            start: if output {
+                Start::None
+            } else {
+                Start::Real(0.0)
+            },
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+            unit: "1",
+            description: "",
+        }
+    }
+
+    const U: Variable = variable("u", 0, Causality::Input, Variability::Continuous);
+    const X: Variable = variable("x", 2, Causality::Output, Variability::Continuous);
+    const Y: Variable = variable("y", 3, Causality::Output, Variability::Continuous);
+
+    static FIXED: Interface = Interface {
+        model_identifier: "Feed",
+        guid: "{feed}",
+        variables: &[
+            U,
+            variable("p", 1, Causality::Parameter, Variability::Fixed),
+            X,
+            Y,
+        ],
+        log_categories: &[],
+        can_interpolate_inputs: false,
+        model_exchange: false,
+        provides_directional_derivative: false,
+        continuous_states: &[],
+        counts: [4, 0, 0, 0],
+    };
+
+    /// The same with the parameter tunable: it may be set with the inputs.
+    static TUNABLE: Interface = Interface {
+        variables: &[
+            U,
+            variable("p", 1, Causality::Parameter, Variability::Tunable),
+            X,
+            Y,
+        ],
+        ..FIXED
+    };
+
+    /// x, the time integral of 1, is of the state alone; y = x + u + p depends on the input u
+    /// (and the parameter p). Counts its calls of each kind.
+    #[derive(Clone)]
+    struct Feed<const P_TUNABLE: bool> {
+        x: f64,
+        all: usize,
+        feedthrough: usize,
+    }
+
+    impl<const P_TUNABLE: bool> Model for Feed<P_TUNABLE> {
+        const INTERFACE: &'static Interface = if P_TUNABLE { &TUNABLE } else { &FIXED };
+        const STATE_LAYOUT: u32 = 1;
+        fn new(_: &Values, _: f64) -> Result<Self, String> {
+            Ok(Feed {
+                x: 0.0,
+                all: 0,
+                feedthrough: 0,
+            })
+        }
+        fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
+            self.all += 1;
+            v.real[2] = self.x;
+            v.real[3] = self.x + v.real[0] + v.real[1];
+            Ok(())
+        }
+        fn calculate_feedthrough(&mut self, v: &mut Values) -> Option<Result<(), String>> {
+            self.feedthrough += 1;
+            v.real[3] = self.x + v.real[0] + v.real[1];
+            Some(Ok(()))
+        }
+        fn do_step(&mut self, _: &Values, _: f64, h: f64) -> Result<(), String> {
+            self.x += h;
+            Ok(())
+        }
+    }
+
+    fn initialised<const P_TUNABLE: bool>(u: f64, p: f64) -> Instance<Feed<P_TUNABLE>> {
+        let logger = Logger::new(None, std::ptr::null_mut(), "feed", &[], false);
+        let mut i = Instance::new(logger, false);
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set_real(&[0, 1], &[u, p]).unwrap();
+        // in initialization the model is built anew for each computation, of all outputs
+        assert_eq!(read(&mut i), ([0.0, u + p], [1, 0]));
+        i.exit_initialization_mode().unwrap();
+        i
+    }
+
+    /// (x, y) read back, and the calls (all outputs, feedthrough only) since the model was built.
+    fn read<const P_TUNABLE: bool>(i: &mut Instance<Feed<P_TUNABLE>>) -> ([f64; 2], [usize; 2]) {
+        let mut out = [0.0; 2];
+        i.get_real(&[2, 3], &mut out).unwrap();
+        let m = i.run.model.as_ref().unwrap();
+        (out, [m.all, m.feedthrough])
+    }
+
+    /// Inputs set alone after the outputs were computed ask the model for the feedthrough only;
+    /// a step, a restored state or initialization for all of them.
+    #[test]
+    fn only_the_feedthrough_is_computed_after_inputs_alone_changed() {
+        let mut i = initialised::<false>(1.0, 0.5);
+        assert_eq!(read(&mut i), ([0.0, 1.5], [1, 0]));
+        i.set_real(&[0], &[2.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 2.5], [1, 1]));
+        assert_eq!(read(&mut i), ([0.0, 2.5], [1, 1]), "current: no call");
+        i.set_real(&[0], &[3.0]).unwrap();
+        i.set_real(&[0], &[4.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 4.5], [1, 2]));
+        let before = i.snapshot().unwrap();
+        i.do_step(0.0, 0.25).unwrap();
+        i.set_real(&[0], &[6.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.25, 6.75], [2, 2]), "a step");
+        i.restore(&before).unwrap();
+        i.set_real(&[0], &[7.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 7.5], [2, 2]), "a restored state");
+    }
+
+    /// Where a parameter may be set with the inputs, every set asks for all outputs.
+    #[test]
+    fn a_unit_with_a_tunable_parameter_computes_all_outputs_after_a_set() {
+        let mut i = initialised::<true>(1.0, 0.5);
+        i.set_real(&[0], &[2.0]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 2.5], [2, 0]));
+        i.set_real(&[1], &[1.5]).unwrap();
+        assert_eq!(read(&mut i), ([0.0, 3.5], [3, 0]));
     }
 }
