@@ -54,18 +54,23 @@ const SIN: [f64; 9] = [
 ];
 
 /// `sum c_k z^k`: neighbours paired as `c_2k + c_2k+1 z` (independent of each other), the pairs
-/// summed by Horner's rule in `z^2`, a chain of dependent operations N/2 long. The loop's count is
-/// a constant, so the compiler unrolls it and the strip loop around it stays a loop without loops
-/// inside, which it can vectorise.
+/// summed by Horner's rule in `z^2`, a chain of dependent operations N/2 long, from the highest
+/// pair (for odd N the last coefficient alone). The loop's count is a constant, so the compiler
+/// unrolls it and the strip loop around it stays a loop without loops inside, which it can
+/// vectorise.
 #[inline(always)]
 fn polynomial<T: RealField + Copy, const N: usize>(z: T, coefficients: &[f64; N]) -> T {
+    let c = |k: usize| nalgebra::convert::<f64, T>(coefficients[k]);
+    let pair = |k: usize| c(2 * k) + c(2 * k + 1) * z;
     let square = z * z;
-    let mut sum = T::zero();
-    for k in (0..N.div_ceil(2)).rev() {
-        let odd = coefficients.get(2 * k + 1).copied().unwrap_or(0.0);
-        let pair =
-            nalgebra::convert::<f64, T>(coefficients[2 * k]) + nalgebra::convert::<f64, T>(odd) * z;
-        sum = sum * square + pair;
+    let highest = N.div_ceil(2) - 1;
+    let mut sum = if N % 2 == 0 {
+        pair(highest)
+    } else {
+        c(N - 1)
+    };
+    for k in (0..highest).rev() {
+        sum = sum * square + pair(k);
     }
     sum
 }

@@ -3,6 +3,7 @@
 #[cfg(target_arch = "x86_64")]
 use std::any::Any;
 use std::f64::consts::{FRAC_PI_4, PI};
+use std::mem::MaybeUninit;
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
@@ -191,8 +192,10 @@ struct StripTable {
     chord: Vec<f64>,
     /// `1/2 rho c dr`, the translational force per U^2 and unit coefficient [kg/m].
     translational: Vec<f64>,
-    /// `rho c^2 dr`, the rotational force per U omega and unit C_rot [kg].
-    rotational: Vec<f64>,
+    /// `C_rot rho c^2 dr`, the rotational force per U omega [kg], while the leading edge leads
+    /// and while the trailing edge leads ([`RotationalModel`]).
+    rotational_leading: Vec<f64>,
+    rotational_trailing: Vec<f64>,
 }
 
 /// Sums over the strips of the added mass `m_a = rho pi/4 c^2 dr` times r and c: the added-mass
@@ -232,8 +235,8 @@ impl<T: RealField + Copy> SpanVelocity<T> {
     }
 }
 
-/// The translational and rotational forces summed over the strips, as components along the
-/// wing's chord and normal, with their first moments about the hinge.
+/// The translational and rotational forces of a strip, or summed over the strips, as components
+/// along the wing's chord and normal, with their first moments about the hinge.
 #[derive(Clone, Copy)]
 struct StripSums<T> {
     /// translational force along chord and normal [N]
@@ -248,18 +251,35 @@ struct StripSums<T> {
     rotation_moment: T,
 }
 
+impl<T: RealField + Copy> StripSums<T> {
+    fn zero() -> StripSums<T> {
+        let zero = T::zero();
+        StripSums {
+            chord: zero,
+            normal: zero,
+            rotational: zero,
+            chord_moment: zero,
+            normal_moment: zero,
+            rotation_moment: zero,
+        }
+    }
+}
+
+impl<T: RealField + Copy> std::ops::AddAssign for StripSums<T> {
+    #[inline(always)]
+    fn add_assign(&mut self, strip: StripSums<T>) {
+        self.chord += strip.chord;
+        self.normal += strip.normal;
+        self.rotational += strip.rotational;
+        self.chord_moment += strip.chord_moment;
+        self.normal_moment += strip.normal_moment;
+        self.rotation_moment += strip.rotation_moment;
+    }
+}
+
 /// Strips whose forces are computed in one pass before they are added (see
 /// [`BladeElementModel::sum_strips`]); a block lives on the stack, so nothing is allocated per call.
 const BLOCK: usize = 32;
-
-/// What one strip adds to [`StripSums`] besides its moments about the hinge.
-#[derive(Clone, Copy)]
-struct StripForce<T> {
-    chord: T,
-    normal: T,
-    rotational: T,
-    rotation_moment: T,
-}
 
 /// What every strip of a wing shares.
 struct WingConstants<T> {
@@ -267,19 +287,16 @@ struct WingConstants<T> {
     pitch_rate: T,
     /// rotation axis behind the leading edge [chords]
     x0: T,
-    /// `C_rot` while the leading edge leads and while the trailing edge leads
-    c_rot_leading: f64,
-    c_rot_trailing: f64,
     rotational_force: bool,
     /// +1 for the left wing, -1 for the right
     side: f64,
 }
 
 impl<T: RealField + Copy> WingConstants<T> {
-    /// The force of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
-    /// `rotational` its entries of [`StripTable`]. Every choice is a select between values
-    /// computed either way, so that strips run side by side in SIMD lanes; a strip in still air
-    /// computes an angle it does not use and gives zero.
+    /// The forces of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
+    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripTable`].
+    /// Every choice is a select between values computed either way, so that strips run side by
+    /// side in SIMD lanes; a strip in still air computes an angle it does not use and gives zero.
     #[inline(always)]
     fn strip_force(
         &self,
@@ -287,8 +304,8 @@ impl<T: RealField + Copy> WingConstants<T> {
         r: f64,
         chord: f64,
         translational: f64,
-        rotational: f64,
-    ) -> StripForce<T> {
+        rotational: (f64, f64),
+    ) -> StripSums<T> {
         let (u_chord, u_normal) = self.velocity.at(r);
         let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
         let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
@@ -312,13 +329,9 @@ impl<T: RealField + Copy> WingConstants<T> {
         let leading = u_chord >= T::zero();
         let x_cp = if leading { x_cp } else { T::one() - x_cp };
         let x_quarter: T = c(if leading { 0.25 } else { 0.75 });
-        let c_rot = if leading {
-            self.c_rot_leading
-        } else {
-            self.c_rot_trailing
-        };
+        let rotational = if leading { rotational.0 } else { rotational.1 };
         let chord: T = c(chord);
-        let f_rotational = c::<T>(c_rot * rotational) * speed * self.pitch_rate;
+        let f_rotational = c::<T>(rotational) * speed * self.pitch_rate;
         let f_rotational = if self.rotational_force {
             f_rotational
         } else {
@@ -329,10 +342,15 @@ impl<T: RealField + Copy> WingConstants<T> {
         // velocities below STILL_AIR carry no force (the angle above is 0/0 at rest)
         let moving = speed > c(STILL_AIR);
         let or_zero = |x: T| if moving { x } else { T::zero() };
-        StripForce {
-            chord: or_zero(f_chord),
-            normal: or_zero(f_normal),
-            rotational: or_zero(f_rotational),
+        let (f_chord, f_normal, f_rotational) =
+            (or_zero(f_chord), or_zero(f_normal), or_zero(f_rotational));
+        let r: T = c(r);
+        StripSums {
+            chord: f_chord,
+            normal: f_normal,
+            rotational: f_rotational,
+            chord_moment: f_chord * r,
+            normal_moment: (f_normal + f_rotational) * r,
             rotation_moment: or_zero(rotation_moment),
         }
     }
@@ -379,6 +397,15 @@ impl BladeElementModel {
                 })
                 .sum()
         };
+        let (c_rot_leading, c_rot_trailing) = options
+            .rotational_model
+            .coefficients(geometry.rotation_axis);
+        let rotational = |c_rot: f64| -> Vec<f64> {
+            strips
+                .iter()
+                .map(|s| c_rot * (air_density * s.chord * s.chord * s.width))
+                .collect()
+        };
         Ok(BladeElementModel {
             air_density,
             geometry,
@@ -398,10 +425,8 @@ impl BladeElementModel {
                     .iter()
                     .map(|s| 0.5 * air_density * s.chord * s.width)
                     .collect(),
-                rotational: strips
-                    .iter()
-                    .map(|s| air_density * s.chord * s.chord * s.width)
-                    .collect(),
+                rotational_leading: rotational(c_rot_leading),
+                rotational_trailing: rotational(c_rot_trailing),
             },
             gyration_radius: geometry.planform.moment(2).sqrt() * geometry.length,
         })
@@ -583,10 +608,6 @@ impl BladeElementModel {
         velocity: &SpanVelocity<T>,
         pitch_rate: T,
     ) -> WingConstants<T> {
-        let (c_rot_leading, c_rot_trailing) = self
-            .options
-            .rotational_model
-            .coefficients(self.geometry.rotation_axis);
         WingConstants {
             velocity: SpanVelocity {
                 chord: velocity.chord,
@@ -594,16 +615,14 @@ impl BladeElementModel {
             },
             pitch_rate,
             x0: c(self.geometry.rotation_axis),
-            c_rot_leading,
-            c_rot_trailing,
             rotational_force: self.options.rotational_force,
             side: side.sign(),
         }
     }
 
-    /// The strips' forces a block at a time: first every strip's force into the block's arrays
-    /// (no strip depends on another and there is no branch, so the compiler computes them in SIMD
-    /// lanes), then their sum in the strips' order, as the strips would be summed one by one.
+    /// The strips' forces a block at a time: first every strip's force into the block (no strip
+    /// depends on another and there is no branch, so the compiler computes them in SIMD lanes),
+    /// then their sum in the strips' order, as the strips would be summed one by one.
     #[inline(always)]
     fn sum_strips<T: RealField + Copy>(
         &self,
@@ -611,45 +630,29 @@ impl BladeElementModel {
         lift_drag: impl Fn(T) -> (T, T) + Copy,
     ) -> StripSums<T> {
         let t = &self.strips;
-        let mut sums = StripSums {
-            chord: T::zero(),
-            normal: T::zero(),
-            rotational: T::zero(),
-            chord_moment: T::zero(),
-            normal_moment: T::zero(),
-            rotation_moment: T::zero(),
-        };
-        let zero = T::zero();
-        let mut block = [StripForce {
-            chord: zero,
-            normal: zero,
-            rotational: zero,
-            rotation_moment: zero,
-        }; BLOCK];
+        let mut sums = StripSums::zero();
+        // not initialised: each block's strips are written before they are read
+        let mut block = [MaybeUninit::<StripSums<T>>::uninit(); BLOCK];
         for start in (0..t.radius.len()).step_by(BLOCK) {
             let len = BLOCK.min(t.radius.len() - start);
             let radius = &t.radius[start..][..len];
             let chord = &t.chord[start..][..len];
             let translational = &t.translational[start..][..len];
-            let rotational = &t.rotational[start..][..len];
-            let forces = &mut block[..len];
+            let leading = &t.rotational_leading[start..][..len];
+            let trailing = &t.rotational_trailing[start..][..len];
+            let strips = &mut block[..len];
             for j in 0..len {
-                forces[j] = wing.strip_force(
+                strips[j].write(wing.strip_force(
                     lift_drag,
                     radius[j],
                     chord[j],
                     translational[j],
-                    rotational[j],
-                );
+                    (leading[j], trailing[j]),
+                ));
             }
-            for (f, &r) in forces.iter().zip(radius) {
-                let r: T = c(r);
-                sums.chord += f.chord;
-                sums.normal += f.normal;
-                sums.rotational += f.rotational;
-                sums.chord_moment += f.chord * r;
-                sums.normal_moment += (f.normal + f.rotational) * r;
-                sums.rotation_moment += f.rotation_moment;
+            for strip in strips.iter() {
+                // SAFETY: the loop above wrote each of the block's first `len` strips
+                sums += unsafe { strip.assume_init() };
             }
         }
         sums
