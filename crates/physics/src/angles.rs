@@ -64,7 +64,7 @@ fn polynomial<T: RealField + Copy, const N: usize>(z: T, coefficients: &[f64; N]
     let pair = |k: usize| c(2 * k) + c(2 * k + 1) * z;
     let square = z * z;
     let highest = N.div_ceil(2) - 1;
-    let mut sum = if N % 2 == 0 {
+    let mut sum = if N.is_multiple_of(2) {
         pair(highest)
     } else {
         c(N - 1)
@@ -95,6 +95,7 @@ pub fn first_quadrant_angle<T: RealField + Copy>(y: T, x: T) -> T {
 /// `atan2(y, x)` for any `x, y` not both zero, in [-pi, pi]: the [`first_quadrant_angle`] of
 /// `|y|, |x|`, reflected into the quadrant of `(x, y)`, a zero's sign taken as the library
 /// takes it (`atan2(-0, -1) = -pi`).
+#[inline(always)]
 pub fn atan2<T: RealField + Copy>(y: T, x: T) -> T {
     let angle = first_quadrant_angle(y.abs(), x.abs());
     let angle = if x.is_sign_negative() {
@@ -117,6 +118,7 @@ const REDUCIBLE: f64 = 1e5;
 /// `(sin x, cos x)` for any x: `x = n pi + y` with `|y| <= pi/2`, where `sin x = (-1)^n sin y`
 /// and `cos x = (-1)^n cos y`; beyond 1e5 rad (and for NaN or infinity) the library's. The
 /// half-turn count n is taken from the real part (constant where the result is differentiable).
+#[inline(always)]
 pub fn sin_cos<T: RealField + Copy>(x: T) -> (T, T) {
     let real = nalgebra::try_convert::<T, f64>(x).unwrap_or(f64::NAN);
     // also NaN and infinity

@@ -113,10 +113,24 @@ impl<T: RealField + Copy> WingFrame<T> {
         rotation: T,
         body_from_stroke_plane: &Matrix3<f64>,
     ) -> WingFrame<T> {
+        Self::from_sin_cos(
+            side,
+            sin_cos(stroke),
+            sin_cos(rotation),
+            body_from_stroke_plane,
+        )
+    }
+
+    /// [`WingFrame::tilted`] from `(sin, cos)` of the stroke and of the rotation angle.
+    #[inline(always)]
+    pub fn from_sin_cos(
+        side: Side,
+        (sin_phi, cos_phi): (T, T),
+        (sin_psi, cos_psi): (T, T),
+        body_from_stroke_plane: &Matrix3<f64>,
+    ) -> WingFrame<T> {
         let tilt: Matrix3<T> = body_from_stroke_plane.cast();
         let s: T = nalgebra::convert(side.sign());
-        let (sin_phi, cos_phi) = sin_cos(stroke);
-        let (sin_psi, cos_psi) = sin_cos(rotation);
         let span = tilt * Vector3::new(sin_phi, s * cos_phi, T::zero());
         let stroke_dir = tilt * Vector3::new(cos_phi, -s * sin_phi, T::zero());
         let normal_sp: Vector3<T> = tilt.column(2).into();

@@ -15,14 +15,27 @@ pub struct Aerodynamics {
     wings: BladeElementModel,
 }
 
+/// The unit's Real slots: indexed by the slot constants, an array of them needs no check per value.
+const REALS: usize = INTERFACE.counts[0];
+
+/// A vector by Real slot as an array of [`REALS`].
+fn by_slot<T>(values: &mut [T]) -> Result<&mut [T; REALS], String> {
+    let n = values.len();
+    values
+        .try_into()
+        .map_err(|_| format!("{n} Real values, not the unit's {REALS}"))
+}
+
 /// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
 /// velocity and the angular velocity.
 fn inputs<T: RealField + Copy>(
     input: impl Fn(usize) -> T,
 ) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
     let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
-    let kinematics =
-        [0, 1].map(|w| WingKinematics::from_array(sides::KINEMATICS.map(|s| input(s[w]))));
+    let wing = |w: usize| {
+        WingKinematics::from_array(std::array::from_fn(|i| input(sides::KINEMATICS[i][w])))
+    };
+    let kinematics = [wing(0), wing(1)];
     (
         kinematics,
         at(real::AIR_VELOCITY),
@@ -83,8 +96,9 @@ impl Model for Aerodynamics {
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let input = inputs(|slot| v.real[slot]);
-        self.evaluate(input, |slot, x| v.real[slot] = x);
+        let real = by_slot(&mut v.real)?;
+        let input = inputs(|slot| real[slot]);
+        self.evaluate(input, |slot, x| real[slot] = x);
         Ok(())
     }
 

@@ -214,6 +214,12 @@ struct AddedMassMoments {
     c2: f64,
 }
 
+/// `x` as a `Y` where `X` is `Y` (the f64 case of a function generic over the scalar).
+#[cfg(target_arch = "x86_64")]
+fn as_f64<X: Any, Y: Any>(x: &X) -> Option<&Y> {
+    (x as &dyn Any).downcast_ref::<Y>()
+}
+
 /// Velocities below this [m/s] carry no translational or rotational force (avoids 0/0).
 const STILL_AIR: f64 = 1e-12;
 
@@ -233,6 +239,26 @@ impl<T: RealField + Copy> SpanVelocity<T> {
             self.normal.0 + self.normal.1 * r,
         )
     }
+}
+
+/// The velocity through the air of the span axis of a wing in `frame` hinged at `hinge` (body
+/// frame), and the chord's pitch rate omega (psi_dot plus the body rate about the rotation axis).
+#[inline(always)]
+fn span_velocity<T: RealField + Copy>(
+    frame: &WingFrame<T>,
+    hinge: &Vector3<T>,
+    k: &WingKinematics<T>,
+    air_velocity_body: &Vector3<T>,
+    omega: &Vector3<T>,
+) -> (SpanVelocity<T>, T) {
+    // at radius r: v0 + r v1
+    let v0 = air_velocity_body + omega.cross(hinge);
+    let v1 = omega.cross(&frame.span) + frame.stroke * k.stroke_rate;
+    let velocity = SpanVelocity {
+        chord: (v0.dot(&frame.chord), v1.dot(&frame.chord)),
+        normal: (v0.dot(&frame.normal), v1.dot(&frame.normal)),
+    };
+    (velocity, k.rotation_rate + omega.dot(&frame.rotation_axis))
 }
 
 /// The translational and rotational forces of a strip, or summed over the strips, as components
@@ -483,6 +509,11 @@ impl BladeElementModel {
     ///
     /// The strip velocities are affine in r, so the per-wing quantities are taken once; the
     /// added-mass force is linear in the strips' masses and is summed in closed form.
+    ///
+    /// In f64 on x86-64 with AVX2 the whole computation is compiled a second time for AVX2 (its
+    /// 4 lanes in the strip loop, its three-operand instructions everywhere; SSE2 is the baseline
+    /// the FMUs are built for) and chosen at run time; the results are the same to the bit, since
+    /// Rust never fuses a multiply and an add into an FMA.
     pub fn wing_force<T: RealField + Copy>(
         &self,
         side: Side,
@@ -490,20 +521,49 @@ impl BladeElementModel {
         air_velocity_body: &Vector3<T>,
         angular_velocity_body: &Vector3<T>,
     ) -> WingForce<T> {
+        #[cfg(target_arch = "x86_64")]
+        if let (Some(k), Some(air), Some(omega)) = (
+            as_f64::<_, WingKinematics<f64>>(kinematics),
+            as_f64::<_, Vector3<f64>>(air_velocity_body),
+            as_f64::<_, Vector3<f64>>(angular_velocity_body),
+        ) && std::arch::is_x86_feature_detected!("avx2")
+        {
+            // SAFETY: the processor has AVX2, just checked
+            let force = unsafe { self.wing_force_avx2(side, k, air, omega) };
+            return *as_f64::<_, WingForce<T>>(&force).expect("T is f64");
+        }
+        self.wing_force_baseline(side, kinematics, air_velocity_body, angular_velocity_body)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn wing_force_avx2(
+        &self,
+        side: Side,
+        kinematics: &WingKinematics<f64>,
+        air_velocity_body: &Vector3<f64>,
+        angular_velocity_body: &Vector3<f64>,
+    ) -> WingForce<f64> {
+        self.wing_force_baseline(side, kinematics, air_velocity_body, angular_velocity_body)
+    }
+
+    /// [`BladeElementModel::wing_force`] for any processor; inlined into the AVX2 build.
+    #[inline(always)]
+    fn wing_force_baseline<T: RealField + Copy>(
+        &self,
+        side: Side,
+        kinematics: &WingKinematics<T>,
+        air_velocity_body: &Vector3<T>,
+        angular_velocity_body: &Vector3<T>,
+    ) -> WingForce<T> {
         let k = kinematics;
-        let frame = WingFrame::tilted(side, k.stroke, k.rotation, &self.tilt);
+        let rotation = sin_cos(k.rotation);
+        let frame = WingFrame::from_sin_cos(side, sin_cos(k.stroke), rotation, &self.tilt);
         let hinge: Vector3<T> = self.hinge_body(side).cast();
-        let omega = angular_velocity_body;
-        // velocity through the air of the span axis at radius r: v0 + r v1
-        let v0 = air_velocity_body + omega.cross(&hinge);
-        let v1 = omega.cross(&frame.span) + frame.stroke * k.stroke_rate;
-        let velocity = SpanVelocity {
-            chord: (v0.dot(&frame.chord), v1.dot(&frame.chord)),
-            normal: (v0.dot(&frame.normal), v1.dot(&frame.normal)),
-        };
-        let pitch_rate = k.rotation_rate + omega.dot(&frame.rotation_axis);
-        let sums = self.strip_sums(side, &velocity, pitch_rate);
-        let added = self.added_mass_sum(&frame, k);
+        let (velocity, pitch_rate) =
+            span_velocity(&frame, &hinge, k, air_velocity_body, angular_velocity_body);
+        let sums = self.sum_strips_of_fit(&self.wing_constants(side, &velocity, pitch_rate));
+        let added = self.added_mass_sum(&frame, k, rotation);
 
         let terms = ForceTerms {
             translational: frame.chord * sums.chord + frame.normal * sums.normal,
@@ -548,6 +608,7 @@ impl BladeElementModel {
 
     /// The angle between the chord and the motion through the air at R r2, in [0, pi]; in still
     /// air the rotation angle modulo pi.
+    #[inline(always)]
     fn angle_of_attack<T: RealField + Copy>(&self, velocity: &SpanVelocity<T>, rotation: T) -> T {
         let (u_chord, u_normal) = velocity.at(self.gyration_radius);
         if (u_chord * u_chord + u_normal * u_normal).sqrt() > c(STILL_AIR) {
@@ -558,36 +619,6 @@ impl BladeElementModel {
             let turns = (nalgebra::try_convert::<T, f64>(rotation).unwrap_or(0.0) / PI).floor();
             rotation - c::<T>(turns * PI)
         }
-    }
-
-    /// The translational and rotational forces of the strips. In f64 on x86-64 with AVX2 the
-    /// same loop is compiled a second time for AVX2's 4 lanes (SSE2's 2 are the baseline the
-    /// FMUs are built for) and chosen at run time; the results are the same to the bit, since
-    /// Rust never fuses a multiply and an add into an FMA.
-    fn strip_sums<T: RealField + Copy>(
-        &self,
-        side: Side,
-        velocity: &SpanVelocity<T>,
-        pitch_rate: T,
-    ) -> StripSums<T> {
-        let wing = self.wing_constants(side, velocity, pitch_rate);
-        #[cfg(target_arch = "x86_64")]
-        if let Some(wing) = (&wing as &dyn Any).downcast_ref::<WingConstants<f64>>()
-            && std::arch::is_x86_feature_detected!("avx2")
-        {
-            // SAFETY: the processor has AVX2, just checked
-            let sums = unsafe { self.sum_strips_avx2(wing) };
-            return *(&sums as &dyn Any)
-                .downcast_ref::<StripSums<T>>()
-                .expect("T is f64");
-        }
-        self.sum_strips_of_fit(&wing)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn sum_strips_avx2(&self, wing: &WingConstants<f64>) -> StripSums<f64> {
-        self.sum_strips_of_fit(wing)
     }
 
     /// One loop per coefficient fit, so that the fit's choice is made once, outside the loop.
@@ -602,6 +633,7 @@ impl BladeElementModel {
         }
     }
 
+    #[inline(always)]
     fn wing_constants<T: RealField + Copy>(
         &self,
         side: Side,
@@ -659,11 +691,14 @@ impl BladeElementModel {
     }
 
     /// The added-mass force summed over the strips through the moments of their masses: each
-    /// strip's `dF` (see [`BladeElementModel::wing_force`]) is `m_a` times terms in r and c.
+    /// strip's `dF` (see [`BladeElementModel::wing_force`]) is `m_a` times terms in r and c;
+    /// `(sin psi, cos psi)` of the rotation angle, as the frame took them.
+    #[inline(always)]
     fn added_mass_sum<T: RealField + Copy>(
         &self,
         frame: &WingFrame<T>,
         k: &WingKinematics<T>,
+        (sin_psi, cos_psi): (T, T),
     ) -> AddedMassSum<T> {
         let zero = Vector3::zeros();
         if !self.options.added_mass {
@@ -674,7 +709,6 @@ impl BladeElementModel {
                 stroke_added_inertia: T::zero(),
             };
         }
-        let (sin_psi, cos_psi) = sin_cos(k.rotation);
         // The wing is rigid: every strip's normal turns at the same rate.
         let normal_rate = match self.options.added_mass_model {
             AddedMassModel::Impulse => {
@@ -722,48 +756,93 @@ mod tests {
     use super::*;
     use crate::mfi;
 
-    /// The AVX2 build of the strip loop gives the baseline's sums to the bit, for every fit and
-    /// both rotational models, with the chordwise flow of one sign along the span and with it
-    /// reversing part way along.
+    /// The AVX2 build of the wing force gives the baseline's results to the bit, for every fit,
+    /// both rotational and both added-mass models, each wing, with the chordwise flow of one sign
+    /// along the span and with it reversing part way along (both are among the cases).
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn the_avx2_loop_equals_the_baseline_loop() {
+    fn the_avx2_build_equals_the_baseline_build() {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
         use CoefficientModel::*;
+        let bits = |f: &WingForce<f64>| {
+            let vectors = [
+                f.force_body,
+                f.torque_body,
+                f.terms.translational,
+                f.terms.rotational,
+                f.terms.added_mass,
+                f.center_of_pressure_body,
+            ];
+            let scalars = [
+                f.lift,
+                f.drag,
+                f.angle_of_attack,
+                f.stroke_moment,
+                f.rotation_moment,
+                f.stroke_added_inertia,
+            ];
+            let vectors = vectors.iter().flat_map(|v| v.iter().copied());
+            vectors.chain(scalars).map(f64::to_bits).collect::<Vec<_>>()
+        };
+        // (stroke, stroke rate, rotation), air velocity, angular velocity
+        let cases = [
+            ((0.3, 900.0, 0.8), [0.3, 0.05, -0.1], [2.0, -3.0, 1.0]),
+            ((-0.5, -700.0, 2.3), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]),
+            ((0.1, -60.0, 1.45), [0.1, 0.0, 0.6], [0.0, 4.0, 0.0]),
+            ((1.0, 40.0, 1.65), [-0.2, 0.1, -0.5], [-5.0, 0.0, 2.0]),
+            // chord nearly dorsal, rolling: on the right wing the flow reverses along the span
+            ((0.0, 100.0, 1.55), [0.0, 0.0, 0.2], [50.0, 0.0, 0.0]),
+        ];
+        let (mut one_sign, mut reversing) = (0, 0);
         for coefficients in [Dickinson1999, Deng2006, WhitneyWood2010, Wang2004] {
             for rotational_model in [
                 RotationalModel::KuttaAtTrailingEdge,
                 RotationalModel::SaneDickinson2002,
             ] {
-                let options = AeroOptions {
-                    rotational_model,
-                    ..AeroOptions::new(coefficients, 37)
-                };
-                let model = BladeElementModel::new(mfi::AIR_DENSITY, mfi::wing_geometry(), options)
-                    .unwrap();
-                for (chord, normal) in [((0.0, 40.0), (0.0, -25.0)), ((0.3, -60.0), (-0.1, 7.0))] {
-                    let velocity = SpanVelocity { chord, normal };
-                    let wing = model.wing_constants(Side::Right, &velocity, 900.0);
-                    let baseline = model.sum_strips_of_fit(&wing);
-                    // SAFETY: the processor has AVX2, checked above
-                    let avx2 = unsafe { model.sum_strips_avx2(&wing) };
-                    let bits = |s: &StripSums<f64>| {
-                        [
-                            s.chord,
-                            s.normal,
-                            s.rotational,
-                            s.chord_moment,
-                            s.normal_moment,
-                            s.rotation_moment,
-                        ]
-                        .map(f64::to_bits)
+                for added_mass_model in [AddedMassModel::Impulse, AddedMassModel::SaneDickinson2001]
+                {
+                    let options = AeroOptions {
+                        rotational_model,
+                        added_mass_model,
+                        ..AeroOptions::new(coefficients, 37)
                     };
-                    assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
-                    assert_ne!(baseline.chord, 0.0);
+                    let model =
+                        BladeElementModel::new(mfi::AIR_DENSITY, mfi::wing_geometry(), options)
+                            .unwrap();
+                    for ((stroke, stroke_rate, rotation), air, omega) in cases {
+                        let k = WingKinematics {
+                            stroke,
+                            stroke_rate,
+                            stroke_acceleration: 3e5,
+                            rotation,
+                            rotation_rate: 900.0,
+                            rotation_acceleration: -2e6,
+                        };
+                        let (air, omega) = (Vector3::from(air), Vector3::from(omega));
+                        for side in [Side::Left, Side::Right] {
+                            let baseline = model.wing_force_baseline(side, &k, &air, &omega);
+                            // SAFETY: the processor has AVX2, checked above
+                            let avx2 = unsafe { model.wing_force_avx2(side, &k, &air, &omega) };
+                            assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
+                            assert_ne!(baseline.terms.translational, Vector3::zeros());
+                            // where along the span the chordwise flow has each sign
+                            let frame = WingFrame::new(side, stroke, rotation, 0.0);
+                            let hinge = model.hinge_body(side);
+                            let (velocity, _) = span_velocity(&frame, &hinge, &k, &air, &omega);
+                            let radius = &model.strips.radius;
+                            let u_chord = |r: f64| velocity.at(r).0;
+                            if u_chord(radius[0]) * u_chord(radius[radius.len() - 1]) > 0.0 {
+                                one_sign += 1;
+                            } else {
+                                reversing += 1;
+                            }
+                        }
+                    }
                 }
             }
         }
+        assert!(one_sign > 0 && reversing > 0, "{one_sign} {reversing}");
     }
 }
