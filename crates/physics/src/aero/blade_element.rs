@@ -7,7 +7,7 @@ use std::mem::MaybeUninit;
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
-use super::{CoefficientModel, Planform, strips};
+use super::{CoefficientModel, Planform, Strip, strips};
 use crate::angles::{atan2, first_quadrant_angle, sin_cos};
 use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
@@ -177,25 +177,29 @@ pub struct BladeElementModel {
     options: AeroOptions,
     /// [`body_from_stroke_plane`] of the stroke-plane angle.
     tilt: Matrix3<f64>,
-    strips: StripTable,
+    /// The strips, [`BLOCK`] at a time (the last block filled in part).
+    strips: Vec<StripBlock>,
     added_mass: AddedMassMoments,
     /// The radius of gyration R r2 [m].
     gyration_radius: f64,
 }
 
-/// What the sum over the strips needs of each, one array per quantity.
+/// What the sum over the strips needs of each of up to [`BLOCK`] strips, one array per quantity
+/// (the strips side by side, as SIMD lanes take them).
 #[derive(Clone, Debug)]
-struct StripTable {
+struct StripBlock {
+    /// The strips in the block, at most [`BLOCK`]; the arrays' entries beyond are unused.
+    len: usize,
     /// r [m]
-    radius: Vec<f64>,
+    radius: [f64; BLOCK],
     /// c [m]
-    chord: Vec<f64>,
+    chord: [f64; BLOCK],
     /// `1/2 rho c dr`, the translational force per U^2 and unit coefficient [kg/m].
-    translational: Vec<f64>,
+    translational: [f64; BLOCK],
     /// `C_rot rho c^2 dr`, the rotational force per U omega [kg], while the leading edge leads
     /// and while the trailing edge leads ([`RotationalModel`]).
-    rotational_leading: Vec<f64>,
-    rotational_trailing: Vec<f64>,
+    rotational_leading: [f64; BLOCK],
+    rotational_trailing: [f64; BLOCK],
 }
 
 /// Sums over the strips of the added mass `m_a = rho pi/4 c^2 dr` times r and c: the added-mass
@@ -426,11 +430,19 @@ impl BladeElementModel {
         let (c_rot_leading, c_rot_trailing) = options
             .rotational_model
             .coefficients(geometry.rotation_axis);
-        let rotational = |c_rot: f64| -> Vec<f64> {
-            strips
-                .iter()
-                .map(|s| c_rot * (air_density * s.chord * s.chord * s.width))
-                .collect()
+        let rotational =
+            |c_rot: f64| move |s: &Strip| c_rot * (air_density * s.chord * s.chord * s.width);
+        let block = |block: &[Strip]| {
+            let entries =
+                |f: &dyn Fn(&Strip) -> f64| std::array::from_fn(|j| block.get(j).map_or(0.0, f));
+            StripBlock {
+                len: block.len(),
+                radius: entries(&|s| s.radius),
+                chord: entries(&|s| s.chord),
+                translational: entries(&|s| 0.5 * air_density * s.chord * s.width),
+                rotational_leading: entries(&rotational(c_rot_leading)),
+                rotational_trailing: entries(&rotational(c_rot_trailing)),
+            }
         };
         Ok(BladeElementModel {
             air_density,
@@ -444,16 +456,7 @@ impl BladeElementModel {
                 cr: added_mass(&|r, c| c * r),
                 c2: added_mass(&|_, c| c * c),
             },
-            strips: StripTable {
-                radius: strips.iter().map(|s| s.radius).collect(),
-                chord: strips.iter().map(|s| s.chord).collect(),
-                translational: strips
-                    .iter()
-                    .map(|s| 0.5 * air_density * s.chord * s.width)
-                    .collect(),
-                rotational_leading: rotational(c_rot_leading),
-                rotational_trailing: rotational(c_rot_trailing),
-            },
+            strips: strips.chunks(BLOCK).map(block).collect(),
             gyration_radius: geometry.planform.moment(2).sqrt() * geometry.length,
         })
     }
@@ -544,12 +547,25 @@ impl BladeElementModel {
         air_velocity_body: &Vector3<f64>,
         angular_velocity_body: &Vector3<f64>,
     ) -> WingForce<f64> {
-        self.wing_force_baseline(side, kinematics, air_velocity_body, angular_velocity_body)
+        self.wing_force_of(side, kinematics, air_velocity_body, angular_velocity_body)
     }
 
-    /// [`BladeElementModel::wing_force`] for any processor; inlined into the AVX2 build.
-    #[inline(always)]
+    /// The build for any processor; not inlined into its callers, where the compiler would
+    /// otherwise take parts of it out of their loops and compute them whichever build runs.
+    #[inline(never)]
     fn wing_force_baseline<T: RealField + Copy>(
+        &self,
+        side: Side,
+        kinematics: &WingKinematics<T>,
+        air_velocity_body: &Vector3<T>,
+        angular_velocity_body: &Vector3<T>,
+    ) -> WingForce<T> {
+        self.wing_force_of(side, kinematics, air_velocity_body, angular_velocity_body)
+    }
+
+    /// [`BladeElementModel::wing_force`], inlined into each build.
+    #[inline(always)]
+    fn wing_force_of<T: RealField + Copy>(
         &self,
         side: Side,
         kinematics: &WingKinematics<T>,
@@ -661,30 +677,24 @@ impl BladeElementModel {
         wing: &WingConstants<T>,
         lift_drag: impl Fn(T) -> (T, T) + Copy,
     ) -> StripSums<T> {
-        let t = &self.strips;
         let mut sums = StripSums::zero();
         // not initialised: each block's strips are written before they are read
-        let mut block = [MaybeUninit::<StripSums<T>>::uninit(); BLOCK];
-        for start in (0..t.radius.len()).step_by(BLOCK) {
-            let len = BLOCK.min(t.radius.len() - start);
-            let radius = &t.radius[start..][..len];
-            let chord = &t.chord[start..][..len];
-            let translational = &t.translational[start..][..len];
-            let leading = &t.rotational_leading[start..][..len];
-            let trailing = &t.rotational_trailing[start..][..len];
-            let strips = &mut block[..len];
-            for j in 0..len {
-                strips[j].write(wing.strip_force(
+        let mut forces = [MaybeUninit::<StripSums<T>>::uninit(); BLOCK];
+        for b in &self.strips {
+            // (len is at most BLOCK; the min says so to the compiler, which then checks no index)
+            let forces = &mut forces[..b.len.min(BLOCK)];
+            for (j, force) in forces.iter_mut().enumerate() {
+                force.write(wing.strip_force(
                     lift_drag,
-                    radius[j],
-                    chord[j],
-                    translational[j],
-                    (leading[j], trailing[j]),
+                    b.radius[j],
+                    b.chord[j],
+                    b.translational[j],
+                    (b.rotational_leading[j], b.rotational_trailing[j]),
                 ));
             }
-            for strip in strips.iter() {
-                // SAFETY: the loop above wrote each of the block's first `len` strips
-                sums += unsafe { strip.assume_init() };
+            for force in forces.iter() {
+                // SAFETY: the loop above wrote each of the block's first len forces
+                sums += unsafe { force.assume_init() };
             }
         }
         sums
@@ -831,9 +841,11 @@ mod tests {
                             let frame = WingFrame::new(side, stroke, rotation, 0.0);
                             let hinge = model.hinge_body(side);
                             let (velocity, _) = span_velocity(&frame, &hinge, &k, &air, &omega);
-                            let radius = &model.strips.radius;
+                            let last = model.strips.last().unwrap();
+                            let (hinge_end, tip_end) =
+                                (model.strips[0].radius[0], last.radius[last.len - 1]);
                             let u_chord = |r: f64| velocity.at(r).0;
-                            if u_chord(radius[0]) * u_chord(radius[radius.len() - 1]) > 0.0 {
+                            if u_chord(hinge_end) * u_chord(tip_end) > 0.0 {
                                 one_sign += 1;
                             } else {
                                 reversing += 1;
