@@ -218,6 +218,28 @@ struct AddedMassMoments {
     c2: f64,
 }
 
+/// The arguments of [`BladeElementModel::wing_force`].
+#[derive(Clone, Copy)]
+struct WingMotion<'a, T> {
+    side: Side,
+    kinematics: &'a WingKinematics<T>,
+    air_velocity_body: &'a Vector3<T>,
+    angular_velocity_body: &'a Vector3<T>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<'a, T: 'static> WingMotion<'a, T> {
+    /// The motion in f64 where `T` is f64.
+    fn in_f64(self) -> Option<WingMotion<'a, f64>> {
+        Some(WingMotion {
+            side: self.side,
+            kinematics: as_f64(self.kinematics)?,
+            air_velocity_body: as_f64(self.air_velocity_body)?,
+            angular_velocity_body: as_f64(self.angular_velocity_body)?,
+        })
+    }
+}
+
 /// `x` as a `Y` where `X` is `Y` (the f64 case of a function generic over the scalar).
 #[cfg(target_arch = "x86_64")]
 fn as_f64<X: Any, Y: Any>(x: &X) -> Option<&Y> {
@@ -524,60 +546,50 @@ impl BladeElementModel {
         air_velocity_body: &Vector3<T>,
         angular_velocity_body: &Vector3<T>,
     ) -> WingForce<T> {
+        let motion = WingMotion {
+            side,
+            kinematics,
+            air_velocity_body,
+            angular_velocity_body,
+        };
         #[cfg(target_arch = "x86_64")]
-        if let (Some(k), Some(air), Some(omega)) = (
-            as_f64::<_, WingKinematics<f64>>(kinematics),
-            as_f64::<_, Vector3<f64>>(air_velocity_body),
-            as_f64::<_, Vector3<f64>>(angular_velocity_body),
-        ) && std::arch::is_x86_feature_detected!("avx2")
+        if let Some(motion) = motion.in_f64()
+            && std::arch::is_x86_feature_detected!("avx2")
         {
             // SAFETY: the processor has AVX2, just checked
-            let force = unsafe { self.wing_force_avx2(side, k, air, omega) };
+            let force = unsafe { self.wing_force_avx2(motion) };
             return *as_f64::<_, WingForce<T>>(&force).expect("T is f64");
         }
-        self.wing_force_baseline(side, kinematics, air_velocity_body, angular_velocity_body)
+        self.wing_force_baseline(motion)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn wing_force_avx2(
-        &self,
-        side: Side,
-        kinematics: &WingKinematics<f64>,
-        air_velocity_body: &Vector3<f64>,
-        angular_velocity_body: &Vector3<f64>,
-    ) -> WingForce<f64> {
-        self.wing_force_of(side, kinematics, air_velocity_body, angular_velocity_body)
+    fn wing_force_avx2(&self, motion: WingMotion<f64>) -> WingForce<f64> {
+        self.wing_force_of(motion)
     }
 
     /// The build for any processor; not inlined into its callers, where the compiler would
     /// otherwise take parts of it out of their loops and compute them whichever build runs.
     #[inline(never)]
-    fn wing_force_baseline<T: RealField + Copy>(
-        &self,
-        side: Side,
-        kinematics: &WingKinematics<T>,
-        air_velocity_body: &Vector3<T>,
-        angular_velocity_body: &Vector3<T>,
-    ) -> WingForce<T> {
-        self.wing_force_of(side, kinematics, air_velocity_body, angular_velocity_body)
+    fn wing_force_baseline<T: RealField + Copy>(&self, motion: WingMotion<T>) -> WingForce<T> {
+        self.wing_force_of(motion)
     }
 
     /// [`BladeElementModel::wing_force`], inlined into each build.
     #[inline(always)]
-    fn wing_force_of<T: RealField + Copy>(
-        &self,
-        side: Side,
-        kinematics: &WingKinematics<T>,
-        air_velocity_body: &Vector3<T>,
-        angular_velocity_body: &Vector3<T>,
-    ) -> WingForce<T> {
-        let k = kinematics;
+    fn wing_force_of<T: RealField + Copy>(&self, motion: WingMotion<T>) -> WingForce<T> {
+        let (side, k) = (motion.side, motion.kinematics);
         let rotation = sin_cos(k.rotation);
         let frame = WingFrame::from_sin_cos(side, sin_cos(k.stroke), rotation, &self.tilt);
         let hinge: Vector3<T> = self.hinge_body(side).cast();
-        let (velocity, pitch_rate) =
-            span_velocity(&frame, &hinge, k, air_velocity_body, angular_velocity_body);
+        let (velocity, pitch_rate) = span_velocity(
+            &frame,
+            &hinge,
+            k,
+            motion.air_velocity_body,
+            motion.angular_velocity_body,
+        );
         let sums = self.sum_strips_of_fit(&self.wing_constants(side, &velocity, pitch_rate));
         let added = self.added_mass_sum(&frame, k, rotation);
 
@@ -832,9 +844,15 @@ mod tests {
                         };
                         let (air, omega) = (Vector3::from(air), Vector3::from(omega));
                         for side in [Side::Left, Side::Right] {
-                            let baseline = model.wing_force_baseline(side, &k, &air, &omega);
+                            let motion = WingMotion {
+                                side,
+                                kinematics: &k,
+                                air_velocity_body: &air,
+                                angular_velocity_body: &omega,
+                            };
+                            let baseline = model.wing_force_baseline(motion);
                             // SAFETY: the processor has AVX2, checked above
-                            let avx2 = unsafe { model.wing_force_avx2(side, &k, &air, &omega) };
+                            let avx2 = unsafe { model.wing_force_avx2(motion) };
                             assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
                             assert_ne!(baseline.terms.translational, Vector3::zeros());
                             // where along the span the chordwise flow has each sign
