@@ -3,10 +3,11 @@
 #[cfg(target_arch = "x86_64")]
 use std::any::Any;
 use std::f64::consts::{FRAC_PI_4, PI};
+use std::mem::MaybeUninit;
 
 use nalgebra::{Matrix3, RealField, Vector3};
 
-use super::{CoefficientModel, Planform, strips};
+use super::{CoefficientModel, Planform, Strip, strips};
 use crate::angles::{atan2, first_quadrant_angle, sin_cos};
 use crate::wing::{Side, WingFrame, WingKinematics, body_from_stroke_plane};
 
@@ -176,23 +177,29 @@ pub struct BladeElementModel {
     options: AeroOptions,
     /// [`body_from_stroke_plane`] of the stroke-plane angle.
     tilt: Matrix3<f64>,
-    strips: StripTable,
+    /// The strips, [`BLOCK`] at a time (the last block filled in part).
+    strips: Vec<StripBlock>,
     added_mass: AddedMassMoments,
     /// The radius of gyration R r2 [m].
     gyration_radius: f64,
 }
 
-/// What the sum over the strips needs of each, one array per quantity.
+/// What the sum over the strips needs of each of up to [`BLOCK`] strips, one array per quantity
+/// (the strips side by side, as SIMD lanes take them).
 #[derive(Clone, Debug)]
-struct StripTable {
+struct StripBlock {
+    /// The strips in the block, at most [`BLOCK`]; the arrays' entries beyond are unused.
+    len: usize,
     /// r [m]
-    radius: Vec<f64>,
+    radius: [f64; BLOCK],
     /// c [m]
-    chord: Vec<f64>,
+    chord: [f64; BLOCK],
     /// `1/2 rho c dr`, the translational force per U^2 and unit coefficient [kg/m].
-    translational: Vec<f64>,
-    /// `rho c^2 dr`, the rotational force per U omega and unit C_rot [kg].
-    rotational: Vec<f64>,
+    translational: [f64; BLOCK],
+    /// `C_rot rho c^2 dr`, the rotational force per U omega [kg], while the leading edge leads
+    /// and while the trailing edge leads ([`RotationalModel`]).
+    rotational_leading: [f64; BLOCK],
+    rotational_trailing: [f64; BLOCK],
 }
 
 /// Sums over the strips of the added mass `m_a = rho pi/4 c^2 dr` times r and c: the added-mass
@@ -209,6 +216,34 @@ struct AddedMassMoments {
     cr: f64,
     /// `sum m_a c^2` [kg m^2]
     c2: f64,
+}
+
+/// The arguments of [`BladeElementModel::wing_force`].
+#[derive(Clone, Copy)]
+struct WingMotion<'a, T> {
+    side: Side,
+    kinematics: &'a WingKinematics<T>,
+    air_velocity_body: &'a Vector3<T>,
+    angular_velocity_body: &'a Vector3<T>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<'a, T: 'static> WingMotion<'a, T> {
+    /// The motion in f64 where `T` is f64.
+    fn in_f64(self) -> Option<WingMotion<'a, f64>> {
+        Some(WingMotion {
+            side: self.side,
+            kinematics: as_f64(self.kinematics)?,
+            air_velocity_body: as_f64(self.air_velocity_body)?,
+            angular_velocity_body: as_f64(self.angular_velocity_body)?,
+        })
+    }
+}
+
+/// `x` as a `Y` where `X` is `Y` (the f64 case of a function generic over the scalar).
+#[cfg(target_arch = "x86_64")]
+fn as_f64<X: Any, Y: Any>(x: &X) -> Option<&Y> {
+    (x as &dyn Any).downcast_ref::<Y>()
 }
 
 /// Velocities below this [m/s] carry no translational or rotational force (avoids 0/0).
@@ -232,8 +267,28 @@ impl<T: RealField + Copy> SpanVelocity<T> {
     }
 }
 
-/// The translational and rotational forces summed over the strips, as components along the
-/// wing's chord and normal, with their first moments about the hinge.
+/// The velocity through the air of the span axis of a wing in `frame` hinged at `hinge` (body
+/// frame), and the chord's pitch rate omega (psi_dot plus the body rate about the rotation axis).
+#[inline(always)]
+fn span_velocity<T: RealField + Copy>(
+    frame: &WingFrame<T>,
+    hinge: &Vector3<T>,
+    k: &WingKinematics<T>,
+    air_velocity_body: &Vector3<T>,
+    omega: &Vector3<T>,
+) -> (SpanVelocity<T>, T) {
+    // at radius r: v0 + r v1
+    let v0 = air_velocity_body + omega.cross(hinge);
+    let v1 = omega.cross(&frame.span) + frame.stroke * k.stroke_rate;
+    let velocity = SpanVelocity {
+        chord: (v0.dot(&frame.chord), v1.dot(&frame.chord)),
+        normal: (v0.dot(&frame.normal), v1.dot(&frame.normal)),
+    };
+    (velocity, k.rotation_rate + omega.dot(&frame.rotation_axis))
+}
+
+/// The translational and rotational forces of a strip, or summed over the strips, as components
+/// along the wing's chord and normal, with their first moments about the hinge.
 #[derive(Clone, Copy)]
 struct StripSums<T> {
     /// translational force along chord and normal [N]
@@ -248,18 +303,35 @@ struct StripSums<T> {
     rotation_moment: T,
 }
 
+impl<T: RealField + Copy> StripSums<T> {
+    fn zero() -> StripSums<T> {
+        let zero = T::zero();
+        StripSums {
+            chord: zero,
+            normal: zero,
+            rotational: zero,
+            chord_moment: zero,
+            normal_moment: zero,
+            rotation_moment: zero,
+        }
+    }
+}
+
+impl<T: RealField + Copy> std::ops::AddAssign for StripSums<T> {
+    #[inline(always)]
+    fn add_assign(&mut self, strip: StripSums<T>) {
+        self.chord += strip.chord;
+        self.normal += strip.normal;
+        self.rotational += strip.rotational;
+        self.chord_moment += strip.chord_moment;
+        self.normal_moment += strip.normal_moment;
+        self.rotation_moment += strip.rotation_moment;
+    }
+}
+
 /// Strips whose forces are computed in one pass before they are added (see
 /// [`BladeElementModel::sum_strips`]); a block lives on the stack, so nothing is allocated per call.
 const BLOCK: usize = 32;
-
-/// What one strip adds to [`StripSums`] besides its moments about the hinge.
-#[derive(Clone, Copy)]
-struct StripForce<T> {
-    chord: T,
-    normal: T,
-    rotational: T,
-    rotation_moment: T,
-}
 
 /// What every strip of a wing shares.
 struct WingConstants<T> {
@@ -267,19 +339,16 @@ struct WingConstants<T> {
     pitch_rate: T,
     /// rotation axis behind the leading edge [chords]
     x0: T,
-    /// `C_rot` while the leading edge leads and while the trailing edge leads
-    c_rot_leading: f64,
-    c_rot_trailing: f64,
     rotational_force: bool,
     /// +1 for the left wing, -1 for the right
     side: f64,
 }
 
 impl<T: RealField + Copy> WingConstants<T> {
-    /// The force of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
-    /// `rotational` its entries of [`StripTable`]. Every choice is a select between values
-    /// computed either way, so that strips run side by side in SIMD lanes; a strip in still air
-    /// computes an angle it does not use and gives zero.
+    /// The forces of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
+    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripTable`].
+    /// Every choice is a select between values computed either way, so that strips run side by
+    /// side in SIMD lanes; a strip in still air computes an angle it does not use and gives zero.
     #[inline(always)]
     fn strip_force(
         &self,
@@ -287,8 +356,8 @@ impl<T: RealField + Copy> WingConstants<T> {
         r: f64,
         chord: f64,
         translational: f64,
-        rotational: f64,
-    ) -> StripForce<T> {
+        rotational: (f64, f64),
+    ) -> StripSums<T> {
         let (u_chord, u_normal) = self.velocity.at(r);
         let speed = (u_chord * u_chord + u_normal * u_normal).sqrt();
         let alpha = first_quadrant_angle(u_normal.abs(), u_chord.abs());
@@ -312,13 +381,9 @@ impl<T: RealField + Copy> WingConstants<T> {
         let leading = u_chord >= T::zero();
         let x_cp = if leading { x_cp } else { T::one() - x_cp };
         let x_quarter: T = c(if leading { 0.25 } else { 0.75 });
-        let c_rot = if leading {
-            self.c_rot_leading
-        } else {
-            self.c_rot_trailing
-        };
+        let rotational = if leading { rotational.0 } else { rotational.1 };
         let chord: T = c(chord);
-        let f_rotational = c::<T>(c_rot * rotational) * speed * self.pitch_rate;
+        let f_rotational = c::<T>(rotational) * speed * self.pitch_rate;
         let f_rotational = if self.rotational_force {
             f_rotational
         } else {
@@ -329,10 +394,15 @@ impl<T: RealField + Copy> WingConstants<T> {
         // velocities below STILL_AIR carry no force (the angle above is 0/0 at rest)
         let moving = speed > c(STILL_AIR);
         let or_zero = |x: T| if moving { x } else { T::zero() };
-        StripForce {
-            chord: or_zero(f_chord),
-            normal: or_zero(f_normal),
-            rotational: or_zero(f_rotational),
+        let (f_chord, f_normal, f_rotational) =
+            (or_zero(f_chord), or_zero(f_normal), or_zero(f_rotational));
+        let r: T = c(r);
+        StripSums {
+            chord: f_chord,
+            normal: f_normal,
+            rotational: f_rotational,
+            chord_moment: f_chord * r,
+            normal_moment: (f_normal + f_rotational) * r,
             rotation_moment: or_zero(rotation_moment),
         }
     }
@@ -379,6 +449,23 @@ impl BladeElementModel {
                 })
                 .sum()
         };
+        let (c_rot_leading, c_rot_trailing) = options
+            .rotational_model
+            .coefficients(geometry.rotation_axis);
+        let rotational =
+            |c_rot: f64| move |s: &Strip| c_rot * (air_density * s.chord * s.chord * s.width);
+        let block = |block: &[Strip]| {
+            let entries =
+                |f: &dyn Fn(&Strip) -> f64| std::array::from_fn(|j| block.get(j).map_or(0.0, f));
+            StripBlock {
+                len: block.len(),
+                radius: entries(&|s| s.radius),
+                chord: entries(&|s| s.chord),
+                translational: entries(&|s| 0.5 * air_density * s.chord * s.width),
+                rotational_leading: entries(&rotational(c_rot_leading)),
+                rotational_trailing: entries(&rotational(c_rot_trailing)),
+            }
+        };
         Ok(BladeElementModel {
             air_density,
             geometry,
@@ -391,18 +478,7 @@ impl BladeElementModel {
                 cr: added_mass(&|r, c| c * r),
                 c2: added_mass(&|_, c| c * c),
             },
-            strips: StripTable {
-                radius: strips.iter().map(|s| s.radius).collect(),
-                chord: strips.iter().map(|s| s.chord).collect(),
-                translational: strips
-                    .iter()
-                    .map(|s| 0.5 * air_density * s.chord * s.width)
-                    .collect(),
-                rotational: strips
-                    .iter()
-                    .map(|s| air_density * s.chord * s.chord * s.width)
-                    .collect(),
-            },
+            strips: strips.chunks(BLOCK).map(block).collect(),
             gyration_radius: geometry.planform.moment(2).sqrt() * geometry.length,
         })
     }
@@ -458,6 +534,11 @@ impl BladeElementModel {
     ///
     /// The strip velocities are affine in r, so the per-wing quantities are taken once; the
     /// added-mass force is linear in the strips' masses and is summed in closed form.
+    ///
+    /// In f64 on x86-64 with AVX2 the whole computation is compiled a second time for AVX2 (its
+    /// 4 lanes in the strip loop, its three-operand instructions everywhere; SSE2 is the baseline
+    /// the FMUs are built for) and chosen at run time; the results are the same to the bit, since
+    /// Rust never fuses a multiply and an add into an FMA.
     pub fn wing_force<T: RealField + Copy>(
         &self,
         side: Side,
@@ -465,20 +546,52 @@ impl BladeElementModel {
         air_velocity_body: &Vector3<T>,
         angular_velocity_body: &Vector3<T>,
     ) -> WingForce<T> {
-        let k = kinematics;
-        let frame = WingFrame::tilted(side, k.stroke, k.rotation, &self.tilt);
-        let hinge: Vector3<T> = self.hinge_body(side).cast();
-        let omega = angular_velocity_body;
-        // velocity through the air of the span axis at radius r: v0 + r v1
-        let v0 = air_velocity_body + omega.cross(&hinge);
-        let v1 = omega.cross(&frame.span) + frame.stroke * k.stroke_rate;
-        let velocity = SpanVelocity {
-            chord: (v0.dot(&frame.chord), v1.dot(&frame.chord)),
-            normal: (v0.dot(&frame.normal), v1.dot(&frame.normal)),
+        let motion = WingMotion {
+            side,
+            kinematics,
+            air_velocity_body,
+            angular_velocity_body,
         };
-        let pitch_rate = k.rotation_rate + omega.dot(&frame.rotation_axis);
-        let sums = self.strip_sums(side, &velocity, pitch_rate);
-        let added = self.added_mass_sum(&frame, k);
+        #[cfg(target_arch = "x86_64")]
+        if let Some(motion) = motion.in_f64()
+            && std::arch::is_x86_feature_detected!("avx2")
+        {
+            // SAFETY: the processor has AVX2, just checked
+            let force = unsafe { self.wing_force_avx2(motion) };
+            return *as_f64::<_, WingForce<T>>(&force).expect("T is f64");
+        }
+        self.wing_force_baseline(motion)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn wing_force_avx2(&self, motion: WingMotion<f64>) -> WingForce<f64> {
+        self.wing_force_of(motion)
+    }
+
+    /// The build for any processor; not inlined into its callers, where the compiler would
+    /// otherwise take parts of it out of their loops and compute them whichever build runs.
+    #[inline(never)]
+    fn wing_force_baseline<T: RealField + Copy>(&self, motion: WingMotion<T>) -> WingForce<T> {
+        self.wing_force_of(motion)
+    }
+
+    /// [`BladeElementModel::wing_force`], inlined into each build.
+    #[inline(always)]
+    fn wing_force_of<T: RealField + Copy>(&self, motion: WingMotion<T>) -> WingForce<T> {
+        let (side, k) = (motion.side, motion.kinematics);
+        let rotation = sin_cos(k.rotation);
+        let frame = WingFrame::from_sin_cos(side, sin_cos(k.stroke), rotation, &self.tilt);
+        let hinge: Vector3<T> = self.hinge_body(side).cast();
+        let (velocity, pitch_rate) = span_velocity(
+            &frame,
+            &hinge,
+            k,
+            motion.air_velocity_body,
+            motion.angular_velocity_body,
+        );
+        let sums = self.sum_strips_of_fit(&self.wing_constants(side, &velocity, pitch_rate));
+        let added = self.added_mass_sum(&frame, k, rotation);
 
         let terms = ForceTerms {
             translational: frame.chord * sums.chord + frame.normal * sums.normal,
@@ -523,6 +636,7 @@ impl BladeElementModel {
 
     /// The angle between the chord and the motion through the air at R r2, in [0, pi]; in still
     /// air the rotation angle modulo pi.
+    #[inline(always)]
     fn angle_of_attack<T: RealField + Copy>(&self, velocity: &SpanVelocity<T>, rotation: T) -> T {
         let (u_chord, u_normal) = velocity.at(self.gyration_radius);
         if (u_chord * u_chord + u_normal * u_normal).sqrt() > c(STILL_AIR) {
@@ -533,36 +647,6 @@ impl BladeElementModel {
             let turns = (nalgebra::try_convert::<T, f64>(rotation).unwrap_or(0.0) / PI).floor();
             rotation - c::<T>(turns * PI)
         }
-    }
-
-    /// The translational and rotational forces of the strips. In f64 on x86-64 with AVX2 the
-    /// same loop is compiled a second time for AVX2's 4 lanes (SSE2's 2 are the baseline the
-    /// FMUs are built for) and chosen at run time; the results are the same to the bit, since
-    /// Rust never fuses a multiply and an add into an FMA.
-    fn strip_sums<T: RealField + Copy>(
-        &self,
-        side: Side,
-        velocity: &SpanVelocity<T>,
-        pitch_rate: T,
-    ) -> StripSums<T> {
-        let wing = self.wing_constants(side, velocity, pitch_rate);
-        #[cfg(target_arch = "x86_64")]
-        if let Some(wing) = (&wing as &dyn Any).downcast_ref::<WingConstants<f64>>()
-            && std::arch::is_x86_feature_detected!("avx2")
-        {
-            // SAFETY: the processor has AVX2, just checked
-            let sums = unsafe { self.sum_strips_avx2(wing) };
-            return *(&sums as &dyn Any)
-                .downcast_ref::<StripSums<T>>()
-                .expect("T is f64");
-        }
-        self.sum_strips_of_fit(&wing)
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn sum_strips_avx2(&self, wing: &WingConstants<f64>) -> StripSums<f64> {
-        self.sum_strips_of_fit(wing)
     }
 
     /// One loop per coefficient fit, so that the fit's choice is made once, outside the loop.
@@ -577,16 +661,13 @@ impl BladeElementModel {
         }
     }
 
+    #[inline(always)]
     fn wing_constants<T: RealField + Copy>(
         &self,
         side: Side,
         velocity: &SpanVelocity<T>,
         pitch_rate: T,
     ) -> WingConstants<T> {
-        let (c_rot_leading, c_rot_trailing) = self
-            .options
-            .rotational_model
-            .coefficients(self.geometry.rotation_axis);
         WingConstants {
             velocity: SpanVelocity {
                 chord: velocity.chord,
@@ -594,73 +675,52 @@ impl BladeElementModel {
             },
             pitch_rate,
             x0: c(self.geometry.rotation_axis),
-            c_rot_leading,
-            c_rot_trailing,
             rotational_force: self.options.rotational_force,
             side: side.sign(),
         }
     }
 
-    /// The strips' forces a block at a time: first every strip's force into the block's arrays
-    /// (no strip depends on another and there is no branch, so the compiler computes them in SIMD
-    /// lanes), then their sum in the strips' order, as the strips would be summed one by one.
+    /// The strips' forces a block at a time: first every strip's force into the block (no strip
+    /// depends on another and there is no branch, so the compiler computes them in SIMD lanes),
+    /// then their sum in the strips' order, as the strips would be summed one by one.
     #[inline(always)]
     fn sum_strips<T: RealField + Copy>(
         &self,
         wing: &WingConstants<T>,
         lift_drag: impl Fn(T) -> (T, T) + Copy,
     ) -> StripSums<T> {
-        let t = &self.strips;
-        let mut sums = StripSums {
-            chord: T::zero(),
-            normal: T::zero(),
-            rotational: T::zero(),
-            chord_moment: T::zero(),
-            normal_moment: T::zero(),
-            rotation_moment: T::zero(),
-        };
-        let zero = T::zero();
-        let mut block = [StripForce {
-            chord: zero,
-            normal: zero,
-            rotational: zero,
-            rotation_moment: zero,
-        }; BLOCK];
-        for start in (0..t.radius.len()).step_by(BLOCK) {
-            let len = BLOCK.min(t.radius.len() - start);
-            let radius = &t.radius[start..][..len];
-            let chord = &t.chord[start..][..len];
-            let translational = &t.translational[start..][..len];
-            let rotational = &t.rotational[start..][..len];
-            let forces = &mut block[..len];
-            for j in 0..len {
-                forces[j] = wing.strip_force(
+        let mut sums = StripSums::zero();
+        // not initialised: each block's strips are written before they are read
+        let mut forces = [MaybeUninit::<StripSums<T>>::uninit(); BLOCK];
+        for b in &self.strips {
+            // (len is at most BLOCK; the min says so to the compiler, which then checks no index)
+            let forces = &mut forces[..b.len.min(BLOCK)];
+            for (j, force) in forces.iter_mut().enumerate() {
+                force.write(wing.strip_force(
                     lift_drag,
-                    radius[j],
-                    chord[j],
-                    translational[j],
-                    rotational[j],
-                );
+                    b.radius[j],
+                    b.chord[j],
+                    b.translational[j],
+                    (b.rotational_leading[j], b.rotational_trailing[j]),
+                ));
             }
-            for (f, &r) in forces.iter().zip(radius) {
-                let r: T = c(r);
-                sums.chord += f.chord;
-                sums.normal += f.normal;
-                sums.rotational += f.rotational;
-                sums.chord_moment += f.chord * r;
-                sums.normal_moment += (f.normal + f.rotational) * r;
-                sums.rotation_moment += f.rotation_moment;
+            for force in forces.iter() {
+                // SAFETY: the loop above wrote each of the block's first len forces
+                sums += unsafe { force.assume_init() };
             }
         }
         sums
     }
 
     /// The added-mass force summed over the strips through the moments of their masses: each
-    /// strip's `dF` (see [`BladeElementModel::wing_force`]) is `m_a` times terms in r and c.
+    /// strip's `dF` (see [`BladeElementModel::wing_force`]) is `m_a` times terms in r and c;
+    /// `(sin psi, cos psi)` of the rotation angle, as the frame took them.
+    #[inline(always)]
     fn added_mass_sum<T: RealField + Copy>(
         &self,
         frame: &WingFrame<T>,
         k: &WingKinematics<T>,
+        (sin_psi, cos_psi): (T, T),
     ) -> AddedMassSum<T> {
         let zero = Vector3::zeros();
         if !self.options.added_mass {
@@ -671,7 +731,6 @@ impl BladeElementModel {
                 stroke_added_inertia: T::zero(),
             };
         }
-        let (sin_psi, cos_psi) = sin_cos(k.rotation);
         // The wing is rigid: every strip's normal turns at the same rate.
         let normal_rate = match self.options.added_mass_model {
             AddedMassModel::Impulse => {
@@ -719,48 +778,101 @@ mod tests {
     use super::*;
     use crate::mfi;
 
-    /// The AVX2 build of the strip loop gives the baseline's sums to the bit, for every fit and
-    /// both rotational models, with the chordwise flow of one sign along the span and with it
-    /// reversing part way along.
+    /// The AVX2 build of the wing force gives the baseline's results to the bit, for every fit,
+    /// both rotational and both added-mass models, each wing, with the chordwise flow of one sign
+    /// along the span and with it reversing part way along (both are among the cases).
     #[cfg(target_arch = "x86_64")]
     #[test]
-    fn the_avx2_loop_equals_the_baseline_loop() {
+    fn the_avx2_build_equals_the_baseline_build() {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
         use CoefficientModel::*;
+        let bits = |f: &WingForce<f64>| {
+            let vectors = [
+                f.force_body,
+                f.torque_body,
+                f.terms.translational,
+                f.terms.rotational,
+                f.terms.added_mass,
+                f.center_of_pressure_body,
+            ];
+            let scalars = [
+                f.lift,
+                f.drag,
+                f.angle_of_attack,
+                f.stroke_moment,
+                f.rotation_moment,
+                f.stroke_added_inertia,
+            ];
+            let vectors = vectors.iter().flat_map(|v| v.iter().copied());
+            vectors.chain(scalars).map(f64::to_bits).collect::<Vec<_>>()
+        };
+        // (stroke, stroke rate, rotation), air velocity, angular velocity
+        let cases = [
+            ((0.3, 900.0, 0.8), [0.3, 0.05, -0.1], [2.0, -3.0, 1.0]),
+            ((-0.5, -700.0, 2.3), [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]),
+            ((0.1, -60.0, 1.45), [0.1, 0.0, 0.6], [0.0, 4.0, 0.0]),
+            ((1.0, 40.0, 1.65), [-0.2, 0.1, -0.5], [-5.0, 0.0, 2.0]),
+            // chord nearly dorsal, rolling: on the right wing the flow reverses along the span
+            ((0.0, 100.0, 1.55), [0.0, 0.0, 0.2], [50.0, 0.0, 0.0]),
+        ];
+        let (mut one_sign, mut reversing) = (0, 0);
         for coefficients in [Dickinson1999, Deng2006, WhitneyWood2010, Wang2004] {
             for rotational_model in [
                 RotationalModel::KuttaAtTrailingEdge,
                 RotationalModel::SaneDickinson2002,
             ] {
-                let options = AeroOptions {
-                    rotational_model,
-                    ..AeroOptions::new(coefficients, 37)
-                };
-                let model = BladeElementModel::new(mfi::AIR_DENSITY, mfi::wing_geometry(), options)
-                    .unwrap();
-                for (chord, normal) in [((0.0, 40.0), (0.0, -25.0)), ((0.3, -60.0), (-0.1, 7.0))] {
-                    let velocity = SpanVelocity { chord, normal };
-                    let wing = model.wing_constants(Side::Right, &velocity, 900.0);
-                    let baseline = model.sum_strips_of_fit(&wing);
-                    // SAFETY: the processor has AVX2, checked above
-                    let avx2 = unsafe { model.sum_strips_avx2(&wing) };
-                    let bits = |s: &StripSums<f64>| {
-                        [
-                            s.chord,
-                            s.normal,
-                            s.rotational,
-                            s.chord_moment,
-                            s.normal_moment,
-                            s.rotation_moment,
-                        ]
-                        .map(f64::to_bits)
+                for added_mass_model in [AddedMassModel::Impulse, AddedMassModel::SaneDickinson2001]
+                {
+                    let options = AeroOptions {
+                        rotational_model,
+                        added_mass_model,
+                        ..AeroOptions::new(coefficients, 37)
                     };
-                    assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
-                    assert_ne!(baseline.chord, 0.0);
+                    let model =
+                        BladeElementModel::new(mfi::AIR_DENSITY, mfi::wing_geometry(), options)
+                            .unwrap();
+                    for ((stroke, stroke_rate, rotation), air, omega) in cases {
+                        let k = WingKinematics {
+                            stroke,
+                            stroke_rate,
+                            stroke_acceleration: 3e5,
+                            rotation,
+                            rotation_rate: 900.0,
+                            rotation_acceleration: -2e6,
+                        };
+                        let (air, omega) = (Vector3::from(air), Vector3::from(omega));
+                        for side in [Side::Left, Side::Right] {
+                            let motion = WingMotion {
+                                side,
+                                kinematics: &k,
+                                air_velocity_body: &air,
+                                angular_velocity_body: &omega,
+                            };
+                            let baseline = model.wing_force_baseline(motion);
+                            // SAFETY: the processor has AVX2, checked above
+                            let avx2 = unsafe { model.wing_force_avx2(motion) };
+                            assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
+                            assert_ne!(baseline.terms.translational, Vector3::zeros());
+                            // where along the span the chordwise flow has each sign
+                            let frame = WingFrame::new(side, stroke, rotation, 0.0);
+                            let hinge = model.hinge_body(side);
+                            let (velocity, _) = span_velocity(&frame, &hinge, &k, &air, &omega);
+                            let last = model.strips.last().unwrap();
+                            let (hinge_end, tip_end) =
+                                (model.strips[0].radius[0], last.radius[last.len - 1]);
+                            let u_chord = |r: f64| velocity.at(r).0;
+                            if u_chord(hinge_end) * u_chord(tip_end) > 0.0 {
+                                one_sign += 1;
+                            } else {
+                                reversing += 1;
+                            }
+                        }
+                    }
                 }
             }
         }
+        assert!(one_sign > 0 && reversing > 0, "{one_sign} {reversing}");
     }
 }
