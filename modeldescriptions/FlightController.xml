@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{5e49c050-cb09-894a-ba8e-31389e5ee1c1}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{67a77d52-5ffa-8018-96b5-c69f4f4de0ce}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -28,6 +28,14 @@
     <Category name="logAll" description="All messages"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.1" stepSize="0.0001"/>
+  <VendorAnnotations>
+    <!-- The true state is read only while use_ground_truth is true: the project's master
+         leaves these inputs unset while it is false (other masters set them, to no effect) -->
+    <Tool name="org.vifs-fmi">
+      <InputsReadOnlyWhile parameter="use_ground_truth"
+        inputs="position.x position.y position.z velocity.x velocity.y velocity.z quaternion.w quaternion.x quaternion.y quaternion.z"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="gyro.x" valueReference="0" description="Haltere (rate gyro) reading, body frame, x component" causality="input" variability="continuous">

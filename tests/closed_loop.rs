@@ -449,3 +449,30 @@ fn the_tunnels_eyes_at_one_millisecond_keep_the_recovery_of_the_single_rate_run(
         "{back_10} vs {back_1}"
     );
 }
+
+#[test]
+fn a_controller_on_ground_truth_is_sent_the_true_state() {
+    // The master leaves the controller's true-state inputs unset while use_ground_truth is false
+    // (its XML says it reads them only while true); set true, they flow: each step's estimate is
+    // the true state at the step's start, so the estimate at one point is the body's position
+    // at the point before, bit for bit.
+    let options = vifs_master::run::Options {
+        stop_time: Some(0.05),
+        assignments: vec!["controller.use_ground_truth=true".into()],
+        ..Default::default()
+    };
+    let columns = [
+        "body.position.x",
+        "body.position.z",
+        "controller.estimate.position.x",
+        "controller.estimate.position.z",
+    ];
+    let rows = run("hover", "ground-truth", options, &columns);
+    assert!(rows.len() > 400);
+    for pair in rows.windows(2) {
+        assert_eq!(pair[1][2].to_bits(), pair[0][0].to_bits(), "{pair:?}");
+        assert_eq!(pair[1][3].to_bits(), pair[0][1].to_bits(), "{pair:?}");
+    }
+    // the insect has moved (the test is not of a body at rest): it drops while the loop settles
+    assert!(rows.iter().any(|r| r[1] != rows[0][1]));
+}

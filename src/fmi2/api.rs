@@ -5,7 +5,9 @@
 //!
 //! A panic hook, installed once by the first call, keeps the panics of these calls off the host's
 //! stderr: their message and place go through the FMI logger instead. Panics elsewhere (the host
-//! may be a Rust program sharing this std) go to the hook that was there before.
+//! may be a Rust program sharing this std, as the tests linking this module are) go to the hook
+//! that was there before. A unit's library (`export_fmi2!`) carries its own copy of std, which
+//! only its FMI calls run, so there every panic is one of a call ([`own_std`]).
 //!
 //! # Safety
 //! Every function takes the pointers a host passes under the FMI 2.0 standard: a component from
@@ -16,6 +18,7 @@ use std::cell::Cell;
 use std::ffi::{CStr, CString, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::instance::{Instance, Outcome, Snapshot, error};
 use super::logger::Logger;
@@ -41,13 +44,25 @@ thread_local! {
     static PANIC_AT: Cell<Option<String>> = const { Cell::new(None) };
 }
 
+/// Set by [`own_std`]: every panic this std sees is one of an FMI call.
+static OWN_STD: AtomicBool = AtomicBool::new(false);
+
+/// Says that this std is the library's own (a cdylib's, which links std in statically: the
+/// host and other libraries have theirs), so that only this library's FMI calls run it and no
+/// call needs to mark its thread: in a library loaded with dlopen every look-up of the
+/// thread-local [`IN_CALL`] is a call to `__tls_get_addr`. `export_fmi2!`'s `fmi2Instantiate`
+/// calls it, before any call on an instance.
+pub fn own_std() {
+    OWN_STD.store(true, Ordering::Relaxed);
+}
+
 #[inline] // after the first call, one load of a flag in every call
 fn install_panic_hook() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if IN_CALL.get() {
+            if OWN_STD.load(Ordering::Relaxed) || IN_CALL.get() {
                 PANIC_AT.set(info.location().map(|l| l.to_string()));
             } else {
                 previous(info);
@@ -59,14 +74,14 @@ fn install_panic_hook() {
 /// Runs `call`, containing a panic: its message and place as the error.
 fn contained<R>(call: impl FnOnce() -> R) -> Result<R, String> {
     install_panic_hook();
-    // one look-up of the thread-local per call (in a dlopen'ed library each is a call to
-    // `__tls_get_addr`), its flag set and restored through the reference
-    let result = IN_CALL.with(|in_call| {
-        let outer = in_call.replace(true);
-        let result = catch_unwind(AssertUnwindSafe(call));
-        in_call.set(outer);
-        result
-    });
+    // one `catch_unwind` (a second one, in a branch, was not inlined: it cost more than the
+    // look-ups it saved)
+    let marked = !OWN_STD.load(Ordering::Relaxed);
+    let outer = marked && IN_CALL.replace(true);
+    let result = catch_unwind(AssertUnwindSafe(call));
+    if marked {
+        IN_CALL.set(outer);
+    }
     result.map_err(|payload| match PANIC_AT.take() {
         Some(at) => format!("{} at {at}", panic_message(&*payload)),
         None => panic_message(&*payload),

@@ -43,6 +43,8 @@ macro_rules! export_fmi2 {
                 visible: fmi2Boolean,
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
+                // this cdylib has its own std
+                api::own_std();
                 unsafe {
                     api::instantiate::<M>(
                         name, fmu_type, guid, resources, functions, visible, logging_on,

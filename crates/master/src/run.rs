@@ -472,8 +472,11 @@ fn depths(
 /// its outputs when one is read after an input was set, so of the groups free to go, the first
 /// (in their given order) whose read costs no extra computation goes next: its source is settled
 /// (no group still to set one of its inputs), up to date (no input set since it last computed)
-/// or read for the last time. Reading Aerodynamics' added inertia for the wings before the body
-/// set its air velocity cost a second sum over the blade elements each step.
+/// or read for the last time; failing that, one that another group waits for, so that a read no
+/// other waits for waits till it is cheap. Reading Aerodynamics' added inertia for the wings
+/// before the body set its air velocity cost a second sum over the blade elements each step; the
+/// sensors' gyro read for the controller before the body set the sensors' inputs, a second
+/// reading of every sensor (its noise drawn anew).
 fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -> Vec<usize> {
     let (mut to_set, mut to_read) = (vec![0usize; components], vec![0usize; components]);
     for &(from, to) in ends {
@@ -489,8 +492,10 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
             let from = ends[*g].0;
             to_set[from] == 0 || !stale[from] || to_read[from] == 1
         };
+        let awaited = |g: &usize| (0..ends.len()).any(|h| !done[h] && before[h].contains(g));
         let next = (0..ends.len())
             .filter(|g| free(g) && cheap(g))
+            .chain((0..ends.len()).filter(|g| free(g) && awaited(g)))
             .chain((0..ends.len()).filter(free))
             .next()
             .expect("the groups are ordered by depth, so one is always free");
@@ -509,8 +514,33 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
 /// [`schedule`].
 /// A link interpolates (sends derivatives) only from a source that steps every base step: a slower
 /// one's outputs are held, so a ramp between its points would be made up.
-fn links(package: &Package, components: &[Component]) -> Result<Vec<Link>, String> {
-    let connections = connections(package, components)?;
+/// A connection into an input its unit does not read with the parameters it is given
+/// ([`ModelDescription::unread_inputs`]: the controller's true state while it flies on its
+/// sensors) is left out: it would cost a get and a set every step for nothing. Its parameter is
+/// fixed, so what is unread at the start stays so.
+fn links(
+    package: &Package,
+    components: &[Component],
+    values: &BTreeMap<String, Vec<(String, Value)>>,
+) -> Result<Vec<Link>, String> {
+    let unread: Vec<Vec<u32>> = components
+        .iter()
+        .map(|c| {
+            let given = values.get(&c.name);
+            let value = |parameter: &str| {
+                given?.iter().rev().find_map(|(name, value)| match value {
+                    Value::Boolean(b) if name == parameter => Some(*b),
+                    _ => None,
+                })
+            };
+            c.md.unread_inputs(value)
+                .iter()
+                .map(|v| v.value_reference)
+                .collect()
+        })
+        .collect();
+    let mut connections = connections(package, components)?;
+    connections.retain(|k| !unread[k.to].contains(&k.target));
     let feeds = |a: &Connection, b: &Connection| {
         a.to == b.from && feeds_through(&components[a.to].md, a.target, b.source)
     };
@@ -826,8 +856,8 @@ impl System {
         for (c, rate) in components.iter_mut().zip(rates(&package.ssd, options)?) {
             c.rate = rate;
         }
-        let mut links = links(package, &components)?;
         let values = assignments(package, &components, options)?;
+        let mut links = links(package, &components, &values)?;
         let (start, stop) = (experiment.start, experiment.stop);
         for c in components.iter_mut() {
             for (variable, value) in values.get(&c.name).into_iter().flatten() {
@@ -1130,6 +1160,22 @@ mod tests {
         assert!((0..4).all(|g| before[g].iter().all(|&b| at(b) < at(g))));
         // aero is read after both its inputs are set, so it computes once
         assert!(at(1) > at(0).max(at(2)), "{order:?}");
+    }
+
+    #[test]
+    fn a_read_no_other_waits_for_waits_till_its_source_is_settled() {
+        // components 0 wind, 1 body, 2 sensors, 3 controller, 4 aero; groups: the sensors' gyro
+        // to the controller (0, depending on no input of the sensors), the wind to the body (1),
+        // the body's attitude to the sensors (2), the body's air velocity to aero (3, after the
+        // wind), aero's force to the body (4), the body's specific force to the sensors (5,
+        // after the force), the sensors' accelerometer to the controller (6)
+        let ends = [(2, 3), (0, 1), (1, 2), (1, 4), (4, 1), (1, 2), (2, 3)];
+        let before = [vec![], vec![], vec![], vec![1], vec![3], vec![4], vec![5]];
+        let order = schedule(&ends, &before, 5);
+        let at = |g: usize| order.iter().position(|&o| o == g).unwrap();
+        assert!((0..7).all(|g| before[g].iter().all(|&b| at(b) < at(g))));
+        // the gyro is read once every input of the sensors is set, so they compute once
+        assert!(at(0) > at(2).max(at(5)), "{order:?}");
     }
 
     #[test]

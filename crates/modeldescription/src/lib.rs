@@ -29,6 +29,14 @@ pub struct ModelDescription {
     /// `ModelStructure/Derivatives`: the state derivatives, in the order of the state vector.
     pub derivatives: Vec<Unknown>,
     pub initial_unknowns: Vec<Unknown>,
+    /// The project's annotation `<VendorAnnotations><Tool name="org.vifs-fmi">
+    /// <InputsReadOnlyWhile parameter="p" inputs="a b ..."/>`: inputs the unit reads only while
+    /// its Boolean parameter `p` is true, as (parameter, inputs). The project's master leaves them
+    /// unset while it is false (FMI 2.0 has no way to say an input is unused; other masters set
+    /// them, to no effect).
+    pub read_only_while: Vec<(String, Vec<String>)>,
+    /// The `name` of the `<Tool>` being read.
+    tool: String,
     /// Attributes on the root element, for the checks.
     root_attributes: Vec<String>,
     /// Elements found where the `fmi` crate's strict parser refuses them.
@@ -224,6 +232,9 @@ fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>, String> {
         .transpose()
 }
 
+/// The `name` of the project's own `<Tool>` in `<VendorAnnotations>`.
+pub const VIFS_TOOL: &str = "org.vifs-fmi";
+
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let mut md = ModelDescription::default();
     walk(xml, |name, parent, attrs| {
@@ -275,6 +286,19 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     step_size: number(&attrs, "stepSize")?,
                     tolerance: number(&attrs, "tolerance")?,
                 })
+            }
+            ("VendorAnnotations", "Tool") => {
+                md.tool = get(&attrs, "name").unwrap_or_default().to_owned();
+            }
+            ("Tool", "InputsReadOnlyWhile") if md.tool == VIFS_TOOL => {
+                md.read_only_while.push((
+                    get(&attrs, "parameter").unwrap_or_default().to_owned(),
+                    get(&attrs, "inputs")
+                        .unwrap_or_default()
+                        .split_whitespace()
+                        .map(str::to_owned)
+                        .collect(),
+                ));
             }
             ("ModelVariables", "ScalarVariable") => {
                 let vr =
@@ -444,7 +468,45 @@ impl ModelDescription {
             );
         }
         self.structure_problems(&mut p);
+        self.read_only_while_problems(&mut p);
         p
+    }
+
+    /// Each [`ModelDescription::read_only_while`] names a Boolean parameter and inputs.
+    fn read_only_while_problems(&self, p: &mut Vec<String>) {
+        for (parameter, inputs) in &self.read_only_while {
+            let at = format!("InputsReadOnlyWhile parameter=\"{parameter}\"");
+            match self.variable(parameter) {
+                Some(v) if v.causality == "parameter" && v.type_name == "Boolean" => {}
+                _ => p.push(format!("{at}: not a Boolean parameter")),
+            }
+            if inputs.is_empty() {
+                p.push(format!("{at}: no inputs"));
+            }
+            for input in inputs {
+                if self.variable(input).is_none_or(|v| v.causality != "input") {
+                    p.push(format!("{at}: {input} is not an input"));
+                }
+            }
+        }
+    }
+
+    /// The inputs the unit does not read with its Boolean parameters as `value` gives them (the
+    /// value set, else None for the start value): those of every
+    /// [`ModelDescription::read_only_while`] whose parameter is false.
+    pub fn unread_inputs(&self, value: impl Fn(&str) -> Option<bool>) -> Vec<&ScalarVariable> {
+        self.read_only_while
+            .iter()
+            .filter(|(parameter, _)| {
+                let start = || {
+                    self.variable(parameter)
+                        .and_then(|v| v.start.as_deref())
+                        .is_some_and(|s| matches!(s, "true" | "1"))
+                };
+                !value(parameter).unwrap_or_else(start)
+            })
+            .flat_map(|(_, inputs)| inputs.iter().filter_map(|i| self.variable(i)))
+            .collect()
     }
 
     fn causality_problems(&self, v: &ScalarVariable) -> Vec<String> {
@@ -656,6 +718,47 @@ mod tests {
   <ModelStructure><Outputs><Unknown index="2" dependencies="1"/></Outputs>
     <InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns></ModelStructure>
 </fmiModelDescription>"#;
+
+    #[test]
+    fn inputs_read_only_while_a_parameter_is_true_are_unread_while_it_is_false() {
+        let with = |annotation: &str| {
+            let xml = GOOD
+                .replace(
+                    "<ModelVariables>",
+                    &format!(
+                        "<VendorAnnotations>{annotation}</VendorAnnotations><ModelVariables>"
+                    ),
+                )
+                .replace(
+                    "</ModelVariables>",
+                    r#"<ScalarVariable name="b" valueReference="3" description="switch" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable></ModelVariables>"#,
+                );
+            parse(&xml).unwrap()
+        };
+        let tool = |element: &str| format!(r#"<Tool name="org.vifs-fmi">{element}</Tool>"#);
+        let md = with(&tool(r#"<InputsReadOnlyWhile parameter="b" inputs="u"/>"#));
+        assert!(md.problems().is_empty(), "{:?}", md.problems());
+        let unread = |value: Option<bool>| -> Vec<String> {
+            let inputs = md.unread_inputs(|p| value.filter(|_| p == "b"));
+            inputs.iter().map(|v| v.name.clone()).collect()
+        };
+        // the start value (false) leaves u unread, so does false set; true reads it
+        assert_eq!(unread(None), ["u"]);
+        assert_eq!(unread(Some(false)), ["u"]);
+        assert!(unread(Some(true)).is_empty());
+        // another tool's annotation is not the project's
+        let other = with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
+        assert!(other.read_only_while.is_empty());
+        // it must name a Boolean parameter and inputs
+        for (element, problem) in [
+            (r#"<InputsReadOnlyWhile parameter="p" inputs="u"/>"#, "not a Boolean parameter"),
+            (r#"<InputsReadOnlyWhile parameter="b" inputs="y"/>"#, "y is not an input"),
+            (r#"<InputsReadOnlyWhile parameter="b" inputs=""/>"#, "no inputs"),
+        ] {
+            let problems = with(&tool(element)).problems();
+            assert!(problems.iter().any(|p| p.contains(problem)), "{problems:?}");
+        }
+    }
 
     #[test]
     fn a_complete_description_has_no_problems() {

@@ -54,7 +54,9 @@ pub struct Inputs {
     pub reference_speed: f64,
     pub reference_image_motion: f64,
     pub reference_ventral_image_motion: f64,
-    pub truth: Truth,
+    /// The true state, read only by a pilot flying on ground truth ([`Settings::ground_truth`]),
+    /// so left out (None) for one that is not: it is not worth its normalisation every step.
+    pub truth: Option<Truth>,
 }
 
 /// Time integrals over the present wingbeat: of the gyro and the eyes (the controller's rate and
@@ -204,8 +206,7 @@ impl Pilot {
             e.position_world = inputs.reference_position_world;
             e
         });
-        if s.ground_truth {
-            let t = &inputs.truth;
+        if let Some(t) = inputs.truth.as_ref().filter(|_| s.ground_truth) {
             e.set_attitude(t.attitude);
             (e.position_world, e.velocity_world) = (t.position_world, t.velocity_world);
         } else {
@@ -320,11 +321,7 @@ mod tests {
             reference_speed: 0.0,
             reference_image_motion: 0.0,
             reference_ventral_image_motion: 0.0,
-            truth: Truth {
-                attitude: UnitQuaternion::identity(),
-                position_world: Vector3::zeros(),
-                velocity_world: Vector3::zeros(),
-            },
+            truth: None,
         };
         let period = pilot.period();
         let steps = [1e-4, 0.37e-4, 2.5e-4];

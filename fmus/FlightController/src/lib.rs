@@ -29,7 +29,8 @@ fn readings(v: &Values) -> Readings {
     }
 }
 
-fn inputs(v: &Values) -> Inputs {
+/// The inputs of a step; the true state only for a pilot flying on it.
+fn inputs(v: &Values, ground_truth: bool) -> Inputs {
     Inputs {
         readings: readings(v),
         eyes: [
@@ -42,14 +43,14 @@ fn inputs(v: &Values) -> Inputs {
         reference_speed: v.real[real::REFERENCE_SPEED],
         reference_image_motion: v.real[real::REFERENCE_IMAGE_MOTION],
         reference_ventral_image_motion: v.real[real::REFERENCE_VENTRAL_IMAGE_MOTION],
-        truth: Truth {
+        truth: ground_truth.then(|| Truth {
             attitude: {
                 let q = v.quaternion(real::QUATERNION);
                 attitude_from(q.w, q.i, q.j, q.k)
             },
             position_world: v.vec3(real::POSITION),
             velocity_world: v.vec3(real::VELOCITY),
-        },
+        }),
     }
 }
 
@@ -168,7 +169,8 @@ impl Model for FlightController {
     }
 
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
-        self.pilot.step(&inputs(v), time, step);
+        let ground_truth = self.pilot.settings.ground_truth;
+        self.pilot.step(&inputs(v, ground_truth), time, step);
         Ok(())
     }
 
