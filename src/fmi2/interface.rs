@@ -126,12 +126,16 @@ pub struct Values {
     pub string: Vec<String>,
 }
 
+// The helpers are inline: the units are other crates, which without it call them (a call, and
+// three bounds checks on a vector of unknown length, for three loads or stores).
 impl Values {
     /// The Real vector at the slots of a generated group (`real::FORCE`).
+    #[inline]
     pub fn vec3(&self, slots: [usize; 3]) -> Vector3<f64> {
         Vector3::from(slots.map(|s| self.real[s]))
     }
 
+    #[inline]
     pub fn set_vec3(&mut self, slots: [usize; 3], x: &Vector3<f64>) {
         for (slot, value) in slots.into_iter().zip(x.iter()) {
             self.real[slot] = *value;
@@ -139,6 +143,7 @@ impl Values {
     }
 
     /// The quaternion at the slots of a generated `[w, x, y, z]` group, as it is (not normalised).
+    #[inline]
     pub fn quaternion(&self, [w, x, y, z]: [usize; 4]) -> Quaternion<f64> {
         Quaternion::new(self.real[w], self.real[x], self.real[y], self.real[z])
     }

@@ -34,10 +34,12 @@ impl Noise {
     /// Standard normal, by the ziggurat of Marsaglia & Tsang (2000) as `rand_distr` implements
     /// it: one u64 a value but for about 1% of draws, and no logarithm or sine but in the tail
     /// (Box-Muller took a logarithm, a square root and a sine and cosine a pair).
+    #[inline] // into the sensors' unit, which draws twelve a step
     pub fn gaussian(&mut self) -> f64 {
         StandardNormal.sample(self)
     }
 
+    #[inline]
     pub fn vector(&mut self, sigma: f64) -> Vector3<f64> {
         Vector3::new(self.gaussian(), self.gaussian(), self.gaussian()) * sigma
     }
@@ -79,8 +81,18 @@ pub struct RateGyro {
 impl RateGyro {
     /// Advances the filter by `dt` with the body rate held (exact discretisation).
     pub fn step(&mut self, angular_velocity_body: &Vector3<f64>, dt: f64) {
+        self.step_by(angular_velocity_body, self.gain(dt));
+    }
+
+    /// The fraction of the way to the body rate the filter covers in a step `dt`.
+    pub fn gain(&self, dt: f64) -> f64 {
         let tau = 1.0 / (std::f64::consts::TAU * self.bandwidth);
-        self.filtered += (1.0 - (-dt / tau).exp()) * (angular_velocity_body - self.filtered);
+        1.0 - (-dt / tau).exp()
+    }
+
+    /// [`RateGyro::step`] with the [`RateGyro::gain`] of the step, for a caller that keeps it.
+    pub fn step_by(&mut self, angular_velocity_body: &Vector3<f64>, gain: f64) {
+        self.filtered += gain * (angular_velocity_body - self.filtered);
     }
 
     pub fn read(&self, noise: &mut Noise) -> Vector3<f64> {

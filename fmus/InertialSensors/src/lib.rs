@@ -18,6 +18,9 @@ pub struct InertialSensors {
     /// Advances once per step; `sample` draws this step's noise.
     generator: Noise,
     sample: Noise,
+    /// The last step size and the gyro filter's gain for it (derived, not state): the steps
+    /// are mostly of one size, so the exponential is taken once.
+    gyro_gain: (f64, f64),
 }
 
 impl Model for InertialSensors {
@@ -65,6 +68,7 @@ impl Model for InertialSensors {
             compass,
             generator,
             sample,
+            gyro_gain: (f64::NAN, 0.0),
         })
     }
 
@@ -86,7 +90,11 @@ impl Model for InertialSensors {
     }
 
     fn do_step(&mut self, v: &Values, _: f64, step: f64) -> Result<(), String> {
-        self.gyro.step(&v.vec3(real::ANGULAR_VELOCITY), step);
+        if self.gyro_gain.0 != step {
+            self.gyro_gain = (step, self.gyro.gain(step));
+        }
+        self.gyro
+            .step_by(&v.vec3(real::ANGULAR_VELOCITY), self.gyro_gain.1);
         self.sample = Noise::new(self.generator.next_u64(), 1);
         Ok(())
     }
