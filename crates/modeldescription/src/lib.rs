@@ -747,13 +747,23 @@ mod tests {
         assert_eq!(unread(Some(false)), ["u"]);
         assert!(unread(Some(true)).is_empty());
         // another tool's annotation is not the project's
-        let other = with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
+        let other =
+            with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
         assert!(other.read_only_while.is_empty());
         // it must name a Boolean parameter and inputs
         for (element, problem) in [
-            (r#"<InputsReadOnlyWhile parameter="p" inputs="u"/>"#, "not a Boolean parameter"),
-            (r#"<InputsReadOnlyWhile parameter="b" inputs="y"/>"#, "y is not an input"),
-            (r#"<InputsReadOnlyWhile parameter="b" inputs=""/>"#, "no inputs"),
+            (
+                r#"<InputsReadOnlyWhile parameter="p" inputs="u"/>"#,
+                "not a Boolean parameter",
+            ),
+            (
+                r#"<InputsReadOnlyWhile parameter="b" inputs="y"/>"#,
+                "y is not an input",
+            ),
+            (
+                r#"<InputsReadOnlyWhile parameter="b" inputs=""/>"#,
+                "no inputs",
+            ),
         ] {
             let problems = with(&tool(element)).problems();
             assert!(problems.iter().any(|p| p.contains(problem)), "{problems:?}");
