@@ -346,7 +346,7 @@ struct WingConstants<T> {
 
 impl<T: RealField + Copy> WingConstants<T> {
     /// The forces of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
-    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripTable`].
+    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripBlock`].
     /// Every choice is a select between values computed either way, so that strips run side by
     /// side in SIMD lanes; a strip in still air computes an angle it does not use and gives zero.
     #[inline(always)]
