@@ -856,7 +856,7 @@ mod tests {
                             assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
                             assert_ne!(baseline.terms.translational, Vector3::zeros());
                             // where along the span the chordwise flow has each sign
-                            let frame = WingFrame::new(side, stroke, rotation, 0.0);
+                            let frame = WingFrame::tilted(side, stroke, rotation, &model.tilt);
                             let hinge = model.hinge_body(side);
                             let (velocity, _) = span_velocity(&frame, &hinge, &k, &air, &omega);
                             let last = model.strips.last().unwrap();
