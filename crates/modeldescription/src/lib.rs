@@ -472,13 +472,17 @@ impl ModelDescription {
         p
     }
 
-    /// Each [`ModelDescription::read_only_while`] names a Boolean parameter and inputs.
+    /// Each [`ModelDescription::read_only_while`] names a fixed Boolean parameter and inputs.
     fn read_only_while_problems(&self, p: &mut Vec<String>) {
         for (parameter, inputs) in &self.read_only_while {
             let at = format!("InputsReadOnlyWhile parameter=\"{parameter}\"");
+            // fixed: the master reads it once, as the run starts, to leave the inputs unset
             match self.variable(parameter) {
-                Some(v) if v.causality == "parameter" && v.type_name == "Boolean" => {}
-                _ => p.push(format!("{at}: not a Boolean parameter")),
+                Some(v)
+                    if v.causality == "parameter"
+                        && v.variability == "fixed"
+                        && v.type_name == "Boolean" => {}
+                _ => p.push(format!("{at}: not a fixed Boolean parameter")),
             }
             if inputs.is_empty() {
                 p.push(format!("{at}: no inputs"));
@@ -731,7 +735,8 @@ mod tests {
                 )
                 .replace(
                     "</ModelVariables>",
-                    r#"<ScalarVariable name="b" valueReference="3" description="switch" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable></ModelVariables>"#,
+                    r#"<ScalarVariable name="b" valueReference="3" description="switch" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+<ScalarVariable name="t" valueReference="4" description="tunable switch" causality="parameter" variability="tunable" initial="exact"><Boolean start="false"/></ScalarVariable></ModelVariables>"#,
                 );
             parse(&xml).unwrap()
         };
@@ -750,11 +755,15 @@ mod tests {
         let other =
             with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
         assert!(other.read_only_while.is_empty());
-        // it must name a Boolean parameter and inputs
+        // it must name a fixed Boolean parameter and inputs
         for (element, problem) in [
             (
                 r#"<InputsReadOnlyWhile parameter="p" inputs="u"/>"#,
-                "not a Boolean parameter",
+                "not a fixed Boolean parameter",
+            ),
+            (
+                r#"<InputsReadOnlyWhile parameter="t" inputs="u"/>"#,
+                "not a fixed Boolean parameter",
             ),
             (
                 r#"<InputsReadOnlyWhile parameter="b" inputs="y"/>"#,
