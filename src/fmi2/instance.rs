@@ -621,8 +621,8 @@ impl<M: Model> Instance<M> {
                 self.input_derivatives.clear_slot(access[vr as usize].slot);
             }
         }
-        // inputs alone leave the outputs of the state alone as they were (stale, after a step,
-        // at most sets)
+        // inputs alone leave the outputs of the state alone as they were; outputs already
+        // stale (as after a step) stay so
         if self.outputs != Outputs::Stale {
             self.outputs = if self.real_inputs_only & state as u32 != 0 {
                 Outputs::InputsChanged
