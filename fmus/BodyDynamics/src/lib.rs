@@ -373,4 +373,57 @@ mod tests {
     fn the_reals_are_as_many_as_the_interface_has() {
         assert_eq!(REALS, INTERFACE.counts[0]);
     }
+
+    /// After inputs alone changed, the feedthrough leaves every Real as a computation of all
+    /// outputs writes it, to the bit: a new force and torque (the state's terms reused), a new
+    /// wind (its terms computed again), then a new force at that wind; free and on a tether, from
+    /// the unit's own state and from one a Model Exchange host set (quaternion not of unit norm).
+    #[test]
+    fn the_feedthrough_writes_what_the_whole_computation_writes() {
+        // force, torque, wind
+        let inputs = [
+            ([1e-3, -2e-4, 9e-4], [1e-7, 2e-7, -3e-8], [0.0, 0.0, 0.0]),
+            ([-4e-4, 3e-4, 1.2e-3], [-2e-7, 5e-8, 1e-7], [0.0, 0.0, 0.0]),
+            (
+                [-4e-4, 3e-4, 1.2e-3],
+                [-2e-7, 5e-8, 1e-7],
+                [0.3, -0.1, 0.05],
+            ),
+            ([2e-4, 0.0, 8e-4], [0.0, -1e-7, 4e-8], [0.3, -0.1, 0.05]),
+        ];
+        for tethered in [false, true] {
+            for host_state in [false, true] {
+                let mut v = INTERFACE.start_values();
+                v.boolean[boolean::TETHERED] = tethered;
+                let mut put = |slots, x| put_all(&mut |s, x| v.real[s] = x, slots, x);
+                put(real::INITIAL_VELOCITY, [0.3, -0.2, 0.1]);
+                put(real::INITIAL_ANGULAR_VELOCITY, [5.0, -3.0, 2.0]);
+                put(
+                    [real::INITIAL_ROLL, real::INITIAL_PITCH, real::INITIAL_YAW],
+                    [0.4, -0.3, 1.0],
+                );
+                let mut model = BodyDynamics::new(&v, 0.0).unwrap();
+                if host_state {
+                    let mut y = model.y;
+                    y[6] *= 1.01;
+                    model.set_continuous_states(&y).unwrap();
+                }
+                for (k, (force, torque, wind)) in inputs.into_iter().enumerate() {
+                    let mut put = |slots, x| put_all(&mut |s, x| v.real[s] = x, slots, x);
+                    put(real::FORCE, force);
+                    put(real::TORQUE, torque);
+                    put(real::WIND, wind);
+                    if k == 0 {
+                        model.calculate_outputs(&mut v).unwrap();
+                        continue;
+                    }
+                    let mut whole = v.clone();
+                    model.clone().calculate_outputs(&mut whole).unwrap();
+                    model.calculate_feedthrough(&mut v).unwrap().unwrap();
+                    let bits = |v: &Values| v.real.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&v), bits(&whole), "tethered {tethered}, {k}");
+                }
+            }
+        }
+    }
 }
