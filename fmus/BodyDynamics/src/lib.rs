@@ -121,9 +121,9 @@ const DER_ANGULAR_VELOCITY: [usize; 3] = [
     real::DER_ANGULAR_VELOCITY_Z,
 ];
 
-/// The number of Real slots (a test checks it against the interface's count): the Reals as an
-/// array of it, the writes to the named slots need no bounds checks.
-const REALS: usize = real::DER_ANGULAR_VELOCITY_Z + 1;
+/// The number of Real slots: the Reals as an array of it, the writes to the named slots need no
+/// bounds checks.
+const REALS: usize = INTERFACE.counts[0];
 
 fn reals(v: &mut Values) -> Result<&mut [f64; REALS], String> {
     let n = v.real.len();
@@ -367,11 +367,6 @@ mod tests {
             .map(|s| (s.state, s.derivative))
             .collect();
         assert_eq!(named, declared);
-    }
-
-    #[test]
-    fn the_reals_are_as_many_as_the_interface_has() {
-        assert_eq!(REALS, INTERFACE.counts[0]);
     }
 
     /// After inputs alone changed, the feedthrough leaves every Real as a computation of all
