@@ -35,8 +35,6 @@ pub struct ModelDescription {
     /// unset while it is false (FMI 2.0 has no way to say an input is unused; other masters set
     /// them, to no effect).
     pub read_only_while: Vec<(String, Vec<String>)>,
-    /// The `name` of the `<Tool>` being read.
-    tool: String,
     /// Attributes on the root element, for the checks.
     root_attributes: Vec<String>,
     /// Elements found where the `fmi` crate's strict parser refuses them.
@@ -237,6 +235,8 @@ pub const VIFS_TOOL: &str = "org.vifs-fmi";
 
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let mut md = ModelDescription::default();
+    // in the project's own `<Tool>` of the unit's `<VendorAnnotations>` (not a variable's)
+    let mut in_own_tool = false;
     walk(xml, |name, parent, attrs| {
         let attrs = attrs.clone();
         match (parent, name) {
@@ -287,10 +287,11 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     tolerance: number(&attrs, "tolerance")?,
                 })
             }
-            ("VendorAnnotations", "Tool") => {
-                md.tool = get(&attrs, "name").unwrap_or_default().to_owned();
+            ("VendorAnnotations" | "Annotations", "Tool") => {
+                in_own_tool =
+                    parent == "VendorAnnotations" && get(&attrs, "name") == Some(VIFS_TOOL);
             }
-            ("Tool", "InputsReadOnlyWhile") if md.tool == VIFS_TOOL => {
+            ("Tool", "InputsReadOnlyWhile") if in_own_tool => {
                 md.read_only_while.push((
                     get(&attrs, "parameter").unwrap_or_default().to_owned(),
                     get(&attrs, "inputs")
@@ -755,6 +756,18 @@ mod tests {
         let other =
             with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
         assert!(other.read_only_while.is_empty());
+        // nor is one in a variable's annotations, though the unit's own come first
+        let own = tool(r#"<InputsReadOnlyWhile parameter="b" inputs="u"/>"#);
+        let xml = GOOD
+            .replace(
+                "<ModelVariables>",
+                &format!("<VendorAnnotations>{own}</VendorAnnotations><ModelVariables>"),
+            )
+            .replace(
+                r#"<Real unit="m"/>"#,
+                &format!(r#"<Real unit="m"/><Annotations>{own}</Annotations>"#),
+            );
+        assert_eq!(parse(&xml).unwrap().read_only_while.len(), 1);
         // it must name a fixed Boolean parameter and inputs
         for (element, problem) in [
             (
