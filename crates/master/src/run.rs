@@ -476,7 +476,7 @@ fn depths(
 /// other waits for waits till it is cheap. Reading Aerodynamics' added inertia for the wings
 /// before the body set its air velocity cost a second sum over the blade elements each step; the
 /// sensors' gyro read for the controller before the body set the sensors' inputs, a second
-/// reading of every sensor (its noise drawn anew).
+/// reading of every sensor (the same noise drawn again).
 fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -> Vec<usize> {
     let (mut to_set, mut to_read) = (vec![0usize; components], vec![0usize; components]);
     for &(from, to) in ends {
