@@ -35,8 +35,6 @@ pub struct ModelDescription {
     /// unset while it is false (FMI 2.0 has no way to say an input is unused; other masters set
     /// them, to no effect).
     pub read_only_while: Vec<(String, Vec<String>)>,
-    /// The `name` of the `<Tool>` being read.
-    tool: String,
     /// Attributes on the root element, for the checks.
     root_attributes: Vec<String>,
     /// Elements found where the `fmi` crate's strict parser refuses them.
@@ -237,6 +235,8 @@ pub const VIFS_TOOL: &str = "org.vifs-fmi";
 
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
     let mut md = ModelDescription::default();
+    // in the project's own `<Tool>` of the unit's `<VendorAnnotations>` (not a variable's)
+    let mut in_own_tool = false;
     walk(xml, |name, parent, attrs| {
         let attrs = attrs.clone();
         match (parent, name) {
@@ -287,10 +287,11 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     tolerance: number(&attrs, "tolerance")?,
                 })
             }
-            ("VendorAnnotations", "Tool") => {
-                md.tool = get(&attrs, "name").unwrap_or_default().to_owned();
+            ("VendorAnnotations" | "Annotations", "Tool") => {
+                in_own_tool =
+                    parent == "VendorAnnotations" && get(&attrs, "name") == Some(VIFS_TOOL);
             }
-            ("Tool", "InputsReadOnlyWhile") if md.tool == VIFS_TOOL => {
+            ("Tool", "InputsReadOnlyWhile") if in_own_tool => {
                 md.read_only_while.push((
                     get(&attrs, "parameter").unwrap_or_default().to_owned(),
                     get(&attrs, "inputs")
@@ -472,13 +473,17 @@ impl ModelDescription {
         p
     }
 
-    /// Each [`ModelDescription::read_only_while`] names a Boolean parameter and inputs.
+    /// Each [`ModelDescription::read_only_while`] names a fixed Boolean parameter and inputs.
     fn read_only_while_problems(&self, p: &mut Vec<String>) {
         for (parameter, inputs) in &self.read_only_while {
             let at = format!("InputsReadOnlyWhile parameter=\"{parameter}\"");
+            // fixed: the master reads it once, as the run starts, to leave the inputs unset
             match self.variable(parameter) {
-                Some(v) if v.causality == "parameter" && v.type_name == "Boolean" => {}
-                _ => p.push(format!("{at}: not a Boolean parameter")),
+                Some(v)
+                    if v.causality == "parameter"
+                        && v.variability == "fixed"
+                        && v.type_name == "Boolean" => {}
+                _ => p.push(format!("{at}: not a fixed Boolean parameter")),
             }
             if inputs.is_empty() {
                 p.push(format!("{at}: no inputs"));
@@ -731,7 +736,8 @@ mod tests {
                 )
                 .replace(
                     "</ModelVariables>",
-                    r#"<ScalarVariable name="b" valueReference="3" description="switch" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable></ModelVariables>"#,
+                    r#"<ScalarVariable name="b" valueReference="3" description="switch" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+<ScalarVariable name="t" valueReference="4" description="tunable switch" causality="parameter" variability="tunable" initial="exact"><Boolean start="false"/></ScalarVariable></ModelVariables>"#,
                 );
             parse(&xml).unwrap()
         };
@@ -750,11 +756,27 @@ mod tests {
         let other =
             with(r#"<Tool name="other"><InputsReadOnlyWhile parameter="b" inputs="u"/></Tool>"#);
         assert!(other.read_only_while.is_empty());
-        // it must name a Boolean parameter and inputs
+        // nor is one in a variable's annotations, though the unit's own come first
+        let own = tool(r#"<InputsReadOnlyWhile parameter="b" inputs="u"/>"#);
+        let xml = GOOD
+            .replace(
+                "<ModelVariables>",
+                &format!("<VendorAnnotations>{own}</VendorAnnotations><ModelVariables>"),
+            )
+            .replace(
+                r#"<Real unit="m"/>"#,
+                &format!(r#"<Real unit="m"/><Annotations>{own}</Annotations>"#),
+            );
+        assert_eq!(parse(&xml).unwrap().read_only_while.len(), 1);
+        // it must name a fixed Boolean parameter and inputs
         for (element, problem) in [
             (
                 r#"<InputsReadOnlyWhile parameter="p" inputs="u"/>"#,
-                "not a Boolean parameter",
+                "not a fixed Boolean parameter",
+            ),
+            (
+                r#"<InputsReadOnlyWhile parameter="t" inputs="u"/>"#,
+                "not a fixed Boolean parameter",
             ),
             (
                 r#"<InputsReadOnlyWhile parameter="b" inputs="y"/>"#,

@@ -346,7 +346,7 @@ struct WingConstants<T> {
 
 impl<T: RealField + Copy> WingConstants<T> {
     /// The forces of the strip at radius `r` [m] of chord `chord` [m], with `translational` and
-    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripTable`].
+    /// `rotational` (leading edge leading, trailing edge leading) its entries of [`StripBlock`].
     /// Every choice is a select between values computed either way, so that strips run side by
     /// side in SIMD lanes; a strip in still air computes an angle it does not use and gives zero.
     #[inline(always)]
@@ -856,7 +856,7 @@ mod tests {
                             assert_eq!(bits(&baseline), bits(&avx2), "{coefficients:?}");
                             assert_ne!(baseline.terms.translational, Vector3::zeros());
                             // where along the span the chordwise flow has each sign
-                            let frame = WingFrame::new(side, stroke, rotation, 0.0);
+                            let frame = WingFrame::tilted(side, stroke, rotation, &model.tilt);
                             let hinge = model.hinge_body(side);
                             let (velocity, _) = span_velocity(&frame, &hinge, &k, &air, &omega);
                             let last = model.strips.last().unwrap();
