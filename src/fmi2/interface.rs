@@ -129,6 +129,16 @@ pub struct Values {
 // The helpers are inline: the units are other crates, which without it call them (a call, and
 // three bounds checks on a vector of unknown length, for three loads or stores).
 impl Values {
+    /// The Reals as an array of the unit's count `N` (`INTERFACE.counts[0]`): indexed by the
+    /// generated slot constants, it needs no bounds check per value.
+    #[inline]
+    pub fn reals_mut<const N: usize>(&mut self) -> Result<&mut [f64; N], String> {
+        let n = self.real.len();
+        (&mut self.real[..])
+            .try_into()
+            .map_err(|_| format!("{n} Real values, not the unit's {N}"))
+    }
+
     /// The Real vector at the slots of a generated group (`real::FORCE`).
     #[inline]
     pub fn vec3(&self, slots: [usize; 3]) -> Vector3<f64> {

@@ -478,12 +478,8 @@ impl ModelDescription {
         for (parameter, inputs) in &self.read_only_while {
             let at = format!("InputsReadOnlyWhile parameter=\"{parameter}\"");
             // fixed: the master reads it once, as the run starts, to leave the inputs unset
-            match self.variable(parameter) {
-                Some(v)
-                    if v.causality == "parameter"
-                        && v.variability == "fixed"
-                        && v.type_name == "Boolean" => {}
-                _ => p.push(format!("{at}: not a fixed Boolean parameter")),
+            if self.fixed_switch(parameter).is_none() {
+                p.push(format!("{at}: not a fixed Boolean parameter"));
             }
             if inputs.is_empty() {
                 p.push(format!("{at}: no inputs"));
@@ -496,16 +492,29 @@ impl ModelDescription {
         }
     }
 
+    /// The variable `name` if it is a fixed Boolean parameter, as an [`InputsReadOnlyWhile`
+    /// annotation](ModelDescription::read_only_while) must name.
+    fn fixed_switch(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variable(name).filter(|v| {
+            v.causality == "parameter" && v.variability == "fixed" && v.type_name == "Boolean"
+        })
+    }
+
     /// The inputs the unit does not read with its Boolean parameters as `value` gives them (the
     /// value set, else None for the start value): those of every
-    /// [`ModelDescription::read_only_while`] whose parameter is false.
+    /// [`ModelDescription::read_only_while`] whose parameter is false. An annotation whose
+    /// parameter is not a fixed Boolean parameter (an FMU from elsewhere, which build.rs has not
+    /// checked) is ignored: its inputs are read.
     pub fn unread_inputs(&self, value: impl Fn(&str) -> Option<bool>) -> Vec<&ScalarVariable> {
         self.read_only_while
             .iter()
             .filter(|(parameter, _)| {
+                let Some(p) = self.fixed_switch(parameter) else {
+                    return false;
+                };
                 let start = || {
-                    self.variable(parameter)
-                        .and_then(|v| v.start.as_deref())
+                    p.start
+                        .as_deref()
                         .is_some_and(|s| matches!(s, "true" | "1"))
                 };
                 !value(parameter).unwrap_or_else(start)
@@ -768,6 +777,9 @@ mod tests {
                 &format!(r#"<Real unit="m"/><Annotations>{own}</Annotations>"#),
             );
         assert_eq!(parse(&xml).unwrap().read_only_while.len(), 1);
+        // one that names a tunable parameter (an FMU build.rs has not checked) reads its inputs
+        let tunable = with(&tool(r#"<InputsReadOnlyWhile parameter="t" inputs="u"/>"#));
+        assert!(tunable.unread_inputs(|_| Some(false)).is_empty());
         // it must name a fixed Boolean parameter and inputs
         for (element, problem) in [
             (

@@ -18,14 +18,6 @@ pub struct Aerodynamics {
 /// The unit's Real slots: indexed by the slot constants, an array of them needs no check per value.
 const REALS: usize = INTERFACE.counts[0];
 
-/// A vector by Real slot as an array of [`REALS`].
-fn by_slot<T>(values: &mut [T]) -> Result<&mut [T; REALS], String> {
-    let n = values.len();
-    values
-        .try_into()
-        .map_err(|_| format!("{n} Real values, not the unit's {REALS}"))
-}
-
 /// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
 /// velocity and the angular velocity.
 fn inputs<T: RealField + Copy>(
@@ -96,7 +88,7 @@ impl Model for Aerodynamics {
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let real = by_slot(&mut v.real)?;
+        let real = v.reals_mut::<REALS>()?;
         let input = inputs(|slot| real[slot]);
         self.evaluate(input, |slot, x| real[slot] = x);
         Ok(())

@@ -125,13 +125,6 @@ const DER_ANGULAR_VELOCITY: [usize; 3] = [
 /// bounds checks.
 const REALS: usize = INTERFACE.counts[0];
 
-fn reals(v: &mut Values) -> Result<&mut [f64; REALS], String> {
-    let n = v.real.len();
-    v.real
-        .first_chunk_mut()
-        .ok_or_else(|| format!("expected {REALS} Real values, got {n}"))
-}
-
 impl BodyDynamics {
     fn body_state(&self) -> BodyState {
         self.state_of(&self.y)
@@ -193,7 +186,7 @@ impl BodyDynamics {
     /// outputs, whose every call of the state's outputs it would make dearer).
     #[inline(never)]
     fn write_feedthrough(&mut self, v: &mut Values) -> Result<(), String> {
-        let real = reals(v)?;
+        let real = v.reals_mut::<REALS>()?;
         let (wrench, wind) = inputs(|slot| real[slot]);
         let s = self.body_state();
         let same_wind = |then: &Vector3<f64>| then.map(f64::to_bits) == wind.map(f64::to_bits);
@@ -261,7 +254,7 @@ impl Model for BodyDynamics {
     }
 
     fn calculate_outputs(&mut self, v: &mut Values) -> Result<(), String> {
-        let real = reals(v)?;
+        let real = v.reals_mut::<REALS>()?;
         let input = inputs(|slot| real[slot]);
         let wind = input.1;
         let terms = self.evaluate(&self.y, input, |slot, x| real[slot] = x);
