@@ -206,7 +206,9 @@ impl Pilot {
             e.position_world = inputs.reference_position_world;
             e
         });
-        if let Some(t) = inputs.truth.as_ref().filter(|_| s.ground_truth) {
+        if s.ground_truth {
+            let t = (inputs.truth.as_ref())
+                .expect("a pilot flying on ground truth is given the true state (Inputs::truth)");
             e.set_attitude(t.attitude);
             (e.position_world, e.velocity_world) = (t.position_world, t.velocity_world);
         } else {
