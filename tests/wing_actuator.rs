@@ -552,10 +552,9 @@ fn at_hover_trim_the_drive_draws_what_the_air_and_the_wings_need() {
     // elasticity returns the inertial power, as a resonant drive should; the MFI thorax on
     // Drosophila drew 500 times the air's). The hover flown through the FMUs draws what
     // `vifs info` gives for the trim, within 15% (the coupled air against the drive's model)
-    let mut package =
-        vifs_master::ssp::Package::open(&root().join("target/ssp/hover.ssp")).unwrap();
+    let package = root().join("target/ssp/hover.ssp");
     for set in ["MFI", "RoboBee"] {
-        let (trim, balance) = vifs_cli::info::power_balance(&mut package, set).unwrap();
+        let (trim, balance) = vifs_cli::info::power_balance(&package, set).unwrap();
         let flown = hover_on_the_drive(
             set,
             &["wings.power", "controller.cmd.left.stroke_amplitude"],
@@ -585,6 +584,6 @@ fn at_hover_trim_the_drive_draws_what_the_air_and_the_wings_need() {
     // Drosophila has no drive: refused, with the reason
     let refusal = hover_on_the_drive("Drosophila", &["wings.power"]).unwrap_err();
     assert!(refusal.contains("actuator.available = false"), "{refusal}");
-    let reason = vifs_cli::info::power_balance(&mut package, "Drosophila").unwrap_err();
+    let reason = vifs_cli::info::power_balance(&package, "Drosophila").unwrap_err();
     assert!(reason.contains("flight muscles"), "{reason}");
 }

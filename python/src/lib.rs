@@ -180,13 +180,14 @@ impl Sweep {
 /// variability, unit, description), for the units and types of the DataFrames.
 #[pyfunction]
 fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, String, String)>> {
-    let variables = vifs_master::ssp::Package::open(&package)
-        .and_then(|mut p| p.model_descriptions())
+    let system = vifs_master::system::System::open(&package, &Default::default())
         .map_err(PyValueError::new_err)?;
-    Ok(variables
+    Ok(system
+        .components
         .into_iter()
-        .flat_map(|(component, md)| {
-            md.variables.into_iter().map(move |v| {
+        .flat_map(|c| {
+            let component = c.name;
+            c.md.variables.into_iter().map(move |v| {
                 (
                     format!("{component}.{}", v.name),
                     v.type_name,

@@ -13,8 +13,7 @@ use vifs_physics::aero::{Planform, strips};
 use vifs_physics::nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
 use vifs_physics::wing::{Side, WingFrame};
 
-use vifs_master::ssp::{Package, Value, parse_ssv};
-use vifs_modeldescription::ModelDescription;
+use vifs_master::system::{Component, System};
 
 /// The insect (and tunnel) as the parameter set describes them.
 #[derive(Clone, Debug)]
@@ -32,45 +31,6 @@ pub struct Geometry {
     pub tunnel: Option<(f64, f64)>,
     /// Component names of the body, the wings' actuator and the aerodynamics in the results.
     pub names: [String; 3],
-}
-
-/// Per model identifier, the component's name and its parameter values by name.
-pub(crate) type Parameters = BTreeMap<String, (String, BTreeMap<String, f64>)>;
-
-/// The numeric start values of a unit.
-fn start_values(md: &ModelDescription) -> BTreeMap<String, f64> {
-    md.variables
-        .iter()
-        .filter_map(|v| Some((v.name.clone(), v.start.as_deref()?.parse::<f64>().ok()?)))
-        .collect()
-}
-
-/// Parameter values of each component: the FMU's start values, then the package's bound set (or
-/// the set named).
-pub(crate) fn parameters(package: &mut Package, set: Option<&str>) -> Result<Parameters, String> {
-    let mut out = BTreeMap::new();
-    let mds = package.model_descriptions()?;
-    for (c, (_, md)) in package.ssd.components.clone().into_iter().zip(mds) {
-        let mut values = start_values(&md);
-        let files = match set {
-            Some(set) => vec![format!("resources/{set}/{}.ssv", c.name)],
-            None => c.parameter_files.clone(),
-        };
-        for file in files {
-            let text = String::from_utf8(package.read(&file)?).map_err(|e| e.to_string())?;
-            for (name, value) in parse_ssv(&text)? {
-                let number = match value {
-                    Value::Real(x) => x,
-                    Value::Integer(x) => x as f64,
-                    Value::Boolean(x) => x as i32 as f64,
-                    Value::String(_) => continue,
-                };
-                values.insert(name, number);
-            }
-        }
-        out.insert(md.model_identifier.clone(), (c.name.clone(), values));
-    }
-    Ok(out)
 }
 
 /// The units drawn without a package, each found in the results by a column it alone writes. Their
@@ -92,37 +52,30 @@ const DEFAULT_UNITS: [(&str, &str); 3] = [
 
 /// The MFI with the units' default parameters (no walls), for results without their package.
 pub fn default_geometry(csv: &BTreeMap<String, Vec<f64>>) -> Result<Geometry, String> {
-    let mut p = Parameters::new();
+    let mut components = Vec::new();
     for (xml, column) in DEFAULT_UNITS {
         let md = vifs_modeldescription::parse(xml)?;
         let name = csv
             .keys()
             .find_map(|k| k.strip_suffix(column).map(str::to_owned))
             .ok_or_else(|| format!("the results have no column ending in {column}"))?;
-        p.insert(md.model_identifier.clone(), (name, start_values(&md)));
+        components.push(Component::with_start_values(&name, md));
     }
-    geometry_of(&p)
+    geometry_of(&components)
 }
 
-/// The geometry of the system in `package` with its bound parameter set or the set named.
-pub fn geometry(package: &mut Package, set: Option<&str>) -> Result<Geometry, String> {
-    geometry_of(&parameters(package, set)?)
+/// The geometry of a resolved system (its parameter set, inline values, facts and overrides).
+pub fn geometry(system: &System) -> Result<Geometry, String> {
+    geometry_of(&system.components)
 }
 
-fn geometry_of(p: &Parameters) -> Result<Geometry, String> {
-    let unit = |u: &str| {
-        p.get(u)
-            .ok_or_else(|| format!("the system has no {u}: nothing to animate"))
-    };
-    let (body_name, body) = unit("BodyDynamics")?;
-    let (aero_name, aero) = unit("Aerodynamics")?;
-    let wings_name = p
-        .get("WingActuator")
-        .map(|(n, _)| n.clone())
-        .unwrap_or_else(|| aero_name.clone());
-    let get = |m: &BTreeMap<String, f64>, k: &str| {
-        m.get(k).copied().ok_or_else(|| format!("no parameter {k}"))
-    };
+fn geometry_of(components: &[Component]) -> Result<Geometry, String> {
+    let find = |u: &str| components.iter().find(|c| c.md.model_identifier == u);
+    let unit =
+        |u: &str| find(u).ok_or_else(|| format!("the system has no {u}: nothing to animate"));
+    let (body, aero) = (unit("BodyDynamics")?, unit("Aerodynamics")?);
+    let wings_name = find("WingActuator").unwrap_or(aero).name.clone();
+    let get = |c: &Component, k: &str| c.number(k);
     let planform = if get(aero, "wing.planform")? == 2.0 {
         Planform::Uniform
     } else {
@@ -131,8 +84,8 @@ fn geometry_of(p: &Parameters) -> Result<Geometry, String> {
             r2: get(aero, "wing.r2")?,
         }
     };
-    let tunnel = match p.get("OpticFlow") {
-        Some((_, eyes)) => Some((get(eyes, "tunnel.width")?, get(eyes, "grating.period")?)),
+    let tunnel = match find("OpticFlow") {
+        Some(eyes) => Some((get(eyes, "tunnel.width")?, get(eyes, "grating.period")?)),
         None => None,
     };
     Ok(Geometry {
@@ -150,7 +103,7 @@ fn geometry_of(p: &Parameters) -> Result<Geometry, String> {
         ),
         stroke_plane_angle: get(aero, "stroke_plane_angle")?,
         tunnel,
-        names: [body_name.clone(), wings_name, aero_name.clone()],
+        names: [body.name.clone(), wings_name, aero.name.clone()],
     })
 }
 

@@ -6,6 +6,7 @@ use std::path::Path;
 use vifs_modeldescription::ModelDescription;
 
 use vifs_master::format::number;
+use vifs_master::system::{Choice, System};
 use vifs_physics::thorax::PowerBalance;
 use vifs_physics::wingbeat::WingCommand;
 
@@ -69,8 +70,9 @@ pub fn describe(md: &ModelDescription, platforms: &[String]) -> String {
     out
 }
 
-pub fn describe_package(package: &mut vifs_master::ssp::Package) -> Result<String, String> {
-    let ssd = package.ssd.clone();
+pub fn describe_package(path: &Path) -> Result<String, String> {
+    let system = System::open(path, &Choice::default())?;
+    let ssd = system.ssd();
     let mut out = format!("{}: {}\n", ssd.name, ssd.description);
     out += &format!(
         "default experiment: start {} s, stop {} s, step {} s\n\ncomponents (stepped in this order):\n",
@@ -88,7 +90,7 @@ pub fn describe_package(package: &mut vifs_master::ssp::Package) -> Result<Strin
     }
     out += &format!(
         "\nparameter sets: {}\n",
-        package.parameter_sets().join(", ")
+        system.package.parameter_sets().join(", ")
     );
     if ["aero", "body", "wings"]
         .iter()
@@ -96,8 +98,8 @@ pub fn describe_package(package: &mut vifs_master::ssp::Package) -> Result<Strin
     {
         out += "\npower of the electromechanical drive (wings.model = 2) at the hover trim, per wing, \
                 with the drive's own model of the air:\n";
-        for set in package.parameter_sets() {
-            let balance = power_balance(package, &set)
+        for set in system.package.parameter_sets() {
+            let balance = power_balance(path, &set)
                 .map(|(trim, b)| {
                     format!(
                         "{:.1} deg at {} Hz: electrical {} = aerodynamic {} + structural {}; \
@@ -115,7 +117,7 @@ pub fn describe_package(package: &mut vifs_master::ssp::Package) -> Result<Strin
             out += &format!("  {set}: {balance}\n");
         }
     }
-    let mapping = package.mapping()?;
+    let mapping = &system.mapping;
     if !mapping.entries.is_empty() {
         out += "\nfacts (one value for every target; --set, --vary and the sets name them):\n";
         for fact in mapping.sources() {
@@ -136,13 +138,10 @@ pub fn describe_package(package: &mut vifs_master::ssp::Package) -> Result<Strin
 /// The wingbeat of parameter set `set`'s hover trim (the averaged flapping model's, as `vifs
 /// linearize` finds it) and one wing's power there under its electromechanical drive, or why
 /// the set has none.
-pub fn power_balance(
-    package: &mut vifs_master::ssp::Package,
-    set: &str,
-) -> Result<(TrimWingbeat, PowerBalance), String> {
-    let parameters = crate::linearize::Parameters::of(package, Some(set))?;
-    let thorax = parameters.thorax()?;
-    let (insect, trim) = parameters.trim()?;
+pub fn power_balance(path: &Path, set: &str) -> Result<(TrimWingbeat, PowerBalance), String> {
+    let system = System::open(path, &Choice::set(Some(set.to_owned())))?;
+    let thorax = crate::linearize::thorax(&system)?;
+    let (insect, trim) = crate::linearize::trim(&system)?;
     let wing = WingCommand {
         stroke_amplitude: trim.commands.amplitude,
         stroke_offset: trim.commands.offset,

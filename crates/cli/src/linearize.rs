@@ -4,7 +4,6 @@
 //! component's wings, the `body` component's rigid body, the `wings` component's wingbeat (the
 //! kinematic actuator: the wings follow the commands).
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
 use vifs_physics::aero::BladeElementModel;
@@ -18,148 +17,66 @@ use vifs_physics::thorax::Thorax;
 use vifs_physics::wingbeat::{WingCommand, WingbeatCommand};
 
 use vifs_master::format::significant;
-use vifs_master::ssp::{Package, Value, parse_ssv};
+use vifs_master::system::{Choice, Component, System};
+use vifs_physics::parameters::Parameters;
 
-/// Every parameter of the package's components by `component.variable`: the FMU's start value,
-/// replaced by the parameter set's (the package's bound files where no set is named).
-pub struct Parameters(BTreeMap<String, Value>);
-
-impl Parameters {
-    pub fn of(package: &mut Package, set: Option<&str>) -> Result<Parameters, String> {
-        if let Some(set) = set
-            && !package.parameter_sets().iter().any(|s| s == set)
-        {
-            return Err(format!(
-                "the package has no parameter set {set} (it has: {})",
-                package.parameter_sets().join(", ")
-            ));
-        }
-        let mut values = BTreeMap::new();
-        let mds = package.model_descriptions()?;
-        for (c, (_, md)) in package.ssd.components.clone().into_iter().zip(mds) {
-            for v in &md.variables {
-                if let Some(start) = &v.start {
-                    values.insert(
-                        format!("{}.{}", c.name, v.name),
-                        Value::parse(&v.type_name, start)?,
-                    );
-                }
-            }
-            let files = match set {
-                Some(set) => vec![format!("resources/{set}/{}.ssv", c.name)],
-                None => c.parameter_files.clone(),
-            };
-            for file in files {
-                let text = String::from_utf8(package.read(&file)?).map_err(|e| e.to_string())?;
-                for (name, value) in parse_ssv(&text).map_err(|e| format!("{file}: {e}"))? {
-                    values.insert(format!("{}.{name}", c.name), value);
-                }
-            }
-            for (name, value) in &c.parameters {
-                values.insert(format!("{}.{name}", c.name), value.clone());
-            }
-        }
-        Ok(Parameters(values))
-    }
-
-    fn value(&self, name: &str) -> Result<&Value, String> {
-        self.0
-            .get(name)
-            .ok_or_else(|| format!("the package has no parameter {name}: linearize needs the aero, body and wings components of a flight system (hover.ssp, free_flight.ssp)"))
-    }
-
-    fn real(&self, name: &str) -> Result<f64, String> {
-        match self.value(name)? {
-            Value::Real(x) => Ok(*x),
-            other => Err(format!("{name} is {other:?}, not a Real")),
-        }
-    }
-
-    fn integer(&self, name: &str) -> Result<i32, String> {
-        match self.value(name)? {
-            Value::Integer(x) => Ok(*x),
-            other => Err(format!("{name} is {other:?}, not an Integer")),
-        }
-    }
-
-    fn boolean(&self, name: &str) -> Result<bool, String> {
-        match self.value(name)? {
-            Value::Boolean(x) => Ok(*x),
-            other => Err(format!("{name} is {other:?}, not a Boolean")),
-        }
-    }
-
-    fn wingbeat(&self) -> Result<WingbeatCommand, String> {
-        let wing = |side: &str| -> Result<WingCommand, String> {
-            let r = |n: &str| self.real(&format!("wings.cmd.{side}.{n}"));
-            Ok(WingCommand {
-                stroke_amplitude: r("stroke_amplitude")?,
-                stroke_offset: r("stroke_offset")?,
-                split_cycle: r("split_cycle")?,
-                angle_of_attack: r("angle_of_attack")?,
-                rotation_timing: r("rotation_timing")?,
-            })
-        };
-        Ok(WingbeatCommand {
-            frequency: self.real("wings.cmd.frequency")?,
-            wings: [wing("left")?, wing("right")?],
-        })
-    }
-
-    /// The parameters of one component, by the names of its unit's variables.
-    fn component<'a>(&'a self, name: &'a str) -> Component<'a> {
-        Component {
-            parameters: self,
-            name,
-        }
-    }
-
-    /// The electromechanical drive of the `wings` component, or why it has none.
-    pub fn thorax(&self) -> Result<Thorax, String> {
-        Thorax::from_parameters(&self.component("wings"))
-    }
-
-    /// The hover trim of the package's wingbeat-averaged insect from its wingbeat and the
-    /// body's initial pitch.
-    pub fn trim(&self) -> Result<(FlappingInsect, Trim), String> {
-        let insect = self.insect()?;
-        let start = Commands {
-            amplitude: insect.nominal.wings[0].stroke_amplitude,
-            differential_amplitude: 0.0,
-            offset: 0.0,
-            split_cycle: 0.0,
-        };
-        let trim = insect.trim(start, self.real("body.initial.pitch")?)?;
-        Ok((insect, trim))
-    }
-
-    pub fn insect(&self) -> Result<FlappingInsect, String> {
-        Ok(FlappingInsect {
-            wings: BladeElementModel::from_parameters(&self.component("aero"))?,
-            body: RigidBody::from_parameters(&self.component("body"))?,
-            nominal: self.wingbeat()?,
-            rotation_duration: self.real("wings.rotation_duration")?,
-        })
-    }
+/// The component `name` of a flight system, or why linearize cannot go on without it.
+fn component<'a>(system: &'a System, name: &str) -> Result<&'a Component, String> {
+    system.component(name).ok_or_else(|| {
+        format!(
+            "the package has no component {name}: linearize needs the aero, body and wings \
+             components of a flight system (hover.ssp, free_flight.ssp)"
+        )
+    })
 }
 
-/// One component's parameters, for the physics' constructors (`vifs_physics::parameters`): the
-/// units build their models from the same values by the same functions.
-struct Component<'a> {
-    parameters: &'a Parameters,
-    name: &'a str,
+/// The nominal wingbeat the `wings` component is given.
+fn wingbeat(wings: &Component) -> Result<WingbeatCommand, String> {
+    let wing = |side: &str| -> Result<WingCommand, String> {
+        let r = |n: &str| wings.real(&format!("cmd.{side}.{n}"));
+        Ok(WingCommand {
+            stroke_amplitude: r("stroke_amplitude")?,
+            stroke_offset: r("stroke_offset")?,
+            split_cycle: r("split_cycle")?,
+            angle_of_attack: r("angle_of_attack")?,
+            rotation_timing: r("rotation_timing")?,
+        })
+    };
+    Ok(WingbeatCommand {
+        frequency: wings.real("cmd.frequency")?,
+        wings: [wing("left")?, wing("right")?],
+    })
 }
 
-impl vifs_physics::parameters::Parameters for Component<'_> {
-    fn real(&self, name: &str) -> Result<f64, String> {
-        self.parameters.real(&format!("{}.{name}", self.name))
-    }
-    fn integer(&self, name: &str) -> Result<i32, String> {
-        self.parameters.integer(&format!("{}.{name}", self.name))
-    }
-    fn boolean(&self, name: &str) -> Result<bool, String> {
-        self.parameters.boolean(&format!("{}.{name}", self.name))
-    }
+/// The electromechanical drive of the `wings` component, or why it has none.
+pub fn thorax(system: &System) -> Result<Thorax, String> {
+    Thorax::from_parameters(component(system, "wings")?)
+}
+
+/// The hover trim of the system's wingbeat-averaged insect from its wingbeat and the body's
+/// initial pitch.
+pub fn trim(system: &System) -> Result<(FlappingInsect, Trim), String> {
+    let insect = insect(system)?;
+    let start = Commands {
+        amplitude: insect.nominal.wings[0].stroke_amplitude,
+        differential_amplitude: 0.0,
+        offset: 0.0,
+        split_cycle: 0.0,
+    };
+    let trim = insect.trim(start, component(system, "body")?.real("initial.pitch")?)?;
+    Ok((insect, trim))
+}
+
+/// The wingbeat-averaged insect of the `aero`, `body` and `wings` components, built by the
+/// constructors the units build theirs with.
+pub fn insect(system: &System) -> Result<FlappingInsect, String> {
+    let wings = component(system, "wings")?;
+    Ok(FlappingInsect {
+        wings: BladeElementModel::from_parameters(component(system, "aero")?)?,
+        body: RigidBody::from_parameters(component(system, "body")?)?,
+        nominal: wingbeat(wings)?,
+        rotation_duration: wings.real("rotation_duration")?,
+    })
 }
 
 /// The trim from the package's wingbeat and the body's initial pitch, and the linear model there.
@@ -167,8 +84,8 @@ pub fn linearize(
     package: &Path,
     set: Option<&str>,
 ) -> Result<(FlappingInsect, LinearModel), String> {
-    let mut package = Package::open(package)?;
-    let (insect, trim) = Parameters::of(&mut package, set)?.trim()?;
+    let system = System::open(package, &Choice::set(set.map(str::to_owned)))?;
+    let (insect, trim) = trim(&system)?;
     let model = insect.linearize(&trim)?;
     Ok((insect, model))
 }

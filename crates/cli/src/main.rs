@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::{Parser, Subcommand};
 use vifs_cli::{animate, info, linearize, package, plot, reference, sweep_plot};
 use vifs_master::format::{quantity, significant};
+use vifs_master::system::{Choice, System};
 use vifs_master::{run, ssp, sweep};
 
 #[derive(Parser)]
@@ -504,7 +505,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             let results = animate::read_csv(&csv)?;
             let geometry = match package {
                 Some(package) => {
-                    animate::geometry(&mut ssp::Package::open(&package)?, parameter_set.as_deref())?
+                    animate::geometry(&System::open(&package, &Choice::set(parameter_set))?)?
                 }
                 None => animate::default_geometry(&results)?,
             };
@@ -547,9 +548,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
                 sweep_plot::plot_table(&table, package.as_deref(), &dir)?
             } else {
                 let surroundings = match &package {
-                    Some(p) => {
-                        plot::surroundings(&mut ssp::Package::open(p)?, parameter_set.as_deref())?
-                    }
+                    Some(p) => plot::surroundings(&System::open(p, &Choice::set(parameter_set))?)?,
                     None => Default::default(),
                 };
                 plot::plot(&animate::read_csv(&csv)?, &surroundings, &dir)?
@@ -583,7 +582,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         }
         Command::Info { file } => {
             let text = if file.extension().is_some_and(|e| e == "ssp") {
-                info::describe_package(&mut ssp::Package::open(&file)?)?
+                info::describe_package(&file)?
             } else {
                 let md = vifs_master::unpack::read_model_description(&file)?;
                 info::describe(&md, &info::platforms(&file, &md)?)

@@ -236,21 +236,17 @@ impl Gust {
 
 /// The surroundings the run's package gives its eyes (the optic-flow unit's tunnel, the same
 /// geometry the body touches), world frame; none for a system without eyes.
-pub fn surroundings(
-    package: &mut vifs_master::ssp::Package,
-    set: Option<&str>,
-) -> Result<Environment, String> {
-    let parameters = crate::animate::parameters(package, set)?;
-    let Some((_, eyes)) = parameters.get("OpticFlow") else {
+pub fn surroundings(system: &vifs_master::system::System) -> Result<Environment, String> {
+    let Some(eyes) = system.unit("OpticFlow") else {
         return Ok(Environment::default());
     };
     let enabled = |flag: &str, height: &str| {
-        (eyes.get(flag).copied() == Some(1.0))
-            .then(|| eyes.get(height).copied())
+        (eyes.number(flag).ok() == Some(1.0))
+            .then(|| eyes.number(height).ok())
             .flatten()
     };
     Environment::new(
-        eyes.get("tunnel.width").copied(),
+        eyes.number("tunnel.width").ok(),
         enabled("floor.enabled", "floor.height"),
         enabled("ceiling.enabled", "ceiling.height"),
     )

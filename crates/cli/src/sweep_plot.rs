@@ -40,11 +40,9 @@ impl Units {
     fn new(package: Option<&Path>) -> Result<Units, String> {
         let mut components = BTreeMap::new();
         if let Some(path) = package {
-            let mut package = vifs_master::ssp::Package::open(path)?;
-            for c in package.ssd.components.clone() {
-                let fmu = std::io::Cursor::new(package.read(&c.source)?);
-                let md = vifs_master::unpack::model_description_of(fmu, &c.source)?;
-                components.insert(c.name.clone(), md);
+            let system = vifs_master::system::System::open(path, &Default::default())?;
+            for c in system.components {
+                components.insert(c.name, c.md);
             }
         }
         let project = PROJECT_UNITS

@@ -361,11 +361,8 @@ fn without_its_package_a_run_is_animated_with_the_mfi_defaults() {
 #[test]
 fn without_its_package_the_insect_is_the_one_the_mfi_set_describes() {
     let package = root().join("target/ssp/free_flight.ssp");
-    let packaged = vifs_cli::animate::geometry(
-        &mut vifs_master::ssp::Package::open(&package).unwrap(),
-        None,
-    )
-    .unwrap();
+    let system = vifs_master::system::System::open(&package, &Default::default()).unwrap();
+    let packaged = vifs_cli::animate::geometry(&system).unwrap();
     let columns = [
         "body.quaternion.w",
         "wings.left.rotation_acceleration",

@@ -13,6 +13,7 @@ pub mod run;
 pub mod slave;
 pub mod ssp;
 pub mod sweep;
+pub mod system;
 pub mod table;
 pub mod unpack;
 

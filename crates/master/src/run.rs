@@ -25,12 +25,12 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 use vifs_modeldescription::ModelDescription;
 
-use crate::facts::{Mapping, retype};
 use crate::files::RunFolder;
 use crate::format::number;
 use crate::record::{Recorder, Selection};
 use crate::slave::Slave;
-use crate::ssp::{FACTS, Package, SYSTEMS, Value, parse_ssv};
+use crate::ssp::{Package, Ssd, Value};
+use crate::system::{Choice, System};
 
 #[derive(Clone, Debug, Default)]
 pub struct Options {
@@ -250,195 +250,6 @@ fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), Str
         .map(|_| ())
 }
 
-/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named.
-fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, String> {
-    let bytes = package.read(file)?;
-    let named = |e: String| format!("{}: {file}: {e}", package.path.display());
-    let text = String::from_utf8(bytes).map_err(|_| named("not UTF-8 text".into()))?;
-    parse_ssv(&text).map_err(named)
-}
-
-/// Where the value of `name` goes: each target of a fact (through the package's mapping), else
-/// `name` itself as `component.variable`; each as (component, variable, its FMI type).
-fn destinations(
-    name: &str,
-    mapping: &Mapping,
-    components: &[Component],
-) -> Result<Vec<(String, String, String)>, String> {
-    let targets: Vec<&str> = mapping.targets(name).collect();
-    let names = if targets.is_empty() {
-        vec![name]
-    } else {
-        targets
-    };
-    names
-        .into_iter()
-        .map(|target| {
-            let expected = || {
-                let facts = mapping.sources();
-                format!(
-                    "expected component.variable{}",
-                    if facts.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" or a fact ({})", facts.join(", "))
-                    }
-                )
-            };
-            let (component, variable) = target.split_once('.').ok_or_else(expected)?;
-            let c = components
-                .iter()
-                .find(|c| c.name == component)
-                .ok_or_else(|| {
-                    format!(
-                        "no component {component} (components: {}); {}",
-                        components
-                            .iter()
-                            .map(|c| c.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", "),
-                        expected()
-                    )
-                })?;
-            let v =
-                c.md.variable(variable)
-                    .ok_or_else(|| format!("{component} has no variable {variable}"))?;
-            Ok((
-                component.to_owned(),
-                variable.to_owned(),
-                v.type_name.clone(),
-            ))
-        })
-        .collect()
-}
-
-/// Adds the values of a parameter-set file (facts or `component.variable` names) to
-/// `by_component`; a name of the project's other systems is passed over, any other refused.
-fn add_set(
-    by_component: &mut BTreeMap<String, Vec<(String, Value)>>,
-    parameters: &[(String, Value)],
-    mapping: &Mapping,
-    components: &[Component],
-) -> Result<(), String> {
-    let component = |name: &str| name.split_once('.').map(|(c, _)| c.to_owned());
-    for (name, value) in parameters {
-        let here = mapping.is_fact(name)
-            || components
-                .iter()
-                .any(|c| component(name) == Some(c.name.clone()));
-        let elsewhere = FACTS.iter().any(|f| f.name == name)
-            || SYSTEMS
-                .iter()
-                .flat_map(|s| s.components)
-                .any(|(i, _)| component(name).as_deref() == Some(*i));
-        if !here && elsewhere {
-            continue;
-        }
-        for (component, variable, type_name) in
-            destinations(name, mapping, components).map_err(|e| format!("{name}: {e}"))?
-        {
-            let value = retype(value, &type_name).map_err(|e| format!("{name}: {e}"))?;
-            by_component
-                .entry(component)
-                .or_default()
-                .push((variable, value));
-        }
-    }
-    Ok(())
-}
-
-/// The parameter assignments to apply, per component: the chosen set, then `--set` values. A
-/// fact (`insect.mass`) goes to each of its targets, so a component's own name after it
-/// overrides one target.
-fn assignments(
-    package: &mut Package,
-    components: &[Component],
-    options: &Options,
-) -> Result<BTreeMap<String, Vec<(String, Value)>>, String> {
-    let mut by_component: BTreeMap<String, Vec<(String, Value)>> = BTreeMap::new();
-    let mapping = package.mapping()?;
-    match &options.parameter_set {
-        Some(set) if !set.ends_with(".ssv") => {
-            let sets = package.parameter_sets();
-            if !sets.contains(set) {
-                return Err(format!(
-                    "the package has no parameter set {set} (it has: {})",
-                    sets.join(", ")
-                ));
-            }
-            for c in components {
-                let file = format!("resources/{set}/{}.ssv", c.name);
-                by_component.insert(c.name.clone(), read_ssv(package, &file)?);
-            }
-        }
-        _ => {
-            for (c, ssd) in components.iter().zip(package.ssd.components.clone()) {
-                let mut values = Vec::new();
-                for file in &ssd.parameter_files {
-                    values.extend(read_ssv(package, file)?);
-                }
-                values.extend(ssd.parameters.iter().cloned());
-                by_component.insert(c.name.clone(), values);
-            }
-            // a system-level set after the components' (as OMSimulator applies it)
-            for binding in package.system_bindings.clone() {
-                let file = &binding.source;
-                let parameters = read_ssv(package, file)?;
-                add_set(&mut by_component, &parameters, &mapping, components)
-                    .map_err(|e| format!("{file}: {e}"))?;
-            }
-        }
-    }
-    // a file of one's own goes over the bound set (and the system's fixed values in it), and
-    // must give every fact of the system that has no default value (ssp::FACTS)
-    if let Some(file) = options
-        .parameter_set
-        .as_ref()
-        .filter(|f| f.ends_with(".ssv"))
-    {
-        let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
-        let parameters = parse_ssv(&text).map_err(|e| format!("{file}: {e}"))?;
-        let missing: Vec<&str> = mapping
-            .sources()
-            .into_iter()
-            .filter(|fact| !parameters.iter().any(|(n, _)| n == fact))
-            .filter(|fact| !FACTS.iter().any(|f| f.name == *fact && f.default.is_some()))
-            .collect();
-        if !missing.is_empty() {
-            return Err(format!(
-                "{file} lacks {}, which the {} system needs",
-                missing.join(", "),
-                package.ssd.name
-            ));
-        }
-        add_set(&mut by_component, &parameters, &mapping, components)
-            .map_err(|e| format!("{file}: {e}"))?;
-    }
-    for assignment in &options.assignments {
-        let bad = |e: String| format!("--set {assignment}: {e}");
-        let (name, text) = assignment
-            .split_once('=')
-            .ok_or_else(|| bad("expected component.variable=value or fact=value".into()))?;
-        for (component, variable, type_name) in
-            destinations(name, &mapping, components).map_err(bad)?
-        {
-            let value = Value::parse(&type_name, text).map_err(bad)?;
-            by_component
-                .entry(component)
-                .or_default()
-                .push((variable, value));
-        }
-    }
-    for component in by_component.keys() {
-        if !components.iter().any(|c| &c.name == component) {
-            return Err(format!(
-                "the parameter set names a component {component} the system does not have"
-            ));
-        }
-    }
-    Ok(by_component)
-}
-
 /// Unpacks an FMU of the package (bounded in size by `budget`, unlike `fmi::import::new`) into
 /// its own temporary folder under `dir`.
 fn import(
@@ -554,7 +365,7 @@ struct Connection {
     name: String,
 }
 
-fn connections(package: &Package, components: &[Component]) -> Result<Vec<Connection>, String> {
+fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, String> {
     let index = |name: &str| {
         components
             .iter()
@@ -562,7 +373,7 @@ fn connections(package: &Package, components: &[Component]) -> Result<Vec<Connec
             .ok_or_else(|| format!("a connection names an unknown component {name}"))
     };
     let mut connections = Vec::new();
-    for k in &package.ssd.connections {
+    for k in &ssd.connections {
         let (from, to) = (index(&k.start_element)?, index(&k.end_element)?);
         let (a, b) = (&components[from].md, &components[to].md);
         let source = a
@@ -711,6 +522,25 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
     order
 }
 
+/// Per component, the value references of the inputs it does not read with its resolved
+/// parameters ([`ModelDescription::unread_inputs`]).
+fn unread(resolved: &System) -> Vec<Vec<u32>> {
+    resolved
+        .components
+        .iter()
+        .map(|c| {
+            let value = |parameter: &str| match c.value(parameter) {
+                Some(Value::Boolean(b)) => Some(b),
+                _ => None,
+            };
+            c.md.unread_inputs(value)
+                .iter()
+                .map(|v| v.value_reference)
+                .collect()
+        })
+        .collect()
+}
+
 /// The connections grouped per (depth, destination, source) into links, in the order of
 /// [`schedule`].
 /// A link interpolates (sends derivatives) only from a source that steps every base step: a slower
@@ -719,28 +549,9 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
 /// ([`ModelDescription::unread_inputs`]: the controller's true state while it flies on its
 /// sensors) is left out: it would cost a get and a set every step for nothing. Its parameter is
 /// fixed, so what is unread at the start stays so.
-fn links(
-    package: &Package,
-    components: &[Component],
-    values: &BTreeMap<String, Vec<(String, Value)>>,
-) -> Result<Vec<Link>, String> {
-    let unread: Vec<Vec<u32>> = components
-        .iter()
-        .map(|c| {
-            let given = values.get(&c.name);
-            let value = |parameter: &str| {
-                given?.iter().rev().find_map(|(name, value)| match value {
-                    Value::Boolean(b) if name == parameter => Some(*b),
-                    _ => None,
-                })
-            };
-            c.md.unread_inputs(value)
-                .iter()
-                .map(|v| v.value_reference)
-                .collect()
-        })
-        .collect();
-    let mut connections = connections(package, components)?;
+fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, String> {
+    let unread = unread(resolved);
+    let mut connections = connections(resolved.ssd(), components)?;
     connections.retain(|k| !unread[k.to].contains(&k.target));
     let feeds = |a: &Connection, b: &Connection| {
         a.to == b.from && feeds_through(&components[a.to].md, a.target, b.source)
@@ -1046,7 +857,7 @@ impl Experiment {
 }
 
 /// A package's FMUs, instantiated, parameterised and initialised, wired by their connections.
-struct System {
+struct Running {
     components: Vec<Component>,
     links: Vec<Link>,
     /// `component.variable` of every Real output, in the order the observers get them.
@@ -1055,39 +866,66 @@ struct System {
     _unpacked: std::sync::Arc<Unpacked>,
 }
 
-impl System {
+/// The package's FMUs: those of the options, else unpacked for this run.
+fn unpacked(
+    path: &Path,
+    package: &mut Package,
+    options: &Options,
+) -> Result<std::sync::Arc<Unpacked>, String> {
+    match &options.unpacked {
+        Some(u) => Ok(u.clone()),
+        None => {
+            let dir = options
+                .unpack_dir
+                .clone()
+                .unwrap_or_else(std::env::temp_dir);
+            let limit = crate::unpack::MAX_UNPACKED_BYTES;
+            Ok(std::sync::Arc::new(Unpacked::of(
+                package, path, &dir, limit,
+            )?))
+        }
+    }
+}
+
+/// The package resolved under the options ([`crate::system`]), its model descriptions those of
+/// the unpacked FMUs.
+fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<System, String> {
+    let mds = package
+        .ssd
+        .components
+        .iter()
+        .map(|c| {
+            unpacked
+                .fmus
+                .get(&c.source)
+                .map(|(_, md)| md.clone())
+                .ok_or_else(|| format!("{}: {} was not unpacked", c.name, c.source))
+        })
+        .collect::<Result<_, _>>()?;
+    let choice = Choice {
+        parameter_set: options.parameter_set.clone(),
+        assignments: options.assignments.clone(),
+    };
+    System::resolve(package, mds, &choice)
+}
+
+impl Running {
     fn initialise(
-        path: &Path,
-        package: &mut Package,
+        resolved: &System,
+        unpacked: std::sync::Arc<Unpacked>,
         options: &Options,
         experiment: &Experiment,
-    ) -> Result<System, String> {
-        let unpacked = match &options.unpacked {
-            Some(u) => u.clone(),
-            None => {
-                let dir = options
-                    .unpack_dir
-                    .clone()
-                    .unwrap_or_else(std::env::temp_dir);
-                std::sync::Arc::new(Unpacked::of(
-                    package,
-                    path,
-                    &dir,
-                    crate::unpack::MAX_UNPACKED_BYTES,
-                )?)
-            }
-        };
-        let mut components = load(&unpacked, package)?;
-        let rates = rates(&package.ssd, options)?;
+    ) -> Result<Running, String> {
+        let mut components = load(&unpacked, &resolved.package)?;
+        let rates = rates(resolved.ssd(), options)?;
         rates_within(&components, &rates, experiment.steps)?;
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
-        let values = assignments(package, &components, options)?;
-        let mut links = links(package, &components, &values)?;
+        let mut links = links(resolved, &components)?;
         let (start, stop) = (experiment.start, experiment.stop);
-        for c in components.iter_mut() {
-            for (variable, value) in values.get(&c.name).into_iter().flatten() {
+        for (c, given) in components.iter_mut().zip(&resolved.components) {
+            for (variable, value) in given.given() {
                 set_value(c, variable, value)?;
             }
             let result = c.instance.enter_initialization_mode(start, stop);
@@ -1111,7 +949,7 @@ impl System {
                     .map(move |v| format!("{}.{}", c.name, v.name))
             })
             .collect();
-        Ok(System {
+        Ok(Running {
             components,
             links,
             columns,
@@ -1346,8 +1184,10 @@ pub fn simulate_observed(
     let mut package = Package::open(path).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
+    let unpacked = unpacked(path, &mut package, options).map_err(before)?;
+    let resolved = resolve(package, &unpacked, options).map_err(before)?;
     let mut system =
-        System::initialise(path, &mut package, options, &experiment).map_err(before)?;
+        Running::initialise(&resolved, unpacked, options, &experiment).map_err(before)?;
     for o in observers.iter_mut() {
         o.initial(&mut |name| system.real(name)).map_err(before)?;
         o.start(&system.columns).map_err(before)?;
@@ -1380,7 +1220,7 @@ pub fn simulate_observed(
         None => (experiment.steps, experiment.stop),
     };
     Ok(Summary {
-        system: package.ssd.name.clone(),
+        system: resolved.ssd().name.clone(),
         steps,
         stop_time,
         wall_seconds: wall.elapsed().as_secs_f64(),

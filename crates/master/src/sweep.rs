@@ -29,7 +29,8 @@ use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
 use crate::record::{Recorder, Selection};
 use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
-use crate::ssp::{Package, Value};
+use crate::ssp::Value;
+use crate::system::{Choice, System};
 use crate::table::{Column, Table};
 use vifs_physics::environment::Surface;
 
@@ -332,16 +333,21 @@ pub struct Sweep {
     cancel: Option<Cancel>,
 }
 
-/// The components' model descriptions, read from the package's FMUs, and the system's name.
+/// The components' model descriptions, read from the package's FMUs, the system's name and its
+/// facts: the package resolved under the spec's set and assignments, which are so checked once
+/// before any run.
 fn model_descriptions(
-    package: &Path,
+    spec: &Spec,
 ) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), String> {
-    let mut p = Package::open(package)?;
-    let mapping = p.mapping()?;
-    let mds = p
-        .model_descriptions()
-        .map_err(|e| format!("{}: {e}", package.display()))?;
-    Ok((p.ssd.name.clone(), mds.into_iter().collect(), mapping))
+    let choice = Choice {
+        parameter_set: spec.parameter_set.clone(),
+        assignments: spec.assignments.clone(),
+    };
+    let system = System::open(&spec.package, &choice)
+        .map_err(|e| format!("{}: {e}", spec.package.display()))?;
+    let name = system.ssd().name.clone();
+    let mds = system.components.into_iter().map(|c| (c.name, c.md));
+    Ok((name, mds.collect(), system.mapping))
 }
 
 fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, String> {
@@ -377,7 +383,7 @@ fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>,
 
 impl Sweep {
     pub fn new(spec: Spec) -> Result<Sweep, String> {
-        let (system, mds, mapping) = model_descriptions(&spec.package)?;
+        let (system, mds, mapping) = model_descriptions(&spec)?;
         let columns: Vec<String> = mds
             .iter()
             .flat_map(|(c, md)| {

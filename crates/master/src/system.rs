@@ -1,0 +1,385 @@
+//! A package resolved once for every front end (`simulate`, `sweep`, `animate`, `linearize`,
+//! `plot`, `info`, the Python module): its components with their model descriptions, and the
+//! value of every variable under one merge rule. Each layer goes over the one before, the last
+//! value given to a variable winning:
+//!
+//! 1. the start values of each unit's model description;
+//! 2. the parameter set: the files the SSD binds to each component, or, for a set the package
+//!    carries named (`MFI`), its `resources/<set>/<component>.ssv`, which replace every bound
+//!    file (the system's too: a carried set gives each component all its values);
+//! 3. the SSD's inline values of each component;
+//! 4. the system-level parameters, facts such as `insect.mass` set on each of their targets
+//!    through the package's mapping (`resources/facts.ssm`): the bound system-level files (not
+//!    with a carried set named, which replaced them), then a `.ssv` file of one's own, which must
+//!    give every fact of the system that has no default value ([`crate::ssp::FACTS`]);
+//! 5. the overrides (`--set`, Python's assignments), `component.variable=value` or
+//!    `fact=value`, in order: a fact sets each of its targets, so a component's own name after it
+//!    overrides one target.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use vifs_modeldescription::ModelDescription;
+
+use crate::facts::{Mapping, retype};
+use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
+
+/// What a front end chooses over the package's own values (layers 2, 4 and 5 of the rule).
+#[derive(Clone, Debug, Default)]
+pub struct Choice {
+    /// A set the package carries (`resources/<set>/`), or a `.ssv` file of facts and
+    /// component.variable names.
+    pub parameter_set: Option<String>,
+    /// `component.variable=value` or `fact=value`, in order.
+    pub assignments: Vec<String>,
+}
+
+impl Choice {
+    /// A parameter set (carried or a `.ssv` file), or none for the bound one, with no overrides.
+    pub fn set(parameter_set: Option<String>) -> Choice {
+        Choice {
+            parameter_set,
+            assignments: Vec::new(),
+        }
+    }
+}
+
+/// One component of a resolved system.
+#[derive(Clone, Debug)]
+pub struct Component {
+    pub name: String,
+    /// Path of its FMU inside the package.
+    pub source: String,
+    pub md: ModelDescription,
+    /// The values layers 2 to 5 give, one per variable in the order first given, each the last
+    /// value given: what a master sets before initialisation.
+    given: Vec<(String, Value)>,
+}
+
+impl Component {
+    /// A component of unit `md` named `name` with its start values only (a unit drawn without a
+    /// package).
+    pub fn with_start_values(name: &str, md: ModelDescription) -> Component {
+        Component {
+            name: name.to_owned(),
+            source: String::new(),
+            md,
+            given: Vec::new(),
+        }
+    }
+
+    /// The values set over the start values, in the order first given.
+    pub fn given(&self) -> &[(String, Value)] {
+        &self.given
+    }
+
+    /// The resolved value of `variable`: the value given, else its start value; None for a
+    /// variable it does not have or one without a start value.
+    pub fn value(&self, variable: &str) -> Option<Value> {
+        match self.given.iter().find(|(name, _)| name == variable) {
+            Some((_, value)) => Some(value.clone()),
+            None => {
+                let v = self.md.variable(variable)?;
+                Value::parse(&v.type_name, v.start.as_deref()?).ok()
+            }
+        }
+    }
+
+    /// Every variable with a resolved value, by name.
+    pub fn values(&self) -> BTreeMap<String, Value> {
+        self.md
+            .variables
+            .iter()
+            .filter_map(|v| Some((v.name.clone(), self.value(&v.name)?)))
+            .collect()
+    }
+
+    /// A resolved value as a number (Integer and Boolean too), or why it has none.
+    pub fn number(&self, variable: &str) -> Result<f64, String> {
+        match self.resolved(variable)? {
+            Value::Real(x) => Ok(x),
+            Value::Integer(x) => Ok(x.into()),
+            Value::Boolean(x) => Ok(f64::from(u8::from(x))),
+            Value::String(_) => Err(format!("{}.{variable} is a String", self.name)),
+        }
+    }
+
+    fn resolved(&self, variable: &str) -> Result<Value, String> {
+        self.value(variable)
+            .ok_or_else(|| format!("{} has no parameter {variable}", self.name))
+    }
+
+    fn give(&mut self, variable: String, value: Value) {
+        match self.given.iter_mut().find(|(name, _)| *name == variable) {
+            Some((_, old)) => *old = value,
+            None => self.given.push((variable, value)),
+        }
+    }
+}
+
+/// The physics' constructors read a component's resolved values, as its unit reads its own.
+impl vifs_physics::parameters::Parameters for Component {
+    fn real(&self, name: &str) -> Result<f64, String> {
+        match self.resolved(name)? {
+            Value::Real(x) => Ok(x),
+            other => Err(format!("{}.{name} is {other:?}, not a Real", self.name)),
+        }
+    }
+    fn integer(&self, name: &str) -> Result<i32, String> {
+        match self.resolved(name)? {
+            Value::Integer(x) => Ok(x),
+            other => Err(format!("{}.{name} is {other:?}, not an Integer", self.name)),
+        }
+    }
+    fn boolean(&self, name: &str) -> Result<bool, String> {
+        match self.resolved(name)? {
+            Value::Boolean(x) => Ok(x),
+            other => Err(format!("{}.{name} is {other:?}, not a Boolean", self.name)),
+        }
+    }
+}
+
+/// A package with every component's values resolved by the rule of this module.
+pub struct System {
+    pub package: Package,
+    pub components: Vec<Component>,
+    /// The facts of the package and their targets (empty for a package without facts).
+    pub mapping: Mapping,
+}
+
+impl std::fmt::Debug for System {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "System({}, {:?})",
+            self.package.path.display(),
+            self.names()
+        )
+    }
+}
+
+impl System {
+    /// Opens the package at `path` and resolves it under `choice`.
+    pub fn open(path: &Path, choice: &Choice) -> Result<System, String> {
+        let mut package = Package::open(path)?;
+        let mds = package
+            .model_descriptions()?
+            .into_iter()
+            .map(|(_, md)| md)
+            .collect();
+        System::resolve(package, mds, choice)
+    }
+
+    /// Resolves `package` under `choice`, with its components' model descriptions `mds` (in the
+    /// SSD's order) read already.
+    pub fn resolve(
+        mut package: Package,
+        mds: Vec<ModelDescription>,
+        choice: &Choice,
+    ) -> Result<System, String> {
+        let mapping = package.mapping()?;
+        let components = package
+            .ssd
+            .components
+            .iter()
+            .zip(mds)
+            .map(|(c, md)| Component {
+                name: c.name.clone(),
+                source: c.source.clone(),
+                md,
+                given: Vec::new(),
+            })
+            .collect();
+        let mut system = System {
+            package,
+            components,
+            mapping,
+        };
+        system.parameter_set(choice.parameter_set.as_deref())?;
+        system.system_level(choice.parameter_set.as_deref())?;
+        for assignment in &choice.assignments {
+            system.assign(assignment)?;
+        }
+        Ok(system)
+    }
+
+    /// The package's system structure.
+    pub fn ssd(&self) -> &Ssd {
+        &self.package.ssd
+    }
+
+    /// The components' names, in the SSD's order.
+    pub fn names(&self) -> Vec<&str> {
+        self.components.iter().map(|c| c.name.as_str()).collect()
+    }
+
+    /// The component named `name`.
+    pub fn component(&self, name: &str) -> Option<&Component> {
+        self.components.iter().find(|c| c.name == name)
+    }
+
+    /// The first component that is an instance of the unit `model_identifier`.
+    pub fn unit(&self, model_identifier: &str) -> Option<&Component> {
+        self.components
+            .iter()
+            .find(|c| c.md.model_identifier == model_identifier)
+    }
+
+    /// Layers 2 and 3: each component's set (bound or carried) and its inline values.
+    fn parameter_set(&mut self, set: Option<&str>) -> Result<(), String> {
+        let carried = set.filter(|s| !s.ends_with(".ssv"));
+        if let Some(set) = carried {
+            let sets = self.package.parameter_sets();
+            if !sets.iter().any(|s| s == set) {
+                return Err(format!(
+                    "the package has no parameter set {set} (it has: {})",
+                    sets.join(", ")
+                ));
+            }
+        }
+        for (i, ssd) in self.package.ssd.components.clone().into_iter().enumerate() {
+            let files = match carried {
+                Some(set) => vec![format!("resources/{set}/{}.ssv", ssd.name)],
+                None => ssd.parameter_files,
+            };
+            for file in files {
+                for (name, value) in read_ssv(&mut self.package, &file)? {
+                    self.components[i].give(name, value);
+                }
+            }
+            for (name, value) in ssd.parameters {
+                self.components[i].give(name, value);
+            }
+        }
+        Ok(())
+    }
+
+    /// Layer 4: the bound system-level files (unless a carried set replaced them), then a
+    /// `.ssv` file of one's own.
+    fn system_level(&mut self, set: Option<&str>) -> Result<(), String> {
+        if set.is_none_or(|s| s.ends_with(".ssv")) {
+            for binding in self.package.system_bindings.clone() {
+                let file = &binding.source;
+                let parameters = read_ssv(&mut self.package, file)?;
+                self.add_set(&parameters)
+                    .map_err(|e| format!("{file}: {e}"))?;
+            }
+        }
+        let Some(file) = set.filter(|s| s.ends_with(".ssv")) else {
+            return Ok(());
+        };
+        let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
+        let parameters = parse_ssv(&text).map_err(|e| format!("{file}: {e}"))?;
+        let missing: Vec<&str> = self
+            .mapping
+            .sources()
+            .into_iter()
+            .filter(|fact| !parameters.iter().any(|(n, _)| n == fact))
+            .filter(|fact| !FACTS.iter().any(|f| f.name == *fact && f.default.is_some()))
+            .collect();
+        if !missing.is_empty() {
+            return Err(format!(
+                "{file} lacks {}, which the {} system needs",
+                missing.join(", "),
+                self.package.ssd.name
+            ));
+        }
+        self.add_set(&parameters)
+            .map_err(|e| format!("{file}: {e}"))
+    }
+
+    /// Gives the values of a system-level file (facts or `component.variable` names); a name of
+    /// the project's other systems is passed over, any other unknown one refused.
+    fn add_set(&mut self, parameters: &[(String, Value)]) -> Result<(), String> {
+        let component = |name: &str| name.split_once('.').map(|(c, _)| c.to_owned());
+        for (name, value) in parameters {
+            let here = self.mapping.is_fact(name)
+                || self
+                    .components
+                    .iter()
+                    .any(|c| component(name) == Some(c.name.clone()));
+            let elsewhere = FACTS.iter().any(|f| f.name == name)
+                || SYSTEMS
+                    .iter()
+                    .flat_map(|s| s.components)
+                    .any(|(i, _)| component(name).as_deref() == Some(*i));
+            if !here && elsewhere {
+                continue;
+            }
+            for (c, variable, type_name) in self
+                .destinations(name)
+                .map_err(|e| format!("{name}: {e}"))?
+            {
+                let value = retype(value, &type_name).map_err(|e| format!("{name}: {e}"))?;
+                self.components[c].give(variable, value);
+            }
+        }
+        Ok(())
+    }
+
+    /// Layer 5: one `component.variable=value` or `fact=value`.
+    fn assign(&mut self, assignment: &str) -> Result<(), String> {
+        let bad = |e: String| format!("--set {assignment}: {e}");
+        let (name, text) = assignment
+            .split_once('=')
+            .ok_or_else(|| bad("expected component.variable=value or fact=value".into()))?;
+        for (c, variable, type_name) in self.destinations(name).map_err(bad)? {
+            let value = Value::parse(&type_name, text).map_err(bad)?;
+            self.components[c].give(variable, value);
+        }
+        Ok(())
+    }
+
+    /// Where the value of `name` goes: each target of a fact (through the package's mapping),
+    /// else `name` itself as `component.variable`; each as (component index, variable, its FMI
+    /// type).
+    fn destinations(&self, name: &str) -> Result<Vec<(usize, String, String)>, String> {
+        let targets: Vec<&str> = self.mapping.targets(name).collect();
+        let names = if targets.is_empty() {
+            vec![name]
+        } else {
+            targets
+        };
+        let expected = || {
+            let facts = self.mapping.sources();
+            format!(
+                "expected component.variable{}",
+                if facts.is_empty() {
+                    String::new()
+                } else {
+                    format!(" or a fact ({})", facts.join(", "))
+                }
+            )
+        };
+        names
+            .into_iter()
+            .map(|target| {
+                let (component, variable) = target.split_once('.').ok_or_else(expected)?;
+                let i = self
+                    .components
+                    .iter()
+                    .position(|c| c.name == component)
+                    .ok_or_else(|| {
+                        format!(
+                            "no component {component} (components: {}); {}",
+                            self.names().join(", "),
+                            expected()
+                        )
+                    })?;
+                let v = self.components[i]
+                    .md
+                    .variable(variable)
+                    .ok_or_else(|| format!("{component} has no variable {variable}"))?;
+                Ok((i, variable.to_owned(), v.type_name.clone()))
+            })
+            .collect()
+    }
+}
+
+/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named.
+fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, String> {
+    let bytes = package.read(file)?;
+    let named = |e: String| format!("{}: {file}: {e}", package.path.display());
+    let text = String::from_utf8(bytes).map_err(|_| named("not UTF-8 text".into()))?;
+    parse_ssv(&text).map_err(named)
+}
