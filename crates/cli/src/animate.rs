@@ -107,35 +107,6 @@ fn geometry_of(components: &[Component]) -> Result<Geometry, String> {
     })
 }
 
-/// The columns of a results CSV (fmpy's layout: quoted header, time first).
-pub fn read_csv(path: &Path) -> Result<BTreeMap<String, Vec<f64>>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .ok_or("the CSV is empty")?
-        .split(',')
-        .map(|h| h.trim().trim_matches('"').to_owned())
-        .collect();
-    let mut columns: Vec<Vec<f64>> = vec![Vec::new(); header.len()];
-    for (n, line) in lines.enumerate() {
-        for (k, field) in line.split(',').enumerate() {
-            let x = field.trim().parse::<f64>().map_err(|_| {
-                format!(
-                    "{}: row {}: \"{field}\" is not a number",
-                    path.display(),
-                    n + 2
-                )
-            })?;
-            columns
-                .get_mut(k)
-                .ok_or_else(|| format!("{}: row {} has too many fields", path.display(), n + 2))?
-                .push(x);
-        }
-    }
-    Ok(header.into_iter().zip(columns).collect())
-}
-
 /// Positions, normals (both xyz per vertex) and triangles (vertex indices) of a mesh.
 type Triangles = (Vec<f32>, Vec<f32>, Vec<u32>);
 

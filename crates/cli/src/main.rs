@@ -302,17 +302,6 @@ fn die_of(signal: i32) -> ! {
     std::process::exit(128 + signal)
 }
 
-/// A CSV whose header begins with the `run` column of a sweep's table.
-fn is_sweep_csv(path: &Path) -> bool {
-    use std::io::BufRead;
-    let Ok(file) = std::fs::File::open(path) else {
-        return false;
-    };
-    let mut first = String::new();
-    std::io::BufReader::new(file).read_line(&mut first).is_ok()
-        && first.trim_start_matches('"').starts_with("run")
-}
-
 /// `vifs simulate`: one run, its summary, its results recorded.
 fn simulate(args: SimulateArgs, out: &mut impl Write) -> Result<(), Failure> {
     let run = &args.run;
@@ -502,7 +491,7 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             html,
             viewer,
         } => {
-            let results = animate::read_csv(&csv)?;
+            let results = vifs_master::table::read_results(&csv)?;
             let geometry = match package {
                 Some(package) => {
                     animate::geometry(&System::open(&package, &Choice::set(parameter_set))?)?
@@ -540,18 +529,15 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         } => {
             let dir =
                 output_dir.unwrap_or_else(|| csv.parent().map(PathBuf::from).unwrap_or_default());
-            let written = if csv.extension().is_some_and(|e| e == "parquet") || is_sweep_csv(&csv) {
-                let table = vifs_master::table::Table::read(&csv)?;
-                if !sweep_plot::is_sweep_table(&table) {
-                    return Err(format!("{}: not a table of vifs sweep", csv.display()).into());
-                }
+            let table = vifs_master::table::Table::read(&csv)?;
+            let written = if sweep_plot::is_sweep_table(&table) {
                 sweep_plot::plot_table(&table, package.as_deref(), &dir)?
             } else {
                 let surroundings = match &package {
                     Some(p) => plot::surroundings(&System::open(p, &Choice::set(parameter_set))?)?,
                     None => Default::default(),
                 };
-                plot::plot(&animate::read_csv(&csv)?, &surroundings, &dir)?
+                plot::plot(&table.into_results(&csv)?, &surroundings, &dir)?
             };
             for path in written {
                 writeln!(out, "{}", path.display())?;

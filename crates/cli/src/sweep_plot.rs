@@ -13,7 +13,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use vifs_master::format::significant;
 use vifs_master::metrics::{Metric, preset_column};
-use vifs_master::table::{Column, Table};
+use vifs_master::table::Table;
 use vifs_modeldescription::ModelDescription;
 
 use crate::plot::{COLORS, Curve, bounds, failed, padded, panel, tick};
@@ -128,14 +128,6 @@ pub fn is_sweep_table(table: &Table) -> bool {
     table.names.first().is_some_and(|n| n == "run") && has("status") && has("wall_time")
 }
 
-fn numbers(column: &Column) -> Option<Vec<f64>> {
-    match column {
-        Column::Float(v) => Some(v.clone()),
-        Column::Int(v) => Some(v.iter().map(|&x| x as f64).collect()),
-        Column::Text(_) => None,
-    }
-}
-
 /// A parameter is named `component.variable`; a metric by its own name or its text
 /// (`max:body.position.y`).
 fn is_parameter(name: &str) -> bool {
@@ -191,7 +183,8 @@ pub fn plot_table(
         .unwrap_or(end);
     let column = |i: usize| -> Result<Named, String> {
         let name = &table.names[i];
-        let values = numbers(&table.columns[i])
+        let values = table.columns[i]
+            .numbers()
             .ok_or_else(|| format!("the column {name} holds no numbers"))?;
         let unit = if i < split {
             units.of_variable(name).map(|(u, _)| u)

@@ -82,7 +82,7 @@ fn the_animation_is_valid_gltf_and_follows_the_results() {
     assert_eq!(report["errors"], 0, "{report}");
     assert_eq!(report["warnings"], 0, "{report}");
 
-    let results = vifs_cli::animate::read_csv(&csv).unwrap();
+    let results = vifs_master::table::read_results(&csv).unwrap();
     let (json, bin) = chunks(&std::fs::read(&glb).unwrap());
     let node = |name: &str| {
         json["nodes"]

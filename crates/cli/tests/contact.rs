@@ -30,7 +30,7 @@ fn out(name: &str) -> std::path::PathBuf {
 /// radius off it, wherever its attitude turns the cylinder) and never beyond it before;
 /// `contact.surface` names the surface there only. Returns the surface's name.
 fn check_ends_on_a_surface(csv: &std::path::Path, time: f64) -> &'static str {
-    let columns = vifs_cli::animate::read_csv(csv).unwrap();
+    let columns = vifs_master::table::read_results(csv).unwrap();
     let (t, y, z, surface) = (
         &columns["time"],
         &columns["body.position.y"],
@@ -102,7 +102,7 @@ fn vifs_simulate_stops_at_the_contact_with_its_message_and_status_3() {
     );
     let stdout = String::from_utf8_lossy(&result.stdout);
     assert!(stdout.starts_with("tunnel: "), "{stdout}");
-    let time = *vifs_cli::animate::read_csv(&csv).unwrap()["time"]
+    let time = *vifs_master::table::read_results(&csv).unwrap()["time"]
         .last()
         .unwrap();
     check_ends_on_a_surface(&csv, time);

@@ -1,6 +1,7 @@
 //! One resolved system for every front end: a package's values are those of
 //! `vifs_master::system`'s merge rule, whether the package is simulated, animated or plotted.
 
+#[allow(dead_code)] // the shared helpers this file does not call
 mod common;
 
 use std::io::{Read, Write};

@@ -31,6 +31,15 @@ impl Column {
         self.len() == 0
     }
 
+    /// The column as numbers (whole numbers exactly, far below 2^53), or None for text.
+    pub fn numbers(&self) -> Option<Vec<f64>> {
+        match self {
+            Column::Float(v) => Some(v.clone()),
+            Column::Int(v) => Some(v.iter().map(|&x| x as f64).collect()),
+            Column::Text(_) => None,
+        }
+    }
+
     /// Row `i` as CSV text: numbers in their shortest exact form (`{:?}`), so they read back
     /// bit for bit.
     fn text(&self, i: usize) -> String {
@@ -102,6 +111,33 @@ impl Table {
         } else {
             read_csv(path)
         }
+    }
+}
+
+/// A run's results by column name (`time` and `component.variable`), every value a number.
+pub type Results = std::collections::BTreeMap<String, Vec<f64>>;
+
+/// The results of a run as the master writes them (see [`crate::record`]): CSV in fmpy's layout
+/// (quoted header, time first) or Parquet, by the name's extension. The one reader of results:
+/// `vifs plot` and `vifs animate` read through it.
+pub fn read_results(path: &Path) -> Result<Results, String> {
+    Table::read(path)?.into_results(path)
+}
+
+impl Table {
+    /// The table as a run's results, every column numbers; `path` names it in errors.
+    pub fn into_results(self, path: &Path) -> Result<Results, String> {
+        self.names
+            .into_iter()
+            .zip(self.columns)
+            .map(|(name, column)| match column.numbers() {
+                Some(v) => Ok((name, v)),
+                None => Err(format!(
+                    "{}: column {name} holds text, not numbers: not the results of a run",
+                    path.display()
+                )),
+            })
+            .collect()
     }
 }
 
