@@ -7,6 +7,7 @@
 pub mod facts;
 pub mod files;
 pub mod format;
+mod link;
 pub mod metrics;
 pub mod record;
 pub mod run;

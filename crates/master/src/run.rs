@@ -27,6 +27,7 @@ use vifs_modeldescription::ModelDescription;
 
 use crate::files::RunFolder;
 use crate::format::number;
+use crate::link::Transfer;
 use crate::record::{Recorder, Selection};
 use crate::slave::Slave;
 use crate::ssp::{Package, Ssd, Value};
@@ -214,20 +215,8 @@ struct Link {
     to: usize,
     from_vrs: Vec<u32>,
     to_vrs: Vec<u32>,
-    buffer: Vec<f64>,
-    /// The destination interpolates these inputs (`canInterpolateInputs`, continuous inputs).
-    interpolated: bool,
-    /// The values at the destination's last communication point, for the derivatives; None at
-    /// the first.
-    previous: Option<Vec<f64>>,
-    derivatives: Vec<f64>,
-    /// The buffer holds values read since they were last set.
-    pending: bool,
-    /// The values last set, None before the first: a point that brings the same bits again
-    /// sets nothing (an FMU keeps an input until it is set, FMI 2.0 section 2.1.4; the commands
-    /// change once a wingbeat, the wind not at all), and its derivative stays zero. Nothing
-    /// else sets these inputs: the master neither resets nor restores an FMU state.
-    sent: Option<Vec<f64>>,
+    /// What it has read, sent, may skip and must send again.
+    transfer: Transfer,
 }
 
 fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
@@ -599,12 +588,7 @@ fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, Strin
             Link {
                 from,
                 to,
-                buffer: vec![0.0; from_vrs.len()],
-                derivatives: vec![0.0; from_vrs.len()],
-                previous: None,
-                pending: false,
-                sent: None,
-                interpolated,
+                transfer: Transfer::new(from_vrs.len(), interpolated),
                 from_vrs,
                 to_vrs,
             }
@@ -648,24 +632,6 @@ fn timed<T>(seconds: Option<&mut f64>, call: impl FnOnce() -> T) -> T {
     }
 }
 
-impl Link {
-    /// The buffer holds the values last set, bit for bit.
-    fn unchanged(&self) -> bool {
-        self.sent.as_ref().is_some_and(|sent| {
-            sent.iter()
-                .zip(&self.buffer)
-                .all(|(a, b)| a.to_bits() == b.to_bits())
-        })
-    }
-
-    fn remember_sent(&mut self) {
-        match &mut self.sent {
-            Some(sent) => sent.copy_from_slice(&self.buffer),
-            None => self.sent = Some(self.buffer.clone()),
-        }
-    }
-}
-
 /// Sets inputs from their sources' outputs, in the order of [`links`]. A source is read at its own
 /// communication points, when a destination steps before its next one; a destination is set at
 /// its own points (so a slower unit's outputs are held between its steps, and its inputs wait
@@ -680,26 +646,23 @@ fn exchange(
     for link in links.iter_mut() {
         let (rate_from, rate_to) = (components[link.from].rate, components[link.to].rate);
         let at = |rate: usize| point.is_none_or(|p| at_point(p.k, rate));
+        if point.is_none() {
+            link.transfer.forget();
+        }
         if at(rate_from) && point.is_none_or(|p| due(p.k, rate_to, rate_from)) {
             // the fields are borrowed apart so the hot path clones no names
             let Component {
                 instance, seconds, ..
             } = &mut components[link.from];
-            let result = timed(time_units.then_some(seconds), || {
-                instance.get_real(&link.from_vrs, &mut link.buffer)
-            });
-            instance.check(result, "fmi2GetReal")?;
-            link.pending = true;
+            let from_vrs = &link.from_vrs;
+            link.transfer.read(|buffer| {
+                let result = timed(time_units.then_some(seconds), || {
+                    instance.get_real(from_vrs, buffer)
+                });
+                instance.check(result, "fmi2GetReal").map(|_| ())
+            })?;
         }
-        if !(at(rate_to) && link.pending) {
-            continue;
-        }
-        link.pending = false;
-        if point.is_some() && link.unchanged() {
-            // a derivative would be zero, as after every step; the values are this point's
-            if link.interpolated && link.previous.is_none() {
-                link.previous = Some(link.buffer.clone());
-            }
+        if !(at(rate_to) && link.transfer.due()) {
             continue;
         }
         let Component {
@@ -707,30 +670,18 @@ fn exchange(
         } = &mut components[link.to];
         let mut seconds = time_units.then_some(seconds);
         let result = timed(seconds.as_deref_mut(), || {
-            instance.set_real(&link.to_vrs, &link.buffer)
+            instance.set_real(&link.to_vrs, link.transfer.values())
         });
         instance.check(result, "fmi2SetReal")?;
-        link.remember_sent();
-        let Some(p) = point.filter(|p| p.derivatives && link.interpolated) else {
+        link.transfer.set();
+        let Some(p) = point.filter(|p| p.derivatives) else {
             continue;
         };
-        if let Some(previous) = &mut link.previous {
-            let h = p.h * rate_to as f64;
-            for ((d, u), p) in link
-                .derivatives
-                .iter_mut()
-                .zip(&link.buffer)
-                .zip(&*previous)
-            {
-                *d = (u - p) / h;
-            }
+        if let Some(derivatives) = link.transfer.derivatives(p.h * rate_to as f64) {
             let result = timed(seconds, || {
-                instance.set_real_input_derivatives(&link.to_vrs, 1, &link.derivatives)
+                instance.set_real_input_derivatives(&link.to_vrs, 1, derivatives)
             });
             instance.check(result, "fmi2SetRealInputDerivatives")?;
-            previous.copy_from_slice(&link.buffer);
-        } else {
-            link.previous = Some(link.buffer.clone());
         }
     }
     Ok(())
