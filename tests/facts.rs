@@ -75,7 +75,8 @@ fn read_back(options: Options, names: &[&'static str]) -> Result<Vec<f64>, Strin
         stop_time: Some(1e-3),
         ..options
     };
-    simulate_observed(&package("tunnel"), &options, &mut [&mut observer]).map_err(|f| f.message)?;
+    simulate_observed(&package("tunnel"), &options, &mut [&mut observer])
+        .map_err(|f| f.error.chain())?;
     Ok(observer.values)
 }
 

@@ -80,7 +80,9 @@ fn variables_and_interval_choose_the_columns_and_rows() {
         variables: vec!["body.nothing*".into()],
         ..Default::default()
     };
-    let e = simulate(&root().join("target/ssp/tunnel.ssp"), &unknown).unwrap_err();
+    let e = simulate(&root().join("target/ssp/tunnel.ssp"), &unknown)
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("body.nothing*") && e.contains("matches no output"),
         "{e}"

@@ -93,7 +93,7 @@ fn simulate<'py>(
     };
     let summary = py
         .detach(|| simulate_observed(&package, &options, &mut [&mut columns]))
-        .map_err(|f| PyValueError::new_err(f.message))?;
+        .map_err(|f| PyValueError::new_err(f.error.chain()))?;
     let mut names = vec!["time".to_owned()];
     names.extend(columns.names.iter().cloned());
     let mut data = vec![bytes(py, &columns.time)];
@@ -181,7 +181,7 @@ impl Sweep {
 #[pyfunction]
 fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, String, String)>> {
     let system = vifs_master::system::System::open(&package, &Default::default())
-        .map_err(PyValueError::new_err)?;
+        .map_err(|e| PyValueError::new_err(e.chain()))?;
     Ok(system
         .components
         .into_iter()

@@ -254,6 +254,13 @@ impl From<String> for Failure {
     }
 }
 
+/// The master's error, its cause chain on one line (exit status 1, whatever its kind).
+impl From<vifs_master::error::Error> for Failure {
+    fn from(e: vifs_master::error::Error) -> Failure {
+        Failure::Message(e.chain())
+    }
+}
+
 impl From<std::io::Error> for Failure {
     fn from(e: std::io::Error) -> Failure {
         Failure::Output(e)

@@ -160,5 +160,45 @@ fn an_override_goes_over_a_fact_and_the_fact_over_the_bound_set() {
     let mass = |s: &System| s.component("body").unwrap().value("mass");
     assert_ne!(mass(&robobee), mass(&mfi));
     let refused = System::open(&package("hover"), &Choice::set(Some("Bee".into()))).unwrap_err();
-    assert!(refused.contains("no parameter set Bee"), "{refused}");
+    assert_eq!(refused.kind(), vifs_master::error::Kind::Parameter);
+    assert!(
+        refused.to_string().contains("no parameter set Bee"),
+        "{refused}"
+    );
+}
+
+#[test]
+fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
+    use vifs_master::error::Kind;
+    use vifs_master::sweep::{Spec, Sweep};
+    let spec = Spec {
+        package: package("free_flight"),
+        vary: vec!["aero.wing.length=0.011,-0.011".into()],
+        metrics: vec!["z=final:body.position.z".into()],
+        stop_time: Some(0.002),
+        ..Spec::default()
+    };
+    let design = Sweep::new(spec).unwrap();
+    let dir = out("kinds");
+    let ok = design.run_point(0, Some(&dir), None);
+    assert_eq!((ok.status.as_str(), ok.kind), ("ok", None));
+    let refused = design.run_point(1, Some(&dir), None);
+    assert_eq!(refused.status, "failed");
+    assert_eq!(refused.kind, Some(Kind::Parameter), "{}", refused.error);
+    assert!(
+        refused.error.contains("outside its range"),
+        "{}",
+        refused.error
+    );
+    // the same through the run's own error
+    let options = Options {
+        stop_time: Some(-1.0),
+        ..Options::default()
+    };
+    let failure = simulate_observed(&package("free_flight"), &options, &mut []).unwrap_err();
+    assert_eq!(
+        (failure.error.kind(), failure.stepping),
+        (Kind::Experiment, false)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -25,6 +25,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 use vifs_modeldescription::ModelDescription;
 
+use crate::error::Error;
 use crate::files::RunFolder;
 use crate::format::number;
 use crate::link::Transfer;
@@ -78,11 +79,9 @@ pub type Cancel = std::sync::Arc<std::sync::atomic::AtomicBool>;
 pub const INTERRUPTED: &str = "interrupted";
 
 /// Refuses to go on once `cancel` is set, saying where the run stopped.
-pub fn check_cancel(cancel: Option<&Cancel>, time: f64) -> Result<(), String> {
+pub fn check_cancel(cancel: Option<&Cancel>, time: f64) -> Result<(), Error> {
     match cancel {
-        Some(c) if c.load(std::sync::atomic::Ordering::Relaxed) => {
-            Err(format!("{INTERRUPTED} at t = {} s", number(time)))
-        }
+        Some(c) if c.load(std::sync::atomic::Ordering::Relaxed) => Err(Error::Cancelled { time }),
         _ => Ok(()),
     }
 }
@@ -695,7 +694,7 @@ fn step_all(
     experiment: &Experiment,
     k: usize,
     time_units: bool,
-) -> Result<Option<(usize, f64)>, String> {
+) -> Result<Option<(usize, f64)>, Error> {
     let time = experiment.start + k as f64 * experiment.step;
     for (i, c) in components.iter_mut().enumerate() {
         if !at_point(k, c.rate) {
@@ -715,12 +714,12 @@ fn step_all(
                 return Ok(Some((i, reached)));
             }
             Err(e) => {
-                return Err(format!(
-                    "{} failed in the step from t = {} s ({e:?}){}",
-                    c.name,
-                    number(time),
-                    c.instance.reason()
-                ));
+                return Err(Error::Step {
+                    component: c.name.clone(),
+                    time,
+                    status: format!("{e:?}"),
+                    reason: c.instance.reason(),
+                });
             }
         }
     }
@@ -766,7 +765,11 @@ pub struct Experiment {
 
 impl Experiment {
     /// The package's default experiment under the options' stop time and step, checked.
-    pub fn of(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, String> {
+    pub fn of(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, Error> {
+        Self::checked(ssd, options).map_err(Error::Experiment)
+    }
+
+    fn checked(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, String> {
         let start = ssd.start_time;
         let stop = options
             .stop_time
@@ -840,7 +843,7 @@ fn unpacked(
 
 /// The package resolved under the options ([`crate::system`]), its model descriptions those of
 /// the unpacked FMUs.
-fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<System, String> {
+fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<System, Error> {
     let mds = package
         .ssd
         .components
@@ -852,7 +855,8 @@ fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<S
                 .map(|(_, md)| md.clone())
                 .ok_or_else(|| format!("{}: {} was not unpacked", c.name, c.source))
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<_, _>>()
+        .map_err(Error::Package)?;
     let choice = Choice {
         parameter_set: options.parameter_set.clone(),
         assignments: options.assignments.clone(),
@@ -866,30 +870,34 @@ impl Running {
         unpacked: std::sync::Arc<Unpacked>,
         options: &Options,
         experiment: &Experiment,
-    ) -> Result<Running, String> {
-        let mut components = load(&unpacked, &resolved.package)?;
-        let rates = rates(resolved.ssd(), options)?;
-        rates_within(&components, &rates, experiment.steps)?;
+    ) -> Result<Running, Error> {
+        let mut components = load(&unpacked, &resolved.package).map_err(Error::Unit)?;
+        let rates = rates(resolved.ssd(), options).map_err(Error::Experiment)?;
+        rates_within(&components, &rates, experiment.steps).map_err(Error::Experiment)?;
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
-        let mut links = links(resolved, &components)?;
+        let mut links = links(resolved, &components).map_err(Error::Package)?;
         let (start, stop) = (experiment.start, experiment.stop);
         for (c, given) in components.iter_mut().zip(&resolved.components) {
             for (variable, value) in given.given() {
-                set_value(c, variable, value)?;
+                set_value(c, variable, value).map_err(Error::Parameter)?;
             }
             let result = c.instance.enter_initialization_mode(start, stop);
-            c.instance.check(result, "initialization")?;
+            c.instance
+                .check(result, "initialization")
+                .map_err(Error::Unit)?;
         }
         // Initial values flow along the connections before the run starts (in initialization
         // mode inputs may be set and outputs read); twice, so values pass loops that run against
         // the order.
-        exchange(&mut components, &mut links, None, false)?;
-        exchange(&mut components, &mut links, None, false)?;
+        exchange(&mut components, &mut links, None, false).map_err(Error::Unit)?;
+        exchange(&mut components, &mut links, None, false).map_err(Error::Unit)?;
         for c in components.iter_mut() {
             let result = c.instance.exit_initialization_mode();
-            c.instance.check(result, "initialization")?;
+            c.instance
+                .check(result, "initialization")
+                .map_err(Error::Unit)?;
         }
         let columns = components
             .iter()
@@ -965,7 +973,7 @@ impl Running {
         observers: &mut [&mut dyn Observer],
         bar: Option<&indicatif::ProgressBar>,
         last: &mut Vec<f64>,
-    ) -> Result<Option<(Ended, usize)>, String> {
+    ) -> Result<Option<(Ended, usize)>, Error> {
         let mut buffers: Vec<Vec<f64>> = self
             .components
             .iter()
@@ -989,7 +997,8 @@ impl Running {
                 &mut self.links,
                 Some(point),
                 time_units,
-            )?;
+            )
+            .map_err(Error::Unit)?;
             // outputs are read only where an observer looks, and for the last point (the summary)
             let needed = |rate| k + rate > steps || every.iter().any(|&e| due(k, e, rate));
             if needed(1)
@@ -998,20 +1007,21 @@ impl Running {
                     .iter()
                     .any(|c| at_point(k, c.rate) && needed(c.rate))
             {
-                self.read_outputs(k, needed, last, &mut buffers, time_units)?;
+                self.read_outputs(k, needed, last, &mut buffers, time_units)
+                    .map_err(Error::Unit)?;
             }
             for (o, &e) in observers.iter_mut().zip(&every) {
                 if at_point(k, e) {
-                    o.observe(time, last)?;
+                    o.observe(time, last).map_err(Error::Observer)?;
                 }
             }
             if k == steps {
                 break;
             }
             if let Some((c, time)) = step_all(&mut self.components, experiment, k, time_units)? {
-                let ended = self.ended(c, time, last)?;
+                let ended = self.ended(c, time, last).map_err(Error::Unit)?;
                 for o in observers.iter_mut() {
-                    o.observe(time, last)?;
+                    o.observe(time, last).map_err(Error::Observer)?;
                 }
                 return Ok(Some((ended, k + 1)));
             }
@@ -1056,10 +1066,12 @@ impl Running {
         })
     }
 
-    fn terminate(&mut self) -> Result<(), String> {
+    fn terminate(&mut self) -> Result<(), Error> {
         for c in self.components.iter_mut() {
             let result = c.instance.terminate();
-            c.instance.check(result, "fmi2Terminate")?;
+            c.instance
+                .check(result, "fmi2Terminate")
+                .map_err(Error::Unit)?;
         }
         Ok(())
     }
@@ -1085,7 +1097,7 @@ impl Running {
 }
 
 /// Runs the package. Results go to `options.output` (see [`Recorder`]).
-pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
+pub fn simulate(path: &Path, options: &Options) -> Result<Summary, Error> {
     let selection = Selection {
         variables: options.variables.clone(),
         interval: options.output_interval,
@@ -1096,21 +1108,32 @@ pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
         observers.push(r);
     }
     let result = simulate_observed(path, options, &mut observers);
-    result.map_err(|e| match (&options.output, &recorder) {
-        (Some(p), Some(r)) if r.written() => format!(
-            "{}; the results up to then are in {}",
-            e.message,
-            p.display()
-        ),
-        _ => e.message,
+    result.map_err(|f| match (&options.output, &recorder) {
+        (Some(path), Some(r)) if r.written() => Error::Recorded {
+            path: path.clone(),
+            source: Box::new(f.error),
+        },
+        _ => f.error,
     })
 }
 
 /// Why a run stopped; `stepping` once the run had started (so observers saw part of it).
 #[derive(Debug)]
 pub struct Failure {
-    pub message: String,
+    pub error: Error,
     pub stepping: bool,
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.error.fmt(f)
+    }
+}
+
+impl std::error::Error for Failure {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.error.source()
+    }
 }
 
 /// Runs the package with the given observers (the stepping loop every run goes through).
@@ -1119,29 +1142,31 @@ pub fn simulate_observed(
     options: &Options,
     observers: &mut [&mut dyn Observer],
 ) -> Result<Summary, Failure> {
-    let before = |message| Failure {
-        message,
+    let before = |error| Failure {
+        error,
         stepping: false,
     };
     if let Some(u) = &options.unpacked
         && u.package != path
     {
-        return Err(before(format!(
+        return Err(before(Error::Package(format!(
             "the unpacked FMUs are of {}, not of {}",
             u.package.display(),
             path.display()
-        )));
+        ))));
     }
-    let mut package = Package::open(path).map_err(before)?;
+    let mut package = Package::open(path).map_err(|e| before(Error::Package(e)))?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
-    let unpacked = unpacked(path, &mut package, options).map_err(before)?;
+    let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
     let resolved = resolve(package, &unpacked, options).map_err(before)?;
     let mut system =
         Running::initialise(&resolved, unpacked, options, &experiment).map_err(before)?;
     for o in observers.iter_mut() {
-        o.initial(&mut |name| system.real(name)).map_err(before)?;
-        o.start(&system.columns).map_err(before)?;
+        let observed = o.initial(&mut |name| system.real(name));
+        observed
+            .and_then(|()| o.start(&system.columns))
+            .map_err(|e| before(Error::Observer(e)))?;
     }
     let bar = options.progress.then(|| {
         let bar = indicatif::ProgressBar::new(experiment.steps as u64);
@@ -1159,12 +1184,12 @@ pub fn simulate_observed(
     }
     // every observer finishes, the run failed or not, so a recorder keeps what it has
     let finished: Result<Vec<()>, String> = observers.iter_mut().map(|o| o.finish()).collect();
-    let during = |message| Failure {
-        message,
+    let during = |error| Failure {
+        error,
         stepping: true,
     };
     let ended = stepped.map_err(during)?;
-    finished.map_err(during)?;
+    finished.map_err(|e| during(Error::Observer(e)))?;
     system.terminate().map_err(during)?;
     let (steps, stop_time) = match &ended {
         Some((ended, steps)) => (*steps, ended.time),

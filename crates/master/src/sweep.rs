@@ -24,6 +24,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use vifs_modeldescription::ModelDescription;
 
+use crate::error::{Error, Kind};
 use crate::facts::Mapping;
 use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
@@ -300,6 +301,9 @@ pub struct Row {
     pub crash_surface: String,
     /// Why the run failed or crashed, on one line; empty if it did neither.
     pub error: String,
+    /// The kind of a failed run's error (None for a run that did not fail, and for a row read
+    /// back from a table, which records the message alone).
+    pub kind: Option<Kind>,
     pub wall_seconds: f64,
 }
 
@@ -344,7 +348,7 @@ fn model_descriptions(
         assignments: spec.assignments.clone(),
     };
     let system = System::open(&spec.package, &choice)
-        .map_err(|e| format!("{}: {e}", spec.package.display()))?;
+        .map_err(|e| format!("{}: {}", spec.package.display(), e.chain()))?;
     let name = system.ssd().name.clone();
     let mds = system.components.into_iter().map(|c| (c.name, c.md));
     Ok((name, mds.collect(), system.mapping))
@@ -484,9 +488,10 @@ impl Sweep {
                 .cloned()
                 .or_else(|| panic.downcast_ref::<&str>().map(|s| (*s).to_owned()))
                 .unwrap_or_default();
-            Err(format!("the run panicked: {what}"))
+            Err(Error::Panicked(what))
         });
         let one_line = |text: &str| text.split_whitespace().collect::<Vec<_>>().join(" ");
+        let kind = outcome.as_ref().err().map(Error::kind);
         let (status, error, metrics, crash_time, crash_surface) = match outcome {
             Ok((values, None)) => ("ok", String::new(), values, f64::NAN, String::new()),
             Ok((values, Some(ended))) => (
@@ -498,7 +503,7 @@ impl Sweep {
             ),
             Err(e) => (
                 "failed",
-                one_line(&e),
+                one_line(&e.chain()),
                 vec![f64::NAN; self.metrics.len()],
                 f64::NAN,
                 String::new(),
@@ -512,6 +517,7 @@ impl Sweep {
             crash_time,
             crash_surface,
             error,
+            kind,
             wall_seconds: wall.elapsed().as_secs_f64(),
         }
     }
@@ -535,12 +541,12 @@ impl Sweep {
         index: usize,
         unpack_dir: Option<&Path>,
         trajectory: Option<&Path>,
-    ) -> Result<(Vec<f64>, Option<Ended>), String> {
+    ) -> Result<(Vec<f64>, Option<Ended>), Error> {
         if index >= self.len() {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "the sweep has no run {index} (it has {})",
                 self.len()
-            ));
+            )));
         }
         let point = self.point(index);
         let mut assignments = self.spec.assignments.clone();
@@ -554,7 +560,7 @@ impl Sweep {
             assignments,
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
-            unpacked: Some(self.unpacked(unpack_dir)?),
+            unpacked: Some(self.unpacked(unpack_dir).map_err(Error::Package)?),
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),
             ..Options::default()
@@ -565,8 +571,8 @@ impl Sweep {
         if let Some(r) = recorder.as_mut() {
             observers.push(r);
         }
-        let summary = simulate_observed(&self.spec.package, &options, &mut observers)
-            .map_err(|f| f.message)?;
+        let summary =
+            simulate_observed(&self.spec.package, &options, &mut observers).map_err(|f| f.error)?;
         Ok((accumulator.values(), summary.ended))
     }
 }
@@ -828,6 +834,7 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
                 crash_time,
                 crash_surface: record[np + nm + CRASH_SURFACE].to_owned(),
                 error: record[np + nm + ERROR].to_owned(),
+                kind: None,
                 wall_seconds: wall,
             },
         );

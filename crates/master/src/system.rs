@@ -21,6 +21,7 @@ use std::path::Path;
 
 use vifs_modeldescription::ModelDescription;
 
+use crate::error::Error;
 use crate::facts::{Mapping, retype};
 use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
 
@@ -160,10 +161,11 @@ impl std::fmt::Debug for System {
 
 impl System {
     /// Opens the package at `path` and resolves it under `choice`.
-    pub fn open(path: &Path, choice: &Choice) -> Result<System, String> {
-        let mut package = Package::open(path)?;
+    pub fn open(path: &Path, choice: &Choice) -> Result<System, Error> {
+        let mut package = Package::open(path).map_err(Error::Package)?;
         let mds = package
-            .model_descriptions()?
+            .model_descriptions()
+            .map_err(Error::Package)?
             .into_iter()
             .map(|(_, md)| md)
             .collect();
@@ -176,8 +178,8 @@ impl System {
         mut package: Package,
         mds: Vec<ModelDescription>,
         choice: &Choice,
-    ) -> Result<System, String> {
-        let mapping = package.mapping()?;
+    ) -> Result<System, Error> {
+        let mapping = package.mapping().map_err(Error::Package)?;
         let components = package
             .ssd
             .components
@@ -195,10 +197,12 @@ impl System {
             components,
             mapping,
         };
-        system.parameter_set(choice.parameter_set.as_deref())?;
+        system
+            .parameter_set(choice.parameter_set.as_deref())
+            .map_err(Error::Parameter)?;
         system.system_level(choice.parameter_set.as_deref())?;
         for assignment in &choice.assignments {
-            system.assign(assignment)?;
+            system.assign(assignment).map_err(Error::Parameter)?;
         }
         Ok(system)
     }
@@ -256,20 +260,24 @@ impl System {
 
     /// Layer 4: the bound system-level files (unless a carried set replaced them), then a
     /// `.ssv` file of one's own.
-    fn system_level(&mut self, set: Option<&str>) -> Result<(), String> {
+    fn system_level(&mut self, set: Option<&str>) -> Result<(), Error> {
         if set.is_none_or(|s| s.ends_with(".ssv")) {
             for binding in self.package.system_bindings.clone() {
                 let file = &binding.source;
-                let parameters = read_ssv(&mut self.package, file)?;
+                let parameters = read_ssv(&mut self.package, file).map_err(Error::Parameter)?;
                 self.add_set(&parameters)
-                    .map_err(|e| format!("{file}: {e}"))?;
+                    .map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
             }
         }
         let Some(file) = set.filter(|s| s.ends_with(".ssv")) else {
             return Ok(());
         };
-        let text = std::fs::read_to_string(file).map_err(|e| format!("{file}: {e}"))?;
-        let parameters = parse_ssv(&text).map_err(|e| format!("{file}: {e}"))?;
+        let text = std::fs::read_to_string(file).map_err(|source| Error::Io {
+            path: file.into(),
+            source,
+        })?;
+        let named = |e: String| Error::Parameter(format!("{file}: {e}"));
+        let parameters = parse_ssv(&text).map_err(named)?;
         let missing: Vec<&str> = self
             .mapping
             .sources()
@@ -278,14 +286,13 @@ impl System {
             .filter(|fact| !FACTS.iter().any(|f| f.name == *fact && f.default.is_some()))
             .collect();
         if !missing.is_empty() {
-            return Err(format!(
+            return Err(Error::Parameter(format!(
                 "{file} lacks {}, which the {} system needs",
                 missing.join(", "),
                 self.package.ssd.name
-            ));
+            )));
         }
-        self.add_set(&parameters)
-            .map_err(|e| format!("{file}: {e}"))
+        self.add_set(&parameters).map_err(named)
     }
 
     /// Gives the values of a system-level file (facts or `component.variable` names); a name of
