@@ -201,10 +201,37 @@ fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, S
         .collect())
 }
 
+/// A table as the master writes it (a run's results, a sweep's table; CSV or Parquet by the
+/// name), read by the reader `vifs plot` and `vifs animate` use: per column its name, its dtype
+/// ("float64" and "int64" with the values' bytes, "str" with a list of texts) and its data.
+#[pyfunction]
+fn read_table(py: Python<'_>, path: PathBuf) -> PyResult<Vec<(String, &'static str, Py<PyAny>)>> {
+    use vifs_master::table::{Column, Table};
+    let table = py
+        .detach(|| Table::read(&path))
+        .map_err(PyValueError::new_err)?;
+    table
+        .names
+        .into_iter()
+        .zip(table.columns)
+        .map(|(name, column)| {
+            let (dtype, data) = match column {
+                Column::Float(v) => ("float64", bytes(py, &v).into_any().unbind()),
+                Column::Int(v) => {
+                    let raw: Vec<u8> = v.iter().flat_map(|x| x.to_ne_bytes()).collect();
+                    ("int64", PyBytes::new(py, &raw).into_any().unbind())
+                }
+                Column::Text(v) => ("str", v.into_pyobject(py)?.into_any().unbind()),
+            };
+            Ok((name, dtype, data))
+        })
+        .collect()
+}
+
 #[pymodule]
 mod _native {
     #[pymodule_export]
-    use super::{Sweep, describe, simulate};
+    use super::{Sweep, describe, read_table, simulate};
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

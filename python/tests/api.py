@@ -73,6 +73,8 @@ assert os.path.exists(stem + ".csv") and os.path.exists(stem + ".parquet")
 # again: every row is in the table already, so nothing runs and the table is the same
 resumed = vifs.sweep("tethered", vary=vary, stop_time=0.02, output=stem)
 pd.testing.assert_frame_equal(resumed, written)
+# the master's one reader reads the table the same from either file
+pd.testing.assert_frame_equal(vifs.read_table(stem + ".parquet"), vifs.read_table(stem + ".csv"))
 
 # the vifs command from the wheel, both ways
 for command in (["vifs", "--help"], [sys.executable, "-m", "vifs", "--help"]):

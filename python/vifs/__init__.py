@@ -31,7 +31,7 @@ __version__: str = _native.VERSION
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 
-__all__ = ["__version__", "fmu_path", "ssp_path", "units", "systems", "variables", "simulate", "sweep",
+__all__ = ["__version__", "fmu_path", "ssp_path", "units", "systems", "variables", "simulate", "sweep", "read_table",
            "RunEnded"]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -129,6 +129,16 @@ def variables(package: PathLike) -> pd.DataFrame:
     variability, unit and description, one row each."""
     rows = _described(_package(package))
     return pd.DataFrame(list(rows), columns=["name", "type", "causality", "variability", "unit", "description"])
+
+
+def read_table(path: PathLike) -> pd.DataFrame:
+    """A table as vifs writes it, CSV or Parquet by its name: a run's results (``vifs simulate
+    --output``) or a sweep's table, read by the reader ``vifs plot`` and ``vifs animate`` use
+    (whole-number columns as int64, numbers as float64, anything else as text)."""
+    columns = {}
+    for name, dtype, data in _native.read_table(os.fspath(path)):
+        columns[name] = data if dtype == "str" else np.frombuffer(data, dtype=dtype).copy()
+    return pd.DataFrame(columns)
 
 
 def _in_own_dtypes(table: pd.DataFrame, package: str, names: Iterable[str]) -> pd.DataFrame:
@@ -300,8 +310,7 @@ def sweep(
     if client is None:
         if output is not None:
             csv = design.run(os.fspath(output), None if jobs is None else int(jobs))
-            table = pd.read_csv(csv, dtype={"status": str, "crash_surface": str, "error": str})
-            table[["crash_surface", "error"]] = table[["crash_surface", "error"]].fillna("")
+            table = read_table(csv)
         else:
             with concurrent.futures.ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
                 rows = list(pool.map(lambda i: run_point(spec, i), range(len(design))))
