@@ -163,6 +163,12 @@ fn the_physics_preset_is_the_units_start_values() {
         (a, "wing.rotation_axis".into(), wings.rotation_axis),
         (a, "stroke_plane_angle".into(), wings.stroke_plane_angle),
         (a, "strips".into(), mfi::STRIPS as f64),
+        // the controller's own model of the wings has the Aerodynamics unit's default strips
+        (
+            a,
+            "strips".into(),
+            vifs_physics::control::MODEL_STRIPS as f64,
+        ),
         (
             a,
             "rotational_force".into(),
