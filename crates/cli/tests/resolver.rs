@@ -1,13 +1,12 @@
 //! One resolved system for every front end: a package's values are those of
 //! `vifs_master::system`'s merge rule, whether the package is simulated, animated or plotted.
 
-#[allow(dead_code)] // the shared helpers this file does not call
 mod common;
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use common::package;
+use common::{package, root, vifs};
 use vifs_master::run::{Observer, Options, simulate_observed};
 use vifs_master::ssp::Value;
 use vifs_master::system::{Choice, System};
@@ -199,6 +198,39 @@ fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
     assert_eq!(
         (failure.error.kind(), failure.stepping),
         (Kind::Experiment, false)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_single_fmu_is_a_system_of_one_component_with_its_own_experiment() {
+    let fmu = root().join("target/fmu/Wind.fmu");
+    let system = System::open(&fmu, &Choice::default()).unwrap();
+    assert_eq!(system.names(), ["Wind"]);
+    assert_eq!(system.ssd().stop_time, Some(1.0));
+    let wind = system.component("Wind").unwrap();
+    assert_eq!(wind.value("gust.peak"), Some(Value::Real(0.5)));
+    assert!(wind.given().is_empty(), "{:?}", wind.given());
+    let dir = out("single");
+    let csv = dir.join("wind.csv");
+    let (ok, _, err) = vifs(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--set",
+        "Wind.gust.peak=2",
+        "--output",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let results = vifs_master::table::read_results(&csv).unwrap();
+    // the one-minus-cosine gust at its middle (0.5 s + 0.1 s) is its peak, along y
+    let middle = results["time"].iter().position(|&t| t == 0.6).unwrap();
+    assert_eq!(results["Wind.wind.y"][middle], 2.0);
+    assert_eq!(results["time"].last(), Some(&1.0));
+    let refused = System::open(&fmu, &Choice::set(Some("MFI".into()))).unwrap_err();
+    assert!(
+        refused.to_string().contains("no parameter set MFI"),
+        "{refused}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

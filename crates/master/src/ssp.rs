@@ -926,10 +926,19 @@ pub struct Package {
     pub path: std::path::PathBuf,
     /// The system-level parameter bindings (see [`crate::facts`]).
     pub system_bindings: Vec<crate::facts::SystemBinding>,
+    /// A single FMU opened as a system of one component: the archive is the FMU's, and the
+    /// component's source is the file itself.
+    single: bool,
 }
 
 impl Package {
+    /// The SSP package at `path`, or a single FMU (a `.fmu` name) as a system of one
+    /// component named after its model identifier, with its own default experiment and no
+    /// parameter sets.
     pub fn open(path: &Path) -> Result<Package, String> {
+        if path.extension().is_some_and(|e| e == "fmu") {
+            return Self::single(path);
+        }
         let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| format!("{}: not an SSP package ({e})", path.display()))?;
@@ -952,6 +961,35 @@ impl Package {
             ssd,
             path: path.to_owned(),
             system_bindings,
+            single: false,
+        })
+    }
+
+    fn single(path: &Path) -> Result<Package, String> {
+        let md = crate::unpack::read_model_description(path)?;
+        let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let archive = zip::ZipArchive::new(file)
+            .map_err(|e| format!("{}: not an FMU archive ({e})", path.display()))?;
+        let experiment = md.default_experiment.clone().unwrap_or_default();
+        let ssd = Ssd {
+            name: md.model_identifier.clone(),
+            description: md.description.clone(),
+            components: vec![Component {
+                name: md.model_identifier.clone(),
+                source: path.display().to_string(),
+                ..Component::default()
+            }],
+            start_time: experiment.start_time.unwrap_or(0.0),
+            stop_time: experiment.stop_time,
+            step: experiment.step_size,
+            ..Ssd::default()
+        };
+        Ok(Package {
+            archive,
+            ssd,
+            path: path.to_owned(),
+            system_bindings: Vec::new(),
+            single: true,
         })
     }
 
@@ -964,6 +1002,18 @@ impl Package {
     }
 
     pub fn read(&mut self, name: &str) -> Result<Vec<u8>, String> {
+        if self.single {
+            // a single FMU has no other files: its one source is read whole
+            return match self.ssd.components.first() {
+                Some(c) if c.source == name => {
+                    std::fs::read(&self.path).map_err(|e| format!("{}: {e}", self.path.display()))
+                }
+                _ => Err(format!(
+                    "{}: a single FMU has no {name}",
+                    self.path.display()
+                )),
+            };
+        }
         crate::unpack::read_entry(
             &mut self.archive,
             name,
@@ -986,6 +1036,9 @@ impl Package {
 
     /// Names of the parameter sets the package carries (`resources/<set>/`).
     pub fn parameter_sets(&self) -> Vec<String> {
+        if self.single {
+            return Vec::new();
+        }
         let mut sets: Vec<String> = self
             .archive
             .file_names()
