@@ -210,6 +210,9 @@ impl<W: std::io::Write + Send> Parquet<W> {
     }
 }
 
+/// A CSV table, each column parsed as it is read (whole numbers, else numbers); the columns
+/// found to hold text are read again as text, a second pass over the file only where there are
+/// any (a sweep's status and error, never a run's results).
 fn read_csv(path: &Path) -> Result<Table, String> {
     let failed = |e: csv::Error| format!("{}: {e}", path.display());
     let mut reader = csv::Reader::from_path(path).map_err(failed)?;
@@ -219,33 +222,57 @@ fn read_csv(path: &Path) -> Result<Table, String> {
         .iter()
         .map(String::from)
         .collect();
-    let mut text: Vec<Vec<String>> = vec![Vec::new(); names.len()];
-    for record in reader.records() {
-        for (column, field) in text.iter_mut().zip(record.map_err(failed)?.iter()) {
-            column.push(field.to_owned());
+    let mut floats: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let mut ints: Vec<Option<Vec<i64>>> = vec![Some(Vec::new()); names.len()];
+    let mut text = vec![false; names.len()];
+    let mut record = csv::ByteRecord::new();
+    while reader.read_byte_record(&mut record).map_err(failed)? {
+        for (i, field) in record.iter().enumerate() {
+            if text[i] {
+                continue;
+            }
+            let Ok(field) = std::str::from_utf8(field) else {
+                text[i] = true;
+                continue;
+            };
+            if let Some(v) = &mut ints[i] {
+                match field.parse::<i64>() {
+                    Ok(x) => v.push(x),
+                    Err(_) => ints[i] = None,
+                }
+            }
+            match field.parse::<f64>() {
+                Ok(x) => floats[i].push(x),
+                Err(_) => text[i] = true,
+            }
         }
     }
-    let columns = text
-        .into_iter()
-        .map(|v| {
-            if let Ok(ints) = v
-                .iter()
-                .map(|t| t.parse::<i64>())
-                .collect::<Result<Vec<_>, _>>()
-            {
-                Column::Int(ints)
-            } else if let Ok(floats) = v
-                .iter()
-                .map(|t| t.parse::<f64>())
-                .collect::<Result<Vec<_>, _>>()
-            {
-                Column::Float(floats)
-            } else {
-                Column::Text(v)
-            }
+    let mut texts = text_columns(path, &text)?;
+    let columns = (0..names.len())
+        .map(|i| match (text[i], ints[i].take()) {
+            (true, _) => Column::Text(std::mem::take(&mut texts[i])),
+            (false, Some(v)) => Column::Int(v),
+            (false, None) => Column::Float(std::mem::take(&mut floats[i])),
         })
         .collect();
     Ok(Table { names, columns })
+}
+
+/// The columns `text` says hold text, read as text (empty for the others).
+fn text_columns(path: &Path, text: &[bool]) -> Result<Vec<Vec<String>>, String> {
+    let mut columns = vec![Vec::new(); text.len()];
+    if !text.contains(&true) {
+        return Ok(columns);
+    }
+    let failed = |e: csv::Error| format!("{}: {e}", path.display());
+    let mut reader = csv::Reader::from_path(path).map_err(failed)?;
+    for record in reader.records() {
+        let record = record.map_err(failed)?;
+        for (i, field) in record.iter().enumerate().filter(|(i, _)| text[*i]) {
+            columns[i].push(field.to_owned());
+        }
+    }
+    Ok(columns)
 }
 
 fn read_parquet(path: &Path) -> Result<Table, String> {
