@@ -1,6 +1,6 @@
 //! `vifs linearize`: the hover trim and the linear model of the wingbeat-averaged insect of a
-//! package's parameter set. The math is `vifs_physics::linearize`; here the package's
-//! parameters (each FMU's start values under the set's) become its physics: the `aero`
+//! package's parameter set. The math is `vifs_physics::linearize`; here the package's values, as
+//! `vifs_master::system` resolves them for a run, become its physics: the `aero`
 //! component's wings, the `body` component's rigid body, the `wings` component's wingbeat (the
 //! kinematic actuator: the wings follow the commands).
 
