@@ -48,6 +48,9 @@ fn start_values(md: &ModelDescription) -> BTreeMap<String, f64> {
 /// Parameter values of each component: the FMU's start values, then the package's bound set (or
 /// the set named).
 pub(crate) fn parameters(package: &mut Package, set: Option<&str>) -> Result<Parameters, String> {
+    if let Some(set) = set {
+        package.check_parameter_set(set)?;
+    }
     let mut out = BTreeMap::new();
     let mds = package.model_descriptions()?;
     for (c, (_, md)) in package.ssd.components.clone().into_iter().zip(mds) {

@@ -1,8 +1,11 @@
 pub mod animate;
 pub mod binaries;
+pub mod commands;
+pub mod exit;
 pub mod info;
 pub mod linearize;
 pub mod package;
 pub mod plot;
 pub mod reference;
+pub mod signals;
 pub mod sweep_plot;

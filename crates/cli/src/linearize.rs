@@ -26,13 +26,8 @@ pub struct Parameters(BTreeMap<String, Value>);
 
 impl Parameters {
     pub fn of(package: &mut Package, set: Option<&str>) -> Result<Parameters, String> {
-        if let Some(set) = set
-            && !package.parameter_sets().iter().any(|s| s == set)
-        {
-            return Err(format!(
-                "the package has no parameter set {set} (it has: {})",
-                package.parameter_sets().join(", ")
-            ));
+        if let Some(set) = set {
+            package.check_parameter_set(set)?;
         }
         let mut values = BTreeMap::new();
         let mds = package.model_descriptions()?;
@@ -229,19 +224,22 @@ pub fn report(model: &LinearModel, flapping: Option<&[(f64, f64)]>) -> String {
     out
 }
 
-/// Column-major `data` of a matrix with `rows` rows, rows labelled by the states.
+/// Column-major `data` of a matrix with `rows` rows, rows labelled by the states; each column
+/// as wide as its full name or its numbers.
 fn matrix_text(name: &str, data: &[f64], _rows: usize, columns: &[&str]) -> String {
     let rows = STATE_NAMES.len();
+    let label = STATE_NAMES.iter().map(|s| s.len()).max().unwrap_or(0);
+    let widths: Vec<usize> = columns.iter().map(|c| c.len().max(12)).collect();
     let mut out = format!("{name} (rows: d/dt of {}):\n", STATE_NAMES.join(", "));
-    out += &format!("{:>20}", "");
-    for c in columns {
-        out += &format!(" {:>12}", c.chars().take(12).collect::<String>());
+    out += &format!("{:>label$}", "");
+    for (c, w) in columns.iter().zip(&widths) {
+        out += &format!(" {c:>w$}");
     }
     out += "\n";
     for i in 0..rows {
-        out += &format!("{:>20}", STATE_NAMES[i]);
-        for j in 0..columns.len() {
-            out += &format!(" {:>12.5e}", data[i + j * rows]);
+        out += &format!("{:>label$}", STATE_NAMES[i]);
+        for (j, w) in widths.iter().enumerate() {
+            out += &format!(" {:>w$.5e}", data[i + j * rows]);
         }
         out += "\n";
     }

@@ -8,6 +8,7 @@ pub mod facts;
 pub mod files;
 pub mod format;
 pub mod metrics;
+pub mod names;
 pub mod record;
 pub mod run;
 pub mod slave;
@@ -16,4 +17,4 @@ pub mod sweep;
 pub mod table;
 pub mod unpack;
 
-pub use run::{Observer, Options, Summary, simulate, simulate_observed};
+pub use run::{Observer, Options, Summary, simulate, simulate_observed, simulate_with};

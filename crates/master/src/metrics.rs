@@ -188,8 +188,9 @@ impl Metric {
         for s in self.signals() {
             if !columns.contains(&s) {
                 return Err(format!(
-                    "metric {}: the system has no output {s}",
-                    self.name
+                    "metric {}: the system has no output {s}{}",
+                    self.name,
+                    crate::names::did_you_mean(&s, columns.iter().map(String::as_str))
                 ));
             }
         }

@@ -8,6 +8,7 @@
 //! nothing.
 
 use crate::files::Partial;
+use crate::names::did_you_mean;
 use crate::run::Observer;
 use crate::table::{self, Column};
 use std::fs::File;
@@ -43,9 +44,14 @@ impl Selection {
             .zip(&patterns)
             .find(|(_, p)| !columns.iter().any(|c| p.matches(c)))
         {
+            let near = did_you_mean(text, columns.iter().map(String::as_str));
             return Err(format!(
-                "--variables {text} matches no output (outputs: {})",
-                columns.join(", ")
+                "--variables {text} matches no output{}",
+                if near.is_empty() {
+                    " (`vifs info` on the package lists the outputs)".to_owned()
+                } else {
+                    near
+                }
             ));
         }
         Ok((0..columns.len())
@@ -186,6 +192,27 @@ impl Recorder {
 fn is_parquet(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("parquet"))
+}
+
+/// The extensions of the formats a recording is written in.
+pub const EXTENSIONS: [&str; 2] = ["csv", "parquet"];
+
+/// Refuses a recording named for a format it would not be written in (`run.xlsx`, `run.json`):
+/// only `.csv` and `.parquet` name one; a name without an extension is CSV, and so is what an
+/// existing device or pipe (`/dev/stdout`) gets.
+pub fn check_output(path: &Path) -> Result<(), String> {
+    let device = path.metadata().is_ok_and(|m| !m.is_file());
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if !device && !EXTENSIONS.iter().any(|x| e.eq_ignore_ascii_case(x)) => {
+            Err(format!(
+                "{}: results are written as .{} (CSV) or .{} (Apache Parquet), not .{e}",
+                path.display(),
+                EXTENSIONS[0],
+                EXTENSIONS[1]
+            ))
+        }
+        _ => Ok(()),
+    }
 }
 
 impl Observer for Recorder {

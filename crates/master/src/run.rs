@@ -28,6 +28,7 @@ use vifs_modeldescription::ModelDescription;
 use crate::facts::{Mapping, retype};
 use crate::files::RunFolder;
 use crate::format::number;
+use crate::names::{did_you_mean, no_component, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::slave::Slave;
 use crate::ssp::{FACTS, Package, SYSTEMS, Value, parse_ssv};
@@ -233,7 +234,7 @@ struct Link {
 fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
     let v =
         c.md.variable(variable)
-            .ok_or_else(|| format!("{} has no variable {variable}", c.name))?;
+            .ok_or_else(|| no_variable(&c.name, variable, &c.md))?;
     let vr = v.value_reference;
     let slave = &mut c.instance;
     let result = match value {
@@ -290,19 +291,20 @@ fn destinations(
                 .iter()
                 .find(|c| c.name == component)
                 .ok_or_else(|| {
-                    format!(
-                        "no component {component} (components: {}); {}",
-                        components
-                            .iter()
-                            .map(|c| c.name.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", "),
-                        expected()
-                    )
+                    let names = || components.iter().map(|c| c.name.as_str());
+                    let near_component = did_you_mean(component, names());
+                    let near_fact = did_you_mean(target, mapping.sources());
+                    if !near_component.is_empty() {
+                        format!("no component {component}{near_component}")
+                    } else if !near_fact.is_empty() {
+                        format!("no component {component}, nor a fact {target}{near_fact}")
+                    } else {
+                        format!("{}; {}", no_component(component, names()), expected())
+                    }
                 })?;
             let v =
                 c.md.variable(variable)
-                    .ok_or_else(|| format!("{component} has no variable {variable}"))?;
+                    .ok_or_else(|| no_variable(component, variable, &c.md))?;
             Ok((
                 component.to_owned(),
                 variable.to_owned(),
@@ -359,13 +361,7 @@ fn assignments(
     let mapping = package.mapping()?;
     match &options.parameter_set {
         Some(set) if !set.ends_with(".ssv") => {
-            let sets = package.parameter_sets();
-            if !sets.contains(set) {
-                return Err(format!(
-                    "the package has no parameter set {set} (it has: {})",
-                    sets.join(", ")
-                ));
-            }
+            package.check_parameter_set(set)?;
             for c in components {
                 let file = format!("resources/{set}/{}.ssv", c.name);
                 by_component.insert(c.name.clone(), read_ssv(package, &file)?);
@@ -525,8 +521,8 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String>
     for (component, n, origin) in given.chain(parsed) {
         let i = names.iter().position(|&c| c == component).ok_or_else(|| {
             format!(
-                "{origin} {component}={n}: no component {component} (components: {})",
-                names.join(", ")
+                "{origin} {component}={n}: {}",
+                no_component(&component, names.iter().copied())
             )
         })?;
         rates[i] = n;
@@ -1297,12 +1293,25 @@ impl System {
 
 /// Runs the package. Results go to `options.output` (see [`Recorder`]).
 pub fn simulate(path: &Path, options: &Options) -> Result<Summary, String> {
+    simulate_with(path, options, &mut [])
+}
+
+/// Runs the package as [`simulate`] does, with `observers` of the front end's beside the
+/// recorder (the command line's watch over the attitude).
+pub fn simulate_with(
+    path: &Path,
+    options: &Options,
+    others: &mut [&mut dyn Observer],
+) -> Result<Summary, String> {
+    if let Some(output) = &options.output {
+        crate::record::check_output(output)?;
+    }
     let selection = Selection {
         variables: options.variables.clone(),
         interval: options.output_interval,
     };
     let mut recorder = options.output.as_ref().map(|p| Recorder::new(p, selection));
-    let mut observers: Vec<&mut dyn Observer> = Vec::new();
+    let mut observers: Vec<&mut dyn Observer> = others.iter_mut().map(|o| &mut **o as _).collect();
     if let Some(r) = recorder.as_mut() {
         observers.push(r);
     }

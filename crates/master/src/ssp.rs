@@ -918,6 +918,43 @@ pub fn write_ssp(
     Ok(path)
 }
 
+/// The package `text` names: a system's name (no path separator and no `.ssp`, e.g. `tunnel`,
+/// the rule of the Python module's `ssp_path`) is the `<name>.ssp` that `shipped` holds (the
+/// systems `vifs package` writes, or those installed with the Python package); anything else is
+/// a path, as it is.
+pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, String> {
+    if text.contains(std::path::MAIN_SEPARATOR) || text.contains('/') || text.ends_with(".ssp") {
+        return Ok(text.into());
+    }
+    let path = shipped.join(format!("{text}.ssp"));
+    if path.is_file() {
+        return Ok(path);
+    }
+    let names: Vec<String> = std::fs::read_dir(shipped)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            name.strip_suffix(".ssp").map(str::to_owned)
+        })
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    Err(if names.is_empty() {
+        format!(
+            "{text}: no such system ({} holds none: `vifs package` writes them), nor a path to an .ssp file",
+            shipped.display()
+        )
+    } else {
+        format!(
+            "{text}: no such system{} (the systems in {}: {}), nor a path to an .ssp file",
+            crate::names::did_you_mean(text, names.iter().map(String::as_str)),
+            shipped.display(),
+            names.join(", ")
+        )
+    })
+}
+
 /// An SSP package opened for reading.
 pub struct Package {
     archive: zip::ZipArchive<std::fs::File>,
@@ -999,5 +1036,33 @@ impl Package {
         sets.sort();
         sets.dedup();
         sets
+    }
+
+    /// Refuses a parameter set the package does not carry, with the nearest names and the sets
+    /// it has.
+    pub fn check_parameter_set(&self, set: &str) -> Result<(), String> {
+        let sets = self.parameter_sets();
+        if sets.iter().any(|s| s == set) {
+            return Ok(());
+        }
+        Err(format!(
+            "the package has no parameter set {set}{} (it has: {})",
+            crate::names::did_you_mean(set, sets.iter().map(String::as_str)),
+            sets.join(", ")
+        ))
+    }
+
+    /// The set the components' parameter files are bound to (`resources/<set>/...`), if they
+    /// are all of one.
+    pub fn bound_parameter_set(&self) -> Option<String> {
+        let mut sets = self.ssd.components.iter().flat_map(|c| {
+            c.parameter_files.iter().map(|f| {
+                f.strip_prefix("resources/")
+                    .and_then(|f| f.split_once('/'))
+                    .map(|(set, _)| set)
+            })
+        });
+        let first = sets.next()??;
+        sets.all(|s| s == Some(first)).then(|| first.to_owned())
     }
 }

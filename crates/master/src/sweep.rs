@@ -27,6 +27,7 @@ use vifs_modeldescription::ModelDescription;
 use crate::facts::Mapping;
 use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
+use crate::names::{no_component, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
 use crate::ssp::{Package, Value};
@@ -159,12 +160,13 @@ impl Factor {
                     mapping.sources().join(", ")
                 ))
             })?;
-            let md = variables
-                .get(component)
-                .ok_or_else(|| bad(format!("the system has no component {component}")))?;
+            let md = variables.get(component).ok_or_else(|| {
+                let names = variables.keys().map(String::as_str);
+                bad(format!("the system has {}", no_component(component, names)))
+            })?;
             let v = md
                 .variable(variable)
-                .ok_or_else(|| bad(format!("{component} has no variable {variable}")))?;
+                .ok_or_else(|| bad(no_variable(component, variable, md)))?;
             types.push(v.type_name.clone());
         }
         if types.iter().any(|t| *t != types[0]) {
