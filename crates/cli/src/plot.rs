@@ -8,6 +8,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use vifs_master::format::significant;
@@ -375,7 +376,6 @@ pub(crate) fn panel(
         .y_label_formatter(&tick)
         .draw()
         .map_err(&error)?;
-    let mut keys = Vec::new();
     if let Some(g) = gust {
         let corners = [(g.start.max(x0), y.start), (g.end.min(x1), y.end)];
         c.draw_series(std::iter::once(Rectangle::new(
@@ -384,7 +384,19 @@ pub(crate) fn panel(
         )))
         .map_err(&error)?;
     }
-    // the bands first, so that no band hides a mean line
+    draw_curves(&mut c, curves).map_err(&error)?;
+    let keys = keys(curves, gust);
+    match key {
+        Some(area) => legend(&area, path, &keys),
+        None => Ok(()),
+    }
+}
+
+/// The curves on the chart: the bands first, so that no band hides a mean line.
+fn draw_curves<DB: DrawingBackend>(
+    c: &mut ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    curves: &[Curve],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     for e in curves.iter().filter_map(|c| c.band.map(|e| (c.color, e))) {
         let (color, e) = e;
         let outline: Vec<(f64, f64)> = e
@@ -397,21 +409,27 @@ pub(crate) fn panel(
         c.draw_series(std::iter::once(Polygon::new(
             outline,
             color.mix(0.25).filled(),
-        )))
-        .map_err(&error)?;
+        )))?;
     }
     for curve in curves {
         c.draw_series(LineSeries::new(
             curve.points.iter().copied(),
             curve.color.stroke_width(2),
-        ))
-        .map_err(&error)?;
-        keys.push(match curve.band {
+        ))?;
+    }
+    Ok(())
+}
+
+/// The legend of a panel's curves, what its bands mean, and the gust.
+fn keys(curves: &[Curve], gust: Option<&Gust>) -> Vec<Key> {
+    let mut keys: Vec<Key> = curves
+        .iter()
+        .map(|curve| match curve.band {
             Some(_) => Key::Band(curve.color, curve.label.clone()),
             None => Key::Line(curve.color, curve.label.clone()),
-        });
-    }
-    if banded {
+        })
+        .collect();
+    if curves.iter().any(|c| c.band.is_some()) {
         keys.push(Key::Text("line: wingbeat mean".into()));
         keys.push(Key::Text("band: min..max in each wingbeat".into()));
     }
@@ -420,10 +438,7 @@ pub(crate) fn panel(
         keys.push(Key::Gust(when));
         keys.push(Key::Text(peak));
     }
-    match key {
-        Some(area) => legend(&area, path, &keys),
-        None => Ok(()),
-    }
+    keys
 }
 
 /// Signals drawn against one y axis (one unit, one scale).
@@ -543,21 +558,8 @@ fn over_time(
                 .collect()
         })
         .collect();
-    let line = |(color, s): &(RGBColor, &Series)| Curve {
-        color: *color,
-        label: s.label.clone(),
-        points: s.x.iter().copied().zip(s.y.iter().copied()).collect(),
-        band: None,
-    };
     if edges.len() <= MIN_WINGBEATS {
-        let height = if groups.len() == 1 { 420 } else { 260 };
-        return stacked(path, title, &vec![height; groups.len()], |areas| {
-            for ((area, g), curves) in areas.iter().zip(groups).zip(&colored) {
-                let curves: Vec<Curve> = curves.iter().map(line).collect();
-                panel(area, path, None, ("time [s]", g.y_label), &curves, gust)?;
-            }
-            Ok(())
-        });
+        return sample_by_sample(path, title, groups, &colored, gust);
     }
     let bands: Vec<Vec<Envelope>> = groups
         .iter()
@@ -568,26 +570,7 @@ fn over_time(
                 .collect()
         })
         .collect();
-    let mut whole: Vec<(&str, Vec<Curve>)> = Vec::new();
-    for ((g, curves), bands) in groups.iter().zip(&colored).zip(&bands) {
-        for members in without_overlap(&bands.iter().collect::<Vec<_>>()) {
-            let panel = members
-                .iter()
-                .map(|&k| Curve {
-                    color: curves[k].0,
-                    label: curves[k].1.label.clone(),
-                    points: bands[k]
-                        .time
-                        .iter()
-                        .copied()
-                        .zip(bands[k].mean.iter().copied())
-                        .collect(),
-                    band: Some(&bands[k]),
-                })
-                .collect();
-            whole.push((g.y_label, panel));
-        }
-    }
+    let whole = over_the_run(groups, &colored, &bands);
     let wingbeats = edges.len() - 1;
     let first = (wingbeats - ZOOM_WINGBEATS) / 2;
     let (a, b) = (edges[first], edges[first + ZOOM_WINGBEATS]);
@@ -624,6 +607,60 @@ fn over_time(
         }
         Ok(())
     })
+}
+
+/// A short run: each group sample by sample in a panel of its own.
+fn sample_by_sample(
+    path: &Path,
+    title: &str,
+    groups: &[Group],
+    colored: &[Vec<(RGBColor, &Series)>],
+    gust: Option<&Gust>,
+) -> Result<(), String> {
+    let line = |(color, s): &(RGBColor, &Series)| Curve {
+        color: *color,
+        label: s.label.clone(),
+        points: s.x.iter().copied().zip(s.y.iter().copied()).collect(),
+        band: None,
+    };
+    let height = if groups.len() == 1 { 420 } else { 260 };
+    stacked(path, title, &vec![height; groups.len()], |areas| {
+        for ((area, g), curves) in areas.iter().zip(groups).zip(colored) {
+            let curves: Vec<Curve> = curves.iter().map(line).collect();
+            panel(area, path, None, ("time [s]", g.y_label), &curves, gust)?;
+        }
+        Ok(())
+    })
+}
+
+/// The panels over the whole run, (y label, curves): each group's wingbeat means over their
+/// bands, split where bands would overlap.
+fn over_the_run<'a>(
+    groups: &[Group<'a>],
+    colored: &[Vec<(RGBColor, &Series)>],
+    bands: &'a [Vec<Envelope>],
+) -> Vec<(&'a str, Vec<Curve<'a>>)> {
+    let mut whole = Vec::new();
+    for ((g, curves), bands) in groups.iter().zip(colored).zip(bands) {
+        for members in without_overlap(&bands.iter().collect::<Vec<_>>()) {
+            let panel = members
+                .iter()
+                .map(|&k| Curve {
+                    color: curves[k].0,
+                    label: curves[k].1.label.clone(),
+                    points: bands[k]
+                        .time
+                        .iter()
+                        .copied()
+                        .zip(bands[k].mean.iter().copied())
+                        .collect(),
+                    band: Some(&bands[k]),
+                })
+                .collect();
+            whole.push((g.y_label, panel));
+        }
+    }
+    whole
 }
 
 /// The ranges `x` and `y` widened about their middles until a unit of each is as many pixels
@@ -800,60 +837,128 @@ pub fn plot(csv: &Columns, surroundings: &Environment, dir: &Path) -> Result<Vec
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let time = csv.get("time").ok_or("the results have no time column")?;
     let t = time.as_slice();
-    let clock = component(csv, &[".left.stroke_rate"])
-        .map(|w| wingbeat_edges(t, &csv[&format!("{w}.left.stroke_rate")]));
     let wind = component(csv, &[".wind.x", ".wind.y", ".wind.z"]);
-    let gust = wind.and_then(|w| {
-        let axis = |a: &str| csv[&format!("{w}.wind.{a}")].as_slice();
-        Gust::of(t, [axis("x"), axis("y"), axis("z")])
-    });
-    let col = |name: String| csv.get(&name).cloned().unwrap_or_default();
-    let scaled = |name: String, k: f64| col(name).into_iter().map(|x| x * k).collect::<Vec<f64>>();
-    let deg = 180.0 / std::f64::consts::PI;
+    let run = Run {
+        csv,
+        t,
+        clock: component(csv, &[".left.stroke_rate"])
+            .map(|w| wingbeat_edges(t, &csv[&format!("{w}.left.stroke_rate")])),
+        gust: wind.and_then(|w| {
+            let axis = |a: &str| csv[&format!("{w}.wind.{a}")].as_slice();
+            Gust::of(t, [axis("x"), axis("y"), axis("z")])
+        }),
+        dir,
+    };
     let mut written = Vec::new();
-    let emit = |name: &str, title: &str, groups: Vec<Group>| {
+    if let Some(a) = component(csv, &[".force.z", ".force.x", ".left.lift"]) {
+        let names = ["force.z", "force.x", "left.lift", "left.drag"];
+        let groups = vec![group(
+            "force [mN] (body frame)",
+            run.signals(a, &names, 1e3),
+        )];
+        written.extend(run.emit("forces.svg", "Aerodynamic forces", groups)?);
+    }
+    if let Some(w) = wind {
+        let names = ["wind.x", "wind.y", "wind.z"];
+        let groups = vec![group("wind [m/s] (world)", run.signals(w, &names, 1.0))];
+        written.extend(run.emit("wind.svg", "Wind", groups)?);
+    }
+    let body = [".position.x", ".position.y", ".position.z", ".quaternion.w"];
+    if let Some(b) = component(csv, &body) {
+        written.extend(run.trajectories(b, surroundings)?);
+        let groups = vec![group(
+            "angle [deg]",
+            run.signals(b, &["roll", "pitch", "yaw"], DEG),
+        )];
+        written.extend(run.emit(
+            "attitude.svg",
+            "Attitude (ZYX; + pitch is nose down, + roll right wing down)",
+            groups,
+        )?);
+    }
+    if let Some(s) = component(csv, &[".gyro.x", ".gyro.y", ".gyro.z"]) {
+        written.extend(run.sensors(s)?);
+    }
+    if let Some(e) = component(csv, &[".left_eye.response", ".right_eye.response"]) {
+        let names = ["left_eye.response", "right_eye.response"];
+        let groups = vec![group(
+            "response [mean luminance^2]",
+            run.signals(e, &names, 1.0),
+        )];
+        written.extend(run.emit("eyes.svg", "Summed EMD responses of the eyes", groups)?);
+    }
+    let commands = [".cmd.left.stroke_amplitude", ".cmd.left.stroke_offset"];
+    if let Some(c) = component(csv, &commands) {
+        written.extend(run.commands(c)?);
+    }
+    if written.is_empty() {
+        return Err("the results hold none of the quantities vifs plot draws".into());
+    }
+    Ok(written)
+}
+
+/// Degrees per radian.
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+fn group<'a>(y_label: &'a str, series: Vec<Series<'a>>) -> Group<'a> {
+    Group { y_label, series }
+}
+
+/// What the plots of one run share: its columns and time, its wingbeats and gust, and the
+/// folder they go to.
+struct Run<'a> {
+    csv: &'a Columns,
+    t: &'a [f64],
+    /// The wingbeats' edges by the wing drive's clock, if the run has one.
+    clock: Option<Vec<f64>>,
+    gust: Option<Gust>,
+    dir: &'a Path,
+}
+
+impl<'a> Run<'a> {
+    /// The column `name` times `k` (empty if the results have none).
+    fn scaled(&self, name: &str, k: f64) -> Vec<f64> {
+        let column = self.csv.get(name).map(Vec::as_slice).unwrap_or_default();
+        column.iter().map(|x| x * k).collect()
+    }
+
+    /// The series `prefix.name` that the results have, times `k`.
+    fn signals(&self, prefix: &str, names: &[&str], k: f64) -> Vec<Series<'a>> {
+        names
+            .iter()
+            .filter(|s| self.csv.contains_key(&format!("{prefix}.{s}")))
+            .map(|s| Series {
+                label: (*s).to_owned(),
+                x: self.t,
+                y: self.scaled(&format!("{prefix}.{s}"), k),
+            })
+            .collect()
+    }
+
+    /// The plot `name` of the groups over time (those with a signal), none if no group has one.
+    fn emit(&self, name: &str, title: &str, groups: Vec<Group>) -> Result<Option<PathBuf>, String> {
         let groups: Vec<Group> = groups
             .into_iter()
             .filter(|g| !g.series.is_empty())
             .collect();
         if groups.is_empty() {
-            return Ok::<_, String>(None);
+            return Ok(None);
         }
-        let path = dir.join(name);
-        over_time(&path, title, &groups, clock.as_deref(), gust.as_ref())?;
+        let path = self.dir.join(name);
+        over_time(
+            &path,
+            title,
+            &groups,
+            self.clock.as_deref(),
+            self.gust.as_ref(),
+        )?;
         Ok(Some(path))
-    };
-    // the series `prefix.name` that the results have, times k
-    let signals = |prefix: &str, names: &[&str], k: f64| -> Vec<Series> {
-        names
-            .iter()
-            .filter(|s| csv.contains_key(&format!("{prefix}.{s}")))
-            .map(|s| Series {
-                label: (*s).to_owned(),
-                x: t,
-                y: scaled(format!("{prefix}.{s}"), k),
-            })
-            .collect()
-    };
-    let group = |y_label, series| Group { y_label, series };
+    }
 
-    if let Some(a) = component(csv, &[".force.z", ".force.x", ".left.lift"]) {
-        let names = ["force.z", "force.x", "left.lift", "left.drag"];
-        let groups = vec![group("force [mN] (body frame)", signals(a, &names, 1e3))];
-        written.extend(emit("forces.svg", "Aerodynamic forces", groups)?);
-    }
-    if let Some(w) = wind {
-        let groups = vec![group(
-            "wind [m/s] (world)",
-            signals(w, &["wind.x", "wind.y", "wind.z"], 1.0),
-        )];
-        written.extend(emit("wind.svg", "Wind", groups)?);
-    }
-    if let Some(b) = component(
-        csv,
-        &[".position.x", ".position.y", ".position.z", ".quaternion.w"],
-    ) {
-        let at = |axis: &str| scaled(format!("{b}.position.{axis}"), 1e3);
+    /// The trajectory of the body `b` from above, with the tunnel's walls, and from the side,
+    /// with its floor and ceiling.
+    fn trajectories(&self, b: &str, s: &Environment) -> Result<Vec<PathBuf>, String> {
+        let at = |axis: &str| self.scaled(&format!("{b}.position.{axis}"), 1e3);
         let (x, y, z) = (at("x"), at("y"), at("z"));
         let mm = |label: &str, value: f64| {
             (
@@ -861,7 +966,6 @@ pub fn plot(csv: &Columns, surroundings: &Environment, dir: &Path) -> Result<Vec
                 format!("{label} {} mm", significant(1e3 * value, 3)),
             )
         };
-        let s = surroundings;
         let walls: Vec<(f64, String)> = s
             .tunnel_width
             .map(|w| 0.5 * w)
@@ -875,89 +979,75 @@ pub fn plot(csv: &Columns, surroundings: &Environment, dir: &Path) -> Result<Vec
         .into_iter()
         .flatten()
         .collect();
-        let path = dir.join("trajectory_top.svg");
-        let labels = ("x [mm] (world)", "y [mm] (world, left)");
-        trajectory(
-            &path,
-            "Trajectory from above",
-            labels,
-            (t, &x, &y),
-            &walls,
-            gust.as_ref(),
-        )?;
-        written.push(path);
-        let path = dir.join("trajectory_side.svg");
-        let labels = ("x [mm] (world)", "z [mm] (world, up)");
-        trajectory(
-            &path,
-            "Trajectory from the side",
-            labels,
-            (t, &x, &z),
-            &floors,
-            gust.as_ref(),
-        )?;
-        written.push(path);
-        let groups = vec![group(
-            "angle [deg]",
-            signals(b, &["roll", "pitch", "yaw"], deg),
-        )];
-        written.extend(emit(
-            "attitude.svg",
-            "Attitude (ZYX; + pitch is nose down, + roll right wing down)",
-            groups,
-        )?);
+        let views = [
+            (
+                "trajectory_top.svg",
+                "Trajectory from above",
+                "y [mm] (world, left)",
+                &y,
+                &walls,
+            ),
+            (
+                "trajectory_side.svg",
+                "Trajectory from the side",
+                "z [mm] (world, up)",
+                &z,
+                &floors,
+            ),
+        ];
+        let mut written = Vec::new();
+        for (name, title, across, values, levels) in views {
+            let path = self.dir.join(name);
+            let labels = ("x [mm] (world)", across);
+            trajectory(
+                &path,
+                title,
+                labels,
+                (self.t, &x, values),
+                levels,
+                self.gust.as_ref(),
+            )?;
+            written.push(path);
+        }
+        Ok(written)
     }
-    if let Some(s) = component(csv, &[".gyro.x", ".gyro.y", ".gyro.z"]) {
+
+    /// The readings of the inertial sensors `s`: the halteres' rates and the ocelli's angles.
+    fn sensors(&self, s: &str) -> Result<Vec<PathBuf>, String> {
         let groups = vec![group(
             "angular rate [rad/s] (body frame)",
-            signals(s, &["gyro.x", "gyro.y", "gyro.z"], 1.0),
+            self.signals(s, &["gyro.x", "gyro.y", "gyro.z"], 1.0),
         )];
-        written.extend(emit("gyro.svg", "Haltere (rate gyro) readings", groups)?);
+        let gyro = self.emit("gyro.svg", "Haltere (rate gyro) readings", groups)?;
         let groups = vec![group(
             "angle [deg]",
-            signals(s, &["ocelli.roll", "ocelli.pitch"], deg),
+            self.signals(s, &["ocelli.roll", "ocelli.pitch"], DEG),
         )];
-        written.extend(emit("ocelli.svg", "Ocelli", groups)?);
+        let ocelli = self.emit("ocelli.svg", "Ocelli", groups)?;
+        Ok(gyro.into_iter().chain(ocelli).collect())
     }
-    if let Some(e) = component(csv, &[".left_eye.response", ".right_eye.response"]) {
-        let names = ["left_eye.response", "right_eye.response"];
-        let groups = vec![group(
-            "response [mean luminance^2]",
-            signals(e, &names, 1.0),
-        )];
-        written.extend(emit(
-            "eyes.svg",
-            "Summed EMD responses of the eyes",
-            groups,
-        )?);
-    }
-    if let Some(c) = component(
-        csv,
-        &[".cmd.left.stroke_amplitude", ".cmd.left.stroke_offset"],
-    ) {
-        let sides = |quantity: &str| {
-            [
+
+    /// The controller `c`'s wing commands, left and right: amplitude and offset each against
+    /// its own axis, and the split cycle.
+    fn commands(&self, c: &str) -> Result<Vec<PathBuf>, String> {
+        let pair = |quantity: &str, k: f64| {
+            let names = [
                 format!("cmd.left.{quantity}"),
                 format!("cmd.right.{quantity}"),
-            ]
-        };
-        let pair = |quantity: &str, k: f64| {
-            let names = sides(quantity);
-            signals(c, &[names[0].as_str(), names[1].as_str()], k)
+            ];
+            self.signals(c, &[names[0].as_str(), names[1].as_str()], k)
         };
         let groups = vec![
-            group("stroke amplitude [deg]", pair("stroke_amplitude", deg)),
-            group("stroke offset [deg]", pair("stroke_offset", deg)),
+            group("stroke amplitude [deg]", pair("stroke_amplitude", DEG)),
+            group("stroke offset [deg]", pair("stroke_offset", DEG)),
         ];
-        written.extend(emit("commands.svg", "Wing commands", groups)?);
+        let commands = self.emit("commands.svg", "Wing commands", groups)?;
         let groups = vec![group("split cycle [1]", pair("split_cycle", 1.0))];
-        written.extend(emit("split_cycle.svg", "Split cycle command", groups)?);
+        let split = self.emit("split_cycle.svg", "Split cycle command", groups)?;
+        Ok(commands.into_iter().chain(split).collect())
     }
-    if written.is_empty() {
-        return Err("the results hold none of the quantities vifs plot draws".into());
-    }
-    Ok(written)
 }
+
 #[cfg(test)]
 mod tests {
     use super::*;

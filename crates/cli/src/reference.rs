@@ -13,7 +13,7 @@
 use std::path::{Path, PathBuf};
 
 use vifs_master::slave::Slave;
-use vifs_master::ssp::SYSTEMS;
+use vifs_master::ssp::{SYSTEMS, SystemSpec};
 use vifs_master::table::{Column, Table};
 use vifs_modeldescription::ModelDescription;
 
@@ -77,6 +77,40 @@ struct Inputs {
     rows: Vec<Vec<f64>>,
 }
 
+/// The run of the system `spec` (its package `ssp`) that feeds `unit`, recorded at the unit's
+/// communication points `times`.
+fn run_for(
+    unit: &str,
+    spec: &SystemSpec,
+    ssp: &Path,
+    work: &Path,
+    times: &[f64],
+) -> Result<Table, String> {
+    let system = spec.name;
+    let step = times[1] - times[0];
+    let interval = (step / spec.step).round();
+    if (interval * spec.step - step).abs() > 1e-9 * step {
+        return Err(format!(
+            "{unit}: its step {step} is not a multiple of {system}'s {}",
+            spec.step
+        ));
+    }
+    let output = work.join(format!("{system}-for-{unit}.csv"));
+    let options = vifs_master::run::Options {
+        stop_time: times.last().copied(),
+        output: Some(output.clone()),
+        output_interval: interval as usize,
+        ..Default::default()
+    };
+    vifs_master::run::simulate(ssp, &options)
+        .map_err(|e| format!("{unit}: the run of {system} for its inputs: {e}"))?;
+    let table = Table::read(&output)?;
+    if table.rows() < times.len() {
+        return Err(format!("{unit}: {system} stopped before the stop time"));
+    }
+    Ok(table)
+}
+
 /// The unit's inputs along its default experiment, from the run of the system it is part of
 /// (none for a unit without inputs).
 fn inputs(
@@ -102,27 +136,13 @@ fn inputs(
         .iter()
         .find(|c| c.1 == unit)
         .expect("a part");
-    let step = times[1] - times[0];
-    let interval = (step / spec.step).round();
-    if (interval * spec.step - step).abs() > 1e-9 * step {
-        return Err(format!(
-            "{unit}: its step {step} is not a multiple of {system}'s {}",
-            spec.step
-        ));
-    }
-    let output = work.join(format!("{system}-for-{unit}.csv"));
-    let options = vifs_master::run::Options {
-        stop_time: times.last().copied(),
-        output: Some(output.clone()),
-        output_interval: interval as usize,
-        ..Default::default()
-    };
-    vifs_master::run::simulate(&ssp_dir.join(format!("{system}.ssp")), &options)
-        .map_err(|e| format!("{unit}: the run of {system} for its inputs: {e}"))?;
-    let table = Table::read(&output)?;
-    if table.rows() < times.len() {
-        return Err(format!("{unit}: {system} stopped before the stop time"));
-    }
+    let table = run_for(
+        unit,
+        spec,
+        &ssp_dir.join(format!("{system}.ssp")),
+        work,
+        times,
+    )?;
     // connections are made by name: an input is fed by another component's output of its name;
     // one the system leaves unconnected keeps its start value (written too, so that fmpy finds
     // every input in the file)

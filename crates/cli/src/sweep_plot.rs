@@ -360,49 +360,85 @@ fn heat_map(path: &Path, x: &Named, y: &Named, m: &Named) -> Result<(), String> 
         .draw()
         .map_err(&error)?;
     let span = if high > low { high - low } else { 1.0 };
-    let cell = |k: usize| {
-        let (i, j) = (
-            xs.partition_point(|&v| v < x.values[k]),
-            ys.partition_point(|&v| v < y.values[k]),
-        );
-        ((ex[i], ey[j]), (ex[i + 1], ey[j + 1]))
+    let grid = Grid {
+        x,
+        y,
+        m,
+        levels: (&xs, &ys),
+        edges: (&ex, &ey),
+        low,
+        span,
     };
-    let value = |k: usize| m.values[k];
-    c.draw_series((0..m.values.len()).map(|k| {
-        let fill = if value(k).is_finite() {
-            ViridisRGB.get_color_normalized(value(k), low, low + span)
-        } else {
-            RGBColor(200, 200, 200)
-        };
-        Rectangle::new([cell(k).0, cell(k).1], fill.filled())
-    }))
-    .map_err(&error)?;
-    let text = |k: usize| {
-        if value(k).is_finite() {
-            significant(value(k), 3)
-        } else {
-            "failed".into()
-        }
-    };
+    c.draw_series((0..m.values.len()).map(|k| grid.rectangle(k)))
+        .map_err(&error)?;
     // each cell's value where every cell has room for its label
     let (cell_width, cell_height) = (width / xs.len() as u32, height / ys.len() as u32);
     let widest = (0..m.values.len())
-        .map(|k| text_width(&text(k)))
+        .map(|k| text_width(&grid.text(k)))
         .max()
         .unwrap_or(0);
     if widest <= cell_width && cell_height >= 16 {
-        c.draw_series((0..m.values.len()).map(|k| {
-            let ((x0, y0), (x1, y1)) = cell(k);
-            let dark = value(k).is_finite() && (value(k) - low) / span < 0.6;
-            let style = TextStyle::from(("sans-serif", 12).into_font())
-                .color(if dark { &WHITE } else { &BLACK })
-                .pos(Pos::new(HPos::Center, VPos::Center));
-            Text::new(text(k), (0.5 * (x0 + x1), 0.5 * (y0 + y1)), style)
-        }))
-        .map_err(&error)?;
+        c.draw_series((0..m.values.len()).map(|k| grid.label(k)))
+            .map_err(&error)?;
     }
     colour_bar(&bar, path, &m.label, low, low + span)?;
     root.present().map_err(&error)
+}
+
+/// The cells of a heat map: one per run, at its levels of `x` and `y`, coloured by `m` over
+/// `low..low + span`.
+struct Grid<'a> {
+    x: &'a Named,
+    y: &'a Named,
+    m: &'a Named,
+    /// The levels of x and y, and the edges of their cells.
+    levels: (&'a [f64], &'a [f64]),
+    edges: (&'a [f64], &'a [f64]),
+    low: f64,
+    span: f64,
+}
+
+impl Grid<'_> {
+    /// Run k's corners.
+    fn cell(&self, k: usize) -> ((f64, f64), (f64, f64)) {
+        let ((xs, ys), (ex, ey)) = (self.levels, self.edges);
+        let (i, j) = (
+            xs.partition_point(|&v| v < self.x.values[k]),
+            ys.partition_point(|&v| v < self.y.values[k]),
+        );
+        ((ex[i], ey[j]), (ex[i + 1], ey[j + 1]))
+    }
+
+    fn rectangle(&self, k: usize) -> Rectangle<(f64, f64)> {
+        let value = self.m.values[k];
+        let fill = if value.is_finite() {
+            ViridisRGB.get_color_normalized(value, self.low, self.low + self.span)
+        } else {
+            RGBColor(200, 200, 200)
+        };
+        let (a, b) = self.cell(k);
+        Rectangle::new([a, b], fill.filled())
+    }
+
+    fn text(&self, k: usize) -> String {
+        let value = self.m.values[k];
+        if value.is_finite() {
+            significant(value, 3)
+        } else {
+            "failed".into()
+        }
+    }
+
+    /// Run k's value in the middle of its cell, white on the dark colours.
+    fn label(&self, k: usize) -> Text<'static, (f64, f64), String> {
+        let ((x0, y0), (x1, y1)) = self.cell(k);
+        let value = self.m.values[k];
+        let dark = value.is_finite() && (value - self.low) / self.span < 0.6;
+        let style = TextStyle::from(("sans-serif", 12).into_font())
+            .color(if dark { &WHITE } else { &BLACK })
+            .pos(Pos::new(HPos::Center, VPos::Center));
+        Text::new(self.text(k), (0.5 * (x0 + x1), 0.5 * (y0 + y1)), style)
+    }
 }
 
 /// A vertical scale of the colours from `low` to `high`, described by `label`.
