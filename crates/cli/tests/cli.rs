@@ -53,7 +53,8 @@ fn a_run_writes_a_csv_fmpy_reads_and_a_summary() {
         "{out}"
     );
     // the summary: where the system ended, the outputs that are continuous states of their
-    // unit (the held body's), with their unit at three significant digits
+    // unit (the held body's; its attitude as Euler angles), with their unit at three
+    // significant digits
     let summary: Vec<(&str, &str)> = out
         .lines()
         .filter_map(|l| l.strip_prefix("  ")?.split_once(" = "))
@@ -65,10 +66,9 @@ fn a_run_writes_a_csv_fmpy_reads_and_a_summary() {
             "body.position.x",
             "body.position.y",
             "body.position.z",
-            "body.quaternion.w",
-            "body.quaternion.x",
-            "body.quaternion.y",
-            "body.quaternion.z",
+            "body.roll",
+            "body.pitch",
+            "body.yaw",
             "body.angular_velocity.x",
             "body.angular_velocity.y",
             "body.angular_velocity.z"
