@@ -402,9 +402,22 @@ mod tests {
         assert_eq!(select(&[]).unwrap(), vec![0, 1, 2]);
         assert_eq!(select(&["aero.*", "body.position.x"]).unwrap(), vec![0, 2]);
         assert_eq!(select(&["body.position.?"]).unwrap(), vec![0, 1]);
+        // the nearest names, not every column
+        let e = select(&["body.*", "body.positon.x"]).unwrap_err();
+        assert!(e.contains("(did you mean body.position.x?)"), "{e}");
         let e = select(&["body.*", "wind.*"]).unwrap_err();
-        assert!(e.contains("wind.*") && e.contains("aero.force.z"), "{e}");
+        assert!(e.contains("wind.*") && !e.contains("aero.force.z"), "{e}");
         assert!(select(&["body.[x"]).unwrap_err().contains("body.[x"));
+    }
+
+    #[test]
+    fn only_csv_and_parquet_names_are_recordings() {
+        for ok in ["run.csv", "run.CSV", "run.parquet", "run", "/dev/null"] {
+            assert_eq!(check_output(Path::new(ok)), Ok(()), "{ok}");
+        }
+        let e = check_output(Path::new("run.xlsx")).unwrap_err();
+        assert!(e.contains(".csv") && e.contains(".parquet") && e.contains(".xlsx"), "{e}");
+        assert!(check_output(Path::new("run.csv.gz")).is_err());
     }
 
     #[test]
