@@ -200,10 +200,17 @@ fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, S
         .collect())
 }
 
+/// ` (did you mean a or b?)` with the names among `names` nearest `name`, or "": the rule the
+/// command line's messages follow (`vifs_master::names`).
+#[pyfunction]
+fn did_you_mean(name: &str, names: Vec<String>) -> String {
+    vifs_master::names::did_you_mean(name, names.iter().map(String::as_str))
+}
+
 #[pymodule]
 mod _native {
     #[pymodule_export]
-    use super::{Sweep, describe, simulate};
+    use super::{Sweep, describe, did_you_mean, simulate};
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import atexit
 import concurrent.futures
-import difflib
 import functools
 import json
 import numbers
@@ -65,8 +64,8 @@ def systems() -> list[str]:
 
 
 def _nearest(name: str, names: Iterable[str]) -> str:
-    close = difflib.get_close_matches(name, list(names), n=3, cutoff=0.6)
-    return f" (did you mean {', '.join(close)}?)" if close else ""
+    """`` (did you mean ...?)`` with the nearest of ``names``, by the command line's rule."""
+    return _native.did_you_mean(name, list(names))
 
 
 def _shipped(folder: str, extension: str, name: str, names) -> str:

@@ -21,7 +21,7 @@ fn out_dir(name: &str) -> PathBuf {
 }
 
 /// Runs vifs in `cwd`; returns (exit status, stdout, stderr).
-fn vifs_in(cwd: &Path, args: &[&str]) -> (i32, String, String) {
+fn vifs_in<S: AsRef<std::ffi::OsStr>>(cwd: &Path, args: &[S]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_vifs"))
         .current_dir(cwd)
         .args(args)
@@ -35,7 +35,7 @@ fn vifs_in(cwd: &Path, args: &[&str]) -> (i32, String, String) {
 }
 
 /// The one line vifs refuses `args` with (status 1), which should say `needle`.
-fn refused(args: &[&str], needle: &str) -> String {
+fn refused<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S], needle: &str) -> String {
     let (status, _, err) = vifs_in(&root(), args);
     assert_eq!(status, 1, "{args:?}: {err}");
     assert_eq!(err.lines().count(), 1, "one line: {err}");
@@ -47,34 +47,39 @@ fn refused(args: &[&str], needle: &str) -> String {
 fn a_mistyped_name_gets_the_nearest() {
     let tethered = package("tethered");
     let t = tethered.to_str().unwrap();
-    refused(
-        &["simulate", t, "--set", "aero.wing.lenght=0.01"],
-        "--set aero.wing.lenght=0.01: aero has no variable wing.lenght (did you mean aero.wing.length?)",
-    );
-    refused(
-        &["simulate", t, "--set", "aeroo.wing.length=0.01"],
-        "no component aeroo (did you mean aero?)",
-    );
-    refused(
-        &["simulate", t, "--set", "insect.mas=1e-4"],
-        "nor a fact insect.mas (did you mean insect.mass?)",
-    );
-    refused(
-        &["simulate", t, "--parameter-set", "drosophila"],
-        "no parameter set drosophila (did you mean Drosophila?)",
-    );
-    refused(
-        &["simulate", t, "--rate", "bdy=2"],
-        "no component bdy (did you mean body?)",
-    );
-    refused(
-        &["linearize", "hover", "--parameter-set", "Robobee"],
-        "(did you mean RoboBee?)",
-    );
-    refused(
-        &["sweep", t, "--vary", "aero.air.density=1.1:1.3:2"],
-        "(did you mean aero.air_density?)",
-    );
+    let mistakes: [(&[&str], &str); 7] = [
+        (
+            &["simulate", t, "--set", "aero.wing.lenght=0.01"],
+            "--set aero.wing.lenght=0.01: aero has no variable wing.lenght (did you mean aero.wing.length?)",
+        ),
+        (
+            &["simulate", t, "--set", "aeroo.wing.length=0.01"],
+            "no component aeroo (did you mean aero?)",
+        ),
+        (
+            &["simulate", t, "--set", "insect.mas=1e-4"],
+            "nor a fact insect.mas (did you mean insect.mass?)",
+        ),
+        (
+            &["simulate", t, "--parameter-set", "drosophila"],
+            "no parameter set drosophila (did you mean Drosophila?)",
+        ),
+        (
+            &["simulate", t, "--rate", "bdy=2"],
+            "no component bdy (did you mean body?)",
+        ),
+        (
+            &["linearize", "hover", "--parameter-set", "Robobee"],
+            "(did you mean RoboBee?)",
+        ),
+        (
+            &["sweep", t, "--vary", "aero.air.density=1.1:1.3:2"],
+            "(did you mean aero.air_density?)",
+        ),
+    ];
+    for (args, needle) in mistakes {
+        refused(args, needle);
+    }
     // a system by a name vifs does not ship is a usage error, with the nearest
     let (status, _, err) = vifs_in(&root(), &["simulate", "tunel"]);
     assert_eq!(status, 2, "{err}");
@@ -141,14 +146,16 @@ fn a_shipped_system_by_name_is_its_package() {
 fn only_the_formats_vifs_writes_are_accepted() {
     let dir = out_dir("formats");
     let t = package("tethered");
+    let to = |output: &Path| {
+        let args = ["simulate", t.to_str().unwrap(), "--output"];
+        args.map(str::to_owned)
+            .into_iter()
+            .chain([output.display().to_string()])
+            .collect::<Vec<String>>()
+    };
     for name in ["run.xlsx", "run.json", "run.csv.gz"] {
         let output = dir.join(name);
-        let args = [
-            "simulate",
-            t.to_str().unwrap(),
-            "--output",
-            output.to_str().unwrap(),
-        ];
+        let args = to(&output);
         let extension = name.rsplit('.').next().unwrap();
         refused(
             &args,
@@ -160,12 +167,7 @@ fn only_the_formats_vifs_writes_are_accepted() {
     }
     for name in ["run.CSV", "run.parquet"] {
         let output = dir.join(name);
-        let args = [
-            "simulate",
-            t.to_str().unwrap(),
-            "--output",
-            output.to_str().unwrap(),
-        ];
+        let args = to(&output);
         let (status, _, err) = vifs_in(&dir, &args);
         assert_eq!(status, 0, "{name}: {err}");
         assert_eq!(Table::read(&output).unwrap().rows(), 201, "{name}");

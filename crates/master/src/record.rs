@@ -416,7 +416,10 @@ mod tests {
             assert_eq!(check_output(Path::new(ok)), Ok(()), "{ok}");
         }
         let e = check_output(Path::new("run.xlsx")).unwrap_err();
-        assert!(e.contains(".csv") && e.contains(".parquet") && e.contains(".xlsx"), "{e}");
+        assert!(
+            e.contains(".csv") && e.contains(".parquet") && e.contains(".xlsx"),
+            "{e}"
+        );
         assert!(check_output(Path::new("run.csv.gz")).is_err());
     }
 
