@@ -45,12 +45,18 @@ try:
     vifs.simulate("tethered", stop_time=0.001, variables="aero.force.zz")
     raise AssertionError("a mistyped output ran")
 except KeyError as e:
-    assert "aero.force.z" in str(e), e
+    assert "(did you mean aero.force.z?)" in str(e), e
 try:
     vifs.ssp_path("tunel")
     raise AssertionError("a mistyped system was found")
 except KeyError as e:
-    assert "tunnel" in str(e), e
+    assert "(did you mean tunnel?)" in str(e), e
+# a mistyped parameter: the nearest by the same rule as the command line's
+try:
+    vifs.simulate("tethered", parameters={"aero.wing.lenght": 0.01}, stop_time=0.001)
+    raise AssertionError("a mistyped parameter ran")
+except ValueError as e:
+    assert "(did you mean aero.wing.length?)" in str(e), e
 try:
     vifs.simulate("tethered", stop_time=0.001, output_interval=0)
     raise AssertionError("output_interval 0 ran")

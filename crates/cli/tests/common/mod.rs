@@ -19,6 +19,7 @@ pub fn package(name: &str) -> PathBuf {
 }
 
 /// Runs vifs; returns (success, stdout, stderr).
+#[allow(dead_code)] // a test file that needs the exit status runs vifs itself
 pub fn vifs(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_vifs"))
         .args(args)
