@@ -89,4 +89,8 @@ for command in (["vifs", "--help"], [sys.executable, "-m", "vifs", "--help"]):
 info = subprocess.run([sys.executable, "-m", "vifs", "info", vifs.fmu_path("Wind")], capture_output=True, text=True,
                       check=True).stdout
 assert "Wind" in info, info
+# the installed systems by name, as vifs.simulate takes them
+info = subprocess.run([sys.executable, "-m", "vifs", "info", "tunnel"], capture_output=True, text=True,
+                      check=True).stdout
+assert "parameter sets: Drosophila, MFI, RoboBee" in info, info
 print("python api: ok")
