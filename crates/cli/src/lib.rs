@@ -1,5 +1,6 @@
 pub mod animate;
 pub mod binaries;
+pub mod docs;
 pub mod info;
 pub mod linearize;
 pub mod package;

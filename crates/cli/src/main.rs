@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
-use vifs_cli::{animate, info, linearize, package, plot, reference, sweep_plot};
+use vifs_cli::{animate, docs, info, linearize, package, plot, reference, sweep_plot};
 use vifs_master::format::{quantity, significant};
 use vifs_master::{run, ssp, sweep};
 
@@ -106,6 +106,12 @@ enum Command {
     Info {
         /// An .fmu or .ssp file.
         file: PathBuf,
+    },
+    /// Write the documentation book's generated pages: one per unit and this command's reference.
+    Docs {
+        /// The book's source folder (default: <workspace>/docs).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 
@@ -441,6 +447,7 @@ fn write_summary(
 
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
     match cli.command {
+
         Command::Package {
             out: folder,
             native,
@@ -590,6 +597,10 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
             };
             write!(out, "{text}")?;
             Ok(())
+        }
+        Command::Docs { out: folder } => {
+            let pages = docs::write(folder, <Cli as clap::CommandFactory>::command())?;
+            Ok(pages.iter().try_for_each(|p| writeln!(out, "{}", p.display()))?)
         }
     }
 }
