@@ -1,5 +1,8 @@
-//! The repository stands alone: no file cites a document kept outside it, and every relative
-//! link of the README and of `docs/*.md` reaches a file (and a heading) that exists.
+//! The repository stands alone and its documentation holds together: no file cites a document
+//! kept outside it; every relative link of the README and of the book's pages (`docs/`) reaches a
+//! file (and a heading) that exists, the book's inside the book; the book lists every page, builds
+//! with mdBook, and every link of the built HTML resolves; and every figure a page quotes is the
+//! one `validation/figures.py` computed.
 
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -144,18 +147,31 @@ fn anchors(markdown: &str) -> HashSet<String> {
         .collect()
 }
 
+/// The documentation's Markdown pages: the README and every page of the book's folder `docs/`.
+fn pages(root: &Path) -> Vec<PathBuf> {
+    let mut pages = vec![root.join("README.md")];
+    let mut folders = vec![root.join("docs")];
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                folders.push(path);
+            } else if path.extension().is_some_and(|e| e == "md") {
+                pages.push(path);
+            }
+        }
+    }
+    pages.sort();
+    pages
+}
+
 #[test]
 fn every_relative_link_of_the_docs_resolves() {
     let root = root();
-    let mut pages = vec![root.join("README.md")];
-    for entry in std::fs::read_dir(root.join("docs")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "md") {
-            pages.push(path);
-        }
-    }
-    for page in ["conventions.md", "physics.md", "hosts.md"] {
-        assert!(pages.contains(&root.join("docs").join(page)), "docs/{page}");
+    let book = root.join("docs");
+    let pages = pages(&root);
+    for page in ["conventions.md", "physics.md", "hosts.md", "SUMMARY.md"] {
+        assert!(pages.contains(&book.join(page)), "docs/{page}");
     }
     let mut broken = Vec::new();
     let mut checked = 0;
@@ -175,6 +191,12 @@ fn every_relative_link_of_the_docs_resolves() {
             };
             if !linked.exists() {
                 broken.push(format!("{name}: {target}: no such file"));
+                continue;
+            }
+            // the built book holds only its own folder
+            let inside = linked.canonicalize().unwrap().starts_with(book.canonicalize().unwrap());
+            if page.starts_with(&book) && !inside {
+                broken.push(format!("{name}: {target}: outside the book (docs/)"));
             } else if !fragment.is_empty() && linked.extension().is_some_and(|e| e == "md") {
                 let headings = anchors(&std::fs::read_to_string(&linked).unwrap());
                 if !headings.contains(fragment) {
@@ -188,6 +210,185 @@ fn every_relative_link_of_the_docs_resolves() {
         "no relative link found: the link parser is broken"
     );
     assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
+
+#[test]
+fn the_book_lists_every_page() {
+    let root = root();
+    let book = root.join("docs");
+    let summary = std::fs::read_to_string(book.join("SUMMARY.md")).unwrap();
+    let listed: HashSet<PathBuf> = link_targets(&prose(&summary))
+        .iter()
+        .map(|target| book.join(target))
+        .collect();
+    let mut problems: Vec<String> = listed
+        .iter()
+        .filter(|page| !page.exists())
+        .map(|page| format!("SUMMARY.md lists {}, which does not exist", page.display()))
+        .collect();
+    for page in pages(&root).iter().filter(|p| p.starts_with(&book)) {
+        if !page.ends_with("SUMMARY.md") && !listed.contains(page) {
+            let name = page.strip_prefix(&root).unwrap().display();
+            problems.push(format!("{name} is not in docs/SUMMARY.md, so not in the book"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// mdBook: the one `scripts/test` installs into `.tools/`, or one on the PATH.
+fn mdbook(root: &Path) -> PathBuf {
+    let local = root.join(".tools/bin/mdbook");
+    if local.exists() {
+        return local;
+    }
+    let found = std::process::Command::new("mdbook")
+        .arg("--version")
+        .output();
+    assert!(
+        found.is_ok_and(|o| o.status.success()),
+        "mdbook is missing: scripts/test installs it into .tools/ ({})",
+        MDBOOK_INSTALL
+    );
+    PathBuf::from("mdbook")
+}
+
+const MDBOOK_INSTALL: &str = "cargo install --locked mdbook --version 0.5.4 --no-default-features --features search --root .tools";
+
+/// The `href` and `src` targets of an HTML page.
+fn html_targets(html: &str) -> Vec<String> {
+    let mut targets = Vec::new();
+    for attribute in ["href=\"", "src=\""] {
+        let mut rest = html;
+        while let Some(at) = rest.find(attribute) {
+            let after = &rest[at + attribute.len()..];
+            let Some(end) = after.find('"') else { break };
+            targets.push(after[..end].to_string());
+            rest = &after[end..];
+        }
+    }
+    targets
+}
+
+#[test]
+fn the_book_builds_and_every_link_of_it_resolves() {
+    let root = root();
+    let out = std::env::temp_dir().join(format!("vifs-book-{}", std::process::id()));
+    let built = std::process::Command::new(mdbook(&root))
+        .args(["build", "docs", "--dest-dir"])
+        .arg(&out)
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    let log = String::from_utf8_lossy(&built.stderr);
+    assert!(built.status.success(), "mdbook build failed:\n{log}");
+    let warnings: Vec<&str> = log.lines().filter(|l| l.contains("WARN")).collect();
+    assert!(warnings.is_empty(), "mdbook warns:\n{}", warnings.join("\n"));
+    let mut broken = Vec::new();
+    let mut checked = 0;
+    let mut folders = vec![out.clone()];
+    let mut html = Vec::new();
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                folders.push(path);
+            } else if path.extension().is_some_and(|e| e == "html") {
+                html.push(path);
+            }
+        }
+    }
+    for page in &html {
+        let text = std::fs::read_to_string(page).unwrap();
+        for target in html_targets(&text) {
+            let external = ["://", "mailto:", "javascript:", "{{"].iter().any(|s| target.contains(s));
+            if external || target.is_empty() {
+                continue;
+            }
+            checked += 1;
+            let (file, fragment) = target.split_once('#').unwrap_or((&target, ""));
+            let file = file.split('?').next().unwrap();
+            let linked = if file.is_empty() {
+                page.clone()
+            } else {
+                page.parent().unwrap().join(file)
+            };
+            let name = page.strip_prefix(&out).unwrap().display();
+            if !linked.exists() {
+                broken.push(format!("{name}: {target}: no such file"));
+            } else if !fragment.is_empty() && linked.extension().is_some_and(|e| e == "html") {
+                let linked_text = std::fs::read_to_string(&linked).unwrap();
+                if !linked_text.contains(&format!("id=\"{fragment}\"")) {
+                    broken.push(format!("{name}: {target}: no such anchor"));
+                }
+            }
+        }
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+    assert!(html.len() > 20 && checked > 100, "{} pages, {checked} links", html.len());
+    assert!(broken.is_empty(), "{}", broken.join("\n"));
+}
+
+/// The figures a page quotes: `<!--fig:KEY-->NUMBER`, as (key, the number as written).
+fn quoted_figures(text: &str) -> Vec<(String, String)> {
+    let mut quotes = Vec::new();
+    let mut rest = text;
+    while let Some(at) = rest.find("<!--fig:") {
+        let after = &rest[at + "<!--fig:".len()..];
+        let Some(end) = after.find("-->") else { break };
+        let number: String = after[end + 3..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == '-')
+            .collect();
+        quotes.push((after[..end].trim().to_string(), number));
+        rest = &after[end..];
+    }
+    quotes
+}
+
+/// Whether `quoted`, as written, is `value` rounded to the decimals it shows.
+fn rounds_to(value: f64, quoted: &str) -> bool {
+    let Ok(number) = quoted.parse::<f64>() else {
+        return false;
+    };
+    let decimals = quoted.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    (value - number).abs() <= 0.5 * 10f64.powi(-decimals) * (1.0 + 1e-9)
+}
+
+#[test]
+fn every_quoted_figure_is_the_one_its_script_computed() {
+    let root = root();
+    let table: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(root.join("docs/figures.json")).unwrap())
+            .unwrap();
+    let mut wrong = Vec::new();
+    let mut checked = 0;
+    for page in pages(&root) {
+        let name = page.strip_prefix(&root).unwrap().display().to_string();
+        for (key, quoted) in quoted_figures(&std::fs::read_to_string(&page).unwrap()) {
+            checked += 1;
+            match table[&key].as_f64() {
+                None => wrong.push(format!("{name}: {key}: not in docs/figures.json")),
+                Some(value) if !rounds_to(value, &quoted) => wrong.push(format!(
+                    "{name}: {key} is quoted as {quoted}, validation/figures.py gives {value}"
+                )),
+                Some(_) => {}
+            }
+        }
+    }
+    assert!(checked >= 10, "{checked} quoted figures: the quote parser is broken");
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn a_quote_is_read_at_its_precision() {
+    let text = "pushed <!--fig:a.b-->3.2 mm, <!--fig:c-->0.115% and <!--fig:d-->-12";
+    assert_eq!(
+        quoted_figures(text),
+        [("a.b", "3.2"), ("c", "0.115"), ("d", "-12")].map(|(k, v)| (k.to_string(), v.to_string()))
+    );
+    assert!(rounds_to(3.20528, "3.2") && rounds_to(3.25, "3.2") && !rounds_to(3.26, "3.2"));
+    assert!(rounds_to(0.114524, "0.115") && !rounds_to(0.114524, "0.12"));
+    assert!(!rounds_to(1.0, "") && rounds_to(-12.4, "-12"));
 }
 
 #[test]

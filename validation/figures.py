@@ -100,12 +100,27 @@ def published():
     return figures
 
 
+def robofly():
+    import robofly_wingbeat
+
+    fmu = os.path.join(ROOT, "target", "fmu", "Aerodynamics.fmu")
+    full, translational, _, mean_closed = robofly_wingbeat.wingbeat(fmu)
+    return {
+        "robofly.lift_mN": full[:, 1].mean() * 1e3,
+        # both wings over the MFI's 100 mg weight
+        "robofly.lift_weight": 2 * full[:, 1].mean() / (100e-6 * 9.81),
+        "robofly.translational_lift_mN": translational[:, 1].mean() * 1e3,
+        "robofly.closed_form_lift_mN": mean_closed * 1e3,
+    }
+
+
 def compute():
     sys.path.insert(0, HERE)
     with tempfile.TemporaryDirectory(prefix="vifs-figures-") as folder:
         figures = {**tunnel(folder), **hover(folder)}
     figures.update(coupling())
     figures.update(published())
+    figures.update(robofly())
     return {key: float(f"{value:.6g}") for key, value in sorted(figures.items())}
 
 

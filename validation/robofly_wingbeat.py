@@ -61,16 +61,23 @@ def dickinson(alpha):
     return 0.225 + 1.58 * math.sin(math.radians(2.13 * a - 7.20)), 1.92 - 1.55 * math.cos(math.radians(2.04 * a - 9.82))
 
 
-def main():
-    args = aerodynamics_arguments(__doc__)
-
-    full, p = run(args.fmu, {})
-    translational, _ = run(args.fmu, {"rotational_force": False, "added_mass": False})
+def wingbeat(fmu):
+    """The wingbeat of the full model and of the translational force alone, the closed form along
+    it, and the closed form's mean lift."""
+    full, p = run(fmu, {})
+    translational, _ = run(fmu, {"rotational_force": False, "added_mass": False})
     c_l, c_d = dickinson(ALPHA)
     area_moment = p["wing.length"] * p["wing.mean_chord"] * p["wing.length"] ** 2 * p["wing.r2"] ** 2
     q = 0.5 * p["air_density"] * area_moment * full[:, 4] ** 2
     closed = np.stack([c_l * q, c_d * q], axis=1)
     mean_closed = 0.5 * p["air_density"] * c_l * area_moment * (math.pi * FREQUENCY * AMPLITUDE) ** 2 / 2
+    return full, translational, closed, mean_closed
+
+
+def main():
+    args = aerodynamics_arguments(__doc__)
+
+    full, translational, closed, mean_closed = wingbeat(args.fmu)
 
     weight = 100e-6 * 9.81
     print(f"one wing, {FREQUENCY:g} Hz, stroke {math.degrees(AMPLITUDE):g} deg, alpha {math.degrees(ALPHA):g} deg at mid-stroke")

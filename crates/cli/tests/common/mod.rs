@@ -8,6 +8,7 @@ pub fn root() -> PathBuf {
 }
 
 /// `target/ssp/<name>.ssp`, which `vifs package` writes.
+#[allow(dead_code)] // not every test file runs packages
 pub fn package(name: &str) -> PathBuf {
     let path = root().join("target/ssp").join(format!("{name}.ssp"));
     assert!(
