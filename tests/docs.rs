@@ -194,7 +194,10 @@ fn every_relative_link_of_the_docs_resolves() {
                 continue;
             }
             // the built book holds only its own folder
-            let inside = linked.canonicalize().unwrap().starts_with(book.canonicalize().unwrap());
+            let inside = linked
+                .canonicalize()
+                .unwrap()
+                .starts_with(book.canonicalize().unwrap());
             if page.starts_with(&book) && !inside {
                 broken.push(format!("{name}: {target}: outside the book (docs/)"));
             } else if !fragment.is_empty() && linked.extension().is_some_and(|e| e == "md") {
@@ -229,7 +232,9 @@ fn the_book_lists_every_page() {
     for page in pages(&root).iter().filter(|p| p.starts_with(&book)) {
         if !page.ends_with("SUMMARY.md") && !listed.contains(page) {
             let name = page.strip_prefix(&root).unwrap().display();
-            problems.push(format!("{name} is not in docs/SUMMARY.md, so not in the book"));
+            problems.push(format!(
+                "{name} is not in docs/SUMMARY.md, so not in the book"
+            ));
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
@@ -282,7 +287,11 @@ fn the_book_builds_and_every_link_of_it_resolves() {
     let log = String::from_utf8_lossy(&built.stderr);
     assert!(built.status.success(), "mdbook build failed:\n{log}");
     let warnings: Vec<&str> = log.lines().filter(|l| l.contains("WARN")).collect();
-    assert!(warnings.is_empty(), "mdbook warns:\n{}", warnings.join("\n"));
+    assert!(
+        warnings.is_empty(),
+        "mdbook warns:\n{}",
+        warnings.join("\n")
+    );
     let mut broken = Vec::new();
     let mut checked = 0;
     let mut folders = vec![out.clone()];
@@ -300,7 +309,9 @@ fn the_book_builds_and_every_link_of_it_resolves() {
     for page in &html {
         let text = std::fs::read_to_string(page).unwrap();
         for target in html_targets(&text) {
-            let external = ["://", "mailto:", "javascript:", "{{"].iter().any(|s| target.contains(s));
+            let external = ["://", "mailto:", "javascript:", "{{"]
+                .iter()
+                .any(|s| target.contains(s));
             if external || target.is_empty() {
                 continue;
             }
@@ -324,7 +335,11 @@ fn the_book_builds_and_every_link_of_it_resolves() {
         }
     }
     std::fs::remove_dir_all(&out).unwrap();
-    assert!(html.len() > 20 && checked > 100, "{} pages, {checked} links", html.len());
+    assert!(
+        html.len() > 20 && checked > 100,
+        "{} pages, {checked} links",
+        html.len()
+    );
     assert!(broken.is_empty(), "{}", broken.join("\n"));
 }
 
@@ -375,7 +390,10 @@ fn every_quoted_figure_is_the_one_its_script_computed() {
             }
         }
     }
-    assert!(checked >= 10, "{checked} quoted figures: the quote parser is broken");
+    assert!(
+        checked >= 10,
+        "{checked} quoted figures: the quote parser is broken"
+    );
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 

@@ -447,7 +447,6 @@ fn write_summary(
 
 fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
     match cli.command {
-
         Command::Package {
             out: folder,
             native,
@@ -600,7 +599,9 @@ fn run(cli: Cli, out: &mut impl Write) -> Result<(), Failure> {
         }
         Command::Docs { out: folder } => {
             let pages = docs::write(folder, <Cli as clap::CommandFactory>::command())?;
-            Ok(pages.iter().try_for_each(|p| writeln!(out, "{}", p.display()))?)
+            Ok(pages
+                .iter()
+                .try_for_each(|p| writeln!(out, "{}", p.display()))?)
         }
     }
 }

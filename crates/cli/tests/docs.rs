@@ -67,7 +67,9 @@ fn a_unit_page_states_the_model_description_and_the_sets() {
     assert!(page.contains(&row), "no row {row} in\n{page}");
     // the MFI's mass through the fact insect.mass, with the source written beside it in MFI.ssv
     assert!(
-        page.contains("| `mass` | MFI | 1e-4 kg | `insect.mass` | 100 mg, the MFI target (Deng et al. 2006) |"),
+        page.contains(
+            "| `mass` | MFI | 1e-4 kg | `insect.mass` | 100 mg, the MFI target (Deng et al. 2006) |"
+        ),
         "{page}"
     );
     // what a system fixes
@@ -78,13 +80,32 @@ fn a_unit_page_states_the_model_description_and_the_sets() {
 fn the_cli_page_lists_every_command_and_option() {
     let (out, _) = generated();
     let page = std::fs::read_to_string(out.path().join(vifs_cli::docs::CLI_PAGE)).unwrap();
-    for command in ["package", "simulate", "sweep", "animate", "plot", "linearize", "info", "docs"] {
-        assert!(page.contains(&format!("\n## vifs {command}\n")), "vifs {command}");
+    for command in [
+        "package",
+        "simulate",
+        "sweep",
+        "animate",
+        "plot",
+        "linearize",
+        "info",
+        "docs",
+    ] {
+        assert!(
+            page.contains(&format!("\n## vifs {command}\n")),
+            "vifs {command}"
+        );
     }
-    for option in ["`--parameter-set <PARAMETER_SET>`", "`--hold-inputs`", "`--output-interval <N>`"] {
+    for option in [
+        "`--parameter-set <PARAMETER_SET>`",
+        "`--hold-inputs`",
+        "`--output-interval <N>`",
+    ] {
         assert!(page.contains(option), "{option} in\n{page}");
     }
     // a default value, and a flag without a value or a default
-    assert!(page.contains("| `--max-steps <MAX_STEPS>` | `100000000` |"), "{page}");
+    assert!(
+        page.contains("| `--max-steps <MAX_STEPS>` | `100000000` |"),
+        "{page}"
+    );
     assert!(page.contains("| `--native` |  |"), "{page}");
 }
