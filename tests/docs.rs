@@ -147,21 +147,28 @@ fn anchors(markdown: &str) -> HashSet<String> {
         .collect()
 }
 
-/// The documentation's Markdown pages: the README and every page of the book's folder `docs/`.
-fn pages(root: &Path) -> Vec<PathBuf> {
-    let mut pages = vec![root.join("README.md")];
-    let mut folders = vec![root.join("docs")];
+/// The files under `folder` (at any depth) whose names end in `.{extension}`, sorted.
+fn files_under(folder: &Path, extension: &str) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    let mut folders = vec![folder.to_path_buf()];
     while let Some(folder) = folders.pop() {
         for entry in std::fs::read_dir(&folder).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
                 folders.push(path);
-            } else if path.extension().is_some_and(|e| e == "md") {
-                pages.push(path);
+            } else if path.extension().is_some_and(|e| e == extension) {
+                files.push(path);
             }
         }
     }
-    pages.sort();
+    files.sort();
+    files
+}
+
+/// The documentation's Markdown pages: the README and every page of the book's folder `docs/`.
+fn pages(root: &Path) -> Vec<PathBuf> {
+    let mut pages = vec![root.join("README.md")];
+    pages.extend(files_under(&root.join("docs"), "md"));
     pages
 }
 
@@ -294,18 +301,7 @@ fn the_book_builds_and_every_link_of_it_resolves() {
     );
     let mut broken = Vec::new();
     let mut checked = 0;
-    let mut folders = vec![out.clone()];
-    let mut html = Vec::new();
-    while let Some(folder) = folders.pop() {
-        for entry in std::fs::read_dir(&folder).unwrap() {
-            let path = entry.unwrap().path();
-            if path.is_dir() {
-                folders.push(path);
-            } else if path.extension().is_some_and(|e| e == "html") {
-                html.push(path);
-            }
-        }
-    }
+    let html = files_under(&out, "html");
     for page in &html {
         let text = std::fs::read_to_string(page).unwrap();
         for target in html_targets(&text) {
