@@ -148,9 +148,17 @@ fn cell(text: &str) -> String {
         .join("`")
 }
 
-/// A number as the XML writes it, or `-` for none.
+/// A number in the shorter of plain and exponent notation, or `-` for none.
 fn number(x: Option<f64>) -> String {
-    x.map(|x| format!("{x}")).unwrap_or_else(|| "-".into())
+    x.map(|x| {
+        let (plain, exponent) = (format!("{x}"), format!("{x:e}"));
+        if exponent.len() < plain.len() {
+            exponent
+        } else {
+            plain
+        }
+    })
+    .unwrap_or_else(|| "-".into())
 }
 
 /// The instance names the shipped systems give `unit`, each with the systems that use it.
@@ -239,26 +247,57 @@ fn unit_page(md: &ModelDescription, sets: &[(&str, Vec<Sourced>)]) -> String {
     page
 }
 
+/// A table of `variables` with the columns they fill: variability only where it differs within
+/// the table, start and range only where some variable has them.
 fn variable_table(page: &mut String, title: &str, variables: &[&ScalarVariable]) {
+    let differ = |f: fn(&ScalarVariable) -> &str| variables.iter().any(|v| f(v) != f(variables[0]));
+    let variability = differ(|v| v.variability.as_str());
+    let start = variables.iter().any(|v| v.start.is_some());
+    let range = variables.iter().any(|v| v.min.is_some() || v.max.is_some());
+    let columns = [
+        (true, "name", "---"),
+        (true, "type", "---"),
+        (variability, "variability", "---"),
+        (true, "unit", "---"),
+        (start, "start", "---:"),
+        (range, "range", "---:"),
+        (true, "description", "---"),
+    ];
+    let row = |cells: Vec<String>| {
+        let shown: Vec<String> = columns
+            .iter()
+            .zip(cells)
+            .filter(|((shown, ..), _)| *shown)
+            .map(|(_, cell)| cell)
+            .collect();
+        format!("| {} |", shown.join(" | "))
+    };
     let _ = writeln!(page, "\n## {title}\n");
     let _ = writeln!(
         page,
-        "| name | type | variability | unit | start | min | max | description |\n\
-         | --- | --- | --- | --- | ---: | ---: | ---: | --- |"
+        "{}",
+        row(columns.iter().map(|c| c.1.to_owned()).collect())
+    );
+    let _ = writeln!(
+        page,
+        "{}",
+        row(columns.iter().map(|c| c.2.to_owned()).collect())
     );
     for v in variables {
-        let _ = writeln!(
-            page,
-            "| `{}` | {} | {} | {} | {} | {} | {} | {} |",
-            v.name,
-            v.type_name,
-            v.variability,
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (min, max) => format!("{} to {}", number(min), number(max)),
+        };
+        let cells = vec![
+            format!("`{}`", v.name),
+            v.type_name.clone(),
+            v.variability.clone(),
             v.unit.as_deref().map(cell).unwrap_or_default(),
-            v.start.as_deref().map(cell).unwrap_or_else(|| "-".into()),
-            number(v.min),
-            number(v.max),
-            cell(&v.description)
-        );
+            v.start.as_deref().map(cell).unwrap_or_default(),
+            range,
+            cell(&v.description),
+        ];
+        let _ = writeln!(page, "{}", row(cells));
     }
 }
 

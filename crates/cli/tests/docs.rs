@@ -59,9 +59,13 @@ fn a_unit_page_states_the_model_description_and_the_sets() {
     )
     .unwrap();
     let mass = md.variable("mass").unwrap();
+    assert_eq!(
+        (mass.min, mass.max),
+        (Some(1e-8), Some(10.0)),
+        "BodyDynamics.xml changed"
+    );
     let row = format!(
-        "| `mass` | Real | {} | kg | {} |",
-        mass.variability,
+        "| `mass` | Real | kg | {} | 1e-8 to 10 |",
         mass.start.as_deref().unwrap()
     );
     assert!(page.contains(&row), "no row {row} in\n{page}");
