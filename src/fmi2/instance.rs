@@ -23,6 +23,7 @@ use super::interface::{Causality, Interface, Values, VarType, Variability, Varia
 use super::logger::Logger;
 use super::model::{Model, Stepped};
 use super::state::{Function, State};
+use super::state_cursor;
 use super::types::*;
 
 /// Why a call did not succeed: the status to return and the message for the logger.
@@ -789,8 +790,9 @@ impl<M: Model> Instance<M> {
                 Function::DoStep
             ))
         })?;
-        let result =
-            model.do_step_interpolated(&self.run.values, &self.input_derivatives, time, step);
+        let result = model
+            .do_step_interpolated(&self.run.values, &self.input_derivatives, time, step)
+            .and_then(|stepped| state_cursor::check_finite(model).map(|()| stepped));
         self.input_derivatives.clear();
         if result.is_ok()
             && let Some(warning) = model.take_warning()

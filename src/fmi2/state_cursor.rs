@@ -16,7 +16,14 @@ pub struct StateCursor<'a> {
 
 enum Direction<'a> {
     Save(Vec<f64>),
-    Restore { from: &'a [f64], at: usize },
+    Restore {
+        from: &'a [f64],
+        at: usize,
+    },
+    /// Counts the fields and stops at the first that is not finite.
+    Check {
+        at: usize,
+    },
 }
 
 impl StateVisitor for StateCursor<'_> {
@@ -30,6 +37,12 @@ impl StateVisitor for StateCursor<'_> {
                 }
                 *at += 1;
                 *x = restored;
+            }
+            Direction::Check { at } => {
+                if !x.is_finite() {
+                    return Err(format!("value {at} of the model's state became {x}"));
+                }
+                *at += 1;
             }
         }
         Ok(())
@@ -103,7 +116,7 @@ pub fn save<M: Model>(model: &M) -> Result<Vec<f64>, String> {
     model.clone().state(&mut cursor)?;
     match cursor.direction {
         Direction::Save(saved) => Ok(saved),
-        Direction::Restore { .. } => unreachable!("the cursor saves"),
+        Direction::Restore { .. } | Direction::Check { .. } => unreachable!("the cursor saves"),
     }
 }
 
@@ -120,6 +133,16 @@ pub fn restore<M: Model>(model: &mut M, saved: &[f64]) -> Result<(), String> {
         )),
         _ => Ok(()),
     }
+}
+
+/// Whether every field of the model's internal state is finite: a step that leaves a NaN or an
+/// infinity there (an in-range but subnormal parameter divided by, an overflow) is discarded
+/// with the reason, not reported OK to fail at the next get.
+pub fn check_finite<M: Model>(model: &mut M) -> Result<(), String> {
+    let mut cursor = StateCursor {
+        direction: Direction::Check { at: 0 },
+    };
+    model.state(&mut cursor)
 }
 
 #[cfg(test)]

@@ -343,6 +343,32 @@ fn a_unit_that_ends_the_run_within_a_step_says_so_the_fmi_way() {
 }
 
 #[test]
+fn a_step_that_leaves_the_state_not_finite_is_discarded_with_the_reason() {
+    let log = Log::default();
+    let c = ready::<Toy>(&log);
+    unsafe {
+        assert_eq!(
+            api::set_real::<Toy>(c, [0].as_ptr(), 1, [-100.0].as_ptr()),
+            fmi2Status::OK
+        );
+        // legal input and step, but y = -100 * 1e307 overflows: not OK now and NaN at the next get
+        assert_eq!(api::do_step::<Toy>(c, 0.0, 1e307, 1), fmi2Status::Discard);
+        assert!(
+            last(&log).contains("value 0 of the model's state became -inf"),
+            "{}",
+            last(&log)
+        );
+        let mut reached = f64::NAN;
+        assert_eq!(
+            api::get_real_status::<Toy>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut reached),
+            fmi2Status::OK
+        );
+        assert_eq!(reached, 0.0);
+        api::free_instance::<Toy>(c);
+    }
+}
+
+#[test]
 fn wrong_guid_and_missing_callbacks_give_no_instance() {
     unsafe {
         let callbacks = no_callbacks();
