@@ -492,7 +492,7 @@ fn a_table_another_sweep_writes_is_refused() {
     let (ok, _, err) =
         output(sweep_in(&dir).args(["--vary", "wings.cmd.frequency=100:200:2", "--output", "t"]));
     assert!(ok, "{err}");
-    assert_eq!(entries(&dir), ["t.csv", "t.parquet", "tmp"]);
+    assert_eq!(entries(&dir), ["t.csv", "t.parquet", "t.sweep.json", "tmp"]);
 }
 
 #[test]

@@ -172,6 +172,17 @@ fn lift_scales_with_the_square_of_the_frequency_and_the_table_resumes() {
         columns(&rows),
         "the same values, bit for bit"
     );
+    // another stop time makes other rows: resuming onto this table is refused, naming it
+    let mut longer: Vec<&str> = args.clone();
+    longer[6] = "0.06";
+    let (ok, _, stderr) = vifs(&[&["sweep"], longer.as_slice()].concat());
+    assert!(!ok, "a table of another sweep resumed");
+    assert!(
+        stderr.contains("holds a sweep of another specification")
+            && stderr.contains("stop_time 0.06 (the table's: 0.05)"),
+        "{stderr}"
+    );
+    assert_eq!(table(&csv).1.len(), 4, "the table is left as it was");
 }
 
 #[test]

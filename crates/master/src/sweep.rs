@@ -854,6 +854,68 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
     }
 }
 
+/// What decides a sweep's rows besides its design points: the specification with the package
+/// by its content (a table moved with its package resumes; a package rebuilt differently does
+/// not), without the limits that only refuse.
+fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+    use sha2::Digest;
+    let bytes =
+        std::fs::read(&spec.package).map_err(|e| format!("{}: {e}", spec.package.display()))?;
+    let digest: String = sha2::Sha256::digest(&bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    let serde_json::Value::Object(mut fields) =
+        serde_json::to_value(spec).map_err(|e| e.to_string())?
+    else {
+        unreachable!("a Spec is a struct")
+    };
+    fields.remove("package");
+    fields.remove("max_runs");
+    fields.insert("package_sha256".into(), digest.into());
+    Ok(fields)
+}
+
+/// Refuses to resume a table made by another specification (another stop time, set, package...:
+/// its rows would be kept as if they were this sweep's), naming what differs; records this
+/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume.
+fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), String> {
+    let record = stem.with_extension("sweep.json");
+    let ours = specification(&sweep.spec)?;
+    if resuming {
+        let theirs: serde_json::Map<String, serde_json::Value> = std::fs::read(&record)
+            .ok()
+            .and_then(|bytes| serde_json::from_slice(&bytes).ok())
+            .ok_or_else(|| {
+                format!(
+                    "{} holds rows but {} (the record of the sweep that made them) is missing or unreadable: remove the table, or write this sweep elsewhere",
+                    stem.with_extension("csv").display(),
+                    record.display()
+                )
+            })?;
+        let differ: Vec<String> = ours
+            .iter()
+            .filter(|(k, v)| theirs.get(*k) != Some(*v))
+            .map(|(k, v)| {
+                let was = theirs.get(k).map_or("nothing".into(), |t| t.to_string());
+                format!("{k} {v} (the table's: {was})")
+            })
+            .collect();
+        if !differ.is_empty() {
+            return Err(format!(
+                "{} holds a sweep of another specification: {}; remove it, or write this sweep elsewhere",
+                stem.with_extension("csv").display(),
+                differ.join(", ")
+            ));
+        }
+    }
+    let text = serde_json::to_string_pretty(&ours).map_err(|e| e.to_string())?;
+    let partial = crate::files::Partial::create(&record)?;
+    std::io::Write::write_all(&mut partial.file(), text.as_bytes())
+        .map_err(|e| format!("{}: {e}", record.display()))?;
+    partial.persist()
+}
+
 /// The worker threads for `runs` runs: `jobs` (default: every core), but no more than the runs
 /// and the cores (more threads than cores only share them; thousands of them never finish).
 pub fn threads(jobs: Option<usize>, runs: usize) -> usize {
@@ -870,6 +932,7 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
     let parquet_path = stem.with_extension("parquet");
     let _claim = claim_table(stem)?;
     let mut done = journal(sweep, &csv_path)?;
+    same_specification(sweep, stem, !done.is_empty())?;
     if settings.retry_failed {
         done.retain(|_, row| row.status != "failed");
     }
