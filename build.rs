@@ -7,8 +7,11 @@
 //! an XML edited without its guid is refused with the value to write, so a changed interface
 //! never ships under the GUID of the old one.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write;
 use std::path::Path;
+
+use vifs_modeldescription::{ModelDescription, ScalarVariable, VarType};
 
 fn constant_name(variable: &str) -> String {
     // der(position.x) -> DER_POSITION_X
@@ -50,71 +53,61 @@ const WING_KINEMATICS: [&str; 6] = [
     "rotation_acceleration",
 ];
 
-/// The groups of a unit's Real names, as Rust constants in its `real` module: a vector
-/// `[X, Y, Z]` (`[W, X, Y, Z]` for a quaternion) for every structured name with x, y, z (and w)
-/// children, and in `real::sides` a pair `[LEFT_.., RIGHT_..]` for every name with a `left`
-/// part whose `right` twin exists (vectors too), and `real::sides::KINEMATICS` where both wings'
-/// kinematics are ports, so no adapter lists slots by hand.
-fn groups(reals: &[&str]) -> String {
-    use std::collections::{BTreeMap, BTreeSet};
-    let names: BTreeSet<&str> = reals.iter().copied().collect();
-    let mut vectors: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
-    for name in &names {
-        if let Some((prefix, axis)) = name.rsplit_once('.')
-            && ["w", "x", "y", "z"].contains(&axis)
-        {
-            vectors.entry(prefix).or_default().push(axis);
+/// The vector `name` is a component of, and its axis: `velocity.x` is axis `x` of `velocity`,
+/// `der(position.x)` axis `x` of `der(position)`.
+fn vector_axis(name: &str) -> Option<(String, &str)> {
+    let derivative = name.strip_prefix("der(").and_then(|n| n.strip_suffix(')'));
+    let (prefix, axis) = derivative.unwrap_or(name).rsplit_once('.')?;
+    let prefix = match derivative {
+        Some(_) => format!("der({prefix})"),
+        None => prefix.to_owned(),
+    };
+    ["w", "x", "y", "z"]
+        .contains(&axis)
+        .then_some((prefix, axis))
+}
+
+/// The vectors among a unit's Real names: every structured name (or derivative of one) with x,
+/// y, z (and w) children, by name, with the names of its components in order.
+fn vectors<'a>(names: &BTreeSet<&'a str>) -> BTreeMap<String, Vec<&'a str>> {
+    let mut axes: BTreeMap<String, Vec<(&str, &str)>> = BTreeMap::new();
+    for name in names {
+        if let Some((prefix, axis)) = vector_axis(name) {
+            axes.entry(prefix).or_default().push((axis, name));
         }
     }
-    let vectors: BTreeMap<&str, &[&str]> = vectors
-        .into_iter()
-        .filter_map(|(prefix, axes)| match axes.as_slice() {
-            ["x", "y", "z"] => Some((prefix, &["x", "y", "z"][..])),
-            ["w", "x", "y", "z"] => Some((prefix, &["w", "x", "y", "z"][..])),
-            _ => None,
+    axes.into_iter()
+        .filter_map(|(prefix, components)| {
+            let (axes, names): (Vec<&str>, Vec<&str>) = components.into_iter().unzip();
+            matches!(axes.as_slice(), ["x", "y", "z"] | ["w", "x", "y", "z"])
+                .then_some((prefix, names))
         })
-        .collect();
-    let mut code = String::new();
-    for (prefix, axes) in &vectors {
-        let slots: Vec<String> = axes
-            .iter()
-            .map(|a| constant_name(&format!("{prefix}.{a}")))
-            .collect();
-        writeln!(
-            code,
-            "        pub const {}: [usize; {}] = [{}];",
-            constant_name(prefix),
-            axes.len(),
-            slots.join(", ")
-        )
-        .unwrap();
-    }
-    let twin = |name: &str| -> Option<(String, String)> {
-        let parts: Vec<&str> = name.split('.').collect();
-        let at = parts.iter().position(|p| *p == "left")?;
-        let mut right = parts.clone();
-        right[at] = "right";
-        let mut shared = parts.clone();
-        shared.remove(at);
-        Some((right.join("."), shared.join(".")))
-    };
+        .collect()
+}
+
+/// The right twin of a name with a `left` part, and the name without it.
+fn twin(name: &str) -> Option<(String, String)> {
+    let parts: Vec<&str> = name.split('.').collect();
+    let at = parts.iter().position(|p| *p == "left")?;
+    let mut right = parts.clone();
+    right[at] = "right";
+    let mut shared = parts;
+    shared.remove(at);
+    Some((right.join("."), shared.join(".")))
+}
+
+/// The module `real::sides`: a pair `[LEFT_.., RIGHT_..]` for every Real name or vector with a
+/// `left` part whose `right` twin exists, and `KINEMATICS` where both wings' kinematics are
+/// ports. Empty if there is no pair.
+fn sides(names: &BTreeSet<&str>, vectors: &BTreeMap<String, Vec<&str>>) -> String {
     let mut sides = String::new();
-    for (name, ty) in names
+    let scalars = names.iter().map(|n| (*n, "RealSlot".to_owned()));
+    let vector_types = vectors
         .iter()
-        .map(|n| (*n, "usize"))
-        .chain(vectors.iter().map(|(p, a)| {
-            (
-                *p,
-                if a.len() == 3 {
-                    "[usize; 3]"
-                } else {
-                    "[usize; 4]"
-                },
-            )
-        }))
-    {
+        .map(|(p, a)| (p.as_str(), format!("[RealSlot; {}]", a.len())));
+    for (name, ty) in scalars.chain(vector_types) {
         if let Some((right, shared)) = twin(name)
-            && (names.contains(right.as_str()) || vectors.contains_key(right.as_str()))
+            && (names.contains(right.as_str()) || vectors.contains_key(&right))
         {
             writeln!(
                 sides,
@@ -134,171 +127,205 @@ fn groups(reals: &[&str]) -> String {
         writeln!(
             sides,
             "            /// Each wing's kinematics, in the order of `WingKinematics::from_array`.\n            \
-             pub const KINEMATICS: [[usize; 2]; 6] = [{}];",
+             pub const KINEMATICS: [[RealSlot; 2]; 6] = [{}];",
             WING_KINEMATICS.map(constant_name).join(", ")
         )
         .unwrap();
     }
-    if !sides.is_empty() {
-        writeln!(
-            code,
-            "        /// Pairs of slots, `[left, right]`.\n        pub mod sides {{\n{sides}        }}"
-        )
-        .unwrap();
+    if sides.is_empty() {
+        return sides;
     }
-    code
+    format!(
+        "        /// Pairs of slots, `[left, right]`.\n        pub mod sides {{\n            \
+         use crate::fmi2::interface::RealSlot;\n{sides}        }}\n"
+    )
 }
 
-fn generate(unit: &str, md: &vifs_modeldescription::ModelDescription) -> String {
+/// The groups of a unit's Real names, as Rust constants in its `real` module: a vector
+/// `[X, Y, Z]` (`[W, X, Y, Z]` for a quaternion) for every structured name with x, y, z (and w)
+/// children, `der(..)` ones included (`DER_POSITION`), and the pairs of [`sides`], so no adapter
+/// lists slots by hand.
+fn groups(reals: &[&str]) -> String {
+    let names: BTreeSet<&str> = reals.iter().copied().collect();
+    let vectors = vectors(&names);
     let mut code = String::new();
-    let mut slots: [Vec<(String, usize)>; 4] = Default::default();
-    let mut table = String::new();
-    // slot of each variable that is a Real, by 0-based variable index
-    let mut real_slots = Vec::new();
-    for v in &md.variables {
-        let kind = ["Real", "Integer", "Boolean", "String"]
-            .iter()
-            .position(|t| *t == v.type_name)
-            .expect("checked");
-        let slot = slots[kind].len();
-        slots[kind].push((constant_name(&v.name), slot));
-        real_slots.push((kind == 0).then_some(slot));
-        let start = match (v.type_name.as_str(), &v.start) {
-            (_, None) => "Start::None".to_owned(),
-            ("Real", Some(s)) => format!("Start::Real({})", float(s.parse().expect("checked"))),
-            ("Integer", Some(s)) => format!("Start::Integer({s})"),
-            ("Boolean", Some(s)) => format!("Start::Boolean({})", s == "true" || s == "1"),
-            (_, Some(s)) => format!("Start::String({s:?})"),
-        };
-        let causality = match v.causality.as_str() {
-            "parameter" => "Parameter",
-            "calculatedParameter" => "CalculatedParameter",
-            "input" => "Input",
-            "output" => "Output",
-            "independent" => "Independent",
-            _ => "Local",
-        };
-        let variability = match v.variability.as_str() {
-            "constant" => "Constant",
-            "fixed" => "Fixed",
-            "tunable" => "Tunable",
-            "discrete" => "Discrete",
-            _ => "Continuous",
-        };
+    for (prefix, components) in &vectors {
+        let slots: Vec<String> = components.iter().map(|n| constant_name(n)).collect();
         writeln!(
-            table,
-            "        Variable {{ name: {:?}, value_reference: {}, ty: VarType::{}, slot: {slot}, causality: Causality::{causality}, \
-             variability: Variability::{variability}, has_start_initial: {}, start: {start}, min: {}, max: {}, unit: {:?}, description: {:?} }},",
-            v.name,
-            v.value_reference,
-            v.type_name,
-            matches!(v.initial_or_default(), "exact" | "approx"),
-            float(v.min.unwrap_or(f64::NEG_INFINITY)),
-            float(v.max.unwrap_or(f64::INFINITY)),
-            v.unit.as_deref().unwrap_or(""),
-            v.description
+            code,
+            "        pub const {}: [RealSlot; {}] = [{}];",
+            constant_name(prefix),
+            slots.len(),
+            slots.join(", ")
         )
         .unwrap();
     }
-    let reals: Vec<&str> = md
-        .variables
+    code + &sides(&names, &vectors)
+}
+
+/// The Rust type of a slot of `ty`, and the module of its constants.
+fn slot_type(ty: VarType) -> (&'static str, &'static str) {
+    match ty {
+        VarType::Real => ("RealSlot", "real"),
+        VarType::Integer => ("IntegerSlot", "integer"),
+        VarType::Boolean => ("BooleanSlot", "boolean"),
+        VarType::String => ("StringSlot", "string"),
+    }
+}
+
+const TYPES: [VarType; 4] = [
+    VarType::Real,
+    VarType::Integer,
+    VarType::Boolean,
+    VarType::String,
+];
+
+/// The start value of `v` as a `Start`, refused where it is not a value of its type.
+fn start(v: &ScalarVariable) -> Result<String, String> {
+    let Some(s) = &v.start else {
+        return Ok("Start::None".to_owned());
+    };
+    let bad = || format!("variable {}: start {s:?} is not a {}", v.name, v.ty);
+    Ok(match v.ty {
+        VarType::Real => format!("Start::Real({})", float(s.parse().map_err(|_| bad())?)),
+        VarType::Integer => format!("Start::Integer({})", s.parse::<i32>().map_err(|_| bad())?),
+        VarType::Boolean => match s.as_str() {
+            "true" | "1" => "Start::Boolean(true)".to_owned(),
+            "false" | "0" => "Start::Boolean(false)".to_owned(),
+            _ => return Err(bad()),
+        },
+        VarType::String => format!("Start::String({s:?})"),
+    })
+}
+
+/// The row of `v`, whose slot is `slot`, in the table of variables.
+fn variable_row(v: &ScalarVariable, slot: usize) -> Result<String, String> {
+    // the enums' Debug is their variants' names
+    Ok(format!(
+        "        Variable {{ name: {:?}, value_reference: {}, ty: VarType::{:?}, slot: {slot}, causality: Causality::{:?}, \
+         variability: Variability::{:?}, has_start_initial: {}, start: {}, min: {}, max: {}, unit: {:?}, description: {:?} }},\n",
+        v.name,
+        v.value_reference,
+        v.ty,
+        v.causality,
+        v.variability,
+        v.has_start(),
+        start(v)?,
+        float(v.min.unwrap_or(f64::NEG_INFINITY)),
+        float(v.max.unwrap_or(f64::INFINITY)),
+        v.unit.as_deref().unwrap_or(""),
+        v.description
+    ))
+}
+
+/// The slot of each variable, in the vector of its type.
+fn slots(md: &ModelDescription) -> Vec<usize> {
+    let mut counts = [0; 4];
+    md.variables
         .iter()
-        .filter(|v| v.type_name == "Real")
-        .map(|v| v.name.as_str())
-        .collect();
-    let module = module_name(unit);
-    writeln!(
-        code,
-        "/// The {unit} unit, generated from `modeldescriptions/{unit}.xml`."
-    )
-    .unwrap();
-    writeln!(code, "pub mod {module} {{").unwrap();
-    writeln!(
-        code,
-        "    #[allow(unused_imports)]\n    use crate::fmi2::interface::*;"
-    )
-    .unwrap();
-    writeln!(
-        code,
-        "    pub const MODEL_IDENTIFIER: &str = {:?};",
-        md.model_identifier
-    )
-    .unwrap();
-    writeln!(code, "    pub const GUID: &str = {:?};", md.guid).unwrap();
-    for (kind, name) in ["real", "integer", "boolean", "string"].iter().enumerate() {
+        .map(|v| {
+            let count = &mut counts[v.ty as usize];
+            *count += 1;
+            *count - 1
+        })
+        .collect()
+}
+
+/// The modules `real`, `integer`, `boolean` and `string` of slot constants (and the groups).
+fn slot_modules(md: &ModelDescription, slots: &[usize]) -> String {
+    let mut code = String::new();
+    for ty in TYPES {
+        let (slot_type, module) = slot_type(ty);
         writeln!(
             code,
-            "    /// Slots of the {name} variables in `Values::{name}`."
+            "    /// Slots of the {module} variables in `Values::{module}`.\n    pub mod {module} {{\n        \
+             #[allow(unused_imports)]\n        use crate::fmi2::interface::{slot_type};"
         )
         .unwrap();
-        writeln!(code, "    pub mod {name} {{").unwrap();
-        for (constant, slot) in &slots[kind] {
-            writeln!(code, "        pub const {constant}: usize = {slot};").unwrap();
+        for (v, slot) in md.variables.iter().zip(slots).filter(|(v, _)| v.ty == ty) {
+            let name = constant_name(&v.name);
+            writeln!(
+                code,
+                "        pub const {name}: {slot_type} = {slot_type}({slot});"
+            )
+            .unwrap();
         }
-        if kind == 0 {
+        if ty == VarType::Real {
+            let reals: Vec<&str> = md
+                .variables
+                .iter()
+                .filter(|v| v.ty == VarType::Real)
+                .map(|v| v.name.as_str())
+                .collect();
             code.push_str(&groups(&reals));
         }
         writeln!(code, "    }}").unwrap();
     }
+    code
+}
+
+/// The unit's `INTERFACE`, with the table of its variables.
+fn interface(md: &ModelDescription, slots: &[usize]) -> Result<String, String> {
+    let table = md
+        .variables
+        .iter()
+        .zip(slots)
+        .map(|(v, &slot)| variable_row(v, slot))
+        .collect::<Result<String, String>>()?;
     let categories: Vec<String> = md
         .log_categories
         .iter()
         .map(|(c, _)| format!("{c:?}"))
         .collect();
-    writeln!(code, "    pub static INTERFACE: Interface = Interface {{").unwrap();
-    writeln!(
-        code,
-        "        model_identifier: MODEL_IDENTIFIER,\n        guid: GUID,"
-    )
-    .unwrap();
-    writeln!(
-        code,
-        "        log_categories: &[{}],",
-        categories.join(", ")
-    )
-    .unwrap();
-    writeln!(
-        code,
-        "        can_interpolate_inputs: {},",
-        md.flag("canInterpolateInputs")
-    )
-    .unwrap();
-    writeln!(
-        code,
-        "        model_exchange: {},\n        provides_directional_derivative: {},",
-        md.model_exchange.is_some(),
-        md.flag("providesDirectionalDerivative")
-    )
-    .unwrap();
-    let real_slot = |index: usize| real_slots[index - 1].expect("checked: a continuous Real");
     let states: Vec<String> = md
         .continuous_states()
         .iter()
         .map(|&(state, derivative)| {
             format!(
                 "ContinuousState {{ state: {}, derivative: {}, nominal: {} }}",
-                real_slot(state),
-                real_slot(derivative),
+                slots[state - 1],
+                slots[derivative - 1],
                 float(md.variables[state - 1].nominal.unwrap_or(1.0))
             )
         })
         .collect();
-    writeln!(code, "        continuous_states: &[{}],", states.join(", ")).unwrap();
-    writeln!(
-        code,
-        "        counts: [{}, {}, {}, {}],",
-        slots[0].len(),
-        slots[1].len(),
-        slots[2].len(),
-        slots[3].len()
-    )
-    .unwrap();
-    writeln!(
-        code,
-        "        variables: &[\n{table}        ],\n    }};\n}}"
-    )
-    .unwrap();
-    code
+    let counts = TYPES.map(|ty| md.variables.iter().filter(|v| v.ty == ty).count());
+    Ok(format!(
+        "    pub static INTERFACE: Interface = Interface {{
+        model_identifier: MODEL_IDENTIFIER,
+        guid: GUID,
+        log_categories: &[{}],
+        can_interpolate_inputs: {},
+        model_exchange: {},
+        provides_directional_derivative: {},
+        continuous_states: &[{}],
+        counts: {counts:?},
+        variables: &[\n{table}        ],\n    }};\n",
+        categories.join(", "),
+        md.can_interpolate_inputs(),
+        md.model_exchange.is_some(),
+        md.provides_directional_derivative(),
+        states.join(", "),
+    ))
+}
+
+/// The module of `unit`: its identifier, GUID, slot constants and `INTERFACE`.
+fn generate(unit: &str, md: &ModelDescription) -> Result<String, String> {
+    let slots = slots(md);
+    Ok(format!(
+        "/// The {unit} unit, generated from `modeldescriptions/{unit}.xml`.
+pub mod {} {{
+    #[allow(unused_imports)]
+    use crate::fmi2::interface::*;
+    pub const MODEL_IDENTIFIER: &str = {:?};
+    pub const GUID: &str = {:?};
+{}{}}}\n",
+        module_name(unit),
+        md.model_identifier,
+        md.guid,
+        slot_modules(md, &slots),
+        interface(md, &slots)?
+    ))
 }
 
 fn main() {
@@ -339,14 +366,16 @@ fn main() {
             ));
         }
         if problems.is_empty() {
-            code.push_str(&generate(&unit, &md));
-        } else {
-            failures.extend(
-                problems
-                    .into_iter()
-                    .map(|p| format!("{}: {p}", path.display())),
-            );
+            match generate(&unit, &md) {
+                Ok(module) => code.push_str(&module),
+                Err(e) => problems.push(e),
+            }
         }
+        failures.extend(
+            problems
+                .into_iter()
+                .map(|p| format!("{}: {p}", path.display())),
+        );
     }
     if !failures.is_empty() {
         panic!("modelDescription problems:\n  {}", failures.join("\n  "));

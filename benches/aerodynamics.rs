@@ -18,7 +18,7 @@ use fmi::traits::FmiInstance;
 use vifs_physics::mfi;
 use vifs_physics::wing::{Side, WingKinematics};
 use vifs_physics::{Dual64, Vector3};
-use vifs_units::fmi2::VarType;
+use vifs_units::fmi2::RealSlot;
 use vifs_units::interfaces::aerodynamics::{INTERFACE, integer, real};
 
 #[path = "../crates/physics/tests/reference/blade_element.rs"]
@@ -50,15 +50,7 @@ fn main() {
     let import: Fmi2Import = fmi::import::from_path(&path)
         .expect("run `cargo run --release -p vifs-cli -- package` first");
     // value references of the unit's Real slots, from the tables build.rs generates
-    let vr_of = |ty: VarType, slot: usize| {
-        INTERFACE
-            .variables
-            .iter()
-            .find(|v| v.ty == ty && v.slot == slot)
-            .expect("a variable per slot")
-            .value_reference
-    };
-    let vr = |slot: usize| vr_of(VarType::Real, slot);
+    let vr = |slot: RealSlot| INTERFACE.value_reference(slot);
     let inputs: Vec<u32> = (0..2)
         .flat_map(|w| real::sides::KINEMATICS.map(|sides| vr(sides[w])))
         .collect();
@@ -85,7 +77,7 @@ fn main() {
     for strips in [1, 2, 5, 10, 20, 50, 100, 200] {
         let mut instance = import.instantiate_cs("bench", false, false).unwrap();
         instance
-            .set_integer(&[vr_of(VarType::Integer, integer::STRIPS)], &[strips])
+            .set_integer(&[INTERFACE.value_reference(integer::STRIPS)], &[strips])
             .unwrap();
         FmiInstance::enter_initialization_mode(&mut instance, None, 0.0, None).unwrap();
         Common::exit_initialization_mode(&mut instance).unwrap();

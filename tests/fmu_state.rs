@@ -184,10 +184,11 @@ fn blob(unit: &Unit) -> Blob {
 
 #[test]
 fn crafted_blobs_are_checked_like_input() {
+    use vifs_units::fmi2::{IntegerSlot, RealSlot};
     use vifs_units::interfaces::{aerodynamics, body_dynamics, optic_flow};
     let aero = Unit::load("Aerodynamics");
     let b = blob(&aero);
-    let int = |slot: usize, x: i32| b.sealed_with(b.integer_at(slot), &x.to_le_bytes());
+    let int = |slot: IntegerSlot, x: i32| b.sealed_with(b.integer_at(slot), &x.to_le_bytes());
     // values that would allocate 17 GB, abort, or reach no coefficient model
     assert_refused(
         &aero,
@@ -199,7 +200,7 @@ fn crafted_blobs_are_checked_like_input() {
         &int(aerodynamics::integer::COEFFICIENT_MODEL, 7),
         "coefficient_model",
     );
-    let real = |slot: usize, x: f64| b.sealed_with(b.real_at(slot), &x.to_le_bytes());
+    let real = |slot: RealSlot, x: f64| b.sealed_with(b.real_at(slot), &x.to_le_bytes());
     assert_refused(
         &aero,
         &real(aerodynamics::real::AIR_DENSITY, -1.0),

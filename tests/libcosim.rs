@@ -5,6 +5,7 @@ mod common;
 
 use common::*;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use vifs_modeldescription::Causality;
 
 const SCRIPT: &str = r#"
 import sys
@@ -80,7 +81,7 @@ fn libcosim_loads_every_fmu() {
         let first_output = md
             .variables
             .iter()
-            .find(|v| v.causality == "output")
+            .find(|v| v.causality == Causality::Output)
             .unwrap();
         let values = libcosim(&path, &[first_output.name.as_str()], &[]);
         assert!(values[0].is_finite(), "{}", path.display());

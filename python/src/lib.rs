@@ -176,10 +176,13 @@ impl Sweep {
     }
 }
 
-/// Every variable of a package's components: (component.variable, type, causality,
-/// variability, unit, description), for the units and types of the DataFrames.
+/// One variable as `describe` gives it: (component.variable, type, causality, variability, unit,
+/// description).
+type Description = (String, String, String, String, String, String);
+
+/// Every variable of a package's components, for the units and types of the DataFrames.
 #[pyfunction]
-fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, String, String)>> {
+fn describe(package: PathBuf) -> PyResult<Vec<Description>> {
     let variables = vifs_master::ssp::Package::open(&package)
         .and_then(|mut p| p.model_descriptions())
         .map_err(PyValueError::new_err)?;
@@ -189,9 +192,9 @@ fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, S
             md.variables.into_iter().map(move |v| {
                 (
                     format!("{component}.{}", v.name),
-                    v.type_name,
-                    v.causality,
-                    v.variability,
+                    v.ty.to_string(),
+                    v.causality.to_string(),
+                    v.variability.to_string(),
                     v.unit.unwrap_or_default(),
                     v.description,
                 )

@@ -10,7 +10,7 @@
 //! value with no derivative is held), so a master sets the value first, then its derivatives.
 //! Masters that never call it (fmpy, libcosim, OMSimulator) get the inputs held over each step.
 
-use super::interface::Values;
+use super::interface::{RealSlot, Values};
 
 /// Highest order taken: the input over a step is `u + u' tau + u'' tau^2 / 2`.
 pub const MAX_ORDER: usize = 2;
@@ -71,13 +71,13 @@ impl InputDerivatives {
     /// coefficients of its polynomial over the step, for a unit that reads them once a step and
     /// evaluates them at each stage of its integrator.
     #[inline]
-    pub fn taylor(&self, values: &Values, slot: usize) -> [f64; MAX_ORDER + 1] {
-        let [first, second] = self.by_slot[slot];
+    pub fn taylor(&self, values: &Values, slot: RealSlot) -> [f64; MAX_ORDER + 1] {
+        let [first, second] = self.by_slot[slot.index()];
         [values.real[slot], first, second]
     }
 
     /// The input in `slot` at `tau` seconds after the communication point.
-    pub fn value_at(&self, values: &Values, slot: usize, tau: f64) -> f64 {
+    pub fn value_at(&self, values: &Values, slot: RealSlot, tau: f64) -> f64 {
         Self::polynomial_at(self.taylor(values, slot), tau)
     }
 

@@ -18,6 +18,7 @@
 //! terminate, reset or free the instance; fmi2DoStep itself is refused until then (as in the
 //! Reference FMUs' state masks).
 
+use super::adapter::Forward;
 use super::input_derivatives::{self, InputDerivatives};
 use super::interface::{Causality, Interface, Values, VarType, Variability, Variable};
 use super::logger::Logger;
@@ -897,7 +898,7 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| error(format!("{FUNCTION}: the instance has no model")))?;
         let mut out = vec![0.0; M::INTERFACE.counts[0]];
         model
-            .directional_derivative(&self.run.values, &seed, &mut out)
+            .directional_derivative(&self.run.values, &mut Forward::new(&seed, &mut out))
             .map_err(|e| error(format!("{FUNCTION}: {e}")))?;
         for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
             *o = out[Self::slot(vr)];

@@ -3,32 +3,93 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
-/// Base type of a variable; each type has its own vector of values in [`Values`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    String,
+pub use vifs_modeldescription::{Causality, VarType, Variability};
+
+/// The slot types, each with its `Index` impls ([`Slot`] says what they guarantee).
+macro_rules! slots {
+    ($($(#[$meta:meta])* $slot:ident: $element:ty = $ty:ident),+ $(,)?) => {$(
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub struct $slot(pub(crate) usize);
+
+        impl Slot for $slot {
+            const TYPE: VarType = VarType::$ty;
+            #[inline]
+            fn index(self) -> usize {
+                self.0
+            }
+        }
+
+        impl $slot {
+            /// The index into the vector of its type.
+            #[inline]
+            pub const fn index(self) -> usize {
+                self.0
+            }
+        }
+
+        impl std::ops::Index<$slot> for [$element] {
+            type Output = $element;
+            #[inline]
+            fn index(&self, slot: $slot) -> &$element {
+                &self[slot.0]
+            }
+        }
+
+        impl std::ops::IndexMut<$slot> for [$element] {
+            #[inline]
+            fn index_mut(&mut self, slot: $slot) -> &mut $element {
+                &mut self[slot.0]
+            }
+        }
+
+        impl std::ops::Index<$slot> for Vec<$element> {
+            type Output = $element;
+            #[inline]
+            fn index(&self, slot: $slot) -> &$element {
+                &self[slot.0]
+            }
+        }
+
+        impl std::ops::IndexMut<$slot> for Vec<$element> {
+            #[inline]
+            fn index_mut(&mut self, slot: $slot) -> &mut $element {
+                &mut self[slot.0]
+            }
+        }
+    )+};
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
+slots! {
+    /// The slot of a Real variable: an index into [`Values::real`].
+    RealSlot: f64 = Real,
+    /// The slot of an Integer variable: an index into [`Values::integer`].
+    IntegerSlot: i32 = Integer,
+    /// The slot of a Boolean variable: an index into [`Values::boolean`].
+    BooleanSlot: bool = Boolean,
+    /// The slot of a String variable: an index into [`Values::string`].
+    StringSlot: String = String,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
+/// What the four slot types share: the type of their variables, and the index. Each slot type
+/// indexes only the vector of its own type in [`Values`] (and slices and, through them, arrays
+/// of that element type, such as [`Values::reals_mut`]'s), so the generated constant of an
+/// Integer cannot index the Reals:
+///
+/// ```
+/// use vifs_units::interfaces::wind::{INTERFACE, integer, real};
+/// let v = INTERFACE.start_values();
+/// let (_shape, _peak) = (v.integer[integer::GUST_SHAPE], v.real[real::GUST_PEAK]);
+/// ```
+///
+/// ```compile_fail
+/// use vifs_units::interfaces::wind::{INTERFACE, integer};
+/// let v = INTERFACE.start_values();
+/// let _ = v.real[integer::GUST_SHAPE]; // an Integer's slot among the Reals: refused
+/// ```
+pub trait Slot: Copy {
+    const TYPE: VarType;
+    fn index(self) -> usize;
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,6 +155,15 @@ impl Interface {
         self.variables.get(vr as usize)
     }
 
+    /// The value reference of the variable in `slot` (for a host's calls).
+    pub fn value_reference<S: Slot>(&self, slot: S) -> u32 {
+        self.variables
+            .iter()
+            .find(|v| v.ty == S::TYPE && v.slot == slot.index())
+            .expect("every slot is a variable's")
+            .value_reference
+    }
+
     /// The values every variable takes at instantiation and after `fmi2Reset`.
     pub fn start_values(&self) -> Values {
         let [nr, ni, nb, ns] = self.counts;
@@ -139,14 +209,28 @@ impl Values {
             .map_err(|_| format!("{n} Real values, not the unit's {N}"))
     }
 
+    /// The Reals as a function of their slot, for a constructor's many reads of parameters:
+    /// `let r = v.reals(); r(real::MASS)`.
+    #[inline]
+    pub fn reals(&self) -> impl Fn(RealSlot) -> f64 + Copy + '_ {
+        |slot| self.real[slot]
+    }
+
+    /// The Real in `slot` where the Boolean in `enabled` is true (a surface's position where it
+    /// is there), else None.
+    #[inline]
+    pub fn real_if(&self, enabled: BooleanSlot, slot: RealSlot) -> Option<f64> {
+        self.boolean[enabled].then(|| self.real[slot])
+    }
+
     /// The Real vector at the slots of a generated group (`real::FORCE`).
     #[inline]
-    pub fn vec3(&self, slots: [usize; 3]) -> Vector3<f64> {
+    pub fn vec3(&self, slots: [RealSlot; 3]) -> Vector3<f64> {
         Vector3::from(slots.map(|s| self.real[s]))
     }
 
     #[inline]
-    pub fn set_vec3(&mut self, slots: [usize; 3], x: &Vector3<f64>) {
+    pub fn set_vec3(&mut self, slots: [RealSlot; 3], x: &Vector3<f64>) {
         for (slot, value) in slots.into_iter().zip(x.iter()) {
             self.real[slot] = *value;
         }
@@ -154,7 +238,7 @@ impl Values {
 
     /// The quaternion at the slots of a generated `[w, x, y, z]` group, as it is (not normalised).
     #[inline]
-    pub fn quaternion(&self, [w, x, y, z]: [usize; 4]) -> Quaternion<f64> {
+    pub fn quaternion(&self, [w, x, y, z]: [RealSlot; 4]) -> Quaternion<f64> {
         Quaternion::new(self.real[w], self.real[x], self.real[y], self.real[z])
     }
 
@@ -163,7 +247,7 @@ impl Values {
     /// runner sets every input to 0 for its first step), and it is read as the inputs' start
     /// value, the identity (1, 0, 0, 0).
     #[inline]
-    pub fn attitude(&self, slots: [usize; 4]) -> UnitQuaternion<f64> {
+    pub fn attitude(&self, slots: [RealSlot; 4]) -> UnitQuaternion<f64> {
         let q = self.quaternion(slots);
         if q.norm() > 0.0 {
             UnitQuaternion::from_quaternion(q)

@@ -8,6 +8,7 @@
 // refuses one that does not.
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+mod adapter;
 pub mod api;
 mod export;
 mod input_derivatives;
@@ -23,10 +24,12 @@ mod state_cursor;
 pub mod types;
 pub mod uri;
 
+pub use adapter::{Forward, put_all};
 pub use input_derivatives::InputDerivatives;
 pub use instance::Instance;
 pub use interface::{
-    Causality, ContinuousState, Interface, Start, Values, VarType, Variability, Variable,
+    BooleanSlot, Causality, ContinuousState, IntegerSlot, Interface, RealSlot, Slot, Start,
+    StringSlot, Values, VarType, Variability, Variable,
 };
 pub use model::{Model, Stepped};
 pub use named::Named;

@@ -1,3 +1,4 @@
+use super::adapter::Forward;
 use super::input_derivatives::InputDerivatives;
 use super::interface::{Interface, Values};
 use super::state_cursor::StateCursor;
@@ -86,17 +87,12 @@ pub trait Model: Clone + Send + Sized + 'static {
         Err("this unit has no continuous states".into())
     }
 
-    /// `fmi2GetDirectionalDerivative`, forward mode: `seed` holds, per Real slot, the change of
-    /// each known (inputs, and in Model Exchange the continuous states; zero elsewhere); the
-    /// model writes into `out`, per Real slot, the resulting change of every Real it computes in
-    /// [`Model::calculate_outputs`] (outputs, and state derivatives). Exact, not a difference
-    /// quotient. Only a unit that declares `providesDirectionalDerivative="true"` is asked.
-    fn directional_derivative(
-        &self,
-        _values: &Values,
-        _seed: &[f64],
-        _out: &mut [f64],
-    ) -> Result<(), String> {
+    /// `fmi2GetDirectionalDerivative`, forward mode: the model evaluates what it computes in
+    /// [`Model::calculate_outputs`] (outputs, and state derivatives) in dual numbers, each known
+    /// (inputs, and in Model Exchange the continuous states) from [`Forward::known`], and gives
+    /// each result to [`Forward::unknown`]. Exact, not a difference quotient. Only a unit that
+    /// declares `providesDirectionalDerivative="true"` is asked.
+    fn directional_derivative(&self, _values: &Values, _: &mut Forward) -> Result<(), String> {
         Err("providesDirectionalDerivative is false".into())
     }
 

@@ -5,6 +5,7 @@
 // test says what it passes.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+use super::Forward;
 use super::api;
 use super::interface::*;
 use super::model::Model;
@@ -69,14 +70,13 @@ impl Model for Decay {
         self.x = x[0];
         Ok(())
     }
-    fn directional_derivative(
-        &self,
-        _: &Values,
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        out[1] = seed[1];
-        out[2] = seed[0] - seed[1];
+    fn directional_derivative(&self, v: &Values, d: &mut Forward) -> Result<(), String> {
+        let (u, x) = (
+            d.known(RealSlot(0), v.real[0]),
+            d.known(RealSlot(1), self.x),
+        );
+        d.unknown(RealSlot(1), x);
+        d.unknown(RealSlot(2), u - x);
         Ok(())
     }
 }

@@ -108,7 +108,7 @@ impl Model for Toy {
             }
             return self.do_step(v, t, h).map(|()| Stepped::Completed);
         }
-        let u = |tau| d.value_at(v, 0, tau);
+        let u = |tau| d.value_at(v, RealSlot(0), tau);
         self.y += h / 6.0 * (u(0.0) + 4.0 * u(0.5 * h) + u(h));
         Ok(Stepped::Completed)
     }
@@ -715,7 +715,7 @@ fn an_attitude_input_is_normalised_and_a_zero_quaternion_reads_as_the_identity()
         boolean: vec![],
         string: vec![],
     };
-    let slots = [0, 1, 2, 3];
+    let slots = [0, 1, 2, 3].map(RealSlot);
     // fmpy's SSP runner sets every input to 0 for its first step
     let zero = values([0.0; 4]).attitude(slots);
     assert_eq!(zero, nalgebra::UnitQuaternion::identity());

@@ -9,6 +9,7 @@ use std::sync::{Mutex, Once};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{Common, InstanceCS};
 use fmi::traits::{FmiImport, FmiInstance};
+use vifs_units::fmi2::{BooleanSlot, IntegerSlot, RealSlot};
 
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -286,20 +287,20 @@ impl Blob {
         // machine state, time, start time, stop flag and time, step status, ended flag
         self.machine_state_at() + 4 + 8 + 8 + 1 + 8 + 4 + 1
     }
-    pub fn real_at(&self, slot: usize) -> usize {
-        self.reals_at() + 4 + 8 * slot
+    pub fn real_at(&self, slot: RealSlot) -> usize {
+        self.reals_at() + 4 + 8 * slot.index()
     }
     fn integers_at(&self) -> usize {
         self.reals_at() + 4 + 8 * self.u32_at(self.reals_at())
     }
-    pub fn integer_at(&self, slot: usize) -> usize {
-        self.integers_at() + 4 + 4 * slot
+    pub fn integer_at(&self, slot: IntegerSlot) -> usize {
+        self.integers_at() + 4 + 4 * slot.index()
     }
     fn booleans_at(&self) -> usize {
         self.integers_at() + 4 + 4 * self.u32_at(self.integers_at())
     }
-    pub fn boolean_at(&self, slot: usize) -> usize {
-        self.booleans_at() + 4 + slot
+    pub fn boolean_at(&self, slot: BooleanSlot) -> usize {
+        self.booleans_at() + 4 + slot.index()
     }
     /// Where the model flag is (then the model state's count and values).
     pub fn model_at(&self) -> usize {

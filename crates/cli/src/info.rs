@@ -3,7 +3,7 @@
 use std::io::Read;
 use std::path::Path;
 
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription};
 
 use vifs_master::format::number;
 use vifs_physics::thorax::PowerBalance;
@@ -50,7 +50,7 @@ pub fn describe(md: &ModelDescription, platforms: &[String]) -> String {
             e.step_size.map_or("-".into(), number)
         );
     }
-    for causality in ["input", "output", "parameter"] {
+    for causality in [Causality::Input, Causality::Output, Causality::Parameter] {
         out += &format!("\n{causality}s:\n");
         for v in md.variables.iter().filter(|v| v.causality == causality) {
             let start = v

@@ -39,10 +39,7 @@ impl Parameters {
         for (c, (_, md)) in package.ssd.components.clone().into_iter().zip(mds) {
             for v in &md.variables {
                 if let Some(start) = &v.start {
-                    values.insert(
-                        format!("{}.{}", c.name, v.name),
-                        Value::parse(&v.type_name, start)?,
-                    );
+                    values.insert(format!("{}.{}", c.name, v.name), Value::parse(v.ty, start)?);
                 }
             }
             let files = match set {

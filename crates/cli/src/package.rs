@@ -325,7 +325,7 @@ pub fn documentation(md: &ModelDescription, fragment: &str, platforms: &[String]
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(&v.name),
             v.causality,
-            v.type_name,
+            v.ty,
             escape(v.unit.as_deref().unwrap_or("")),
             escape(v.start.as_deref().unwrap_or("")),
             range,

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use vifs_master::slave::Slave;
 use vifs_master::ssp::SYSTEMS;
 use vifs_master::table::{Column, Table};
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
 /// The tool folder of the layout, `<platform>/<tool>/<version>`.
 pub const TOOL: &str = "VIFS-FMI";
@@ -86,7 +86,7 @@ fn inputs(
     times: &[f64],
 ) -> Result<Option<Inputs>, String> {
     let unit = md.model_name.as_str();
-    if !md.variables.iter().any(|v| v.causality == "input") {
+    if !md.variables.iter().any(|v| v.causality == Causality::Input) {
         return Ok(None);
     }
     let &(_, system) = INPUTS_FROM
@@ -128,7 +128,11 @@ fn inputs(
     // every input in the file)
     let mut names = Vec::new();
     let mut columns = Vec::new();
-    for v in md.variables.iter().filter(|v| v.causality == "input") {
+    for v in md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+    {
         let source = table.names.iter().zip(&table.columns).find(|(n, _)| {
             n.split_once('.')
                 .is_some_and(|(c, name)| c != *component && name == v.name)
@@ -195,7 +199,7 @@ fn run_alone(
     let outputs: Vec<_> = md
         .variables
         .iter()
-        .filter(|v| v.causality == "output" && v.type_name == "Real")
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
         .collect();
     let output_vrs: Vec<u32> = outputs.iter().map(|v| v.value_reference).collect();
     let (start, stop) = (times[0], *times.last().unwrap());

@@ -15,7 +15,7 @@
 
 use std::collections::BTreeMap;
 
-use vifs_modeldescription::{ModelDescription, walk};
+use vifs_modeldescription::{ModelDescription, VarType, walk};
 
 use crate::ssp::{FACTS, Fact, SYSTEMS, SystemSpec, Value};
 
@@ -195,15 +195,15 @@ pub fn mapping_of(
     Ok(mapping)
 }
 
-/// `value` as a value of the FMI type `type_name` (a fact's value in each target's type).
-pub fn retype(value: &Value, type_name: &str) -> Result<Value, String> {
+/// `value` as a value of the FMI type `ty` (a fact's value in each target's type).
+pub fn retype(value: &Value, ty: VarType) -> Result<Value, String> {
     let text = match value {
         Value::Real(x) => format!("{x:?}"),
         Value::Integer(x) => x.to_string(),
         Value::Boolean(x) => x.to_string(),
         Value::String(x) => x.clone(),
     };
-    Value::parse(type_name, &text)
+    Value::parse(ty, &text)
 }
 
 /// The facts `spec` carries, each with its targets among the system's components: those that
@@ -255,14 +255,14 @@ pub fn expand(
             .find(|(i, _)| *i == component)
             .map(|(_, u)| &units[u])
     };
-    let type_of = |name: &str| -> Result<String, String> {
+    let type_of = |name: &str| -> Result<VarType, String> {
         let (component, variable) = name
             .split_once('.')
             .ok_or_else(|| format!("{name} names no component (component.variable)"))?;
         let md = unit_of(component)
             .ok_or_else(|| format!("{name}: the {} system has no {component}", spec.name))?;
         md.variable(variable)
-            .map(|v| v.type_name.clone())
+            .map(|v| v.ty)
             .ok_or_else(|| format!("{}: {component} has no variable {variable}", spec.name))
     };
     let facts = facts_of(spec);
@@ -272,7 +272,7 @@ pub fn expand(
             .iter()
             .find(|(f, _)| f.name == *name)
             .map_or(*name, |(_, t)| t[0]);
-        fixed.push(((*name).to_owned(), Value::parse(&type_of(target)?, text)?));
+        fixed.push(((*name).to_owned(), Value::parse(type_of(target)?, text)?));
     }
     let mut given: Vec<Option<Value>> = vec![None; facts.len()];
     let mut own: Vec<(String, Value)> = Vec::new();
@@ -336,7 +336,7 @@ pub fn expand(
         mapping: Mapping::default(),
     };
     let mut assign = |name: &str, value: &Value| -> Result<(), String> {
-        let value = retype(value, &type_of(name)?).map_err(|e| format!("{name}: {e}"))?;
+        let value = retype(value, type_of(name)?).map_err(|e| format!("{name}: {e}"))?;
         let (component, variable) = name.split_once('.').expect("checked by type_of");
         expanded
             .components
@@ -348,7 +348,7 @@ pub fn expand(
     for ((fact, targets), value) in facts.iter().zip(given) {
         let value = match value {
             Some(v) => v,
-            None => Value::parse(&type_of(targets[0])?, fact.default.expect("checked"))?,
+            None => Value::parse(type_of(targets[0])?, fact.default.expect("checked"))?,
         };
         for target in targets {
             assign(target, &value).map_err(|e| format!("{}: {e}", fact.name))?;
@@ -357,7 +357,7 @@ pub fn expand(
                 .entries
                 .push((fact.name.to_owned(), (*target).to_owned()));
         }
-        let value = retype(&value, &type_of(targets[0])?)?;
+        let value = retype(&value, type_of(targets[0])?)?;
         expanded.facts.push((fact.name.to_owned(), value));
     }
     for (name, value) in &own {

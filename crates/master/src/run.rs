@@ -23,7 +23,7 @@ use std::time::Instant;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType, Variability};
 
 use crate::facts::{Mapping, retype};
 use crate::files::RunFolder;
@@ -264,7 +264,7 @@ fn destinations(
     name: &str,
     mapping: &Mapping,
     components: &[Component],
-) -> Result<Vec<(String, String, String)>, String> {
+) -> Result<Vec<(String, String, VarType)>, String> {
     let targets: Vec<&str> = mapping.targets(name).collect();
     let names = if targets.is_empty() {
         vec![name]
@@ -303,11 +303,7 @@ fn destinations(
             let v =
                 c.md.variable(variable)
                     .ok_or_else(|| format!("{component} has no variable {variable}"))?;
-            Ok((
-                component.to_owned(),
-                variable.to_owned(),
-                v.type_name.clone(),
-            ))
+            Ok((component.to_owned(), variable.to_owned(), v.ty))
         })
         .collect()
 }
@@ -334,10 +330,10 @@ fn add_set(
         if !here && elsewhere {
             continue;
         }
-        for (component, variable, type_name) in
+        for (component, variable, ty) in
             destinations(name, mapping, components).map_err(|e| format!("{name}: {e}"))?
         {
-            let value = retype(value, &type_name).map_err(|e| format!("{name}: {e}"))?;
+            let value = retype(value, ty).map_err(|e| format!("{name}: {e}"))?;
             by_component
                 .entry(component)
                 .or_default()
@@ -419,10 +415,8 @@ fn assignments(
         let (name, text) = assignment
             .split_once('=')
             .ok_or_else(|| bad("expected component.variable=value or fact=value".into()))?;
-        for (component, variable, type_name) in
-            destinations(name, &mapping, components).map_err(bad)?
-        {
-            let value = Value::parse(&type_name, text).map_err(bad)?;
+        for (component, variable, ty) in destinations(name, &mapping, components).map_err(bad)? {
+            let value = Value::parse(ty, text).map_err(bad)?;
             by_component
                 .entry(component)
                 .or_default()
@@ -488,7 +482,7 @@ fn load(unpacked: &Unpacked, package: &Package) -> Result<Vec<Component>, String
         let outputs = md
             .variables
             .iter()
-            .filter(|v| v.causality == "output" && v.type_name == "Real")
+            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
             .map(|v| v.value_reference)
             .collect();
         components.push(Component {
@@ -575,10 +569,10 @@ fn connections(package: &Package, components: &[Component]) -> Result<Vec<Connec
             "{}.{} -> {}.{}",
             k.start_element, k.start_connector, k.end_element, k.end_connector
         );
-        if source.type_name != "Real" || target.type_name != "Real" {
+        if source.ty != VarType::Real || target.ty != VarType::Real {
             return Err(format!(
                 "connection {name}: only Real connections are supported, got {} -> {}",
-                source.type_name, target.type_name
+                source.ty, target.ty
             ));
         }
         if source.unit != target.unit {
@@ -587,7 +581,7 @@ fn connections(package: &Package, components: &[Component]) -> Result<Vec<Connec
                 source.unit, target.unit
             ));
         }
-        if target.causality != "input" {
+        if target.causality != Causality::Input {
             return Err(format!(
                 "connection {name} ends at a {}, not an input",
                 target.causality
@@ -779,11 +773,11 @@ fn links(
             let to_vrs: Vec<u32> = members.iter().map(|&i| connections[i].target).collect();
             let md = &components[to].md;
             let interpolated = components[from].rate == 1
-                && md.co_simulation.get("canInterpolateInputs") == Some(&"true".to_owned())
+                && md.can_interpolate_inputs()
                 && to_vrs.iter().all(|&vr| {
-                    md.variables
-                        .iter()
-                        .any(|v| v.value_reference == vr && v.variability == "continuous")
+                    md.variables.iter().any(|v| {
+                        v.value_reference == vr && v.variability == Variability::Continuous
+                    })
                 });
             Link {
                 from,
@@ -1107,7 +1101,7 @@ impl System {
             .flat_map(|c| {
                 c.md.variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.type_name == "Real")
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
                     .map(move |v| format!("{}.{}", c.name, v.name))
             })
             .collect();
@@ -1131,7 +1125,7 @@ impl System {
             .ok_or_else(|| format!("{name}: the system has no component {component}"))?;
         let v =
             c.md.variable(variable)
-                .filter(|v| v.type_name == "Real")
+                .filter(|v| v.ty == VarType::Real)
                 .ok_or_else(|| format!("{name}: {component} has no Real variable {variable}"))?;
         let mut value = [0.0];
         let result = c.instance.get_real(&[v.value_reference], &mut value);
@@ -1284,7 +1278,7 @@ impl System {
                 c.md.continuous_states()
                     .into_iter()
                     .filter_map(|(state, _)| c.md.variables.get(state - 1))
-                    .filter(|v| v.causality == "output")
+                    .filter(|v| v.causality == Causality::Output)
                     .map(|v| (format!("{}.{}", c.name, v.name), v.unit.clone()))
             })
             .filter_map(|(name, unit)| {

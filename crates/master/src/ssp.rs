@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-use vifs_modeldescription::{ModelDescription, walk};
+use vifs_modeldescription::{Causality, ModelDescription, VarType, walk};
 use zip::write::SimpleFileOptions;
 
 /// A system VIFS ships as `target/ssp/<name>.ssp`.
@@ -431,21 +431,21 @@ pub enum Value {
 }
 
 impl Value {
-    /// Parses `text` as a value of the FMI type `type_name`.
-    pub fn parse(type_name: &str, text: &str) -> Result<Value, String> {
-        let bad = || format!("\"{text}\" is not a {type_name}");
-        Ok(match type_name {
-            "Real" => match text.trim().parse::<f64>().map_err(|_| bad())? {
+    /// Parses `text` as a value of the FMI type `ty`.
+    pub fn parse(ty: VarType, text: &str) -> Result<Value, String> {
+        let bad = || format!("\"{text}\" is not a {ty}");
+        Ok(match ty {
+            VarType::Real => match text.trim().parse::<f64>().map_err(|_| bad())? {
                 x if x.is_finite() => Value::Real(x),
                 _ => return Err(format!("\"{text}\" is not a finite Real")),
             },
-            "Integer" => Value::Integer(text.trim().parse().map_err(|_| bad())?),
-            "Boolean" => Value::Boolean(match text.trim() {
+            VarType::Integer => Value::Integer(text.trim().parse().map_err(|_| bad())?),
+            VarType::Boolean => Value::Boolean(match text.trim() {
                 "true" | "1" => true,
                 "false" | "0" => false,
                 _ => return Err(bad()),
             }),
-            _ => Value::String(text.to_owned()),
+            VarType::String => Value::String(text.to_owned()),
         })
     }
 
@@ -571,7 +571,8 @@ pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, String> {
                     .ok_or_else(|| format!("parameter {parameter} has no value"))?;
                 parameters.push((
                     parameter.clone(),
-                    Value::parse(kind, text).map_err(|e| format!("parameter {parameter}: {e}"))?,
+                    Value::parse(kind.parse()?, text)
+                        .map_err(|e| format!("parameter {parameter}: {e}"))?,
                 ));
             }
             _ => {}
@@ -610,7 +611,7 @@ pub fn parse_ssd(xml: &str) -> Result<Ssd, String> {
             ("Parameter", kind @ ("Real" | "Integer" | "Boolean" | "String")) => {
                 if let (Some(c), Some(parameter)) = (ssd.components.last_mut(), inline.take()) {
                     let value = Value::parse(
-                        kind,
+                        kind.parse()?,
                         a.get("value").ok_or("inline parameter without a value")?,
                     )?;
                     c.parameters.push((parameter, value));
@@ -665,7 +666,11 @@ pub fn connections_by_name(
 ) -> Result<Vec<Connection>, String> {
     let mut connections = Vec::new();
     for (end, md) in components {
-        for input in md.variables.iter().filter(|v| v.causality == "input") {
+        for input in md
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
             let sources: Vec<&str> = components
                 .iter()
                 .filter(|(start, other)| {
@@ -673,7 +678,7 @@ pub fn connections_by_name(
                         && other
                             .variables
                             .iter()
-                            .any(|v| v.causality == "output" && v.name == input.name)
+                            .any(|v| v.causality == Causality::Output && v.name == input.name)
                 })
                 .map(|(start, _)| *start)
                 .collect();
@@ -707,7 +712,7 @@ pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> 
         if let Some(v) = md
             .variables
             .iter()
-            .find(|v| v.causality == "parameter" && v.name.starts_with(&prefix))
+            .find(|v| v.causality == Causality::Parameter && v.name.starts_with(&prefix))
         {
             return Err(format!(
                 "the parameter {} of {instance} starts with the component's name, which OMSimulator strips from parameter names: rename the parameter or the component",
@@ -784,7 +789,7 @@ fn ssd(
         );
         for v in &md.variables {
             // every output, so that a master recording connectors (fmpy) records them all
-            let used = v.causality == "output"
+            let used = v.causality == Causality::Output
                 || connections
                     .iter()
                     .any(|c| c.end_element == *instance && c.end_connector == v.name);
@@ -792,7 +797,7 @@ fn ssd(
                 // no unit attribute: SSP wants units declared in the SSD; the FMUs declare them
                 out += &format!(
                     "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{}/></ssd:Connector>\n",
-                    v.name, v.causality, v.type_name
+                    v.name, v.causality, v.ty
                 );
             }
         }

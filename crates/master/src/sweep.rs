@@ -22,7 +22,7 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
 use crate::facts::Mapping;
 use crate::files::Claim;
@@ -130,7 +130,7 @@ impl Levels {
 #[derive(Clone, Debug)]
 struct Factor {
     name: String,
-    type_name: String,
+    ty: VarType,
     levels: Levels,
 }
 
@@ -165,17 +165,21 @@ impl Factor {
             let v = md
                 .variable(variable)
                 .ok_or_else(|| bad(format!("{component} has no variable {variable}")))?;
-            types.push(v.type_name.clone());
+            types.push(v.ty);
         }
         if types.iter().any(|t| *t != types[0]) {
             return Err(bad(format!(
                 "its targets differ in type ({})",
-                types.join(", ")
+                types
+                    .iter()
+                    .map(|t| t.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )));
         }
-        let type_name = types.swap_remove(0);
+        let ty = types[0];
         let number = |t: &str| -> Result<f64, String> {
-            match Value::parse(&type_name, t).map_err(&bad)? {
+            match Value::parse(ty, t).map_err(&bad)? {
                 Value::Real(x) => Ok(x),
                 Value::Integer(x) => Ok(f64::from(x)),
                 Value::Boolean(x) => Ok(f64::from(u8::from(x))),
@@ -194,12 +198,12 @@ impl Factor {
                     start: number(start)?,
                     stop: number(stop)?,
                     n,
-                    round: type_name != "Real",
+                    round: ty != VarType::Real,
                 }
             }
             [low, high] => {
                 let (low, high) = (number(low)?, number(high)?);
-                if low.is_nan() || high.is_nan() || low >= high || type_name == "Boolean" {
+                if low.is_nan() || high.is_nan() || low >= high || ty == VarType::Boolean {
                     return Err(bad("a range needs low < high, of a Real or Integer".into()));
                 }
                 Levels::Range(low, high)
@@ -209,16 +213,16 @@ impl Factor {
         };
         Ok(Factor {
             name: name.to_owned(),
-            type_name,
+            ty,
             levels,
         })
     }
 
     /// The value as an assignment's text: the shortest exact form of a Real.
     fn text(&self, x: f64) -> String {
-        match self.type_name.as_str() {
-            "Real" => format!("{x:?}"),
-            "Boolean" => (x != 0.0).to_string(),
+        match self.ty {
+            VarType::Real => format!("{x:?}"),
+            VarType::Boolean => (x != 0.0).to_string(),
             _ => format!("{}", x as i64),
         }
     }
@@ -274,8 +278,8 @@ fn unit_samples(sampling: Sampling, samples: usize, dims: usize, seed: u64) -> V
     points
 }
 
-fn scale(u: f64, low: f64, high: f64, type_name: &str) -> f64 {
-    if type_name == "Real" {
+fn scale(u: f64, low: f64, high: f64, ty: VarType) -> f64 {
+    if ty == VarType::Real {
         low + (high - low) * u
     } else {
         (low + ((high - low + 1.0) * u).floor()).min(high)
@@ -383,7 +387,7 @@ impl Sweep {
             .flat_map(|(c, md)| {
                 md.variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.type_name == "Real")
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
                     .map(move |v| format!("{c}.{}", v.name))
             })
             .collect();
@@ -631,7 +635,7 @@ impl Design {
                         .iter()
                         .zip(u)
                         .map(|(&i, u)| match factors[i].levels {
-                            Levels::Range(low, high) => scale(u, low, high, &factors[i].type_name),
+                            Levels::Range(low, high) => scale(u, low, high, factors[i].ty),
                             _ => unreachable!("a range factor"),
                         })
                         .collect()
@@ -672,7 +676,7 @@ fn check_divisors(
             let real = d.split_once('.').is_some_and(|(c, v)| {
                 mds.get(c)
                     .and_then(|md| md.variable(v))
-                    .is_some_and(|v| v.type_name == "Real")
+                    .is_some_and(|v| v.ty == VarType::Real)
             });
             if !real {
                 return Err(format!(
@@ -999,7 +1003,7 @@ mod tests {
     fn integer_ranges_take_every_whole_value() {
         let mut seen = [0; 4];
         for u in 0..1000 {
-            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, "Integer") - 1.0) as usize] += 1;
+            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer) - 1.0) as usize] += 1;
         }
         assert_eq!(seen, [250; 4]);
     }

@@ -6,6 +6,9 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 
 use quick_xml::events::{BytesStart, Event};
 
+mod kinds;
+pub use kinds::{Causality, Initial, VarType, Variability};
+
 #[derive(Clone, Debug, Default)]
 pub struct ModelDescription {
     pub fmi_version: String,
@@ -51,17 +54,17 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
 }
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
     pub description: String,
-    pub causality: String,
-    pub variability: String,
+    pub causality: Causality,
+    pub variability: Variability,
     /// As written; see [`ScalarVariable::initial_or_default`].
-    pub initial: Option<String>,
-    /// `Real`, `Integer`, `Boolean` or `String`.
-    pub type_name: String,
+    pub initial: Option<Initial>,
+    /// The type element.
+    pub ty: VarType,
     pub start: Option<String>,
     pub min: Option<f64>,
     pub max: Option<f64>,
@@ -80,21 +83,38 @@ pub struct Unknown {
 }
 
 impl ScalarVariable {
-    /// `initial` with the FMI 2.0 defaults of table 2.2.7.
-    pub fn initial_or_default(&self) -> &str {
-        if let Some(initial) = &self.initial {
-            return initial;
+    /// `initial` with the FMI 2.0 defaults of table 2.2.7; None where it has none (an input,
+    /// the independent variable).
+    pub fn initial_or_default(&self) -> Option<Initial> {
+        use Causality::*;
+        if self.initial.is_some() {
+            return self.initial;
         }
-        match (self.causality.as_str(), self.variability.as_str()) {
-            ("parameter", _) => "exact",
-            ("calculatedParameter", _) | ("output", _) | ("local", _)
-                if self.variability != "constant" =>
+        match (self.causality, self.variability) {
+            (Parameter, _) => Some(Initial::Exact),
+            (CalculatedParameter | Output | Local, variability)
+                if variability != Variability::Constant =>
             {
-                "calculated"
+                Some(Initial::Calculated)
             }
-            (_, "constant") => "exact",
-            _ => "",
+            (_, Variability::Constant) => Some(Initial::Exact),
+            _ => None,
         }
+    }
+
+    /// A Real of continuous variability: what a continuous state and its derivative are.
+    pub fn is_continuous_real(&self) -> bool {
+        self.ty == VarType::Real && self.variability == Variability::Continuous
+    }
+
+    /// Whether the initial is `exact` or `approx` (with its default).
+    pub fn has_start(&self) -> bool {
+        self.initial_or_default().is_some_and(Initial::has_start)
+    }
+
+    /// Whether the initial is `approx` or `calculated` (with its default).
+    pub fn is_computed(&self) -> bool {
+        self.initial_or_default().is_some_and(Initial::is_computed)
     }
 }
 
@@ -235,79 +255,70 @@ fn number(attrs: &Attributes, key: &str) -> Result<Option<f64>, String> {
 /// The `name` of the project's own `<Tool>` in `<VendorAnnotations>`.
 pub const VIFS_TOOL: &str = "org.vifs-fmi";
 
+/// Reads a modelDescription. A malformed XML, a number that is not one, or an enumerated
+/// attribute (causality, variability, initial, the type element) of a value FMI 2.0 does not
+/// know is an error naming the variable; the rules of a valid interface are
+/// [`ModelDescription::problems`].
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-    let mut md = ModelDescription::default();
-    // in the project's own `<Tool>` of the unit's `<VendorAnnotations>` (not a variable's)
-    let mut in_own_tool = false;
+    let mut reader = Reader::default();
     walk(xml, |name, parent, attrs| {
-        let attrs = attrs.clone();
+        reader.element(name, parent, attrs)
+    })?;
+    reader.finish()
+}
+
+/// The state of [`parse`] between elements.
+#[derive(Default)]
+struct Reader {
+    md: ModelDescription,
+    /// In the project's own `<Tool>` of the unit's `<VendorAnnotations>` (not a variable's).
+    in_own_tool: bool,
+    /// The last variable has its type element.
+    typed: bool,
+}
+
+impl Reader {
+    fn element(&mut self, name: &str, parent: &str, attrs: &Attributes) -> Result<(), String> {
+        let md = &mut self.md;
         match (parent, name) {
             ("", "fmiModelDescription") => {
-                md.fmi_version = get(&attrs, "fmiVersion").unwrap_or_default().to_owned();
-                md.model_name = get(&attrs, "modelName").unwrap_or_default().to_owned();
-                md.guid = get(&attrs, "guid").unwrap_or_default().to_owned();
-                md.description = get(&attrs, "description").unwrap_or_default().to_owned();
-                md.version = get(&attrs, "version").unwrap_or_default().to_owned();
+                let text = |key| get(attrs, key).unwrap_or_default().to_owned();
+                md.fmi_version = text("fmiVersion");
+                md.model_name = text("modelName");
+                md.guid = text("guid");
+                md.description = text("description");
+                md.version = text("version");
                 md.root_attributes = attrs.keys().cloned().collect();
             }
             ("fmiModelDescription", "CoSimulation") => {
-                md.model_identifier = get(&attrs, "modelIdentifier")
-                    .unwrap_or_default()
-                    .to_owned();
-                md.co_simulation = attrs.into_iter().collect();
+                md.model_identifier = get(attrs, "modelIdentifier").unwrap_or_default().to_owned();
+                md.co_simulation = attrs.clone().into_iter().collect();
             }
             ("fmiModelDescription", "ModelExchange") => {
                 md.model_exchange_late = !md.model_identifier.is_empty();
-                md.model_exchange = Some(attrs.into_iter().collect());
+                md.model_exchange = Some(attrs.clone().into_iter().collect());
             }
-            ("UnitDefinitions", "Unit") => {
-                md.units.push((
-                    get(&attrs, "name").unwrap_or_default().to_owned(),
-                    Vec::new(),
-                ));
-            }
-            ("Unit", "BaseUnit") => {
-                let unit = md.units.last().ok_or("BaseUnit outside a Unit")?.0.clone();
-                let mut exponents = Vec::new();
-                for (name, _) in attrs
-                    .iter()
-                    .filter(|(n, _)| !["factor", "offset"].contains(&n.as_str()))
-                {
-                    exponents.push((name.clone(), number(&attrs, name)?.unwrap_or(0.0)));
-                }
-                md.base_units.insert(unit, exponents);
-            }
-            ("Unit", "DisplayUnit") => {
-                let display = (
-                    get(&attrs, "name").unwrap_or_default().to_owned(),
-                    number(&attrs, "factor")?.unwrap_or(1.0),
-                );
-                md.units
-                    .last_mut()
-                    .ok_or("DisplayUnit outside a Unit")?
-                    .1
-                    .push(display);
-            }
+            ("UnitDefinitions" | "Unit", _) => md.unit_element(name, attrs)?,
             ("LogCategories", "Category") => md.log_categories.push((
-                get(&attrs, "name").unwrap_or_default().to_owned(),
-                get(&attrs, "description").unwrap_or_default().to_owned(),
+                get(attrs, "name").unwrap_or_default().to_owned(),
+                get(attrs, "description").unwrap_or_default().to_owned(),
             )),
             ("fmiModelDescription", "DefaultExperiment") => {
                 md.default_experiment = Some(DefaultExperiment {
-                    start_time: number(&attrs, "startTime")?,
-                    stop_time: number(&attrs, "stopTime")?,
-                    step_size: number(&attrs, "stepSize")?,
-                    tolerance: number(&attrs, "tolerance")?,
+                    start_time: number(attrs, "startTime")?,
+                    stop_time: number(attrs, "stopTime")?,
+                    step_size: number(attrs, "stepSize")?,
+                    tolerance: number(attrs, "tolerance")?,
                 })
             }
             ("VendorAnnotations" | "Annotations", "Tool") => {
-                in_own_tool =
-                    parent == "VendorAnnotations" && get(&attrs, "name") == Some(VIFS_TOOL);
+                self.in_own_tool =
+                    parent == "VendorAnnotations" && get(attrs, "name") == Some(VIFS_TOOL);
             }
-            ("Tool", "InputsReadOnlyWhile") if in_own_tool => {
+            ("Tool", "InputsReadOnlyWhile") if self.in_own_tool => {
                 md.read_only_while.push((
-                    get(&attrs, "parameter").unwrap_or_default().to_owned(),
-                    get(&attrs, "inputs")
+                    get(attrs, "parameter").unwrap_or_default().to_owned(),
+                    get(attrs, "inputs")
                         .unwrap_or_default()
                         .split_whitespace()
                         .map(str::to_owned)
@@ -315,61 +326,13 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                 ));
             }
             ("ModelVariables", "ScalarVariable") => {
-                let vr =
-                    get(&attrs, "valueReference").ok_or("ScalarVariable without valueReference")?;
-                md.variables.push(ScalarVariable {
-                    name: get(&attrs, "name").unwrap_or_default().to_owned(),
-                    value_reference: vr
-                        .parse()
-                        .map_err(|_| format!("valueReference {vr} is not an integer"))?,
-                    description: get(&attrs, "description").unwrap_or_default().to_owned(),
-                    causality: get(&attrs, "causality").unwrap_or("local").to_owned(),
-                    variability: get(&attrs, "variability")
-                        .unwrap_or("continuous")
-                        .to_owned(),
-                    initial: get(&attrs, "initial").map(str::to_owned),
-                    attributes: attrs.keys().cloned().collect(),
-                    ..Default::default()
-                });
+                self.check_typed()?;
+                self.md.variables.push(ScalarVariable::read(attrs)?);
+                self.typed = false;
             }
-            ("ScalarVariable", "Real" | "Integer" | "Boolean" | "String") => {
-                let v = md
-                    .variables
-                    .last_mut()
-                    .ok_or("type element outside a ScalarVariable")?;
-                v.type_name = name.to_owned();
-                v.start = get(&attrs, "start").map(str::to_owned);
-                v.min = number(&attrs, "min")?;
-                v.max = number(&attrs, "max")?;
-                v.unit = get(&attrs, "unit").map(str::to_owned);
-                v.nominal = number(&attrs, "nominal")?;
-                v.derivative = get(&attrs, "derivative")
-                    .map(|d| {
-                        d.parse()
-                            .map_err(|_| format!("derivative {d} is not an integer"))
-                    })
-                    .transpose()?;
-            }
-            ("ScalarVariable", other) => md
-                .misplaced
-                .push(format!("<{other}> inside ScalarVariable")),
+            ("ScalarVariable", _) => self.type_element(name, attrs)?,
             ("Outputs" | "Derivatives" | "InitialUnknowns", "Unknown") => {
-                let index = get(&attrs, "index").ok_or("Unknown without index")?;
-                let unknown = Unknown {
-                    index: index
-                        .parse()
-                        .map_err(|_| format!("Unknown index {index} is not an integer"))?,
-                    dependencies: get(&attrs, "dependencies")
-                        .map(|d| {
-                            d.split_whitespace()
-                                .map(|i| {
-                                    i.parse()
-                                        .map_err(|_| format!("dependency {i} is not an integer"))
-                                })
-                                .collect::<Result<Vec<usize>, String>>()
-                        })
-                        .transpose()?,
-                };
+                let unknown = Unknown::read(attrs)?;
                 match parent {
                     "Outputs" => md.outputs.push(unknown),
                     "Derivatives" => md.derivatives.push(unknown),
@@ -379,8 +342,150 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
             _ => {}
         }
         Ok(())
-    })?;
-    Ok(md)
+    }
+
+    /// The element inside a `ScalarVariable`: its type, or one the strict importer refuses.
+    fn type_element(&mut self, name: &str, attrs: &Attributes) -> Result<(), String> {
+        let Ok(ty) = name.parse::<VarType>() else {
+            self.md
+                .misplaced
+                .push(format!("<{name}> inside ScalarVariable"));
+            return Ok(());
+        };
+        let v = self
+            .md
+            .variables
+            .last_mut()
+            .ok_or("type element outside a ScalarVariable")?;
+        v.ty = ty;
+        v.start = get(attrs, "start").map(str::to_owned);
+        v.min = number(attrs, "min")?;
+        v.max = number(attrs, "max")?;
+        v.unit = get(attrs, "unit").map(str::to_owned);
+        v.nominal = number(attrs, "nominal")?;
+        v.derivative = get(attrs, "derivative")
+            .map(|d| {
+                d.parse()
+                    .map_err(|_| format!("derivative {d} is not an integer"))
+            })
+            .transpose()?;
+        self.typed = true;
+        Ok(())
+    }
+
+    /// The last variable read has its type element.
+    fn check_typed(&self) -> Result<(), String> {
+        match self.md.variables.last() {
+            Some(v) if !self.typed => Err(format!(
+                "variable {} ({}) has no type element (Real, Integer, Boolean or String)",
+                self.md.variables.len(),
+                v.name
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    fn finish(self) -> Result<ModelDescription, String> {
+        self.check_typed()?;
+        Ok(self.md)
+    }
+}
+
+impl ModelDescription {
+    /// An element of `<UnitDefinitions>`.
+    fn unit_element(&mut self, name: &str, attrs: &Attributes) -> Result<(), String> {
+        match name {
+            "Unit" => self.units.push((
+                get(attrs, "name").unwrap_or_default().to_owned(),
+                Vec::new(),
+            )),
+            "BaseUnit" => {
+                let unit = self
+                    .units
+                    .last()
+                    .ok_or("BaseUnit outside a Unit")?
+                    .0
+                    .clone();
+                let mut exponents = Vec::new();
+                for (name, _) in attrs
+                    .iter()
+                    .filter(|(n, _)| !["factor", "offset"].contains(&n.as_str()))
+                {
+                    exponents.push((name.clone(), number(attrs, name)?.unwrap_or(0.0)));
+                }
+                self.base_units.insert(unit, exponents);
+            }
+            "DisplayUnit" => {
+                let display = (
+                    get(attrs, "name").unwrap_or_default().to_owned(),
+                    number(attrs, "factor")?.unwrap_or(1.0),
+                );
+                self.units
+                    .last_mut()
+                    .ok_or("DisplayUnit outside a Unit")?
+                    .1
+                    .push(display);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+impl ScalarVariable {
+    /// A variable from its `ScalarVariable` element's attributes (its type element follows).
+    fn read(attrs: &Attributes) -> Result<ScalarVariable, String> {
+        let name = get(attrs, "name").unwrap_or_default().to_owned();
+        let at = |e: String| format!("variable {name}: {e}");
+        let vr = get(attrs, "valueReference").ok_or_else(|| at("no valueReference".into()))?;
+        Ok(ScalarVariable {
+            value_reference: vr
+                .parse()
+                .map_err(|_| at(format!("valueReference {vr} is not an integer")))?,
+            description: get(attrs, "description").unwrap_or_default().to_owned(),
+            causality: get(attrs, "causality")
+                .map_or(Ok(Causality::Local), str::parse)
+                .map_err(at)?,
+            variability: get(attrs, "variability")
+                .map_or(Ok(Variability::Continuous), str::parse)
+                .map_err(at)?,
+            initial: get(attrs, "initial")
+                .map(str::parse)
+                .transpose()
+                .map_err(at)?,
+            ty: VarType::Real,
+            start: None,
+            min: None,
+            max: None,
+            unit: None,
+            nominal: None,
+            derivative: None,
+            attributes: attrs.keys().cloned().collect(),
+            name,
+        })
+    }
+}
+
+impl Unknown {
+    /// An `<Unknown>` of the ModelStructure.
+    fn read(attrs: &Attributes) -> Result<Unknown, String> {
+        let index = get(attrs, "index").ok_or("Unknown without index")?;
+        Ok(Unknown {
+            index: index
+                .parse()
+                .map_err(|_| format!("Unknown index {index} is not an integer"))?,
+            dependencies: get(attrs, "dependencies")
+                .map(|d| {
+                    d.split_whitespace()
+                        .map(|i| {
+                            i.parse()
+                                .map_err(|_| format!("dependency {i} is not an integer"))
+                        })
+                        .collect::<Result<Vec<usize>, String>>()
+                })
+                .transpose()?,
+        })
+    }
 }
 
 impl ModelDescription {
@@ -400,9 +505,20 @@ impl ModelDescription {
             .collect()
     }
 
-    /// A capability flag of the interface(s) declared (`false` where not written).
-    pub fn flag(&self, attribute: &str) -> bool {
+    /// A capability flag of `<CoSimulation>` (`false` where not written).
+    fn flag(&self, attribute: &str) -> bool {
         self.co_simulation.get(attribute).map(String::as_str) == Some("true")
+    }
+
+    /// `canInterpolateInputs`: the unit takes `fmi2SetRealInputDerivatives`.
+    pub fn can_interpolate_inputs(&self) -> bool {
+        self.flag("canInterpolateInputs")
+    }
+
+    /// `providesDirectionalDerivative` (of `<CoSimulation>`, which
+    /// [`ModelDescription::problems`] requires `<ModelExchange>` to repeat).
+    pub fn provides_directional_derivative(&self) -> bool {
+        self.flag("providesDirectionalDerivative")
     }
 
     /// Everything that keeps this XML from being a valid, complete interface of a VIFS unit:
@@ -466,14 +582,12 @@ impl ModelDescription {
                     "{at}: canHandleMultipleSetPerTimeInstant (the fmi crate refuses it)"
                 ));
             }
-            match v.type_name.as_str() {
-                "Real" => match &v.unit {
+            if v.ty == VarType::Real {
+                match &v.unit {
                     Some(u) if units.contains(u.as_str()) => {}
                     Some(u) => p.push(format!("{at}: unit {u} is not in UnitDefinitions")),
                     None => p.push(format!("{at}: no unit")),
-                },
-                "Integer" | "Boolean" | "String" => {}
-                other => p.push(format!("{at}: type element {other:?} is not supported")),
+                }
             }
             p.extend(
                 self.causality_problems(v)
@@ -498,7 +612,10 @@ impl ModelDescription {
                 p.push(format!("{at}: no inputs"));
             }
             for input in inputs {
-                if self.variable(input).is_none_or(|v| v.causality != "input") {
+                if self
+                    .variable(input)
+                    .is_none_or(|v| v.causality != Causality::Input)
+                {
                     p.push(format!("{at}: {input} is not an input"));
                 }
             }
@@ -509,7 +626,9 @@ impl ModelDescription {
     /// annotation](ModelDescription::read_only_while) must name.
     fn fixed_switch(&self, name: &str) -> Option<&ScalarVariable> {
         self.variable(name).filter(|v| {
-            v.causality == "parameter" && v.variability == "fixed" && v.type_name == "Boolean"
+            v.causality == Causality::Parameter
+                && v.variability == Variability::Fixed
+                && v.ty == VarType::Boolean
         })
     }
 
@@ -538,39 +657,36 @@ impl ModelDescription {
 
     fn causality_problems(&self, v: &ScalarVariable) -> Vec<String> {
         let mut p = Vec::new();
-        let allowed_variability: &[&str] = match v.causality.as_str() {
-            "parameter" => &["fixed", "tunable"],
-            "calculatedParameter" => &["fixed", "tunable"],
-            "input" => &["discrete", "continuous"],
-            "output" | "local" => &["constant", "discrete", "continuous"],
-            "independent" => &["continuous"],
-            other => {
-                p.push(format!("unknown causality {other}"));
-                return p;
-            }
+        use Variability::*;
+        let allowed_variability: &[Variability] = match v.causality {
+            Causality::Parameter | Causality::CalculatedParameter => &[Fixed, Tunable],
+            Causality::Input => &[Discrete, Continuous],
+            Causality::Output | Causality::Local => &[Constant, Discrete, Continuous],
+            Causality::Independent => &[Continuous],
         };
-        if !allowed_variability.contains(&v.variability.as_str()) {
+        if !allowed_variability.contains(&v.variability) {
             p.push(format!(
                 "variability {} with causality {}",
                 v.variability, v.causality
             ));
         }
-        if v.type_name != "Real" && v.variability == "continuous" {
-            p.push(format!("a {} cannot be continuous", v.type_name));
+        if v.ty != VarType::Real && v.variability == Continuous {
+            p.push(format!("a {} cannot be continuous", v.ty));
         }
         let initial = v.initial_or_default();
-        let needs_start = v.causality == "input" || matches!(initial, "exact" | "approx");
+        let initial_text = initial.map_or("", Initial::as_str);
+        let needs_start = v.causality == Causality::Input || v.has_start();
         match (&v.start, needs_start) {
             (None, true) => p.push("no start value".into()),
-            (Some(_), false) => p.push(format!("a start value with initial={initial}")),
+            (Some(_), false) => p.push(format!("a start value with initial={initial_text}")),
             _ => {}
         }
-        if v.causality == "input" && v.initial.is_some() {
+        if v.causality == Causality::Input && v.initial.is_some() {
             p.push("an input may not have initial".into());
         }
-        if v.causality == "parameter" && initial != "exact" {
+        if v.causality == Causality::Parameter && initial != Some(Initial::Exact) {
             p.push(format!(
-                "a parameter must have initial=exact, not {initial}"
+                "a parameter must have initial=exact, not {initial_text}"
             ));
         }
         if let (Some(start), Some(min)) = (
@@ -634,13 +750,11 @@ impl ModelDescription {
                     "{at} ({}): no derivative attribute naming a variable",
                     v.name
                 )),
-                Some(s) if s.type_name != "Real" || s.variability != "continuous" => {
-                    p.push(format!(
-                        "{at} ({}): state {} is not a continuous Real",
-                        v.name, s.name
-                    ))
-                }
-                Some(_) if v.type_name != "Real" || v.variability != "continuous" => {
+                Some(s) if !s.is_continuous_real() => p.push(format!(
+                    "{at} ({}): state {} is not a continuous Real",
+                    v.name, s.name
+                )),
+                Some(_) if !v.is_continuous_real() => {
                     p.push(format!("{at} ({}): not a continuous Real", v.name))
                 }
                 Some(_) => {}
@@ -655,12 +769,12 @@ impl ModelDescription {
             || self
                 .variables
                 .get(index.wrapping_sub(1))
-                .is_some_and(|v| v.causality == "input")
+                .is_some_and(|v| v.causality == Causality::Input)
     }
 
     fn structure_problems(&self, p: &mut Vec<String>) {
         let outputs: Vec<usize> = (1..=self.variables.len())
-            .filter(|&i| self.variables[i - 1].causality == "output")
+            .filter(|&i| self.variables[i - 1].causality == Causality::Output)
             .collect();
         let listed: Vec<usize> = self.outputs.iter().map(|u| u.index).collect();
         if listed != outputs {
@@ -679,9 +793,9 @@ impl ModelDescription {
         let initial_unknowns: Vec<usize> = (1..=self.variables.len())
             .filter(|&i| {
                 let v = &self.variables[i - 1];
-                let computed = matches!(v.initial_or_default(), "approx" | "calculated");
-                (v.causality == "output" && computed)
-                    || v.causality == "calculatedParameter"
+                let computed = v.is_computed();
+                (v.causality == Causality::Output && computed)
+                    || v.causality == Causality::CalculatedParameter
                     || (state_or_derivative.contains(&i) && computed)
             })
             .collect();
@@ -711,10 +825,10 @@ impl ModelDescription {
                 ));
             }
             for &d in u.dependencies.iter().flatten() {
-                let ok = self
-                    .variables
-                    .get(d.wrapping_sub(1))
-                    .is_some_and(|v| v.causality == "input" || v.initial_or_default() == "exact");
+                let ok = self.variables.get(d.wrapping_sub(1)).is_some_and(|v| {
+                    v.causality == Causality::Input
+                        || v.initial_or_default() == Some(Initial::Exact)
+                });
                 if !ok {
                     p.push(format!(
                         "initial unknown {} depends on {d}, neither an input nor exact",
@@ -814,6 +928,35 @@ mod tests {
         ] {
             let problems = with(&tool(element)).problems();
             assert!(problems.iter().any(|p| p.contains(problem)), "{problems:?}");
+        }
+    }
+
+    /// An enumerated attribute of a value FMI 2.0 does not know, or a variable without a type,
+    /// is no model description: it is refused by name, not read as a default.
+    #[test]
+    fn an_unknown_causality_variability_initial_or_type_is_refused() {
+        for (edit, needle) in [
+            (
+                ("causality=\"output\"", "causality=\"outptu\""),
+                "variable y: unknown causality \"outptu\"",
+            ),
+            (
+                ("variability=\"fixed\"", "variability=\"fix\""),
+                "variable p: unknown variability \"fix\"",
+            ),
+            (
+                ("initial=\"exact\"", "initial=\"exactly\""),
+                "variable p: unknown initial \"exactly\"",
+            ),
+            (
+                ("<Real unit=\"m\"/>", "<Float64 unit=\"m\"/>"),
+                "variable 2 (y) has no type element",
+            ),
+        ] {
+            let xml = GOOD.replacen(edit.0, edit.1, 1);
+            assert_ne!(xml, GOOD);
+            let refused = parse(&xml).unwrap_err();
+            assert!(refused.contains(needle), "{needle}: {refused}");
         }
     }
 

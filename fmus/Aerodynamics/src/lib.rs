@@ -3,11 +3,11 @@
 //! `modeldescriptions/Aerodynamics.xml`. Directional derivatives are exact: the same blade-element
 //! sum in dual numbers.
 
+use vifs_physics::Vector3;
 use vifs_physics::aero::BladeElementModel;
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::wing::{Side, WingKinematics};
-use vifs_physics::{Dual64, Vector3};
-use vifs_units::fmi2::{Interface, Model, Values};
+use vifs_units::fmi2::{Forward, Interface, Model, RealSlot, Values, put_all};
 use vifs_units::interfaces::aerodynamics::{INTERFACE, real, real::sides};
 
 #[derive(Clone)]
@@ -21,9 +21,9 @@ const REALS: usize = INTERFACE.counts[0];
 /// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
 /// velocity and the angular velocity.
 fn inputs<T: RealField + Copy>(
-    input: impl Fn(usize) -> T,
+    input: impl Fn(RealSlot) -> T,
 ) -> ([WingKinematics<T>; 2], Vector3<T>, Vector3<T>) {
-    let at = |slots: [usize; 3]| Vector3::from(slots.map(&input));
+    let at = |slots: [RealSlot; 3]| Vector3::from(slots.map(&input));
     let wing = |w: usize| {
         WingKinematics::from_array(std::array::from_fn(|i| input(sides::KINEMATICS[i][w])))
     };
@@ -33,12 +33,6 @@ fn inputs<T: RealField + Copy>(
         at(real::AIR_VELOCITY),
         at(real::ANGULAR_VELOCITY),
     )
-}
-
-fn put3<T: RealField + Copy>(put: &mut impl FnMut(usize, T), slots: [usize; 3], x: &Vector3<T>) {
-    for (&slot, &x) in slots.iter().zip(x.iter()) {
-        put(slot, x);
-    }
 }
 
 impl Aerodynamics {
@@ -51,7 +45,7 @@ impl Aerodynamics {
             Vector3<T>,
             Vector3<T>,
         ),
-        mut put: impl FnMut(usize, T),
+        mut put: impl FnMut(RealSlot, T),
     ) {
         let (mut force, mut torque) = (Vector3::zeros(), Vector3::zeros());
         for (w, side) in [Side::Left, Side::Right].into_iter().enumerate() {
@@ -64,17 +58,17 @@ impl Aerodynamics {
             put(sides::STROKE_MOMENT[w], f.stroke_moment);
             put(sides::ROTATION_MOMENT[w], f.rotation_moment);
             put(sides::STROKE_ADDED_INERTIA[w], f.stroke_added_inertia);
-            put3(&mut put, sides::FORCE[w], &f.force_body);
-            put3(
+            put_all(&mut put, sides::FORCE[w], f.force_body);
+            put_all(
                 &mut put,
                 sides::CENTER_OF_PRESSURE[w],
-                &f.center_of_pressure_body,
+                f.center_of_pressure_body,
             );
             force += f.force_body;
             torque += f.torque_body;
         }
-        put3(&mut put, real::FORCE, &force);
-        put3(&mut put, real::TORQUE, &torque);
+        put_all(&mut put, real::FORCE, force);
+        put_all(&mut put, real::TORQUE, torque);
     }
 }
 
@@ -95,14 +89,9 @@ impl Model for Aerodynamics {
     }
 
     /// `evaluate` in dual numbers, each input seeded with its change.
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        let input = inputs(|slot| Dual64::new(v.real[slot], seed[slot]));
-        self.evaluate(input, |slot, x| out[slot] = x.eps);
+    fn directional_derivative(&self, v: &Values, d: &mut Forward) -> Result<(), String> {
+        let input = inputs(|slot| d.known(slot, v.real[slot]));
+        self.evaluate(input, |slot, x| d.unknown(slot, x));
         Ok(())
     }
 }

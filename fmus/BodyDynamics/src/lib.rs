@@ -14,15 +14,16 @@
 
 use std::cell::Cell;
 
+use vifs_physics::Vector3;
 use vifs_physics::body::{
     BodyState, RigidBody, STATE_SIZE, StateTerms, Wrench, euler_zyx, from_euler_zyx,
 };
 use vifs_physics::environment::{Environment, Outline, Surface};
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::ode::FixedStep;
-use vifs_physics::{Dual64, Vector3};
 use vifs_units::fmi2::{
-    InputDerivatives, Interface, Model, StateCursor, StateVisitor, Stepped, Values,
+    Forward, InputDerivatives, Interface, Model, RealSlot, StateCursor, StateVisitor, Stepped,
+    Values, put_all,
 };
 use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, integer, real};
 
@@ -49,13 +50,13 @@ pub struct BodyDynamics {
 }
 
 /// The slots of the inputs: force, torque (body frame), wind (world frame).
-const INPUT_SLOTS: [usize; 9] = {
+const INPUT_SLOTS: [RealSlot; 9] = {
     let ([f0, f1, f2], [t0, t1, t2], [w0, w1, w2]) = (real::FORCE, real::TORQUE, real::WIND);
     [f0, f1, f2, t0, t1, t2, w0, w1, w2]
 };
 
 /// The inputs in scalar `T`, each from `input(slot)`.
-fn inputs<T: RealField + Copy>(input: impl Fn(usize) -> T) -> (Wrench<T>, Vector3<T>) {
+fn inputs<T: RealField + Copy>(input: impl Fn(RealSlot) -> T) -> (Wrench<T>, Vector3<T>) {
     inputs_of(INPUT_SLOTS.map(input))
 }
 
@@ -86,21 +87,9 @@ impl InputsOverStep {
     }
 }
 
-/// The components of `x` to `put`, into `slots`.
-fn put_all<T: Copy, const N: usize>(
-    put: &mut impl FnMut(usize, T),
-    slots: [usize; N],
-    x: impl Into<[T; N]>,
-) {
-    slots
-        .into_iter()
-        .zip(x.into())
-        .for_each(|(slot, x)| put(slot, x))
-}
-
 /// The slots of the state vector's components (`vifs_physics::body::STATE_SIZE`): the order of
 /// the XML's ModelStructure/Derivatives (a test checks it), named so that they are constants.
-const STATE: [usize; STATE_SIZE] = {
+const STATE: [RealSlot; STATE_SIZE] = {
     let (p, v, q, w) = (
         real::POSITION,
         real::VELOCITY_BODY,
@@ -111,27 +100,6 @@ const STATE: [usize; STATE_SIZE] = {
         p[0], p[1], p[2], v[0], v[1], v[2], q[0], q[1], q[2], q[3], w[0], w[1], w[2],
     ]
 };
-const DER_POSITION: [usize; 3] = [
-    real::DER_POSITION_X,
-    real::DER_POSITION_Y,
-    real::DER_POSITION_Z,
-];
-const DER_VELOCITY_BODY: [usize; 3] = [
-    real::DER_VELOCITY_BODY_X,
-    real::DER_VELOCITY_BODY_Y,
-    real::DER_VELOCITY_BODY_Z,
-];
-const DER_QUATERNION: [usize; 4] = [
-    real::DER_QUATERNION_W,
-    real::DER_QUATERNION_X,
-    real::DER_QUATERNION_Y,
-    real::DER_QUATERNION_Z,
-];
-const DER_ANGULAR_VELOCITY: [usize; 3] = [
-    real::DER_ANGULAR_VELOCITY_X,
-    real::DER_ANGULAR_VELOCITY_Y,
-    real::DER_ANGULAR_VELOCITY_Z,
-];
 
 /// The number of Real slots: the Reals as an array of it, the writes to the named slots need no
 /// bounds checks.
@@ -181,7 +149,7 @@ impl BodyDynamics {
         &self,
         y: &[T; STATE_SIZE],
         (wrench, wind): (Wrench<T>, Vector3<T>),
-        mut put: impl FnMut(usize, T),
+        mut put: impl FnMut(RealSlot, T),
     ) -> StateTerms<T> {
         let s = self.state_of(y);
         let terms = self.body.state_terms(&s, &wind);
@@ -196,7 +164,7 @@ impl BodyDynamics {
         &self,
         y: &[T; STATE_SIZE],
         s: &BodyState<T>,
-        put: &mut impl FnMut(usize, T),
+        put: &mut impl FnMut(RealSlot, T),
     ) {
         let (velocity_world, q_dot) = RigidBody::kinematic_rates(y, s);
         put_all(put, real::VELOCITY, velocity_world);
@@ -212,8 +180,8 @@ impl BodyDynamics {
         } else {
             (velocity_world, [q_dot.w, q_dot.i, q_dot.j, q_dot.k])
         };
-        put_all(put, DER_POSITION, p_dot);
-        put_all(put, DER_QUATERNION, q_dot);
+        put_all(put, real::DER_POSITION, p_dot);
+        put_all(put, real::DER_QUATERNION, q_dot);
     }
 
     /// [`Model::calculate_feedthrough`]: the state is that of the last `calculate_outputs`, so
@@ -242,7 +210,7 @@ impl BodyDynamics {
         s: &BodyState<T>,
         terms: &StateTerms<T>,
         wrench: &Wrench<T>,
-        put: &mut impl FnMut(usize, T),
+        put: &mut impl FnMut(RealSlot, T),
     ) {
         let a = if self.tethered {
             self.body.held_accelerations(s)
@@ -252,8 +220,8 @@ impl BodyDynamics {
         put_all(put, real::AIR_VELOCITY, terms.air_velocity_body);
         put_all(put, real::SPECIFIC_FORCE, a.specific_force_body);
         put_all(put, real::ANGULAR_ACCELERATION, a.angular_acceleration_body);
-        put_all(put, DER_VELOCITY_BODY, a.velocity_body_rate);
-        put_all(put, DER_ANGULAR_VELOCITY, a.angular_acceleration_body);
+        put_all(put, real::DER_VELOCITY_BODY, a.velocity_body_rate);
+        put_all(put, real::DER_ANGULAR_VELOCITY, a.angular_acceleration_body);
     }
 }
 
@@ -262,7 +230,7 @@ impl Model for BodyDynamics {
     const STATE_LAYOUT: u32 = 2;
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
-        let r = |slot: usize| v.real[slot];
+        let r = v.reals();
         let body = RigidBody::from_parameters(&INTERFACE.named(v))?;
         let attitude = from_euler_zyx(
             r(real::INITIAL_ROLL),
@@ -279,17 +247,16 @@ impl Model for BodyDynamics {
             max_step: r(real::INTEGRATION_MAX_STEP),
             max_steps: v.integer[integer::INTEGRATION_MAX_STEPS] as usize,
         };
-        let present = |enabled: usize, at: usize| v.boolean[enabled].then(|| r(at));
         let environment = Environment::new(
-            present(
+            v.real_if(
                 boolean::ENVIRONMENT_TUNNEL_ENABLED,
                 real::ENVIRONMENT_TUNNEL_WIDTH,
             ),
-            present(
+            v.real_if(
                 boolean::ENVIRONMENT_FLOOR_ENABLED,
                 real::ENVIRONMENT_FLOOR_HEIGHT,
             ),
-            present(
+            v.real_if(
                 boolean::ENVIRONMENT_CEILING_ENABLED,
                 real::ENVIRONMENT_CEILING_HEIGHT,
             ),
@@ -347,16 +314,10 @@ impl Model for BodyDynamics {
 
     /// Forward mode through the same equations in dual numbers: each known carries its seed
     /// as the derivative part, each unknown's derivative part is its directional derivative.
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        seed: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        let dual = |slot: usize, x: f64| Dual64::new(x, seed[slot]);
-        let y = std::array::from_fn(|i| dual(STATE[i], self.y[i]));
-        let input = inputs(|slot| dual(slot, v.real[slot]));
-        self.evaluate(&y, input, |slot, x| out[slot] = x.eps);
+    fn directional_derivative(&self, v: &Values, d: &mut Forward) -> Result<(), String> {
+        let y = std::array::from_fn(|i| d.known(STATE[i], self.y[i]));
+        let input = inputs(|slot| d.known(slot, v.real[slot]));
+        self.evaluate(&y, input, |slot, x| d.unknown(slot, x));
         Ok(())
     }
 
@@ -443,13 +404,17 @@ mod tests {
     #[test]
     fn the_named_state_slots_are_the_continuous_states_in_order() {
         let derivatives = [
-            &DER_POSITION[..],
-            &DER_VELOCITY_BODY,
-            &DER_QUATERNION,
-            &DER_ANGULAR_VELOCITY,
+            &real::DER_POSITION[..],
+            &real::DER_VELOCITY_BODY,
+            &real::DER_QUATERNION,
+            &real::DER_ANGULAR_VELOCITY,
         ]
         .concat();
-        let named: Vec<(usize, usize)> = STATE.into_iter().zip(derivatives).collect();
+        let named: Vec<(usize, usize)> = STATE
+            .into_iter()
+            .zip(derivatives)
+            .map(|(s, d)| (s.index(), d.index()))
+            .collect();
         let declared: Vec<(usize, usize)> = INTERFACE
             .continuous_states
             .iter()

@@ -71,7 +71,7 @@ impl Model for FlightController {
     const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
-        let r = |s: usize| v.real[s];
+        let r = v.reals();
         let index = v.integer[integer::MODEL_COEFFICIENT_MODEL];
         let planform = Planform::Beta {
             r1: r(real::MODEL_WING_R1),

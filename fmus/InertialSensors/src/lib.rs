@@ -27,7 +27,7 @@ impl Model for InertialSensors {
     const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
-        let r = |s: usize| v.real[s];
+        let r = v.reals();
         let gyro = RateGyro {
             bandwidth: r(real::GYRO_BANDWIDTH),
             errors: Errors {

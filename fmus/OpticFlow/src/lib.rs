@@ -34,7 +34,7 @@ impl Model for OpticFlow {
     const STATE_LAYOUT: u32 = 2;
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
-        let r = |s: usize| v.real[s];
+        let r = v.reals();
         let grating = |drift_speed: f64| Grating {
             period: r(real::GRATING_PERIOD),
             contrast: r(real::GRATING_CONTRAST),
@@ -49,8 +49,8 @@ impl Model for OpticFlow {
         let scene = Tunnel {
             geometry: Environment::new(
                 Some(r(real::TUNNEL_WIDTH)),
-                v.boolean[boolean::FLOOR_ENABLED].then(|| r(real::FLOOR_HEIGHT)),
-                v.boolean[boolean::CEILING_ENABLED].then(|| r(real::CEILING_HEIGHT)),
+                v.real_if(boolean::FLOOR_ENABLED, real::FLOOR_HEIGHT),
+                v.real_if(boolean::CEILING_ENABLED, real::CEILING_HEIGHT),
             )?,
             left_wall: grating(r(real::LEFT_WALL_DRIFT_SPEED)),
             right_wall: grating(r(real::RIGHT_WALL_DRIFT_SPEED)),

@@ -16,7 +16,7 @@ impl Model for Wind {
     const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
-        let r = |s: usize| v.real[s];
+        let r = v.reals();
         let direction_world = v
             .vec3(real::GUST_DIRECTION)
             .try_normalize(1e-12)
