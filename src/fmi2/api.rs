@@ -11,7 +11,9 @@
 //!
 //! # Safety
 //! Every function takes the pointers a host passes under the FMI 2.0 standard: a component from
-//! `fmi2Instantiate` of this library (or NULL), and arrays of the stated lengths.
+//! `fmi2Instantiate` (or NULL), and arrays of the stated lengths. Components and FMU states carry
+//! a tag (`tag.rs`), checked before use: one of another unit or FMU built on this runtime, or a
+//! freed one, is refused with fmi2Error; the contract left is that the pointer is readable.
 #![allow(clippy::missing_safety_doc)] // one contract for all, stated above
 
 use std::cell::Cell;
@@ -26,6 +28,7 @@ use super::model::Model;
 use super::serialize;
 pub use super::state::Function;
 use super::state::State;
+use super::tag::{Kind, Refused, Tagged};
 use super::types::*;
 use super::uri;
 
@@ -88,17 +91,19 @@ fn contained<R>(call: impl FnOnce() -> R) -> Result<R, String> {
     })
 }
 
-/// Runs `call` on the instance behind `c` and turns its outcome into a status.
+/// Runs `call` on the instance behind `c` and turns its outcome into a status. A `c` that is
+/// not an instance of this unit ([`Tagged::get`]: NULL, another unit's, freed) is fmi2Error,
+/// with nothing logged: its logger is not ours to call.
 pub(super) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     call: impl FnOnce(&mut Instance<M>) -> Outcome,
 ) -> fmi2Status {
-    if c.is_null() {
+    // SAFETY: by the contract `c` is NULL or a component of `instantiate` (of this unit or
+    // another), which FMI 2.0 lets only one call at a time use; the tag is checked before use.
+    let Ok(tagged) = (unsafe { Tagged::<Instance<M>>::get::<M>(c, Kind::Instance) }) else {
         return fmi2Status::Error;
-    }
-    // SAFETY: `c` is not NULL and, by the contract, was returned by `instantiate`: a live
-    // `Box<Instance<M>>`, which FMI 2.0 lets only one call at a time use.
-    let instance = unsafe { &mut *(c as *mut Instance<M>) };
+    };
+    let instance = &mut tagged.value;
     match contained(|| call(&mut *instance)) {
         Ok(Ok(())) => fmi2Status::OK,
         Ok(Err(failure)) => {
@@ -239,7 +244,8 @@ pub unsafe fn instantiate<M: Model>(
         match checked {
             Ok(resources) => {
                 logger.event(&format!("instantiated; resources: {resources:?}"));
-                Box::into_raw(Box::new(Instance::<M>::new(logger, model_exchange))) as fmi2Component
+                let instance = Instance::<M>::new(logger, model_exchange);
+                Tagged::boxed::<M>(Kind::Instance, instance) as fmi2Component
             }
             Err(failure) => {
                 logger.status(
@@ -253,11 +259,12 @@ pub unsafe fn instantiate<M: Model>(
     result.unwrap_or(std::ptr::null_mut())
 }
 
+/// Frees the instance `c`; a `c` that is not an instance of this unit is left alone.
 pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    if !c.is_null() {
-        // SAFETY: not NULL and, by the contract, returned by `instantiate` (`Box::into_raw`); FMI 2.0
-        // frees an instance once, after its last call.
-        let _ = contained(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
+    // SAFETY: by the contract `c` is NULL or a component of `instantiate`, checked by its tag.
+    if let Ok(tagged) = unsafe { Tagged::<Instance<M>>::get::<M>(c, Kind::Instance) } {
+        // SAFETY: an instance of this unit, which FMI 2.0 frees once, after its last call.
+        let _ = contained(|| unsafe { Tagged::free(tagged) });
     }
 }
 
@@ -437,69 +444,28 @@ pub unsafe fn set_string<M: Model>(
     }
 }
 
-/// What an `fmi2FMUstate` points to: a snapshot behind a tag (magic number and GUID), so a
-/// state of another unit, of another FMU built on this runtime, a freed one or a stray pointer
-/// that happens to point at readable memory is refused with fmi2Error instead of misread. The
-/// tag is the first field (`repr(C)`), at the same place for every unit. Reading it is still a
-/// read through the host's pointer: no check can survive a pointer into unmapped memory, but a
-/// heap block of ours with a magic u64 and the GUID first is the usual practical answer.
-#[repr(C)]
-struct TaggedSnapshot<M> {
-    magic: u64,
-    guid: [u8; GUID_TAG],
-    snapshot: Snapshot<M>,
-}
-
-const SNAPSHOT_MAGIC: u64 = u64::from_le_bytes(*b"VIFSSNAP");
-/// Bytes of the GUID kept in the tag (a GUID in braces has 38).
-const GUID_TAG: usize = 64;
-
-fn guid_tag<M: Model>() -> [u8; GUID_TAG] {
-    let mut tag = [0; GUID_TAG];
-    let guid = M::INTERFACE.guid.as_bytes();
-    let n = guid.len().min(GUID_TAG);
-    tag[..n].copy_from_slice(&guid[..n]);
-    tag
-}
-
 /// The snapshot behind `state`, once its tag says it is one of this unit's.
 unsafe fn snapshot_mut<'a, M: Model>(state: fmi2FMUstate) -> Outcome<&'a mut Snapshot<M>> {
-    let tagged = state as *mut TaggedSnapshot<M>;
-    if tagged.is_null() {
-        return Err(error("FMUstate is NULL"));
-    }
-    if !tagged.is_aligned() {
-        return Err(error("FMUstate is not a state of this FMU (misaligned)"));
-    }
-    // the tag only: the snapshot is not touched until the tag matches
-    // SAFETY: not NULL and aligned: a host's fmi2FMUstate, by the contract one `store` made (a
-    // `TaggedSnapshot<M>` on the heap); only the tag is read, whose place is the same for every unit.
-    let (magic, guid) = unsafe { ((*tagged).magic, (*tagged).guid) };
-    if magic != SNAPSHOT_MAGIC {
-        return Err(error(
+    // SAFETY: a host's fmi2FMUstate, by the contract NULL or one `store` made (of this unit or
+    // another); the tag is checked before use.
+    match unsafe { Tagged::<Snapshot<M>>::get::<M>(state, Kind::State) } {
+        Ok(tagged) => Ok(&mut tagged.value),
+        Err(Refused::Null) => Err(error("FMUstate is NULL")),
+        Err(Refused::Misaligned) => Err(error("FMUstate is not a state of this FMU (misaligned)")),
+        Err(Refused::Untagged) => Err(error(
             "FMUstate is not an FMU state of this runtime (freed, or from another FMU)",
-        ));
-    }
-    if guid != guid_tag::<M>() {
-        return Err(error(format!(
-            "FMUstate belongs to GUID {}, this FMU is {}",
-            String::from_utf8_lossy(&guid).trim_end_matches('\0'),
+        )),
+        Err(Refused::OtherUnit(guid)) => Err(error(format!(
+            "FMUstate belongs to GUID {guid}, this FMU is {}",
             M::INTERFACE.guid
-        )));
+        ))),
     }
-    // SAFETY: the tag says it is a live `TaggedSnapshot<M>` of this unit, which only this call uses.
-    Ok(unsafe { &mut (*tagged).snapshot })
 }
 
 /// Stores `snapshot` in the state `*slot` names, or in a new one if it is NULL (FMI 2.0).
 unsafe fn store<M: Model>(slot: &mut fmi2FMUstate, snapshot: Snapshot<M>) -> Outcome {
     if slot.is_null() {
-        let tagged = TaggedSnapshot {
-            magic: SNAPSHOT_MAGIC,
-            guid: guid_tag::<M>(),
-            snapshot,
-        };
-        *slot = Box::into_raw(Box::new(tagged)) as fmi2FMUstate;
+        *slot = Tagged::boxed::<M>(Kind::State, snapshot) as fmi2FMUstate;
     } else {
         // SAFETY: a state the host passes back, checked by its tag before it is written.
         *unsafe { snapshot_mut::<M>(*slot) }? = snapshot;
@@ -531,12 +497,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             let slot = out(state, "FMUstate")?;
             if !slot.is_null() {
                 snapshot_mut::<M>(*slot)?;
-                let mut tagged = Box::from_raw(*slot as *mut TaggedSnapshot<M>);
-                // A second free of the same pointer then most likely finds no tag. The store is
-                // volatile: a plain one, just before the memory is freed, is a dead store the
-                // optimiser may remove.
-                std::ptr::write_volatile(&mut tagged.magic, 0);
-                drop(tagged);
+                Tagged::<Snapshot<M>>::free(*slot as *mut _);
                 *slot = std::ptr::null_mut();
             }
             Ok(())

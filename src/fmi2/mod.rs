@@ -21,6 +21,7 @@ mod named;
 mod serialize;
 mod state;
 mod state_cursor;
+mod tag;
 pub mod types;
 pub mod uri;
 

@@ -553,6 +553,57 @@ fn a_panicking_step_in_a_process_of_its_own() {
     assert!(last(&log).contains("unlucky input"));
 }
 
+/// A component that is not an instance of this unit (another unit's, an FMU state, zeroed or
+/// misaligned memory) is refused with fmi2Error by every call and left alone by
+/// fmi2FreeInstance: nothing is read beyond its tag, nothing logged through another's logger.
+#[test]
+fn a_component_of_another_unit_or_garbage_is_refused() {
+    let (toy_log, other_log) = (Log::default(), Log::default());
+    let (toy, other) = (ready::<Toy>(&toy_log), ready::<Other>(&other_log));
+    unsafe {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(api::get_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
+        let garbage = Box::new([0u64; 32]);
+        let zeroed = garbage.as_ptr() as fmi2Component;
+        let misaligned = (garbage.as_ptr() as *mut u8).add(1) as fmi2Component;
+        let logged = other_log.lock().unwrap().len();
+        for (what, c) in [
+            ("another unit's instance", other),
+            ("an FMU state", state),
+            ("zeroed memory", zeroed),
+            ("a misaligned pointer", misaligned),
+        ] {
+            let (vr, mut x) = ([0u32], [0.0]);
+            let mut slot: fmi2FMUstate = std::ptr::null_mut();
+            for (call, status) in [
+                ("do step", api::do_step::<Toy>(c, 0.0, 0.5, 1)),
+                (
+                    "get",
+                    api::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+                ),
+                (
+                    "set",
+                    api::set_real::<Toy>(c, vr.as_ptr(), 1, [1.0].as_ptr()),
+                ),
+                ("get state", api::get_fmu_state::<Toy>(c, &mut slot)),
+                ("reset", api::reset::<Toy>(c)),
+                ("terminate", api::terminate::<Toy>(c)),
+            ] {
+                assert_eq!(status, fmi2Status::Error, "{what}: {call}");
+            }
+            assert!(slot.is_null(), "{what}: no state made");
+            api::free_instance::<Toy>(c);
+        }
+        assert_eq!(other_log.lock().unwrap().len(), logged, "nothing logged");
+        // the other unit's instance was neither used nor freed, nor the state: both still work
+        assert_eq!(api::do_step::<Other>(other, 0.0, 0.5, 1), fmi2Status::OK);
+        assert_eq!(api::set_fmu_state::<Toy>(toy, state), fmi2Status::OK);
+        assert_eq!(api::free_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
+        api::free_instance::<Toy>(toy);
+        api::free_instance::<Other>(other);
+    }
+}
+
 #[test]
 fn a_state_of_another_unit_or_garbage_is_refused() {
     let (toy_log, other_log) = (Log::default(), Log::default());
