@@ -319,10 +319,17 @@ pub mod {} {{
     use crate::fmi2::interface::*;
     pub const MODEL_IDENTIFIER: &str = {:?};
     pub const GUID: &str = {:?};
+    /// The number of Real slots: the Reals as an array of it (`Values::reals_mut`) need no
+    /// bounds check per value.
+    pub const REALS: usize = {};
 {}{}}}\n",
         module_name(unit),
         md.model_identifier,
         md.guid,
+        md.variables
+            .iter()
+            .filter(|v| v.ty == VarType::Real)
+            .count(),
         slot_modules(md, &slots),
         interface(md, &slots)?
     ))

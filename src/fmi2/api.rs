@@ -174,6 +174,58 @@ pub fn get_version() -> fmi2String {
     FMI2_VERSION.as_ptr()
 }
 
+/// What `fmi2Instantiate` checks: the FMU type offered, the GUID; and the resource directory of
+/// `resource_location`, which the units do not use (one unusable is a warning, through `logger`).
+///
+/// # Safety
+/// `guid` and `resource_location` are NULL or NUL-terminated strings of the host's.
+unsafe fn instantiation<M: Model>(
+    fmu_type: c_int,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    logger: &Logger,
+) -> Outcome<Option<std::path::PathBuf>> {
+    let offered = fmu_type == fmi2Type::CoSimulation as c_int
+        || (fmu_type == fmi2Type::ModelExchange as c_int && M::INTERFACE.model_exchange);
+    if !offered {
+        return Err(error(format!(
+            "{} is {}, not fmuType {fmu_type}",
+            M::INTERFACE.model_identifier,
+            if M::INTERFACE.model_exchange {
+                "co-simulation and Model Exchange"
+            } else {
+                "a co-simulation FMU only"
+            }
+        )));
+    }
+    // SAFETY: the host's GUID, NULL or NUL-terminated (`string` refuses NULL).
+    let guid = unsafe { string(guid, "GUID") }?;
+    if guid != M::INTERFACE.guid {
+        return Err(error(format!(
+            "GUID {guid} does not match {} of this {} FMU",
+            M::INTERFACE.guid,
+            M::INTERFACE.model_identifier
+        )));
+    }
+    // The units ship no resources, so an unusable location (not UTF-8, not a local file
+    // URI, a NUL in its path) is only worth a warning.
+    if resource_location.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: not NULL (checked above), and an fmi2String of the host's.
+    let location = unsafe { CStr::from_ptr(resource_location) }
+        .to_str()
+        .map_err(|_| "fmuResourceLocation is not UTF-8".to_owned())
+        .and_then(uri::resource_directory);
+    match location {
+        Ok(dir) => Ok(Some(dir)),
+        Err(reason) => {
+            logger.status(fmi2Status::Warning, &reason);
+            Ok(None)
+        }
+    }
+}
+
 pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: c_int,
@@ -199,48 +251,13 @@ pub unsafe fn instantiate<M: Model>(
             logging_on != FMI2_FALSE,
         );
         let model_exchange = fmu_type == fmi2Type::ModelExchange as c_int;
-        let checked = (|| -> Outcome<Option<std::path::PathBuf>> {
-            name.as_ref().map_err(|f| error(f.message.clone()))?;
-            let offered = fmu_type == fmi2Type::CoSimulation as c_int
-                || (model_exchange && M::INTERFACE.model_exchange);
-            if !offered {
-                return Err(error(format!(
-                    "{} is {}, not fmuType {fmu_type}",
-                    M::INTERFACE.model_identifier,
-                    if M::INTERFACE.model_exchange {
-                        "co-simulation and Model Exchange"
-                    } else {
-                        "a co-simulation FMU only"
-                    }
-                )));
-            }
-            // SAFETY: the host's GUID, NULL or NUL-terminated (`string` refuses NULL).
-            let guid = unsafe { string(guid, "GUID") }?;
-            if guid != M::INTERFACE.guid {
-                return Err(error(format!(
-                    "GUID {guid} does not match {} of this {} FMU",
-                    M::INTERFACE.guid,
-                    M::INTERFACE.model_identifier
-                )));
-            }
-            // The units ship no resources, so an unusable location (not UTF-8, not a local file
-            // URI, a NUL in its path) is only worth a warning.
-            if resource_location.is_null() {
-                return Ok(None);
-            }
-            // SAFETY: not NULL (checked above), and an fmi2String of the host's.
-            let location = unsafe { CStr::from_ptr(resource_location) }
-                .to_str()
-                .map_err(|_| "fmuResourceLocation is not UTF-8".to_owned())
-                .and_then(uri::resource_directory);
-            match location {
-                Ok(dir) => Ok(Some(dir)),
-                Err(reason) => {
-                    logger.status(fmi2Status::Warning, &reason);
-                    Ok(None)
-                }
-            }
-        })();
+        let checked = name
+            .as_ref()
+            .map_err(|f| error(f.message.clone()))
+            .and_then(|_| {
+                // SAFETY: the host's GUID and resource location, NULL or NUL-terminated.
+                unsafe { instantiation::<M>(fmu_type, guid, resource_location, &logger) }
+            });
         match checked {
             Ok(resources) => {
                 logger.event(&format!("instantiated; resources: {resources:?}"));

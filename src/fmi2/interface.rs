@@ -199,7 +199,7 @@ pub struct Values {
 // The helpers are inline: the units are other crates, which without it call them (a call, and
 // three bounds checks on a vector of unknown length, for three loads or stores).
 impl Values {
-    /// The Reals as an array of the unit's count `N` (`INTERFACE.counts[0]`): indexed by the
+    /// The Reals as an array of the unit's count `N` (`REALS` of the unit's module): indexed by the
     /// generated slot constants, it needs no bounds check per value.
     #[inline]
     pub fn reals_mut<const N: usize>(&mut self) -> Result<&mut [f64; N], String> {

@@ -8,15 +8,12 @@ use vifs_physics::aero::BladeElementModel;
 use vifs_physics::nalgebra::RealField;
 use vifs_physics::wing::{Side, WingKinematics};
 use vifs_units::fmi2::{Forward, Interface, Model, RealSlot, Values, put_all};
-use vifs_units::interfaces::aerodynamics::{INTERFACE, real, real::sides};
+use vifs_units::interfaces::aerodynamics::{INTERFACE, REALS, real, real::sides};
 
 #[derive(Clone)]
 pub struct Aerodynamics {
     wings: BladeElementModel,
 }
-
-/// The unit's Real slots: indexed by the slot constants, an array of them needs no check per value.
-const REALS: usize = INTERFACE.counts[0];
 
 /// The inputs in scalar `T`, each from `input(slot)`: both wings' kinematics, the air
 /// velocity and the angular velocity.

@@ -25,7 +25,7 @@ use vifs_units::fmi2::{
     Forward, InputDerivatives, Interface, Model, RealSlot, StateCursor, StateVisitor, Stepped,
     Values, put_all,
 };
-use vifs_units::interfaces::body_dynamics::{INTERFACE, boolean, integer, real};
+use vifs_units::interfaces::body_dynamics::{INTERFACE, REALS, boolean, integer, real};
 
 #[derive(Clone)]
 pub struct BodyDynamics {
@@ -100,10 +100,6 @@ const STATE: [RealSlot; STATE_SIZE] = {
         p[0], p[1], p[2], v[0], v[1], v[2], q[0], q[1], q[2], q[3], w[0], w[1], w[2],
     ]
 };
-
-/// The number of Real slots: the Reals as an array of it, the writes to the named slots need no
-/// bounds checks.
-const REALS: usize = INTERFACE.counts[0];
 
 impl BodyDynamics {
     /// The surface nearest the body in state `s` and its gap [m], if there are surfaces.

@@ -66,49 +66,56 @@ fn lqr_weights(v: &Values) -> LqrWeights {
     }
 }
 
+/// The controller's model of the insect it flies: its parameters `model.*` (not the body's)
+/// and the wingbeat it commands.
+fn insect_model(v: &Values) -> Result<InsectModel, String> {
+    let r = v.reals();
+    let index = v.integer[integer::MODEL_COEFFICIENT_MODEL];
+    let planform = Planform::Beta {
+        r1: r(real::MODEL_WING_R1),
+        r2: r(real::MODEL_WING_R2),
+    };
+    planform.validate()?;
+    Ok(InsectModel {
+        mass: r(real::MODEL_MASS),
+        inertia: Vector3::new(
+            r(real::MODEL_INERTIA_XX),
+            r(real::MODEL_INERTIA_YY),
+            r(real::MODEL_INERTIA_ZZ),
+        ),
+        gravity: r(real::MODEL_GRAVITY),
+        air_density: r(real::MODEL_AIR_DENSITY),
+        wing_length: r(real::MODEL_WING_LENGTH),
+        mean_chord: r(real::MODEL_WING_MEAN_CHORD),
+        r2: r(real::MODEL_WING_R2),
+        center_of_pressure: planform.moment(3) / planform.moment(2),
+        hinge_y: r(real::MODEL_HINGE_Y),
+        hinge_z: r(real::MODEL_HINGE_Z),
+        planform,
+        rotation_axis: r(real::MODEL_WING_ROTATION_AXIS),
+        rotation_duration: r(real::MODEL_ROTATION_DURATION),
+        stroke_plane_angle: r(real::MODEL_STROKE_PLANE_ANGLE),
+        frequency: r(real::WINGBEAT_FREQUENCY),
+        angle_of_attack: r(real::WINGBEAT_ANGLE_OF_ATTACK),
+        coefficients: CoefficientModel::from_index(index)
+            .ok_or_else(|| format!("model.coefficient_model {index} names no model"))?,
+        drive: match v.integer[integer::MODEL_DRIVE] {
+            2 => Some(
+                Thorax::from_parameters(&Prefixed("model.", &INTERFACE.named(v)))
+                    .map_err(|e| format!("model.drive = 2: {e}"))?,
+            ),
+            _ => None,
+        },
+    })
+}
+
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
     const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
-        let index = v.integer[integer::MODEL_COEFFICIENT_MODEL];
-        let planform = Planform::Beta {
-            r1: r(real::MODEL_WING_R1),
-            r2: r(real::MODEL_WING_R2),
-        };
-        planform.validate()?;
-        let model = InsectModel {
-            mass: r(real::MODEL_MASS),
-            inertia: Vector3::new(
-                r(real::MODEL_INERTIA_XX),
-                r(real::MODEL_INERTIA_YY),
-                r(real::MODEL_INERTIA_ZZ),
-            ),
-            gravity: r(real::MODEL_GRAVITY),
-            air_density: r(real::MODEL_AIR_DENSITY),
-            wing_length: r(real::MODEL_WING_LENGTH),
-            mean_chord: r(real::MODEL_WING_MEAN_CHORD),
-            r2: r(real::MODEL_WING_R2),
-            center_of_pressure: planform.moment(3) / planform.moment(2),
-            hinge_y: r(real::MODEL_HINGE_Y),
-            hinge_z: r(real::MODEL_HINGE_Z),
-            planform,
-            rotation_axis: r(real::MODEL_WING_ROTATION_AXIS),
-            rotation_duration: r(real::MODEL_ROTATION_DURATION),
-            stroke_plane_angle: r(real::MODEL_STROKE_PLANE_ANGLE),
-            frequency: r(real::WINGBEAT_FREQUENCY),
-            angle_of_attack: r(real::WINGBEAT_ANGLE_OF_ATTACK),
-            coefficients: CoefficientModel::from_index(index)
-                .ok_or_else(|| format!("model.coefficient_model {index} names no model"))?,
-            drive: match v.integer[integer::MODEL_DRIVE] {
-                2 => Some(
-                    Thorax::from_parameters(&Prefixed("model.", &INTERFACE.named(v)))
-                        .map_err(|e| format!("model.drive = 2: {e}"))?,
-                ),
-                _ => None,
-            },
-        };
+        let model = insect_model(v)?;
         let trim = model.trim_amplitude();
         if !(trim.is_finite() && trim < std::f64::consts::PI) {
             return Err(format!(
