@@ -553,16 +553,28 @@ fn a_panicking_step_in_a_process_of_its_own() {
     assert!(last(&log).contains("unlucky input"));
 }
 
+/// An initialised Toy with a state of it, and an initialised Other: two units of one library.
+fn toy_state_and_other(
+    toy_log: &Log,
+    other_log: &Log,
+) -> (fmi2Component, fmi2FMUstate, fmi2Component) {
+    let (toy, other) = (ready::<Toy>(toy_log), ready::<Other>(other_log));
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { api::get_fmu_state::<Toy>(toy, &mut state) },
+        fmi2Status::OK
+    );
+    (toy, state, other)
+}
+
 /// A component that is not an instance of this unit (another unit's, an FMU state, zeroed or
 /// misaligned memory) is refused with fmi2Error by every call and left alone by
 /// fmi2FreeInstance: nothing is read beyond its tag, nothing logged through another's logger.
 #[test]
 fn a_component_of_another_unit_or_garbage_is_refused() {
     let (toy_log, other_log) = (Log::default(), Log::default());
-    let (toy, other) = (ready::<Toy>(&toy_log), ready::<Other>(&other_log));
+    let (toy, mut state, other) = toy_state_and_other(&toy_log, &other_log);
     unsafe {
-        let mut state: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(api::get_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
         let garbage = Box::new([0u64; 32]);
         let zeroed = garbage.as_ptr() as fmi2Component;
         let misaligned = (garbage.as_ptr() as *mut u8).add(1) as fmi2Component;
@@ -607,10 +619,8 @@ fn a_component_of_another_unit_or_garbage_is_refused() {
 #[test]
 fn a_state_of_another_unit_or_garbage_is_refused() {
     let (toy_log, other_log) = (Log::default(), Log::default());
-    let (toy, other) = (ready::<Toy>(&toy_log), ready::<Other>(&other_log));
+    let (toy, mut state, other) = toy_state_and_other(&toy_log, &other_log);
     unsafe {
-        let mut state: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(api::get_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
         let mut size = 0;
         let mut slot = state;
         for (call, status) in [
