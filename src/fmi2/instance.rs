@@ -18,11 +18,13 @@
 //! terminate, reset or free the instance; fmi2DoStep itself is refused until then (as in the
 //! Reference FMUs' state masks).
 
+use super::adapter::Forward;
 use super::input_derivatives::{self, InputDerivatives};
 use super::interface::{Causality, Interface, Values, VarType, Variability, Variable};
 use super::logger::Logger;
 use super::model::{Model, Stepped};
 use super::state::{Function, State};
+use super::state_cursor;
 use super::types::*;
 
 /// Why a call did not succeed: the status to return and the message for the logger.
@@ -789,8 +791,9 @@ impl<M: Model> Instance<M> {
                 Function::DoStep
             ))
         })?;
-        let result =
-            model.do_step_interpolated(&self.run.values, &self.input_derivatives, time, step);
+        let result = model
+            .do_step_interpolated(&self.run.values, &self.input_derivatives, time, step)
+            .and_then(|stepped| state_cursor::check_finite(model).map(|()| stepped));
         self.input_derivatives.clear();
         if result.is_ok()
             && let Some(warning) = model.take_warning()
@@ -897,7 +900,7 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| error(format!("{FUNCTION}: the instance has no model")))?;
         let mut out = vec![0.0; M::INTERFACE.counts[0]];
         model
-            .directional_derivative(&self.run.values, &seed, &mut out)
+            .directional_derivative(&self.run.values, &mut Forward::new(&seed, &mut out))
             .map_err(|e| error(format!("{FUNCTION}: {e}")))?;
         for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
             *o = out[Self::slot(vr)];

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use quick_xml::events::Event;
 use vifs_master::ssp::{FACTS, PARAMETER_SETS, SYSTEMS};
-use vifs_modeldescription::{ModelDescription, ScalarVariable};
+use vifs_modeldescription::{Causality, ModelDescription, ScalarVariable};
 
 /// The folder of the unit pages, inside the book's source folder.
 pub const UNITS_FOLDER: &str = "units";
@@ -189,7 +189,10 @@ fn unit_page(md: &ModelDescription, sets: &[(&str, Vec<Sourced>)]) -> String {
         md.version,
         name.to_lowercase()
     );
-    let flag = |attribute: &str| if md.flag(attribute) { "yes" } else { "no" };
+    let flag = |attribute: &str| match md.co_simulation.get(attribute).map(String::as_str) {
+        Some("true") => "yes",
+        _ => "no",
+    };
     let _ = writeln!(page, "| interface | |\n| --- | --- |");
     let _ = writeln!(page, "| Co-Simulation | yes |");
     let me = if md.model_exchange.is_some() {
@@ -227,11 +230,11 @@ fn unit_page(md: &ModelDescription, sets: &[(&str, Vec<Sourced>)]) -> String {
         let _ = writeln!(page, "| in the systems | {} |", list.join("; "));
     }
     for (title, causality) in [
-        ("Parameters", "parameter"),
-        ("Calculated parameters", "calculatedParameter"),
-        ("Inputs", "input"),
-        ("Outputs", "output"),
-        ("Locals", "local"),
+        ("Parameters", Causality::Parameter),
+        ("Calculated parameters", Causality::CalculatedParameter),
+        ("Inputs", Causality::Input),
+        ("Outputs", Causality::Output),
+        ("Locals", Causality::Local),
     ] {
         let variables: Vec<&ScalarVariable> = md
             .variables
@@ -250,8 +253,9 @@ fn unit_page(md: &ModelDescription, sets: &[(&str, Vec<Sourced>)]) -> String {
 /// A table of `variables` with the columns they fill: variability only where it differs within
 /// the table, start and range only where some variable has them.
 fn variable_table(page: &mut String, title: &str, variables: &[&ScalarVariable]) {
-    let differ = |f: fn(&ScalarVariable) -> &str| variables.iter().any(|v| f(v) != f(variables[0]));
-    let variability = differ(|v| v.variability.as_str());
+    let variability = variables
+        .iter()
+        .any(|v| v.variability != variables[0].variability);
     let start = variables.iter().any(|v| v.start.is_some());
     let range = variables.iter().any(|v| v.min.is_some() || v.max.is_some());
     let columns = [
@@ -290,8 +294,8 @@ fn variable_table(page: &mut String, title: &str, variables: &[&ScalarVariable])
         };
         let cells = vec![
             format!("`{}`", v.name),
-            v.type_name.clone(),
-            v.variability.clone(),
+            v.ty.to_string(),
+            v.variability.to_string(),
             v.unit.as_deref().map(cell).unwrap_or_default(),
             v.start.as_deref().map(cell).unwrap_or_default(),
             range,
