@@ -10,7 +10,7 @@ use vifs_physics::linearize::disagreements;
 fn each_parameter_set_linearises_and_its_modes_match_full_flapping() {
     // (set, trim stroke amplitude [deg] expected, the modes checked)
     for (set, amplitude, fast) in [
-        // README: the open-loop trim is a 104.2 deg stroke
+        // docs/accuracy.md: the open-loop trim is a 104.2 deg stroke
         ("MFI", 104.2, f64::INFINITY),
         // ssp/Drosophila.ssv: the hover trim needs 134 deg at 218 Hz
         ("Drosophila", 134.0, f64::INFINITY),

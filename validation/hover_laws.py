@@ -3,8 +3,8 @@
 Runs `vifs simulate target/ssp/hover.ssp` for MFI, Drosophila and RoboBee under `controller.law`
 1 (PD) and 2 (LQR), sensor noise on, the 0.3 m/s side gust at 0.3-0.4 s; prints the largest
 excursion from the start and the largest sideways distance from where the insect was at the
-gust's onset, the PD's excursion over the LQR's (issue 14's target: 3 or more; the MFI's, near
-the drift floor its sensors set in hover, is 1.1-3.2 over seeds 1-5: see the README), and writes
+gust's onset, the PD's excursion over the LQR's (the MFI's is near 1: both laws sit near the
+drift floor its sensors set in hover, docs/tutorial-lqr.md), and writes
 hover_laws.png (sideways position and distance from the start over time). tests/closed_loop.rs
 checks the same figures.
 

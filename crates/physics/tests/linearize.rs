@@ -22,7 +22,7 @@ fn the_mfi_hovers_on_its_trim_and_its_modes_match_full_flapping() {
         split_cycle: 0.0,
     };
     let trim = insect.trim(start, 0.0).unwrap();
-    // README: the open-loop trim is a 104.2 deg stroke; symmetric wings need no offset or pitch
+    // docs/accuracy.md: the open-loop trim is a 104.2 deg stroke; symmetric wings need no offset or pitch
     let amplitude = trim.commands.amplitude.to_degrees();
     assert!((amplitude - 104.2).abs() < 0.5, "{amplitude} deg");
     assert!(trim.commands.offset.abs() < 1e-9 && trim.attitude.angle() < 1e-9);
