@@ -1,6 +1,7 @@
 pub mod animate;
 pub mod binaries;
 pub mod commands;
+pub mod docs;
 pub mod exit;
 pub mod info;
 pub mod linearize;

@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 use crate::exit::{Failure, STATUSES};
 
 pub mod animate;
+pub mod docs;
 pub mod info;
 pub mod linearize;
 pub mod package;
@@ -39,6 +40,7 @@ pub enum Command {
     Plot(plot::Args),
     Linearize(linearize::Args),
     Info(info::Args),
+    Docs(docs::Args),
 }
 
 /// Runs `command`, writing what it reports to `out`.
@@ -51,6 +53,7 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
         Command::Plot(args) => plot::run(args, out),
         Command::Linearize(args) => linearize::run(args, out),
         Command::Info(args) => info::run(args, out),
+        Command::Docs(args) => docs::run(args, out),
     }
 }
 
