@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WingActuator" guid="{25541fff-8d9a-869b-b107-c9853d5a37f6}"
+<fmiModelDescription fmiVersion="2.0" modelName="WingActuator" guid="{97a122df-8e6e-8dd3-80fa-802c869bba6f}"
   description="Wing actuator and thorax of a flapping insect: turns wingbeat commands into the stroke and rotation of both wings, rescheduled once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -239,6 +239,10 @@
     <!-- 52 -->
     <ScalarVariable name="actuator.available" valueReference="51" description="Whether the insect has the electromechanical drive of the thorax and actuator parameters: a parameter set without a sourced actuator and thorax marks it false, and model = 2 is then refused with the reason" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="bus.voltage" valueReference="52" description="Voltage of the supply's bus, taken up at each step: the drive applies at most the smaller of it and actuator.max_voltage, so a draining supply shortens the stroke (PowerSupply's bus.voltage; where nothing feeds it, 1e6 V: no limit) (electromechanical model)" causality="input" variability="continuous">
+      <Real unit="V" min="0.0" max="1000000000.0" start="1000000.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

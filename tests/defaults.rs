@@ -18,6 +18,7 @@ fn interface(unit: &str) -> &'static Interface {
         "FlightController" => &units::flight_controller::INTERFACE,
         "InertialSensors" => &units::inertial_sensors::INTERFACE,
         "OpticFlow" => &units::optic_flow::INTERFACE,
+        "PowerSupply" => &units::power_supply::INTERFACE,
         "Wind" => &units::wind::INTERFACE,
         "WingActuator" => &units::wing_actuator::INTERFACE,
         _ => panic!("no unit {unit}"),

@@ -371,12 +371,13 @@ fn model_state(blob: &Blob) -> Vec<f64> {
 
 #[test]
 fn every_unit_state_round_trips_from_distinct_values() {
-    let cases: [(&str, Option<(&str, i32)>); 8] = [
+    let cases: [(&str, Option<(&str, i32)>); 9] = [
         ("BodyDynamics", None),
         ("FlightController", None),
         ("FlightController", Some(("mode", 2))),
         ("InertialSensors", None),
         ("OpticFlow", None),
+        ("PowerSupply", None),
         ("Wind", None),
         ("WingActuator", None),
         ("WingActuator", Some(("model", 2))),

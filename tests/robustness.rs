@@ -530,12 +530,13 @@ fn every_declared_extreme_of_every_parameter_runs_or_is_refused_at_initializatio
     // hang, fail a step, or give a non-finite output.
     use vifs_units::fmi2::{Causality, Interface, VarType};
     use vifs_units::interfaces::*;
-    let units: [(&str, &Interface); 7] = [
+    let units: [(&str, &Interface); 8] = [
         ("Aerodynamics", &aerodynamics::INTERFACE),
         ("BodyDynamics", &body_dynamics::INTERFACE),
         ("FlightController", &flight_controller::INTERFACE),
         ("InertialSensors", &inertial_sensors::INTERFACE),
         ("OpticFlow", &optic_flow::INTERFACE),
+        ("PowerSupply", &power_supply::INTERFACE),
         ("Wind", &wind::INTERFACE),
         ("WingActuator", &wing_actuator::INTERFACE),
     ];

@@ -25,6 +25,7 @@ const INPUTS_FROM: &[(&str, &str)] = &[
     ("Aerodynamics", "tethered"),
     ("BodyDynamics", "free_flight"),
     ("FlightController", "hover"),
+    ("PowerSupply", "solar_hover"),
     ("InertialSensors", "hover"),
     ("OpticFlow", "tunnel"),
     ("WingActuator", "hover"),

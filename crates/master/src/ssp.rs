@@ -52,6 +52,18 @@ const TUNNEL: &[(&str, &str)] = &[
 ];
 const CLOSED_LOOP: &[(&str, &str)] = TUNNEL.split_at(TUNNEL.len() - 1).0;
 
+/// Hover with the power supply after the drive it feeds (the bus voltage reaches the drive at
+/// the next step; the drive's power reaches the supply within the step).
+const SOLAR_HOVER: &[(&str, &str)] = &[
+    ("wind", "Wind"),
+    ("controller", "FlightController"),
+    ("wings", "WingActuator"),
+    ("power", "PowerSupply"),
+    ("aero", "Aerodynamics"),
+    ("body", "BodyDynamics"),
+    ("sensors", "InertialSensors"),
+];
+
 /// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
 /// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
 /// within 2.07 mm of the start (2.06 mm). The sensors and the controller stay at the base step:
@@ -134,6 +146,22 @@ pub const SYSTEMS: &[SystemSpec] = &[
         stop_time: 1.5,
         step: 1e-4,
         rates: TUNNEL_RATES,
+    },
+    SystemSpec {
+        name: "solar_hover",
+        description: "Closed-loop hover under the electromechanical drive, powered by the solar sheet and its store (the seed's power-supply unit): how long the store lets the insect hover",
+        components: SOLAR_HOVER,
+        fixed: &[
+            AIR_COUPLING,
+            ("controller.estimator.gyro_bandwidth", "100"),
+            ("wings.model", "2"),
+            ("controller.model.drive", "2"),
+            ("body.environment.floor.enabled", "true"),
+            ("body.environment.floor.height", "-0.1"),
+        ],
+        stop_time: 20.0,
+        step: 1e-4,
+        rates: &[],
     },
     SystemSpec {
         name: "free_flight",

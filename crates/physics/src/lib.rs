@@ -17,6 +17,7 @@ pub mod mfi;
 pub mod ode;
 pub mod parameters;
 pub mod pilot;
+pub mod power;
 pub mod sensors;
 pub mod state;
 pub mod thorax;

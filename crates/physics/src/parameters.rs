@@ -127,6 +127,7 @@ impl Thorax {
             blocking_force: r("actuator.blocking_force")?,
             actuator_stiffness: r("actuator.stiffness")?,
             max_voltage: r("actuator.max_voltage")?,
+            bus_voltage: f64::INFINITY,
             transmission_ratio: r("transmission.ratio")?,
             aero_damping: r("thorax.aero_damping")?,
             capacitance: r("actuator.capacitance")?,

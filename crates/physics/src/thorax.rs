@@ -40,6 +40,10 @@ pub struct Thorax {
     pub actuator_stiffness: f64,
     /// Drive voltage limit [V] (150 V).
     pub max_voltage: f64,
+    /// The voltage the supply's bus gives the drive [V]: it applies at most the smaller of this
+    /// and `max_voltage` (infinite: no supply limit; the force per volt stays that of the
+    /// actuator at `max_voltage`).
+    pub bus_voltage: f64,
     /// Transmission ratio: stroke angle per actuator displacement [rad/m].
     pub transmission_ratio: f64,
     /// Quadratic aerodynamic damping of the stroke [N m s^2].
@@ -138,9 +142,15 @@ impl Thorax {
         torque * self.transmission_ratio / self.force_per_volt()
     }
 
-    /// `voltage` within the actuator's limits.
+    /// The most the drive can apply now: the actuator's limit, or the bus's where lower [V].
+    pub fn applicable_voltage(&self) -> f64 {
+        self.max_voltage.min(self.bus_voltage)
+    }
+
+    /// `voltage` within the actuator's and the bus's limits.
     pub fn limit(&self, voltage: f64) -> f64 {
-        voltage.clamp(-self.max_voltage, self.max_voltage)
+        let most = self.applicable_voltage();
+        voltage.clamp(-most, most)
     }
 
     /// Electrical energy drawn while the voltage goes from `from` to `to` and the actuator does
@@ -201,7 +211,7 @@ impl Thorax {
     }
 
     fn fits(&self, command: &WingCommand, frequency: f64) -> bool {
-        self.peak_required_voltage(command, frequency) <= self.max_voltage
+        self.peak_required_voltage(command, frequency) <= self.applicable_voltage()
     }
 
     /// The wingbeat the drive flies for `command` at `frequency` within [`Thorax::max_voltage`]
@@ -461,6 +471,7 @@ pub const MFI_THORAX: Thorax = Thorax {
     blocking_force: 0.043,
     actuator_stiffness: 122.0,
     max_voltage: 150.0,
+    bus_voltage: f64::INFINITY,
     transmission_ratio: 1000.0,
     aero_damping: 0.5 * 1.2 * 1.7 * 0.003 * 1.4641e-8 * 0.216,
     capacitance: 10e-9,

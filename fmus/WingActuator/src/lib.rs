@@ -42,8 +42,9 @@ struct Electromechanical {
     /// Mean electrical and mechanical power over the last step [W].
     power: f64,
     mechanical_power: f64,
-    /// The last command at the inputs and what the drive flies for each wing.
-    flown: Option<(WingbeatCommand, [Achievable; 2])>,
+    /// The last command at the inputs, the bus voltage then, and what the drive flies for each
+    /// wing.
+    flown: Option<(WingbeatCommand, f64, [Achievable; 2])>,
     /// The smaller asymmetry and amplitude scale of both wings for that command [1].
     scales: [f64; 2],
     /// Whether that command saturates the drive: an episode lasts while commands do.
@@ -62,6 +63,9 @@ struct Targets {
     /// Rotation servo reference [rad].
     reference: f64,
 }
+
+/// The step in which the drive takes up the bus voltage [V]: 1/300 of the MFI's 150 V.
+const BUS_QUANTUM: f64 = 0.5;
 
 /// Substeps per wingbeat of the RK4 integration of the drive.
 const SUBSTEPS_PER_WINGBEAT: f64 = 400.0;
@@ -89,14 +93,17 @@ impl Electromechanical {
         if WingbeatGenerator::check(command).is_err() {
             return *command;
         }
+        let bus = self.thorax.bus_voltage;
         let achievable = match &self.flown {
-            Some((last, achievable)) if last == command => *achievable,
+            Some((last, last_bus, achievable)) if last == command && *last_bus == bus => {
+                *achievable
+            }
             _ => {
                 let thorax = &self.thorax;
                 let achievable = command
                     .wings
                     .map(|w| thorax.achievable(&w, command.frequency));
-                self.flown = Some((*command, achievable));
+                self.flown = Some((*command, bus, achievable));
                 achievable
             }
         };
@@ -110,10 +117,15 @@ impl Electromechanical {
                 .map(|w| self.thorax.peak_required_voltage(w, command.frequency))
                 .fold(0.0, f64::max);
             self.warning = Some(format!(
-                "the commanded wingbeat needs {needed:.0} V, more than actuator.max_voltage = \
-                 {:.0} V: the drive flies its stroke offset and split cycle at {:.2} of the \
-                 command and its amplitude at {:.2}, until a command fits again",
-                self.thorax.max_voltage, self.scales[0], self.scales[1]
+                "the commanded wingbeat needs {needed:.0} V, more than the drive can apply \
+                 ({:.0} V: actuator.max_voltage {:.0} V, the bus {:.0} V): the drive flies its \
+                 stroke offset and split cycle at {:.2} of the command and its amplitude at \
+                 {:.2}, until a command fits again",
+                self.thorax.applicable_voltage(),
+                self.thorax.max_voltage,
+                self.thorax.bus_voltage,
+                self.scales[0],
+                self.scales[1]
             ));
         }
         self.saturated = saturated;
@@ -121,6 +133,14 @@ impl Electromechanical {
             frequency: command.frequency,
             wings: achievable.map(|a| a.command),
         }
+    }
+
+    /// Takes up the bus voltage for the next step, in steps of [`BUS_QUANTUM`]: a draining
+    /// supply makes the drive plan its wingbeat again ([`Self::flown`]) only when its limit has
+    /// moved by one, and a pure function of the input plans the same after a restored state.
+    fn hold_supply(&mut self, v: &Values) {
+        let bus = v.real[real::BUS_VOLTAGE];
+        self.thorax.bus_voltage = (bus / BUS_QUANTUM).floor() * BUS_QUANTUM;
     }
 
     /// Takes up the air's inputs for the next step (kept as they are without `air_coupling`).
@@ -298,6 +318,7 @@ impl Model for WingActuator {
             })
             .transpose()?;
         if let Some(drive) = &mut drive {
+            drive.hold_supply(v);
             command = drive.flown(&command);
         }
         let generator =
@@ -353,6 +374,7 @@ impl Model for WingActuator {
         let command = command(v);
         match &mut self.drive {
             Some(drive) => {
+                drive.hold_supply(v);
                 drive.hold_air(v);
                 drive.step(&mut self.generator, &command, step)?
             }
