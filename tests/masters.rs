@@ -150,11 +150,27 @@ fn compared(name: &str) -> (f64, &'static [&'static str]) {
         "free_flight" => (0.1, &COLUMNS),
         "hover" => (1.0, FLIGHT),
         "tunnel" => (1.5, FLIGHT),
+        "solar_hover" => (
+            0.5,
+            &[
+                "body.position.x",
+                "body.position.y",
+                "body.position.z",
+                "power.store.energy",
+            ],
+        ),
         _ => panic!("no system {name}"),
     }
 }
 
-const SYSTEMS: [&str; 5] = ["grating", "tethered", "free_flight", "hover", "tunnel"];
+const SYSTEMS: [&str; 6] = [
+    "grating",
+    "tethered",
+    "free_flight",
+    "hover",
+    "tunnel",
+    "solar_hover",
+];
 
 /// Checks another master's rows (at t = h, 2h, ...) of `compared(name)` against ours (at t = 0,
 /// h, ...). fmpy's SSP runner and libcosim both hand each output to the next step (Jacobi: a
@@ -169,7 +185,10 @@ const SYSTEMS: [&str; 5] = ["grating", "tethered", "free_flight", "hover", "tunn
 /// - hover: every position within 2 mm of ours at every point (sensor noise and a gust on a
 ///   hover held within 1.2 mm; fmpy 0.8 mm, libcosim 1.6 mm), mean lift within 1%;
 /// - tunnel: the gust's peak offset within 6% (fmpy 1.1%, libcosim 3.8%), the distance flown
-///   within 1.5% (0.4%, 0.8%), height within 2 mm (0.8, 1.0 mm), back on the midline.
+///   within 1.5% (0.4%, 0.8%), height within 2 mm (0.8, 1.0 mm), back on the midline;
+/// - solar_hover: every position within 2 mm of ours (fmpy 0.8 mm), the energy the store gave
+///   over 0.5 s within 3% (fmpy 2.1%: its first step gives the drive a bus of 0 V, so its first
+///   wingbeat starts short and the controller makes up for it).
 fn agree(master: &str, name: &str, ours: &[Vec<f64>], theirs: &[Vec<f64>]) {
     let n = theirs.len().min(ours.len() - 1);
     assert!(n + 2 >= ours.len(), "{master} {name}: {n} rows");
@@ -246,6 +265,16 @@ fn agree(master: &str, name: &str, ours: &[Vec<f64>], theirs: &[Vec<f64>]) {
             // 2.3 mm below ours at most, all within the tunnel's 3 mm)
             assert!(largest(2) < 3e-3, "{master}: height {}", largest(2));
             assert!(last_theirs[1].abs() < 5e-3, "{master}: back on the midline");
+        }
+        "solar_hover" => {
+            for k in 0..3 {
+                assert!(largest(k) < 2e-3, "{master}: position {k}");
+            }
+            let given = |rows: &[Vec<f64>], last: &[f64]| rows[0][3] - last[3];
+            assert!(
+                relative(given(ours, last_ours), given(theirs, last_theirs)) < 0.03,
+                "{master}: energy from the store"
+            );
         }
         _ => unreachable!(),
     }
