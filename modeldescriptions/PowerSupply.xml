@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PowerSupply" guid="{55b88859-7384-83a0-b79a-340b0b76f71f}"
+<fmiModelDescription fmiVersion="2.0" modelName="PowerSupply" guid="{9abc6ad4-1695-80ff-b2fd-ec4078db58b7}"
   description="PowerSupply: a solar sheet at the base of the body charging a capacitor, which feeds the wing drive's bus through a fixed-ratio converter"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -24,7 +24,7 @@
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
     <Category name="logAll" description="All messages"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.5" stepSize="0.0001"/>
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="bus.voltage" valueReference="0" description="The drive's bus voltage, the most it can apply: bus.voltage_max times the store's voltage over store.voltage_max (the converter's fixed ratio)" causality="output" variability="continuous">
