@@ -22,7 +22,7 @@ impl Model for PowerSupply {
     const STATE_LAYOUT: u32 = 1;
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, String> {
-        let r = |s: usize| v.real[s];
+        let r = v.reals();
         let store = Store {
             capacitance: r(real::STORE_CAPACITANCE),
             voltage_max: r(real::STORE_VOLTAGE_MAX),
