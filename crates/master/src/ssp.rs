@@ -52,10 +52,9 @@ const TUNNEL: &[(&str, &str)] = &[
 ];
 const CLOSED_LOOP: &[(&str, &str)] = TUNNEL.split_at(TUNNEL.len() - 1).0;
 
-/// Hover with the power supply after the drive it feeds (the bus voltage reaches the drive at
-/// the next step; the drive's power reaches the supply within the step).
+/// Hover in still air with the power supply after the drive it feeds (the bus voltage reaches
+/// the drive at the next step; the drive's power reaches the supply within the step).
 const SOLAR_HOVER: &[(&str, &str)] = &[
-    ("wind", "Wind"),
     ("controller", "FlightController"),
     ("wings", "WingActuator"),
     ("power", "PowerSupply"),
