@@ -105,8 +105,8 @@ fn a_sheet_sized_for_the_demand_hovers_on_with_the_store_kept_full() {
     let area = format!("power.sheet.area={}", 1.25 * sustaining);
     let (header, rows, ended) = solar_hover("sustained", &[&area], 10.0);
     assert!(ended.is_none(), "{ended:?}");
-    let [t, soc, z] = ["time", "power.store.state_of_charge", "body.position.z"]
-        .map(|n| column(&header, n));
+    let [t, soc, z] =
+        ["time", "power.store.state_of_charge", "body.position.z"].map(|n| column(&header, n));
     let last = rows.last().unwrap();
     assert!((last[t] - 10.0).abs() < 1e-9);
     assert!(last[soc] > 0.95, "the store at {} of full", last[soc]);

@@ -422,6 +422,29 @@ fn sweep_in(dir: &Path) -> Command {
 }
 
 #[test]
+fn results_and_tables_go_into_folders_made_for_them() {
+    let dir = out("missing-folders");
+    let (ok, _, err) = output(sweep_in(&dir).args([
+        "--vary",
+        "wings.cmd.frequency=100:200:2",
+        "--output",
+        "a/b/lift",
+    ]));
+    assert!(ok, "{err}");
+    assert!(dir.join("a/b/lift.csv").exists() && dir.join("a/b/lift.parquet").exists());
+    let (ok, _, err) = output(vifs_in(&dir, &dir.join("tmp")).args([
+        "simulate",
+        package("tethered").to_str().unwrap(),
+        "--stop-time",
+        "0.001",
+        "--output",
+        "c/run.csv",
+    ]));
+    assert!(ok, "{err}");
+    assert!(dir.join("c/run.csv").exists());
+}
+
+#[test]
 fn sweeps_without_bounds_are_refused_or_capped() {
     let dir = out("sweep-bounds");
     refused(

@@ -37,9 +37,12 @@ fn still_at(file: &File, path: &Path) -> bool {
 }
 
 impl Claim {
-    /// Claims `path`, creating it if need be (its content kept); `None` if another process
-    /// holds it.
+    /// Claims `path`, creating it and its folder if need be (its content kept); `None` if
+    /// another process holds it.
     pub fn try_take(path: &Path) -> Result<Option<Claim>, String> {
+        if let Some(folder) = path.parent().filter(|f| !f.as_os_str().is_empty()) {
+            std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+        }
         Self::try_open(path, true)
     }
 
