@@ -25,9 +25,15 @@ def summary(r):
     after = t >= GUST[0]
     worst = np.argmax(np.abs(y) * after)
     inside = np.abs(y) < 0.1 * HALF_WIDTH
-    # recovered: from this sample on, within 10% of the half-width until the end
+    # recovered: from this sample on, within 10% of the half-width until the end (at the gust's
+    # onset where the flight never left that band)
     outside_after = np.nonzero(~inside & (t >= GUST[0]))[0]
-    recovered = t[outside_after[-1] + 1] if len(outside_after) and outside_after[-1] + 1 < len(t) else None
+    if not len(outside_after):
+        recovered = GUST[0]
+    elif outside_after[-1] + 1 < len(t):
+        recovered = t[outside_after[-1] + 1]
+    else:
+        recovered = None
     return t, y, worst, recovered
 
 
