@@ -60,8 +60,9 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
 /// A run as `simulate` and `sweep` take it: the package, its experiment and its parameters.
 #[derive(clap::Args)]
 pub struct RunArgs {
-    /// The system: a name (tunnel, hover, free_flight, tethered, grating: the packages `vifs
-    /// package` writes, or those installed with the Python package) or an .ssp file.
+    /// The system: a name (tunnel, hover, ...: the packages `vifs package` writes, or those
+    /// installed with the Python package; an unknown name is answered with the list) or an .ssp
+    /// file.
     #[arg(value_parser = system)]
     pub package: PathBuf,
     /// Stop time [s] (default: the package's DefaultExperiment).
