@@ -176,10 +176,13 @@ impl Sweep {
     }
 }
 
-/// Every variable of a package's components: (component.variable, type, causality,
-/// variability, unit, description), for the units and types of the DataFrames.
+/// One variable as `describe` gives it: (component.variable, type, causality, variability, unit,
+/// description).
+type Description = (String, String, String, String, String, String);
+
+/// Every variable of a package's components, for the units and types of the DataFrames.
 #[pyfunction]
-fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, String, String)>> {
+fn describe(package: PathBuf) -> PyResult<Vec<Description>> {
     let system = vifs_master::system::System::open(&package, &Default::default())
         .map_err(|e| PyValueError::new_err(e.chain()))?;
     Ok(system
@@ -190,9 +193,9 @@ fn describe(package: PathBuf) -> PyResult<Vec<(String, String, String, String, S
             c.md.variables.into_iter().map(move |v| {
                 (
                     format!("{component}.{}", v.name),
-                    v.type_name,
-                    v.causality,
-                    v.variability,
+                    v.ty.to_string(),
+                    v.causality.to_string(),
+                    v.variability.to_string(),
                     v.unit.unwrap_or_default(),
                     v.description,
                 )
@@ -228,10 +231,17 @@ fn read_table(py: Python<'_>, path: PathBuf) -> PyResult<Vec<(String, &'static s
         .collect()
 }
 
+/// ` (did you mean a or b?)` with the names among `names` nearest `name`, or "": the rule the
+/// command line's messages follow (`vifs_master::names`).
+#[pyfunction]
+fn did_you_mean(name: &str, names: Vec<String>) -> String {
+    vifs_master::names::did_you_mean(name, names.iter().map(String::as_str))
+}
+
 #[pymodule]
 mod _native {
     #[pymodule_export]
-    use super::{Sweep, describe, read_table, simulate};
+    use super::{Sweep, describe, did_you_mean, read_table, simulate};
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

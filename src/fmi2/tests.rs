@@ -108,7 +108,7 @@ impl Model for Toy {
             }
             return self.do_step(v, t, h).map(|()| Stepped::Completed);
         }
-        let u = |tau| d.value_at(v, 0, tau);
+        let u = |tau| d.value_at(v, RealSlot(0), tau);
         self.y += h / 6.0 * (u(0.0) + 4.0 * u(0.5 * h) + u(h));
         Ok(Stepped::Completed)
     }
@@ -343,6 +343,32 @@ fn a_unit_that_ends_the_run_within_a_step_says_so_the_fmi_way() {
 }
 
 #[test]
+fn a_step_that_leaves_the_state_not_finite_is_discarded_with_the_reason() {
+    let log = Log::default();
+    let c = ready::<Toy>(&log);
+    unsafe {
+        assert_eq!(
+            api::set_real::<Toy>(c, [0].as_ptr(), 1, [-100.0].as_ptr()),
+            fmi2Status::OK
+        );
+        // legal input and step, but y = -100 * 1e307 overflows: not OK now and NaN at the next get
+        assert_eq!(api::do_step::<Toy>(c, 0.0, 1e307, 1), fmi2Status::Discard);
+        assert!(
+            last(&log).contains("value 0 of the model's state became -inf"),
+            "{}",
+            last(&log)
+        );
+        let mut reached = f64::NAN;
+        assert_eq!(
+            api::get_real_status::<Toy>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut reached),
+            fmi2Status::OK
+        );
+        assert_eq!(reached, 0.0);
+        api::free_instance::<Toy>(c);
+    }
+}
+
+#[test]
 fn wrong_guid_and_missing_callbacks_give_no_instance() {
     unsafe {
         let callbacks = no_callbacks();
@@ -553,13 +579,74 @@ fn a_panicking_step_in_a_process_of_its_own() {
     assert!(last(&log).contains("unlucky input"));
 }
 
+/// An initialised Toy with a state of it, and an initialised Other: two units of one library.
+fn toy_state_and_other(
+    toy_log: &Log,
+    other_log: &Log,
+) -> (fmi2Component, fmi2FMUstate, fmi2Component) {
+    let (toy, other) = (ready::<Toy>(toy_log), ready::<Other>(other_log));
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { api::get_fmu_state::<Toy>(toy, &mut state) },
+        fmi2Status::OK
+    );
+    (toy, state, other)
+}
+
+/// A component that is not an instance of this unit (another unit's, an FMU state, zeroed or
+/// misaligned memory) is refused with fmi2Error by every call and left alone by
+/// fmi2FreeInstance: nothing is read beyond its tag, nothing logged through another's logger.
+#[test]
+fn a_component_of_another_unit_or_garbage_is_refused() {
+    let (toy_log, other_log) = (Log::default(), Log::default());
+    let (toy, mut state, other) = toy_state_and_other(&toy_log, &other_log);
+    unsafe {
+        let garbage = Box::new([0u64; 32]);
+        let zeroed = garbage.as_ptr() as fmi2Component;
+        let misaligned = (garbage.as_ptr() as *mut u8).add(1) as fmi2Component;
+        let logged = other_log.lock().unwrap().len();
+        for (what, c) in [
+            ("another unit's instance", other),
+            ("an FMU state", state),
+            ("zeroed memory", zeroed),
+            ("a misaligned pointer", misaligned),
+        ] {
+            let (vr, mut x) = ([0u32], [0.0]);
+            let mut slot: fmi2FMUstate = std::ptr::null_mut();
+            for (call, status) in [
+                ("do step", api::do_step::<Toy>(c, 0.0, 0.5, 1)),
+                (
+                    "get",
+                    api::get_real::<Toy>(c, vr.as_ptr(), 1, x.as_mut_ptr()),
+                ),
+                (
+                    "set",
+                    api::set_real::<Toy>(c, vr.as_ptr(), 1, [1.0].as_ptr()),
+                ),
+                ("get state", api::get_fmu_state::<Toy>(c, &mut slot)),
+                ("reset", api::reset::<Toy>(c)),
+                ("terminate", api::terminate::<Toy>(c)),
+            ] {
+                assert_eq!(status, fmi2Status::Error, "{what}: {call}");
+            }
+            assert!(slot.is_null(), "{what}: no state made");
+            api::free_instance::<Toy>(c);
+        }
+        assert_eq!(other_log.lock().unwrap().len(), logged, "nothing logged");
+        // the other unit's instance was neither used nor freed, nor the state: both still work
+        assert_eq!(api::do_step::<Other>(other, 0.0, 0.5, 1), fmi2Status::OK);
+        assert_eq!(api::set_fmu_state::<Toy>(toy, state), fmi2Status::OK);
+        assert_eq!(api::free_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
+        api::free_instance::<Toy>(toy);
+        api::free_instance::<Other>(other);
+    }
+}
+
 #[test]
 fn a_state_of_another_unit_or_garbage_is_refused() {
     let (toy_log, other_log) = (Log::default(), Log::default());
-    let (toy, other) = (ready::<Toy>(&toy_log), ready::<Other>(&other_log));
+    let (toy, mut state, other) = toy_state_and_other(&toy_log, &other_log);
     unsafe {
-        let mut state: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(api::get_fmu_state::<Toy>(toy, &mut state), fmi2Status::OK);
         let mut size = 0;
         let mut slot = state;
         for (call, status) in [
@@ -715,7 +802,7 @@ fn an_attitude_input_is_normalised_and_a_zero_quaternion_reads_as_the_identity()
         boolean: vec![],
         string: vec![],
     };
-    let slots = [0, 1, 2, 3];
+    let slots = [0, 1, 2, 3].map(RealSlot);
     // fmpy's SSP runner sets every input to 0 for its first step
     let zero = values([0.0; 4]).attitude(slots);
     assert_eq!(zero, nalgebra::UnitQuaternion::identity());

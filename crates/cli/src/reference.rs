@@ -13,9 +13,9 @@
 use std::path::{Path, PathBuf};
 
 use vifs_master::slave::Slave;
-use vifs_master::ssp::SYSTEMS;
+use vifs_master::ssp::{SYSTEMS, SystemSpec};
 use vifs_master::table::{Column, Table};
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
 /// The tool folder of the layout, `<platform>/<tool>/<version>`.
 pub const TOOL: &str = "VIFS-FMI";
@@ -25,6 +25,7 @@ const INPUTS_FROM: &[(&str, &str)] = &[
     ("Aerodynamics", "tethered"),
     ("BodyDynamics", "free_flight"),
     ("FlightController", "hover"),
+    ("PowerSupply", "solar_hover"),
     ("InertialSensors", "hover"),
     ("OpticFlow", "tunnel"),
     ("WingActuator", "hover"),
@@ -77,31 +78,16 @@ struct Inputs {
     rows: Vec<Vec<f64>>,
 }
 
-/// The unit's inputs along its default experiment, from the run of the system it is part of
-/// (none for a unit without inputs).
-fn inputs(
-    md: &ModelDescription,
-    ssp_dir: &Path,
+/// The run of the system `spec` (its package `ssp`) that feeds `unit`, recorded at the unit's
+/// communication points `times`.
+fn run_for(
+    unit: &str,
+    spec: &SystemSpec,
+    ssp: &Path,
     work: &Path,
     times: &[f64],
-) -> Result<Option<Inputs>, String> {
-    let unit = md.model_name.as_str();
-    if !md.variables.iter().any(|v| v.causality == "input") {
-        return Ok(None);
-    }
-    let &(_, system) = INPUTS_FROM
-        .iter()
-        .find(|(u, _)| *u == unit)
-        .ok_or_else(|| format!("{unit} has inputs but no system to take them from"))?;
-    let spec = SYSTEMS
-        .iter()
-        .find(|s| s.name == system)
-        .expect("a shipped system");
-    let (component, _) = spec
-        .components
-        .iter()
-        .find(|c| c.1 == unit)
-        .expect("a part");
+) -> Result<Table, String> {
+    let system = spec.name;
     let step = times[1] - times[0];
     let interval = (step / spec.step).round();
     if (interval * spec.step - step).abs() > 1e-9 * step {
@@ -117,18 +103,57 @@ fn inputs(
         output_interval: interval as usize,
         ..Default::default()
     };
-    vifs_master::run::simulate(&ssp_dir.join(format!("{system}.ssp")), &options)
+    vifs_master::run::simulate(ssp, &options)
         .map_err(|e| format!("{unit}: the run of {system} for its inputs: {e}"))?;
     let table = Table::read(&output)?;
     if table.rows() < times.len() {
         return Err(format!("{unit}: {system} stopped before the stop time"));
     }
+    Ok(table)
+}
+
+/// The unit's inputs along its default experiment, from the run of the system it is part of
+/// (none for a unit without inputs).
+fn inputs(
+    md: &ModelDescription,
+    ssp_dir: &Path,
+    work: &Path,
+    times: &[f64],
+) -> Result<Option<Inputs>, String> {
+    let unit = md.model_name.as_str();
+    if !md.variables.iter().any(|v| v.causality == Causality::Input) {
+        return Ok(None);
+    }
+    let &(_, system) = INPUTS_FROM
+        .iter()
+        .find(|(u, _)| *u == unit)
+        .ok_or_else(|| format!("{unit} has inputs but no system to take them from"))?;
+    let spec = SYSTEMS
+        .iter()
+        .find(|s| s.name == system)
+        .expect("a shipped system");
+    let (component, _) = spec
+        .components
+        .iter()
+        .find(|c| c.1 == unit)
+        .expect("a part");
+    let table = run_for(
+        unit,
+        spec,
+        &ssp_dir.join(format!("{system}.ssp")),
+        work,
+        times,
+    )?;
     // connections are made by name: an input is fed by another component's output of its name;
     // one the system leaves unconnected keeps its start value (written too, so that fmpy finds
     // every input in the file)
     let mut names = Vec::new();
     let mut columns = Vec::new();
-    for v in md.variables.iter().filter(|v| v.causality == "input") {
+    for v in md
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+    {
         let source = table.names.iter().zip(&table.columns).find(|(n, _)| {
             n.split_once('.')
                 .is_some_and(|(c, name)| c != *component && name == v.name)
@@ -195,7 +220,7 @@ fn run_alone(
     let outputs: Vec<_> = md
         .variables
         .iter()
-        .filter(|v| v.causality == "output" && v.type_name == "Real")
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
         .collect();
     let output_vrs: Vec<u32> = outputs.iter().map(|v| v.value_reference).collect();
     let (start, stop) = (times[0], *times.last().unwrap());

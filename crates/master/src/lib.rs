@@ -10,6 +10,7 @@ pub mod files;
 pub mod format;
 mod link;
 pub mod metrics;
+pub mod names;
 pub mod record;
 pub mod run;
 pub mod slave;
@@ -19,4 +20,4 @@ pub mod system;
 pub mod table;
 pub mod unpack;
 
-pub use run::{Observer, Options, Summary, simulate, simulate_observed};
+pub use run::{Observer, Options, Summary, simulate, simulate_observed, simulate_with};

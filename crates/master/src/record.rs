@@ -8,6 +8,7 @@
 //! nothing.
 
 use crate::files::Partial;
+use crate::names::did_you_mean;
 use crate::run::Observer;
 use crate::table::{self, Column};
 use std::fs::File;
@@ -43,9 +44,14 @@ impl Selection {
             .zip(&patterns)
             .find(|(_, p)| !columns.iter().any(|c| p.matches(c)))
         {
+            let near = did_you_mean(text, columns.iter().map(String::as_str));
             return Err(format!(
-                "--variables {text} matches no output (outputs: {})",
-                columns.join(", ")
+                "--variables {text} matches no output{}",
+                if near.is_empty() {
+                    " (`vifs info` on the package lists the outputs)".to_owned()
+                } else {
+                    near
+                }
             ));
         }
         Ok((0..columns.len())
@@ -186,6 +192,27 @@ impl Recorder {
 fn is_parquet(path: &Path) -> bool {
     path.extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("parquet"))
+}
+
+/// The extensions of the formats a recording is written in.
+pub const EXTENSIONS: [&str; 2] = ["csv", "parquet"];
+
+/// Refuses a recording named for a format it would not be written in (`run.xlsx`, `run.json`):
+/// only `.csv` and `.parquet` name one; a name without an extension is CSV, and so is what an
+/// existing device or pipe (`/dev/stdout`) gets.
+pub fn check_output(path: &Path) -> Result<(), String> {
+    let device = path.metadata().is_ok_and(|m| !m.is_file());
+    match path.extension().and_then(|e| e.to_str()) {
+        Some(e) if !device && !EXTENSIONS.iter().any(|x| e.eq_ignore_ascii_case(x)) => {
+            Err(format!(
+                "{}: results are written as .{} (CSV) or .{} (Apache Parquet), not .{e}",
+                path.display(),
+                EXTENSIONS[0],
+                EXTENSIONS[1]
+            ))
+        }
+        _ => Ok(()),
+    }
 }
 
 impl Observer for Recorder {
@@ -375,9 +402,25 @@ mod tests {
         assert_eq!(select(&[]).unwrap(), vec![0, 1, 2]);
         assert_eq!(select(&["aero.*", "body.position.x"]).unwrap(), vec![0, 2]);
         assert_eq!(select(&["body.position.?"]).unwrap(), vec![0, 1]);
+        // the nearest names, not every column
+        let e = select(&["body.*", "body.positon.x"]).unwrap_err();
+        assert!(e.contains("(did you mean body.position.x?)"), "{e}");
         let e = select(&["body.*", "wind.*"]).unwrap_err();
-        assert!(e.contains("wind.*") && e.contains("aero.force.z"), "{e}");
+        assert!(e.contains("wind.*") && !e.contains("aero.force.z"), "{e}");
         assert!(select(&["body.[x"]).unwrap_err().contains("body.[x"));
+    }
+
+    #[test]
+    fn only_csv_and_parquet_names_are_recordings() {
+        for ok in ["run.csv", "run.CSV", "run.parquet", "run", "/dev/null"] {
+            assert_eq!(check_output(Path::new(ok)), Ok(()), "{ok}");
+        }
+        let e = check_output(Path::new("run.xlsx")).unwrap_err();
+        assert!(
+            e.contains(".csv") && e.contains(".parquet") && e.contains(".xlsx"),
+            "{e}"
+        );
+        assert!(check_output(Path::new("run.csv.gz")).is_err());
     }
 
     #[test]

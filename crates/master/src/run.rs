@@ -23,12 +23,13 @@ use std::time::Instant;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType, Variability};
 
 use crate::error::Error;
 use crate::files::RunFolder;
 use crate::format::number;
 use crate::link::Transfer;
+use crate::names::{no_component, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::slave::Slave;
 use crate::ssp::{Package, Ssd, Value};
@@ -221,7 +222,7 @@ struct Link {
 fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
     let v =
         c.md.variable(variable)
-            .ok_or_else(|| format!("{} has no variable {variable}", c.name))?;
+            .ok_or_else(|| no_variable(&c.name, variable, &c.md))?;
     let vr = v.value_reference;
     let slave = &mut c.instance;
     let result = match value {
@@ -287,7 +288,7 @@ fn load(unpacked: &Unpacked, package: &Package) -> Result<Vec<Component>, String
         let outputs = md
             .variables
             .iter()
-            .filter(|v| v.causality == "output" && v.type_name == "Real")
+            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
             .map(|v| v.value_reference)
             .collect();
         components.push(Component {
@@ -324,8 +325,8 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String>
     for (component, n, origin) in given.chain(parsed) {
         let i = names.iter().position(|&c| c == component).ok_or_else(|| {
             format!(
-                "{origin} {component}={n}: no component {component} (components: {})",
-                names.join(", ")
+                "{origin} {component}={n}: {}",
+                no_component(&component, names.iter().copied())
             )
         })?;
         rates[i] = n;
@@ -374,10 +375,10 @@ fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, S
             "{}.{} -> {}.{}",
             k.start_element, k.start_connector, k.end_element, k.end_connector
         );
-        if source.type_name != "Real" || target.type_name != "Real" {
+        if source.ty != VarType::Real || target.ty != VarType::Real {
             return Err(format!(
                 "connection {name}: only Real connections are supported, got {} -> {}",
-                source.type_name, target.type_name
+                source.ty, target.ty
             ));
         }
         if source.unit != target.unit {
@@ -386,7 +387,7 @@ fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, S
                 source.unit, target.unit
             ));
         }
-        if target.causality != "input" {
+        if target.causality != Causality::Input {
             return Err(format!(
                 "connection {name} ends at a {}, not an input",
                 target.causality
@@ -578,11 +579,11 @@ fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, Strin
             let to_vrs: Vec<u32> = members.iter().map(|&i| connections[i].target).collect();
             let md = &components[to].md;
             let interpolated = components[from].rate == 1
-                && md.co_simulation.get("canInterpolateInputs") == Some(&"true".to_owned())
+                && md.can_interpolate_inputs()
                 && to_vrs.iter().all(|&vr| {
-                    md.variables
-                        .iter()
-                        .any(|v| v.value_reference == vr && v.variability == "continuous")
+                    md.variables.iter().any(|v| {
+                        v.value_reference == vr && v.variability == Variability::Continuous
+                    })
                 });
             Link {
                 from,
@@ -904,7 +905,7 @@ impl Running {
             .flat_map(|c| {
                 c.md.variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.type_name == "Real")
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
                     .map(move |v| format!("{}.{}", c.name, v.name))
             })
             .collect();
@@ -928,7 +929,7 @@ impl Running {
             .ok_or_else(|| format!("{name}: the system has no component {component}"))?;
         let v =
             c.md.variable(variable)
-                .filter(|v| v.type_name == "Real")
+                .filter(|v| v.ty == VarType::Real)
                 .ok_or_else(|| format!("{name}: {component} has no Real variable {variable}"))?;
         let mut value = [0.0];
         let result = c.instance.get_real(&[v.value_reference], &mut value);
@@ -1085,7 +1086,7 @@ impl Running {
                 c.md.continuous_states()
                     .into_iter()
                     .filter_map(|(state, _)| c.md.variables.get(state - 1))
-                    .filter(|v| v.causality == "output")
+                    .filter(|v| v.causality == Causality::Output)
                     .map(|v| (format!("{}.{}", c.name, v.name), v.unit.clone()))
             })
             .filter_map(|(name, unit)| {
@@ -1098,12 +1099,25 @@ impl Running {
 
 /// Runs the package. Results go to `options.output` (see [`Recorder`]).
 pub fn simulate(path: &Path, options: &Options) -> Result<Summary, Error> {
+    simulate_with(path, options, &mut [])
+}
+
+/// Runs the package as [`simulate`] does, with `observers` of the front end's beside the
+/// recorder (the command line's watch over the attitude).
+pub fn simulate_with(
+    path: &Path,
+    options: &Options,
+    others: &mut [&mut dyn Observer],
+) -> Result<Summary, Error> {
+    if let Some(output) = &options.output {
+        crate::record::check_output(output).map_err(Error::Experiment)?;
+    }
     let selection = Selection {
         variables: options.variables.clone(),
         interval: options.output_interval,
     };
     let mut recorder = options.output.as_ref().map(|p| Recorder::new(p, selection));
-    let mut observers: Vec<&mut dyn Observer> = Vec::new();
+    let mut observers: Vec<&mut dyn Observer> = others.iter_mut().map(|o| &mut **o as _).collect();
     if let Some(r) = recorder.as_mut() {
         observers.push(r);
     }

@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
-use vifs_modeldescription::{ModelDescription, walk};
+use vifs_modeldescription::{Causality, ModelDescription, VarType, walk};
 use zip::write::SimpleFileOptions;
 
 /// A system VIFS ships as `target/ssp/<name>.ssp`.
@@ -51,6 +51,17 @@ const TUNNEL: &[(&str, &str)] = &[
     ("eyes", "OpticFlow"),
 ];
 const CLOSED_LOOP: &[(&str, &str)] = TUNNEL.split_at(TUNNEL.len() - 1).0;
+
+/// Hover in still air with the power supply after the drive it feeds (the bus voltage reaches
+/// the drive at the next step; the drive's power reaches the supply within the step).
+const SOLAR_HOVER: &[(&str, &str)] = &[
+    ("controller", "FlightController"),
+    ("wings", "WingActuator"),
+    ("power", "PowerSupply"),
+    ("aero", "Aerodynamics"),
+    ("body", "BodyDynamics"),
+    ("sensors", "InertialSensors"),
+];
 
 /// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
 /// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
@@ -134,6 +145,22 @@ pub const SYSTEMS: &[SystemSpec] = &[
         stop_time: 1.5,
         step: 1e-4,
         rates: TUNNEL_RATES,
+    },
+    SystemSpec {
+        name: "solar_hover",
+        description: "Closed-loop hover under the electromechanical drive, powered by the solar sheet and its store (the seed's power-supply unit): how long the store lets the insect hover",
+        components: SOLAR_HOVER,
+        fixed: &[
+            AIR_COUPLING,
+            ("controller.estimator.gyro_bandwidth", "100"),
+            ("wings.model", "2"),
+            ("controller.model.drive", "2"),
+            ("body.environment.floor.enabled", "true"),
+            ("body.environment.floor.height", "-0.1"),
+        ],
+        stop_time: 20.0,
+        step: 1e-4,
+        rates: &[],
     },
     SystemSpec {
         name: "free_flight",
@@ -431,21 +458,21 @@ pub enum Value {
 }
 
 impl Value {
-    /// Parses `text` as a value of the FMI type `type_name`.
-    pub fn parse(type_name: &str, text: &str) -> Result<Value, String> {
-        let bad = || format!("\"{text}\" is not a {type_name}");
-        Ok(match type_name {
-            "Real" => match text.trim().parse::<f64>().map_err(|_| bad())? {
+    /// Parses `text` as a value of the FMI type `ty`.
+    pub fn parse(ty: VarType, text: &str) -> Result<Value, String> {
+        let bad = || format!("\"{text}\" is not a {ty}");
+        Ok(match ty {
+            VarType::Real => match text.trim().parse::<f64>().map_err(|_| bad())? {
                 x if x.is_finite() => Value::Real(x),
                 _ => return Err(format!("\"{text}\" is not a finite Real")),
             },
-            "Integer" => Value::Integer(text.trim().parse().map_err(|_| bad())?),
-            "Boolean" => Value::Boolean(match text.trim() {
+            VarType::Integer => Value::Integer(text.trim().parse().map_err(|_| bad())?),
+            VarType::Boolean => Value::Boolean(match text.trim() {
                 "true" | "1" => true,
                 "false" | "0" => false,
                 _ => return Err(bad()),
             }),
-            _ => Value::String(text.to_owned()),
+            VarType::String => Value::String(text.to_owned()),
         })
     }
 
@@ -571,7 +598,8 @@ pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, String> {
                     .ok_or_else(|| format!("parameter {parameter} has no value"))?;
                 parameters.push((
                     parameter.clone(),
-                    Value::parse(kind, text).map_err(|e| format!("parameter {parameter}: {e}"))?,
+                    Value::parse(kind.parse()?, text)
+                        .map_err(|e| format!("parameter {parameter}: {e}"))?,
                 ));
             }
             _ => {}
@@ -610,7 +638,7 @@ pub fn parse_ssd(xml: &str) -> Result<Ssd, String> {
             ("Parameter", kind @ ("Real" | "Integer" | "Boolean" | "String")) => {
                 if let (Some(c), Some(parameter)) = (ssd.components.last_mut(), inline.take()) {
                     let value = Value::parse(
-                        kind,
+                        kind.parse()?,
                         a.get("value").ok_or("inline parameter without a value")?,
                     )?;
                     c.parameters.push((parameter, value));
@@ -665,7 +693,11 @@ pub fn connections_by_name(
 ) -> Result<Vec<Connection>, String> {
     let mut connections = Vec::new();
     for (end, md) in components {
-        for input in md.variables.iter().filter(|v| v.causality == "input") {
+        for input in md
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+        {
             let sources: Vec<&str> = components
                 .iter()
                 .filter(|(start, other)| {
@@ -673,7 +705,7 @@ pub fn connections_by_name(
                         && other
                             .variables
                             .iter()
-                            .any(|v| v.causality == "output" && v.name == input.name)
+                            .any(|v| v.causality == Causality::Output && v.name == input.name)
                 })
                 .map(|(start, _)| *start)
                 .collect();
@@ -707,7 +739,7 @@ pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> 
         if let Some(v) = md
             .variables
             .iter()
-            .find(|v| v.causality == "parameter" && v.name.starts_with(&prefix))
+            .find(|v| v.causality == Causality::Parameter && v.name.starts_with(&prefix))
         {
             return Err(format!(
                 "the parameter {} of {instance} starts with the component's name, which OMSimulator strips from parameter names: rename the parameter or the component",
@@ -784,7 +816,7 @@ fn ssd(
         );
         for v in &md.variables {
             // every output, so that a master recording connectors (fmpy) records them all
-            let used = v.causality == "output"
+            let used = v.causality == Causality::Output
                 || connections
                     .iter()
                     .any(|c| c.end_element == *instance && c.end_connector == v.name);
@@ -792,7 +824,7 @@ fn ssd(
                 // no unit attribute: SSP wants units declared in the SSD; the FMUs declare them
                 out += &format!(
                     "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{}/></ssd:Connector>\n",
-                    v.name, v.causality, v.type_name
+                    v.name, v.causality, v.ty
                 );
             }
         }
@@ -916,6 +948,43 @@ pub fn write_ssp(
     }
     zip.finish().map_err(|e| e.to_string())?;
     Ok(path)
+}
+
+/// The package `text` names: a system's name (no path separator and no `.ssp`, e.g. `tunnel`,
+/// the rule of the Python module's `ssp_path`) is the `<name>.ssp` that `shipped` holds (the
+/// systems `vifs package` writes, or those installed with the Python package); anything else is
+/// a path, as it is.
+pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, String> {
+    if text.contains(std::path::MAIN_SEPARATOR) || text.contains('/') || text.ends_with(".ssp") {
+        return Ok(text.into());
+    }
+    let path = shipped.join(format!("{text}.ssp"));
+    if path.is_file() {
+        return Ok(path);
+    }
+    let names: Vec<String> = std::fs::read_dir(shipped)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            name.strip_suffix(".ssp").map(str::to_owned)
+        })
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .collect();
+    Err(if names.is_empty() {
+        format!(
+            "{text}: no such system ({} holds none: `vifs package` writes them), nor a path to an .ssp file",
+            shipped.display()
+        )
+    } else {
+        format!(
+            "{text}: no such system{} (the systems in {}: {}), nor a path to an .ssp file",
+            crate::names::did_you_mean(text, names.iter().map(String::as_str)),
+            shipped.display(),
+            names.join(", ")
+        )
+    })
 }
 
 /// An SSP package opened for reading.
@@ -1052,5 +1121,33 @@ impl Package {
         sets.sort();
         sets.dedup();
         sets
+    }
+
+    /// Refuses a parameter set the package does not carry, with the nearest names and the sets
+    /// it has.
+    pub fn check_parameter_set(&self, set: &str) -> Result<(), String> {
+        let sets = self.parameter_sets();
+        if sets.iter().any(|s| s == set) {
+            return Ok(());
+        }
+        Err(format!(
+            "the package has no parameter set {set}{} (it has: {})",
+            crate::names::did_you_mean(set, sets.iter().map(String::as_str)),
+            sets.join(", ")
+        ))
+    }
+
+    /// The set the components' parameter files are bound to (`resources/<set>/...`), if they
+    /// are all of one.
+    pub fn bound_parameter_set(&self) -> Option<String> {
+        let mut sets = self.ssd.components.iter().flat_map(|c| {
+            c.parameter_files.iter().map(|f| {
+                f.strip_prefix("resources/")
+                    .and_then(|f| f.split_once('/'))
+                    .map(|(set, _)| set)
+            })
+        });
+        let first = sets.next()??;
+        sets.all(|s| s == Some(first)).then(|| first.to_owned())
     }
 }

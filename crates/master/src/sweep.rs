@@ -22,12 +22,13 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
 use crate::error::{Error, Kind};
 use crate::facts::Mapping;
 use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
+use crate::names::{no_component, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
 use crate::ssp::Value;
@@ -132,7 +133,7 @@ impl Levels {
 #[derive(Clone, Debug)]
 struct Factor {
     name: String,
-    type_name: String,
+    ty: VarType,
     levels: Levels,
 }
 
@@ -161,23 +162,28 @@ impl Factor {
                     mapping.sources().join(", ")
                 ))
             })?;
-            let md = variables
-                .get(component)
-                .ok_or_else(|| bad(format!("the system has no component {component}")))?;
+            let md = variables.get(component).ok_or_else(|| {
+                let names = variables.keys().map(String::as_str);
+                bad(format!("the system has {}", no_component(component, names)))
+            })?;
             let v = md
                 .variable(variable)
-                .ok_or_else(|| bad(format!("{component} has no variable {variable}")))?;
-            types.push(v.type_name.clone());
+                .ok_or_else(|| bad(no_variable(component, variable, md)))?;
+            types.push(v.ty);
         }
         if types.iter().any(|t| *t != types[0]) {
             return Err(bad(format!(
                 "its targets differ in type ({})",
-                types.join(", ")
+                types
+                    .iter()
+                    .map(|t| t.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             )));
         }
-        let type_name = types.swap_remove(0);
+        let ty = types[0];
         let number = |t: &str| -> Result<f64, String> {
-            match Value::parse(&type_name, t).map_err(&bad)? {
+            match Value::parse(ty, t).map_err(&bad)? {
                 Value::Real(x) => Ok(x),
                 Value::Integer(x) => Ok(f64::from(x)),
                 Value::Boolean(x) => Ok(f64::from(u8::from(x))),
@@ -196,12 +202,12 @@ impl Factor {
                     start: number(start)?,
                     stop: number(stop)?,
                     n,
-                    round: type_name != "Real",
+                    round: ty != VarType::Real,
                 }
             }
             [low, high] => {
                 let (low, high) = (number(low)?, number(high)?);
-                if low.is_nan() || high.is_nan() || low >= high || type_name == "Boolean" {
+                if low.is_nan() || high.is_nan() || low >= high || ty == VarType::Boolean {
                     return Err(bad("a range needs low < high, of a Real or Integer".into()));
                 }
                 Levels::Range(low, high)
@@ -211,16 +217,16 @@ impl Factor {
         };
         Ok(Factor {
             name: name.to_owned(),
-            type_name,
+            ty,
             levels,
         })
     }
 
     /// The value as an assignment's text: the shortest exact form of a Real.
     fn text(&self, x: f64) -> String {
-        match self.type_name.as_str() {
-            "Real" => format!("{x:?}"),
-            "Boolean" => (x != 0.0).to_string(),
+        match self.ty {
+            VarType::Real => format!("{x:?}"),
+            VarType::Boolean => (x != 0.0).to_string(),
             _ => format!("{}", x as i64),
         }
     }
@@ -276,8 +282,8 @@ fn unit_samples(sampling: Sampling, samples: usize, dims: usize, seed: u64) -> V
     points
 }
 
-fn scale(u: f64, low: f64, high: f64, type_name: &str) -> f64 {
-    if type_name == "Real" {
+fn scale(u: f64, low: f64, high: f64, ty: VarType) -> f64 {
+    if ty == VarType::Real {
         low + (high - low) * u
     } else {
         (low + ((high - low + 1.0) * u).floor()).min(high)
@@ -393,7 +399,7 @@ impl Sweep {
             .flat_map(|(c, md)| {
                 md.variables
                     .iter()
-                    .filter(|v| v.causality == "output" && v.type_name == "Real")
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
                     .map(move |v| format!("{c}.{}", v.name))
             })
             .collect();
@@ -643,7 +649,7 @@ impl Design {
                         .iter()
                         .zip(u)
                         .map(|(&i, u)| match factors[i].levels {
-                            Levels::Range(low, high) => scale(u, low, high, &factors[i].type_name),
+                            Levels::Range(low, high) => scale(u, low, high, factors[i].ty),
                             _ => unreachable!("a range factor"),
                         })
                         .collect()
@@ -684,7 +690,7 @@ fn check_divisors(
             let real = d.split_once('.').is_some_and(|(c, v)| {
                 mds.get(c)
                     .and_then(|md| md.variable(v))
-                    .is_some_and(|v| v.type_name == "Real")
+                    .is_some_and(|v| v.ty == VarType::Real)
             });
             if !real {
                 return Err(format!(
@@ -867,6 +873,68 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
     }
 }
 
+/// What decides a sweep's rows besides its design points: the specification with the package
+/// by its content (a table moved with its package resumes; a package rebuilt differently does
+/// not), without the limits that only refuse.
+fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+    use sha2::Digest;
+    let bytes =
+        std::fs::read(&spec.package).map_err(|e| format!("{}: {e}", spec.package.display()))?;
+    let digest: String = sha2::Sha256::digest(&bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    let serde_json::Value::Object(mut fields) =
+        serde_json::to_value(spec).map_err(|e| e.to_string())?
+    else {
+        unreachable!("a Spec is a struct")
+    };
+    fields.remove("package");
+    fields.remove("max_runs");
+    fields.insert("package_sha256".into(), digest.into());
+    Ok(fields)
+}
+
+/// Refuses to resume a table made by another specification (another stop time, set, package...:
+/// its rows would be kept as if they were this sweep's), naming what differs; records this
+/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume.
+fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), String> {
+    let record = stem.with_extension("sweep.json");
+    let ours = specification(&sweep.spec)?;
+    if resuming {
+        let theirs: serde_json::Map<String, serde_json::Value> = std::fs::read(&record)
+            .ok()
+            .and_then(|bytes| serde_json::from_slice(&bytes).ok())
+            .ok_or_else(|| {
+                format!(
+                    "{} holds rows but {} (the record of the sweep that made them) is missing or unreadable: remove the table, or write this sweep elsewhere",
+                    stem.with_extension("csv").display(),
+                    record.display()
+                )
+            })?;
+        let differ: Vec<String> = ours
+            .iter()
+            .filter(|(k, v)| theirs.get(*k) != Some(*v))
+            .map(|(k, v)| {
+                let was = theirs.get(k).map_or("nothing".into(), |t| t.to_string());
+                format!("{k} {v} (the table's: {was})")
+            })
+            .collect();
+        if !differ.is_empty() {
+            return Err(format!(
+                "{} holds a sweep of another specification: {}; remove it, or write this sweep elsewhere",
+                stem.with_extension("csv").display(),
+                differ.join(", ")
+            ));
+        }
+    }
+    let text = serde_json::to_string_pretty(&ours).map_err(|e| e.to_string())?;
+    let partial = crate::files::Partial::create(&record)?;
+    std::io::Write::write_all(&mut partial.file(), text.as_bytes())
+        .map_err(|e| format!("{}: {e}", record.display()))?;
+    partial.persist()
+}
+
 /// The worker threads for `runs` runs: `jobs` (default: every core), but no more than the runs
 /// and the cores (more threads than cores only share them; thousands of them never finish).
 pub fn threads(jobs: Option<usize>, runs: usize) -> usize {
@@ -883,6 +951,7 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
     let parquet_path = stem.with_extension("parquet");
     let _claim = claim_table(stem)?;
     let mut done = journal(sweep, &csv_path)?;
+    same_specification(sweep, stem, !done.is_empty())?;
     if settings.retry_failed {
         done.retain(|_, row| row.status != "failed");
     }
@@ -1012,7 +1081,7 @@ mod tests {
     fn integer_ranges_take_every_whole_value() {
         let mut seen = [0; 4];
         for u in 0..1000 {
-            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, "Integer") - 1.0) as usize] += 1;
+            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer) - 1.0) as usize] += 1;
         }
         assert_eq!(seen, [250; 4]);
     }

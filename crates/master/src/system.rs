@@ -19,10 +19,11 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use vifs_modeldescription::ModelDescription;
+use vifs_modeldescription::{ModelDescription, VarType};
 
 use crate::error::Error;
 use crate::facts::{Mapping, retype};
+use crate::names::{did_you_mean, no_component, no_variable};
 use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
 
 /// What a front end chooses over the package's own values (layers 2, 4 and 5 of the rule).
@@ -81,7 +82,7 @@ impl Component {
             Some((_, value)) => Some(value.clone()),
             None => {
                 let v = self.md.variable(variable)?;
-                Value::parse(&v.type_name, v.start.as_deref()?).ok()
+                Value::parse(v.ty, v.start.as_deref()?).ok()
             }
         }
     }
@@ -233,13 +234,7 @@ impl System {
     fn parameter_set(&mut self, set: Option<&str>) -> Result<(), String> {
         let carried = set.filter(|s| !s.ends_with(".ssv"));
         if let Some(set) = carried {
-            let sets = self.package.parameter_sets();
-            if !sets.iter().any(|s| s == set) {
-                return Err(format!(
-                    "the package has no parameter set {set} (it has: {})",
-                    sets.join(", ")
-                ));
-            }
+            self.package.check_parameter_set(set)?;
         }
         for (i, ssd) in self.package.ssd.components.clone().into_iter().enumerate() {
             let files = match carried {
@@ -313,11 +308,11 @@ impl System {
             if !here && elsewhere {
                 continue;
             }
-            for (c, variable, type_name) in self
+            for (c, variable, ty) in self
                 .destinations(name)
                 .map_err(|e| format!("{name}: {e}"))?
             {
-                let value = retype(value, &type_name).map_err(|e| format!("{name}: {e}"))?;
+                let value = retype(value, ty).map_err(|e| format!("{name}: {e}"))?;
                 self.components[c].give(variable, value);
             }
         }
@@ -330,8 +325,8 @@ impl System {
         let (name, text) = assignment
             .split_once('=')
             .ok_or_else(|| bad("expected component.variable=value or fact=value".into()))?;
-        for (c, variable, type_name) in self.destinations(name).map_err(bad)? {
-            let value = Value::parse(&type_name, text).map_err(bad)?;
+        for (c, variable, ty) in self.destinations(name).map_err(bad)? {
+            let value = Value::parse(ty, text).map_err(bad)?;
             self.components[c].give(variable, value);
         }
         Ok(())
@@ -340,7 +335,7 @@ impl System {
     /// Where the value of `name` goes: each target of a fact (through the package's mapping),
     /// else `name` itself as `component.variable`; each as (component index, variable, its FMI
     /// type).
-    fn destinations(&self, name: &str) -> Result<Vec<(usize, String, String)>, String> {
+    fn destinations(&self, name: &str) -> Result<Vec<(usize, String, VarType)>, String> {
         let targets: Vec<&str> = self.mapping.targets(name).collect();
         let names = if targets.is_empty() {
             vec![name]
@@ -367,17 +362,23 @@ impl System {
                     .iter()
                     .position(|c| c.name == component)
                     .ok_or_else(|| {
-                        format!(
-                            "no component {component} (components: {}); {}",
-                            self.names().join(", "),
-                            expected()
-                        )
+                        let names = self.names();
+                        let names = || names.iter().copied();
+                        let near_component = did_you_mean(component, names());
+                        let near_fact = did_you_mean(target, self.mapping.sources());
+                        if !near_component.is_empty() {
+                            format!("no component {component}{near_component}")
+                        } else if !near_fact.is_empty() {
+                            format!("no component {component}, nor a fact {target}{near_fact}")
+                        } else {
+                            format!("{}; {}", no_component(component, names()), expected())
+                        }
                     })?;
-                let v = self.components[i]
-                    .md
-                    .variable(variable)
-                    .ok_or_else(|| format!("{component} has no variable {variable}"))?;
-                Ok((i, variable.to_owned(), v.type_name.clone()))
+                let c = &self.components[i];
+                let v =
+                    c.md.variable(variable)
+                        .ok_or_else(|| no_variable(component, variable, &c.md))?;
+                Ok((i, variable.to_owned(), v.ty))
             })
             .collect()
     }

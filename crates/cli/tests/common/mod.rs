@@ -8,6 +8,7 @@ pub fn root() -> PathBuf {
 }
 
 /// `target/ssp/<name>.ssp`, which `vifs package` writes.
+#[allow(dead_code)] // not every test file runs packages
 pub fn package(name: &str) -> PathBuf {
     let path = root().join("target/ssp").join(format!("{name}.ssp"));
     assert!(
@@ -19,6 +20,7 @@ pub fn package(name: &str) -> PathBuf {
 }
 
 /// Runs vifs; returns (success, stdout, stderr).
+#[allow(dead_code)] // a test file that needs the exit status runs vifs itself
 pub fn vifs(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_vifs"))
         .args(args)
