@@ -53,25 +53,10 @@ impl Failure {
     /// left out where the message before already says it.
     pub fn message(&self) -> String {
         match self {
-            Failure::Error(e) => chain(e.as_ref()),
+            Failure::Error(e) => vifs_master::error::chain(e.as_ref()),
             Failure::Ended(message) => message.clone(),
         }
     }
-}
-
-/// `error: cause: cause's cause`, following [`Error::source`].
-pub fn chain(error: &(dyn Error + 'static)) -> String {
-    let mut text = error.to_string();
-    let mut cause = error.source();
-    while let Some(e) = cause {
-        let said = e.to_string();
-        if !text.contains(&said) {
-            text += ": ";
-            text += &said;
-        }
-        cause = e.source();
-    }
-    text
 }
 
 /// A writer (the command's stdout) that remembers the kind of its first failed write, so the

@@ -82,11 +82,7 @@ impl Error {
     /// The error and every cause beneath it, one after another (`a; the results up to then are
     /// in b`, `a.ssv: No such file`): what a user reads on one line.
     pub fn chain(&self) -> String {
-        match self {
-            Error::Recorded { source, .. } => format!("{}; {self}", source.chain()),
-            Error::Io { source, .. } => format!("{self}: {source}"),
-            _ => self.to_string(),
-        }
+        chain(self)
     }
 }
 
@@ -113,8 +109,12 @@ impl std::fmt::Display for Error {
             Error::Cancelled { time } => {
                 write!(f, "{} at t = {} s", crate::run::INTERRUPTED, number(*time))
             }
-            Error::Recorded { path, .. } => {
-                write!(f, "the results up to then are in {}", path.display())
+            Error::Recorded { path, source } => {
+                write!(
+                    f,
+                    "{source}; the results up to then are in {}",
+                    path.display()
+                )
             }
         }
     }
@@ -127,11 +127,28 @@ impl From<Error> for String {
     }
 }
 
+/// `error: cause: cause's cause`, following [`std::error::Error::source`], a cause left out
+/// where the message before already says it: any error on one line (the command line's too).
+pub fn chain(error: &(dyn std::error::Error + 'static)) -> String {
+    let mut text = error.to_string();
+    let mut cause = error.source();
+    while let Some(e) = cause {
+        let said = e.to_string();
+        if !text.contains(&said) {
+            text += ": ";
+            text += &said;
+        }
+        cause = e.source();
+    }
+    text
+}
+
 impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Io { source, .. } => Some(source),
-            Error::Recorded { source, .. } => Some(source.as_ref()),
+            // its message already holds the error's own: the causes go on beneath that
+            Error::Recorded { source, .. } => source.source(),
             _ => None,
         }
     }
