@@ -172,10 +172,15 @@ mod tests {
             source: Box::new(step),
         };
         assert_eq!(recorded.kind(), Kind::Step);
+        let Error::Recorded { source, .. } = &recorded else {
+            unreachable!()
+        };
         assert_eq!(
-            recorded.source().unwrap().to_string(),
+            source.to_string(),
             "body failed in the step from t = 0.25 s (Error): the state is not finite"
         );
+        // its message holds the cause's, so the chain does not say it twice
+        assert!(recorded.source().is_none());
         assert_eq!(
             recorded.chain(),
             "body failed in the step from t = 0.25 s (Error): the state is not finite; \
