@@ -15,8 +15,8 @@ struct Scenario {
     set: &'static str,
     /// [m] The tunnel's width in the set.
     width: f64,
-    /// The wing models the set has a drive for (model 2 with the controller's model of that
-    /// drive, `controller.model.drive = 2`).
+    /// The wing models the set has a drive for (the fact `wings.model` gives the controller's
+    /// model of the drive with it).
     wing_models: &'static [i32],
 }
 
@@ -114,13 +114,10 @@ fn tunnel(scenario: &Scenario, altitude_bound: f64) {
     let half_width = 0.5 * scenario.width;
     for &model in scenario.wing_models {
         for seed in 1..=5 {
-            let mut a = vec![
+            let a = vec![
                 format!("wings.model={model}"),
                 format!("sensors.seed={seed}"),
             ];
-            if model == 2 {
-                a.push("controller.model.drive=2".into());
-            }
             let name = format!("tunnel-{}-model{model}-seed{seed}", scenario.set);
             let rows = flight("tunnel", &name, scenario.set, a, 3.0);
             let (peak, back, altitude) = tunnel_figures(&rows, half_width);
@@ -175,14 +172,11 @@ fn the_pd_law_hovers_every_set() {
         for &model in scenario.wing_models {
             for seed in 1..=5 {
                 let name = format!("hover-{}-model{model}-seed{seed}", scenario.set);
-                let mut a = vec![
+                let a = vec![
                     format!("wings.model={model}"),
                     "controller.law=1".into(),
                     format!("sensors.seed={seed}"),
                 ];
-                if model == 2 {
-                    a.push("controller.model.drive=2".into());
-                }
                 let rows = flight("hover", &name, scenario.set, a, 3.0);
                 let largest = rows
                     .iter()

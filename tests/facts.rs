@@ -449,3 +449,76 @@ for parameter_set in [None, Set(values)]:
         "fmpy alone flies the MFI: {defaults}"
     );
 }
+
+#[test]
+fn the_wing_model_chooses_the_controllers_model_of_the_drive() {
+    // `wings.model` is one fact with two targets, the WingActuator's model and the controller's
+    // model of the drive. Seen through a set with no actuator: under model 2 the controller,
+    // set up before the wings, refuses the drive it is told to model; told the kinematic
+    // wings' bounds instead (its own name after the fact), the wings refuse it
+    let refusal = |assignments: &[&str]| {
+        read_back(
+            Options {
+                parameter_set: Some("RoboBee".into()),
+                assignments: assignments.iter().map(|a| a.to_string()).collect(),
+                ..Options::default()
+            },
+            &["body.mass"],
+        )
+        .unwrap_err()
+    };
+    let unavailable = "insect.actuator.available=false";
+    let e = refusal(&["wings.model=2", unavailable]);
+    assert!(
+        e.contains("model.drive = 2") && e.contains("available"),
+        "{e}"
+    );
+    let e = refusal(&["wings.model=2", unavailable, "controller.model.drive=1"]);
+    assert!(
+        !e.contains("model.drive = 2") && e.contains("available"),
+        "{e}"
+    );
+    // a sweep over the fact: the same, design by design
+    let sweep = Sweep::new(Spec {
+        package: package("tunnel"),
+        vary: vec!["wings.model=1,2".into()],
+        metrics: vec!["x=final:body.position.x".into()],
+        parameter_set: Some("RoboBee".into()),
+        assignments: vec![unavailable.into()],
+        stop_time: Some(0.01),
+        ..Spec::default()
+    })
+    .unwrap();
+    let rows: Vec<_> = (0..2).map(|i| sweep.run_point(i, None, None)).collect();
+    assert_eq!(rows[0].status, "ok", "{}", rows[0].error);
+    assert!(
+        rows[1].status == "failed" && rows[1].error.contains("model.drive = 2"),
+        "{:?}",
+        rows[1]
+    );
+    // a set that states it: both targets in the package's component files, which libcosim
+    // applies and fmpy is given (the tests above)
+    let dir = output("wing-model");
+    let sets = sets_edited(&dir, |set, text| {
+        if set == "RoboBee" {
+            text.replace(
+                "<ssv:Parameters>",
+                "<ssv:Parameters>\n    <ssv:Parameter name=\"wings.model\"><ssv:Integer value=\"2\"/></ssv:Parameter>",
+            )
+        } else {
+            text
+        }
+    });
+    let tunnel = write_ssp(tunnel_spec(), &fmu_dir(), &sets, "RoboBee", &dir).unwrap();
+    let mut p = Package::open(&tunnel).unwrap();
+    for (file, name) in [("wings", "model"), ("controller", "model.drive")] {
+        let text =
+            String::from_utf8(p.read(&format!("resources/RoboBee/{file}.ssv")).unwrap()).unwrap();
+        let values = parse_ssv(&text).unwrap();
+        assert_eq!(
+            values.iter().find(|(n, _)| n == name).map(|(_, v)| v),
+            Some(&Value::Integer(2)),
+            "{file}.{name}"
+        );
+    }
+}

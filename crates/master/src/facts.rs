@@ -377,9 +377,11 @@ mod tests {
             .flat_map(|s| s.components.iter().map(|(i, _)| *i))
             .collect();
         for (k, f) in FACTS.iter().enumerate() {
+            // a fact reads as a component's variable only where it is that variable, the
+            // first of its targets (the unit that owns the choice: `wings.model`)
             let first = f.name.split('.').next().unwrap();
             assert!(
-                !components.contains(&first),
+                !components.contains(&first) || f.targets.first() == Some(&f.name),
                 "{} reads as a component",
                 f.name
             );

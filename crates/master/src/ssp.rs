@@ -293,6 +293,14 @@ pub const FACTS: &[Fact] = &[
         default: Some("1"),
         ..fact("control.law", &["controller.law"])
     },
+    // the wing model (1 kinematic, 2 the electromechanical drive) and the controller's model of
+    // the drive, which bounds its commands by the drive's voltage: one choice. The fact is named
+    // after the unit that owns it, so `--set wings.model=2` flies the drive under a controller
+    // that knows it.
+    Fact {
+        default: Some("1"),
+        ..fact("wings.model", &["wings.model", "controller.model.drive"])
+    },
     // the electromechanical drive (wings.model = 2) and the controller's model of it
     Fact {
         default: Some("150.0"),
