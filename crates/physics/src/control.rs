@@ -619,6 +619,8 @@ impl Controller {
                     estimate.position_world.x = reference.position_world.x - self.speed_integral;
                     estimate.velocity_world.x -= speed;
                 }
+                let integral = &mut self.altitude_integral;
+                hold_altitude(integral, &self.gains, &mut estimate, reference, dt);
                 let x = lqr.deviation(&estimate, angular_velocity, reference);
                 self.model.limited(lqr.commands(&x, previous))
             }
@@ -688,6 +690,23 @@ impl Controller {
         let thrust = m.mass * (m.gravity + vertical) / tilt;
         m.commands(&Demand { thrust, torque })
     }
+}
+
+/// The LQR law's altitude integral: the regulator of the hover linearisation leaves a
+/// steady height error wherever the trim differs from hover's (RoboBee, pitched 16 deg to
+/// cruise the tunnel, held 3 mm high), so the height it is given is moved by the integral of
+/// the error at the rate the PD loops' integral has over their proportional gain.
+fn hold_altitude(
+    integral: &mut f64,
+    gains: &Gains,
+    estimate: &mut Estimator,
+    reference: &Reference,
+    dt: f64,
+) {
+    let error = reference.position_world.z - estimate.position_world.z;
+    *integral = (*integral + error * dt).clamp(-1.0, 1.0);
+    let rate = gains.altitude_integral / gains.position.proportional;
+    estimate.position_world.z -= rate * *integral;
 }
 
 /// The clearance above the floor the ventral eye reads, after the optic-flow regulator of

@@ -35,6 +35,46 @@ pub struct Settings {
     pub clearance: f64,
     pub crossover: Option<f64>,
     pub ventral_start: f64,
+    /// How long from `ventral_start` the ventral eye's reading is compared with dead reckoning
+    /// to learn its scale ([`VentralScale`]) before it corrects the height [s].
+    pub ventral_calibration: f64,
+}
+
+/// The scale of the ventral eye's clearance reading, learned in flight. The reading
+/// ([`ventral_clearance`]) is the floor's response over the walls', exact for a body that
+/// glides; a flapping body also rocks in pitch within each wingbeat, which sweeps the floor's
+/// image along the ventral row (the walls' image moves along their stripes, unseen): the floor
+/// looks blurred and reads low, by more the more the body rocks (RoboBee, rocking +-0.02 rad
+/// at 120 Hz, read the 50 mm clearance 5 mm low and climbed 10 mm in 3 s following it). Over the
+/// calibration, while dead reckoning is still exact (its drift is millimetres in seconds),
+/// the time integrals of the clearance read and of the clearance dead-reckoned give the scale
+/// that turns the one into the other; the corrections that follow use the scaled reading.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct VentralScale {
+    /// [m s]
+    pub read: f64,
+    pub reckoned: f64,
+}
+
+impl VentralScale {
+    fn add(&mut self, read: f64, reckoned: f64, dt: f64) {
+        self.read += read * dt;
+        self.reckoned += reckoned * dt;
+    }
+
+    /// The clearance `read` as dead reckoning measured it (as read where nothing was learned).
+    pub fn clearance(&self, read: f64) -> f64 {
+        if self.read > 0.0 && self.reckoned > 0.0 {
+            read * self.reckoned / self.read
+        } else {
+            read
+        }
+    }
+
+    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.field(&mut self.read)?;
+        v.field(&mut self.reckoned)
+    }
 }
 
 /// The true state, for a pilot flying on ground truth.
@@ -164,6 +204,7 @@ pub struct Pilot {
     pub mean: WingbeatMean,
     /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
     pub imbalance: f64,
+    pub ventral_scale: VentralScale,
 }
 
 impl Pilot {
@@ -183,6 +224,7 @@ impl Pilot {
             next_update: start_time + period,
             mean: WingbeatMean::default(),
             imbalance: 0.0,
+            ventral_scale: VentralScale::default(),
         }
     }
 
@@ -227,6 +269,37 @@ impl Pilot {
         }
     }
 
+    /// The height from the ventral eye (`floor` the floor's height [m], `ventral` and `lateral`
+    /// the wingbeat's mean responses): over the calibration its scale is learned
+    /// ([`VentralScale`]), then the estimate is pulled toward the scaled reading.
+    fn ventral_correction(
+        &mut self,
+        e: &mut Estimator,
+        time: f64,
+        floor: f64,
+        ventral: f64,
+        lateral: f64,
+    ) {
+        let (s, period) = (self.settings, self.period());
+        let mean = self.mean.of(e);
+        let pitch = mean.angles.y + s.head_pitch;
+        let Some(h) = ventral_clearance(ventral, lateral, s.half_width, pitch) else {
+            return;
+        };
+        if time < s.ventral_start + s.ventral_calibration {
+            self.ventral_scale
+                .add(h, mean.position_world.z - floor, period);
+        } else {
+            let crossover = (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
+            e.correct_position(
+                2,
+                floor + self.ventral_scale.clearance(h),
+                crossover,
+                period,
+            );
+        }
+    }
+
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
@@ -236,7 +309,8 @@ impl Pilot {
         } else {
             0.0
         };
-        let e = self.estimator.as_mut().expect("started in this step");
+        // a copy, written back once corrected
+        let mut e = self.estimator.expect("started in this step");
         let mut reference = Reference {
             position_world: inputs.reference_position_world,
             yaw: inputs.reference_yaw,
@@ -250,7 +324,7 @@ impl Pilot {
             // Srinivasan: hold the mean image motion; the response grows with speed below its peak
             reference.speed = Some(if image_motion > 0.0 {
                 let forward = if averaged {
-                    self.mean.of(e).velocity_world.x
+                    self.mean.of(&e).velocity_world.x
                 } else {
                     e.velocity_world.x
                 };
@@ -265,16 +339,10 @@ impl Pilot {
                 let crossover = self.controller.gains.eye_crossover;
                 e.correct_position(1, -s.half_width * self.imbalance, crossover, period);
             }
-            // the floor lies the clearance below the reference height
-            let lateral = 0.5 * (left + right);
             if s.ventral && time >= s.ventral_start && !s.ground_truth {
-                let pitch = self.mean.of(e).angles.y + s.head_pitch;
-                if let Some(h) = ventral_clearance(ventral, lateral, s.half_width, pitch) {
-                    let floor = inputs.reference_position_world.z - s.clearance;
-                    let crossover =
-                        (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
-                    e.correct_position(2, floor + h, crossover, period);
-                }
+                let floor = inputs.reference_position_world.z - s.clearance;
+                let lateral = 0.5 * (left + right);
+                self.ventral_correction(&mut e, time, floor, ventral, lateral);
             }
         }
         // the eyes' corrections move the estimate of the wingbeat as a whole
@@ -283,7 +351,8 @@ impl Pilot {
             e.velocity_world - uncorrected.1,
         );
         let rate = self.mean.rate();
-        let estimate = if averaged { self.mean.of(e) } else { *e };
+        let estimate = if averaged { self.mean.of(&e) } else { e };
+        self.estimator = Some(e);
         self.commands =
             self.controller
                 .update(&estimate, &rate, &reference, &self.commands, period);
@@ -320,6 +389,7 @@ mod tests {
             clearance: 0.05,
             crossover: None,
             ventral_start: 0.0,
+            ventral_calibration: 0.0,
         };
         let mut pilot = Pilot::new(Controller::new(model), settings, trim, 0.0);
         let inputs = Inputs {

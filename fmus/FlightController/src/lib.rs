@@ -68,7 +68,7 @@ fn lqr_weights(v: &Values) -> LqrWeights {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 1;
+    const STATE_LAYOUT: u32 = 2;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];
@@ -145,6 +145,8 @@ impl Model for FlightController {
                 hertz => Some(std::f64::consts::TAU * hertz),
             },
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
+            // the scale learned over as long again as the eyes' onset took
+            ventral_calibration: r(real::VENTRAL_START_TIME),
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
@@ -204,6 +206,7 @@ impl Model for FlightController {
         c.field(&mut self.pilot.imbalance)?;
         c.field(&mut self.pilot.controller.altitude_integral)?;
         c.field(&mut self.pilot.controller.speed_integral)?;
+        self.pilot.ventral_scale.state(c)?;
         self.pilot.mean.state(c)?;
         let s = self.pilot.settings;
         let unstarted = || Estimator::at_rest(s.correction_time, s.gyro_time_constant);

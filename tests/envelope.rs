@@ -1,0 +1,119 @@
+//! The design envelope (issue 24): for each set, 50 Latin-hypercube designs of the insect's
+//! mass (±20%) and wing length (±10%) about the set's values (the facts `insect.mass`,
+//! `insect.wing.length`, which reach the body, the aerodynamics and the controller's model
+//! alike), each flown down the set's tunnel for 3 s from the sensors alone with their noise on,
+//! through the sweep on two workers. A design meets the tunnel's targets when it flies the
+//! whole 3 s, its largest offset is at most 30% of the half-width, it is back within 10% of
+//! the half-width within 0.5 s of the gust's end, and its altitude stays within 3 mm of the
+//! start (over the whole flight: stricter than after 0.2 s).
+
+mod common;
+
+use common::*;
+use vifs_master::sweep::{Settings, Spec, Sweep, run};
+use vifs_master::table::{Column, Table};
+
+/// The gust ends at 0.3 + 0.2 s (the tunnel system's wind.gust.*).
+const GUST_END: f64 = 0.5;
+
+/// The fractions of the 50 designs of `set` that meet each target and all of them:
+/// (offset, recovery, altitude, all).
+fn envelope(set: &str, half_width: f64) -> [f64; 4] {
+    let package = root().join("target/ssp/tunnel.ssp");
+    let value = |name: &str| {
+        let mut p = vifs_master::ssp::Package::open(&package).unwrap();
+        let text =
+            String::from_utf8(p.read(&format!("resources/{set}/facts.ssv")).unwrap()).unwrap();
+        match vifs_master::ssp::parse_ssv(&text)
+            .unwrap()
+            .into_iter()
+            .find(|(n, _)| n == name)
+        {
+            Some((_, vifs_master::ssp::Value::Real(x))) => x,
+            other => panic!("{set}: {name} is {other:?}"),
+        }
+    };
+    let (m, r) = (value("insect.mass"), value("insect.wing.length"));
+    let sweep = Sweep::new(Spec {
+        package,
+        vary: vec![
+            format!("insect.mass={:?}:{:?}", 0.8 * m, 1.2 * m),
+            format!("insect.wing.length={:?}:{:?}", 0.9 * r, 1.1 * r),
+        ],
+        metrics: vec![
+            "offset=absmax:body.position.y".into(),
+            format!("back=settle:body.position.y<{:?}", 0.1 * half_width),
+            "altitude=absmax:body.position.z".into(),
+        ],
+        samples: Some(50),
+        seed: 24,
+        parameter_set: Some(set.into()),
+        stop_time: Some(3.0),
+        ..Spec::default()
+    })
+    .unwrap();
+    let dir = root().join("target/test-output/envelope");
+    std::fs::create_dir_all(&dir).unwrap();
+    let stem = dir.join(set);
+    for ext in ["csv", "parquet"] {
+        let _ = std::fs::remove_file(stem.with_extension(ext));
+    }
+    let settings = Settings {
+        jobs: Some(2),
+        ..Settings::default()
+    };
+    let report = run(&sweep, &stem, &settings).unwrap();
+    assert_eq!(report.failed, 0, "{set}: {report:?}");
+    let table = Table::read(&report.csv).unwrap();
+    let column =
+        |name: &str| match &table.columns[table.names.iter().position(|n| n == name).unwrap()] {
+            Column::Float(v) => v.clone(),
+            other => panic!("{name}: {other:?}"),
+        };
+    let status: Vec<String> =
+        match &table.columns[table.names.iter().position(|n| n == "status").unwrap()] {
+            Column::Text(v) => v.clone(),
+            other => panic!("status: {other:?}"),
+        };
+    let (offset, back, altitude) = (column("offset"), column("back"), column("altitude"));
+    let n = status.len();
+    assert_eq!(n, 50);
+    let mut met = [0usize; 4];
+    for i in 0..n {
+        let flown = status[i] == "ok";
+        let each = [
+            flown && offset[i] <= 0.3 * half_width,
+            flown && back[i] <= GUST_END + 0.5,
+            flown && altitude[i] <= 0.003,
+        ];
+        for (k, ok) in each.iter().enumerate() {
+            met[k] += *ok as usize;
+        }
+        met[3] += each.iter().all(|x| *x) as usize;
+    }
+    let fractions = met.map(|k| k as f64 / n as f64);
+    println!(
+        "{set}: of 50 designs, {:.0}% within 30% of the half-width, {:.0}% back in time, \
+         {:.0}% within 3 mm of the start height, {:.0}% all; largest offset {:.1}% of the \
+         half-width, altitude {:.2} mm",
+        fractions[0] * 100.0,
+        fractions[1] * 100.0,
+        fractions[2] * 100.0,
+        fractions[3] * 100.0,
+        offset.iter().copied().fold(0.0, f64::max) / half_width * 100.0,
+        altitude.iter().copied().fold(0.0, f64::max) * 1e3
+    );
+    fractions
+}
+
+#[test]
+fn ninety_five_percent_of_each_sets_designs_meet_the_tunnel_targets() {
+    let mut shortfalls = Vec::new();
+    for set in ["MFI", "Drosophila", "RoboBee"] {
+        let fractions = envelope(set, 0.05);
+        if fractions[3] < 0.95 {
+            shortfalls.push(format!("{set}: {fractions:?}"));
+        }
+    }
+    assert!(shortfalls.is_empty(), "{shortfalls:?}");
+}
