@@ -45,7 +45,8 @@ pub struct Settings {
 /// glides; a flapping body also rocks in pitch within each wingbeat, which sweeps the floor's
 /// image along the ventral row (the walls' image moves along their stripes, unseen): the floor
 /// looks blurred and reads low, by more the more the body rocks (RoboBee, rocking +-0.02 rad
-/// at 120 Hz, read the 50 mm clearance 5 mm low and climbed 10 mm in 3 s following it). Over the
+/// at 120 Hz, reads a steady 50 mm clearance 2 mm low, and 0.8 mm for each mm of height; flown
+/// from its sensors it read 5 mm low and climbed 10 mm in 3 s following the reading). Over the
 /// calibration, while dead reckoning is still exact (its drift is millimetres in seconds),
 /// the time integrals of the clearance read and of the clearance dead-reckoned give the scale
 /// that turns the one into the other; the corrections that follow use the scaled reading.

@@ -145,8 +145,9 @@ impl Model for FlightController {
                 hertz => Some(std::f64::consts::TAU * hertz),
             },
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
-            // the scale learned over as long again as the eyes' onset took
-            ventral_calibration: r(real::VENTRAL_START_TIME),
+            // the scale learned over twice as long as the eyes' onset took: past the swing of a
+            // gust, whose sideways motion moves the lateral eyes' mean response
+            ventral_calibration: 2.0 * r(real::VENTRAL_START_TIME),
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
@@ -206,7 +207,6 @@ impl Model for FlightController {
         c.field(&mut self.pilot.imbalance)?;
         c.field(&mut self.pilot.controller.altitude_integral)?;
         c.field(&mut self.pilot.controller.speed_integral)?;
-        self.pilot.ventral_scale.state(c)?;
         self.pilot.mean.state(c)?;
         let s = self.pilot.settings;
         let unstarted = || Estimator::at_rest(s.correction_time, s.gyro_time_constant);
@@ -226,7 +226,8 @@ impl Model for FlightController {
                 ));
             }
             Ok(())
-        })
+        })?;
+        self.pilot.ventral_scale.state(c)
     }
 }
 
