@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{c9113a00-f340-8517-a1b9-0f0256252512}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{b6a4dbd8-8321-874b-9a6c-a043ec602651}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -320,7 +320,7 @@
       <Real unit="Hz" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="ventral.start_time" valueReference="69" description="Time after the start from which the ventral eye is read (after the eyes' onset transient: about five photoreceptor high-pass time constants); over twice this time its reading is compared with dead reckoning, which gives its scale, and from then on it corrects the height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ventral.start_time" valueReference="69" description="Time after the start from which the ventral eye is read (after the eyes' onset transient: about five photoreceptor high-pass time constants); over twice this time its reading is compared with the estimate, which gives the scale of the reading that corrects the height" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <!-- 71 -->

@@ -141,25 +141,24 @@ fn tunnel(scenario: &Scenario, altitude_bound: f64) {
 #[test]
 fn the_mfi_flies_its_tunnel_to_every_target() {
     // seeds 1-5 under either wing model (the drive inverts the MFI's thorax exactly): at most
-    // 6.2-6.4% of the half-width, never 10% off, altitude within 0.23-1.71 mm
+    // 6.2-6.4% of the half-width, never 10% off, altitude within 1.23-2.68 mm
     tunnel(&SCENARIOS[0], 0.003);
 }
 
 #[test]
 fn drosophila_flies_its_tunnel_to_every_target() {
     // 12.6-12.8% of the half-width, back within 10% 0.25 s after the gust, altitude within
-    // 0.47-1.16 mm (the ventral eye's reading needs the stabilised head: without it the floor's
+    // 0.66-1.09 mm (the ventral eye's reading needs the stabilised head: without it the floor's
     // response read 0.4-0.7 of the walls' at the reference clearance)
     tunnel(&SCENARIOS[1], 0.003);
 }
 
 #[test]
-fn robobee_flies_its_tunnel() {
+fn robobee_flies_its_tunnel_to_every_target() {
     // its set's LQR law (the PD's loops take it to the wall): 7.3-8.0% of the half-width, never
-    // 10% off, under either wing model; altitude within 2.5-2.6 mm on seeds 1-4 and 3.6-3.7 mm
-    // on seed 5 (9.7-13.3 mm before the ventral eye's scale was learned in flight and the LQR
-    // held its height by an integral): short of the 3 mm target on one seed of five
-    tunnel(&SCENARIOS[2], 0.004);
+    // 10% off, altitude within 2.48-2.59 mm under either wing model (9.7-13.3 mm before the
+    // ventral eye's scale was learned in flight and the LQR held its height by an integral)
+    tunnel(&SCENARIOS[2], 0.003);
 }
 
 #[test]

@@ -35,8 +35,8 @@ pub struct Settings {
     pub clearance: f64,
     pub crossover: Option<f64>,
     pub ventral_start: f64,
-    /// How long from `ventral_start` the ventral eye's reading is compared with dead reckoning
-    /// to learn its scale ([`VentralScale`]) before it corrects the height [s].
+    /// How long from `ventral_start` the ventral eye's reading is compared with the estimate to
+    /// learn its scale ([`VentralScale`]) [s].
     pub ventral_calibration: f64,
 }
 
@@ -48,8 +48,9 @@ pub struct Settings {
 /// at 120 Hz, reads a steady 50 mm clearance 2 mm low, and 0.8 mm for each mm of height; flown
 /// from its sensors it read 5 mm low and climbed 10 mm in 3 s following the reading). Over the
 /// calibration, while dead reckoning is still exact (its drift is millimetres in seconds),
-/// the time integrals of the clearance read and of the clearance dead-reckoned give the scale
-/// that turns the one into the other; the corrections that follow use the scaled reading.
+/// the time integrals of the clearance read and of the clearance estimated give the scale that
+/// turns the one into the other; every correction uses the reading scaled by the integrals so
+/// far, so the first corrections start from the estimate, not from the reading's bias.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VentralScale {
     /// [m s]
@@ -272,7 +273,7 @@ impl Pilot {
 
     /// The height from the ventral eye (`floor` the floor's height [m], `ventral` and `lateral`
     /// the wingbeat's mean responses): over the calibration its scale is learned
-    /// ([`VentralScale`]), then the estimate is pulled toward the scaled reading.
+    /// ([`VentralScale`]); the estimate is pulled toward the scaled reading.
     fn ventral_correction(
         &mut self,
         e: &mut Estimator,
@@ -290,15 +291,14 @@ impl Pilot {
         if time < s.ventral_start + s.ventral_calibration {
             self.ventral_scale
                 .add(h, mean.position_world.z - floor, period);
-        } else {
-            let crossover = (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
-            e.correct_position(
-                2,
-                floor + self.ventral_scale.clearance(h),
-                crossover,
-                period,
-            );
         }
+        let crossover = (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
+        e.correct_position(
+            2,
+            floor + self.ventral_scale.clearance(h),
+            crossover,
+            period,
+        );
     }
 
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
