@@ -15,8 +15,8 @@ struct Scenario {
     set: &'static str,
     /// [m] The tunnel's width in the set.
     width: f64,
-    /// The wing models the set has a drive for (model 2 with the controller's model of that
-    /// drive, `controller.model.drive = 2`).
+    /// The wing models the set has a drive for (the fact `wings.model` gives the controller's
+    /// model of the drive with it).
     wing_models: &'static [i32],
 }
 
@@ -114,13 +114,10 @@ fn tunnel(scenario: &Scenario, altitude_bound: f64) {
     let half_width = 0.5 * scenario.width;
     for &model in scenario.wing_models {
         for seed in 1..=5 {
-            let mut a = vec![
+            let a = vec![
                 format!("wings.model={model}"),
                 format!("sensors.seed={seed}"),
             ];
-            if model == 2 {
-                a.push("controller.model.drive=2".into());
-            }
             let name = format!("tunnel-{}-model{model}-seed{seed}", scenario.set);
             let rows = flight("tunnel", &name, scenario.set, a, 3.0);
             let (peak, back, altitude) = tunnel_figures(&rows, half_width);
@@ -144,25 +141,24 @@ fn tunnel(scenario: &Scenario, altitude_bound: f64) {
 #[test]
 fn the_mfi_flies_its_tunnel_to_every_target() {
     // seeds 1-5 under either wing model (the drive inverts the MFI's thorax exactly): at most
-    // 6.2-6.4% of the half-width, never 10% off, altitude within 0.39-0.74 mm
+    // 6.2-6.4% of the half-width, never 10% off, altitude within 1.23-2.68 mm
     tunnel(&SCENARIOS[0], 0.003);
 }
 
 #[test]
 fn drosophila_flies_its_tunnel_to_every_target() {
     // 12.6-12.8% of the half-width, back within 10% 0.25 s after the gust, altitude within
-    // 1.07-1.23 mm (the ventral eye's reading needs the stabilised head: without it the floor's
+    // 0.66-1.09 mm (the ventral eye's reading needs the stabilised head: without it the floor's
     // response read 0.4-0.7 of the walls' at the reference clearance)
     tunnel(&SCENARIOS[1], 0.003);
 }
 
 #[test]
-fn robobee_centres_in_its_tunnel() {
-    // lateral targets met (7.4-8.0% of the half-width, never 10% off) under either wing
-    // model; the altitude is not yet within 3 mm: 9.7-13.3 mm over 3 s, the eyes pitched 0.3 rad
-    // in cruise, where the floor's response over the walls' leaves the small-angle regime that
-    // the height reading inverts
-    tunnel(&SCENARIOS[2], 0.015);
+fn robobee_flies_its_tunnel_to_every_target() {
+    // its set's LQR law (the PD's loops take it to the wall): 7.3-8.0% of the half-width, never
+    // 10% off, altitude within 2.48-2.59 mm under either wing model (9.7-13.3 mm before the
+    // ventral eye's scale was learned in flight and the LQR held its height by an integral)
+    tunnel(&SCENARIOS[2], 0.003);
 }
 
 #[test]
@@ -175,14 +171,11 @@ fn the_pd_law_hovers_every_set() {
         for &model in scenario.wing_models {
             for seed in 1..=5 {
                 let name = format!("hover-{}-model{model}-seed{seed}", scenario.set);
-                let mut a = vec![
+                let a = vec![
                     format!("wings.model={model}"),
                     "controller.law=1".into(),
                     format!("sensors.seed={seed}"),
                 ];
-                if model == 2 {
-                    a.push("controller.model.drive=2".into());
-                }
                 let rows = flight("hover", &name, scenario.set, a, 3.0);
                 let largest = rows
                     .iter()

@@ -111,7 +111,7 @@ fn insect_model(v: &Values) -> Result<InsectModel, String> {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 1;
+    const STATE_LAYOUT: u32 = 2;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
@@ -152,6 +152,9 @@ impl Model for FlightController {
                 hertz => Some(std::f64::consts::TAU * hertz),
             },
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
+            // the scale learned over twice as long as the eyes' onset took: past the swing of a
+            // gust, whose sideways motion moves the lateral eyes' mean response
+            ventral_calibration: 2.0 * r(real::VENTRAL_START_TIME),
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
@@ -230,7 +233,8 @@ impl Model for FlightController {
                 ));
             }
             Ok(())
-        })
+        })?;
+        self.pilot.ventral_scale.state(c)
     }
 }
 
