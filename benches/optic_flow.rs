@@ -102,6 +102,7 @@ fn direct_cost(detectors: usize, waveform: Waveform) -> f64 {
         right_wall: walls,
         floor: walls,
         ceiling: walls,
+        floor_plaid: false,
         background: 1.0,
     };
     let filters = Filters {

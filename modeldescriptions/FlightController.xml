@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{324b38e8-a099-8886-b78c-2e043cc234af}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{dc530650-3e28-8224-b39d-12943f945fa0}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -406,6 +406,50 @@
     <!-- 91 -->
     <ScalarVariable name="model.head_pitch" valueReference="90" description="The controller's model of the insect: the pitch of its eyes' frame relative to the body (OpticFlow's head.pitch), which with the estimated body pitch tilts the ventral eye's view for the height reading" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="ground.enabled" valueReference="91" description="Hover: correct the estimated velocity toward the ground speed and climb rate read from the ventral eye's two rows over the plaid floor (the detectors' mean response inverted on the model of floor.* and eye.*), so the position held is the integrated image motion of the ground (translational optic flow, as bees and flies hold station); false keeps the inertial estimate alone" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="ventral_eye.across.response" valueReference="92" description="Summed EMD output of the ventral eye's across row (image motion of the floor, left to right positive), for the hover's position hold" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="ventral_eye.contraction" valueReference="93" description="The ventral rows' front and left halves less their back and right halves (positive when the floor's image contracts: climbing), for the hover's height hold" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="floor.height" valueReference="94" description="The controller's model of the scene: the floor's height (world z), whose distance below the estimate scales the image motion to a ground speed (OpticFlow's floor.height)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100.0" max="100.0" start="-0.1"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="floor.grating.period" valueReference="95" description="The controller's model of the scene: the floor's stripe period (OpticFlow's grating.period; sine stripes crossed as a plaid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-05" max="100.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="floor.grating.contrast" valueReference="96" description="The controller's model of the scene: the floor's Michelson contrast (OpticFlow's grating.contrast)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="floor.grating.mean_luminance" valueReference="97" description="The controller's model of the scene: the floor's mean luminance (OpticFlow's grating.mean_luminance)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1000000.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="eye.detectors" valueReference="98" description="The controller's model of its eyes: detectors per ventral row (OpticFlow's eye.detectors)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="500" start="20"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="eye.spacing" valueReference="99" description="The controller's model of its eyes: angle between neighbouring receptors (OpticFlow's eye.spacing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0001" max="0.5" start="0.026179938779914945"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="eye.acceptance" valueReference="100" description="The controller's model of its eyes: full width at half maximum of each receptor's acceptance (OpticFlow's eye.acceptance)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="0.5" start="0.026179938779914945"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="eye.delay" valueReference="101" description="The controller's model of its eyes: time constant of the detectors' delay (OpticFlow's delay.time_constant)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-05" max="10.0" start="0.035"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

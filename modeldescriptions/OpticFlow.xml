@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{d719c727-024f-8b25-bfa0-22bd4fcdf043}"
+<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{f4a0893d-80a5-8057-a223-c55db074b4e0}"
   description="Visual environment (a striped tunnel) and the insect's two arrays of Hassenstein-Reichardt motion detectors"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -166,17 +166,36 @@
     <ScalarVariable name="head.stabilization_time" valueReference="35" description="Gaze stabilisation: time constant of the first-order low-pass through which the head follows the body's attitude, so the eyes turn with the body's manoeuvres but hold still against its faster oscillation within the wingbeat (flies counter-rotate the head against body rotation sensed by the halteres, Hengstenberg 1988); 0 fixes the head to the body" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="tunnel.enabled" valueReference="36" description="Put the tunnel's walls in the scene (off: open ground, as in hover)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="floor.plaid" valueReference="37" description="Cross the floor's stripes with the same stripes along y, each at half the contrast (a plaid), so the ventral eye sees motion along y as well as x" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="ventral_eye.across.enabled" valueReference="38" description="Trace the ventral eye's second row, along the body's y axis (its response is 0 when off)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="ventral_eye.across.response" valueReference="39" description="Summed output of the ventral eye's across row, along the body's y axis looking straight down (receptors at elevations -90 deg -+ half the row in the body's y-z plane); positive for image motion from left to right (leftward flight over the floor)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ventral_eye.contraction" valueReference="40" description="The ventral rows' detectors on the front (along row) and left (across row) halves less those on the back and right halves: positive when the floor's image contracts toward the nadir (climbing), negative when it expands (descending)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="33" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 34"/>
       <Unknown index="9" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 34"/>
       <Unknown index="33" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 34"/>
+      <Unknown index="40" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 34 37 38 39"/>
+      <Unknown index="41" dependencies="10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 34 37 38 39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -526,6 +526,17 @@ impl Estimator {
         self.velocity_world[axis] += 3.0 * w * w * dt * error;
         self.acceleration_bias_world[axis] -= w * w * w * dt * error;
     }
+
+    /// Pulls one world velocity component toward a measurement of it (the ground's motion under
+    /// the ventral eye, [`crate::ground_flow`]) by a second-order complementary filter (a double
+    /// pole at `crossover` [rad/s]): below it the measurement, above it the accelerometer. The
+    /// velocity and the acceleration's bias are corrected, so the velocity has no steady error;
+    /// the position, left to integrate it, is the odometer of the measured motion.
+    pub fn correct_velocity(&mut self, axis: usize, measured: f64, crossover: f64, dt: f64) {
+        let (w, error) = (crossover, measured - self.velocity_world[axis]);
+        self.velocity_world[axis] += (2.0 * w * dt).min(1.0) * error;
+        self.acceleration_bias_world[axis] -= w * w * dt * error;
+    }
 }
 
 /// An angle (difference) brought into (-pi, pi]; one within it is returned as it is (most are,

@@ -11,6 +11,7 @@ pub mod body;
 pub mod control;
 pub mod environment;
 pub mod flight;
+pub mod ground_flow;
 pub mod linearize;
 pub mod lqr;
 pub mod mfi;

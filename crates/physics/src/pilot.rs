@@ -6,6 +6,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
 
 use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventral_clearance};
+use crate::ground_flow::{FloorEye, GroundFlow};
 use crate::state::StateVisitor;
 
 /// The commands are computed at the first communication point at least this fraction of a
@@ -35,6 +36,8 @@ pub struct Settings {
     pub clearance: f64,
     pub crossover: Option<f64>,
     pub ventral_start: f64,
+    /// Hover: hold the position on the ventral eye's view of the floor ([`crate::ground_flow`]).
+    pub floor_eye: Option<FloorEye>,
 }
 
 /// The true state, for a pilot flying on ground truth.
@@ -51,6 +54,9 @@ pub struct Inputs {
     pub readings: Readings,
     /// Responses of the left, right and ventral eyes.
     pub eyes: [f64; 3],
+    /// The ventral eye's across row and its rows' contraction ([`crate::ground_flow`]).
+    pub ventral_across: f64,
+    pub ventral_contraction: f64,
     pub reference_position_world: Vector3<f64>,
     pub reference_yaw: f64,
     /// Tunnel: the forward speed and the mean lateral image motion to hold (0: the speed alone).
@@ -164,6 +170,7 @@ pub struct Pilot {
     pub mean: WingbeatMean,
     /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
     pub imbalance: f64,
+    pub ground: GroundFlow,
 }
 
 impl Pilot {
@@ -183,6 +190,7 @@ impl Pilot {
             next_update: start_time + period,
             mean: WingbeatMean::default(),
             imbalance: 0.0,
+            ground: GroundFlow::default(),
         }
     }
 
@@ -222,6 +230,14 @@ impl Pilot {
             e.step(r, self.controller.model.gravity, step);
         }
         self.mean.add(e, inputs, step);
+        if s.floor_eye.is_some() {
+            let ventral = [
+                inputs.eyes[2],
+                inputs.ventral_across,
+                inputs.ventral_contraction,
+            ];
+            self.ground.add(ventral, step);
+        }
         if time + step >= self.next_update - LEAD * self.period() - 1e-12 {
             self.update(inputs, time);
         }
@@ -277,6 +293,11 @@ impl Pilot {
                 }
             }
         }
+        if let Some(eye) = s.floor_eye.filter(|_| !s.tunnel && !s.ground_truth) {
+            let head = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s.head_pitch);
+            let crossover = self.controller.gains.eye_crossover;
+            (self.ground).correct(&eye, e, &self.mean.rate(), &head, crossover, period);
+        }
         // the eyes' corrections move the estimate of the wingbeat as a whole
         self.mean.shift(
             e.position_world - uncorrected.0,
@@ -320,6 +341,7 @@ mod tests {
             clearance: 0.05,
             crossover: None,
             ventral_start: 0.0,
+            floor_eye: None,
         };
         let mut pilot = Pilot::new(Controller::new(model), settings, trim, 0.0);
         let inputs = Inputs {
@@ -328,6 +350,8 @@ mod tests {
                 ..Default::default()
             },
             eyes: [0.0; 3],
+            ventral_across: 0.0,
+            ventral_contraction: 0.0,
             reference_position_world: Vector3::zeros(),
             reference_yaw: 0.0,
             reference_speed: 0.0,

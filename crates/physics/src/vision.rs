@@ -222,6 +222,10 @@ pub struct Tunnel {
     /// The gratings of the floor and the ceiling, where the geometry has them.
     pub floor: Grating,
     pub ceiling: Grating,
+    /// The floor's grating crossed with the same grating along y, each at half the contrast (a
+    /// plaid: `L0 (1 + c/2 (w(k x) + w(k y)))`), so an eye looking down sees motion along y as
+    /// well as along x.
+    pub floor_plaid: bool,
     /// What a ray that meets nothing sees.
     pub background: f64,
 }
@@ -302,13 +306,25 @@ impl Tunnel {
             return self.background;
         };
         let n = hit.normal_axis;
-        let spread = tangents_world
-            .iter()
-            .map(|tangent| (hit.distance * (tangent.x - d.x * tangent[n] / d[n])).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        hit.grating
-            .blurred_luminance(o.x + hit.distance * d.x, sigma * spread, t)
+        // the footprint's spread along the world axis `a`
+        let spread = |a: usize| {
+            tangents_world
+                .iter()
+                .map(|tangent| (hit.distance * (tangent[a] - d[a] * tangent[n] / d[n])).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let along_x = hit
+            .grating
+            .blurred_luminance(o.x + hit.distance * d.x, sigma * spread(0), t);
+        if self.floor_plaid && n == 2 && d.z < 0.0 {
+            let along_y =
+                hit.grating
+                    .blurred_luminance(o.y + hit.distance * d.y, sigma * spread(1), t);
+            0.5 * (along_x + along_y)
+        } else {
+            along_x
+        }
     }
 }
 
@@ -524,6 +540,19 @@ impl Eye {
 }
 
 impl Eye {
+    /// The detectors on the smaller-angle half of the row (a ventral row's front or left half)
+    /// less those on the other half (a middle detector counts on neither): for a ventral row,
+    /// positive when the floor's image contracts toward the nadir (the eye climbs), as the
+    /// image motion outward of a descent is negative on both halves.
+    pub fn contraction(&self) -> f64 {
+        let half = 0.5 * self.geometry.detectors as f64;
+        self.detector_outputs
+            .iter()
+            .enumerate()
+            .map(|(k, d)| (half - (k as f64 + 0.5)).signum() * d)
+            .sum()
+    }
+
     /// The filters' state (the geometry is a parameter; signals and detector outputs are worked
     /// out afresh from it every step).
     pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {

@@ -32,6 +32,7 @@ fn tunnel(distance: f64, left: Grating, right: Grating) -> Tunnel {
         right_wall: right,
         floor: left,
         ceiling: left,
+        floor_plaid: false,
         background: 1.0,
     }
 }
@@ -252,6 +253,7 @@ fn in_a_tunnel_the_eyes_balance_on_the_midline_and_weigh_wall_distance() {
         right_wall: walls,
         floor: walls,
         ceiling: walls,
+        floor_plaid: false,
         background: 1.0,
     };
     let fly = |offset: f64| {
@@ -441,6 +443,7 @@ fn the_floor_over_the_walls_reads_the_clearance_over_the_half_width() {
             right_wall: stripes,
             floor: stripes,
             ceiling: stripes,
+            floor_plaid: false,
             background: 1.0,
         };
         let geometry = |azimuth, elevation, row| EyeGeometry {

@@ -7,6 +7,7 @@
 use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
 use vifs_physics::control::{Commands, Controller, Estimator, InsectModel, LqrWeights, Readings};
+use vifs_physics::ground_flow::FloorEye;
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::parameters::Prefixed;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
@@ -43,6 +44,8 @@ fn inputs(v: &Values, ground_truth: bool) -> Inputs {
             v.real[real::RIGHT_EYE_RESPONSE],
             v.real[real::VENTRAL_EYE_RESPONSE],
         ],
+        ventral_across: v.real[real::VENTRAL_EYE_ACROSS_RESPONSE],
+        ventral_contraction: v.real[real::VENTRAL_EYE_CONTRACTION],
         reference_position_world: v.vec3(real::REFERENCE_POSITION),
         reference_yaw: v.real[real::REFERENCE_YAW],
         reference_speed: v.real[real::REFERENCE_SPEED],
@@ -52,6 +55,20 @@ fn inputs(v: &Values, ground_truth: bool) -> Inputs {
             position_world: v.vec3(real::POSITION),
             velocity_world: v.vec3(real::VELOCITY),
         }),
+    }
+}
+
+/// The controller's model of the ventral eye over the floor, for the hover's position hold.
+fn floor_eye(v: &Values) -> FloorEye {
+    FloorEye {
+        period: v.real[real::FLOOR_GRATING_PERIOD],
+        contrast: v.real[real::FLOOR_GRATING_CONTRAST],
+        mean_luminance: v.real[real::FLOOR_GRATING_MEAN_LUMINANCE],
+        detectors: v.integer[integer::EYE_DETECTORS] as usize,
+        spacing: v.real[real::EYE_SPACING],
+        acceptance: v.real[real::EYE_ACCEPTANCE],
+        delay: v.real[real::EYE_DELAY],
+        floor_height: v.real[real::FLOOR_HEIGHT],
     }
 }
 
@@ -68,7 +85,7 @@ fn lqr_weights(v: &Values) -> LqrWeights {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 1;
+    const STATE_LAYOUT: u32 = 2;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];
@@ -145,6 +162,7 @@ impl Model for FlightController {
                 hertz => Some(std::f64::consts::TAU * hertz),
             },
             ventral_start: start_time + r(real::VENTRAL_START_TIME),
+            floor_eye: v.boolean[boolean::GROUND_ENABLED].then(|| floor_eye(v)),
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
@@ -223,7 +241,8 @@ impl Model for FlightController {
                 ));
             }
             Ok(())
-        })
+        })?;
+        self.pilot.ground.state(c)
     }
 }
 

@@ -18,7 +18,7 @@ const MAX_RECEPTOR_SAMPLES: f64 = 2e6;
 pub struct OpticFlow {
     scene: Tunnel,
     filters: Filters,
-    /// Left, right and (if enabled) ventral.
+    /// Left, right and (if enabled) ventral, then (if enabled) the ventral across row.
     eyes: Vec<Eye>,
     /// The head's attitude in the body (a pitch about the body's y axis): the eyes look from it.
     head: UnitQuaternion<f64>,
@@ -26,12 +26,13 @@ pub struct OpticFlow {
     /// the body's attitude (0: fixed to the body), and that filtered attitude, once started.
     stabilization: f64,
     gaze: Option<UnitQuaternion<f64>>,
-    responses: [f64; 3],
+    /// Left, right, ventral, ventral across, and the ventral rows' contraction.
+    responses: [f64; 5],
 }
 
 impl Model for OpticFlow {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 2;
+    const STATE_LAYOUT: u32 = 3;
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
         let r = |s: usize| v.real[s];
@@ -48,7 +49,7 @@ impl Model for OpticFlow {
         };
         let scene = Tunnel {
             geometry: Environment::new(
-                Some(r(real::TUNNEL_WIDTH)),
+                v.boolean[boolean::TUNNEL_ENABLED].then(|| r(real::TUNNEL_WIDTH)),
                 v.boolean[boolean::FLOOR_ENABLED].then(|| r(real::FLOOR_HEIGHT)),
                 v.boolean[boolean::CEILING_ENABLED].then(|| r(real::CEILING_HEIGHT)),
             )?,
@@ -56,6 +57,7 @@ impl Model for OpticFlow {
             right_wall: grating(r(real::RIGHT_WALL_DRIFT_SPEED)),
             floor: grating(0.0),
             ceiling: grating(0.0),
+            floor_plaid: v.boolean[boolean::FLOOR_PLAID],
             background: r(real::BACKGROUND_LUMINANCE),
         };
         let corner = |f: f64| 1.0 / (std::f64::consts::TAU * f);
@@ -90,14 +92,18 @@ impl Model for OpticFlow {
                 Row::Azimuth,
             ),
         ];
+        // straight down, the rows in the body's x-z plane and y-z plane: facing backward
+        // (azimuth pi) the smaller elevations look forward, so front-to-back image motion reads
+        // positive; facing right (azimuth -pi/2) they look left, so left-to-right motion does
+        let down = -std::f64::consts::FRAC_PI_2;
         if v.boolean[boolean::VENTRAL_EYE_ENABLED] {
-            // straight down, the row in the body's x-z plane: facing backward (azimuth pi), the
-            // smaller elevations look forward, so front-to-back image motion reads positive
-            eyes.push(eye(
-                std::f64::consts::PI,
-                -std::f64::consts::FRAC_PI_2,
-                Row::Elevation,
-            ));
+            eyes.push(eye(std::f64::consts::PI, down, Row::Elevation));
+        }
+        if v.boolean[boolean::VENTRAL_EYE_ACROSS_ENABLED] {
+            if !v.boolean[boolean::VENTRAL_EYE_ENABLED] {
+                return Err("ventral_eye.across.enabled needs ventral_eye.enabled".into());
+            }
+            eyes.push(eye(-std::f64::consts::FRAC_PI_2, down, Row::Elevation));
         }
         Ok(OpticFlow {
             scene,
@@ -109,7 +115,7 @@ impl Model for OpticFlow {
             ),
             stabilization: r(real::HEAD_STABILIZATION_TIME),
             gaze: None,
-            responses: [0.0; 3],
+            responses: [0.0; 5],
         })
     }
 
@@ -117,6 +123,8 @@ impl Model for OpticFlow {
         v.real[real::LEFT_EYE_RESPONSE] = self.responses[0];
         v.real[real::RIGHT_EYE_RESPONSE] = self.responses[1];
         v.real[real::VENTRAL_EYE_RESPONSE] = self.responses[2];
+        v.real[real::VENTRAL_EYE_ACROSS_RESPONSE] = self.responses[3];
+        v.real[real::VENTRAL_EYE_CONTRACTION] = self.responses[4];
         Ok(())
     }
 
@@ -148,6 +156,7 @@ impl Model for OpticFlow {
             for (eye, response) in self.eyes.iter_mut().zip(&mut self.responses) {
                 *response = eye.update(&self.scene, &position, &attitude, t, dt, &self.filters);
             }
+            self.responses[4] = self.eyes[2..].iter().map(Eye::contraction).sum();
         }
         Ok(())
     }

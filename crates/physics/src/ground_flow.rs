@@ -1,0 +1,316 @@
+//! Position hold in hover from the floor's image motion (docs/physics.md, Control): flies and
+//! bees hold station and gauge their travel by the translational optic flow of the ground below,
+//! the ground speed over the height (Srinivasan, Zhang, Lehrer & Collett 1996, "Honeybee
+//! navigation en route to the goal: visual flight control and odometry", J. Exp. Biol.
+//! 199:237-244; Kern & Egelhaaf 2000 for the fly's ventral motion-sensitive neurons). The
+//! ventral eye's two rows of Reichardt detectors, one along the body's x axis and one along its
+//! y axis, look straight down at a plaid floor ([`crate::vision::Tunnel::floor_plaid`]); each
+//! row's mean response is a known function of the ground speed along it, and the difference of
+//! its halves of the climb rate (the image of a nearing floor expands). The controller inverts
+//! that function ([`FloorEye::motion`]) and the estimator fuses the speeds with the accelerometer
+//! ([`crate::control::Estimator::correct_velocity`]): the position it holds is the integrated
+//! image motion, an odometer without drift of its own.
+//!
+//! **The rows' mean response** (photoreceptors without the band-pass, sine stripes of period P
+//! and contrast c, each plaid component at c/2, mean luminance L0, receptors `dphi` apart with a
+//! Gaussian acceptance of standard deviation `sigma`): receptor i looks `alpha_i` off the nadir,
+//! so at height h it sees the floor at `h tan(alpha_i)` along its row, blurred over
+//! `sigma h / cos^2(alpha_i)`, its stripes' amplitude `m_i = c/2 L0 exp(-(k sigma h /
+//! cos^2 alpha_i)^2 / 2)`, `k = 2 pi / P`. The eye moving at u along the row and climbing at w,
+//! receptor i's phase advances at `k (u + w tan alpha_i)`; a detector of neighbours A, B (A the
+//! farther forward or left) then responds on average with
+//! `S_AB g(k tau (u + w tan alpha_AB))`, `S_AB = m_A m_B sin(k h (tan alpha_A - tan alpha_B))`,
+//! `g(x) = x / (1 + x^2)` (the Reichardt detector's tuning, tau its delay; alpha_AB the pair's
+//! middle). The plaid's other component is common to a row's receptors and cancels from the
+//! mean. The photoreceptors' high-pass is left out of the hover's eyes: below its corner times
+//! P (20 mm/s at 1 Hz and 20 mm) it makes the response fall as the cube of the speed, and a
+//! drift of millimetres per second would go unseen.
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use crate::control::Estimator;
+use crate::state::StateVisitor;
+
+/// What the controller knows of its ventral eye and the floor below it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloorEye {
+    /// The floor's stripe period [m], contrast [1] and mean luminance (the responses' unit).
+    pub period: f64,
+    pub contrast: f64,
+    pub mean_luminance: f64,
+    /// Detectors per row, the receptors' spacing [rad] and acceptance (full width at half
+    /// maximum) [rad], the detectors' delay [s].
+    pub detectors: usize,
+    pub spacing: f64,
+    pub acceptance: f64,
+    pub delay: f64,
+    /// The floor's height (world z) [m].
+    pub floor_height: f64,
+}
+
+/// FWHM over the standard deviation of a Gaussian: `2 sqrt(2 ln 2)`.
+const FWHM_PER_SIGMA: f64 = 2.354_820_045_030_949;
+
+/// The detector's tuning `x / (1 + x^2)` and its slope.
+fn tuning(x: f64) -> f64 {
+    x / (1.0 + x * x)
+}
+
+fn tuning_slope(x: f64) -> f64 {
+    (1.0 - x * x) / (1.0 + x * x).powi(2)
+}
+
+impl FloorEye {
+    fn wavenumber(&self) -> f64 {
+        std::f64::consts::TAU / self.period
+    }
+
+    /// Each detector's weight `S_AB` and the tangent of its middle's angle off the nadir at
+    /// height `h` (positive toward A: forward, or left).
+    fn detectors(&self, h: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
+        let (k, n) = (self.wavenumber(), self.detectors);
+        let sigma = self.acceptance / FWHM_PER_SIGMA;
+        let angle = move |i: usize| (0.5 * n as f64 - i as f64) * self.spacing;
+        let amplitude = move |a: f64| {
+            let blur = k * sigma * h / a.cos().powi(2);
+            0.5 * self.contrast * self.mean_luminance * (-0.5 * blur * blur).exp()
+        };
+        (0..n).map(move |i| {
+            let (a, b) = (angle(i), angle(i + 1));
+            let weight = amplitude(a) * amplitude(b) * (k * h * (a.tan() - b.tan())).sin();
+            (weight, (0.5 * (a + b)).tan())
+        })
+    }
+
+    /// A row's mean response and its halves' difference (the contraction) at height `h`
+    /// moving at `u` along the row and climbing at `w` [m/s].
+    pub fn response(&self, h: f64, u: f64, w: f64) -> (f64, f64) {
+        let scale = self.wavenumber() * self.delay;
+        self.detectors(h)
+            .fold((0.0, 0.0), |(sum, contraction), (weight, tan)| {
+                let r = weight * tuning(scale * (u + w * tan));
+                (sum + r, contraction + tan.signum() * r)
+            })
+    }
+
+    /// The ground speeds along the rows and the climb rate from the rows' mean responses
+    /// `rows` and their summed contraction at height `h`, by inverting [`FloorEye::response`]
+    /// to first order in the climb. A response below the detectors' peak is given by a speed
+    /// below the peak (`k tau u = x`) and one above it (`1 / x`); the one nearer the
+    /// `expected` speeds (the inertial estimate's) is taken. `None` where the response exceeds
+    /// the model's peak.
+    pub fn motion(
+        &self,
+        h: f64,
+        rows: [f64; 2],
+        contraction: f64,
+        expected: [f64; 2],
+    ) -> Option<([f64; 2], f64)> {
+        let scale = self.wavenumber() * self.delay;
+        let (total, spread) = self.detectors(h).fold((0.0, 0.0), |(t, s), (weight, tan)| {
+            (t + weight, s + weight * tan.abs())
+        });
+        let mut speeds = [0.0; 2];
+        let mut slopes = 0.0;
+        for ((speed, r), expected) in speeds.iter_mut().zip(rows).zip(expected) {
+            // y = x / (1 + x^2): x on the rising branch |x| <= 1, or 1 / x beyond
+            let y = r / total;
+            if !y.is_finite() || 4.0 * y * y > 1.0 {
+                return None;
+            }
+            let rising = 2.0 * y / (1.0 + (1.0 - 4.0 * y * y).sqrt());
+            let x = if rising != 0.0
+                && (1.0 / rising - scale * expected).abs() < (rising - scale * expected).abs()
+            {
+                1.0 / rising
+            } else {
+                rising
+            };
+            *speed = x / scale;
+            slopes += tuning_slope(x);
+        }
+        let climb = contraction / (scale * spread * slopes);
+        climb.is_finite().then_some((speeds, climb))
+    }
+}
+
+/// Wingbeat means of the ventral eye's rows and contraction, and the hover's use of them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct GroundFlow {
+    /// Time integrals over the present wingbeat of the along and across rows' responses and of
+    /// the contraction, and its duration [s].
+    pub sums: [f64; 3],
+    pub duration: f64,
+}
+
+impl GroundFlow {
+    pub fn add(&mut self, responses: [f64; 3], dt: f64) {
+        for (sum, r) in self.sums.iter_mut().zip(responses) {
+            *sum += r * dt;
+        }
+        self.duration += dt;
+    }
+
+    /// Corrects the estimate's velocity toward the ground's motion the wingbeat's responses
+    /// read, at `crossover` [rad/s] over the wingbeat `period`, and starts the next wingbeat's
+    /// sums. `rate_body` is the wingbeat's mean body rate, whose rotation of the eye moves the
+    /// floor's image too, `head` the eyes' attitude on the body.
+    pub fn correct(
+        &mut self,
+        eye: &FloorEye,
+        estimate: &mut Estimator,
+        rate_body: &Vector3<f64>,
+        head: &UnitQuaternion<f64>,
+        crossover: f64,
+        period: f64,
+    ) {
+        let [along, across, contraction] = self.sums.map(|s| s / self.duration);
+        *self = GroundFlow::default();
+        let h = estimate.position_world.z - eye.floor_height;
+        if h.is_nan() || h <= 0.0 {
+            return;
+        }
+        // a nose-down pitch rate sweeps the view backward as flying backward would, a roll to
+        // the right (right wing down) sweeps it left as flying left would
+        let rate_eye = head.inverse() * rate_body;
+        let heading = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), estimate.angles.z);
+        let expected_eye = heading.inverse() * estimate.velocity_world;
+        let expected = [
+            expected_eye.x - rate_eye.y * h,
+            expected_eye.y + rate_eye.x * h,
+        ];
+        let Some(([u_x, u_y], climb)) = eye.motion(h, [along, across], contraction, expected)
+        else {
+            return;
+        };
+        let velocity_eye = Vector3::new(u_x + rate_eye.y * h, u_y - rate_eye.x * h, climb);
+        let velocity_world = heading * velocity_eye;
+        for axis in 0..3 {
+            estimate.correct_velocity(axis, velocity_world[axis], crossover, period);
+        }
+    }
+
+    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+        v.fields(&mut self.sums)?;
+        v.field(&mut self.duration)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::environment::Environment;
+    use crate::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform};
+    use std::f64::consts::{FRAC_PI_2, PI};
+
+    const EYE: FloorEye = FloorEye {
+        period: 0.02,
+        contrast: 1.0,
+        mean_luminance: 1.0,
+        detectors: 20,
+        spacing: 1.5 * PI / 180.0,
+        acceptance: 1.5 * PI / 180.0,
+        delay: 0.035,
+        floor_height: -0.1,
+    };
+
+    /// The two rows' mean responses and their contraction over 4 s after 1 s, moving at
+    /// `velocity` from the origin, as the OpticFlow unit traces them.
+    fn traced(velocity: Vector3<f64>, rate: Vector3<f64>) -> [f64; 3] {
+        let stripes = Grating {
+            period: EYE.period,
+            contrast: EYE.contrast,
+            mean_luminance: EYE.mean_luminance,
+            waveform: Waveform::Sine,
+            drift_speed: 0.0,
+        };
+        let scene = Tunnel {
+            geometry: Environment::new(None, Some(EYE.floor_height), None).unwrap(),
+            left_wall: stripes,
+            right_wall: stripes,
+            floor: stripes,
+            ceiling: stripes,
+            floor_plaid: true,
+            background: 1.0,
+        };
+        let filters = Filters {
+            photoreceptor: None,
+            delay: EYE.delay,
+        };
+        let mut rows = [PI, -FRAC_PI_2].map(|azimuth| {
+            Eye::new(EyeGeometry {
+                azimuth,
+                elevation: -FRAC_PI_2,
+                row: Row::Elevation,
+                detectors: EYE.detectors,
+                spacing: EYE.spacing,
+                acceptance: EYE.acceptance,
+            })
+        });
+        let dt = 5e-4;
+        let mut sums = [0.0; 3];
+        for k in 0..10000 {
+            let t = k as f64 * dt;
+            let (p, q) = (velocity * t, UnitQuaternion::from_scaled_axis(rate * t));
+            let [along, across] = rows
+                .each_mut()
+                .map(|eye| eye.update(&scene, &p, &q, t, dt, &filters));
+            let contraction: f64 = rows.iter().map(Eye::contraction).sum();
+            if k >= 2000 {
+                for (s, r) in sums.iter_mut().zip([along, across, contraction]) {
+                    *s += r / 8000.0;
+                }
+            }
+        }
+        sums
+    }
+
+    #[test]
+    fn the_rows_read_the_ground_speed_and_the_climb() {
+        for velocity in [
+            Vector3::new(0.01, 0.0, 0.0),
+            Vector3::new(-0.01, 0.02, 0.0),
+            Vector3::new(0.0, 0.0, 0.005),
+        ] {
+            let [along, across, contraction] = traced(velocity, Vector3::zeros());
+            let h = -EYE.floor_height + 3.0 * velocity.z;
+            // the model's rows against the traced ones (a level flight: the climb moves the
+            // rows' mean by its second order, which the model leaves out)
+            if velocity.z == 0.0 {
+                let [x, y] = [velocity.x, velocity.y].map(|u| EYE.response(h, u, 0.0).0);
+                assert!(
+                    (x - along).abs() < 0.01 * along.abs().max(across.abs()),
+                    "{x} {along}"
+                );
+                assert!(
+                    (y - across).abs() < 0.01 * along.abs().max(across.abs()),
+                    "{y} {across}"
+                );
+            }
+            let ([u_x, u_y], climb) = EYE
+                .motion(h, [along, across], contraction, [velocity.x, velocity.y])
+                .unwrap();
+            assert!((u_x - velocity.x).abs() < 0.1 * velocity.norm(), "{u_x}");
+            assert!((u_y - velocity.y).abs() < 0.1 * velocity.norm(), "{u_y}");
+            assert!(
+                (climb - velocity.z).abs() < 0.1 * velocity.norm(),
+                "{climb}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_slow_turn_reads_as_the_ground_speed_its_sweep_makes() {
+        // pitching nose down at q sweeps the view backward at q h, as flying backward would;
+        // rolling right wing down at p sweeps it left at p h, as flying left would (the signs
+        // the hover's correction takes; within 25%: over the 4 s window the slow sweep covers
+        // less than one stripe, so the row's end receptors' ripple is not averaged out)
+        let h = -EYE.floor_height;
+        let [along, across, _] = traced(Vector3::zeros(), Vector3::new(0.01, 0.02, 0.0));
+        let ([u_x, u_y], _) = EYE
+            .motion(h, [along, across], 0.0, [-0.1 * h, 0.05 * h])
+            .unwrap();
+        assert!((u_x + 0.02 * h).abs() < 0.25 * 0.02 * h, "{u_x} {u_y}");
+        assert!((u_y - 0.01 * h).abs() < 0.25 * 0.01 * h, "{u_y}");
+    }
+}
