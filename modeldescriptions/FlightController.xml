@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{dc530650-3e28-8224-b39d-12943f945fa0}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{ab45828a-4b99-857a-bb17-2d0e4de1ee8b}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -450,6 +450,10 @@
     <!-- 102 -->
     <ScalarVariable name="eye.delay" valueReference="101" description="The controller's model of its eyes: time constant of the detectors' delay (OpticFlow's delay.time_constant)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-05" max="10.0" start="0.035"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="model.head_stabilization_time" valueReference="102" description="The controller's model of the insect: the time constant of its gaze stabilisation (OpticFlow's head.stabilization_time), through which the eyes follow the body's rotation, whose image motion the hover's ground speed reading takes out" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

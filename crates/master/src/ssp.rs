@@ -50,7 +50,6 @@ const TUNNEL: &[(&str, &str)] = &[
     ("sensors", "InertialSensors"),
     ("eyes", "OpticFlow"),
 ];
-const CLOSED_LOOP: &[(&str, &str)] = TUNNEL.split_at(TUNNEL.len() - 1).0;
 
 /// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
 /// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
@@ -88,8 +87,8 @@ pub const SYSTEMS: &[SystemSpec] = &[
     },
     SystemSpec {
         name: "hover",
-        description: "Closed-loop hover from the sensors (with their noise) through a side gust",
-        components: CLOSED_LOOP,
+        description: "Closed-loop hover from the sensors (with their noise) through a side gust, holding position on the ventral eye's view of the ground",
+        components: TUNNEL,
         fixed: &[
             AIR_COUPLING,
             // the estimator inverts the gyro's lag (InertialSensors' 100 Hz): left in, the lag's
@@ -101,11 +100,20 @@ pub const SYSTEMS: &[SystemSpec] = &[
             ("wind.gust.peak", "0.3"),
             // hovering 100 mm over the ground: a fall or a dive ends on it, not through it
             ("body.environment.floor.enabled", "true"),
-            ("body.environment.floor.height", "-0.1"),
+            ("floor.height", "-0.1"),
+            // the position held on the ground's image motion under the ventral eye's two rows,
+            // over a plaid floor and no walls; without the photoreceptors' band-pass, whose
+            // high-pass hides image motion slower than its corner times the period (20 mm/s)
+            ("controller.ground.enabled", "true"),
+            ("eyes.tunnel.enabled", "false"),
+            ("eyes.floor.enabled", "true"),
+            ("eyes.floor.plaid", "true"),
+            ("eyes.ventral_eye.across.enabled", "true"),
+            ("eyes.photoreceptor.enabled", "false"),
         ],
         stop_time: 1.0,
         step: 1e-4,
-        rates: &[],
+        rates: TUNNEL_RATES,
     },
     SystemSpec {
         name: "tunnel",
@@ -285,7 +293,10 @@ pub const FACTS: &[Fact] = &[
         default: Some("0.0"),
         ..fact(
             "insect.head.stabilization_time",
-            &["eyes.head.stabilization_time"],
+            &[
+                "eyes.head.stabilization_time",
+                "controller.model.head_stabilization_time",
+            ],
         )
     },
     // the control law a set flies (1 PD, 2 LQR)
@@ -407,16 +418,72 @@ pub const FACTS: &[Fact] = &[
         systems: &["tunnel"],
         ..fact("gust.peak", &["wind.gust.peak"])
     },
-    // the tunnel's floor, as far below as the walls are to the side of the 0.1 m tunnel
+    // the floor: the tunnel's as far below as the walls are to the side of the 0.1 m tunnel,
+    // the ground the hover's controller reads its ground speed from
     Fact {
-        systems: &["tunnel"],
+        systems: &["tunnel", "hover"],
         default: Some("-0.05"),
         ..fact(
-            "tunnel.floor.height",
-            &["eyes.floor.height", "body.environment.floor.height"],
+            "floor.height",
+            &[
+                "eyes.floor.height",
+                "body.environment.floor.height",
+                "controller.floor.height",
+            ],
         )
     },
+    // the hover's floor and ventral eye, which the controller's model of them restates
+    hover_fact(
+        "floor.grating.period",
+        "0.02",
+        &["eyes.grating.period", "controller.floor.grating.period"],
+    ),
+    hover_fact(
+        "floor.grating.contrast",
+        "1.0",
+        &["eyes.grating.contrast", "controller.floor.grating.contrast"],
+    ),
+    hover_fact(
+        "floor.grating.mean_luminance",
+        "1.0",
+        &[
+            "eyes.grating.mean_luminance",
+            "controller.floor.grating.mean_luminance",
+        ],
+    ),
+    hover_fact(
+        "eye.detectors",
+        "20",
+        &["eyes.eye.detectors", "controller.eye.detectors"],
+    ),
+    hover_fact(
+        "eye.spacing",
+        "0.026179938779914945",
+        &["eyes.eye.spacing", "controller.eye.spacing"],
+    ),
+    hover_fact(
+        "eye.acceptance",
+        "0.026179938779914945",
+        &["eyes.eye.acceptance", "controller.eye.acceptance"],
+    ),
+    hover_fact(
+        "eye.delay",
+        "0.035",
+        &["eyes.delay.time_constant", "controller.eye.delay"],
+    ),
 ];
+
+const fn hover_fact(
+    name: &'static str,
+    default: &'static str,
+    targets: &'static [&'static str],
+) -> Fact {
+    Fact {
+        systems: &["hover"],
+        default: Some(default),
+        ..fact(name, targets)
+    }
+}
 
 /// The parameter sets shipped in every package; `ssp/<name>.ssv` in the sources.
 pub const PARAMETER_SETS: &[&str] = &["MFI", "Drosophila", "RoboBee"];

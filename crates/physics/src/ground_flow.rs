@@ -30,6 +30,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 use crate::control::Estimator;
 use crate::state::StateVisitor;
+use crate::vision::LowPass;
 
 /// What the controller knows of its ventral eye and the floor below it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,6 +47,8 @@ pub struct FloorEye {
     pub delay: f64,
     /// The floor's height (world z) [m].
     pub floor_height: f64,
+    /// The head's gaze stabilisation time [s] (0: the eyes fixed to the body).
+    pub stabilization_time: f64,
 }
 
 /// FWHM over the standard deviation of a Gaussian: `2 sqrt(2 ln 2)`.
@@ -61,6 +64,11 @@ fn tuning_slope(x: f64) -> f64 {
 }
 
 impl FloorEye {
+    /// The ground speed of the detectors' peak response, `k tau u = 1`.
+    pub fn peak_speed(&self) -> f64 {
+        1.0 / (self.wavenumber() * self.delay)
+    }
+
     fn wavenumber(&self) -> f64 {
         std::f64::consts::TAU / self.period
     }
@@ -134,6 +142,11 @@ impl FloorEye {
     }
 }
 
+/// The wingbeat's rotational image motion (the eyes' rate times the height) beyond which its
+/// responses are not used, as a fraction of the detectors' peak speed: there the rotation, not
+/// the ground speed, sets where on the tuning curve the detectors work.
+const GATE: f64 = 0.5;
+
 /// Wingbeat means of the ventral eye's rows and contraction, and the hover's use of them.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GroundFlow {
@@ -141,6 +154,8 @@ pub struct GroundFlow {
     /// the contraction, and its duration [s].
     pub sums: [f64; 3],
     pub duration: f64,
+    /// The eyes' rotation rate, body frame: the body's through the head's gaze stabilisation.
+    pub gaze_rate: Vector3<f64>,
 }
 
 impl GroundFlow {
@@ -154,18 +169,30 @@ impl GroundFlow {
     /// Corrects the estimate's velocity toward the ground's motion the wingbeat's responses
     /// read, at `crossover` [rad/s] over the wingbeat `period`, and starts the next wingbeat's
     /// sums. `rate_body` is the wingbeat's mean body rate, whose rotation of the eye moves the
-    /// floor's image too, `head` the eyes' attitude on the body.
+    /// floor's image too, `head` the eyes' attitude on the body. The responses are the
+    /// wingbeat's means, so they are compared with the estimate's mean velocity over the
+    /// wingbeat, `mean_velocity_world`: the estimate at the update carries the wingbeat's
+    /// ripple at the update's phase (the MFI's forward velocity ripples by +-16 mm/s), the same
+    /// every wingbeat, which would otherwise be taken for a steady error.
+    #[allow(clippy::too_many_arguments)]
     pub fn correct(
         &mut self,
         eye: &FloorEye,
         estimate: &mut Estimator,
+        mean_velocity_world: &Vector3<f64>,
         rate_body: &Vector3<f64>,
         head: &UnitQuaternion<f64>,
         crossover: f64,
         period: f64,
     ) {
         let [along, across, contraction] = self.sums.map(|s| s / self.duration);
-        *self = GroundFlow::default();
+        // the eyes turn with the body through the head's low-pass (OpticFlow's)
+        self.gaze_rate = match eye.stabilization_time {
+            0.0 => *rate_body,
+            tau => self.gaze_rate + LowPass::gain(period, tau) * (rate_body - self.gaze_rate),
+        };
+        let rate_body = self.gaze_rate;
+        (self.sums, self.duration) = ([0.0; 3], 0.0);
         let h = estimate.position_world.z - eye.floor_height;
         if h.is_nan() || h <= 0.0 {
             return;
@@ -174,17 +201,21 @@ impl GroundFlow {
         // the right (right wing down) sweeps it left as flying left would
         let rate_eye = head.inverse() * rate_body;
         let heading = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), estimate.angles.z);
-        let expected_eye = heading.inverse() * estimate.velocity_world;
+        let expected_eye = heading.inverse() * mean_velocity_world;
         let expected = [
             expected_eye.x - rate_eye.y * h,
             expected_eye.y + rate_eye.x * h,
         ];
+        if (rate_eye.x.abs().max(rate_eye.y.abs()) * h) > GATE * eye.peak_speed() {
+            return;
+        }
         let Some(([u_x, u_y], climb)) = eye.motion(h, [along, across], contraction, expected)
         else {
             return;
         };
         let velocity_eye = Vector3::new(u_x + rate_eye.y * h, u_y - rate_eye.x * h, climb);
-        let velocity_world = heading * velocity_eye;
+        let ripple = estimate.velocity_world - mean_velocity_world;
+        let velocity_world = heading * velocity_eye + ripple;
         for axis in 0..3 {
             estimate.correct_velocity(axis, velocity_world[axis], crossover, period);
         }
@@ -192,7 +223,8 @@ impl GroundFlow {
 
     pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
         v.fields(&mut self.sums)?;
-        v.field(&mut self.duration)
+        v.field(&mut self.duration)?;
+        v.fields(self.gaze_rate.as_mut_slice())
     }
 }
 
@@ -212,6 +244,7 @@ mod tests {
         acceptance: 1.5 * PI / 180.0,
         delay: 0.035,
         floor_height: -0.1,
+        stabilization_time: 0.0,
     };
 
     /// The two rows' mean responses and their contraction over 4 s after 1 s, moving at

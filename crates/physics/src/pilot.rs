@@ -296,7 +296,9 @@ impl Pilot {
         if let Some(eye) = s.floor_eye.filter(|_| !s.tunnel && !s.ground_truth) {
             let head = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s.head_pitch);
             let crossover = self.controller.gains.eye_crossover;
-            (self.ground).correct(&eye, e, &self.mean.rate(), &head, crossover, period);
+            let mean_velocity = self.mean.of(e).velocity_world;
+            let rate = self.mean.rate();
+            (self.ground).correct(&eye, e, &mean_velocity, &rate, &head, crossover, period);
         }
         // the eyes' corrections move the estimate of the wingbeat as a whole
         self.mean.shift(

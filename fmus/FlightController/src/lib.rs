@@ -69,6 +69,7 @@ fn floor_eye(v: &Values) -> FloorEye {
         acceptance: v.real[real::EYE_ACCEPTANCE],
         delay: v.real[real::EYE_DELAY],
         floor_height: v.real[real::FLOOR_HEIGHT],
+        stabilization_time: v.real[real::MODEL_HEAD_STABILIZATION_TIME],
     }
 }
 
