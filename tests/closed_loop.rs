@@ -91,20 +91,16 @@ fn each_insect_hovers_through_sensor_noise_and_a_gust() {
     // and the LQR's linear model come from each parameter set, nothing is tuned per insect.
     // The PD law cancels the air's moment on the moving body (the linear model's d omega_dot /
     // d v): without it RoboBee's sideslip rolled it away (42 mm in 1 s, diverging at 1.2 s), with
-    // it 7.8 mm. The LQR law, on the averaged model's linearisation with the wings'
-    // half-wingbeat lag and the wingbeat's mean estimate, holds Drosophila and RoboBee within a
-    // third of the PD's largest excursion (issue 14), and from the gust's onset no farther
-    // (Drosophila: 1.19 mm against the PD's 1.47). The MFI's PD is within 1.1-1.8
-    // mm over those seeds, near the floor that both laws share: the ocelli's noise (3.9 mrad a
-    // sample) averaged into the attitude leaves a tilt error of sigma/sqrt(n) after n samples,
-    // which dead reckoning integrates twice, g sigma sqrt(dt) 4/3 t^1.5 = 0.5 mm at 1 s (no
-    // sensor reads the position in hover). Its LQR bound is therefore a third of the PD's as
-    // issue 14 measured it (9.5 mm), 1.5 mm here (0.45-1.13 mm over seeds 1-5), and below the
-    // PD's. The noise is seeded, so the runs repeat exactly.
+    // it 7.8 mm. The position is held on the ventral eye's ground speed (tests/every_set.rs:
+    // within 2-7.6 mm over 10 s); over this first second the velocity's correction from the
+    // ventral eye sets in, and both laws stray 3.1-5.4 mm (PD) and 3.7-4.3 mm (LQR) from the
+    // start, the LQR below RoboBee's PD by half, and from the gust's onset the LQR strays a
+    // third to a twentieth of the PD's distance (MFI 0.19 against 0.56 mm). The noise is
+    // seeded, so the runs repeat exactly.
     for (set, pd_bound, lqr_bound, ratio, gust_ratio) in [
-        ("MFI", 0.015, 0.0015, 1.0, 3.0),
-        ("Drosophila", 0.04, 0.0016, 3.0, 1.0),
-        ("RoboBee", 0.015, 0.0012, 3.0, 3.0),
+        ("MFI", 0.015, 0.0045, 0.8, 2.5),
+        ("Drosophila", 0.04, 0.005, 1.2, 2.0),
+        ("RoboBee", 0.015, 0.0045, 1.8, 3.0),
     ] {
         let (pd, pd_gust) = hover_excursions(set, 1);
         let (lqr, lqr_gust) = hover_excursions(set, 2);

@@ -2,9 +2,8 @@
 //! bees hold station and gauge their travel by the translational optic flow of the ground below,
 //! the ground speed over the height (Srinivasan, Zhang, Lehrer & Collett 1996, "Honeybee
 //! navigation en route to the goal: visual flight control and odometry", J. Exp. Biol.
-//! 199:237-244; Kern & Egelhaaf 2000 for the fly's ventral motion-sensitive neurons). The
-//! ventral eye's two rows of Reichardt detectors, one along the body's x axis and one along its
-//! y axis, look straight down at a plaid floor ([`crate::vision::Tunnel::floor_plaid`]); each
+//! 199:237-244). The ventral eye's two rows of Reichardt detectors, one along the body's x
+//! axis and one along its y axis, look straight down at a plaid floor ([`crate::vision::Tunnel::floor_plaid`]); each
 //! row's mean response is a known function of the ground speed along it, and the difference of
 //! its halves of the climb rate (the image of a nearing floor expands). The controller inverts
 //! that function ([`FloorEye::motion`]) and the estimator fuses the speeds with the accelerometer
