@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{ab45828a-4b99-857a-bb17-2d0e4de1ee8b}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{6778e63d-e948-83c7-9eb9-8263e3e0153a}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -421,7 +421,7 @@
     </ScalarVariable>
     <!-- 95 -->
     <ScalarVariable name="floor.height" valueReference="94" description="The controller's model of the scene: the floor's height (world z), whose distance below the estimate scales the image motion to a ground speed (OpticFlow's floor.height)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-100.0" max="100.0" start="-0.1"/>
+      <Real unit="m" min="-100.0" max="100.0" start="-0.05"/>
     </ScalarVariable>
     <!-- 96 -->
     <ScalarVariable name="floor.grating.period" valueReference="95" description="The controller's model of the scene: the floor's stripe period (OpticFlow's grating.period; sine stripes crossed as a plaid)" causality="parameter" variability="fixed" initial="exact">
@@ -453,7 +453,7 @@
     </ScalarVariable>
     <!-- 103 -->
     <ScalarVariable name="model.head_stabilization_time" valueReference="102" description="The controller's model of the insect: the time constant of its gaze stabilisation (OpticFlow's head.stabilization_time), through which the eyes follow the body's rotation, whose image motion the hover's ground speed reading takes out" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+      <Real unit="s" min="0.0" max="10.0" start="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{f4a0893d-80a5-8057-a223-c55db074b4e0}"
+<fmiModelDescription fmiVersion="2.0" modelName="OpticFlow" guid="{587043bc-b361-8c72-bc30-bc12fc0789af}"
   description="Visual environment (a striped tunnel) and the insect's two arrays of Hassenstein-Reichardt motion detectors"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -163,8 +163,8 @@
     <ScalarVariable name="head.pitch" valueReference="34" description="Pitch of the head (the frame of every eye) relative to the body, about the body's y axis, positive nose down: an insect that hovers body-up holds its head so that its eyes look level (Drosophila: the hover body pitch, 47.5 deg)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-1.5707963267948966" max="1.5707963267948966" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="head.stabilization_time" valueReference="35" description="Gaze stabilisation: time constant of the first-order low-pass through which the head follows the body's attitude, so the eyes turn with the body's manoeuvres but hold still against its faster oscillation within the wingbeat (flies counter-rotate the head against body rotation sensed by the halteres, Hengstenberg 1988); 0 fixes the head to the body" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="head.stabilization_time" valueReference="35" description="Gaze stabilisation: time constant of the first-order low-pass through which the head follows the body's attitude, so the eyes turn with the body's manoeuvres but hold still against its faster oscillation within the wingbeat (flies counter-rotate the head against body rotation sensed by the halteres, Hengstenberg 1988); 0 fixes the head to the body (the default: 0.1 s, Drosophila's, which the MFI and RoboBee sets share)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="tunnel.enabled" valueReference="36" description="Put the tunnel's walls in the scene (off: open ground, as in hover)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>

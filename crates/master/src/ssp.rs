@@ -290,7 +290,7 @@ pub const FACTS: &[Fact] = &[
         )
     },
     Fact {
-        default: Some("0.0"),
+        default: Some("0.1"),
         ..fact(
             "insect.head.stabilization_time",
             &[
