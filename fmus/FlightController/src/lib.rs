@@ -7,6 +7,7 @@
 use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
 use vifs_physics::control::{Commands, Controller, Estimator, InsectModel, LqrWeights, Readings};
+use vifs_physics::ground_flow::FloorEye;
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::parameters::Prefixed;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
@@ -43,6 +44,8 @@ fn inputs(v: &Values, ground_truth: bool) -> Inputs {
             v.real[real::RIGHT_EYE_RESPONSE],
             v.real[real::VENTRAL_EYE_RESPONSE],
         ],
+        ventral_across: v.real[real::VENTRAL_EYE_ACROSS_RESPONSE],
+        ventral_contraction: v.real[real::VENTRAL_EYE_CONTRACTION],
         reference_position_world: v.vec3(real::REFERENCE_POSITION),
         reference_yaw: v.real[real::REFERENCE_YAW],
         reference_speed: v.real[real::REFERENCE_SPEED],
@@ -52,6 +55,21 @@ fn inputs(v: &Values, ground_truth: bool) -> Inputs {
             position_world: v.vec3(real::POSITION),
             velocity_world: v.vec3(real::VELOCITY),
         }),
+    }
+}
+
+/// The controller's model of the ventral eye over the floor, for the hover's position hold.
+fn floor_eye(v: &Values) -> FloorEye {
+    FloorEye {
+        period: v.real[real::FLOOR_GRATING_PERIOD],
+        contrast: v.real[real::FLOOR_GRATING_CONTRAST],
+        mean_luminance: v.real[real::FLOOR_GRATING_MEAN_LUMINANCE],
+        detectors: v.integer[integer::EYE_DETECTORS] as usize,
+        spacing: v.real[real::EYE_SPACING],
+        acceptance: v.real[real::EYE_ACCEPTANCE],
+        delay: v.real[real::EYE_DELAY],
+        floor_height: v.real[real::FLOOR_HEIGHT],
+        stabilization_time: v.real[real::MODEL_HEAD_STABILIZATION_TIME],
     }
 }
 
@@ -111,7 +129,7 @@ fn insect_model(v: &Values) -> Result<InsectModel, String> {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 2;
+    const STATE_LAYOUT: u32 = 3;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
@@ -155,6 +173,7 @@ impl Model for FlightController {
             // the scale learned over twice as long as the eyes' onset took: past the swing of a
             // gust, whose sideways motion moves the lateral eyes' mean response
             ventral_calibration: 2.0 * r(real::VENTRAL_START_TIME),
+            floor_eye: v.boolean[boolean::GROUND_ENABLED].then(|| floor_eye(v)),
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
@@ -234,7 +253,8 @@ impl Model for FlightController {
             }
             Ok(())
         })?;
-        self.pilot.ventral_scale.state(c)
+        self.pilot.ventral_scale.state(c)?;
+        self.pilot.ground.state(c)
     }
 }
 
