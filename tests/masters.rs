@@ -384,7 +384,7 @@ fn libcosim_stops_where_the_body_touches_a_surface() {
             package("tunnel").to_str().unwrap(),
             "3",
             "body.position.y,body.position.z",
-            "controller.tunnel.width=0.4",
+            "controller.tunnel.width=1.0",
         ],
     );
     let steps = rows.len() as f64;

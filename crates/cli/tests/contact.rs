@@ -1,7 +1,8 @@
-//! A contact ends the flight: the tunnel flown by a controller told the wrong width (0.4 m for
-//! the 0.1 m tunnel the eyes see and the body touches) ends on a surface (with the present
-//! controller the floor: its ventral loop's height follows the width), in the master, through
-//! `vifs simulate` (exit status 3, the message, results to the instant) and as a sweep's
+//! A contact ends the flight: the tunnel flown by a controller told the wrong width (1 m for
+//! the 0.1 m tunnel the eyes see and the body touches: its centring, which scales the eyes'
+//! imbalance by the half-width, ten times too strong) ends on a surface (with the present
+//! controller the right wall; told 0.4 m it learns its ventral scale and centres on), in the
+//! master, through `vifs simulate` (exit status 3, the message, results to the instant) and as a sweep's
 //! crashed row; the right width flies on to the stop time.
 
 mod common;
@@ -12,7 +13,7 @@ use common::*;
 use vifs_master::run::{Options, simulate};
 use vifs_master::sweep::{Settings, Spec, Sweep};
 
-const WRONG_WIDTH: &str = "controller.tunnel.width=0.4";
+const WRONG_WIDTH: &str = "controller.tunnel.width=1.0";
 /// The tunnel's half-width [m] and the MFI body's radius (shape.radius, its reach across).
 const HALF_WIDTH: f64 = 0.05;
 const RADIUS: f64 = 0.002;
@@ -116,7 +117,7 @@ fn vifs_simulate_stops_at_the_contact_with_its_message_and_status_3() {
 fn a_sweep_records_the_crash_with_its_time_and_surface() {
     let spec = Spec {
         package: package("tunnel"),
-        vary: vec!["controller.tunnel.width=0.1,0.4".into()],
+        vary: vec!["controller.tunnel.width=0.1,1.0".into()],
         stop_time: Some(3.0),
         ..Spec::default()
     };
