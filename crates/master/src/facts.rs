@@ -249,83 +249,14 @@ pub fn expand(
     units: &BTreeMap<&str, ModelDescription>,
     set: &[(String, Value)],
 ) -> Result<Expanded, String> {
-    let unit_of = |component: &str| {
-        spec.components
-            .iter()
-            .find(|(i, _)| *i == component)
-            .map(|(_, u)| &units[u])
+    let scope = Scope {
+        spec,
+        units,
+        facts: facts_of(spec),
     };
-    let type_of = |name: &str| -> Result<VarType, String> {
-        let (component, variable) = name
-            .split_once('.')
-            .ok_or_else(|| format!("{name} names no component (component.variable)"))?;
-        let md = unit_of(component)
-            .ok_or_else(|| format!("{name}: the {} system has no {component}", spec.name))?;
-        md.variable(variable)
-            .map(|v| v.ty)
-            .ok_or_else(|| format!("{}: {component} has no variable {variable}", spec.name))
-    };
-    let facts = facts_of(spec);
-    let mut fixed = Vec::new();
-    for (name, text) in spec.fixed {
-        let target = facts
-            .iter()
-            .find(|(f, _)| f.name == *name)
-            .map_or(*name, |(_, t)| t[0]);
-        fixed.push(((*name).to_owned(), Value::parse(type_of(target)?, text)?));
-    }
-    let mut given: Vec<Option<Value>> = vec![None; facts.len()];
-    let mut own: Vec<(String, Value)> = Vec::new();
-    let known = |name: &str| {
-        let component = name.split_once('.').map(|(c, _)| c);
-        FACTS.iter().any(|f| f.name == name)
-            || SYSTEMS
-                .iter()
-                .any(|s| s.components.iter().any(|(i, _)| Some(*i) == component))
-    };
-    for (name, value) in set.iter().chain(&fixed) {
-        let twice = || {
-            format!(
-                "{name} is stated twice (by the set and the {} system)",
-                spec.name
-            )
-        };
-        if let Some(k) = facts.iter().position(|(f, _)| f.name == name) {
-            if given[k].replace(value.clone()).is_some() {
-                return Err(twice());
-            }
-        } else if let Some((fact, _)) = facts.iter().find(|(_, t)| t.contains(&name.as_str())) {
-            return Err(format!(
-                "{name} is the fact {}: give {} instead (one value for every unit that states it)",
-                fact.name, fact.name
-            ));
-        } else if name
-            .split_once('.')
-            .is_some_and(|(c, _)| unit_of(c).is_some())
-        {
-            if own.iter().any(|(n, _)| n == name) {
-                return Err(twice());
-            }
-            own.push((name.clone(), value.clone()));
-        } else if !known(name) {
-            return Err(format!(
-                "{name} is neither a fact (insect.mass, ...) nor component.variable of any system"
-            ));
-        }
-    }
-    let missing: Vec<&str> = facts
-        .iter()
-        .zip(&given)
-        .filter(|((f, _), v)| v.is_none() && f.default.is_none())
-        .map(|((f, _), _)| f.name)
-        .collect();
-    if !missing.is_empty() {
-        return Err(format!(
-            "the set lacks {}, which the {} system needs",
-            missing.join(", "),
-            spec.name
-        ));
-    }
+    let fixed = scope.fixed()?;
+    let (given, own) = scope.sort(set.iter().chain(&fixed))?;
+    scope.complete(&given)?;
     let mut expanded = Expanded {
         facts: Vec::new(),
         components: spec
@@ -335,35 +266,165 @@ pub fn expand(
             .collect(),
         mapping: Mapping::default(),
     };
-    let mut assign = |name: &str, value: &Value| -> Result<(), String> {
-        let value = retype(value, type_of(name)?).map_err(|e| format!("{name}: {e}"))?;
-        let (component, variable) = name.split_once('.').expect("checked by type_of");
-        expanded
-            .components
-            .get_mut(component)
-            .expect("a component of the system")
-            .push((variable.to_owned(), value));
-        Ok(())
-    };
-    for ((fact, targets), value) in facts.iter().zip(given) {
+    for ((fact, targets), value) in scope.facts.iter().zip(given) {
         let value = match value {
             Some(v) => v,
-            None => Value::parse(type_of(targets[0])?, fact.default.expect("checked"))?,
+            None => Value::parse(scope.type_of(targets[0])?, fact.default.expect("checked"))?,
         };
         for target in targets {
-            assign(target, &value).map_err(|e| format!("{}: {e}", fact.name))?;
+            expanded
+                .assign(&scope, target, &value)
+                .map_err(|e| format!("{}: {e}", fact.name))?;
             expanded
                 .mapping
                 .entries
                 .push((fact.name.to_owned(), (*target).to_owned()));
         }
-        let value = retype(&value, type_of(targets[0])?)?;
+        let value = retype(&value, scope.type_of(targets[0])?)?;
         expanded.facts.push((fact.name.to_owned(), value));
     }
     for (name, value) in &own {
-        assign(name, value)?;
+        expanded.assign(&scope, name, value)?;
     }
     Ok(expanded)
+}
+
+/// A set's values sorted: per fact the value given (in the facts' order), then the components'
+/// own values.
+type Sorted = (Vec<Option<Value>>, Vec<(String, Value)>);
+
+/// One system's components and facts, which [`expand`] sorts a set's names by.
+struct Scope<'a> {
+    spec: &'a SystemSpec,
+    units: &'a BTreeMap<&'a str, ModelDescription>,
+    facts: Vec<(&'static Fact, Vec<&'static str>)>,
+}
+
+impl Scope<'_> {
+    fn unit_of(&self, component: &str) -> Option<&ModelDescription> {
+        self.spec
+            .components
+            .iter()
+            .find(|(i, _)| *i == component)
+            .map(|(_, u)| &self.units[u])
+    }
+
+    /// The FMI type of `component.variable`, or why the system has no such variable.
+    fn type_of(&self, name: &str) -> Result<VarType, String> {
+        let (component, variable) = name
+            .split_once('.')
+            .ok_or_else(|| format!("{name} names no component (component.variable)"))?;
+        let md = self
+            .unit_of(component)
+            .ok_or_else(|| format!("{name}: the {} system has no {component}", self.spec.name))?;
+        md.variable(variable)
+            .map(|v| v.ty)
+            .ok_or_else(|| format!("{}: {component} has no variable {variable}", self.spec.name))
+    }
+
+    /// The system's fixed values, each typed as the variable (or the fact's first target).
+    fn fixed(&self) -> Result<Vec<(String, Value)>, String> {
+        self.spec
+            .fixed
+            .iter()
+            .map(|(name, text)| {
+                let target = self
+                    .facts
+                    .iter()
+                    .find(|(f, _)| f.name == *name)
+                    .map_or(*name, |(_, t)| t[0]);
+                Ok((
+                    (*name).to_owned(),
+                    Value::parse(self.type_of(target)?, text)?,
+                ))
+            })
+            .collect()
+    }
+
+    /// Sorts the set's values ([`Sorted`]); a name stated twice, a fact's target named in its place, or a name of no system is refused. A
+    /// component of the project's other systems is passed over.
+    fn sort<'v>(
+        &self,
+        entries: impl Iterator<Item = &'v (String, Value)>,
+    ) -> Result<Sorted, String> {
+        let mut given: Vec<Option<Value>> = vec![None; self.facts.len()];
+        let mut own: Vec<(String, Value)> = Vec::new();
+        for (name, value) in entries {
+            let twice = || {
+                format!(
+                    "{name} is stated twice (by the set and the {} system)",
+                    self.spec.name
+                )
+            };
+            if let Some(k) = self.facts.iter().position(|(f, _)| f.name == name) {
+                if given[k].replace(value.clone()).is_some() {
+                    return Err(twice());
+                }
+            } else if let Some((fact, _)) =
+                self.facts.iter().find(|(_, t)| t.contains(&name.as_str()))
+            {
+                return Err(format!(
+                    "{name} is the fact {}: give {} instead (one value for every unit that states it)",
+                    fact.name, fact.name
+                ));
+            } else if name
+                .split_once('.')
+                .is_some_and(|(c, _)| self.unit_of(c).is_some())
+            {
+                if own.iter().any(|(n, _)| n == name) {
+                    return Err(twice());
+                }
+                own.push((name.clone(), value.clone()));
+            } else if !known(name) {
+                return Err(format!(
+                    "{name} is neither a fact (insect.mass, ...) nor component.variable of any system"
+                ));
+            }
+        }
+        Ok((given, own))
+    }
+
+    /// Refuses a set that leaves a fact without a value and the table without a default,
+    /// naming every one.
+    fn complete(&self, given: &[Option<Value>]) -> Result<(), String> {
+        let missing: Vec<&str> = self
+            .facts
+            .iter()
+            .zip(given)
+            .filter(|((f, _), v)| v.is_none() && f.default.is_none())
+            .map(|((f, _), _)| f.name)
+            .collect();
+        if missing.is_empty() {
+            return Ok(());
+        }
+        Err(format!(
+            "the set lacks {}, which the {} system needs",
+            missing.join(", "),
+            self.spec.name
+        ))
+    }
+}
+
+/// A fact of the table, or a component of any of the project's systems.
+fn known(name: &str) -> bool {
+    let component = name.split_once('.').map(|(c, _)| c);
+    FACTS.iter().any(|f| f.name == name)
+        || SYSTEMS
+            .iter()
+            .any(|s| s.components.iter().any(|(i, _)| Some(*i) == component))
+}
+
+impl Expanded {
+    /// Gives `component.variable` its `value`, typed as the variable.
+    fn assign(&mut self, scope: &Scope, name: &str, value: &Value) -> Result<(), String> {
+        let value = retype(value, scope.type_of(name)?).map_err(|e| format!("{name}: {e}"))?;
+        let (component, variable) = name.split_once('.').expect("checked by type_of");
+        self.components
+            .get_mut(component)
+            .expect("a component of the system")
+            .push((variable.to_owned(), value));
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -150,38 +150,7 @@ impl Factor {
             bad("expected component.variable=start:stop:n, =v1,v2,... or =low:high".into())
         })?;
         let name = name.trim();
-        let targets: Vec<&str> = match mapping.targets(name).collect::<Vec<_>>() {
-            t if t.is_empty() => vec![name],
-            t => t,
-        };
-        let mut types = Vec::new();
-        for target in targets {
-            let (component, variable) = target.split_once('.').ok_or_else(|| {
-                bad(format!(
-                    "expected component.variable or a fact ({})",
-                    mapping.sources().join(", ")
-                ))
-            })?;
-            let md = variables.get(component).ok_or_else(|| {
-                let names = variables.keys().map(String::as_str);
-                bad(format!("the system has {}", no_component(component, names)))
-            })?;
-            let v = md
-                .variable(variable)
-                .ok_or_else(|| bad(no_variable(component, variable, md)))?;
-            types.push(v.ty);
-        }
-        if types.iter().any(|t| *t != types[0]) {
-            return Err(bad(format!(
-                "its targets differ in type ({})",
-                types
-                    .iter()
-                    .map(|t| t.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )));
-        }
-        let ty = types[0];
+        let ty = Self::type_of(name, variables, mapping).map_err(&bad)?;
         let number = |t: &str| -> Result<f64, String> {
             match Value::parse(ty, t).map_err(&bad)? {
                 Value::Real(x) => Ok(x),
@@ -220,6 +189,40 @@ impl Factor {
             ty,
             levels,
         })
+    }
+
+    /// The FMI type of `component.variable`, or of a fact's targets, which must share it.
+    fn type_of(
+        name: &str,
+        variables: &BTreeMap<String, ModelDescription>,
+        mapping: &Mapping,
+    ) -> Result<VarType, String> {
+        let targets: Vec<&str> = match mapping.targets(name).collect::<Vec<_>>() {
+            t if t.is_empty() => vec![name],
+            t => t,
+        };
+        let mut types = Vec::new();
+        for target in targets {
+            let (component, variable) = target.split_once('.').ok_or_else(|| {
+                format!(
+                    "expected component.variable or a fact ({})",
+                    mapping.sources().join(", ")
+                )
+            })?;
+            let md = variables.get(component).ok_or_else(|| {
+                let names = variables.keys().map(String::as_str);
+                format!("the system has {}", no_component(component, names))
+            })?;
+            let v = md
+                .variable(variable)
+                .ok_or_else(|| no_variable(component, variable, md))?;
+            types.push(v.ty);
+        }
+        if types.iter().any(|t| *t != types[0]) {
+            let names: Vec<&str> = types.iter().map(|t| t.as_str()).collect();
+            return Err(format!("its targets differ in type ({})", names.join(", ")));
+        }
+        Ok(types[0])
     }
 
     /// The value as an assignment's text: the shortest exact form of a Real.
@@ -950,22 +953,80 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
     let csv_path = stem.with_extension("csv");
     let parquet_path = stem.with_extension("parquet");
     let _claim = claim_table(stem)?;
-    let mut done = journal(sweep, &csv_path)?;
-    same_specification(sweep, stem, !done.is_empty())?;
-    if settings.retry_failed {
-        done.retain(|_, row| row.status != "failed");
-    }
-    let kept = done.len();
-    let kept_rows: Vec<Row> = done.values().cloned().collect();
-    // rewritten whole first: a row cut short by a kill must not precede the new ones
-    table(sweep, &kept_rows).write_csv(&csv_path)?;
-    let missing: Vec<usize> = (0..sweep.len()).filter(|i| !done.contains_key(i)).collect();
+    let (kept_rows, missing) = resume(sweep, stem, &csv_path, settings.retry_failed)?;
+    let kept = kept_rows.len();
     if let Some(dir) = &settings.trajectories {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
+    let threads = threads(settings.jobs, missing.len());
+    let wall = Instant::now();
+    let new_rows = run_missing(sweep, &missing, settings, threads, &csv_path)?;
+    let (runs, interrupted) = (new_rows.len(), missing.len() - new_rows.len());
+    let mut rows = kept_rows;
+    rows.extend(new_rows);
+    rows.sort_by_key(|r| r.run);
+    let t = table(sweep, &rows);
+    t.write_csv(&csv_path)?;
+    t.write_parquet(&parquet_path)?;
+    Ok(Report {
+        runs,
+        threads,
+        interrupted,
+        kept,
+        failed: rows.iter().filter(|r| r.status == "failed").count(),
+        crashed: rows.iter().filter(|r| r.status == "crashed").count(),
+        wall_seconds: wall.elapsed().as_secs_f64(),
+        csv: csv_path,
+        parquet: parquet_path,
+    })
+}
+
+/// The rows an earlier run of the same sweep left in the table (all but the failed ones with
+/// `retry_failed`), the table rewritten with only them, and the design points still to run.
+fn resume(
+    sweep: &Sweep,
+    stem: &Path,
+    csv_path: &Path,
+    retry_failed: bool,
+) -> Result<(Vec<Row>, Vec<usize>), String> {
+    let mut done = journal(sweep, csv_path)?;
+    same_specification(sweep, stem, !done.is_empty())?;
+    if retry_failed {
+        done.retain(|_, row| row.status != "failed");
+    }
+    let kept_rows: Vec<Row> = done.values().cloned().collect();
+    // rewritten whole first: a row cut short by a kill must not precede the new ones
+    table(sweep, &kept_rows).write_csv(csv_path)?;
+    let missing = (0..sweep.len()).filter(|i| !done.contains_key(i)).collect();
+    Ok((kept_rows, missing))
+}
+
+/// A progress bar (rate, ETA) over `runs` runs, where the settings ask for one.
+fn progress(settings: &Settings, runs: usize) -> Option<indicatif::ProgressBar> {
+    settings.progress.then(|| {
+        let bar = indicatif::ProgressBar::new(runs as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} runs, {per_sec}, eta {eta} {msg}",
+            )
+            .expect("valid template"),
+        );
+        bar
+    })
+}
+
+/// Runs the design points `missing` on `threads` workers, each row appended to the CSV as its
+/// run ends; the rows made (a run the cancel stopped makes none).
+fn run_missing(
+    sweep: &Sweep,
+    missing: &[usize],
+    settings: &Settings,
+    threads: usize,
+    csv_path: &Path,
+) -> Result<Vec<Row>, String> {
     let file = std::fs::OpenOptions::new()
         .append(true)
-        .open(&csv_path)
+        .open(csv_path)
         .map_err(|e| format!("{}: {e}", csv_path.display()))?;
     let writer = Mutex::new(
         csv::WriterBuilder::new()
@@ -974,22 +1035,11 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
     );
     let new_rows = Mutex::new(Vec::with_capacity(missing.len()));
     let failure = Mutex::new(None::<String>);
-    let bar = settings.progress.then(|| {
-        let bar = indicatif::ProgressBar::new(missing.len() as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} runs, {per_sec}, eta {eta} {msg}",
-            )
-            .expect("valid template"),
-        );
-        bar
-    });
-    let threads = threads(settings.jobs, missing.len());
+    let bar = progress(settings, missing.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| e.to_string())?;
-    let wall = Instant::now();
     let failed = std::sync::atomic::AtomicUsize::new(0);
     pool.install(|| {
         missing.par_iter().for_each(|&i| {
@@ -1031,25 +1081,7 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
     if let Some(e) = failure.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
-    let new_rows = new_rows.into_inner().unwrap_or_else(|e| e.into_inner());
-    let (runs, interrupted) = (new_rows.len(), missing.len() - new_rows.len());
-    let mut rows = kept_rows;
-    rows.extend(new_rows);
-    rows.sort_by_key(|r| r.run);
-    let t = table(sweep, &rows);
-    t.write_csv(&csv_path)?;
-    t.write_parquet(&parquet_path)?;
-    Ok(Report {
-        runs,
-        threads,
-        interrupted,
-        kept,
-        failed: rows.iter().filter(|r| r.status == "failed").count(),
-        crashed: rows.iter().filter(|r| r.status == "crashed").count(),
-        wall_seconds: wall.elapsed().as_secs_f64(),
-        csv: csv_path,
-        parquet: parquet_path,
-    })
+    Ok(new_rows.into_inner().unwrap_or_else(|e| e.into_inner()))
 }
 
 #[cfg(test)]

@@ -36,30 +36,7 @@ impl Model for OpticFlow {
 
     fn new(v: &Values, _: f64) -> Result<Self, String> {
         let r = v.reals();
-        let grating = |drift_speed: f64| Grating {
-            period: r(real::GRATING_PERIOD),
-            contrast: r(real::GRATING_CONTRAST),
-            mean_luminance: r(real::GRATING_MEAN_LUMINANCE),
-            waveform: if v.integer[integer::GRATING_WAVEFORM] == 2 {
-                Waveform::Square
-            } else {
-                Waveform::Sine
-            },
-            drift_speed,
-        };
-        let scene = Tunnel {
-            geometry: Environment::new(
-                v.real_if(boolean::TUNNEL_ENABLED, real::TUNNEL_WIDTH),
-                v.real_if(boolean::FLOOR_ENABLED, real::FLOOR_HEIGHT),
-                v.real_if(boolean::CEILING_ENABLED, real::CEILING_HEIGHT),
-            )?,
-            left_wall: grating(r(real::LEFT_WALL_DRIFT_SPEED)),
-            right_wall: grating(r(real::RIGHT_WALL_DRIFT_SPEED)),
-            floor: grating(0.0),
-            ceiling: grating(0.0),
-            floor_plaid: v.boolean[boolean::FLOOR_PLAID],
-            background: r(real::BACKGROUND_LUMINANCE),
-        };
+        let scene = scene(v)?;
         let corner = |f: f64| 1.0 / (std::f64::consts::TAU * f);
         let filters = Filters {
             photoreceptor: v.boolean[boolean::PHOTORECEPTOR_ENABLED].then(|| {
@@ -169,6 +146,36 @@ impl Model for OpticFlow {
         })?;
         self.eyes.iter_mut().try_for_each(|eye| eye.state(c))
     }
+}
+
+/// The tunnel the eyes see: its walls, floor and ceiling (the environment BodyDynamics touches)
+/// and their gratings.
+fn scene(v: &Values) -> Result<Tunnel, String> {
+    let r = v.reals();
+    let grating = |drift_speed: f64| Grating {
+        period: r(real::GRATING_PERIOD),
+        contrast: r(real::GRATING_CONTRAST),
+        mean_luminance: r(real::GRATING_MEAN_LUMINANCE),
+        waveform: if v.integer[integer::GRATING_WAVEFORM] == 2 {
+            Waveform::Square
+        } else {
+            Waveform::Sine
+        },
+        drift_speed,
+    };
+    Ok(Tunnel {
+        geometry: Environment::new(
+            v.real_if(boolean::TUNNEL_ENABLED, real::TUNNEL_WIDTH),
+            v.real_if(boolean::FLOOR_ENABLED, real::FLOOR_HEIGHT),
+            v.real_if(boolean::CEILING_ENABLED, real::CEILING_HEIGHT),
+        )?,
+        left_wall: grating(r(real::LEFT_WALL_DRIFT_SPEED)),
+        right_wall: grating(r(real::RIGHT_WALL_DRIFT_SPEED)),
+        floor: grating(0.0),
+        ceiling: grating(0.0),
+        floor_plaid: v.boolean[boolean::FLOOR_PLAID],
+        background: r(real::BACKGROUND_LUMINANCE),
+    })
 }
 
 vifs_units::export_fmi2!(OpticFlow);
