@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use vifs_master::run::{Observer, Options, simulate_observed};
@@ -93,7 +93,7 @@ fn simulate<'py>(
     };
     let summary = py
         .detach(|| simulate_observed(&package, &options, &mut [&mut columns]))
-        .map_err(|f| PyValueError::new_err(f.error.chain()))?;
+        .map_err(|f| python_error(&f.error))?;
     let mut names = vec!["time".to_owned()];
     names.extend(columns.names.iter().cloned());
     let mut data = vec![bytes(py, &columns.time)];
@@ -173,6 +173,15 @@ impl Sweep {
             r.error,
             r.wall_seconds,
         ))
+    }
+}
+
+/// The master's error as Python's: a name the system lacks a `KeyError` (its message gives the
+/// nearest names), anything else a `ValueError`.
+fn python_error(error: &vifs_master::error::Error) -> PyErr {
+    match error.kind() {
+        vifs_master::error::Kind::UnknownName => PyKeyError::new_err(error.chain()),
+        _ => PyValueError::new_err(error.chain()),
     }
 }
 

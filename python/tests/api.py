@@ -51,12 +51,18 @@ try:
     raise AssertionError("a mistyped system was found")
 except KeyError as e:
     assert "(did you mean tunnel?)" in str(e), e
-# a mistyped parameter: the nearest by the same rule as the command line's
+# a mistyped parameter: a KeyError with the nearest by the same rule as the command line's,
+# in Python's words (no command-line flag); a value out of range a ValueError
 try:
     vifs.simulate("tethered", parameters={"aero.wing.lenght": 0.01}, stop_time=0.001)
     raise AssertionError("a mistyped parameter ran")
+except KeyError as e:
+    assert "(did you mean aero.wing.length?)" in str(e) and "--set" not in str(e), e
+try:
+    vifs.simulate("tethered", parameters={"aero.wing.length": -1.0}, stop_time=0.001)
+    raise AssertionError("a negative wing length ran")
 except ValueError as e:
-    assert "(did you mean aero.wing.length?)" in str(e), e
+    assert "wing.length" in str(e) and "--set" not in str(e), e
 try:
     vifs.simulate("tethered", stop_time=0.001, output_interval=0)
     raise AssertionError("output_interval 0 ran")

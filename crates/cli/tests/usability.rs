@@ -50,7 +50,7 @@ fn a_mistyped_name_gets_the_nearest() {
     let mistakes: [(&[&str], &str); 7] = [
         (
             &["simulate", t, "--set", "aero.wing.lenght=0.01"],
-            "--set aero.wing.lenght=0.01: aero has no variable wing.lenght (did you mean aero.wing.length?)",
+            "aero.wing.lenght=0.01: aero has no variable wing.lenght (did you mean aero.wing.length?)",
         ),
         (
             &["simulate", t, "--set", "aeroo.wing.length=0.01"],

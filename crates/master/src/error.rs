@@ -16,6 +16,9 @@ pub enum Error {
     Package(String),
     /// A parameter set, fact or assignment is refused, or a unit refused a value given it.
     Parameter(String),
+    /// An assignment names a component, variable or fact the system does not have (the
+    /// message gives the nearest names).
+    UnknownName(String),
     /// The experiment asked for (stop time, step, rates, steps allowed) is refused.
     Experiment(String),
     /// A unit failed a call outside its step: instantiation, initialization, reading outputs,
@@ -53,6 +56,7 @@ pub enum Error {
 pub enum Kind {
     Package,
     Parameter,
+    UnknownName,
     Experiment,
     Unit,
     Step,
@@ -68,6 +72,7 @@ impl Error {
         match self {
             Error::Package(_) => Kind::Package,
             Error::Parameter(_) => Kind::Parameter,
+            Error::UnknownName(_) => Kind::UnknownName,
             Error::Experiment(_) => Kind::Experiment,
             Error::Unit(_) => Kind::Unit,
             Error::Step { .. } => Kind::Step,
@@ -91,6 +96,7 @@ impl std::fmt::Display for Error {
         match self {
             Error::Package(m)
             | Error::Parameter(m)
+            | Error::UnknownName(m)
             | Error::Experiment(m)
             | Error::Unit(m)
             | Error::Observer(m) => f.write_str(m),

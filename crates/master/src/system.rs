@@ -203,7 +203,7 @@ impl System {
             .map_err(Error::Parameter)?;
         system.system_level(choice.parameter_set.as_deref())?;
         for assignment in &choice.assignments {
-            system.assign(assignment).map_err(Error::Parameter)?;
+            system.assign(assignment)?;
         }
         Ok(system)
     }
@@ -319,14 +319,18 @@ impl System {
         Ok(())
     }
 
-    /// Layer 5: one `component.variable=value` or `fact=value`.
-    fn assign(&mut self, assignment: &str) -> Result<(), String> {
-        let bad = |e: String| format!("--set {assignment}: {e}");
-        let (name, text) = assignment
-            .split_once('=')
-            .ok_or_else(|| bad("expected component.variable=value or fact=value".into()))?;
-        for (c, variable, ty) in self.destinations(name).map_err(bad)? {
-            let value = Value::parse(ty, text).map_err(bad)?;
+    /// Layer 5: one `component.variable=value` or `fact=value` (`--set`, Python's
+    /// `parameters`); a name the system lacks is its own kind of error (Python's KeyError).
+    fn assign(&mut self, assignment: &str) -> Result<(), Error> {
+        let bad = |e: String| format!("{assignment}: {e}");
+        let (name, text) = assignment.split_once('=').ok_or_else(|| {
+            Error::Parameter(bad("expected component.variable=value or fact=value".into()))
+        })?;
+        let destinations = self
+            .destinations(name)
+            .map_err(|e| Error::UnknownName(bad(e)))?;
+        for (c, variable, ty) in destinations {
+            let value = Value::parse(ty, text).map_err(|e| Error::Parameter(bad(e)))?;
             self.components[c].give(variable, value);
         }
         Ok(())
