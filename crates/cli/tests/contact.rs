@@ -2,8 +2,8 @@
 //! the 0.1 m tunnel the eyes see and the body touches: its centring, which scales the eyes'
 //! imbalance by the half-width, ten times too strong) ends on a surface (with the present
 //! controller the right wall; told 0.4 m it learns its ventral scale and centres on), in the
-//! master, through `vifs simulate` (exit status 3, the message, results to the instant) and as a sweep's
-//! crashed row; the right width flies on to the stop time.
+//! master, through `vifs simulate` (exit status 3, the message, results to the instant) and as
+//! a sweep's crashed row; the right width flies on to the stop time.
 
 mod common;
 
