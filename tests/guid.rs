@@ -13,7 +13,7 @@ use fmi::traits::FmiImport;
 #[test]
 fn each_guid_is_its_model_descriptions_fingerprint() {
     let fmus = all_fmus();
-    assert_eq!(fmus.len(), 7, "{fmus:?}");
+    assert_eq!(fmus.len(), 8, "{fmus:?}");
     let out = Command::new(python())
         .arg(root().join("tests/masters/guid.py"))
         .args(&fmus)

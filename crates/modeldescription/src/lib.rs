@@ -1067,6 +1067,6 @@ mod tests {
             }
             units += 1;
         }
-        assert_eq!(units, 7);
+        assert_eq!(units, 8);
     }
 }
