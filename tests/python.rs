@@ -106,7 +106,7 @@ fn the_wheels_simulate_raises_run_ended_at_a_contact() {
     let script = r#"
 import vifs
 try:
-    vifs.simulate("tunnel", parameters={"controller.tunnel.width": 0.4}, stop_time=3.0,
+    vifs.simulate("tunnel", parameters={"controller.tunnel.width": 1.0}, stop_time=3.0,
                   variables=["body.contact.surface"])
     raise SystemExit("no contact")
 except vifs.RunEnded as ended:

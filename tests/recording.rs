@@ -63,7 +63,8 @@ fn variables_and_interval_choose_the_columns_and_rows() {
     assert_eq!(
         lines[0],
         "\"time\",\"body.position.x\",\"body.position.y\",\"body.position.z\",\
-         \"eyes.left_eye.response\",\"eyes.right_eye.response\",\"eyes.ventral_eye.response\""
+         \"eyes.left_eye.response\",\"eyes.right_eye.response\",\"eyes.ventral_eye.response\",\
+         \"eyes.ventral_eye.across.response\",\"eyes.ventral_eye.contraction\""
     );
     let times: Vec<f64> = lines[1..]
         .iter()

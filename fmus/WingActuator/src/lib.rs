@@ -116,16 +116,19 @@ impl Electromechanical {
                 .iter()
                 .map(|w| self.thorax.peak_required_voltage(w, command.frequency))
                 .fold(0.0, f64::max);
+            let limit = if self.thorax.bus_voltage < self.thorax.max_voltage {
+                format!(
+                    "the {:.0} V the supply's bus gives (below actuator.max_voltage = {:.0} V)",
+                    self.thorax.bus_voltage, self.thorax.max_voltage
+                )
+            } else {
+                format!("actuator.max_voltage = {:.0} V", self.thorax.max_voltage)
+            };
             self.warning = Some(format!(
-                "the commanded wingbeat needs {needed:.0} V, more than the drive can apply \
-                 ({:.0} V: actuator.max_voltage {:.0} V, the bus {:.0} V): the drive flies its \
-                 stroke offset and split cycle at {:.2} of the command and its amplitude at \
+                "the commanded wingbeat needs {needed:.0} V, more than {limit}: the drive flies \
+                 its stroke offset and split cycle at {:.2} of the command and its amplitude at \
                  {:.2}, until a command fits again",
-                self.thorax.applicable_voltage(),
-                self.thorax.max_voltage,
-                self.thorax.bus_voltage,
-                self.scales[0],
-                self.scales[1]
+                self.scales[0], self.scales[1]
             ));
         }
         self.saturated = saturated;
