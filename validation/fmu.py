@@ -1,12 +1,28 @@
 """An FMU instance for the validation scripts: fmpy's FMU2Slave, instantiated, set up at t = 0 and
 put into initialization mode, with its value references by name."""
 
+import argparse
 import os
+import sys
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def script(doc, system):
+    """A validation script's command line (`--out`, made) and the vifs command and the system's
+    package it runs; exits with the commands that make them where they are missing."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    vifs = os.path.join(HERE, "..", "target", "release", "vifs")
+    package = os.path.join(HERE, "..", "target", "ssp", f"{system}.ssp")
+    if not (os.path.exists(vifs) and os.path.exists(package)):
+        sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
+    return args.out, vifs, package
 
 
 class Unit:

@@ -11,13 +11,13 @@ checks the same figures.
     python validation/hover_laws.py [--out target/validation]
 """
 
-import argparse
 import os
 import subprocess
-import sys
 
 import numpy as np
 from fmpy.util import read_csv
+
+import fmu
 
 SETS = ("MFI", "Drosophila", "RoboBee")
 LAWS = {1: "PD", 2: "LQR"}
@@ -42,15 +42,7 @@ def excursions(r):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
-    args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    vifs = os.path.join(here, "..", "target", "release", "vifs")
-    package = os.path.join(here, "..", "target", "ssp", "hover.ssp")
-    if not (os.path.exists(vifs) and os.path.exists(package)):
-        sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
+    out, vifs, package = fmu.script(__doc__, "hover")
 
     import matplotlib
 
@@ -63,7 +55,7 @@ def main():
     for column, parameter_set in enumerate(SETS):
         largest = {}
         for law, name in LAWS.items():
-            r = run(vifs, package, args.out, parameter_set, law)
+            r = run(vifs, package, out, parameter_set, law)
             whole, gust = excursions(r)
             largest[name] = whole
             print(f"  {parameter_set:<11} {name:<4} {whole * 1e3:15.2f} {gust * 1e3:35.2f}")
@@ -85,7 +77,7 @@ def main():
     axes[1, 2].set_yscale("symlog", linthresh=1.0)
     fig.suptitle("Hover through a 0.3 m/s side gust (shaded): PD loops against the LQR of the averaged model")
     fig.tight_layout()
-    path = os.path.join(args.out, "hover_laws.png")
+    path = os.path.join(out, "hover_laws.png")
     fig.savefig(path, dpi=120)
     print(f"  wrote {path}")
 

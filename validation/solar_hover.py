@@ -11,13 +11,14 @@ altitude over time).
     python validation/solar_hover.py [--out target/validation]
 """
 
-import argparse
 import os
 import subprocess
 import sys
 
 import numpy as np
 from fmpy.util import read_csv
+
+import fmu
 
 EFFICIENCY = 0.8  # PowerSupply's converter.efficiency
 POWER_DENSITY = 200.0  # W/m2 at full light: 20 mW/cm2 (sheet.irradiance x sheet.efficiency)
@@ -38,15 +39,7 @@ def run(vifs, package, out, parameter_set, area):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.join(here, "..", "target", "validation"))
-    args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    vifs = os.path.join(here, "..", "target", "release", "vifs")
-    package = os.path.join(here, "..", "target", "ssp", "solar_hover.ssp")
-    if not (os.path.exists(vifs) and os.path.exists(package)):
-        sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
+    out, vifs, package = fmu.script(__doc__, "solar_hover")
 
     import matplotlib
 
@@ -56,7 +49,7 @@ def main():
     fig, (charge, altitude) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     print(f"{'set':10} {'sheet':>9} {'hovered':>9} {'drive draws':>12} {'sheet to sustain':>17}")
     for parameter_set, area in RUNS:
-        r = run(vifs, package, args.out, parameter_set, area)
+        r = run(vifs, package, out, parameter_set, area)
         t = r["time"]
         sheet = r["power.sheet.power"][1:]
         held = r["power.store.state_of_charge"][1:] > 0.2
@@ -79,7 +72,7 @@ def main():
     altitude.axhline(-100, color="0.5", lw=0.8)
     altitude.text(0.2, -97, "ground", color="0.4", fontsize=8)
     fig.tight_layout()
-    path = os.path.join(args.out, "solar_hover.png")
+    path = os.path.join(out, "solar_hover.png")
     fig.savefig(path, dpi=120)
     print(f"wrote {path}")
 
