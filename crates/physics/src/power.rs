@@ -90,15 +90,18 @@ impl PowerSupply {
         self.efficiency * sheet_power - drawn
     }
 
-    /// Advances the store over `step` [s] with the light and the demand held.
-    pub fn step(&mut self, light: f64, demand: f64, step: f64) {
-        let power = self.charging_power(self.sheet.power(light), demand);
+    /// Advances the store over `step` [s] with the light and the demand held; the sheet's
+    /// power and the power into the store over it [W].
+    pub fn step(&mut self, light: f64, demand: f64, step: f64) -> (f64, f64) {
+        let sheet = self.sheet.power(light);
+        let power = self.charging_power(sheet, demand);
         // E e^(-h/τ) + P τ (1 - e^(-h/τ)), in expm1 so that a long τ (a store that hardly
         // leaks) gives E + P h to rounding instead of cancelling P τ against itself
         let tau = self.store.leakage_time();
         let decay = -step / tau;
         let energy = self.energy * decay.exp() - power * tau * decay.exp_m1();
         self.energy = energy.clamp(0.0, self.store.energy_max());
+        (sheet, power)
     }
 
     pub fn store_voltage(&self) -> f64 {
@@ -113,16 +116,6 @@ impl PowerSupply {
     /// The voltage the bus gives the drive: the store's, through the converter's fixed ratio [V].
     pub fn bus_voltage(&self) -> f64 {
         self.bus_voltage_max * self.state_of_charge().sqrt()
-    }
-
-    /// How long the store lasts from `energy` under a steady net drain `drain` (> 0) [W], down
-    /// to the energy `floor` [J]; infinite where the sheet covers the drain. Leakage aside.
-    pub fn endurance(energy: f64, floor: f64, drain: f64) -> f64 {
-        if drain <= 0.0 {
-            f64::INFINITY
-        } else {
-            (energy - floor).max(0.0) / drain
-        }
     }
 
     /// The sheet area at which the sheet alone covers a steady `demand` at `light` [m²]:
@@ -230,7 +223,5 @@ mod tests {
         assert!(s.charging_power(s.sheet.power(1.0), 0.01).abs() < 1e-15);
         // 10 mW / (0.8^2 * 200 W/m^2) = 0.78 cm^2
         assert!((area * 1e4 - 0.01 / (0.64 * 200.0) * 1e4).abs() < 1e-12);
-        assert_eq!(PowerSupply::endurance(1.0, 0.0, 0.0), f64::INFINITY);
-        assert!((PowerSupply::endurance(0.045, 0.005, 0.004) - 10.0).abs() < 1e-12);
     }
 }

@@ -66,9 +66,7 @@ impl Model for PowerSupply {
 
     fn do_step(&mut self, v: &Values, _time: f64, step: f64) -> Result<(), String> {
         let (light, demand) = (v.real[real::LIGHT], v.real[real::POWER]);
-        self.sheet_power = self.supply.sheet.power(light);
-        self.charging_power = self.supply.charging_power(self.sheet_power, demand);
-        self.supply.step(light, demand, step);
+        (self.sheet_power, self.charging_power) = self.supply.step(light, demand, step);
         Ok(())
     }
 
