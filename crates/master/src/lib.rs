@@ -12,6 +12,7 @@ mod link;
 pub mod metrics;
 pub mod names;
 pub mod record;
+pub mod replace;
 pub mod run;
 pub mod slave;
 pub mod ssp;

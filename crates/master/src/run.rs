@@ -65,6 +65,8 @@ pub struct Options {
     pub rates: Vec<String>,
     /// Time each component's calls (for [`Summary::unit_seconds`]; costs two clock reads a call).
     pub time_units: bool,
+    /// Components replaced by FMUs of one's own ([`crate::replace`]).
+    pub replacements: Vec<crate::replace::Replacement>,
     /// The package's FMUs unpacked once for many runs (a sweep's), instead of per run.
     pub unpacked: Option<std::sync::Arc<Unpacked>>,
     /// Set by the front end (the command line on SIGINT or SIGTERM) to stop the run at the
@@ -116,6 +118,16 @@ impl Unpacked {
     /// `dir`, at most [`crate::unpack::MAX_UNPACKED_BYTES`] for all of them.
     pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, String> {
         Self::within(path, dir, crate::unpack::MAX_UNPACKED_BYTES)
+    }
+
+    /// [`Unpacked::new`] with the components of `replacements` replaced.
+    pub fn replaced(
+        path: &Path,
+        replacements: &[crate::replace::Replacement],
+        dir: &Path,
+    ) -> Result<Unpacked, String> {
+        let mut package = Package::open_replaced(path, replacements)?;
+        Self::of(&mut package, path, dir, crate::unpack::MAX_UNPACKED_BYTES)
     }
 
     /// [`Unpacked::new`] with another limit for all the package's FMUs together.
@@ -215,6 +227,8 @@ struct Link {
     to: usize,
     from_vrs: Vec<u32>,
     to_vrs: Vec<u32>,
+    /// Each input's `(a, b)` of `a * x + b`, where a connection converts units.
+    scales: Option<Vec<(f64, f64)>>,
     /// What it has read, sent, may skip and must send again.
     transfer: Transfer,
 }
@@ -352,6 +366,9 @@ struct Connection {
     source: u32,
     target: u32,
     name: String,
+    /// `(a, b)`: the target gets `a * x + b` of the source's x (their units differ by a factor
+    /// or an offset, [`crate::replace::conversion`]).
+    scale: Option<(f64, f64)>,
 }
 
 fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, String> {
@@ -381,12 +398,8 @@ fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, S
                 source.ty, target.ty
             ));
         }
-        if source.unit != target.unit {
-            return Err(format!(
-                "connection {name} joins different units: {:?} -> {:?}",
-                source.unit, target.unit
-            ));
-        }
+        let scale = crate::replace::conversion(a, source, b, target)
+            .map_err(|e| format!("connection {name}: {e}"))?;
         if target.causality != Causality::Input {
             return Err(format!(
                 "connection {name} ends at a {}, not an input",
@@ -399,6 +412,7 @@ fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, S
             source: source.value_reference,
             target: target.value_reference,
             name,
+            scale,
         });
     }
     Ok(connections)
@@ -577,6 +591,14 @@ fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, Strin
             let (from, to) = (*from, *to);
             let from_vrs: Vec<u32> = members.iter().map(|&i| connections[i].source).collect();
             let to_vrs: Vec<u32> = members.iter().map(|&i| connections[i].target).collect();
+            let scales: Vec<(f64, f64)> = members
+                .iter()
+                .map(|&i| connections[i].scale.unwrap_or((1.0, 0.0)))
+                .collect();
+            let scales = members
+                .iter()
+                .any(|&i| connections[i].scale.is_some())
+                .then_some(scales);
             let md = &components[to].md;
             let interpolated = components[from].rate == 1
                 && md.can_interpolate_inputs()
@@ -591,6 +613,7 @@ fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, Strin
                 transfer: Transfer::new(from_vrs.len(), interpolated),
                 from_vrs,
                 to_vrs,
+                scales,
             }
         })
         .collect())
@@ -654,12 +677,16 @@ fn exchange(
             let Component {
                 instance, seconds, ..
             } = &mut components[link.from];
-            let from_vrs = &link.from_vrs;
+            let (from_vrs, scales) = (&link.from_vrs, &link.scales);
             link.transfer.read(|buffer| {
                 let result = timed(time_units.then_some(seconds), || {
                     instance.get_real(from_vrs, buffer)
                 });
-                instance.check(result, "fmi2GetReal").map(|_| ())
+                instance.check(result, "fmi2GetReal")?;
+                for (x, (a, b)) in buffer.iter_mut().zip(scales.iter().flatten()) {
+                    *x = a * *x + b;
+                }
+                Ok::<(), String>(())
             })?;
         }
         if !(at(rate_to) && link.transfer.due()) {
@@ -861,6 +888,7 @@ fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<S
     let choice = Choice {
         parameter_set: options.parameter_set.clone(),
         assignments: options.assignments.clone(),
+        replacements: options.replacements.clone(),
     };
     System::resolve(package, mds, &choice)
 }
@@ -1169,7 +1197,8 @@ pub fn simulate_observed(
             path.display()
         ))));
     }
-    let mut package = Package::open(path).map_err(|e| before(Error::Package(e)))?;
+    let mut package = Package::open_replaced(path, &options.replacements)
+        .map_err(|e| before(Error::Package(e)))?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
     let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
@@ -1235,6 +1264,7 @@ mod tests {
             source: 0,
             target: 0,
             name: name.to_owned(),
+            scale: None,
         }
     }
 

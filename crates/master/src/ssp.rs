@@ -593,7 +593,7 @@ pub struct Ssd {
     pub rates: Vec<(String, usize)>,
 }
 
-fn escape(text: &str) -> String {
+pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -824,7 +824,7 @@ pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> 
     Ok(())
 }
 
-fn ssv(name: &str, parameters: &[(String, Value)]) -> String {
+pub(crate) fn ssv(name: &str, parameters: &[(String, Value)]) -> String {
     let mut out = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n",
         escape(name)
@@ -1009,7 +1009,14 @@ pub fn write_ssp(
 
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{}.ssp", spec.name));
-    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_zip(&path, entries)?;
+    Ok(path)
+}
+
+/// Writes the archive `path` of `entries` (name, bytes), reproducibly: no times, fixed
+/// permissions.
+pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), String> {
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -1021,7 +1028,7 @@ pub fn write_ssp(
         zip.write_all(&data).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
-    Ok(path)
+    Ok(())
 }
 
 /// The package `text` names: a system's name (no path separator and no `.ssp`, e.g. `tunnel`,
@@ -1072,6 +1079,10 @@ pub struct Package {
     /// A single FMU opened as a system of one component: the archive is the FMU's, and the
     /// component's source is the file itself.
     single: bool,
+    /// The components replaced by FMUs of one's own ([`Package::replace`]), in order.
+    pub replaced: Vec<crate::replace::Replacement>,
+    /// The sources the replaced components had in the package, by component.
+    pub originals: BTreeMap<String, String>,
 }
 
 impl Package {
@@ -1105,7 +1116,35 @@ impl Package {
             path: path.to_owned(),
             system_bindings,
             single: false,
+            replaced: Vec::new(),
+            originals: BTreeMap::new(),
         })
+    }
+
+    /// [`Package::open`] with the components of `replacements` replaced.
+    pub fn open_replaced(
+        path: &Path,
+        replacements: &[crate::replace::Replacement],
+    ) -> Result<Package, String> {
+        let mut package = Package::open(path)?;
+        for r in replacements {
+            package.replace(r)?;
+        }
+        Ok(package)
+    }
+
+    /// Replaces a component's FMU by the file `r.fmu` (read from there, under the source name
+    /// [`crate::replace::Replacement::source`]); its interface is checked when the system is
+    /// resolved ([`crate::system::System::resolve`]).
+    pub fn replace(&mut self, r: &crate::replace::Replacement) -> Result<(), String> {
+        r.check(&self.ssd)?;
+        for c in self.ssd.components.iter_mut().filter(|c| c.name == r.component) {
+            let original = std::mem::replace(&mut c.source, r.source());
+            self.originals.entry(c.name.clone()).or_insert(original);
+        }
+        self.replaced.retain(|old| old.component != r.component);
+        self.replaced.push(r.clone());
+        Ok(())
     }
 
     fn single(path: &Path) -> Result<Package, String> {
@@ -1133,6 +1172,8 @@ impl Package {
             path: path.to_owned(),
             system_bindings: Vec::new(),
             single: true,
+            replaced: Vec::new(),
+            originals: BTreeMap::new(),
         })
     }
 
@@ -1145,6 +1186,9 @@ impl Package {
     }
 
     pub fn read(&mut self, name: &str) -> Result<Vec<u8>, String> {
+        if let Some(r) = self.replaced.iter().find(|r| r.source() == name) {
+            return std::fs::read(&r.fmu).map_err(|e| format!("{}: {e}", r.fmu.display()));
+        }
         if self.single {
             // a single FMU has no other files: its one source is read whole
             return match self.ssd.components.first() {
@@ -1175,6 +1219,14 @@ impl Package {
             out.push((c.name, crate::unpack::model_description_of(fmu, &origin)?));
         }
         Ok(out)
+    }
+
+    /// The names of the package's files, in the archive's order.
+    pub fn entry_names(&self) -> Vec<String> {
+        self.archive
+            .file_names()
+            .filter_map(|n| Some(n.ok()?.to_string()))
+            .collect()
     }
 
     /// Names of the parameter sets the package carries (`resources/<set>/`).

@@ -78,6 +78,19 @@ pub struct Spec {
     /// The most runs a design may have (default [`DEFAULT_MAX_RUNS`]).
     #[serde(default)]
     pub max_runs: Option<u64>,
+    /// `component=path.fmu`: components replaced under every design point ([`crate::replace`]).
+    #[serde(default)]
+    pub replace: Vec<String>,
+}
+
+impl Spec {
+    /// The components replaced, parsed.
+    pub fn replacements(&self) -> Result<Vec<crate::replace::Replacement>, String> {
+        self.replace
+            .iter()
+            .map(|r| crate::replace::Replacement::parse(r))
+            .collect()
+    }
 }
 
 /// A million runs: days of the tunnel on a workstation, and a table of some 100 MB; a design
@@ -355,6 +368,7 @@ fn model_descriptions(
     let choice = Choice {
         parameter_set: spec.parameter_set.clone(),
         assignments: spec.assignments.clone(),
+        replacements: spec.replacements()?,
     };
     let system = System::open(&spec.package, &choice)
         .map_err(|e| format!("{}: {}", spec.package.display(), e.chain()))?;
@@ -540,7 +554,8 @@ impl Sweep {
             return Ok(u.clone());
         }
         let dir = dir.map_or_else(std::env::temp_dir, Path::to_owned);
-        let u = Arc::new(Unpacked::new(&self.spec.package, &dir)?);
+        let replacements = self.spec.replacements()?;
+        let u = Arc::new(Unpacked::replaced(&self.spec.package, &replacements, &dir)?);
         *shared = Some(u.clone());
         Ok(u)
     }
@@ -570,6 +585,7 @@ impl Sweep {
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
             unpacked: Some(self.unpacked(unpack_dir).map_err(Error::Package)?),
+            replacements: self.spec.replacements().map_err(Error::Package)?,
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),
             ..Options::default()

@@ -24,6 +24,7 @@ use vifs_modeldescription::{ModelDescription, VarType};
 use crate::error::Error;
 use crate::facts::{Mapping, retype};
 use crate::names::{did_you_mean, no_component, no_variable};
+use crate::replace::{Replacement, check_interface};
 use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
 
 /// What a front end chooses over the package's own values (layers 2, 4 and 5 of the rule).
@@ -34,6 +35,9 @@ pub struct Choice {
     pub parameter_set: Option<String>,
     /// `component.variable=value` or `fact=value`, in order.
     pub assignments: Vec<String>,
+    /// Components replaced by FMUs of one's own ([`crate::replace`]), checked against their
+    /// connections before anything runs.
+    pub replacements: Vec<Replacement>,
 }
 
 impl Choice {
@@ -41,7 +45,7 @@ impl Choice {
     pub fn set(parameter_set: Option<String>) -> Choice {
         Choice {
             parameter_set,
-            assignments: Vec::new(),
+            ..Choice::default()
         }
     }
 }
@@ -147,6 +151,11 @@ pub struct System {
     pub components: Vec<Component>,
     /// The facts of the package and their targets (empty for a package without facts).
     pub mapping: Mapping,
+    /// What a front end shows the user before the run: the units converted on a replaced
+    /// component's connections, the inputs no connection feeds, and, as warnings, the
+    /// parameters a replaced unit lacks (skipped: a unit of one's own need not have every
+    /// parameter of the project's).
+    pub notes: Vec<String>,
 }
 
 impl std::fmt::Debug for System {
@@ -163,7 +172,8 @@ impl std::fmt::Debug for System {
 impl System {
     /// Opens the package at `path` and resolves it under `choice`.
     pub fn open(path: &Path, choice: &Choice) -> Result<System, Error> {
-        let mut package = Package::open(path).map_err(Error::Package)?;
+        let mut package =
+            Package::open_replaced(path, &choice.replacements).map_err(Error::Package)?;
         let mds = package
             .model_descriptions()
             .map_err(Error::Package)?
@@ -197,15 +207,83 @@ impl System {
             package,
             components,
             mapping,
+            notes: Vec::new(),
         };
+        system.check_replaced()?;
+        let mut skipped = BTreeMap::new();
         system
-            .parameter_set(choice.parameter_set.as_deref())
+            .parameter_set(choice.parameter_set.as_deref(), &mut skipped)
             .map_err(Error::Parameter)?;
+        system.skip_facts(&mut skipped);
         system.system_level(choice.parameter_set.as_deref())?;
         for assignment in &choice.assignments {
             system.assign(assignment)?;
         }
+        for (component, names) in skipped {
+            let r = system.replacement(&component).expect("a replaced component");
+            let names: Vec<String> = names.into_iter().collect();
+            system.notes.push(format!(
+                "warning: {component}: {} lacks {} parameter(s) the system gives it, skipped: {}",
+                r.fmu.display(),
+                names.len(),
+                names.join(", ")
+            ));
+        }
         Ok(system)
+    }
+
+    /// The replacement of `component`, if it is replaced.
+    fn replacement(&self, component: &str) -> Option<&Replacement> {
+        self.package
+            .replaced
+            .iter()
+            .find(|r| r.component == component)
+    }
+
+    /// Each replaced component's unit against its connections; the notes kept.
+    fn check_replaced(&mut self) -> Result<(), Error> {
+        let all: Vec<ModelDescription> = self.components.iter().map(|c| c.md.clone()).collect();
+        let mds: Vec<&ModelDescription> = all.iter().collect();
+        for r in self.package.replaced.clone() {
+            let c = self
+                .components
+                .iter()
+                .find(|c| c.name == r.component)
+                .expect("a replaced component is one of the system's");
+            let source = self.package.originals[&r.component].clone();
+            let fmu = std::io::Cursor::new(self.package.read(&source).map_err(Error::Package)?);
+            let original = crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
+            let fit = check_interface(&self.package.ssd, &r.component, &c.md, &original, &mds, &r.fmu)
+                .map_err(Error::Package)?;
+            self.notes
+                .extend(fit.notes.into_iter().map(|n| format!("note: {n}")));
+        }
+        Ok(())
+    }
+
+    /// Whether `target` (`component.variable`) is a parameter the unit replacing its component
+    /// lacks: passed over, not refused.
+    fn lacks(&self, target: &str) -> bool {
+        let Some((component, variable)) = target.split_once('.') else {
+            return false;
+        };
+        self.replacement(component).is_some()
+            && self
+                .component(component)
+                .is_some_and(|c| c.md.variable(variable).is_none())
+    }
+
+    /// The facts' targets that a replaced unit lacks, named in `skipped`.
+    fn skip_facts(&self, skipped: &mut Skipped) {
+        for (_, target) in &self.mapping.entries {
+            if self.lacks(target) {
+                let (component, variable) = target.split_once('.').expect("checked by lacks");
+                skipped
+                    .entry(component.to_owned())
+                    .or_default()
+                    .insert(variable.to_owned());
+            }
+        }
     }
 
     /// The package's system structure.
@@ -231,7 +309,7 @@ impl System {
     }
 
     /// Layers 2 and 3: each component's set (bound or carried) and its inline values.
-    fn parameter_set(&mut self, set: Option<&str>) -> Result<(), String> {
+    fn parameter_set(&mut self, set: Option<&str>, skipped: &mut Skipped) -> Result<(), String> {
         let carried = set.filter(|s| !s.ends_with(".ssv"));
         if let Some(set) = carried {
             self.package.check_parameter_set(set)?;
@@ -241,13 +319,17 @@ impl System {
                 Some(set) => vec![format!("resources/{set}/{}.ssv", ssd.name)],
                 None => ssd.parameter_files,
             };
+            let mut given = Vec::new();
             for file in files {
-                for (name, value) in read_ssv(&mut self.package, &file)? {
+                given.extend(read_ssv(&mut self.package, &file)?);
+            }
+            given.extend(ssd.parameters);
+            for (name, value) in given {
+                if self.lacks(&format!("{}.{name}", ssd.name)) {
+                    skipped.entry(ssd.name.clone()).or_default().insert(name);
+                } else {
                     self.components[i].give(name, value);
                 }
-            }
-            for (name, value) in ssd.parameters {
-                self.components[i].give(name, value);
             }
         }
         Ok(())
@@ -340,7 +422,11 @@ impl System {
     /// else `name` itself as `component.variable`; each as (component index, variable, its FMI
     /// type).
     fn destinations(&self, name: &str) -> Result<Vec<(usize, String, VarType)>, String> {
-        let targets: Vec<&str> = self.mapping.targets(name).collect();
+        // a fact's target that a replaced unit lacks is passed over (named by `skip_facts`)
+        let targets: Vec<&str> = self.mapping.targets(name).filter(|t| !self.lacks(t)).collect();
+        if targets.is_empty() && self.mapping.is_fact(name) {
+            return Ok(Vec::new());
+        }
         let names = if targets.is_empty() {
             vec![name]
         } else {
@@ -387,6 +473,9 @@ impl System {
             .collect()
     }
 }
+
+/// The parameters a replaced unit lacks, by component.
+type Skipped = BTreeMap<String, std::collections::BTreeSet<String>>;
 
 /// The parameters of the package's SSV `file`; one that is not an SSV is refused, named.
 fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, String> {

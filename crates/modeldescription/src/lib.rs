@@ -27,6 +27,9 @@ pub struct ModelDescription {
     pub units: Vec<(String, Vec<(String, f64)>)>,
     /// Each unit's exponents of the SI base units (and rad) from its `<BaseUnit>`, by unit name.
     pub base_units: BTreeMap<String, Vec<(String, f64)>>,
+    /// Each unit's `factor` and `offset` from its `<BaseUnit>`, by unit name: a value v in the
+    /// unit is `factor * v + offset` in the SI base units (FMI 2.0, section 2.2.2).
+    pub unit_scales: BTreeMap<String, (f64, f64)>,
     pub log_categories: Vec<(String, String)>,
     pub default_experiment: Option<DefaultExperiment>,
     pub variables: Vec<ScalarVariable>,
@@ -413,6 +416,11 @@ impl ModelDescription {
                 {
                     exponents.push((name.clone(), number(attrs, name)?.unwrap_or(0.0)));
                 }
+                let scale = (
+                    number(attrs, "factor")?.unwrap_or(1.0),
+                    number(attrs, "offset")?.unwrap_or(0.0),
+                );
+                self.unit_scales.insert(unit.clone(), scale);
                 self.base_units.insert(unit, exponents);
             }
             "DisplayUnit" => {

@@ -5,6 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
+use vifs_master::replace::Replacement;
 
 use crate::exit::{Failure, STATUSES};
 
@@ -14,6 +15,7 @@ pub mod info;
 pub mod linearize;
 pub mod package;
 pub mod plot;
+pub mod replace;
 pub mod simulate;
 pub mod sweep;
 
@@ -40,6 +42,7 @@ pub enum Command {
     Plot(plot::Args),
     Linearize(linearize::Args),
     Info(info::Args),
+    Replace(replace::Args),
     Docs(docs::Args),
 }
 
@@ -53,6 +56,7 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
         Command::Plot(args) => plot::run(args, out),
         Command::Linearize(args) => linearize::run(args, out),
         Command::Info(args) => info::run(args, out),
+        Command::Replace(args) => replace::run(args, out),
         Command::Docs(args) => docs::run(args, out),
     }
 }
@@ -84,6 +88,31 @@ pub struct RunArgs {
     /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
     #[arg(long)]
     pub hold_inputs: bool,
+    /// Replace a component by an FMU of one's own, checked against the component's connections
+    /// before the run (units converted, parameters it lacks skipped with a warning);
+    /// repeatable.
+    #[arg(long = "replace", value_name = "COMPONENT=PATH.FMU", value_parser = Replacement::parse)]
+    pub replacements: Vec<Replacement>,
+}
+
+impl RunArgs {
+    /// Checks the replacements against the system before any run, showing the notes and
+    /// warnings of the check on stderr.
+    pub fn check_replacements(&self) -> Result<(), Failure> {
+        if self.replacements.is_empty() {
+            return Ok(());
+        }
+        let choice = vifs_master::system::Choice {
+            parameter_set: self.parameter_set.clone(),
+            assignments: self.assignments.clone(),
+            replacements: self.replacements.clone(),
+        };
+        let system = vifs_master::system::System::open(&self.package, &choice)?;
+        for note in &system.notes {
+            eprintln_quietly(note);
+        }
+        Ok(())
+    }
 }
 
 /// The folder of the shipped packages of `kind` (`ssp`, `fmu`): beside the binary's own

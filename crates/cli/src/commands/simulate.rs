@@ -46,6 +46,7 @@ pub struct Args {
 
 pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
     let run = &args.run;
+    run.check_replacements()?;
     let options = run::Options {
         stop_time: run.stop_time,
         step: run.step,
@@ -58,6 +59,7 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         progress: super::progress(),
         hold_inputs: run.hold_inputs,
         max_steps: Some(run.max_steps),
+        replacements: run.replacements.clone(),
         cancel: Some(on_signals()?),
         ..run::Options::default()
     };

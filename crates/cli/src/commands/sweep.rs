@@ -62,6 +62,7 @@ fn sampling(text: &str) -> Result<Sampling, String> {
 
 pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
     let run = args.run;
+    run.check_replacements()?;
     let stem = args.output.unwrap_or_else(|| {
         let name = run
             .package
@@ -84,6 +85,11 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         hold_inputs: run.hold_inputs,
         max_steps: Some(run.max_steps),
         max_runs: Some(args.max_runs),
+        replace: run
+            .replacements
+            .iter()
+            .map(|r| format!("{}={}", r.component, r.fmu.display()))
+            .collect(),
     };
     let design = sweep::Sweep::new(spec)?.cancel_on(on_signals()?);
     let settings = sweep::Settings {
