@@ -1,0 +1,276 @@
+//! A component replaced by an FMU of one's own (`--replace`, `vifs replace`): the interface
+//! checked against every connection before anything runs, units converted, parameters the new
+//! unit lacks skipped with a warning, and the package written with the replacement running in
+//! fmpy. The misfitting units are the project's own FMUs with their model descriptions edited.
+
+mod common;
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use common::*;
+use vifs_master::replace::{Replacement, write_replaced};
+use vifs_master::run::{Options, simulate};
+use vifs_master::system::{Choice, System};
+
+fn package(name: &str) -> PathBuf {
+    root().join("target/ssp").join(format!("{name}.ssp"))
+}
+
+/// This test's own folder.
+fn folder(test: &str) -> PathBuf {
+    let dir = root().join("target/test-output/replace").join(test);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The unit's FMU with `edit` applied to its model description, as `<dir>/<name>.fmu`.
+fn edited(unit: &str, dir: &Path, name: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu(unit)).unwrap()).unwrap();
+    let path = dir.join(format!("{name}.fmu"));
+    let mut out = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    for i in 0..archive.len() {
+        let mut entry = archive.by_index(i).unwrap();
+        let entry_name = entry.name().unwrap().into_owned();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if entry_name == "modelDescription.xml" {
+            let xml = String::from_utf8(bytes).unwrap();
+            let changed = edit(xml.clone());
+            assert_ne!(changed, xml, "the edit of {unit} changed nothing");
+            bytes = changed.into_bytes();
+        }
+        out.start_file(entry_name, zip::write::SimpleFileOptions::default())
+            .unwrap();
+        out.write_all(&bytes).unwrap();
+    }
+    out.finish().unwrap();
+    path
+}
+
+fn replaced(component: &str, fmu: &Path) -> Choice {
+    Choice {
+        replacements: vec![Replacement {
+            component: component.into(),
+            fmu: fmu.to_owned(),
+        }],
+        ..Choice::default()
+    }
+}
+
+/// Why the hover refuses `component` replaced by `fmu`.
+fn refused(component: &str, fmu: &Path) -> String {
+    let e = System::open(&package("hover"), &replaced(component, fmu)).unwrap_err();
+    e.to_string()
+}
+
+#[test]
+fn a_missing_port_is_refused_with_the_nearest_name() {
+    let dir = folder("missing");
+    let fmu = edited("FlightController", &dir, "renamed", |xml| {
+        xml.replace("name=\"gyro.x\"", "name=\"gyr.x\"")
+    });
+    let e = refused("controller", &fmu);
+    assert!(
+        e.contains("no input gyro.x for sensors.gyro.x -> controller.gyro.x (did you mean gyr.x"),
+        "{e}"
+    );
+    // the extra port is named too, in the notes of a fitting check: here the misfit refuses
+    assert!(e.contains("does not fit controller"), "{e}");
+}
+
+#[test]
+fn a_type_mismatch_is_refused() {
+    let dir = folder("type");
+    // the gyro's x reading declared an Integer
+    let fmu = edited("FlightController", &dir, "integer", |xml| {
+        let at = xml.find("name=\"gyro.x\"").unwrap();
+        let end = at + xml[at..].find("</ScalarVariable>").unwrap();
+        let variable = &xml[at..end];
+        let start = variable.find("<Real").unwrap();
+        let stop = start + variable[start..].find("/>").unwrap() + 2;
+        let changed = format!("{}<Integer/>{}", &variable[..start], &variable[stop..]);
+        format!("{}{changed}{}", &xml[..at], &xml[end..])
+    });
+    let e = refused("controller", &fmu);
+    assert!(
+        e.contains("gyro.x is a Integer, and sensors.gyro.x a Real"),
+        "{e}"
+    );
+}
+
+/// `unit`'s variable `name` declared in `new_unit`, defined by `definition` (a `<Unit>`).
+fn declared(xml: String, name: &str, new_unit: &str, definition: &str) -> String {
+    let at = xml.find(&format!("name=\"{name}\"")).unwrap();
+    let end = at + xml[at..].find("</ScalarVariable>").unwrap();
+    let variable = xml[at..end].replacen("unit=\"m/s\"", &format!("unit=\"{new_unit}\""), 1);
+    assert_ne!(variable, xml[at..end], "{name} is in m/s");
+    let xml = format!("{}{variable}{}", &xml[..at], &xml[end..]);
+    xml.replacen("<UnitDefinitions>", &format!("<UnitDefinitions>{definition}"), 1)
+}
+
+#[test]
+fn a_unit_of_another_dimension_is_refused() {
+    let dir = folder("dimension");
+    let fmu = edited("Wind", &dir, "kilograms", |xml| {
+        declared(xml, "wind.y", "kg", "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>")
+    });
+    let e = refused("wind", &fmu);
+    assert!(
+        e.contains("wind.wind.y -> body.wind.y: kg and m/s are of different dimensions (kg against m s^-1)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_unit_differing_by_a_factor_is_converted() {
+    let dir = folder("factor");
+    // the same Wind, its outputs declared in km/h: the master divides each by 3.6 on its way
+    let fmu = edited("Wind", &dir, "kmh", |xml| {
+        let unit = "<Unit name=\"km/h\"><BaseUnit m=\"1\" s=\"-1\" factor=\"0.2777777777777778\"/></Unit>";
+        let xml = declared(xml, "wind.x", "km/h", unit);
+        let xml = declared(xml, "wind.y", "km/h", "");
+        declared(xml, "wind.z", "km/h", "")
+    });
+    let system = System::open(&package("hover"), &replaced("wind", &fmu)).unwrap();
+    let note = system
+        .notes
+        .iter()
+        .find(|n| n.contains("wind.wind.y -> body.wind.y"))
+        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    assert!(note.contains("converted from km/h to m/s (x 0.2777"), "{note}");
+
+    // the body's air velocity is its velocity less the wind it got: the wind's output / 3.6
+    let csv = dir.join("flight.csv");
+    let options = Options {
+        stop_time: Some(0.4),
+        output: Some(csv.clone()),
+        replacements: system.package.replaced.clone(),
+        ..Options::default()
+    };
+    simulate(&package("hover"), &options).unwrap();
+    let (names, rows) = read_csv(&csv);
+    let column = |n: &str| names.iter().position(|c| c == n).unwrap();
+    let (wind, velocity, air) = (
+        column("wind.wind.y"),
+        column("body.velocity.y"),
+        column("body.air_velocity.y"),
+    );
+    let gust = rows.iter().map(|r| r[wind].abs()).fold(0.0, f64::max);
+    assert!(gust > 0.1, "the gust blows: {gust} (as written)");
+    for r in &rows {
+        let residual = r[air] - (r[velocity] - r[wind] / 3.6);
+        // unconverted, the residual would be the wind's 2.6/3.6, up to 0.2 m/s
+        assert!(residual.abs() < 1e-9, "{residual} at t = {}", r[0]);
+    }
+}
+
+#[test]
+fn a_parameter_the_new_unit_lacks_is_skipped_with_a_warning() {
+    let dir = folder("parameter");
+    let fmu = edited("FlightController", &dir, "massless", |xml| {
+        xml.replace("name=\"model.mass\"", "name=\"model.weight\"")
+    });
+    let system = System::open(&package("hover"), &replaced("controller", &fmu)).unwrap();
+    let warning = system
+        .notes
+        .iter()
+        .find(|n| n.starts_with("warning: controller"))
+        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    assert!(
+        warning.contains("lacks 1 parameter(s) the system gives it, skipped: model.mass"),
+        "{warning}"
+    );
+    // the body still gets the fact's value
+    let mass = system.component("body").unwrap().number("mass").unwrap();
+    assert!(mass > 0.0);
+}
+
+#[test]
+fn the_same_unit_replacing_itself_flies_bit_for_bit_the_same() {
+    let dir = folder("same");
+    let run = |name: &str, replacements: Vec<Replacement>| {
+        let csv = dir.join(format!("{name}.csv"));
+        let options = Options {
+            stop_time: Some(0.2),
+            output: Some(csv.clone()),
+            replacements,
+            ..Options::default()
+        };
+        simulate(&package("hover"), &options).unwrap();
+        std::fs::read(csv).unwrap()
+    };
+    let own = run("own", Vec::new());
+    let replaced = run(
+        "replaced",
+        vec![Replacement {
+            component: "controller".into(),
+            fmu: fmu("FlightController"),
+        }],
+    );
+    assert!(own == replaced, "the replaced flight differs");
+
+    // and so does the package written with it
+    let written = dir.join("written.ssp");
+    let r = Replacement::parse(&format!("controller={}", fmu("FlightController").display()));
+    write_replaced(&package("hover"), &[r.unwrap()], &written).unwrap();
+    let csv = dir.join("written.csv");
+    let options = Options {
+        stop_time: Some(0.2),
+        output: Some(csv.clone()),
+        ..Options::default()
+    };
+    simulate(&written, &options).unwrap();
+    assert!(std::fs::read(csv).unwrap() == own, "the written package's flight differs");
+}
+
+#[test]
+fn the_written_package_runs_in_fmpy() {
+    let dir = folder("fmpy");
+    // a controller lacking a parameter: the written sets leave it out, which fmpy needs
+    let fmu = edited("FlightController", &dir, "massless", |xml| {
+        xml.replace("name=\"model.mass\"", "name=\"model.weight\"")
+    });
+    let written = dir.join("hover-replaced.ssp");
+    let r = Replacement {
+        component: "controller".into(),
+        fmu: fmu.clone(),
+    };
+    let notes = write_replaced(&package("hover"), &[r], &written).unwrap();
+    assert!(notes.iter().any(|n| n.contains("skipped: model.mass")), "{notes:?}");
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&written).unwrap()).unwrap();
+    let mut ssd = String::new();
+    archive
+        .by_name("SystemStructure.ssd")
+        .unwrap()
+        .read_to_string(&mut ssd)
+        .unwrap();
+    assert!(ssd.contains("source=\"resources/replaced/controller.fmu\""));
+    assert!(archive.by_name("resources/FlightController.fmu").is_err());
+
+    let stop = 0.05;
+    let script = root().join("tests/masters/fmpy_ssp.py");
+    let columns = "body.position.z,body.pitch";
+    let theirs = rows(&run_python(&[
+        script.to_str().unwrap(),
+        written.to_str().unwrap(),
+        &stop.to_string(),
+        columns,
+        "--bound",
+    ]));
+    let csv = dir.join("ours.csv");
+    let options = Options {
+        stop_time: Some(stop),
+        output: Some(csv.clone()),
+        hold_inputs: true,
+        ..Options::default()
+    };
+    simulate(&written, &options).unwrap();
+    let (names, ours) = read_csv(&csv);
+    let z = names.iter().position(|c| c == "body.position.z").unwrap();
+    let (a, b) = (ours.last().unwrap()[z], theirs.last().unwrap()[1]);
+    println!("hover with the replaced controller, z at {stop} s: ours {a:e} m, fmpy {b:e} m");
+    // fmpy hands each output on a step late (Jacobi): within 1.2 mm as tests/masters.rs's hover
+    assert!((a - b).abs() < 1.2e-3, "ours {a}, fmpy {b}");
+    assert_eq!(theirs.len(), ours.len() - 1, "fmpy's rows from the first step's end");
+}
