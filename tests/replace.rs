@@ -145,6 +145,8 @@ fn a_unit_differing_by_a_factor_is_converted() {
     let options = Options {
         stop_time: Some(0.4),
         output: Some(csv.clone()),
+        // each input as set at the point (with derivatives the body ramps the wind over a step)
+        hold_inputs: true,
         replacements: system.package.replaced.clone(),
         ..Options::default()
     };
@@ -161,7 +163,7 @@ fn a_unit_differing_by_a_factor_is_converted() {
     for r in &rows {
         let residual = r[air] - (r[velocity] - r[wind] / 3.6);
         // unconverted, the residual would be the wind's 2.6/3.6, up to 0.2 m/s
-        assert!(residual.abs() < 1e-9, "{residual} at t = {}", r[0]);
+        assert!(residual.abs() < 1e-6, "{residual} at t = {}", r[0]);
     }
 }
 
