@@ -140,30 +140,37 @@ fn a_unit_differing_by_a_factor_is_converted() {
         .unwrap_or_else(|| panic!("{:?}", system.notes));
     assert!(note.contains("converted from km/h to m/s (x 0.2777"), "{note}");
 
-    // the body's air velocity is its velocity less the wind it got: the wind's output / 3.6
+    // the body's air velocity (body frame) is its velocity less the wind it got (world frame):
+    // the wind's output / 3.6
     let csv = dir.join("flight.csv");
     let options = Options {
         stop_time: Some(0.4),
         output: Some(csv.clone()),
-        // each input as set at the point (with derivatives the body ramps the wind over a step)
-        hold_inputs: true,
         replacements: system.package.replaced.clone(),
         ..Options::default()
     };
     simulate(&package("hover"), &options).unwrap();
     let (names, rows) = read_csv(&csv);
     let column = |n: &str| names.iter().position(|c| c == n).unwrap();
-    let (wind, velocity, air) = (
-        column("wind.wind.y"),
-        column("body.velocity.y"),
-        column("body.air_velocity.y"),
-    );
-    let gust = rows.iter().map(|r| r[wind].abs()).fold(0.0, f64::max);
+    let xyz = |prefix: &str| ["x", "y", "z"].map(|a| column(&format!("{prefix}.{a}")));
+    let (wind, velocity, air) = (xyz("wind.wind"), xyz("body.velocity"), xyz("body.air_velocity"));
+    let q = ["w", "x", "y", "z"].map(|a| column(&format!("body.quaternion.{a}")));
+    let gust = rows.iter().map(|r| r[wind[1]].abs()).fold(0.0, f64::max);
     assert!(gust > 0.1, "the gust blows: {gust} (as written)");
     for r in &rows {
-        let residual = r[air] - (r[velocity] - r[wind] / 3.6);
-        // unconverted, the residual would be the wind's 2.6/3.6, up to 0.2 m/s
-        assert!(residual.abs() < 1e-6, "{residual} at t = {}", r[0]);
+        let [w, x, y, z] = q.map(|i| r[i]);
+        // body to world (the attitude quaternion's rotation matrix)
+        let m = [
+            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
+            [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
+            [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+        ];
+        for i in 0..3 {
+            let air_world: f64 = (0..3).map(|j| m[i][j] * r[air[j]]).sum();
+            let residual = air_world - (r[velocity[i]] - r[wind[i]] / 3.6);
+            // unconverted, the residual would be the wind's 2.6/3.6, up to 0.2 m/s
+            assert!(residual.abs() < 1e-9, "{residual} at t = {}", r[0]);
+        }
     }
 }
 
