@@ -65,18 +65,40 @@ fn refused(component: &str, fmu: &Path) -> String {
 }
 
 #[test]
-fn a_missing_port_is_refused_with_the_nearest_name() {
+fn a_missing_output_is_refused_and_a_missing_input_dropped_with_the_nearest_names() {
     let dir = folder("missing");
+    // the left wing's amplitude command misspelt: the wings would lose their input
     let fmu = edited("FlightController", &dir, "renamed", |xml| {
-        xml.replace("name=\"gyro.x\"", "name=\"gyr.x\"")
+        xml.replace("name=\"cmd.left.stroke_amplitude\"", "name=\"cmd.left.stroke_amplitud\"")
+            .replace("name=\"gyro.x\"", "name=\"gyr.x\"")
     });
     let e = refused("controller", &fmu);
     assert!(
-        e.contains("no input gyro.x for sensors.gyro.x -> controller.gyro.x (did you mean gyr.x"),
+        e.contains("does not fit controller: no output cmd.left.stroke_amplitude (did you mean cmd.left.stroke_amplitud?) for controller.cmd.left.stroke_amplitude -> wings.cmd.left.stroke_amplitude"),
         "{e}"
     );
-    // the extra port is named too, in the notes of a fitting check: here the misfit refuses
-    assert!(e.contains("does not fit controller"), "{e}");
+    // an input it lacks is no misfit: the sensor's value goes nowhere, said with a warning
+    let fmu = edited("FlightController", &dir, "no-gyro-x", |xml| {
+        xml.replace("name=\"gyro.x\"", "name=\"gyr.x\"")
+    });
+    let system = System::open(&package("hover"), &replaced("controller", &fmu)).unwrap();
+    let warning = system
+        .notes
+        .iter()
+        .find(|n| n.contains("no input gyro.x"))
+        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    assert!(warning.starts_with("warning: controller"), "{warning}");
+    assert!(warning.contains("(did you mean gyr.x"), "{warning}");
+    assert!(
+        !system.ssd().connections.iter().any(|k| k.end_connector == "gyro.x" && k.end_element == "controller"),
+        "the connection to the missing input is dropped"
+    );
+    // and the port the unit replaced lacks is named
+    assert!(
+        system.notes.iter().any(|n| n.contains("that the unit it replaces lacks") && n.ends_with(": gyr.x")),
+        "{:?}",
+        system.notes
+    );
 }
 
 #[test]

@@ -131,16 +131,22 @@ fn show(exponents: &[(String, f64)]) -> String {
     terms.join(" ")
 }
 
-/// What the check found: the notes (conversions, inputs no connection feeds) to show the user.
+/// What the check found.
 #[derive(Clone, Debug, Default)]
 pub struct Fit {
+    /// To show the user: conversions, ports the unit replaced lacks, and as warnings (`warning:
+    /// ...`) the inputs the new unit lacks.
     pub notes: Vec<String>,
+    /// The connections to inputs the new unit lacks, which the system drops.
+    pub dropped: Vec<crate::ssp::Connection>,
 }
 
 /// Checks the unit `md` replacing component `component` (of unit `original`) of `ssd` against
 /// each of its connections, the other ends' units being `mds` (by component, in the SSD's
 /// order); every misfit in one message, each missing port with the nearest names the new unit
-/// has. The notes name the conversions and the ports the original unit lacks.
+/// has. A connection from an output the new unit lacks is refused (the unit it feeds would lose
+/// its input); one to an input it lacks is dropped with a warning (a unit of one's own need not
+/// read every sensor). The notes name the conversions and the ports the original unit lacks.
 pub fn check_interface(
     ssd: &Ssd,
     component: &str,
@@ -151,6 +157,7 @@ pub fn check_interface(
 ) -> Result<Fit, String> {
     let index = |name: &str| ssd.components.iter().position(|c| c.name == name);
     let mut problems = Vec::new();
+    let mut unread = Vec::new();
     let mut fit = Fit::default();
     for k in &ssd.connections {
         let (own, peer, peer_port, needs) = if k.end_element == component {
@@ -176,10 +183,14 @@ pub fn check_interface(
                 .iter()
                 .filter(|v| v.causality == needs)
                 .map(|v| v.name.as_str());
-            problems.push(format!(
-                "no {needs} {own} for {connection}{}",
-                did_you_mean(own, candidates)
-            ));
+            let missing = format!("no {needs} {own}{}", did_you_mean(own, candidates));
+            if needs == Causality::Input {
+                // a unit of one's own need not read every sensor: what it lacks goes nowhere
+                unread.push(missing);
+                fit.dropped.push(k.clone());
+            } else {
+                problems.push(format!("{missing} for {connection}"));
+            }
             continue;
         };
         if ours.causality != needs {
@@ -241,6 +252,13 @@ pub fn check_interface(
             extra.join(", ")
         ));
     }
+    if !unread.is_empty() {
+        fit.notes.push(format!(
+            "warning: {component}: {} has {}; the connections to them are dropped",
+            fmu.display(),
+            unread.join(", ")
+        ));
+    }
     if problems.is_empty() {
         Ok(fit)
     } else {
@@ -291,6 +309,18 @@ pub fn write_replaced(
         let c = system.component(&r.component).expect("checked");
         ssd_xml = rewrite_component(&ssd_xml, &r.component, &r.source(), &c.md, system.ssd())
             .map_err(|e| Error::Package(format!("{}: {e}", path.display())))?;
+    }
+    let original = crate::ssp::parse_ssd(&ssd_xml).map_err(Error::Package)?;
+    for k in original
+        .connections
+        .iter()
+        .filter(|k| !system.ssd().connections.contains(k))
+    {
+        let element = format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            k.start_element, k.start_connector, k.end_element, k.end_connector
+        );
+        ssd_xml = ssd_xml.replace(&element, "");
     }
     for k in &system.ssd().connections {
         let ends = |name: &str, port: &str| {

@@ -255,8 +255,13 @@ impl System {
             let original = crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
             let fit = check_interface(&self.package.ssd, &r.component, &c.md, &original, &mds, &r.fmu)
                 .map_err(Error::Package)?;
-            self.notes
-                .extend(fit.notes.into_iter().map(|n| format!("note: {n}")));
+            let noted = |n: String| match n.starts_with("warning: ") {
+                true => n,
+                false => format!("note: {n}"),
+            };
+            self.notes.extend(fit.notes.into_iter().map(noted));
+            let connections = &mut self.package.ssd.connections;
+            connections.retain(|k| !fit.dropped.contains(k));
         }
         Ok(())
     }
