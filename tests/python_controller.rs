@@ -82,12 +82,18 @@ fn a_python_controller_hovers_the_mfi_in_our_master_and_in_libcosim() {
     ]);
     // it reads the sensors, not the eyes nor the ground truth, and has none of our parameters
     assert!(stderr.contains("no input ventral_eye.response"), "{stderr}");
-    assert!(stderr.contains("skipped: estimator.gyro_bandwidth"), "{stderr}");
+    assert!(
+        stderr.contains("skipped: estimator.gyro_bandwidth"),
+        "{stderr}"
+    );
     let (names, flight) = read_csv(&csv);
     let column = |n: &str| names.iter().position(|c| c == n).unwrap();
     let position = ["x", "y", "z"].map(|a| column(&format!("body.position.{a}")));
     let (roll, pitch) = (column("body.roll"), column("body.pitch"));
-    assert!((flight.last().unwrap()[0] - 1.0).abs() < 1e-9, "a whole second");
+    assert!(
+        (flight.last().unwrap()[0] - 1.0).abs() < 1e-9,
+        "a whole second"
+    );
     let distance = |r: &Vec<f64>| position.map(|i| r[i] * r[i]).iter().sum::<f64>().sqrt();
     let held = flight.iter().map(distance).fold(0.0, f64::max);
     let tilt = flight
@@ -95,7 +101,10 @@ fn a_python_controller_hovers_the_mfi_in_our_master_and_in_libcosim() {
         .map(|r| r[roll].abs().max(r[pitch].abs()))
         .fold(0.0, f64::max)
         .to_degrees();
-    println!("the Python law over 1 s: within {:.2} mm, tilted at most {tilt:.2} deg", held * 1e3);
+    println!(
+        "the Python law over 1 s: within {:.2} mm, tilted at most {tilt:.2} deg",
+        held * 1e3
+    );
     assert!(held < HELD, "{held} m from the start");
     assert!(tilt < TILT_DEG, "{tilt} deg");
     // the gust moved it: the law held against something
@@ -120,7 +129,16 @@ fn a_python_controller_hovers_the_mfi_in_our_master_and_in_libcosim() {
     let last = theirs.last().unwrap();
     let ours = flight.last().unwrap();
     for (k, &i) in position.iter().enumerate() {
-        println!("position {k}: ours {:.3} mm, libcosim {:.3} mm", ours[i] * 1e3, last[k] * 1e3);
-        assert!((ours[i] - last[k]).abs() < MASTERS_APART, "{} vs {}", ours[i], last[k]);
+        println!(
+            "position {k}: ours {:.3} mm, libcosim {:.3} mm",
+            ours[i] * 1e3,
+            last[k] * 1e3
+        );
+        assert!(
+            (ours[i] - last[k]).abs() < MASTERS_APART,
+            "{} vs {}",
+            ours[i],
+            last[k]
+        );
     }
 }

@@ -69,8 +69,11 @@ fn a_missing_output_is_refused_and_a_missing_input_dropped_with_the_nearest_name
     let dir = folder("missing");
     // the left wing's amplitude command misspelt: the wings would lose their input
     let fmu = edited("FlightController", &dir, "renamed", |xml| {
-        xml.replace("name=\"cmd.left.stroke_amplitude\"", "name=\"cmd.left.stroke_amplitud\"")
-            .replace("name=\"gyro.x\"", "name=\"gyr.x\"")
+        xml.replace(
+            "name=\"cmd.left.stroke_amplitude\"",
+            "name=\"cmd.left.stroke_amplitud\"",
+        )
+        .replace("name=\"gyro.x\"", "name=\"gyr.x\"")
     });
     let e = refused("controller", &fmu);
     assert!(
@@ -90,12 +93,19 @@ fn a_missing_output_is_refused_and_a_missing_input_dropped_with_the_nearest_name
     assert!(warning.starts_with("warning: controller"), "{warning}");
     assert!(warning.contains("(did you mean gyr.x"), "{warning}");
     assert!(
-        !system.ssd().connections.iter().any(|k| k.end_connector == "gyro.x" && k.end_element == "controller"),
+        !system
+            .ssd()
+            .connections
+            .iter()
+            .any(|k| k.end_connector == "gyro.x" && k.end_element == "controller"),
         "the connection to the missing input is dropped"
     );
     // and the port the unit replaced lacks is named
     assert!(
-        system.notes.iter().any(|n| n.contains("that the unit it replaces lacks") && n.ends_with(": gyr.x")),
+        system
+            .notes
+            .iter()
+            .any(|n| n.contains("that the unit it replaces lacks") && n.ends_with(": gyr.x")),
         "{:?}",
         system.notes
     );
@@ -128,18 +138,29 @@ fn declared(xml: String, name: &str, new_unit: &str, definition: &str) -> String
     let variable = xml[at..end].replacen("unit=\"m/s\"", &format!("unit=\"{new_unit}\""), 1);
     assert_ne!(variable, xml[at..end], "{name} is in m/s");
     let xml = format!("{}{variable}{}", &xml[..at], &xml[end..]);
-    xml.replacen("<UnitDefinitions>", &format!("<UnitDefinitions>{definition}"), 1)
+    xml.replacen(
+        "<UnitDefinitions>",
+        &format!("<UnitDefinitions>{definition}"),
+        1,
+    )
 }
 
 #[test]
 fn a_unit_of_another_dimension_is_refused() {
     let dir = folder("dimension");
     let fmu = edited("Wind", &dir, "kilograms", |xml| {
-        declared(xml, "wind.y", "kg", "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>")
+        declared(
+            xml,
+            "wind.y",
+            "kg",
+            "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
+        )
     });
     let e = refused("wind", &fmu);
     assert!(
-        e.contains("wind.wind.y -> body.wind.y: kg and m/s are of different dimensions (kg against m s^-1)"),
+        e.contains(
+            "wind.wind.y -> body.wind.y: kg and m/s are of different dimensions (kg against m s^-1)"
+        ),
         "{e}"
     );
 }
@@ -149,7 +170,8 @@ fn a_unit_differing_by_a_factor_is_converted() {
     let dir = folder("factor");
     // the same Wind, its outputs declared in km/h: the master divides each by 3.6 on its way
     let fmu = edited("Wind", &dir, "kmh", |xml| {
-        let unit = "<Unit name=\"km/h\"><BaseUnit m=\"1\" s=\"-1\" factor=\"0.2777777777777778\"/></Unit>";
+        let unit =
+            "<Unit name=\"km/h\"><BaseUnit m=\"1\" s=\"-1\" factor=\"0.2777777777777778\"/></Unit>";
         let xml = declared(xml, "wind.x", "km/h", unit);
         let xml = declared(xml, "wind.y", "km/h", "");
         declared(xml, "wind.z", "km/h", "")
@@ -160,7 +182,10 @@ fn a_unit_differing_by_a_factor_is_converted() {
         .iter()
         .find(|n| n.contains("wind.wind.y -> body.wind.y"))
         .unwrap_or_else(|| panic!("{:?}", system.notes));
-    assert!(note.contains("converted from km/h to m/s (x 0.2777"), "{note}");
+    assert!(
+        note.contains("converted from km/h to m/s (x 0.2777"),
+        "{note}"
+    );
 
     // the body's air velocity (body frame) is its velocity less the wind it got (world frame):
     // the wind's output / 3.6
@@ -175,7 +200,11 @@ fn a_unit_differing_by_a_factor_is_converted() {
     let (names, rows) = read_csv(&csv);
     let column = |n: &str| names.iter().position(|c| c == n).unwrap();
     let xyz = |prefix: &str| ["x", "y", "z"].map(|a| column(&format!("{prefix}.{a}")));
-    let (wind, velocity, air) = (xyz("wind.wind"), xyz("body.velocity"), xyz("body.air_velocity"));
+    let (wind, velocity, air) = (
+        xyz("wind.wind"),
+        xyz("body.velocity"),
+        xyz("body.air_velocity"),
+    );
     let q = ["w", "x", "y", "z"].map(|a| column(&format!("body.quaternion.{a}")));
     let gust = rows.iter().map(|r| r[wind[1]].abs()).fold(0.0, f64::max);
     assert!(gust > 0.1, "the gust blows: {gust} (as written)");
@@ -183,9 +212,21 @@ fn a_unit_differing_by_a_factor_is_converted() {
         let [w, x, y, z] = q.map(|i| r[i]);
         // body to world (the attitude quaternion's rotation matrix)
         let m = [
-            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-            [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
-            [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - w * z),
+                2.0 * (x * z + w * y),
+            ],
+            [
+                2.0 * (x * y + w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - w * x),
+            ],
+            [
+                2.0 * (x * z - w * y),
+                2.0 * (y * z + w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
         ];
         for i in 0..3 {
             let air_world: f64 = (0..3).map(|j| m[i][j] * r[air[j]]).sum();
@@ -252,7 +293,10 @@ fn the_same_unit_replacing_itself_flies_bit_for_bit_the_same() {
         ..Options::default()
     };
     simulate(&written, &options).unwrap();
-    assert!(std::fs::read(csv).unwrap() == own, "the written package's flight differs");
+    assert!(
+        std::fs::read(csv).unwrap() == own,
+        "the written package's flight differs"
+    );
 }
 
 #[test]
@@ -268,7 +312,10 @@ fn the_written_package_runs_in_fmpy() {
         fmu: fmu.clone(),
     };
     let notes = write_replaced(&package("hover"), &[r], &written).unwrap();
-    assert!(notes.iter().any(|n| n.contains("skipped: model.mass")), "{notes:?}");
+    assert!(
+        notes.iter().any(|n| n.contains("skipped: model.mass")),
+        "{notes:?}"
+    );
     let mut archive = zip::ZipArchive::new(std::fs::File::open(&written).unwrap()).unwrap();
     let mut ssd = String::new();
     archive
@@ -303,5 +350,9 @@ fn the_written_package_runs_in_fmpy() {
     println!("hover with the replaced controller, z at {stop} s: ours {a:e} m, fmpy {b:e} m");
     // fmpy hands each output on a step late (Jacobi): within 1.2 mm as tests/masters.rs's hover
     assert!((a - b).abs() < 1.2e-3, "ours {a}, fmpy {b}");
-    assert_eq!(theirs.len(), ours.len() - 1, "fmpy's rows from the first step's end");
+    assert_eq!(
+        theirs.len(),
+        ours.len() - 1,
+        "fmpy's rows from the first step's end"
+    );
 }

@@ -58,7 +58,7 @@ fn bytes<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyBytes> {
 /// `output_interval`: every n-th communication point; `rates`: `component=n` texts.
 #[pyfunction]
 #[pyo3(signature = (package, assignments, stop_time=None, step=None, parameter_set=None, variables=None,
-    output_interval=1, rates=Vec::new(), hold_inputs=false, max_steps=None))]
+    output_interval=1, rates=Vec::new(), hold_inputs=false, max_steps=None, replacements=Vec::new()))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of vifs.simulate, one to one
 fn simulate<'py>(
     py: Python<'py>,
@@ -72,8 +72,10 @@ fn simulate<'py>(
     rates: Vec<String>,
     hold_inputs: bool,
     max_steps: Option<u64>,
+    replacements: Vec<String>,
 ) -> PyResult<Simulated<'py>> {
     let options = Options {
+        replacements: parsed(&replacements)?,
         stop_time,
         step,
         parameter_set,
@@ -189,10 +191,45 @@ fn python_error(error: &vifs_master::error::Error) -> PyErr {
 /// description).
 type Description = (String, String, String, String, String, String);
 
-/// Every variable of a package's components, for the units and types of the DataFrames.
+/// `component=path.fmu` texts as replacements.
+fn parsed(replacements: &[String]) -> PyResult<Vec<vifs_master::replace::Replacement>> {
+    replacements
+        .iter()
+        .map(|r| vifs_master::replace::Replacement::parse(r).map_err(PyValueError::new_err))
+        .collect()
+}
+
+/// Checks the package with the components of `replacements` replaced, before a run: the notes
+/// and warnings of the check ([`vifs_master::system::System::notes`]).
 #[pyfunction]
-fn describe(package: PathBuf) -> PyResult<Vec<Description>> {
-    let system = vifs_master::system::System::open(&package, &Default::default())
+fn check(
+    package: PathBuf,
+    parameter_set: Option<String>,
+    assignments: Vec<String>,
+    replacements: Vec<String>,
+) -> PyResult<Vec<String>> {
+    if replacements.is_empty() {
+        return Ok(Vec::new());
+    }
+    let choice = vifs_master::system::Choice {
+        parameter_set,
+        assignments,
+        replacements: parsed(&replacements)?,
+    };
+    let system =
+        vifs_master::system::System::open(&package, &choice).map_err(|e| python_error(&e))?;
+    Ok(system.notes)
+}
+
+/// Every variable of a package's components (with `replacements`' units in place of the
+/// components they replace), for the units and types of the DataFrames.
+#[pyfunction]
+fn describe(package: PathBuf, replacements: Vec<String>) -> PyResult<Vec<Description>> {
+    let choice = vifs_master::system::Choice {
+        replacements: parsed(&replacements)?,
+        ..Default::default()
+    };
+    let system = vifs_master::system::System::open(&package, &choice)
         .map_err(|e| PyValueError::new_err(e.chain()))?;
     Ok(system
         .components
@@ -250,7 +287,7 @@ fn did_you_mean(name: &str, names: Vec<String>) -> String {
 #[pymodule]
 mod _native {
     #[pymodule_export]
-    use super::{Sweep, describe, did_you_mean, read_table, simulate};
+    use super::{Sweep, check, describe, did_you_mean, read_table, simulate};
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

@@ -19,6 +19,7 @@ import json
 import numbers
 import os
 import tempfile
+import warnings
 from typing import Any, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
@@ -119,8 +120,8 @@ def _names(names: Union[None, str, Iterable[str]]) -> Optional[list[str]]:
 
 
 @functools.lru_cache(maxsize=32)
-def _described(package: str) -> tuple:
-    return tuple(_native.describe(package))
+def _described(package: str, replace: tuple = ()) -> tuple:
+    return tuple(_native.describe(package, list(replace)))
 
 
 def variables(package: PathLike) -> pd.DataFrame:
@@ -140,10 +141,10 @@ def read_table(path: PathLike) -> pd.DataFrame:
     return pd.DataFrame(columns)
 
 
-def _in_own_dtypes(table: pd.DataFrame, package: str, names: Iterable[str]) -> pd.DataFrame:
+def _in_own_dtypes(table: pd.DataFrame, package: str, names: Iterable[str], replace: tuple = ()) -> pd.DataFrame:
     """The table with its columns ``names`` that are Integer or Boolean variables of the package
     in their own dtypes (the master hands every value over as a float)."""
-    kinds = {name: kind for name, kind, *_ in _described(package)}
+    kinds = {name: kind for name, kind, *_ in _described(package, replace)}
     for name in names:
         if kinds.get(name) == "Integer":
             table[name] = table[name].astype("int64")
@@ -152,20 +153,20 @@ def _in_own_dtypes(table: pd.DataFrame, package: str, names: Iterable[str]) -> p
     return table
 
 
-def _frame(package: str, columns: dict) -> pd.DataFrame:
+def _frame(package: str, columns: dict, replace: tuple = ()) -> pd.DataFrame:
     """The columns as a DataFrame, each with its unit in ``attrs["units"]`` and Integer and
     Boolean variables in their own dtypes."""
     frame = pd.DataFrame(columns)
-    _in_own_dtypes(frame, package, frame.columns)
-    units = {name: unit for name, _, _, _, unit, _ in _described(package)}
+    _in_own_dtypes(frame, package, frame.columns, replace)
+    units = {name: unit for name, _, _, _, unit, _ in _described(package, replace)}
     frame.attrs["units"] = {"time": "s", **{n: units[n] for n in frame.columns if n in units}}
     return frame
 
 
-def _check_outputs(package: str, names: Optional[list[str]]) -> None:
+def _check_outputs(package: str, names: Optional[list[str]], replace: tuple = ()) -> None:
     if names is None:
         return
-    outputs = [n for n, _, causality, _, _, _ in _described(package) if causality == "output"]
+    outputs = [n for n, _, causality, _, _, _ in _described(package, replace) if causality == "output"]
     for name in names:
         if name not in outputs:
             raise KeyError(f"the system has no output {name}{_nearest(name, outputs)}")
@@ -182,6 +183,7 @@ def simulate(
     rate: Optional[Mapping[str, int]] = None,
     hold_inputs: bool = False,
     max_steps: Optional[int] = None,
+    replace: Optional[Mapping[str, PathLike]] = None,
 ) -> pd.DataFrame:
     """Runs a system (a name such as "tunnel" or an .ssp path) with the Rust master and returns
     its outputs as a DataFrame: a ``time`` column, then ``component.variable`` columns (all Real
@@ -193,22 +195,34 @@ def simulate(
     ``output_interval``: keep every n-th communication point. ``rate``: ``{component: n}``, the
     component steps every n-th point. ``hold_inputs``: send no input derivatives (every input
     held over a step, as fmpy, libcosim and OMSimulator run the units). ``max_steps``: the most
-    steps the run may take. A run that a unit ends before the stop time (a contact) raises
-    ``RunEnded``, which carries the results up to that instant."""
+    steps the run may take. ``replace``: ``{component: "path.fmu"}``, components replaced by FMUs
+    of one's own, checked against the component's connections before the run (``ValueError``
+    where one does not fit); what the check notes (units converted, inputs and parameters the
+    new unit lacks, skipped) comes as ``warnings.warn``. A run that a unit ends before the stop
+    time (a contact) raises ``RunEnded``, which carries the results up to that instant."""
     path = _package(package)
     names = _names(variables)
-    _check_outputs(path, names)
+    replaced = _replacements(replace)
+    for note in _native.check(path, parameter_set, _assignments(parameters), list(replaced)):
+        warnings.warn(note, stacklevel=2)
+    _check_outputs(path, names, replaced)
     if int(output_interval) < 1:
         raise ValueError(f"output_interval is {output_interval}: keep every n-th point, n 1 or more")
     rates = [f"{component}={int(n)}" for component, n in (rate or {}).items()]
     names, columns, ended = _native.simulate(
         path, _assignments(parameters), _float(stop_time), _float(step), parameter_set, names,
         int(output_interval), rates, bool(hold_inputs), None if max_steps is None else int(max_steps),
+        list(replaced),
     )
-    results = _frame(path, {n: np.frombuffer(c, dtype=np.float64) for n, c in zip(names, columns)})
+    results = _frame(path, {n: np.frombuffer(c, dtype=np.float64) for n, c in zip(names, columns)}, replaced)
     if ended is not None:
         raise RunEnded(*ended, results)
     return results
+
+
+def _replacements(replace: Optional[Mapping[str, PathLike]]) -> tuple:
+    """``component=path`` texts, as the master reads them."""
+    return tuple(f"{component}={os.fspath(fmu)}" for component, fmu in (replace or {}).items())
 
 
 def _float(value: Optional[Number]) -> Optional[float]:
@@ -227,7 +241,7 @@ def _levels(levels: Any) -> str:
 
 
 def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step, hold_inputs,
-          max_steps) -> dict:
+          max_steps, replace=None) -> dict:
     return {
         "package": os.fspath(package),
         "vary": [f"{name}={_levels(levels)}" for name, levels in (vary or {}).items()],
@@ -241,6 +255,7 @@ def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter
         "assignments": _assignments(parameters),
         "hold_inputs": bool(hold_inputs),
         "max_steps": None if max_steps is None else int(max_steps),
+        "replace": list(_replacements(replace)),
     }
 
 
@@ -284,6 +299,7 @@ def sweep(
     output: Optional[PathLike] = None,
     hold_inputs: bool = False,
     max_steps: Optional[int] = None,
+    replace: Optional[Mapping[str, PathLike]] = None,
 ) -> pd.DataFrame:
     """Runs a design of experiments and returns its table, the same as ``vifs sweep`` writes: one
     row per run with the parameters, the metrics, status ("ok", "crashed" where the body touched a
@@ -299,9 +315,10 @@ def sweep(
     path stem), the table is also written to ``<output>.csv`` and ``<output>.parquet`` as each
     run ends, and the same call again resumes: it runs only the points not yet in the table.
     ``client``: a ``dask.distributed.Client`` or a scheduler address ("tcp://host:8786"); a
-    system given by name is found in each worker's own vifs, so the workers need the wheel."""
+    system given by name is found in each worker's own vifs, so the workers need the wheel.
+    ``replace``: ``{component: "path.fmu"}`` under every run, as in ``simulate``."""
     spec = _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step,
-                 hold_inputs, max_steps)
+                 hold_inputs, max_steps, replace)
     design = _sweep(_resolved(spec))  # checked here, before any run
     path = _package(package)
     last = ("run", "status", "crash_time", "crash_surface", "error", "wall_time")

@@ -29,12 +29,10 @@ impl Replacement {
     /// `component=path.fmu`.
     pub fn parse(text: &str) -> Result<Replacement, String> {
         match text.split_once('=') {
-            Some((component, fmu)) if !component.is_empty() && !fmu.is_empty() => {
-                Ok(Replacement {
-                    component: component.trim().to_owned(),
-                    fmu: fmu.trim().into(),
-                })
-            }
+            Some((component, fmu)) if !component.is_empty() && !fmu.is_empty() => Ok(Replacement {
+                component: component.trim().to_owned(),
+                fmu: fmu.trim().into(),
+            }),
             _ => Err(format!("{text}: expected component=path.fmu")),
         }
     }
@@ -51,14 +49,14 @@ impl Replacement {
         if !ssd.components.iter().any(|c| c.name == self.component) {
             let names = ssd.components.iter().map(|c| c.name.as_str());
             return Err(format!(
-                "--replace {}: {}",
+                "cannot replace {}: {}",
                 self.component,
                 no_component(&self.component, names)
             ));
         }
         if !self.fmu.is_file() {
             return Err(format!(
-                "--replace {}={}: no such FMU",
+                "cannot replace {} by {}: no such FMU",
                 self.component,
                 self.fmu.display()
             ));
@@ -90,9 +88,8 @@ pub fn conversion(
         exponents.sort_by(|x, y| x.0.cmp(&y.0));
         Some(exponents)
     };
-    let scale = |md: &ModelDescription, unit: &str| {
-        md.unit_scales.get(unit).copied().unwrap_or((1.0, 0.0))
-    };
+    let scale =
+        |md: &ModelDescription, unit: &str| md.unit_scales.get(unit).copied().unwrap_or((1.0, 0.0));
     match (dimension(from_md, a), dimension(to_md, b)) {
         (Some(da), Some(db)) if da != db => Err(format!(
             "{a} and {b} are of different dimensions ({} against {})",
@@ -161,9 +158,19 @@ pub fn check_interface(
     let mut fit = Fit::default();
     for k in &ssd.connections {
         let (own, peer, peer_port, needs) = if k.end_element == component {
-            (&k.end_connector, &k.start_element, &k.start_connector, Causality::Input)
+            (
+                &k.end_connector,
+                &k.start_element,
+                &k.start_connector,
+                Causality::Input,
+            )
         } else if k.start_element == component {
-            (&k.start_connector, &k.end_element, &k.end_connector, Causality::Output)
+            (
+                &k.start_connector,
+                &k.end_element,
+                &k.end_connector,
+                Causality::Output,
+            )
         } else {
             continue;
         };
@@ -296,7 +303,12 @@ pub fn write_replaced(
     .map_err(|_| Error::Package(format!("{}: the SSD is not UTF-8", path.display())))?;
     let new_units: Vec<(String, ModelDescription)> = replacements
         .iter()
-        .filter_map(|r| Some((r.component.clone(), system.component(&r.component)?.md.clone())))
+        .filter_map(|r| {
+            Some((
+                r.component.clone(),
+                system.component(&r.component)?.md.clone(),
+            ))
+        })
         .collect();
     let lacks = |target: &str| {
         target.split_once('.').is_some_and(|(c, v)| {
@@ -375,8 +387,8 @@ pub fn write_replaced(
         } else if let Some(stem) = file.strip_suffix(".ssv") {
             let text = String::from_utf8(bytes)
                 .map_err(|_| Error::Package(format!("{name}: not UTF-8")))?;
-            let parameters = crate::ssp::parse_ssv(&text)
-                .map_err(|e| Error::Package(format!("{name}: {e}")))?;
+            let parameters =
+                crate::ssp::parse_ssv(&text).map_err(|e| Error::Package(format!("{name}: {e}")))?;
             let keep = |p: &str| {
                 if file == crate::facts::FACTS_FILE {
                     !mapping.is_fact(p) || kept.is_fact(p)
@@ -423,7 +435,10 @@ fn rewrite_component(
     let element = &xml[start..end];
     let head_end = element.find('>').ok_or("an unclosed tag")?;
     let head = &element[..head_end];
-    let at = head.find("source=\"").ok_or("a component without a source")? + "source=\"".len();
+    let at = head
+        .find("source=\"")
+        .ok_or("a component without a source")?
+        + "source=\"".len();
     let close = at + head[at..].find('"').ok_or("an unclosed source")?;
     let mut connectors = String::from("<ssd:Connectors>\n");
     for v in &md.variables {
@@ -442,7 +457,10 @@ fn rewrite_component(
     }
     connectors += "        </ssd:Connectors>";
     let body = &element[head_end..];
-    let body = match (body.find("<ssd:Connectors>"), body.find("</ssd:Connectors>")) {
+    let body = match (
+        body.find("<ssd:Connectors>"),
+        body.find("</ssd:Connectors>"),
+    ) {
         (Some(a), Some(b)) => format!(
             "{}{connectors}{}",
             &body[..a],

@@ -1138,7 +1138,12 @@ impl Package {
     /// resolved ([`crate::system::System::resolve`]).
     pub fn replace(&mut self, r: &crate::replace::Replacement) -> Result<(), String> {
         r.check(&self.ssd)?;
-        for c in self.ssd.components.iter_mut().filter(|c| c.name == r.component) {
+        for c in self
+            .ssd
+            .components
+            .iter_mut()
+            .filter(|c| c.name == r.component)
+        {
             let original = std::mem::replace(&mut c.source, r.source());
             self.originals.entry(c.name.clone()).or_insert(original);
         }

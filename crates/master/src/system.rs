@@ -220,7 +220,9 @@ impl System {
             system.assign(assignment)?;
         }
         for (component, names) in skipped {
-            let r = system.replacement(&component).expect("a replaced component");
+            let r = system
+                .replacement(&component)
+                .expect("a replaced component");
             let names: Vec<String> = names.into_iter().collect();
             system.notes.push(format!(
                 "warning: {component}: {} lacks {} parameter(s) the system gives it, skipped: {}",
@@ -252,9 +254,17 @@ impl System {
                 .expect("a replaced component is one of the system's");
             let source = self.package.originals[&r.component].clone();
             let fmu = std::io::Cursor::new(self.package.read(&source).map_err(Error::Package)?);
-            let original = crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
-            let fit = check_interface(&self.package.ssd, &r.component, &c.md, &original, &mds, &r.fmu)
-                .map_err(Error::Package)?;
+            let original =
+                crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
+            let fit = check_interface(
+                &self.package.ssd,
+                &r.component,
+                &c.md,
+                &original,
+                &mds,
+                &r.fmu,
+            )
+            .map_err(Error::Package)?;
             let noted = |n: String| match n.starts_with("warning: ") {
                 true => n,
                 false => format!("note: {n}"),
@@ -428,7 +438,11 @@ impl System {
     /// type).
     fn destinations(&self, name: &str) -> Result<Vec<(usize, String, VarType)>, String> {
         // a fact's target that a replaced unit lacks is passed over (named by `skip_facts`)
-        let targets: Vec<&str> = self.mapping.targets(name).filter(|t| !self.lacks(t)).collect();
+        let targets: Vec<&str> = self
+            .mapping
+            .targets(name)
+            .filter(|t| !self.lacks(t))
+            .collect();
         if targets.is_empty() && self.mapping.is_fact(name) {
             return Ok(Vec::new());
         }
