@@ -144,6 +144,7 @@ fn an_override_goes_over_a_fact_and_the_fact_over_the_bound_set() {
             "insect.wing.length=0.012".into(),
             "aero.wing.length=0.015".into(),
         ],
+        ..Choice::default()
     };
     let system = System::open(&package("hover"), &choice).unwrap();
     let value = |c: &str, v: &str| system.component(c).unwrap().value(v);
