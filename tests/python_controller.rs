@@ -29,18 +29,15 @@ fn folder() -> PathBuf {
 /// The Python law packed by pythonfmu into `dir`.
 fn build(dir: &Path) -> PathBuf {
     let script = root().join("tests/pythonfmu/PyFlightController.py");
-    let out = Command::new(python())
-        .args(["-m", "pythonfmu", "build", "-f"])
-        .arg(&script)
-        .arg("-d")
-        .arg(dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "pythonfmu build: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_python(&[
+        "-m".as_ref(),
+        "pythonfmu".as_ref(),
+        "build".as_ref(),
+        "-f".as_ref(),
+        script.as_os_str(),
+        "-d".as_ref(),
+        dir.as_os_str(),
+    ]);
     dir.join("PyFlightController.fmu")
 }
 

@@ -58,6 +58,19 @@ fn replaced(component: &str, fmu: &Path) -> Choice {
     }
 }
 
+/// The check's note (or warning) that contains `part`.
+fn note<'a>(system: &'a System, part: &str) -> &'a str {
+    let found = system.notes.iter().find(|n| n.contains(part));
+    found.unwrap_or_else(|| panic!("no note with {part}: {:?}", system.notes))
+}
+
+/// The FlightController without its parameter `model.mass` (named `model.weight`).
+fn massless(dir: &Path) -> PathBuf {
+    edited("FlightController", dir, "massless", |xml| {
+        xml.replace("name=\"model.mass\"", "name=\"model.weight\"")
+    })
+}
+
 /// Why the hover refuses `component` replaced by `fmu`.
 fn refused(component: &str, fmu: &Path) -> String {
     let e = System::open(&package("hover"), &replaced(component, fmu)).unwrap_err();
@@ -85,11 +98,7 @@ fn a_missing_output_is_refused_and_a_missing_input_dropped_with_the_nearest_name
         xml.replace("name=\"gyro.x\"", "name=\"gyr.x\"")
     });
     let system = System::open(&package("hover"), &replaced("controller", &fmu)).unwrap();
-    let warning = system
-        .notes
-        .iter()
-        .find(|n| n.contains("no input gyro.x"))
-        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    let warning = note(&system, "no input gyro.x");
     assert!(warning.starts_with("warning: controller"), "{warning}");
     assert!(warning.contains("(did you mean gyr.x"), "{warning}");
     assert!(
@@ -177,11 +186,7 @@ fn a_unit_differing_by_a_factor_is_converted() {
         declared(xml, "wind.z", "km/h", "")
     });
     let system = System::open(&package("hover"), &replaced("wind", &fmu)).unwrap();
-    let note = system
-        .notes
-        .iter()
-        .find(|n| n.contains("wind.wind.y -> body.wind.y"))
-        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    let note = note(&system, "wind.wind.y -> body.wind.y");
     assert!(
         note.contains("converted from km/h to m/s (x 0.2777"),
         "{note}"
@@ -240,15 +245,9 @@ fn a_unit_differing_by_a_factor_is_converted() {
 #[test]
 fn a_parameter_the_new_unit_lacks_is_skipped_with_a_warning() {
     let dir = folder("parameter");
-    let fmu = edited("FlightController", &dir, "massless", |xml| {
-        xml.replace("name=\"model.mass\"", "name=\"model.weight\"")
-    });
+    let fmu = massless(&dir);
     let system = System::open(&package("hover"), &replaced("controller", &fmu)).unwrap();
-    let warning = system
-        .notes
-        .iter()
-        .find(|n| n.starts_with("warning: controller"))
-        .unwrap_or_else(|| panic!("{:?}", system.notes));
+    let warning = note(&system, "warning: controller");
     assert!(
         warning.contains("lacks 1 parameter(s) the system gives it, skipped: model.mass"),
         "{warning}"
@@ -303,9 +302,7 @@ fn the_same_unit_replacing_itself_flies_bit_for_bit_the_same() {
 fn the_written_package_runs_in_fmpy() {
     let dir = folder("fmpy");
     // a controller lacking a parameter: the written sets leave it out, which fmpy needs
-    let fmu = edited("FlightController", &dir, "massless", |xml| {
-        xml.replace("name=\"model.mass\"", "name=\"model.weight\"")
-    });
+    let fmu = massless(&dir);
     let written = dir.join("hover-replaced.ssp");
     let r = Replacement {
         component: "controller".into(),
