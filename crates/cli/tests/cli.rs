@@ -156,7 +156,7 @@ fn broken_packages_are_named() {
     });
     fails_with(
         &["simulate", units.to_str().unwrap()],
-        "joins different units: Some(\"m\") -> Some(\"m/s\")",
+        "body.position.x -> aero.air_velocity.x: m and m/s are of different dimensions (m against m s^-1)",
     );
     let types = edited("mismatched-types", "SystemStructure.ssd", |ssd| {
         String::from_utf8(ssd).unwrap().replace("startElement=\"body\" startConnector=\"air_velocity.x\" endElement=\"aero\" endConnector=\"air_velocity.x\"", "startElement=\"body\" startConnector=\"air_velocity.x\" endElement=\"aero\" endConnector=\"strips\"").into_bytes()
