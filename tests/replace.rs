@@ -353,3 +353,51 @@ fn the_written_package_runs_in_fmpy() {
         "fmpy's rows from the first step's end"
     );
 }
+
+#[test]
+fn a_sweep_flies_the_replaced_unit_under_every_run() {
+    use vifs_master::sweep::{Settings, Spec, Sweep, run};
+    use vifs_master::table::{Column, Table};
+    let dir = folder("sweep");
+    let sweep = |name: &str, replace: Vec<String>| {
+        let spec = Spec {
+            package: package("hover"),
+            vary: vec!["wind.gust.peak=0.1,0.3".into()],
+            metrics: vec!["z=final:body.position.z".into()],
+            stop_time: Some(0.05),
+            replace,
+            ..Spec::default()
+        };
+        let stem = dir.join(name);
+        let _ = std::fs::remove_file(stem.with_extension("csv"));
+        let _ = std::fs::remove_file(stem.with_extension("parquet"));
+        let report = run(&Sweep::new(spec).unwrap(), &stem, &Settings::default()).unwrap();
+        assert_eq!((report.runs, report.failed), (2, 0));
+        let table = Table::read(&stem.with_extension("csv")).unwrap();
+        let z = table.names.iter().position(|n| n == "z").unwrap();
+        match &table.columns[z] {
+            Column::Float(z) => z.clone(),
+            other => panic!("{other:?}"),
+        }
+    };
+    let own = sweep("own", Vec::new());
+    let same = format!("controller={}", fmu("FlightController").display());
+    assert_eq!(own, sweep("replaced", vec![same]));
+    // a unit that does not fit is refused before any run
+    let misfit = edited("Wind", &dir, "kilograms", |xml| {
+        declared(
+            xml,
+            "wind.y",
+            "kg",
+            "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
+        )
+    });
+    let spec = Spec {
+        package: package("hover"),
+        vary: vec!["wind.gust.peak=0.1,0.3".into()],
+        replace: vec![format!("wind={}", misfit.display())],
+        ..Spec::default()
+    };
+    let e = Sweep::new(spec).err().expect("refused");
+    assert!(e.contains("different dimensions"), "{e}");
+}
