@@ -148,8 +148,8 @@ fn the_mfi_flies_its_tunnel_to_every_target() {
 
 #[test]
 fn drosophila_flies_its_tunnel_to_every_target() {
-    // 12.6-12.8% of the half-width, back within 10% 0.25 s after the gust, altitude within
-    // 0.66-1.09 mm (the ventral eye's reading needs the stabilised head: without it the floor's
+    // 14.1-14.3% of the half-width, back within 10% 0.24 s after the gust, altitude within
+    // 0.68-1.07 mm (the ventral eye's reading needs the stabilised head: without it the floor's
     // response read 0.4-0.7 of the walls' at the reference clearance)
     tunnel(&SCENARIOS[1], 0.003);
 }
@@ -220,23 +220,18 @@ fn hover(scenario: &Scenario, model: i32, seed: i32, law: Option<i32>) -> (Strin
 }
 
 #[test]
-fn the_mfi_and_robobee_hold_their_hover_position_on_the_ventral_eye() {
+fn every_set_holds_its_hover_position_on_the_ventral_eye() {
     // the position held on the ground's image motion under the ventral eye (10 s, the gust at
-    // 0.3 s, sensors only): at most 1.8 mm at 3 s and 2.0 mm at 10 s for the MFI (dead
-    // reckoning alone: 5.7 and 25 mm), 3.4 and 3.5 mm for RoboBee (5.1 and 25 mm), either wing
-    // model. Drosophila falls short of the targets: 5.6 mm at 3 s and 7.6 mm at 10 s (9.3 and
-    // 31 mm dead reckoned), asserted as it stands, below 6 and 8 mm.
+    // 0.3 s, sensors only), the reading compared with the image motion the estimate predicts
+    // through the detectors' delay: at most 2.25 mm at 3 s and 2.41 mm at 10 s for the MFI
+    // (dead reckoning alone: 5.7 and 25 mm), 0.64 and 0.70 mm for RoboBee (5.1 and 25 mm),
+    // either wing model, and 3.34 and 3.06 mm for Drosophila (9.3 and 31 mm dead reckoned; 5.6
+    // and 7.6 mm while its body's rocking at 25 Hz, seen late and small by the detectors, was
+    // taken out at full size and read as ground speed, and 4.3 mm forward of the start before
+    // its loops started from the hover trim's pitching moment)
     for (name, at_3, at_10) in hover_distances(None) {
-        let (bound_3, bound_10) = if name.contains("Drosophila") {
-            (0.006, 0.008)
-        } else {
-            (0.004, 0.006)
-        };
-        assert!(at_3 <= bound_3, "{name}: {at_3} m from the start at 3 s");
-        assert!(
-            at_10 <= bound_10,
-            "{name}: {at_10} m from the start at 10 s"
-        );
+        assert!(at_3 <= 0.004, "{name}: {at_3} m from the start at 3 s");
+        assert!(at_10 <= 0.006, "{name}: {at_10} m from the start at 10 s");
     }
 }
 
@@ -245,7 +240,7 @@ fn the_pd_law_hovers_every_set() {
     // 10 s of hover with the gust at 0.3 s, sensors only, the PD law for every set (RoboBee's
     // PD diverged at 1.2 s before its loops cancelled the air's moment on the moving body):
     // stable, the position held on the ventral eye (RoboBee, which flies the LQR law, at most
-    // 6.7 mm at 3 s and 6.3 mm at 10 s under the PD's; the MFI and Drosophila fly the PD law)
+    // 5.9 mm at 3 s and 5.1 mm at 10 s under the PD's; the MFI and Drosophila fly the PD law)
     for (name, at_3, at_10) in hover_distances(Some(1)) {
         assert!(at_3 <= 0.008, "{name}: {at_3} m from the start at 3 s");
         assert!(at_10 <= 0.008, "{name}: {at_10} m from the start at 10 s");

@@ -124,6 +124,22 @@ impl InsectModel {
         })
     }
 
+    /// The torques (stroke-plane axes) the map of the module docs gives for `c`: the inverse of
+    /// [`InsectModel::commands`] within the limits.
+    pub fn torque(&self, c: &Commands) -> Vector3<f64> {
+        let k_t = self.thrust_coefficient();
+        let arm = self.lateral_arm();
+        let thrust = k_t * c.amplitude * c.amplitude;
+        let yaw_gain = arm
+            * self.drag_coefficient()
+            * (std::f64::consts::PI * self.frequency * c.amplitude).powi(2);
+        Vector3::new(
+            k_t * c.amplitude * arm * c.differential_amplitude,
+            -thrust * self.center_of_pressure * self.wing_length * c.offset.sin(),
+            yaw_gain * c.split_cycle,
+        )
+    }
+
     fn limited_amplitude(&self, amplitude: f64) -> f64 {
         let ceiling = std::f64::consts::PI * 0.9;
         let largest = match &self.drive {
@@ -570,6 +586,9 @@ pub struct Controller {
     /// For the PD loops, the linear model's angular acceleration per velocity (body axes per
     /// world axes of the reference heading), which the torques cancel, when present.
     pub velocity_moment: Option<nalgebra::Matrix3<f64>>,
+    /// For the PD loops, the torques (stroke-plane axes) that give the hover trim's commands
+    /// of the linear model, which the loops add to theirs (zero without a linear model).
+    pub trim_torque: Vector3<f64>,
     pub altitude_integral: f64,
     /// Integral of the forward speed error (tunnel flight), which holds the pitch that balances drag.
     pub speed_integral: f64,
@@ -582,6 +601,7 @@ impl Controller {
             gains: Gains::for_wingbeat(model.frequency),
             lqr: None,
             velocity_moment: None,
+            trim_torque: Vector3::zeros(),
             altitude_integral: 0.0,
             speed_integral: 0.0,
         }
@@ -594,10 +614,17 @@ impl Controller {
     /// the wingbeat and the inertia alone, does not dominate it for every insect: for RoboBee a
     /// lateral speed of 1 m/s rolls the body as hard as a roll error of 1.1 rad (the MFI's:
     /// 0.24 rad), and its PD hover diverged in a second.
+    ///
+    /// The loops also start from the torques of the hover trim: the wings' moment at zero
+    /// stroke offset, which the map of the module docs leaves out (drag and lift about a
+    /// centre of mass below and behind the hinges), is balanced by the trim's offset (0.1 rad
+    /// for Drosophila); without it the loops held it by a pitch error, and the position 4.3 mm
+    /// off (the MFI's 1.1 mm).
     pub fn with_velocity_moment(model: InsectModel) -> Result<Controller, String> {
         let linear = model.linear_model()?;
         Ok(Controller {
             velocity_moment: Some(linear.a.fixed_view::<3, 3>(9, 3).into_owned()),
+            trim_torque: model.torque(&linear.trim.commands),
             ..Controller::new(model)
         })
     }
@@ -691,6 +718,7 @@ impl Controller {
             to_stroke_plane.inverse() * moment
         });
         let torque = cancelled
+            + self.trim_torque
             + Vector3::new(
                 inertia.x * (att.proportional * (roll_demand - roll) - att.derivative * w.x),
                 inertia.y * (att.proportional * (pitch_demand - pitch) - att.derivative * w.y),

@@ -155,6 +155,10 @@ pub struct GroundFlow {
     pub duration: f64,
     /// The eyes' rotation rate, body frame: the body's through the head's gaze stabilisation.
     pub gaze_rate: Vector3<f64>,
+    /// The image motion the estimate predicts, through the detectors' delay filter: along and
+    /// across the rows and the climb [m/s], and the rotation's share of the first two.
+    pub predicted: Vector3<f64>,
+    pub predicted_rotation: [f64; 2],
 }
 
 impl GroundFlow {
@@ -165,14 +169,24 @@ impl GroundFlow {
         self.duration += dt;
     }
 
-    /// Corrects the estimate's velocity toward the ground's motion the wingbeat's responses
-    /// read, at `crossover` [rad/s] over the wingbeat `period`, and starts the next wingbeat's
-    /// sums. `rate_body` is the wingbeat's mean body rate, whose rotation of the eye moves the
-    /// floor's image too, `head` the eyes' attitude on the body. The responses are the
-    /// wingbeat's means, so they are compared with the estimate's mean velocity over the
-    /// wingbeat, `mean_velocity_world`: the estimate at the update carries the wingbeat's
-    /// ripple at the update's phase (the MFI's forward velocity ripples by +-16 mm/s), the same
-    /// every wingbeat, which would otherwise be taken for a steady error.
+    /// Corrects the estimate's velocity by the ground's motion the wingbeat's responses read, at
+    /// `crossover` [rad/s] over the wingbeat `period`, and starts the next wingbeat's sums.
+    /// `rate_body` is the wingbeat's mean body rate, whose rotation of the eye moves the floor's
+    /// image too, `head` the eyes' attitude on the body, `mean_velocity_world` the estimate's
+    /// mean velocity over the wingbeat (the responses are the wingbeat's means; the estimate at
+    /// the update carries the wingbeat's ripple at the update's phase, the MFI's forward
+    /// velocity +-16 mm/s, the same every wingbeat, which would otherwise read as a steady
+    /// error).
+    ///
+    /// A detector answers a change of the image motion through its delay filter: to first
+    /// order in the motion its mean output is `k tau sin(k dx) LP(u)`, the image speed `u`
+    /// through the delay's low-pass, so the reading lags the motion by the delay (35 ms). The
+    /// reading is therefore compared with the image motion the estimate predicts, through the
+    /// same low-pass, and the difference corrects the estimate. Compared instead with the
+    /// motion of this instant, the eye's own rotation, which the reading shows late and small,
+    /// was taken for ground speed: Drosophila's attitude loops (18 Hz) rock its body at 25 Hz,
+    /// whose image motion through the gaze stabilisation, 30 mm/s at 0.1 m, the detectors
+    /// attenuate five-fold, and its hover oscillated by +-2.5 mm at 2 Hz on the misread speed.
     #[allow(clippy::too_many_arguments)]
     pub fn correct(
         &mut self,
@@ -200,30 +214,37 @@ impl GroundFlow {
         // the right (right wing down) sweeps it left as flying left would
         let rate_eye = head.inverse() * rate_body;
         let heading = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), estimate.angles.z);
-        let expected_eye = heading.inverse() * mean_velocity_world;
-        let expected = [
-            expected_eye.x - rate_eye.y * h,
-            expected_eye.y + rate_eye.x * h,
-        ];
-        if (rate_eye.x.abs().max(rate_eye.y.abs()) * h) > GATE * eye.peak_speed() {
+        let rotation = [-rate_eye.y * h, rate_eye.x * h];
+        let motion =
+            heading.inverse() * mean_velocity_world + Vector3::new(rotation[0], rotation[1], 0.0);
+        let delay = LowPass::gain(period, eye.delay);
+        self.predicted += delay * (motion - self.predicted);
+        for (p, r) in self.predicted_rotation.iter_mut().zip(rotation) {
+            *p += delay * (r - *p);
+        }
+        let rotating = self.predicted_rotation.map(f64::abs);
+        if rotating[0].max(rotating[1]) > GATE * eye.peak_speed() {
             return;
         }
+        let predicted = self.predicted;
+        let expected = [predicted.x, predicted.y];
         let Some(([u_x, u_y], climb)) = eye.motion(h, [along, across], contraction, expected)
         else {
             return;
         };
-        let velocity_eye = Vector3::new(u_x + rate_eye.y * h, u_y - rate_eye.x * h, climb);
-        let ripple = estimate.velocity_world - mean_velocity_world;
-        let velocity_world = heading * velocity_eye + ripple;
+        let unexplained = heading * (Vector3::new(u_x, u_y, climb) - predicted);
         for axis in 0..3 {
-            estimate.correct_velocity(axis, velocity_world[axis], crossover, period);
+            let v = estimate.velocity_world[axis];
+            estimate.correct_velocity(axis, v + unexplained[axis], crossover, period);
         }
     }
 
     pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
         v.fields(&mut self.sums)?;
         v.field(&mut self.duration)?;
-        v.fields(self.gaze_rate.as_mut_slice())
+        v.fields(self.gaze_rate.as_mut_slice())?;
+        v.fields(self.predicted.as_mut_slice())?;
+        v.fields(&mut self.predicted_rotation)
     }
 }
 

@@ -129,7 +129,7 @@ fn insect_model(v: &Values) -> Result<InsectModel, String> {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 3;
+    const STATE_LAYOUT: u32 = 4;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
