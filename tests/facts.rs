@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use common::*;
 use vifs_master::run::{Observer, Options, simulate_observed};
 use vifs_master::ssp::{Package, SYSTEMS, Value, parse_ssv, write_ssp};
-use vifs_master::sweep::{Spec, Sweep};
+use vifs_master::sweep::{Spec, Status, Sweep};
 
 const SETS: [&str; 3] = ["MFI", "Drosophila", "RoboBee"];
 
@@ -116,7 +116,7 @@ fn a_sweep_of_mass_and_wing_length_gives_the_body_and_the_controller_the_same_in
         let (mut low, mut high) = ([f64::INFINITY; 2], [0.0f64; 2]);
         for i in 0..sweep.len() {
             let row = sweep.run_point(i, None, None);
-            assert_eq!(row.status, "ok", "{set} run {i}: {}", row.error);
+            assert_eq!(row.status, Status::Ok, "{set} run {i}: {}", row.error);
             let [x, by_body, by_model, by_aero, by_model_wing] = row.metrics[..] else {
                 panic!("{:?}", row.metrics)
             };
@@ -491,9 +491,9 @@ fn the_wing_model_chooses_the_controllers_model_of_the_drive() {
     })
     .unwrap();
     let rows: Vec<_> = (0..2).map(|i| sweep.run_point(i, None, None)).collect();
-    assert_eq!(rows[0].status, "ok", "{}", rows[0].error);
+    assert_eq!(rows[0].status, Status::Ok, "{}", rows[0].error);
     assert!(
-        rows[1].status == "failed" && rows[1].error.contains("model.drive = 2"),
+        rows[1].status == Status::Failed && rows[1].error.contains("model.drive = 2"),
         "{:?}",
         rows[1]
     );

@@ -11,7 +11,7 @@ use std::process::Command;
 
 use common::*;
 use vifs_master::run::{Options, simulate};
-use vifs_master::sweep::{Settings, Spec, Sweep};
+use vifs_master::sweep::{Settings, Spec, Status, Sweep};
 
 const WRONG_WIDTH: &str = "controller.tunnel.width=1.0";
 /// The tunnel's half-width [m] and the MFI body's radius (shape.radius, its reach across).
@@ -132,10 +132,10 @@ fn a_sweep_records_the_crash_with_its_time_and_surface() {
     ];
     assert_eq!(&columns[columns.len() - 5..], tail);
     let right = sweep.run_point(0, None, None);
-    assert_eq!(right.status, "ok", "{}", right.error);
+    assert_eq!(right.status, Status::Ok, "{}", right.error);
     assert!(right.crash_time.is_nan() && right.crash_surface.is_empty());
     let wrong = sweep.run_point(1, None, None);
-    assert_eq!(wrong.status, "crashed", "{}", wrong.error);
+    assert_eq!(wrong.status, Status::Crashed, "{}", wrong.error);
     assert!(wrong.crash_time > 0.3 && wrong.crash_time < 3.0);
     assert!(
         ["left wall", "right wall", "floor"].contains(&wrong.crash_surface.as_str()),

@@ -169,7 +169,7 @@ fn an_override_goes_over_a_fact_and_the_fact_over_the_bound_set() {
 #[test]
 fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
     use vifs_master::error::Kind;
-    use vifs_master::sweep::{Spec, Sweep};
+    use vifs_master::sweep::{Spec, Status, Sweep};
     let spec = Spec {
         package: package("free_flight"),
         vary: vec!["aero.wing.length=0.011,-0.011".into()],
@@ -180,9 +180,9 @@ fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
     let design = Sweep::new(spec).unwrap();
     let dir = out("kinds");
     let ok = design.run_point(0, Some(&dir), None);
-    assert_eq!((ok.status.as_str(), ok.kind), ("ok", None));
+    assert_eq!((ok.status, ok.kind), (Status::Ok, None));
     let refused = design.run_point(1, Some(&dir), None);
-    assert_eq!(refused.status, "failed");
+    assert_eq!(refused.status, Status::Failed);
     assert_eq!(refused.kind, Some(Kind::Parameter), "{}", refused.error);
     assert!(
         refused.error.contains("outside its range"),

@@ -300,9 +300,7 @@ pub struct Row {
     pub parameters: Vec<f64>,
     /// Over the run as far as it went (to a crash too).
     pub metrics: Vec<f64>,
-    /// "ok", "crashed" (a unit ended the run before its stop time: the body touched a surface)
-    /// or "failed".
-    pub status: String,
+    pub status: Status,
     /// Where a crashed run ended [s]; NaN otherwise.
     pub crash_time: f64,
     /// The surface a crashed run's body touched ("left wall", "right wall", "floor",
@@ -314,6 +312,42 @@ pub struct Row {
     /// back from a table, which records the message alone).
     pub kind: Option<Kind>,
     pub wall_seconds: f64,
+}
+
+/// How a design point's run ended, written to the table's `status` column as its
+/// [`Status::as_str`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// The run reached its stop time.
+    Ok,
+    /// A unit ended the run before its stop time: the body touched a surface.
+    Crashed,
+    /// The run failed (the row's error says why).
+    Failed,
+}
+
+impl Status {
+    pub const ALL: [Status; 3] = [Status::Ok, Status::Crashed, Status::Failed];
+
+    /// The text of the table's `status` column: "ok", "crashed" or "failed".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::Crashed => "crashed",
+            Status::Failed => "failed",
+        }
+    }
+
+    /// The status a table's `status` column names.
+    pub fn parse(text: &str) -> Option<Status> {
+        Status::ALL.into_iter().find(|s| s.as_str() == text)
+    }
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 /// Where on a sweep's CSV row, after the parameters and the metrics, each of the last columns is.
@@ -502,16 +536,16 @@ impl Sweep {
         let one_line = |text: &str| text.split_whitespace().collect::<Vec<_>>().join(" ");
         let kind = outcome.as_ref().err().map(Error::kind);
         let (status, error, metrics, crash_time, crash_surface) = match outcome {
-            Ok((values, None)) => ("ok", String::new(), values, f64::NAN, String::new()),
+            Ok((values, None)) => (Status::Ok, String::new(), values, f64::NAN, String::new()),
             Ok((values, Some(ended))) => (
-                "crashed",
+                Status::Crashed,
                 one_line(&ended.to_string()),
                 values,
                 ended.time,
                 surface(&ended),
             ),
             Err(e) => (
-                "failed",
+                Status::Failed,
                 one_line(&e.chain()),
                 vec![f64::NAN; self.metrics.len()],
                 f64::NAN,
@@ -522,7 +556,7 @@ impl Sweep {
             run: index,
             parameters: self.point(index),
             metrics,
-            status: status.to_owned(),
+            status,
             crash_time,
             crash_surface,
             error,
@@ -732,7 +766,7 @@ pub struct Report {
     /// Rows already in the table, not run again.
     pub kept: usize,
     pub failed: usize,
-    /// Runs a unit ended before their stop time (status "crashed").
+    /// Runs a unit ended before their stop time ([`Status::Crashed`]).
     pub crashed: usize,
     pub wall_seconds: f64,
     pub csv: PathBuf,
@@ -751,7 +785,7 @@ pub fn table(sweep: &Sweep, rows: &[Row]) -> Table {
         columns.push(Column::Float(rows.iter().map(|r| r.metrics[i]).collect()));
     }
     columns.push(Column::Text(
-        rows.iter().map(|r| r.status.clone()).collect(),
+        rows.iter().map(|r| r.status.as_str().to_owned()).collect(),
     ));
     columns.push(Column::Float(rows.iter().map(|r| r.crash_time).collect()));
     columns.push(Column::Text(
@@ -774,7 +808,7 @@ fn record(row: &Row) -> Vec<String> {
             .map(|x| format!("{x:?}")),
     );
     out.extend([
-        row.status.clone(),
+        row.status.as_str().to_owned(),
         format!("{:?}", row.crash_time),
         row.crash_surface.clone(),
         row.error.clone(),
@@ -817,8 +851,9 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
             break;
         };
         let values: Option<Vec<f64>> = (1..1 + np + nm).map(number).collect();
-        let (Some(values), Some(crash_time), Some(wall)) = (
+        let (Some(values), Some(status), Some(crash_time), Some(wall)) = (
             values,
+            record.get(np + nm + STATUS).and_then(Status::parse),
             number(np + nm + CRASH_TIME),
             number(np + nm + WALL_TIME),
         ) else {
@@ -839,7 +874,7 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
                 run,
                 parameters: values[..np].to_vec(),
                 metrics: values[np..].to_vec(),
-                status: record[np + nm + STATUS].to_owned(),
+                status,
                 crash_time,
                 crash_surface: record[np + nm + CRASH_SURFACE].to_owned(),
                 error: record[np + nm + ERROR].to_owned(),
@@ -973,8 +1008,8 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
         threads,
         interrupted,
         kept,
-        failed: rows.iter().filter(|r| r.status == "failed").count(),
-        crashed: rows.iter().filter(|r| r.status == "crashed").count(),
+        failed: rows.iter().filter(|r| r.status == Status::Failed).count(),
+        crashed: rows.iter().filter(|r| r.status == Status::Crashed).count(),
         wall_seconds: wall.elapsed().as_secs_f64(),
         csv: csv_path,
         parquet: parquet_path,
@@ -992,7 +1027,7 @@ fn resume(
     let mut done = journal(sweep, csv_path)?;
     same_specification(sweep, stem, !done.is_empty())?;
     if retry_failed {
-        done.retain(|_, row| row.status != "failed");
+        done.retain(|_, row| row.status != Status::Failed);
     }
     let kept_rows: Vec<Row> = done.values().cloned().collect();
     // rewritten whole first: a row cut short by a kill must not precede the new ones
@@ -1052,10 +1087,10 @@ fn run_missing(
                 .map(|d| d.join(format!("run-{i:05}.csv")));
             let row = sweep.run_point(i, settings.unpack_dir.as_deref(), trajectory.as_deref());
             // a run stopped by the cancel did not fail: it is no row (a resume runs it)
-            if row.status != "ok" && sweep.cancelled() {
+            if row.status != Status::Ok && sweep.cancelled() {
                 return;
             }
-            if row.status == "failed" {
+            if row.status == Status::Failed {
                 let n = failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 if let Some(bar) = &bar {
                     bar.set_message(format!("({n} failed)"));
