@@ -167,7 +167,7 @@ impl Sweep {
             r.run,
             r.parameters,
             r.metrics,
-            r.status,
+            r.status.to_string(),
             r.crash_time,
             r.crash_surface,
             r.error,
