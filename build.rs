@@ -11,26 +11,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write;
 use std::path::Path;
 
-use vifs_modeldescription::{ModelDescription, ScalarVariable, VarType};
-
-fn constant_name(variable: &str) -> String {
-    // der(position.x) -> DER_POSITION_X
-    variable
-        .replace(['.', '[', ']', '('], "_")
-        .replace(')', "")
-        .to_uppercase()
-}
-
-fn module_name(unit: &str) -> String {
-    let mut out = String::new();
-    for (i, ch) in unit.chars().enumerate() {
-        if ch.is_uppercase() && i > 0 {
-            out.push('_');
-        }
-        out.push(ch.to_ascii_lowercase());
-    }
-    out
-}
+use vifs_modeldescription::{
+    ModelDescription, ScalarVariable, VarType, constant_name, module_name,
+};
 
 fn float(x: f64) -> String {
     if x == f64::INFINITY {

@@ -1,9 +1,11 @@
 //! The MFI's values are written once as the units' start values (modeldescriptions/*.xml, read
-//! here through the tables build.rs generates from them). Two files restate them, each for a
-//! reason: ssp/MFI.ssv, the MFI's parameter set beside Drosophila's and RoboBee's, with the source
-//! of every value; and `vifs_physics::mfi`, the preset of the tests and benchmarks that use no FMI.
-//! These tests fail when either parts from the XML. (`vifs animate` without a package reads the
-//! XML itself.)
+//! here through the tables build.rs generates from them). ssp/MFI.ssv restates them, the MFI's
+//! parameter set beside Drosophila's and RoboBee's with the source of every value; these tests
+//! fail when it parts from the XML. `vifs_physics::mfi`, the preset of the tests and benchmarks
+//! that use no FMI, is built from the physics crate's constants generated from the same XML
+//! (`vifs_physics::defaults`): the tests check that each value lands in its place (a mass not
+//! taken for the model's, the left wing's command not the right's). (`vifs animate` without a
+//! package reads the XML itself.)
 
 use vifs_master::ssp::{FACTS, SYSTEMS, Value, parse_ssv};
 use vifs_physics::aero::{AddedMassModel, CoefficientModel, Planform, RotationalModel};

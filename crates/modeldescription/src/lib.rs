@@ -134,6 +134,27 @@ fn attributes(e: &BytesStart) -> Result<Attributes, String> {
         .collect()
 }
 
+/// The Rust constant of a variable's name: `der(position.x)` is `DER_POSITION_X`. The name the
+/// generated tables (build.rs) and the physics' defaults give a variable's slot or start value.
+pub fn constant_name(variable: &str) -> String {
+    variable
+        .replace(['.', '[', ']', '('], "_")
+        .replace(')', "")
+        .to_uppercase()
+}
+
+/// The Rust module of a unit: `BodyDynamics` is `body_dynamics`.
+pub fn module_name(unit: &str) -> String {
+    let mut out = String::new();
+    for (i, ch) in unit.chars().enumerate() {
+        if ch.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.push(ch.to_ascii_lowercase());
+    }
+    out
+}
+
 /// Walks the elements of `xml`, giving each its local name (namespace prefix dropped), its
 /// parent's local name and its attributes. Shared by this crate and the SSD/SSV readers.
 pub fn walk(

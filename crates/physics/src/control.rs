@@ -178,7 +178,10 @@ impl InsectModel {
             hinge_left_body: Vector3::new(0.0, self.hinge_y, self.hinge_z),
             stroke_plane_angle: self.stroke_plane_angle,
         };
-        let options = AeroOptions::new(self.coefficients, MODEL_STRIPS);
+        let options = AeroOptions {
+            coefficients: self.coefficients,
+            ..AeroOptions::unit_defaults(MODEL_STRIPS)
+        };
         let wings = BladeElementModel::new(self.air_density, geometry, options)?;
         let damping = BodyDamping {
             coefficient: 0.0,
@@ -226,7 +229,7 @@ impl InsectModel {
 }
 
 /// Blade-element strips of the controller's model (the Aerodynamics unit's default).
-pub const MODEL_STRIPS: usize = 20;
+pub const MODEL_STRIPS: usize = crate::defaults::aerodynamics::STRIPS as usize;
 
 /// Proportional-derivative gains of second-order loops with natural frequency `w` and damping 0.7.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -9,6 +9,7 @@ pub mod aero;
 mod angles;
 pub mod body;
 pub mod control;
+pub mod defaults;
 pub mod environment;
 pub mod flight;
 pub mod ground_flow;

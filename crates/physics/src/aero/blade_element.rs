@@ -197,6 +197,23 @@ impl AeroOptions {
             added_mass_model: AddedMassModel::Impulse,
         }
     }
+
+    /// The Aerodynamics unit's default options (its start values, [`crate::defaults`]) with
+    /// `strips` per wing.
+    pub fn unit_defaults(strips: usize) -> AeroOptions {
+        use crate::defaults::aerodynamics::*;
+        AeroOptions {
+            coefficients: CoefficientModel::from_index(COEFFICIENT_MODEL)
+                .expect("the unit's coefficient model"),
+            strips,
+            rotational_force: ROTATIONAL_FORCE,
+            rotational_model: RotationalModel::from_index(ROTATIONAL_MODEL)
+                .expect("the unit's rotational model"),
+            added_mass: ADDED_MASS,
+            added_mass_model: AddedMassModel::from_index(ADDED_MASS_MODEL)
+                .expect("the unit's added-mass model"),
+        }
+    }
 }
 
 /// Quasi-steady blade-element model of a pair of mirror-image wings.
