@@ -64,7 +64,7 @@ fn envelope(set: &str, half_width: f64) -> [f64; 4] {
     };
     let report = run(&sweep, &stem, &settings).unwrap();
     assert_eq!(report.failed, 0, "{set}: {report:?}");
-    let table = Table::read(&report.csv).unwrap();
+    let table = Table::load(&report.csv).unwrap();
     let column =
         |name: &str| match &table.columns[table.names.iter().position(|n| n == name).unwrap()] {
             Column::Float(v) => v.clone(),

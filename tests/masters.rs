@@ -336,7 +336,7 @@ fn fmpy_ssp_runner_without_parameters_runs_the_units_start_values() {
     };
     std::fs::create_dir_all(csv.parent().unwrap()).unwrap();
     vifs_master::run::simulate(&package("tethered"), &options).unwrap();
-    let table = vifs_master::table::Table::read(&csv).unwrap();
+    let table = vifs_master::table::Table::load(&csv).unwrap();
     let column =
         |name: &str| match &table.columns[table.names.iter().position(|n| n == name).unwrap()] {
             vifs_master::table::Column::Float(v) => v.clone(),

@@ -522,7 +522,7 @@ fn hover_on_the_drive(set: &str, columns: &[&str]) -> Result<Vec<f64>, String> {
     };
     vifs_master::run::simulate(&root().join("target/ssp/hover.ssp"), &options)
         .map_err(|e| e.to_string())?;
-    let table = vifs_master::table::Table::read(&csv)?;
+    let table = vifs_master::table::Table::load(&csv)?;
     let column = |name: &str| -> Vec<f64> {
         let i = table.names.iter().position(|n| n == name).unwrap();
         match &table.columns[i] {

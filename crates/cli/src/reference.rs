@@ -105,7 +105,7 @@ fn run_for(
     };
     vifs_master::run::simulate(ssp, &options)
         .map_err(|e| format!("{unit}: the run of {system} for its inputs: {e}"))?;
-    let table = Table::read(&output)?;
+    let table = Table::load(&output)?;
     if table.rows() < times.len() {
         return Err(format!("{unit}: {system} stopped before the stop time"));
     }

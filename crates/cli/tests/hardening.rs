@@ -275,7 +275,7 @@ fn an_interrupted_parquet_run_is_readable_and_a_killed_one_leaves_nothing_under_
         err.contains("the results up to then are in x.parquet"),
         "{err}"
     );
-    let table = vifs_master::table::Table::read(&dir.join("x.parquet")).unwrap();
+    let table = vifs_master::table::Table::load(&dir.join("x.parquet")).unwrap();
     assert!(table.rows() > 0 && table.names[0] == "time");
     let before = std::fs::read(dir.join("x.parquet")).unwrap();
     // SIGKILL: the last complete file stays as it was, the partial one and the run folder are
@@ -294,7 +294,7 @@ fn an_interrupted_parquet_run_is_readable_and_a_killed_one_leaves_nothing_under_
     ]));
     assert!(ok, "{err}");
     assert_eq!(
-        vifs_master::table::Table::read(&dir.join("x.parquet"))
+        vifs_master::table::Table::load(&dir.join("x.parquet"))
             .unwrap()
             .rows(),
         201

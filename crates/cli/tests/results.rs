@@ -79,6 +79,10 @@ fn a_table_of_text_is_refused_as_results() {
     let path = dir.join("words.csv");
     std::fs::write(&path, "\"time\",\"body.x\"\n0.0,one\n").unwrap();
     let error = vifs_master::table::read_results(&path).unwrap_err();
-    assert!(error.contains("column body.x holds text"), "{error}");
+    assert_eq!(error.kind(), vifs_master::error::Kind::Io);
+    assert!(
+        error.chain().contains("column body.x holds text"),
+        "{error}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

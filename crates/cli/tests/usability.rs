@@ -170,7 +170,7 @@ fn only_the_formats_vifs_writes_are_accepted() {
         let args = to(&output);
         let (status, _, err) = vifs_in(&dir, &args);
         assert_eq!(status, 0, "{name}: {err}");
-        assert_eq!(Table::read(&output).unwrap().rows(), 201, "{name}");
+        assert_eq!(Table::load(&output).unwrap().rows(), 201, "{name}");
     }
 }
 
@@ -208,7 +208,7 @@ fn flight(name: &str, system: &str, args: &[&str], stop: &str) -> (String, Strin
     all.extend(["--output", csv.to_str().unwrap()]);
     let (status, out, err) = vifs_in(&dir, &all);
     assert_eq!(status, 0, "{err}");
-    (out, err, Table::read(&csv).unwrap())
+    (out, err, Table::load(&csv).unwrap())
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! variant's message is the one the user reads; [`std::error::Error::source`] gives the cause
 //! beneath it where there is one (an I/O error, the failure a recording was cut short by).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::format::number;
 
@@ -81,6 +81,15 @@ impl Error {
             Error::Cancelled { .. } => Kind::Cancelled,
             Error::Panicked(_) => Kind::Panicked,
             Error::Recorded { source, .. } => source.kind(),
+        }
+    }
+
+    /// An [`Error::Io`] on `path` whose cause is `source`: an I/O error, or a format's (CSV,
+    /// Parquet, zip, JSON) or a message saying what in the file is wrong.
+    pub fn io(path: &Path, source: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Error {
+        Error::Io {
+            path: path.to_owned(),
+            source: std::io::Error::other(source),
         }
     }
 

@@ -18,6 +18,7 @@
 //!
 //! The scenarios have ready-made sets ([`preset`]).
 
+use crate::error::Error;
 use crate::run::Observer;
 
 /// A signal's figure, as parsed from its text; `name` is the table's column.
@@ -110,9 +111,10 @@ impl Metric {
         (signal, &self.divisors)
     }
 
-    /// `[name=]kind:signal[<bound][/parameter...]`; the name defaults to the text.
-    pub fn parse(text: &str) -> Result<Metric, String> {
-        let bad = |why: &str| format!("metric {text}: {why}");
+    /// `[name=]kind:signal[<bound][/parameter...]`; the name defaults to the text. A text that
+    /// is no metric is an [`Error::Experiment`].
+    pub fn parse(text: &str) -> Result<Metric, Error> {
+        let bad = |why: &str| Error::Experiment(format!("metric {text}: {why}"));
         let (name, body) = match text.split_once('=') {
             Some((name, body)) => (name.trim(), body.trim()),
             None => (text.trim(), text.trim()),
@@ -183,15 +185,16 @@ impl Metric {
         &self.divisors
     }
 
-    /// Refuses a metric whose signals are not among `columns` (the system's outputs).
-    pub fn check(&self, columns: &[String]) -> Result<(), String> {
+    /// Refuses a metric whose signals are not among `columns` (the system's outputs): an
+    /// [`Error::UnknownName`] with the nearest names.
+    pub fn check(&self, columns: &[String]) -> Result<(), Error> {
         for s in self.signals() {
             if !columns.contains(&s) {
-                return Err(format!(
+                return Err(Error::UnknownName(format!(
                     "metric {}: the system has no output {s}{}",
                     self.name,
                     crate::names::did_you_mean(&s, columns.iter().map(String::as_str))
-                ));
+                )));
             }
         }
         Ok(())

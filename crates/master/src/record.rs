@@ -490,7 +490,7 @@ mod tests {
                 recorder.observe(1e-4 * x, &[x, -x, 0.5 * x]).unwrap();
             }
             recorder.finish().unwrap();
-            let table = table::Table::read(&path).unwrap();
+            let table = table::Table::load(&path).unwrap();
             assert_eq!(table.rows(), rows, "{name}");
             let last = rows as f64 - 1.0;
             let value = |c: usize| match &table.columns[c] {

@@ -11,6 +11,8 @@ use parquet::file::properties::WriterProperties;
 use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::Type;
 
+use crate::error::Error;
+
 #[derive(Clone, Debug, PartialEq)]
 pub enum Column {
     Float(Vec<f64>),
@@ -61,17 +63,21 @@ pub struct Table {
 /// half a table, and an interrupted write leaves the old one.
 fn replace(
     path: &Path,
-    write: impl FnOnce(&std::fs::File) -> Result<(), String>,
-) -> Result<(), String> {
+    write: impl FnOnce(&std::fs::File) -> Result<(), Error>,
+) -> Result<(), Error> {
     let dir = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let file =
-        tempfile::NamedTempFile::new_in(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let file = tempfile::NamedTempFile::new_in(dir).map_err(|source| Error::Io {
+        path: dir.to_owned(),
+        source,
+    })?;
     write(file.as_file())?;
-    file.persist(path)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+    file.persist(path).map_err(|e| Error::Io {
+        path: path.to_owned(),
+        source: e.error,
+    })?;
     Ok(())
 }
 
@@ -80,23 +86,23 @@ impl Table {
         self.columns.first().map_or(0, Column::len)
     }
 
-    pub fn write_csv(&self, path: &Path) -> Result<(), String> {
+    pub fn write_csv(&self, path: &Path) -> Result<(), Error> {
         replace(path, |file| {
             let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
-            let failed = |e: csv::Error| format!("{}: {e}", path.display());
+            let failed = |e: csv::Error| Error::io(path, e);
             w.write_record(&self.names).map_err(failed)?;
             for i in 0..self.rows() {
                 w.write_record(self.columns.iter().map(|c| c.text(i)))
                     .map_err(failed)?;
             }
-            w.flush().map_err(|e| format!("{}: {e}", path.display()))
+            w.flush().map_err(|e| Error::io(path, e))
         })
     }
 
-    pub fn write_parquet(&self, path: &Path) -> Result<(), String> {
-        let failed = |e: parquet::errors::ParquetError| format!("{}: {e}", path.display());
+    pub fn write_parquet(&self, path: &Path) -> Result<(), Error> {
+        let failed = |e: parquet::errors::ParquetError| Error::io(path, e);
         replace(path, |file| {
-            let file = file.try_clone().map_err(|e| e.to_string())?;
+            let file = file.try_clone().map_err(|e| Error::io(path, e))?;
             let mut writer = Parquet::new(file, &self.names, &self.columns).map_err(failed)?;
             writer.write_group(&self.columns).map_err(failed)?;
             writer.close().map_err(failed)
@@ -104,13 +110,20 @@ impl Table {
     }
 
     /// A table as [`Table::write_csv`] or [`Table::write_parquet`] wrote it (by the name's
-    /// extension): from CSV, a column of whole numbers is Int, of numbers Float, else Text.
-    pub fn read(path: &Path) -> Result<Table, String> {
+    /// extension): from CSV, a column of whole numbers is Int, of numbers Float, else Text. A
+    /// file that cannot be read as a table is an [`Error::Io`] on it.
+    pub fn load(path: &Path) -> Result<Table, Error> {
         if path.extension().is_some_and(|e| e == "parquet") {
             read_parquet(path)
         } else {
             read_csv(path)
         }
+    }
+
+    /// [`Table::load`] with its error on one line ([`Error::chain`]), for callers that carry
+    /// messages.
+    pub fn read(path: &Path) -> Result<Table, String> {
+        Ok(Table::load(path)?)
     }
 }
 
@@ -120,21 +133,21 @@ pub type Results = std::collections::BTreeMap<String, Vec<f64>>;
 /// The results of a run as the master writes them (see [`crate::record`]): CSV in fmpy's layout
 /// (quoted header, time first) or Parquet, by the name's extension. The one reader of results:
 /// `vifs plot` and `vifs animate` read through it.
-pub fn read_results(path: &Path) -> Result<Results, String> {
-    Table::read(path)?.into_results(path)
+pub fn read_results(path: &Path) -> Result<Results, Error> {
+    Table::load(path)?.into_results(path)
 }
 
 impl Table {
     /// The table as a run's results, every column numbers; `path` names it in errors.
-    pub fn into_results(self, path: &Path) -> Result<Results, String> {
+    pub fn into_results(self, path: &Path) -> Result<Results, Error> {
         self.names
             .into_iter()
             .zip(self.columns)
             .map(|(name, column)| match column.numbers() {
                 Some(v) => Ok((name, v)),
-                None => Err(format!(
-                    "{}: column {name} holds text, not numbers: not the results of a run",
-                    path.display()
+                None => Err(Error::io(
+                    path,
+                    format!("column {name} holds text, not numbers: not the results of a run"),
                 )),
             })
             .collect()
@@ -213,8 +226,8 @@ impl<W: std::io::Write + Send> Parquet<W> {
 /// A CSV table, each column parsed as it is read (whole numbers, else numbers); the columns
 /// found to hold text are read again as text, a second pass over the file only where there are
 /// any (a sweep's status and error, never a run's results).
-fn read_csv(path: &Path) -> Result<Table, String> {
-    let failed = |e: csv::Error| format!("{}: {e}", path.display());
+fn read_csv(path: &Path) -> Result<Table, Error> {
+    let failed = |e: csv::Error| Error::io(path, e);
     let mut reader = csv::Reader::from_path(path).map_err(failed)?;
     let names: Vec<String> = reader
         .headers()
@@ -259,12 +272,12 @@ fn read_csv(path: &Path) -> Result<Table, String> {
 }
 
 /// The columns `text` says hold text, read as text (empty for the others).
-fn text_columns(path: &Path, text: &[bool]) -> Result<Vec<Vec<String>>, String> {
+fn text_columns(path: &Path, text: &[bool]) -> Result<Vec<Vec<String>>, Error> {
     let mut columns = vec![Vec::new(); text.len()];
     if !text.contains(&true) {
         return Ok(columns);
     }
-    let failed = |e: csv::Error| format!("{}: {e}", path.display());
+    let failed = |e: csv::Error| Error::io(path, e);
     let mut reader = csv::Reader::from_path(path).map_err(failed)?;
     for record in reader.records() {
         let record = record.map_err(failed)?;
@@ -275,12 +288,15 @@ fn text_columns(path: &Path, text: &[bool]) -> Result<Vec<Vec<String>>, String> 
     Ok(columns)
 }
 
-fn read_parquet(path: &Path) -> Result<Table, String> {
+fn read_parquet(path: &Path) -> Result<Table, Error> {
     use parquet::file::reader::{FileReader, SerializedFileReader};
     use parquet::record::Field;
-    let failed = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
-    let file = std::fs::File::open(path).map_err(|e| failed(&e))?;
-    let reader = SerializedFileReader::new(file).map_err(|e| failed(&e))?;
+    let failed = |e: parquet::errors::ParquetError| Error::io(path, e);
+    let file = std::fs::File::open(path).map_err(|source| Error::Io {
+        path: path.to_owned(),
+        source,
+    })?;
+    let reader = SerializedFileReader::new(file).map_err(failed)?;
     let schema = reader.metadata().file_metadata().schema_descr();
     let names: Vec<String> = schema
         .columns()
@@ -296,17 +312,18 @@ fn read_parquet(path: &Path) -> Result<Table, String> {
             _ => Column::Text(Vec::new()),
         })
         .collect();
-    for row in reader.get_row_iter(None).map_err(|e| failed(&e))? {
-        let row = row.map_err(|e| failed(&e))?;
+    for row in reader.get_row_iter(None).map_err(failed)? {
+        let row = row.map_err(failed)?;
         for (column, (name, field)) in columns.iter_mut().zip(row.get_column_iter()) {
             match (column, field) {
                 (Column::Float(v), Field::Double(x)) => v.push(*x),
                 (Column::Int(v), Field::Long(x)) => v.push(*x),
                 (Column::Text(v), Field::Str(x)) => v.push(x.clone()),
                 (_, field) => {
-                    return Err(failed(&format!(
-                        "column {name} holds {field}, not a number or text"
-                    )));
+                    return Err(Error::io(
+                        path,
+                        format!("column {name} holds {field}, not a number or text"),
+                    ));
                 }
             }
         }
@@ -336,7 +353,7 @@ mod tests {
             } else {
                 table.write_parquet(&path).unwrap();
             }
-            let back = Table::read(&path).unwrap();
+            let back = Table::load(&path).unwrap();
             assert_eq!(back.names, table.names);
             assert_eq!(back.columns[0], table.columns[0]);
             assert_eq!(back.columns[2], table.columns[2]);

@@ -35,7 +35,7 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         .output_dir
         .clone()
         .unwrap_or_else(|| csv.parent().map(PathBuf::from).unwrap_or_default());
-    let table = Table::read(csv)?;
+    let table = Table::load(csv)?;
     let written = if sweep_plot::is_sweep_table(&table) {
         sweep_plot::plot_table(&table, args.package.as_deref(), &dir)?
     } else {
