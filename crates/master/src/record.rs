@@ -7,6 +7,7 @@
 //! `<name>.partial` till then); a recording that cannot be completed (its writes failed) leaves
 //! nothing.
 
+use crate::error::Error;
 use crate::files::Partial;
 use crate::names::did_you_mean;
 use crate::run::Observer;
@@ -28,15 +29,19 @@ pub struct Selection {
 
 impl Selection {
     /// The indices of `columns` the patterns select, in the columns' order; a pattern that matches
-    /// nothing is refused with the columns there are.
-    pub fn indices(&self, columns: &[String]) -> Result<Vec<usize>, String> {
+    /// nothing is refused with the columns there are: a pattern that is none an
+    /// [`Error::Experiment`], one that matches nothing an [`Error::UnknownName`].
+    pub fn indices(&self, columns: &[String]) -> Result<Vec<usize>, Error> {
         if self.variables.is_empty() {
             return Ok((0..columns.len()).collect());
         }
         let patterns = self
             .variables
             .iter()
-            .map(|p| glob::Pattern::new(p).map_err(|e| format!("--variables {p}: {e}")))
+            .map(|p| {
+                glob::Pattern::new(p)
+                    .map_err(|e| Error::Experiment(format!("--variables {p}: {e}")))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         if let Some((text, _)) = self
             .variables
@@ -45,14 +50,14 @@ impl Selection {
             .find(|(_, p)| !columns.iter().any(|c| p.matches(c)))
         {
             let near = did_you_mean(text, columns.iter().map(String::as_str));
-            return Err(format!(
+            return Err(Error::UnknownName(format!(
                 "--variables {text} matches no output{}",
                 if near.is_empty() {
                     " (`vifs info` on the package lists the outputs)".to_owned()
                 } else {
                     near
                 }
-            ));
+            )));
         }
         Ok((0..columns.len())
             .filter(|&i| patterns.iter().any(|p| p.matches(&columns[i])))
