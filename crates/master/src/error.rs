@@ -46,6 +46,8 @@ pub enum Error {
     Cancelled { time: f64 },
     /// The run panicked (a fault of the master or of a unit's library), with the panic's message.
     Panicked(String),
+    /// `source`, in `place` (a file of the package, a set): the kind is the source's.
+    Context { place: String, source: Box<Error> },
     /// The run failed after its results had begun: they are in `path` up to then, and `source`
     /// says why it stopped.
     Recorded { path: PathBuf, source: Box<Error> },
@@ -80,7 +82,7 @@ impl Error {
             Error::Io { .. } => Kind::Io,
             Error::Cancelled { .. } => Kind::Cancelled,
             Error::Panicked(_) => Kind::Panicked,
-            Error::Recorded { source, .. } => source.kind(),
+            Error::Recorded { source, .. } | Error::Context { source, .. } => source.kind(),
         }
     }
 
@@ -90,6 +92,14 @@ impl Error {
         Error::Io {
             path: path.to_owned(),
             source: std::io::Error::other(source),
+        }
+    }
+
+    /// The error as the cause of a failure in `place` ([`Error::Context`]): `place: error`.
+    pub fn context(self, place: impl Into<String>) -> Error {
+        Error::Context {
+            place: place.into(),
+            source: Box::new(self),
         }
     }
 
@@ -120,6 +130,7 @@ impl std::fmt::Display for Error {
                 number(*time)
             ),
             Error::Io { path, .. } => write!(f, "{}", path.display()),
+            Error::Context { place, .. } => f.write_str(place),
             Error::Panicked(what) => write!(f, "the run panicked: {what}"),
             Error::Cancelled { time } => {
                 write!(f, "{} at t = {} s", crate::run::INTERRUPTED, number(*time))
@@ -162,6 +173,7 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Io { source, .. } => Some(source),
+            Error::Context { source, .. } => Some(source.as_ref()),
             // its message already holds the error's own: the causes go on beneath that
             Error::Recorded { source, .. } => source.source(),
             _ => None,

@@ -475,11 +475,13 @@ mod tests {
             ("mean:s.x/", "empty"),
         ] {
             let e = Metric::parse(text).unwrap_err();
-            assert!(e.contains(why), "{text}: {e}");
+            assert_eq!(e.kind(), crate::error::Kind::Experiment, "{text}");
+            assert!(e.to_string().contains(why), "{text}: {e}");
         }
         let m = Metric::parse("offset=absmax:body.position.y").unwrap();
         assert_eq!(m.name, "offset");
         let e = m.check(&["body.position.x".to_owned()]).unwrap_err();
-        assert!(e.contains("no output body.position.y"), "{e}");
+        assert_eq!(e.kind(), crate::error::Kind::UnknownName);
+        assert!(e.to_string().contains("no output body.position.y"), "{e}");
     }
 }

@@ -403,16 +403,21 @@ mod tests {
                 interval: 1,
             }
             .indices(&columns())
+            .map_err(|e| (e.kind(), e.to_string()))
         };
+        use crate::error::Kind;
         assert_eq!(select(&[]).unwrap(), vec![0, 1, 2]);
         assert_eq!(select(&["aero.*", "body.position.x"]).unwrap(), vec![0, 2]);
         assert_eq!(select(&["body.position.?"]).unwrap(), vec![0, 1]);
         // the nearest names, not every column
-        let e = select(&["body.*", "body.positon.x"]).unwrap_err();
+        let (kind, e) = select(&["body.*", "body.positon.x"]).unwrap_err();
+        assert_eq!(kind, Kind::UnknownName);
         assert!(e.contains("(did you mean body.position.x?)"), "{e}");
-        let e = select(&["body.*", "wind.*"]).unwrap_err();
+        let (_, e) = select(&["body.*", "wind.*"]).unwrap_err();
         assert!(e.contains("wind.*") && !e.contains("aero.force.z"), "{e}");
-        assert!(select(&["body.[x"]).unwrap_err().contains("body.[x"));
+        let (kind, e) = select(&["body.[x"]).unwrap_err();
+        assert_eq!(kind, Kind::Experiment);
+        assert!(e.contains("body.[x"), "{e}");
     }
 
     #[test]

@@ -96,13 +96,17 @@ impl Component {
             .collect()
     }
 
-    /// A resolved value as a number (Integer and Boolean too), or why it has none.
-    pub fn number(&self, variable: &str) -> Result<f64, String> {
-        match self.resolved(variable)? {
+    /// A resolved value as a number (Integer and Boolean too), or why it has none: a variable
+    /// with no value is an [`Error::UnknownName`], a String an [`Error::Parameter`].
+    pub fn number(&self, variable: &str) -> Result<f64, Error> {
+        match self.resolved(variable).map_err(Error::UnknownName)? {
             Value::Real(x) => Ok(x),
             Value::Integer(x) => Ok(x.into()),
             Value::Boolean(x) => Ok(f64::from(u8::from(x))),
-            Value::String(_) => Err(format!("{}.{variable} is a String", self.name)),
+            Value::String(_) => Err(Error::Parameter(format!(
+                "{}.{variable} is a String",
+                self.name
+            ))),
         }
     }
 
@@ -198,9 +202,7 @@ impl System {
             components,
             mapping,
         };
-        system
-            .parameter_set(choice.parameter_set.as_deref())
-            .map_err(Error::Parameter)?;
+        system.parameter_set(choice.parameter_set.as_deref())?;
         system.system_level(choice.parameter_set.as_deref())?;
         for assignment in &choice.assignments {
             system.assign(assignment)?;
@@ -231,10 +233,12 @@ impl System {
     }
 
     /// Layers 2 and 3: each component's set (bound or carried) and its inline values.
-    fn parameter_set(&mut self, set: Option<&str>) -> Result<(), String> {
+    fn parameter_set(&mut self, set: Option<&str>) -> Result<(), Error> {
         let carried = set.filter(|s| !s.ends_with(".ssv"));
         if let Some(set) = carried {
-            self.package.check_parameter_set(set)?;
+            self.package
+                .check_parameter_set(set)
+                .map_err(Error::Parameter)?;
         }
         for (i, ssd) in self.package.ssd.components.clone().into_iter().enumerate() {
             let files = match carried {
@@ -259,9 +263,9 @@ impl System {
         if set.is_none_or(|s| s.ends_with(".ssv")) {
             for binding in self.package.system_bindings.clone() {
                 let file = &binding.source;
-                let parameters = read_ssv(&mut self.package, file).map_err(Error::Parameter)?;
+                let parameters = read_ssv(&mut self.package, file)?;
                 self.add_set(&parameters)
-                    .map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
+                    .map_err(|e| e.context(file.as_str()))?;
             }
         }
         let Some(file) = set.filter(|s| s.ends_with(".ssv")) else {
@@ -271,8 +275,7 @@ impl System {
             path: file.into(),
             source,
         })?;
-        let named = |e: String| Error::Parameter(format!("{file}: {e}"));
-        let parameters = parse_ssv(&text).map_err(named)?;
+        let parameters = parse_ssv(&text).map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
         let missing: Vec<&str> = self
             .mapping
             .sources()
@@ -287,12 +290,14 @@ impl System {
                 self.package.ssd.name
             )));
         }
-        self.add_set(&parameters).map_err(named)
+        self.add_set(&parameters).map_err(|e| e.context(file))
     }
 
     /// Gives the values of a system-level file (facts or `component.variable` names); a name of
-    /// the project's other systems is passed over, any other unknown one refused.
-    fn add_set(&mut self, parameters: &[(String, Value)]) -> Result<(), String> {
+    /// the project's other systems is passed over, any other unknown one refused (an
+    /// [`Error::Parameter`]: the file's, not the caller's, name).
+    fn add_set(&mut self, parameters: &[(String, Value)]) -> Result<(), Error> {
+        let refused = |name: &str, e: String| Error::Parameter(format!("{name}: {e}"));
         let component = |name: &str| name.split_once('.').map(|(c, _)| c.to_owned());
         for (name, value) in parameters {
             let here = self.mapping.is_fact(name)
@@ -308,11 +313,8 @@ impl System {
             if !here && elsewhere {
                 continue;
             }
-            for (c, variable, ty) in self
-                .destinations(name)
-                .map_err(|e| format!("{name}: {e}"))?
-            {
-                let value = retype(value, ty).map_err(|e| format!("{name}: {e}"))?;
+            for (c, variable, ty) in self.destinations(name).map_err(|e| refused(name, e))? {
+                let value = retype(value, ty).map_err(|e| refused(name, e))?;
                 self.components[c].give(variable, value);
             }
         }
@@ -388,10 +390,11 @@ impl System {
     }
 }
 
-/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named.
-fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, String> {
-    let bytes = package.read(file)?;
-    let named = |e: String| format!("{}: {file}: {e}", package.path.display());
+/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named (an
+/// [`Error::Parameter`]).
+fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, Error> {
+    let bytes = package.read(file).map_err(Error::Parameter)?;
+    let named = |e: String| Error::Parameter(format!("{}: {file}: {e}", package.path.display()));
     let text = String::from_utf8(bytes).map_err(|_| named("not UTF-8 text".into()))?;
     parse_ssv(&text).map_err(named)
 }
