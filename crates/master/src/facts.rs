@@ -17,6 +17,7 @@ use std::collections::BTreeMap;
 
 use vifs_modeldescription::{ModelDescription, VarType, walk};
 
+use crate::error::Error;
 use crate::ssp::{FACTS, Fact, SYSTEMS, SystemSpec, Value};
 
 /// The system-level parameter set of a package's set `<set>`: `resources/<set>/facts.ssv`.
@@ -63,8 +64,13 @@ impl Mapping {
     }
 }
 
-/// A `.ssm` file's entries; a transformation (which this master does not apply) is refused.
-pub fn parse_ssm(xml: &str) -> Result<Mapping, String> {
+/// A `.ssm` file's entries; a transformation (which this master does not apply) is refused
+/// ([`Error::Package`]).
+pub fn parse_ssm(xml: &str) -> Result<Mapping, Error> {
+    parse_ssm_entries(xml).map_err(Error::Package)
+}
+
+fn parse_ssm_entries(xml: &str) -> Result<Mapping, String> {
     crate::ssp::check_root(xml, "ParameterMapping")?;
     let mut mapping = Mapping::default();
     let mut root = None;
@@ -126,8 +132,9 @@ const CONNECTOR_KINDS: &[&str] = &[
 
 /// The system-level parameter bindings of an SSD. Refuses what the own master would otherwise
 /// drop: a binding's `prefix`, a component's parameter mapping, inline system-level values or
-/// mappings, system-level connectors, nested systems, and a connector kind SSP does not have.
-pub fn system_bindings(xml: &str) -> Result<Vec<SystemBinding>, String> {
+/// mappings, system-level connectors, nested systems, and a connector kind SSP does not have
+/// ([`Error::Package`]).
+pub fn system_bindings(xml: &str) -> Result<Vec<SystemBinding>, Error> {
     let mut bindings = Vec::new();
     let mut system_level = false;
     walk(xml, |name, parent, a| {
@@ -179,18 +186,21 @@ pub fn system_bindings(xml: &str) -> Result<Vec<SystemBinding>, String> {
             _ => {}
         }
         Ok(())
-    })?;
+    })
+    .map_err(Error::Package)?;
     Ok(bindings)
 }
 
-/// The mapping of every system-level binding, read through `read` (a package's entry by path).
+/// The mapping of every system-level binding, read through `read` (a package's entry by path,
+/// or why it cannot be read: an [`Error::Package`]).
 pub fn mapping_of(
     bindings: &[SystemBinding],
     mut read: impl FnMut(&str) -> Result<String, String>,
-) -> Result<Mapping, String> {
+) -> Result<Mapping, Error> {
     let mut mapping = Mapping::default();
     for file in bindings.iter().filter_map(|b| b.mapping.as_deref()) {
-        mapping.extend(parse_ssm(&read(file)?).map_err(|e| format!("{file}: {e}"))?);
+        let text = read(file).map_err(Error::Package)?;
+        mapping.extend(parse_ssm(&text).map_err(|e| e.context(file))?);
     }
     Ok(mapping)
 }
@@ -243,12 +253,13 @@ pub struct Expanded {
 /// the system's fixed values: each fact's value (the set's, the system's or the table's
 /// default) written to each of its targets. Refuses a fact no one gives (naming every one
 /// missing), a name stated twice or stated both as a fact and as one of its targets, and a name
-/// that is neither a fact nor a component of any system.
+/// that is neither a fact nor a component of any system. A name the system lacks is an
+/// [`Error::UnknownName`], any other refusal an [`Error::Parameter`].
 pub fn expand(
     spec: &SystemSpec,
     units: &BTreeMap<&str, ModelDescription>,
     set: &[(String, Value)],
-) -> Result<Expanded, String> {
+) -> Result<Expanded, Error> {
     let scope = Scope {
         spec,
         units,
@@ -269,18 +280,19 @@ pub fn expand(
     for ((fact, targets), value) in scope.facts.iter().zip(given) {
         let value = match value {
             Some(v) => v,
-            None => Value::parse(scope.type_of(targets[0])?, fact.default.expect("checked"))?,
+            None => Value::parse(scope.type_of(targets[0])?, fact.default.expect("checked"))
+                .map_err(Error::Parameter)?,
         };
         for target in targets {
             expanded
                 .assign(&scope, target, &value)
-                .map_err(|e| format!("{}: {e}", fact.name))?;
+                .map_err(|e| e.context(fact.name))?;
             expanded
                 .mapping
                 .entries
                 .push((fact.name.to_owned(), (*target).to_owned()));
         }
-        let value = retype(&value, scope.type_of(targets[0])?)?;
+        let value = retype(&value, scope.type_of(targets[0])?).map_err(Error::Parameter)?;
         expanded.facts.push((fact.name.to_owned(), value));
     }
     for (name, value) in &own {
@@ -310,20 +322,27 @@ impl Scope<'_> {
     }
 
     /// The FMI type of `component.variable`, or why the system has no such variable.
-    fn type_of(&self, name: &str) -> Result<VarType, String> {
+    fn type_of(&self, name: &str) -> Result<VarType, Error> {
+        let unknown = |why: String| Error::UnknownName(why);
         let (component, variable) = name
             .split_once('.')
-            .ok_or_else(|| format!("{name} names no component (component.variable)"))?;
-        let md = self
-            .unit_of(component)
-            .ok_or_else(|| format!("{name}: the {} system has no {component}", self.spec.name))?;
-        md.variable(variable)
-            .map(|v| v.ty)
-            .ok_or_else(|| format!("{}: {component} has no variable {variable}", self.spec.name))
+            .ok_or_else(|| unknown(format!("{name} names no component (component.variable)")))?;
+        let md = self.unit_of(component).ok_or_else(|| {
+            unknown(format!(
+                "{name}: the {} system has no {component}",
+                self.spec.name
+            ))
+        })?;
+        md.variable(variable).map(|v| v.ty).ok_or_else(|| {
+            unknown(format!(
+                "{}: {component} has no variable {variable}",
+                self.spec.name
+            ))
+        })
     }
 
     /// The system's fixed values, each typed as the variable (or the fact's first target).
-    fn fixed(&self) -> Result<Vec<(String, Value)>, String> {
+    fn fixed(&self) -> Result<Vec<(String, Value)>, Error> {
         self.spec
             .fixed
             .iter()
@@ -335,7 +354,7 @@ impl Scope<'_> {
                     .map_or(*name, |(_, t)| t[0]);
                 Ok((
                     (*name).to_owned(),
-                    Value::parse(self.type_of(target)?, text)?,
+                    Value::parse(self.type_of(target)?, text).map_err(Error::Parameter)?,
                 ))
             })
             .collect()
@@ -346,15 +365,15 @@ impl Scope<'_> {
     fn sort<'v>(
         &self,
         entries: impl Iterator<Item = &'v (String, Value)>,
-    ) -> Result<Sorted, String> {
+    ) -> Result<Sorted, Error> {
         let mut given: Vec<Option<Value>> = vec![None; self.facts.len()];
         let mut own: Vec<(String, Value)> = Vec::new();
         for (name, value) in entries {
             let twice = || {
-                format!(
+                Error::Parameter(format!(
                     "{name} is stated twice (by the set and the {} system)",
                     self.spec.name
-                )
+                ))
             };
             if let Some(k) = self.facts.iter().position(|(f, _)| f.name == name) {
                 if given[k].replace(value.clone()).is_some() {
@@ -363,10 +382,10 @@ impl Scope<'_> {
             } else if let Some((fact, _)) =
                 self.facts.iter().find(|(_, t)| t.contains(&name.as_str()))
             {
-                return Err(format!(
+                return Err(Error::Parameter(format!(
                     "{name} is the fact {}: give {} instead (one value for every unit that states it)",
                     fact.name, fact.name
-                ));
+                )));
             } else if name
                 .split_once('.')
                 .is_some_and(|(c, _)| self.unit_of(c).is_some())
@@ -376,9 +395,9 @@ impl Scope<'_> {
                 }
                 own.push((name.clone(), value.clone()));
             } else if !known(name) {
-                return Err(format!(
+                return Err(Error::UnknownName(format!(
                     "{name} is neither a fact (insect.mass, ...) nor component.variable of any system"
-                ));
+                )));
             }
         }
         Ok((given, own))
@@ -386,7 +405,7 @@ impl Scope<'_> {
 
     /// Refuses a set that leaves a fact without a value and the table without a default,
     /// naming every one.
-    fn complete(&self, given: &[Option<Value>]) -> Result<(), String> {
+    fn complete(&self, given: &[Option<Value>]) -> Result<(), Error> {
         let missing: Vec<&str> = self
             .facts
             .iter()
@@ -397,11 +416,11 @@ impl Scope<'_> {
         if missing.is_empty() {
             return Ok(());
         }
-        Err(format!(
+        Err(Error::Parameter(format!(
             "the set lacks {}, which the {} system needs",
             missing.join(", "),
             self.spec.name
-        ))
+        )))
     }
 }
 
@@ -416,8 +435,9 @@ fn known(name: &str) -> bool {
 
 impl Expanded {
     /// Gives `component.variable` its `value`, typed as the variable.
-    fn assign(&mut self, scope: &Scope, name: &str, value: &Value) -> Result<(), String> {
-        let value = retype(value, scope.type_of(name)?).map_err(|e| format!("{name}: {e}"))?;
+    fn assign(&mut self, scope: &Scope, name: &str, value: &Value) -> Result<(), Error> {
+        let value = retype(value, scope.type_of(name)?)
+            .map_err(|e| Error::Parameter(format!("{name}: {e}")))?;
         let (component, variable) = name.split_once('.').expect("checked by type_of");
         self.components
             .get_mut(component)
@@ -483,16 +503,14 @@ mod tests {
             "target=\"body.mass\"/>",
             "target=\"body.mass\"><ssc:LinearTransformation factor=\"2\"/></ssm:MappingEntry>",
         );
-        assert!(
-            parse_ssm(&scaled)
-                .unwrap_err()
-                .contains("LinearTransformation")
-        );
-        assert!(
-            parse_ssm("<ssv:ParameterSet/>")
-                .unwrap_err()
-                .contains("root")
-        );
+        for (xml, why) in [
+            (scaled.as_str(), "LinearTransformation"),
+            ("<ssv:ParameterSet/>", "root"),
+        ] {
+            let e = parse_ssm(xml).unwrap_err();
+            assert_eq!(e.kind(), crate::error::Kind::Package, "{e}");
+            assert!(e.to_string().contains(why), "{why}: {e}");
+        }
     }
 
     #[test]
@@ -523,7 +541,8 @@ mod tests {
             (String::new(), "<ssd:Connectors><ssd:Connector name=\"x\" kind=\"outptu\"/></ssd:Connectors>".into(), "kind \"outptu\""),
         ] {
             let e = system_bindings(&ssd(&system, &component)).unwrap_err();
-            assert!(e.contains(why), "{why}: {e}");
+            assert_eq!(e.kind(), crate::error::Kind::Package, "{e}");
+            assert!(e.to_string().contains(why), "{why}: {e}");
         }
     }
 }

@@ -19,6 +19,8 @@ use std::path::Path;
 use vifs_modeldescription::{Causality, ModelDescription, VarType, walk};
 use zip::write::SimpleFileOptions;
 
+use crate::error::Error;
+
 /// A system VIFS ships as `target/ssp/<name>.ssp`.
 pub struct SystemSpec {
     pub name: &'static str,
@@ -987,7 +989,7 @@ pub fn write_ssp(
             std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let parameters = parse_ssv(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         let expanded = crate::facts::expand(spec, &units, &parameters)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+            .map_err(|e| e.context(path.display().to_string()).chain())?;
         for (instance, values) in &expanded.components {
             entries.push((
                 format!("resources/{set}/{instance}.ssv"),
@@ -1097,8 +1099,8 @@ impl Package {
         )?;
         let ssd =
             parse_ssd(&xml).map_err(|e| format!("{}: SystemStructure.ssd: {e}", path.display()))?;
-        let system_bindings =
-            crate::facts::system_bindings(&xml).map_err(|e| format!("{}: {e}", path.display()))?;
+        let system_bindings = crate::facts::system_bindings(&xml)
+            .map_err(|e| e.context(path.display().to_string()).chain())?;
         Ok(Package {
             archive,
             ssd,
@@ -1137,7 +1139,7 @@ impl Package {
     }
 
     /// The mapping of the facts to the components' parameters (empty if the package has none).
-    pub fn mapping(&mut self) -> Result<crate::facts::Mapping, String> {
+    pub fn mapping(&mut self) -> Result<crate::facts::Mapping, Error> {
         let bindings = self.system_bindings.clone();
         crate::facts::mapping_of(&bindings, |file| {
             String::from_utf8(self.read(file)?).map_err(|e| format!("{file}: {e}"))

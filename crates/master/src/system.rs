@@ -184,7 +184,7 @@ impl System {
         mds: Vec<ModelDescription>,
         choice: &Choice,
     ) -> Result<System, Error> {
-        let mapping = package.mapping().map_err(Error::Package)?;
+        let mapping = package.mapping()?;
         let components = package
             .ssd
             .components
