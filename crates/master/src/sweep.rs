@@ -144,15 +144,16 @@ impl Factor {
         text: &str,
         variables: &BTreeMap<String, ModelDescription>,
         mapping: &Mapping,
-    ) -> Result<Factor, String> {
-        let bad = |why: String| format!("--vary {text}: {why}");
+    ) -> Result<Factor, Error> {
+        let bad = |why: String| Error::Parameter(format!("--vary {text}: {why}"));
         let (name, levels) = text.split_once('=').ok_or_else(|| {
             bad("expected component.variable=start:stop:n, =v1,v2,... or =low:high".into())
         })?;
         let name = name.trim();
-        let ty = Self::type_of(name, variables, mapping).map_err(&bad)?;
-        let number = |t: &str| -> Result<f64, String> {
-            match Value::parse(ty, t).map_err(&bad)? {
+        let ty = Self::type_of(name, variables, mapping)
+            .map_err(|e| e.context(format!("--vary {text}")))?;
+        let number = |t: &str| -> Result<f64, Error> {
+            match Value::parse(ty, t).map_err(bad)? {
                 Value::Real(x) => Ok(x),
                 Value::Integer(x) => Ok(f64::from(x)),
                 Value::Boolean(x) => Ok(f64::from(u8::from(x))),
@@ -196,7 +197,7 @@ impl Factor {
         name: &str,
         variables: &BTreeMap<String, ModelDescription>,
         mapping: &Mapping,
-    ) -> Result<VarType, String> {
+    ) -> Result<VarType, Error> {
         let targets: Vec<&str> = match mapping.targets(name).collect::<Vec<_>>() {
             t if t.is_empty() => vec![name],
             t => t,
@@ -204,23 +205,26 @@ impl Factor {
         let mut types = Vec::new();
         for target in targets {
             let (component, variable) = target.split_once('.').ok_or_else(|| {
-                format!(
+                Error::UnknownName(format!(
                     "expected component.variable or a fact ({})",
                     mapping.sources().join(", ")
-                )
+                ))
             })?;
             let md = variables.get(component).ok_or_else(|| {
                 let names = variables.keys().map(String::as_str);
-                format!("the system has {}", no_component(component, names))
+                Error::UnknownName(format!("the system has {}", no_component(component, names)))
             })?;
             let v = md
                 .variable(variable)
-                .ok_or_else(|| no_variable(component, variable, md))?;
+                .ok_or_else(|| Error::UnknownName(no_variable(component, variable, md)))?;
             types.push(v.ty);
         }
         if types.iter().any(|t| *t != types[0]) {
             let names: Vec<&str> = types.iter().map(|t| t.as_str()).collect();
-            return Err(format!("its targets differ in type ({})", names.join(", ")));
+            return Err(Error::Parameter(format!(
+                "its targets differ in type ({})",
+                names.join(", ")
+            )));
         }
         Ok(types[0])
     }
@@ -385,19 +389,19 @@ pub struct Sweep {
 /// before any run.
 fn model_descriptions(
     spec: &Spec,
-) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), String> {
+) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), Error> {
     let choice = Choice {
         parameter_set: spec.parameter_set.clone(),
         assignments: spec.assignments.clone(),
     };
     let system = System::open(&spec.package, &choice)
-        .map_err(|e| format!("{}: {}", spec.package.display(), e.chain()))?;
+        .map_err(|e| e.context(spec.package.display().to_string()))?;
     let name = system.ssd().name.clone();
     let mds = system.components.into_iter().map(|c| (c.name, c.md));
     Ok((name, mds.collect(), system.mapping))
 }
 
-fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, String> {
+fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, Error> {
     let texts: Vec<String> = if spec.metrics.is_empty() {
         vec![system.to_owned()]
     } else {
@@ -412,9 +416,9 @@ fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>,
                 }
             }
             None if spec.metrics.is_empty() => {
-                return Err(format!(
+                return Err(Error::Experiment(format!(
                     "the system {system} has no ready-made metrics: give --metric (e.g. max:body.position.z)"
-                ));
+                )));
             }
             None => metrics.push(Metric::parse(text)?),
         }
@@ -422,14 +426,21 @@ fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>,
     for (i, m) in metrics.iter().enumerate() {
         m.check(columns)?;
         if metrics[..i].iter().any(|n| n.name == m.name) {
-            return Err(format!("two metrics are named {}", m.name));
+            return Err(Error::Experiment(format!(
+                "two metrics are named {}",
+                m.name
+            )));
         }
     }
     Ok(metrics)
 }
 
 impl Sweep {
-    pub fn new(spec: Spec) -> Result<Sweep, String> {
+    /// The sweep `spec` asks for, checked whole before any run: a package that cannot be used
+    /// is an [`Error::Package`], a factor or metric naming what the system lacks an
+    /// [`Error::UnknownName`], a level or set refused an [`Error::Parameter`], a design or
+    /// metric refused an [`Error::Experiment`].
+    pub fn from_spec(spec: Spec) -> Result<Sweep, Error> {
         let (system, mds, mapping) = model_descriptions(&spec)?;
         let columns: Vec<String> = mds
             .iter()
@@ -448,7 +459,7 @@ impl Sweep {
             .collect::<Result<_, _>>()?;
         for (i, f) in factors.iter().enumerate() {
             if factors[..i].iter().any(|g| g.name == f.name) {
-                return Err(format!("{} is varied twice", f.name));
+                return Err(Error::Parameter(format!("{} is varied twice", f.name)));
             }
         }
         check_divisors(&metrics, &mds)?;
@@ -461,6 +472,12 @@ impl Sweep {
             unpacked: Mutex::new(None),
             cancel: None,
         })
+    }
+
+    /// [`Sweep::from_spec`] with its error on one line ([`Error::chain`]), for callers that
+    /// carry messages.
+    pub fn new(spec: Spec) -> Result<Sweep, String> {
+        Ok(Sweep::from_spec(spec)?)
     }
 
     /// Stops the sweep once `flag` is set ([`crate::run::Options::cancel`]): the runs under way
@@ -631,21 +648,22 @@ struct Design {
 
 impl Design {
     /// Refuses a design of more than the spec's `max_runs` before anything of it is made.
-    fn new(factors: &[Factor], spec: &Spec) -> Result<Design, String> {
+    fn new(factors: &[Factor], spec: &Spec) -> Result<Design, Error> {
+        let refused = |why: String| Err(Error::Experiment(why));
         let ranges: Vec<usize> = (0..factors.len())
             .filter(|&i| matches!(factors[i].levels, Levels::Range(..)))
             .collect();
         let samples = match (spec.samples, ranges.is_empty()) {
-            (Some(0), _) => return Err("--samples must be 1 or more".into()),
+            (Some(0), _) => return refused("--samples must be 1 or more".into()),
             (Some(n), false) => n,
             (None, false) => {
-                return Err(format!(
+                return refused(format!(
                     "{} is a range (low:high): give --samples N to sample it, or start:stop:n for a grid",
                     factors[ranges[0]].name
                 ));
             }
             (Some(_), true) => {
-                return Err(
+                return refused(
                     "--samples needs a range to sample (--vary component.variable=low:high)".into(),
                 );
             }
@@ -671,7 +689,7 @@ impl Design {
                         format!(" ({})", counts.join(" x "))
                     }
                 };
-                return Err(format!(
+                return refused(format!(
                     "the design has {total} runs{factors}, more than --max-runs {max}; refused (give a larger --max-runs if it is meant)"
                 ));
             }
@@ -721,7 +739,7 @@ impl Design {
 fn check_divisors(
     metrics: &[Metric],
     mds: &BTreeMap<String, ModelDescription>,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     for m in metrics {
         for d in m.divisors() {
             let real = d.split_once('.').is_some_and(|(c, v)| {
@@ -730,10 +748,10 @@ fn check_divisors(
                     .is_some_and(|v| v.ty == VarType::Real)
             });
             if !real {
-                return Err(format!(
+                return Err(Error::UnknownName(format!(
                     "metric {}: the divisor {d} is not a Real variable of the system (component.variable)",
                     m.name
-                ));
+                )));
             }
         }
     }

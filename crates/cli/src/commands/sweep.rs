@@ -85,7 +85,7 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         max_steps: Some(run.max_steps),
         max_runs: Some(args.max_runs),
     };
-    let design = sweep::Sweep::new(spec)?.cancel_on(on_signals()?);
+    let design = sweep::Sweep::from_spec(spec)?.cancel_on(on_signals()?);
     let settings = sweep::Settings {
         jobs: args.jobs.map(|j| usize::try_from(j).unwrap_or(usize::MAX)),
         progress: super::progress(),
