@@ -234,3 +234,42 @@ fn a_single_fmu_is_a_system_of_one_component_with_its_own_experiment() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_refused_sweep_says_its_kind() {
+    use vifs_master::error::Kind;
+    use vifs_master::sweep::{Spec, Sweep};
+    let spec = |vary: &str, max_runs: Option<u64>| Spec {
+        package: package("free_flight"),
+        vary: vec![vary.into()],
+        metrics: vec!["z=final:body.position.z".into()],
+        max_runs,
+        ..Spec::default()
+    };
+    for (vary, max_runs, kind, said) in [
+        (
+            "aero.wing.lenght=0.01,0.02",
+            None,
+            Kind::UnknownName,
+            "did you mean",
+        ),
+        (
+            "aero.wing.length=0.01,x",
+            None,
+            Kind::Parameter,
+            "--vary aero.wing.length",
+        ),
+        (
+            "aero.wing.length=0.01:0.02:5",
+            Some(2),
+            Kind::Experiment,
+            "--max-runs 2",
+        ),
+    ] {
+        let Err(e) = Sweep::from_spec(spec(vary, max_runs)) else {
+            panic!("{vary} is refused")
+        };
+        assert_eq!(e.kind(), kind, "{vary}: {}", e.chain());
+        assert!(e.chain().contains(said), "{vary}: {}", e.chain());
+    }
+}
