@@ -4,4 +4,7 @@
 //! the one place these values are written; the presets ([`crate::mfi`], the controller's model)
 //! read them here.
 
+// start values such as pi/4 are written out in the XML
+#![allow(clippy::approx_constant)]
+
 include!(concat!(env!("OUT_DIR"), "/defaults.rs"));
