@@ -321,12 +321,7 @@ pub mod {} {{
 fn main() {
     let dir = Path::new("modeldescriptions");
     println!("cargo:rerun-if-changed={}", dir.display());
-    let mut files: Vec<_> = std::fs::read_dir(dir)
-        .expect("modeldescriptions/ exists")
-        .map(|e| e.expect("readable directory").path())
-        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
-        .collect();
-    files.sort();
+    let files = vifs_modeldescription::xml_files(dir).expect("modeldescriptions/ is readable");
     let mut code = String::new();
     let mut failures = Vec::new();
     for path in files {

@@ -40,12 +40,7 @@ fn constant(v: &ScalarVariable, start: &str) -> Result<String, String> {
 fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modeldescriptions");
     println!("cargo:rerun-if-changed={}", dir.display());
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .expect("modeldescriptions/ exists")
-        .map(|e| e.expect("readable directory").path())
-        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
-        .collect();
-    files.sort();
+    let files = vifs_modeldescription::xml_files(&dir).expect("modeldescriptions/ is readable");
     let mut code = String::new();
     for path in files {
         println!("cargo:rerun-if-changed={}", path.display());

@@ -134,6 +134,17 @@ fn attributes(e: &BytesStart) -> Result<Attributes, String> {
         .collect()
 }
 
+/// The `*.xml` files of `dir` (the units' modelDescriptions), sorted by name: what the build
+/// scripts generate from.
+pub fn xml_files(dir: &std::path::Path) -> std::io::Result<Vec<std::path::PathBuf>> {
+    let mut files = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<std::io::Result<Vec<_>>>()?;
+    files.retain(|p| p.extension().is_some_and(|e| e == "xml"));
+    files.sort();
+    Ok(files)
+}
+
 /// The Rust constant of a variable's name: `der(position.x)` is `DER_POSITION_X`. The name the
 /// generated tables (build.rs) and the physics' defaults give a variable's slot or start value.
 pub fn constant_name(variable: &str) -> String {
