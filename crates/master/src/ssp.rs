@@ -1199,18 +1199,18 @@ impl Package {
         sets
     }
 
-    /// Refuses a parameter set the package does not carry, with the nearest names and the sets
-    /// it has.
-    pub fn check_parameter_set(&self, set: &str) -> Result<(), String> {
+    /// Refuses a parameter set the package does not carry ([`Error::Parameter`]), with the
+    /// nearest names and the sets it has.
+    pub fn check_parameter_set(&self, set: &str) -> Result<(), Error> {
         let sets = self.parameter_sets();
         if sets.iter().any(|s| s == set) {
             return Ok(());
         }
-        Err(format!(
+        Err(Error::Parameter(format!(
             "the package has no parameter set {set}{} (it has: {})",
             crate::names::did_you_mean(set, sets.iter().map(String::as_str)),
             sets.join(", ")
-        ))
+        )))
     }
 
     /// The set the components' parameter files are bound to (`resources/<set>/...`), if they

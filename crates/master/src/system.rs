@@ -236,9 +236,7 @@ impl System {
     fn parameter_set(&mut self, set: Option<&str>) -> Result<(), Error> {
         let carried = set.filter(|s| !s.ends_with(".ssv"));
         if let Some(set) = carried {
-            self.package
-                .check_parameter_set(set)
-                .map_err(Error::Parameter)?;
+            self.package.check_parameter_set(set)?;
         }
         for (i, ssd) in self.package.ssd.components.clone().into_iter().enumerate() {
             let files = match carried {
