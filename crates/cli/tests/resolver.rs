@@ -170,7 +170,7 @@ fn an_override_goes_over_a_fact_and_the_fact_over_the_bound_set() {
 #[test]
 fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
     use vifs_master::error::Kind;
-    use vifs_master::sweep::{Spec, Sweep};
+    use vifs_master::sweep::{Spec, Status, Sweep};
     let spec = Spec {
         package: package("free_flight"),
         vary: vec!["aero.wing.length=0.011,-0.011".into()],
@@ -181,9 +181,9 @@ fn a_failed_run_says_its_kind_and_a_sweep_row_keeps_it() {
     let design = Sweep::new(spec).unwrap();
     let dir = out("kinds");
     let ok = design.run_point(0, Some(&dir), None);
-    assert_eq!((ok.status.as_str(), ok.kind), ("ok", None));
+    assert_eq!((ok.status, ok.kind), (Status::Ok, None));
     let refused = design.run_point(1, Some(&dir), None);
-    assert_eq!(refused.status, "failed");
+    assert_eq!(refused.status, Status::Failed);
     assert_eq!(refused.kind, Some(Kind::Parameter), "{}", refused.error);
     assert!(
         refused.error.contains("outside its range"),
@@ -234,4 +234,43 @@ fn a_single_fmu_is_a_system_of_one_component_with_its_own_experiment() {
         "{refused}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_refused_sweep_says_its_kind() {
+    use vifs_master::error::Kind;
+    use vifs_master::sweep::{Spec, Sweep};
+    let spec = |vary: &str, max_runs: Option<u64>| Spec {
+        package: package("free_flight"),
+        vary: vec![vary.into()],
+        metrics: vec!["z=final:body.position.z".into()],
+        max_runs,
+        ..Spec::default()
+    };
+    for (vary, max_runs, kind, said) in [
+        (
+            "aero.wing.lenght=0.01,0.02",
+            None,
+            Kind::UnknownName,
+            "did you mean",
+        ),
+        (
+            "aero.wing.length=0.01,x",
+            None,
+            Kind::Parameter,
+            "--vary aero.wing.length",
+        ),
+        (
+            "aero.wing.length=0.01:0.02:5",
+            Some(2),
+            Kind::Experiment,
+            "--max-runs 2",
+        ),
+    ] {
+        let Err(e) = Sweep::from_spec(spec(vary, max_runs)) else {
+            panic!("{vary} is refused")
+        };
+        assert_eq!(e.kind(), kind, "{vary}: {}", e.chain());
+        assert!(e.chain().contains(said), "{vary}: {}", e.chain());
+    }
 }

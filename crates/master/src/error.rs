@@ -4,7 +4,7 @@
 //! variant's message is the one the user reads; [`std::error::Error::source`] gives the cause
 //! beneath it where there is one (an I/O error, the failure a recording was cut short by).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use crate::format::number;
 
@@ -46,6 +46,8 @@ pub enum Error {
     Cancelled { time: f64 },
     /// The run panicked (a fault of the master or of a unit's library), with the panic's message.
     Panicked(String),
+    /// `source`, in `place` (a file of the package, a set): the kind is the source's.
+    Context { place: String, source: Box<Error> },
     /// The run failed after its results had begun: they are in `path` up to then, and `source`
     /// says why it stopped.
     Recorded { path: PathBuf, source: Box<Error> },
@@ -80,7 +82,24 @@ impl Error {
             Error::Io { .. } => Kind::Io,
             Error::Cancelled { .. } => Kind::Cancelled,
             Error::Panicked(_) => Kind::Panicked,
-            Error::Recorded { source, .. } => source.kind(),
+            Error::Recorded { source, .. } | Error::Context { source, .. } => source.kind(),
+        }
+    }
+
+    /// An [`Error::Io`] on `path` whose cause is `source`: an I/O error, or a format's (CSV,
+    /// Parquet, zip, JSON) or a message saying what in the file is wrong.
+    pub fn io(path: &Path, source: impl Into<Box<dyn std::error::Error + Send + Sync>>) -> Error {
+        Error::Io {
+            path: path.to_owned(),
+            source: std::io::Error::other(source),
+        }
+    }
+
+    /// The error as the cause of a failure in `place` ([`Error::Context`]): `place: error`.
+    pub fn context(self, place: impl Into<String>) -> Error {
+        Error::Context {
+            place: place.into(),
+            source: Box::new(self),
         }
     }
 
@@ -111,6 +130,7 @@ impl std::fmt::Display for Error {
                 number(*time)
             ),
             Error::Io { path, .. } => write!(f, "{}", path.display()),
+            Error::Context { place, .. } => f.write_str(place),
             Error::Panicked(what) => write!(f, "the run panicked: {what}"),
             Error::Cancelled { time } => {
                 write!(f, "{} at t = {} s", crate::run::INTERRUPTED, number(*time))
@@ -153,6 +173,7 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Io { source, .. } => Some(source),
+            Error::Context { source, .. } => Some(source.as_ref()),
             // its message already holds the error's own: the causes go on beneath that
             Error::Recorded { source, .. } => source.source(),
             _ => None,

@@ -7,6 +7,7 @@
 //! `<name>.partial` till then); a recording that cannot be completed (its writes failed) leaves
 //! nothing.
 
+use crate::error::Error;
 use crate::files::Partial;
 use crate::names::did_you_mean;
 use crate::run::Observer;
@@ -28,15 +29,19 @@ pub struct Selection {
 
 impl Selection {
     /// The indices of `columns` the patterns select, in the columns' order; a pattern that matches
-    /// nothing is refused with the columns there are.
-    pub fn indices(&self, columns: &[String]) -> Result<Vec<usize>, String> {
+    /// nothing is refused with the columns there are: a pattern that is none an
+    /// [`Error::Experiment`], one that matches nothing an [`Error::UnknownName`].
+    pub fn indices(&self, columns: &[String]) -> Result<Vec<usize>, Error> {
         if self.variables.is_empty() {
             return Ok((0..columns.len()).collect());
         }
         let patterns = self
             .variables
             .iter()
-            .map(|p| glob::Pattern::new(p).map_err(|e| format!("--variables {p}: {e}")))
+            .map(|p| {
+                glob::Pattern::new(p)
+                    .map_err(|e| Error::Experiment(format!("--variables {p}: {e}")))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         if let Some((text, _)) = self
             .variables
@@ -45,14 +50,14 @@ impl Selection {
             .find(|(_, p)| !columns.iter().any(|c| p.matches(c)))
         {
             let near = did_you_mean(text, columns.iter().map(String::as_str));
-            return Err(format!(
+            return Err(Error::UnknownName(format!(
                 "--variables {text} matches no output{}",
                 if near.is_empty() {
                     " (`vifs info` on the package lists the outputs)".to_owned()
                 } else {
                     near
                 }
-            ));
+            )));
         }
         Ok((0..columns.len())
             .filter(|&i| patterns.iter().any(|p| p.matches(&columns[i])))
@@ -398,16 +403,21 @@ mod tests {
                 interval: 1,
             }
             .indices(&columns())
+            .map_err(|e| (e.kind(), e.to_string()))
         };
+        use crate::error::Kind;
         assert_eq!(select(&[]).unwrap(), vec![0, 1, 2]);
         assert_eq!(select(&["aero.*", "body.position.x"]).unwrap(), vec![0, 2]);
         assert_eq!(select(&["body.position.?"]).unwrap(), vec![0, 1]);
         // the nearest names, not every column
-        let e = select(&["body.*", "body.positon.x"]).unwrap_err();
+        let (kind, e) = select(&["body.*", "body.positon.x"]).unwrap_err();
+        assert_eq!(kind, Kind::UnknownName);
         assert!(e.contains("(did you mean body.position.x?)"), "{e}");
-        let e = select(&["body.*", "wind.*"]).unwrap_err();
+        let (_, e) = select(&["body.*", "wind.*"]).unwrap_err();
         assert!(e.contains("wind.*") && !e.contains("aero.force.z"), "{e}");
-        assert!(select(&["body.[x"]).unwrap_err().contains("body.[x"));
+        let (kind, e) = select(&["body.[x"]).unwrap_err();
+        assert_eq!(kind, Kind::Experiment);
+        assert!(e.contains("body.[x"), "{e}");
     }
 
     #[test]
@@ -490,7 +500,7 @@ mod tests {
                 recorder.observe(1e-4 * x, &[x, -x, 0.5 * x]).unwrap();
             }
             recorder.finish().unwrap();
-            let table = table::Table::read(&path).unwrap();
+            let table = table::Table::load(&path).unwrap();
             assert_eq!(table.rows(), rows, "{name}");
             let last = rows as f64 - 1.0;
             let value = |c: usize| match &table.columns[c] {

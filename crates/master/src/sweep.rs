@@ -157,15 +157,16 @@ impl Factor {
         text: &str,
         variables: &BTreeMap<String, ModelDescription>,
         mapping: &Mapping,
-    ) -> Result<Factor, String> {
-        let bad = |why: String| format!("--vary {text}: {why}");
+    ) -> Result<Factor, Error> {
+        let bad = |why: String| Error::Parameter(format!("--vary {text}: {why}"));
         let (name, levels) = text.split_once('=').ok_or_else(|| {
             bad("expected component.variable=start:stop:n, =v1,v2,... or =low:high".into())
         })?;
         let name = name.trim();
-        let ty = Self::type_of(name, variables, mapping).map_err(&bad)?;
-        let number = |t: &str| -> Result<f64, String> {
-            match Value::parse(ty, t).map_err(&bad)? {
+        let ty = Self::type_of(name, variables, mapping)
+            .map_err(|e| e.context(format!("--vary {text}")))?;
+        let number = |t: &str| -> Result<f64, Error> {
+            match Value::parse(ty, t).map_err(bad)? {
                 Value::Real(x) => Ok(x),
                 Value::Integer(x) => Ok(f64::from(x)),
                 Value::Boolean(x) => Ok(f64::from(u8::from(x))),
@@ -209,7 +210,7 @@ impl Factor {
         name: &str,
         variables: &BTreeMap<String, ModelDescription>,
         mapping: &Mapping,
-    ) -> Result<VarType, String> {
+    ) -> Result<VarType, Error> {
         let targets: Vec<&str> = match mapping.targets(name).collect::<Vec<_>>() {
             t if t.is_empty() => vec![name],
             t => t,
@@ -217,23 +218,26 @@ impl Factor {
         let mut types = Vec::new();
         for target in targets {
             let (component, variable) = target.split_once('.').ok_or_else(|| {
-                format!(
+                Error::UnknownName(format!(
                     "expected component.variable or a fact ({})",
                     mapping.sources().join(", ")
-                )
+                ))
             })?;
             let md = variables.get(component).ok_or_else(|| {
                 let names = variables.keys().map(String::as_str);
-                format!("the system has {}", no_component(component, names))
+                Error::UnknownName(format!("the system has {}", no_component(component, names)))
             })?;
             let v = md
                 .variable(variable)
-                .ok_or_else(|| no_variable(component, variable, md))?;
+                .ok_or_else(|| Error::UnknownName(no_variable(component, variable, md)))?;
             types.push(v.ty);
         }
         if types.iter().any(|t| *t != types[0]) {
             let names: Vec<&str> = types.iter().map(|t| t.as_str()).collect();
-            return Err(format!("its targets differ in type ({})", names.join(", ")));
+            return Err(Error::Parameter(format!(
+                "its targets differ in type ({})",
+                names.join(", ")
+            )));
         }
         Ok(types[0])
     }
@@ -313,9 +317,7 @@ pub struct Row {
     pub parameters: Vec<f64>,
     /// Over the run as far as it went (to a crash too).
     pub metrics: Vec<f64>,
-    /// "ok", "crashed" (a unit ended the run before its stop time: the body touched a surface)
-    /// or "failed".
-    pub status: String,
+    pub status: Status,
     /// Where a crashed run ended [s]; NaN otherwise.
     pub crash_time: f64,
     /// The surface a crashed run's body touched ("left wall", "right wall", "floor",
@@ -327,6 +329,42 @@ pub struct Row {
     /// back from a table, which records the message alone).
     pub kind: Option<Kind>,
     pub wall_seconds: f64,
+}
+
+/// How a design point's run ended, written to the table's `status` column as its
+/// [`Status::as_str`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Status {
+    /// The run reached its stop time.
+    Ok,
+    /// A unit ended the run before its stop time: the body touched a surface.
+    Crashed,
+    /// The run failed (the row's error says why).
+    Failed,
+}
+
+impl Status {
+    pub const ALL: [Status; 3] = [Status::Ok, Status::Crashed, Status::Failed];
+
+    /// The text of the table's `status` column: "ok", "crashed" or "failed".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::Crashed => "crashed",
+            Status::Failed => "failed",
+        }
+    }
+
+    /// The status a table's `status` column names.
+    pub fn parse(text: &str) -> Option<Status> {
+        Status::ALL.into_iter().find(|s| s.as_str() == text)
+    }
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
 }
 
 /// Where on a sweep's CSV row, after the parameters and the metrics, each of the last columns is.
@@ -364,20 +402,20 @@ pub struct Sweep {
 /// before any run.
 fn model_descriptions(
     spec: &Spec,
-) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), String> {
+) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), Error> {
     let choice = Choice {
         parameter_set: spec.parameter_set.clone(),
         assignments: spec.assignments.clone(),
-        replacements: spec.replacements()?,
+        replacements: spec.replacements().map_err(Error::Experiment)?,
     };
     let system = System::open(&spec.package, &choice)
-        .map_err(|e| format!("{}: {}", spec.package.display(), e.chain()))?;
+        .map_err(|e| e.context(spec.package.display().to_string()))?;
     let name = system.ssd().name.clone();
     let mds = system.components.into_iter().map(|c| (c.name, c.md));
     Ok((name, mds.collect(), system.mapping))
 }
 
-fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, String> {
+fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, Error> {
     let texts: Vec<String> = if spec.metrics.is_empty() {
         vec![system.to_owned()]
     } else {
@@ -392,9 +430,9 @@ fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>,
                 }
             }
             None if spec.metrics.is_empty() => {
-                return Err(format!(
+                return Err(Error::Experiment(format!(
                     "the system {system} has no ready-made metrics: give --metric (e.g. max:body.position.z)"
-                ));
+                )));
             }
             None => metrics.push(Metric::parse(text)?),
         }
@@ -402,14 +440,21 @@ fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>,
     for (i, m) in metrics.iter().enumerate() {
         m.check(columns)?;
         if metrics[..i].iter().any(|n| n.name == m.name) {
-            return Err(format!("two metrics are named {}", m.name));
+            return Err(Error::Experiment(format!(
+                "two metrics are named {}",
+                m.name
+            )));
         }
     }
     Ok(metrics)
 }
 
 impl Sweep {
-    pub fn new(spec: Spec) -> Result<Sweep, String> {
+    /// The sweep `spec` asks for, checked whole before any run: a package that cannot be used
+    /// is an [`Error::Package`], a factor or metric naming what the system lacks an
+    /// [`Error::UnknownName`], a level or set refused an [`Error::Parameter`], a design or
+    /// metric refused an [`Error::Experiment`].
+    pub fn from_spec(spec: Spec) -> Result<Sweep, Error> {
         let (system, mds, mapping) = model_descriptions(&spec)?;
         let columns: Vec<String> = mds
             .iter()
@@ -428,7 +473,7 @@ impl Sweep {
             .collect::<Result<_, _>>()?;
         for (i, f) in factors.iter().enumerate() {
             if factors[..i].iter().any(|g| g.name == f.name) {
-                return Err(format!("{} is varied twice", f.name));
+                return Err(Error::Parameter(format!("{} is varied twice", f.name)));
             }
         }
         check_divisors(&metrics, &mds)?;
@@ -441,6 +486,12 @@ impl Sweep {
             unpacked: Mutex::new(None),
             cancel: None,
         })
+    }
+
+    /// [`Sweep::from_spec`] with its error on one line ([`Error::chain`]), for callers that
+    /// carry messages.
+    pub fn new(spec: Spec) -> Result<Sweep, String> {
+        Ok(Sweep::from_spec(spec)?)
     }
 
     /// Stops the sweep once `flag` is set ([`crate::run::Options::cancel`]): the runs under way
@@ -516,16 +567,16 @@ impl Sweep {
         let one_line = |text: &str| text.split_whitespace().collect::<Vec<_>>().join(" ");
         let kind = outcome.as_ref().err().map(Error::kind);
         let (status, error, metrics, crash_time, crash_surface) = match outcome {
-            Ok((values, None)) => ("ok", String::new(), values, f64::NAN, String::new()),
+            Ok((values, None)) => (Status::Ok, String::new(), values, f64::NAN, String::new()),
             Ok((values, Some(ended))) => (
-                "crashed",
+                Status::Crashed,
                 one_line(&ended.to_string()),
                 values,
                 ended.time,
                 surface(&ended),
             ),
             Err(e) => (
-                "failed",
+                Status::Failed,
                 one_line(&e.chain()),
                 vec![f64::NAN; self.metrics.len()],
                 f64::NAN,
@@ -536,7 +587,7 @@ impl Sweep {
             run: index,
             parameters: self.point(index),
             metrics,
-            status: status.to_owned(),
+            status,
             crash_time,
             crash_surface,
             error,
@@ -613,21 +664,22 @@ struct Design {
 
 impl Design {
     /// Refuses a design of more than the spec's `max_runs` before anything of it is made.
-    fn new(factors: &[Factor], spec: &Spec) -> Result<Design, String> {
+    fn new(factors: &[Factor], spec: &Spec) -> Result<Design, Error> {
+        let refused = |why: String| Err(Error::Experiment(why));
         let ranges: Vec<usize> = (0..factors.len())
             .filter(|&i| matches!(factors[i].levels, Levels::Range(..)))
             .collect();
         let samples = match (spec.samples, ranges.is_empty()) {
-            (Some(0), _) => return Err("--samples must be 1 or more".into()),
+            (Some(0), _) => return refused("--samples must be 1 or more".into()),
             (Some(n), false) => n,
             (None, false) => {
-                return Err(format!(
+                return refused(format!(
                     "{} is a range (low:high): give --samples N to sample it, or start:stop:n for a grid",
                     factors[ranges[0]].name
                 ));
             }
             (Some(_), true) => {
-                return Err(
+                return refused(
                     "--samples needs a range to sample (--vary component.variable=low:high)".into(),
                 );
             }
@@ -653,7 +705,7 @@ impl Design {
                         format!(" ({})", counts.join(" x "))
                     }
                 };
-                return Err(format!(
+                return refused(format!(
                     "the design has {total} runs{factors}, more than --max-runs {max}; refused (give a larger --max-runs if it is meant)"
                 ));
             }
@@ -703,7 +755,7 @@ impl Design {
 fn check_divisors(
     metrics: &[Metric],
     mds: &BTreeMap<String, ModelDescription>,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     for m in metrics {
         for d in m.divisors() {
             let real = d.split_once('.').is_some_and(|(c, v)| {
@@ -712,10 +764,10 @@ fn check_divisors(
                     .is_some_and(|v| v.ty == VarType::Real)
             });
             if !real {
-                return Err(format!(
+                return Err(Error::UnknownName(format!(
                     "metric {}: the divisor {d} is not a Real variable of the system (component.variable)",
                     m.name
-                ));
+                )));
             }
         }
     }
@@ -748,7 +800,7 @@ pub struct Report {
     /// Rows already in the table, not run again.
     pub kept: usize,
     pub failed: usize,
-    /// Runs a unit ended before their stop time (status "crashed").
+    /// Runs a unit ended before their stop time ([`Status::Crashed`]).
     pub crashed: usize,
     pub wall_seconds: f64,
     pub csv: PathBuf,
@@ -767,7 +819,7 @@ pub fn table(sweep: &Sweep, rows: &[Row]) -> Table {
         columns.push(Column::Float(rows.iter().map(|r| r.metrics[i]).collect()));
     }
     columns.push(Column::Text(
-        rows.iter().map(|r| r.status.clone()).collect(),
+        rows.iter().map(|r| r.status.as_str().to_owned()).collect(),
     ));
     columns.push(Column::Float(rows.iter().map(|r| r.crash_time).collect()));
     columns.push(Column::Text(
@@ -790,7 +842,7 @@ fn record(row: &Row) -> Vec<String> {
             .map(|x| format!("{x:?}")),
     );
     out.extend([
-        row.status.clone(),
+        row.status.as_str().to_owned(),
         format!("{:?}", row.crash_time),
         row.crash_surface.clone(),
         row.error.clone(),
@@ -833,8 +885,9 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
             break;
         };
         let values: Option<Vec<f64>> = (1..1 + np + nm).map(number).collect();
-        let (Some(values), Some(crash_time), Some(wall)) = (
+        let (Some(values), Some(status), Some(crash_time), Some(wall)) = (
             values,
+            record.get(np + nm + STATUS).and_then(Status::parse),
             number(np + nm + CRASH_TIME),
             number(np + nm + WALL_TIME),
         ) else {
@@ -855,7 +908,7 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
                 run,
                 parameters: values[..np].to_vec(),
                 metrics: values[np..].to_vec(),
-                status: record[np + nm + STATUS].to_owned(),
+                status,
                 crash_time,
                 crash_surface: record[np + nm + CRASH_SURFACE].to_owned(),
                 error: record[np + nm + ERROR].to_owned(),
@@ -989,8 +1042,8 @@ pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, St
         threads,
         interrupted,
         kept,
-        failed: rows.iter().filter(|r| r.status == "failed").count(),
-        crashed: rows.iter().filter(|r| r.status == "crashed").count(),
+        failed: rows.iter().filter(|r| r.status == Status::Failed).count(),
+        crashed: rows.iter().filter(|r| r.status == Status::Crashed).count(),
         wall_seconds: wall.elapsed().as_secs_f64(),
         csv: csv_path,
         parquet: parquet_path,
@@ -1008,7 +1061,7 @@ fn resume(
     let mut done = journal(sweep, csv_path)?;
     same_specification(sweep, stem, !done.is_empty())?;
     if retry_failed {
-        done.retain(|_, row| row.status != "failed");
+        done.retain(|_, row| row.status != Status::Failed);
     }
     let kept_rows: Vec<Row> = done.values().cloned().collect();
     // rewritten whole first: a row cut short by a kill must not precede the new ones
@@ -1068,10 +1121,10 @@ fn run_missing(
                 .map(|d| d.join(format!("run-{i:05}.csv")));
             let row = sweep.run_point(i, settings.unpack_dir.as_deref(), trajectory.as_deref());
             // a run stopped by the cancel did not fail: it is no row (a resume runs it)
-            if row.status != "ok" && sweep.cancelled() {
+            if row.status != Status::Ok && sweep.cancelled() {
                 return;
             }
-            if row.status == "failed" {
+            if row.status == Status::Failed {
                 let n = failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 if let Some(bar) = &bar {
                     bar.set_message(format!("({n} failed)"));

@@ -100,13 +100,17 @@ impl Component {
             .collect()
     }
 
-    /// A resolved value as a number (Integer and Boolean too), or why it has none.
-    pub fn number(&self, variable: &str) -> Result<f64, String> {
-        match self.resolved(variable)? {
+    /// A resolved value as a number (Integer and Boolean too), or why it has none: a variable
+    /// with no value is an [`Error::UnknownName`], a String an [`Error::Parameter`].
+    pub fn number(&self, variable: &str) -> Result<f64, Error> {
+        match self.resolved(variable).map_err(Error::UnknownName)? {
             Value::Real(x) => Ok(x),
             Value::Integer(x) => Ok(x.into()),
             Value::Boolean(x) => Ok(f64::from(u8::from(x))),
-            Value::String(_) => Err(format!("{}.{variable} is a String", self.name)),
+            Value::String(_) => Err(Error::Parameter(format!(
+                "{}.{variable} is a String",
+                self.name
+            ))),
         }
     }
 
@@ -190,7 +194,7 @@ impl System {
         mds: Vec<ModelDescription>,
         choice: &Choice,
     ) -> Result<System, Error> {
-        let mapping = package.mapping().map_err(Error::Package)?;
+        let mapping = package.mapping()?;
         let components = package
             .ssd
             .components
@@ -211,9 +215,7 @@ impl System {
         };
         system.check_replaced()?;
         let mut skipped = BTreeMap::new();
-        system
-            .parameter_set(choice.parameter_set.as_deref(), &mut skipped)
-            .map_err(Error::Parameter)?;
+        system.parameter_set(choice.parameter_set.as_deref(), &mut skipped)?;
         system.skip_facts(&mut skipped);
         system.system_level(choice.parameter_set.as_deref())?;
         for assignment in &choice.assignments {
@@ -324,7 +326,7 @@ impl System {
     }
 
     /// Layers 2 and 3: each component's set (bound or carried) and its inline values.
-    fn parameter_set(&mut self, set: Option<&str>, skipped: &mut Skipped) -> Result<(), String> {
+    fn parameter_set(&mut self, set: Option<&str>, skipped: &mut Skipped) -> Result<(), Error> {
         let carried = set.filter(|s| !s.ends_with(".ssv"));
         if let Some(set) = carried {
             self.package.check_parameter_set(set)?;
@@ -356,9 +358,9 @@ impl System {
         if set.is_none_or(|s| s.ends_with(".ssv")) {
             for binding in self.package.system_bindings.clone() {
                 let file = &binding.source;
-                let parameters = read_ssv(&mut self.package, file).map_err(Error::Parameter)?;
+                let parameters = read_ssv(&mut self.package, file)?;
                 self.add_set(&parameters)
-                    .map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
+                    .map_err(|e| e.context(file.as_str()))?;
             }
         }
         let Some(file) = set.filter(|s| s.ends_with(".ssv")) else {
@@ -368,8 +370,7 @@ impl System {
             path: file.into(),
             source,
         })?;
-        let named = |e: String| Error::Parameter(format!("{file}: {e}"));
-        let parameters = parse_ssv(&text).map_err(named)?;
+        let parameters = parse_ssv(&text).map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
         let missing: Vec<&str> = self
             .mapping
             .sources()
@@ -384,12 +385,14 @@ impl System {
                 self.package.ssd.name
             )));
         }
-        self.add_set(&parameters).map_err(named)
+        self.add_set(&parameters).map_err(|e| e.context(file))
     }
 
     /// Gives the values of a system-level file (facts or `component.variable` names); a name of
-    /// the project's other systems is passed over, any other unknown one refused.
-    fn add_set(&mut self, parameters: &[(String, Value)]) -> Result<(), String> {
+    /// the project's other systems is passed over, any other unknown one refused (an
+    /// [`Error::Parameter`]: the file's, not the caller's, name).
+    fn add_set(&mut self, parameters: &[(String, Value)]) -> Result<(), Error> {
+        let refused = |name: &str, e: String| Error::Parameter(format!("{name}: {e}"));
         let component = |name: &str| name.split_once('.').map(|(c, _)| c.to_owned());
         for (name, value) in parameters {
             let here = self.mapping.is_fact(name)
@@ -405,11 +408,8 @@ impl System {
             if !here && elsewhere {
                 continue;
             }
-            for (c, variable, ty) in self
-                .destinations(name)
-                .map_err(|e| format!("{name}: {e}"))?
-            {
-                let value = retype(value, ty).map_err(|e| format!("{name}: {e}"))?;
+            for (c, variable, ty) in self.destinations(name).map_err(|e| refused(name, e))? {
+                let value = retype(value, ty).map_err(|e| refused(name, e))?;
                 self.components[c].give(variable, value);
             }
         }
@@ -496,10 +496,11 @@ impl System {
 /// The parameters a replaced unit lacks, by component.
 type Skipped = BTreeMap<String, std::collections::BTreeSet<String>>;
 
-/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named.
-fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, String> {
-    let bytes = package.read(file)?;
-    let named = |e: String| format!("{}: {file}: {e}", package.path.display());
+/// The parameters of the package's SSV `file`; one that is not an SSV is refused, named (an
+/// [`Error::Parameter`]).
+fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, Error> {
+    let bytes = package.read(file).map_err(Error::Parameter)?;
+    let named = |e: String| Error::Parameter(format!("{}: {file}: {e}", package.path.display()));
     let text = String::from_utf8(bytes).map_err(|_| named("not UTF-8 text".into()))?;
     parse_ssv(&text).map_err(named)
 }

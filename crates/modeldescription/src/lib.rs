@@ -137,6 +137,38 @@ fn attributes(e: &BytesStart) -> Result<Attributes, String> {
         .collect()
 }
 
+/// The `*.xml` files of `dir` (the units' modelDescriptions), sorted by name: what the build
+/// scripts generate from.
+pub fn xml_files(dir: &std::path::Path) -> std::io::Result<Vec<std::path::PathBuf>> {
+    let mut files = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<std::io::Result<Vec<_>>>()?;
+    files.retain(|p| p.extension().is_some_and(|e| e == "xml"));
+    files.sort();
+    Ok(files)
+}
+
+/// The Rust constant of a variable's name: `der(position.x)` is `DER_POSITION_X`. The name the
+/// generated tables (build.rs) and the physics' defaults give a variable's slot or start value.
+pub fn constant_name(variable: &str) -> String {
+    variable
+        .replace(['.', '[', ']', '('], "_")
+        .replace(')', "")
+        .to_uppercase()
+}
+
+/// The Rust module of a unit: `BodyDynamics` is `body_dynamics`.
+pub fn module_name(unit: &str) -> String {
+    let mut out = String::new();
+    for (i, ch) in unit.chars().enumerate() {
+        if ch.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.push(ch.to_ascii_lowercase());
+    }
+    out
+}
+
 /// Walks the elements of `xml`, giving each its local name (namespace prefix dropped), its
 /// parent's local name and its attributes. Shared by this crate and the SSD/SSV readers.
 pub fn walk(
