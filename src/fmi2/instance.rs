@@ -85,6 +85,45 @@ pub struct Instance<M: Model> {
     /// but initialization where the unit has no tunable parameter): a set there leaves the
     /// outputs of the state alone as they were, with no test per value.
     real_inputs_only: u32,
+    /// The model last built, with what it was built from ([`Instance::build`]).
+    built: Option<(Given, M)>,
+}
+
+/// What [`Model::new`] builds a model from: the time and the values the master may set (the
+/// parameters and inputs; the outputs, which the model writes, are left out), Reals by their
+/// bits.
+#[derive(PartialEq)]
+struct Given {
+    time: u64,
+    real: Vec<u64>,
+    integer: Vec<i32>,
+    boolean: Vec<bool>,
+    string: Vec<String>,
+}
+
+impl Given {
+    fn of(interface: &Interface, values: &Values, time: f64) -> Given {
+        let mut given = Given {
+            time: time.to_bits(),
+            real: Vec::new(),
+            integer: Vec::new(),
+            boolean: Vec::new(),
+            string: Vec::new(),
+        };
+        let set = interface
+            .variables
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+        for v in set {
+            match v.ty {
+                VarType::Real => given.real.push(values.real[v.slot].to_bits()),
+                VarType::Integer => given.integer.push(values.integer[v.slot]),
+                VarType::Boolean => given.boolean.push(values.boolean[v.slot]),
+                VarType::String => given.string.push(values.string[v.slot].clone()),
+            }
+        }
+        given
+    }
 }
 
 /// How far the outputs in the values are those of the present inputs, parameters, state and time.
@@ -336,7 +375,25 @@ impl<M: Model> Instance<M> {
                 })
                 .map(|state| state as u32)
                 .sum(),
+            built: None,
         }
+    }
+
+    /// The model of the present values and time: a copy of the one last built if it was built
+    /// from the same parameters, inputs and time, else built now. Initialization reads the
+    /// outputs several times and then exits with the same values, and a build may be costly
+    /// (the controller's design); a model is a function of what it is built from, and the copy
+    /// is taken before any output or step changed it.
+    fn build(&mut self) -> Result<M, String> {
+        let given = Given::of(M::INTERFACE, &self.run.values, self.run.time);
+        if let Some((built, model)) = &self.built
+            && *built == given
+        {
+            return Ok(model.clone());
+        }
+        let model = M::new(&self.run.values, self.run.time)?;
+        self.built = Some((given, model.clone()));
+        Ok(model)
     }
 
     fn fresh_run() -> Snapshot<M> {
@@ -413,7 +470,7 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         self.check(Function::ExitInitializationMode)?;
-        let model = M::new(&self.run.values, self.run.time).map_err(error)?;
+        let model = self.build().map_err(error)?;
         self.run.model = Some(model);
         self.outputs = Outputs::Stale;
         self.update_outputs()?;
@@ -456,7 +513,7 @@ impl<M: Model> Instance<M> {
     fn compute_outputs(&mut self) -> Outcome {
         let rebuild = self.run.state == State::InitializationMode || self.run.model.is_none();
         if rebuild {
-            self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
+            self.run.model = Some(self.build().map_err(error)?);
         }
         let model = self.run.model.as_mut().expect("built above");
         let values = &mut self.run.values;

@@ -20,7 +20,7 @@ pub struct Claim {
 
 /// The same file is at `path` as `file` is (another process may have renamed or removed it
 /// between our open and our lock).
-fn still_at(file: &File, path: &Path) -> bool {
+pub(crate) fn still_at(file: &File, path: &Path) -> bool {
     #[cfg(unix)]
     {
         use std::os::unix::fs::MetadataExt;

@@ -4,6 +4,7 @@
 //! and the Python module all call it. It installs no process-wide state: each FMU instance logs
 //! through its own callback context (see [`slave`]).
 
+pub mod cache;
 pub mod error;
 pub mod facts;
 pub mod files;

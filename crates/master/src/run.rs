@@ -25,6 +25,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::traits::FmiImport;
 use vifs_modeldescription::{Causality, ModelDescription, VarType, Variability};
 
+use crate::cache::Cache;
 use crate::error::Error;
 use crate::files::RunFolder;
 use crate::format::number;
@@ -67,6 +68,9 @@ pub struct Options {
     pub time_units: bool,
     /// The package's FMUs unpacked once for many runs (a sweep's), instead of per run.
     pub unpacked: Option<std::sync::Arc<Unpacked>>,
+    /// Unpack every FMU afresh for this run, not from the cache of unpacked FMUs
+    /// ([`crate::cache`]).
+    pub no_cache: bool,
     /// Set by the front end (the command line on SIGINT or SIGTERM) to stop the run at the
     /// next communication point: it then ends as a failed run does, every observer finished
     /// (a recording complete with the rows so far). The library installs no signal handler.
@@ -96,6 +100,8 @@ pub struct Unpacked {
     package: PathBuf,
     /// By the component's source in the package (`resources/Aerodynamics.fmu`).
     fmus: BTreeMap<String, (std::sync::Arc<Fmi2Import>, ModelDescription)>,
+    /// The cache entries the FMUs were loaded from, held in use; dropped after the FMUs.
+    _entries: Vec<crate::cache::Entry>,
     /// Holds the FMUs' folders; dropped after them (fields drop in order).
     folder: RunFolder,
 }
@@ -120,22 +126,54 @@ impl Unpacked {
 
     /// [`Unpacked::new`] with another limit for all the package's FMUs together.
     pub fn within(path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, String> {
-        Self::of(&mut Package::open(path)?, path, dir, limit)
+        Self::of(&mut Package::open(path)?, path, dir, limit, None)
     }
 
-    fn of(package: &mut Package, path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, String> {
+    /// The package's FMUs from `cache` (unpacked into it where it has them not), loaded
+    /// through a run folder under `dir`; without a cache as [`Unpacked::new`].
+    pub fn cached(path: &Path, dir: &Path, cache: Option<&Cache>) -> Result<Unpacked, String> {
+        let limit = crate::unpack::MAX_UNPACKED_BYTES;
+        Self::of(&mut Package::open(path)?, path, dir, limit, cache)
+    }
+
+    fn of(
+        package: &mut Package,
+        path: &Path,
+        dir: &Path,
+        limit: u64,
+        cache: Option<&Cache>,
+    ) -> Result<Unpacked, String> {
         let folder = RunFolder::new(dir)?;
         let mut budget = crate::unpack::Budget::new(limit);
         let mut fmus = BTreeMap::new();
+        let mut entries = Vec::new();
         for c in package.ssd.components.clone() {
-            if !fmus.contains_key(&c.source) {
-                let (import, md) = import(package, &c, folder.path(), &mut budget)?;
-                fmus.insert(c.source.clone(), (std::sync::Arc::new(import), md));
+            if fmus.contains_key(&c.source) {
+                continue;
             }
+            let origin = format!("{}: {}", c.name, c.source);
+            let fmu = package.read(&c.source)?;
+            let (import, md) = match cache {
+                Some(cache) => {
+                    let entry = cache.fmu(&fmu, &origin, &mut budget)?;
+                    let loaded = import_cached(&entry, &c.name, folder.path(), &origin)?;
+                    entries.push(entry);
+                    loaded
+                }
+                None => import_fmu(
+                    std::io::Cursor::new(fmu),
+                    &c.name,
+                    folder.path(),
+                    &origin,
+                    &mut budget,
+                )?,
+            };
+            fmus.insert(c.source.clone(), (std::sync::Arc::new(import), md));
         }
         Ok(Unpacked {
             package: path.to_owned(),
             fmus,
+            _entries: entries,
             folder,
         })
     }
@@ -239,17 +277,25 @@ fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), Str
         .map(|_| ())
 }
 
-/// Unpacks an FMU of the package (bounded in size by `budget`, unlike `fmi::import::new`) into
-/// its own temporary folder under `dir`.
-fn import(
-    package: &mut Package,
-    c: &crate::ssp::Component,
+/// Imports the FMU unpacked in the cache entry `entry` through its own temporary folder under
+/// `dir`, named after `name`, of links to the entry's files (the importer removes its folder
+/// when done with it: the links go, the entry stays).
+fn import_cached(
+    entry: &crate::cache::Entry,
+    name: &str,
     dir: &Path,
-    budget: &mut crate::unpack::Budget,
+    origin: &str,
 ) -> Result<(Fmi2Import, ModelDescription), String> {
-    let origin = format!("{}: {}", c.name, c.source);
-    let fmu = std::io::Cursor::new(package.read(&c.source)?);
-    import_fmu(fmu, &c.name, dir, &origin, budget)
+    let not_loadable = |e: &dyn std::fmt::Display| format!("{origin} is not a loadable FMU ({e})");
+    let folder = tempfile::Builder::new()
+        .prefix(&format!("{name}-"))
+        .tempdir_in(dir)
+        .map_err(|e| format!("cannot unpack {origin} in {}: {e}", dir.display()))?;
+    crate::cache::link_files(entry, folder.path())?;
+    let xml = crate::cache::model_description(entry, origin)?;
+    let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+    let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
+    Ok((import, md))
 }
 
 /// Unpacks the FMU archive `fmu` (within `budget`, which it spends) into its own temporary
@@ -835,8 +881,13 @@ fn unpacked(
                 .clone()
                 .unwrap_or_else(std::env::temp_dir);
             let limit = crate::unpack::MAX_UNPACKED_BYTES;
+            let cache = Cache::unless(options.no_cache);
             Ok(std::sync::Arc::new(Unpacked::of(
-                package, path, &dir, limit,
+                package,
+                path,
+                &dir,
+                limit,
+                cache.as_ref(),
             )?))
         }
     }

@@ -24,6 +24,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
+use crate::cache::Cache;
 use crate::error::{Error, Kind};
 use crate::facts::Mapping;
 use crate::files::Claim;
@@ -342,6 +343,8 @@ pub struct Sweep {
     /// The package's FMUs, unpacked by the first run and shared by every later one (in this
     /// process: each Dask worker process unpacks once).
     unpacked: Mutex<Option<Arc<Unpacked>>>,
+    /// Where the FMUs are unpacked once for every process ([`crate::cache`]); `None`: afresh.
+    cache: Option<Cache>,
     /// Set by the front end to stop the sweep ([`Sweep::cancel_on`]).
     cancel: Option<Cancel>,
 }
@@ -425,6 +428,7 @@ impl Sweep {
             metrics,
             design,
             unpacked: Mutex::new(None),
+            cache: Cache::unless(false),
             cancel: None,
         })
     }
@@ -433,6 +437,12 @@ impl Sweep {
     /// stop, no other starts, and [`run`]'s table holds the rows finished (run again, it resumes).
     pub fn cancel_on(mut self, flag: Cancel) -> Sweep {
         self.cancel = Some(flag);
+        self
+    }
+
+    /// Unpacks the FMUs afresh for this sweep, not from the cache of unpacked FMUs.
+    pub fn without_cache(mut self) -> Sweep {
+        self.cache = None;
         self
     }
 
@@ -540,7 +550,11 @@ impl Sweep {
             return Ok(u.clone());
         }
         let dir = dir.map_or_else(std::env::temp_dir, Path::to_owned);
-        let u = Arc::new(Unpacked::new(&self.spec.package, &dir)?);
+        let u = Arc::new(Unpacked::cached(
+            &self.spec.package,
+            &dir,
+            self.cache.as_ref(),
+        )?);
         *shared = Some(u.clone());
         Ok(u)
     }

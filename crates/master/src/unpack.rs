@@ -86,6 +86,12 @@ impl Budget {
         self.left
     }
 
+    /// Spends `bytes` (an FMU unpacked before, found in the cache); refused beyond what is left.
+    pub fn spend(&mut self, bytes: u64, origin: &str) -> Result<(), String> {
+        self.left = self.left.checked_sub(bytes).ok_or_else(|| self.exceeded(origin))?;
+        Ok(())
+    }
+
     fn exceeded(&self, origin: &str) -> String {
         if self.left == self.limit {
             too_large(origin, "the archive", self.limit)

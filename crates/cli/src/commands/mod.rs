@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 use crate::exit::{Failure, STATUSES};
 
 pub mod animate;
+pub mod cache;
 pub mod docs;
 pub mod info;
 pub mod linearize;
@@ -40,6 +41,8 @@ pub enum Command {
     Plot(plot::Args),
     Linearize(linearize::Args),
     Info(info::Args),
+    #[command(subcommand)]
+    Cache(cache::Command),
     Docs(docs::Args),
 }
 
@@ -53,6 +56,7 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
         Command::Plot(args) => plot::run(args, out),
         Command::Linearize(args) => linearize::run(args, out),
         Command::Info(args) => info::run(args, out),
+        Command::Cache(command) => cache::run(command, out),
         Command::Docs(args) => docs::run(args, out),
     }
 }
@@ -84,6 +88,10 @@ pub struct RunArgs {
     /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
     #[arg(long)]
     pub hold_inputs: bool,
+    /// Unpack the FMUs afresh for this run instead of loading them from the cache of unpacked
+    /// FMUs (`vifs cache`).
+    #[arg(long)]
+    pub no_cache: bool,
 }
 
 /// The folder of the shipped packages of `kind` (`ssp`, `fmu`): beside the binary's own

@@ -57,6 +57,7 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         rates: args.rates,
         progress: super::progress(),
         hold_inputs: run.hold_inputs,
+        no_cache: run.no_cache,
         max_steps: Some(run.max_steps),
         cancel: Some(on_signals()?),
         ..run::Options::default()

@@ -85,7 +85,10 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
         max_steps: Some(run.max_steps),
         max_runs: Some(args.max_runs),
     };
-    let design = sweep::Sweep::new(spec)?.cancel_on(on_signals()?);
+    let mut design = sweep::Sweep::new(spec)?.cancel_on(on_signals()?);
+    if run.no_cache {
+        design = design.without_cache();
+    }
     let settings = sweep::Settings {
         jobs: args.jobs.map(|j| usize::try_from(j).unwrap_or(usize::MAX)),
         progress: super::progress(),

@@ -1,0 +1,416 @@
+//! FMUs unpacked once, into a cache shared by every run and every process of the user: an entry
+//! is the folder of one FMU archive, named by the archive's SHA-256, so the same bytes (in any
+//! package) find it and other bytes never do.
+//!
+//! Where: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `~/.cache/vifs` ([`location`]).
+//! Each entry `<sha256>/` holds the unpacked files under `files/` and a `manifest` (the digest,
+//! the model identifier, each file's size and modification time). It is filled under a hidden
+//! name and renamed into place once complete, so an entry is never seen half-written, and it is
+//! checked against its manifest before every use: an entry whose files were changed, removed or
+//! added is unpacked again. `<sha256>.lock` serialises the filling (an exclusive `flock`) and
+//! marks an entry in use (a shared one, held by each run using it, so [`Cache::clean`] removes
+//! only entries no run holds); its modification time is the entry's last use. The unpack budget
+//! of the package is spent on a cached FMU as on a fresh one: the entry's size counts.
+
+use std::fs::{File, OpenOptions};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::SystemTime;
+
+use sha2::Digest;
+
+use crate::unpack::Budget;
+
+/// The environment variable that names the cache folder.
+pub const CACHE_VARIABLE: &str = "VIFS_CACHE";
+const MANIFEST: &str = "manifest";
+const FILES: &str = "files";
+/// The first line of a manifest; an entry of another layout is unpacked again.
+const MAGIC: &str = "vifs-fmu-cache 1";
+
+/// The cache folder: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `$HOME/.cache/vifs`, else
+/// `vifs-cache` in the system's temporary folder.
+pub fn location() -> PathBuf {
+    let var = |name: &str| std::env::var_os(name).filter(|v| !v.is_empty());
+    if let Some(dir) = var(CACHE_VARIABLE) {
+        return PathBuf::from(dir);
+    }
+    if let Some(dir) = var("XDG_CACHE_HOME") {
+        return PathBuf::from(dir).join("vifs");
+    }
+    match var("HOME") {
+        Some(home) => PathBuf::from(home).join(".cache/vifs"),
+        None => std::env::temp_dir().join("vifs-cache"),
+    }
+}
+
+/// The SHA-256 of `bytes`, in lower-case hex.
+pub fn digest(bytes: &[u8]) -> String {
+    sha2::Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+/// A cache folder ([`location`] by default).
+#[derive(Clone, Debug)]
+pub struct Cache {
+    root: PathBuf,
+}
+
+/// One unpacked FMU in the cache, held in use (a shared lock) as long as the value lives.
+#[derive(Debug)]
+pub struct Entry {
+    files: PathBuf,
+    bytes: u64,
+    _in_use: File,
+}
+
+impl Entry {
+    /// The folder of the FMU's files (modelDescription.xml, binaries/, resources/).
+    pub fn files(&self) -> &Path {
+        &self.files
+    }
+
+    /// What the FMU unpacks to [bytes].
+    pub fn bytes(&self) -> u64 {
+        self.bytes
+    }
+}
+
+/// What [`Cache::list`] tells of an entry.
+#[derive(Clone, Debug)]
+pub struct Listed {
+    pub digest: String,
+    /// The model identifier the manifest names ("" for a damaged entry).
+    pub model: String,
+    pub bytes: u64,
+    pub last_used: Option<SystemTime>,
+    pub in_use: bool,
+    /// Its files match its manifest.
+    pub intact: bool,
+}
+
+/// A file of an entry as the manifest records it: relative path, size, modification time [ns
+/// since the epoch].
+#[derive(Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Recorded {
+    path: String,
+    size: u64,
+    modified: u128,
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> String + '_ {
+    move |e| format!("{}: {e}", path.display())
+}
+
+fn nanos(time: SystemTime) -> u128 {
+    time.duration_since(SystemTime::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos())
+}
+
+/// Every regular file under `dir` (relative paths with `/`); `None` if anything else is there
+/// (a link, a file that cannot be read).
+fn walk(dir: &Path) -> Option<Vec<Recorded>> {
+    fn visit(dir: &Path, prefix: &str, out: &mut Vec<Recorded>) -> Option<()> {
+        for entry in std::fs::read_dir(dir).ok()? {
+            let entry = entry.ok()?;
+            let name = entry.file_name().into_string().ok()?;
+            let path = format!("{prefix}{name}");
+            let meta = std::fs::symlink_metadata(entry.path()).ok()?;
+            if meta.is_dir() {
+                visit(&entry.path(), &format!("{path}/"), out)?;
+            } else if meta.is_file() {
+                out.push(Recorded {
+                    path,
+                    size: meta.len(),
+                    modified: nanos(meta.modified().ok()?),
+                });
+            } else {
+                return None;
+            }
+        }
+        Some(())
+    }
+    let mut out = Vec::new();
+    visit(dir, "", &mut out)?;
+    out.sort();
+    Some(out)
+}
+
+fn manifest_text(digest: &str, model: &str, files: &[Recorded]) -> String {
+    let mut text = format!("{MAGIC}\nsha256 {digest}\nmodel {model}\n");
+    for f in files {
+        text.push_str(&format!("{} {} {}\n", f.size, f.modified, f.path));
+    }
+    text
+}
+
+/// The model identifier and the files the manifest of entry `dir` records, if it is one of
+/// this layout for `digest`.
+fn read_manifest(dir: &Path, digest: &str) -> Option<(String, Vec<Recorded>)> {
+    let text = std::fs::read_to_string(dir.join(MANIFEST)).ok()?;
+    let mut lines = text.lines();
+    (lines.next()? == MAGIC).then_some(())?;
+    (lines.next()?.strip_prefix("sha256 ")? == digest).then_some(())?;
+    let model = lines.next()?.strip_prefix("model ")?.to_owned();
+    let mut files = Vec::new();
+    for line in lines {
+        let mut fields = line.splitn(3, ' ');
+        files.push(Recorded {
+            size: fields.next()?.parse().ok()?,
+            modified: fields.next()?.parse().ok()?,
+            path: fields.next()?.to_owned(),
+        });
+    }
+    Some((model, files))
+}
+
+/// The entry `dir` is complete and unchanged: its files are those its manifest records, of the
+/// sizes and times recorded. Its size if so.
+fn check(dir: &Path, digest: &str) -> Option<(String, u64)> {
+    let (model, recorded) = read_manifest(dir, digest)?;
+    let found = walk(&dir.join(FILES))?;
+    (found == recorded).then(|| (model, found.iter().map(|f| f.size).sum()))
+}
+
+impl Cache {
+    pub fn new(root: impl Into<PathBuf>) -> Cache {
+        Cache { root: root.into() }
+    }
+
+    /// The cache at [`location`].
+    pub fn at_location() -> Cache {
+        Cache::new(location())
+    }
+
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    fn lock_path(&self, digest: &str) -> PathBuf {
+        self.root.join(format!("{digest}.lock"))
+    }
+
+    fn open_lock(&self, digest: &str) -> Result<File, String> {
+        std::fs::create_dir_all(&self.root).map_err(io(&self.root))?;
+        let path = self.lock_path(digest);
+        OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(io(&path))
+    }
+
+    /// The FMU archive `archive` unpacked in the cache: its entry if intact, else unpacked now
+    /// (within `budget`, as [`crate::unpack::extract`] does; a damaged entry replaced). The
+    /// entry's size is spent from `budget` either way. `origin` names the archive in errors.
+    pub fn fmu(&self, archive: &[u8], origin: &str, budget: &mut Budget) -> Result<Entry, String> {
+        let digest = digest(archive);
+        let dir = self.root.join(&digest);
+        let lock_path = self.lock_path(&digest);
+        let mut lock = self.open_lock(&digest)?;
+        // each lock taken on the file at the lock's path: a clean may have removed the one
+        // opened (then open again)
+        let take = |shared: bool, lock: &mut File| -> Result<bool, String> {
+            if shared { lock.lock_shared() } else { lock.lock() }.map_err(io(&lock_path))?;
+            if crate::files::still_at(lock, &lock_path) {
+                return Ok(true);
+            }
+            *lock = self.open_lock(&digest)?;
+            Ok(false)
+        };
+        loop {
+            if !take(true, &mut lock)? {
+                continue;
+            }
+            if let Some((_, bytes)) = check(&dir, &digest) {
+                budget.spend(bytes, origin)?;
+                // the last use, for `vifs cache list` (a failure to record it changes nothing)
+                let _ = lock.set_modified(SystemTime::now());
+                return Ok(Entry {
+                    files: dir.join(FILES),
+                    bytes,
+                    _in_use: lock,
+                });
+            }
+            // fill it alone; another process may have filled it meanwhile: look again after
+            lock.unlock().map_err(io(&lock_path))?;
+            if !take(false, &mut lock)? {
+                continue;
+            }
+            if check(&dir, &digest).is_none() {
+                self.fill(archive, &digest, origin, budget)?;
+            }
+            lock.unlock().map_err(io(&lock_path))?;
+        }
+    }
+
+    /// Unpacks `archive` into the entry `digest`, replacing what is there; the caller holds its
+    /// lock exclusively. Spends nothing of `budget` (the caller's use does).
+    fn fill(
+        &self,
+        archive: &[u8],
+        digest: &str,
+        origin: &str,
+        budget: &Budget,
+    ) -> Result<(), String> {
+        self.remove_leftovers(digest);
+        let dir = self.root.join(digest);
+        let building = tempfile::Builder::new()
+            .prefix(&format!(".{digest}."))
+            .tempdir_in(&self.root)
+            .map_err(|e| format!("cannot unpack {origin} in {}: {e}", self.root.display()))?;
+        let files = building.path().join(FILES);
+        let mut zip = zip::ZipArchive::new(std::io::Cursor::new(archive))
+            .map_err(|e| format!("{origin} is not a loadable FMU ({e})"))?;
+        crate::unpack::extract(&mut zip, &files, origin, &mut budget.clone())?;
+        let xml = crate::unpack::zip_text(&mut zip, "modelDescription.xml", origin)?;
+        let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+        let recorded = walk(&files).ok_or_else(|| format!("{origin}: unpacked unreadably"))?;
+        let manifest = building.path().join(MANIFEST);
+        let mut file = File::create(&manifest).map_err(io(&manifest))?;
+        file.write_all(manifest_text(digest, &md.model_identifier, &recorded).as_bytes())
+            .and_then(|()| file.sync_all())
+            .map_err(io(&manifest))?;
+        if dir.exists() {
+            // damaged: moved aside first, so the rename below replaces nothing half-removed
+            let aside = self.root.join(format!(".{digest}.damaged"));
+            let _ = std::fs::remove_dir_all(&aside);
+            std::fs::rename(&dir, &aside).map_err(io(&dir))?;
+            let _ = std::fs::remove_dir_all(&aside);
+        }
+        std::fs::rename(building.path(), &dir).map_err(io(&dir))?;
+        // renamed away: nothing left under the hidden name for `building` to remove
+        let _ = building.keep();
+        Ok(())
+    }
+
+    /// Removes what fillers of `digest` that died left (hidden folders); the caller holds the
+    /// entry's lock exclusively.
+    fn remove_leftovers(&self, digest: &str) {
+        let prefix = format!(".{digest}.");
+        for entry in std::fs::read_dir(&self.root).into_iter().flatten().flatten() {
+            if entry.file_name().to_string_lossy().starts_with(&prefix) {
+                let _ = std::fs::remove_dir_all(entry.path());
+            }
+        }
+    }
+
+    /// Every entry (and every lock without one), sorted by digest.
+    fn digests(&self) -> Vec<String> {
+        let mut digests: Vec<String> = std::fs::read_dir(&self.root)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter_map(|e| {
+                let name = e.file_name().into_string().ok()?;
+                let digest = name.strip_suffix(".lock").unwrap_or(&name).to_owned();
+                (digest.len() == 64 && digest.bytes().all(|b| b.is_ascii_hexdigit()))
+                    .then_some(digest)
+            })
+            .collect();
+        digests.sort();
+        digests.dedup();
+        digests
+    }
+
+    /// The entries, by digest.
+    pub fn list(&self) -> Vec<Listed> {
+        self.digests()
+            .into_iter()
+            .map(|digest| {
+                let dir = self.root.join(&digest);
+                let checked = check(&dir, &digest);
+                let lock = File::open(self.lock_path(&digest)).ok();
+                let in_use = lock.as_ref().is_some_and(|l| {
+                    matches!(l.try_lock(), Err(std::fs::TryLockError::WouldBlock))
+                });
+                let last_used = lock.and_then(|l| l.metadata().ok()?.modified().ok());
+                let (model, bytes) = match &checked {
+                    Some((model, bytes)) => (model.clone(), *bytes),
+                    None => (String::new(), walk(&dir).map_or(0, |f| f.iter().map(|f| f.size).sum())),
+                };
+                Listed {
+                    intact: checked.is_some(),
+                    digest,
+                    model,
+                    bytes,
+                    last_used,
+                    in_use,
+                }
+            })
+            .collect()
+    }
+
+    /// Removes the entries no run holds whose last use is older than `unused_for` (every one
+    /// with `None`), damaged ones whatever their age, and what dead fillers left; the entries
+    /// removed.
+    pub fn clean(&self, unused_for: Option<std::time::Duration>) -> Result<Vec<Listed>, String> {
+        let now = SystemTime::now();
+        let mut removed = Vec::new();
+        for listed in self.list() {
+            let recent = unused_for.is_some_and(|age| {
+                listed
+                    .last_used
+                    .and_then(|t| now.duration_since(t).ok())
+                    .is_some_and(|since| since < age)
+            });
+            if listed.in_use || (recent && listed.intact) {
+                continue;
+            }
+            let lock_path = self.lock_path(&listed.digest);
+            let lock = self.open_lock(&listed.digest)?;
+            // a run that took it since the listing keeps it
+            if lock.try_lock().is_err() {
+                continue;
+            }
+            self.remove_leftovers(&listed.digest);
+            let dir = self.root.join(&listed.digest);
+            if dir.exists() {
+                std::fs::remove_dir_all(&dir).map_err(io(&dir))?;
+            }
+            // removed while locked: a run opening it meanwhile holds the old file and fills
+            // a new entry under its own lock, which the next clean sees
+            std::fs::remove_file(&lock_path).map_err(io(&lock_path))?;
+            removed.push(listed);
+        }
+        Ok(removed)
+    }
+}
+
+impl Cache {
+    /// The cache at [`location`], unless `no_cache` (or on a system without symbolic links,
+    /// through which runs load an entry's files).
+    pub fn unless(no_cache: bool) -> Option<Cache> {
+        (cfg!(unix) && !no_cache).then(Cache::at_location)
+    }
+}
+
+/// Links each top-level file and folder of `entry` into `folder`.
+pub fn link_files(entry: &Entry, folder: &Path) -> Result<(), String> {
+    for item in std::fs::read_dir(entry.files()).map_err(io(entry.files()))? {
+        let item = item.map_err(io(entry.files()))?;
+        let link = folder.join(item.file_name());
+        #[cfg(unix)]
+        std::os::unix::fs::symlink(item.path(), &link).map_err(io(&link))?;
+        #[cfg(not(unix))]
+        return Err(format!("{}: the cache needs symbolic links", link.display()));
+    }
+    Ok(())
+}
+
+/// The modelDescription.xml of `entry` (bounded as one read from an archive).
+pub fn model_description(entry: &Entry, origin: &str) -> Result<String, String> {
+    let path = entry.files().join("modelDescription.xml");
+    let file = File::open(&path).map_err(|_| format!("{origin}: no modelDescription.xml"))?;
+    let mut text = String::new();
+    let limit = crate::unpack::MAX_TEXT_BYTES;
+    std::io::Read::read_to_string(&mut std::io::Read::take(file, limit + 1), &mut text)
+        .map_err(|e| format!("{origin}: modelDescription.xml: {e}"))?;
+    if text.len() as u64 > limit {
+        return Err(format!("{origin}: modelDescription.xml is too large; refused"));
+    }
+    Ok(text)
+}
