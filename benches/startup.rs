@@ -26,7 +26,10 @@ fn main() {
         let u = std::sync::Arc::new(Unpacked::new(&package, &tmp).unwrap());
         let unpack = t.elapsed().as_secs_f64() * 1e3;
         let mut s = Started(None);
-        let opts = Options { unpacked: Some(u), ..Default::default() };
+        let opts = Options {
+            unpacked: Some(u),
+            ..Default::default()
+        };
         let t = Instant::now();
         let _ = simulate_observed(&package, &opts, &mut [&mut s]);
         let init = (s.0.unwrap() - t).as_secs_f64() * 1e3;
@@ -34,6 +37,8 @@ fn main() {
         let t = Instant::now();
         let _ = simulate_observed(&package, &Options::default(), &mut [&mut s]);
         let whole = (s.0.unwrap() - t).as_secs_f64() * 1e3;
-        println!("open {open:.2} ms, unpack {unpack:.2} ms, init with unpacked {init:.2} ms, whole {whole:.2} ms");
+        println!(
+            "open {open:.2} ms, unpack {unpack:.2} ms, init with unpacked {init:.2} ms, whole {whole:.2} ms"
+        );
     }
 }

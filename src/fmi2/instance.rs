@@ -85,8 +85,18 @@ pub struct Instance<M: Model> {
     /// but initialization where the unit has no tunable parameter): a set there leaves the
     /// outputs of the state alone as they were, with no test per value.
     real_inputs_only: u32,
-    /// The model last built, with what it was built from ([`Instance::build`]).
-    built: Option<(Given, M)>,
+}
+
+/// How many models a thread keeps ([`Instance::build`]): a run builds a unit from its start
+/// inputs, then from those the connections bring, and the next run the same again.
+const BUILT_KEPT: usize = 4;
+
+thread_local! {
+    /// The models last built on this thread, the latest last, with what each was built from
+    /// ([`Instance::build`]). A library is one unit, so they serve every instance of it; a test
+    /// binary holding several units keeps each one's among them.
+    static BUILT: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
 }
 
 /// What [`Model::new`] builds a model from: the time and the values the master may set (the
@@ -375,24 +385,33 @@ impl<M: Model> Instance<M> {
                 })
                 .map(|state| state as u32)
                 .sum(),
-            built: None,
         }
     }
 
-    /// The model of the present values and time: a copy of the one last built if it was built
-    /// from the same parameters, inputs and time, else built now. Initialization reads the
-    /// outputs several times and then exits with the same values, and a build may be costly
-    /// (the controller's design); a model is a function of what it is built from, and the copy
-    /// is taken before any output or step changed it.
-    fn build(&mut self) -> Result<M, String> {
+    /// The model of the present values and time: a copy of one this thread built lately from the
+    /// same parameters, inputs and time, else built now. Initialization
+    /// reads the outputs several times and then exits with the same values, the runs of a sweep
+    /// on one thread mostly build a unit from the same parameters, and a build may be costly
+    /// (the controller's design). A model is a function of what it is built from (its instances
+    /// share nothing), and the copy is taken before any output or step changed it.
+    fn build(&self) -> Result<M, String> {
         let given = Given::of(M::INTERFACE, &self.run.values, self.run.time);
-        if let Some((built, model)) = &self.built
-            && *built == given
-        {
-            return Ok(model.clone());
+        let copy = BUILT.with_borrow(|built| {
+            built.iter().find_map(|b| {
+                let (from, model) = b.downcast_ref::<(Given, M)>()?;
+                (*from == given).then(|| model.clone())
+            })
+        });
+        if let Some(model) = copy {
+            return Ok(model);
         }
         let model = M::new(&self.run.values, self.run.time)?;
-        self.built = Some((given, model.clone()));
+        BUILT.with_borrow_mut(|built| {
+            if built.len() == BUILT_KEPT {
+                built.remove(0);
+            }
+            built.push(Box::new((given, model.clone())));
+        });
         Ok(model)
     }
 

@@ -214,7 +214,12 @@ impl Cache {
         // each lock taken on the file at the lock's path: a clean may have removed the one
         // opened (then open again)
         let take = |shared: bool, lock: &mut File| -> Result<bool, String> {
-            if shared { lock.lock_shared() } else { lock.lock() }.map_err(io(&lock_path))?;
+            if shared {
+                lock.lock_shared()
+            } else {
+                lock.lock()
+            }
+            .map_err(io(&lock_path))?;
             if crate::files::still_at(lock, &lock_path) {
                 return Ok(true);
             }
@@ -291,7 +296,11 @@ impl Cache {
     /// entry's lock exclusively.
     fn remove_leftovers(&self, digest: &str) {
         let prefix = format!(".{digest}.");
-        for entry in std::fs::read_dir(&self.root).into_iter().flatten().flatten() {
+        for entry in std::fs::read_dir(&self.root)
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
             if entry.file_name().to_string_lossy().starts_with(&prefix) {
                 let _ = std::fs::remove_dir_all(entry.path());
             }
@@ -330,7 +339,10 @@ impl Cache {
                 let last_used = lock.and_then(|l| l.metadata().ok()?.modified().ok());
                 let (model, bytes) = match &checked {
                     Some((model, bytes)) => (model.clone(), *bytes),
-                    None => (String::new(), walk(&dir).map_or(0, |f| f.iter().map(|f| f.size).sum())),
+                    None => (
+                        String::new(),
+                        walk(&dir).map_or(0, |f| f.iter().map(|f| f.size).sum()),
+                    ),
                 };
                 Listed {
                     intact: checked.is_some(),
@@ -396,7 +408,10 @@ pub fn link_files(entry: &Entry, folder: &Path) -> Result<(), String> {
         #[cfg(unix)]
         std::os::unix::fs::symlink(item.path(), &link).map_err(io(&link))?;
         #[cfg(not(unix))]
-        return Err(format!("{}: the cache needs symbolic links", link.display()));
+        return Err(format!(
+            "{}: the cache needs symbolic links",
+            link.display()
+        ));
     }
     Ok(())
 }
@@ -410,7 +425,9 @@ pub fn model_description(entry: &Entry, origin: &str) -> Result<String, String> 
     std::io::Read::read_to_string(&mut std::io::Read::take(file, limit + 1), &mut text)
         .map_err(|e| format!("{origin}: modelDescription.xml: {e}"))?;
     if text.len() as u64 > limit {
-        return Err(format!("{origin}: modelDescription.xml is too large; refused"));
+        return Err(format!(
+            "{origin}: modelDescription.xml is too large; refused"
+        ));
     }
     Ok(text)
 }

@@ -88,7 +88,10 @@ impl Budget {
 
     /// Spends `bytes` (an FMU unpacked before, found in the cache); refused beyond what is left.
     pub fn spend(&mut self, bytes: u64, origin: &str) -> Result<(), String> {
-        self.left = self.left.checked_sub(bytes).ok_or_else(|| self.exceeded(origin))?;
+        self.left = self
+            .left
+            .checked_sub(bytes)
+            .ok_or_else(|| self.exceeded(origin))?;
         Ok(())
     }
 

@@ -27,13 +27,10 @@ fn megabytes(bytes: u64) -> String {
 }
 
 fn describe(e: &Listed) -> String {
-    let age = e
-        .last_used
-        .and_then(|t| t.elapsed().ok())
-        .map_or_else(
-            || "never used".to_owned(),
-            |d| format!("used {:.1} days ago", d.as_secs_f64() / 86_400.0),
-        );
+    let age = e.last_used.and_then(|t| t.elapsed().ok()).map_or_else(
+        || "never used".to_owned(),
+        |d| format!("used {:.1} days ago", d.as_secs_f64() / 86_400.0),
+    );
     let state = match (e.intact, e.in_use) {
         (_, true) => ", in use",
         (false, _) => ", damaged",
@@ -66,7 +63,9 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
         }
         Command::Clean { older_than } => {
             if older_than.is_some_and(|d| d < 0.0) {
-                return Err("--older-than: a number of days, 0 or more".to_owned().into());
+                return Err("--older-than: a number of days, 0 or more"
+                    .to_owned()
+                    .into());
             }
             let age = older_than.map(|days| std::time::Duration::from_secs_f64(days * 86_400.0));
             let removed = cache.clean(age)?;
