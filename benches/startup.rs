@@ -1,44 +1,210 @@
-use std::path::Path;
+//! Start-up and the sweep's cost per flight, side by side in one run, with the cache of unpacked
+//! FMUs and without (`--no-cache`): `vifs simulate` from opening the package to its first step
+//! (in-process, each run on a new thread as a new process would start it, and a second run on
+//! the same thread as a sweep's next run does), one-step `vifs simulate` processes end to end,
+//! and a tunnel study of `SWEEP_RUNS` flights (default 1000; 0 skips it) on every core, as
+//! `vifs sweep target/ssp/tunnel.ssp --vary wind.gust.peak=0.5:1.5 --samples N`.
+//! `BASELINE_VIFS=<another build's vifs>` and `BASELINE_SSP=<its target/ssp>` time that build's
+//! processes and sweep in the same run, for a ratio. The cache is a fresh folder of its own
+//! (filled by the first run, which is not counted). Prints the load average before and after:
+//! the machine may be shared. Run `cargo run --release -p vifs-cli -- package` first. Asserts
+//! nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::time::Instant;
 
-use vifs_master::run::{Observer, Options, Unpacked, simulate_observed};
+use vifs_master::run::{Observer, Options, simulate_observed};
 
-struct Started(Option<Instant>);
-impl Observer for Started {
+/// Timings each figure is the best and the median of.
+const REPEATS: usize = 15;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Notes when the run reaches its first step, and stops it there.
+struct FirstStep(Option<Instant>);
+
+impl Observer for FirstStep {
     fn start(&mut self, _: &[String]) -> Result<(), String> {
         self.0 = Some(Instant::now());
-        Err("stop".into())
+        Err("stopped at the first step".into())
     }
     fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), String> {
         Ok(())
     }
 }
 
+/// Milliseconds from opening `package` to its first step.
+fn start_up(package: &Path, no_cache: bool) -> f64 {
+    let options = Options {
+        no_cache,
+        ..Options::default()
+    };
+    let mut first = FirstStep(None);
+    let start = Instant::now();
+    let _ = simulate_observed(package, &options, &mut [&mut first]);
+    let reached = first.0.expect("the run reached its first step");
+    (reached - start).as_secs_f64() * 1e3
+}
+
+/// (best, median) of `times`.
+fn best_median(mut times: Vec<f64>) -> (f64, f64) {
+    times.sort_by(f64::total_cmp);
+    (times[0], times[times.len() / 2])
+}
+
+fn row(what: &str, cached: (f64, f64), fresh: (f64, f64)) {
+    println!(
+        "| {what} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
+        cached.0,
+        cached.1,
+        fresh.0,
+        fresh.1,
+        cached.1 / fresh.1
+    );
+}
+
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// Wall seconds of `vifs <args>` with the cache at `cache`, in `dir`.
+fn process(vifs: &Path, cache: &Path, dir: &Path, args: &[&str]) -> f64 {
+    let start = Instant::now();
+    let out = Command::new(vifs)
+        .args(args)
+        .env("VIFS_CACHE", cache)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    let seconds = start.elapsed().as_secs_f64();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    seconds
+}
+
 fn main() {
-    let package = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/ssp/tunnel.ssp");
-    let tmp = std::env::temp_dir();
-    for _ in 0..5 {
-        let t = Instant::now();
-        let p = vifs_master::ssp::Package::open(&package).unwrap();
-        let open = t.elapsed().as_secs_f64() * 1e3;
-        drop(p);
-        let t = Instant::now();
-        let u = std::sync::Arc::new(Unpacked::new(&package, &tmp).unwrap());
-        let unpack = t.elapsed().as_secs_f64() * 1e3;
-        let mut s = Started(None);
-        let opts = Options {
-            unpacked: Some(u),
-            ..Default::default()
-        };
-        let t = Instant::now();
-        let _ = simulate_observed(&package, &opts, &mut [&mut s]);
-        let init = (s.0.unwrap() - t).as_secs_f64() * 1e3;
-        let mut s = Started(None);
-        let t = Instant::now();
-        let _ = simulate_observed(&package, &Options::default(), &mut [&mut s]);
-        let whole = (s.0.unwrap() - t).as_secs_f64() * 1e3;
+    let package = root().join("target/ssp/tunnel.ssp");
+    assert!(
+        package.exists(),
+        "run `cargo run --release -p vifs-cli -- package` first"
+    );
+    let work = tempfile::tempdir().unwrap();
+    let cache = work.path().join("cache");
+    // SAFETY: set before any thread of this process starts
+    unsafe { std::env::set_var("VIFS_CACHE", &cache) };
+    println!("load average before: {}", load());
+    start_up(&package, false);
+    println!("\nStart-up of tunnel.ssp [ms], best and median of {REPEATS}:\n");
+    println!("| | cache best | cache median | --no-cache best | --no-cache median | cache / no-cache |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: |");
+    let on_new_threads = |no_cache: bool| {
+        let times = (0..REPEATS)
+            .map(|_| {
+                let package = package.clone();
+                std::thread::spawn(move || start_up(&package, no_cache))
+                    .join()
+                    .unwrap()
+            })
+            .collect();
+        best_median(times)
+    };
+    row(
+        "open to first step, first run of a thread (as a new process)",
+        on_new_threads(false),
+        on_new_threads(true),
+    );
+    let on_one_thread = |no_cache: bool| {
+        start_up(&package, no_cache);
+        best_median((0..REPEATS).map(|_| start_up(&package, no_cache)).collect())
+    };
+    row(
+        "open to first step, next run on the same thread (as a sweep's)",
+        on_one_thread(false),
+        on_one_thread(true),
+    );
+    let vifs = root().join("target/release/vifs");
+    let one_step = |vifs: &Path, package: &Path, no_cache: bool| {
+        let mut args = vec![
+            "simulate",
+            package.to_str().unwrap(),
+            "--stop-time",
+            "1e-3",
+        ];
+        if no_cache {
+            args.push("--no-cache");
+        }
+        let times = (0..REPEATS)
+            .map(|_| process(vifs, &cache, work.path(), &args) * 1e3)
+            .collect();
+        best_median(times)
+    };
+    row(
+        "`vifs simulate tunnel.ssp --stop-time 1e-3`, the whole process",
+        one_step(&vifs, &package, false),
+        one_step(&vifs, &package, true),
+    );
+    let baseline = std::env::var_os("BASELINE_VIFS").map(|vifs| {
+        let ssp = std::env::var_os("BASELINE_SSP").expect("BASELINE_SSP with BASELINE_VIFS");
+        (PathBuf::from(vifs), PathBuf::from(ssp).join("tunnel.ssp"))
+    });
+    if let Some((vifs, package)) = &baseline {
+        let times = best_median(
+            (0..REPEATS)
+                .map(|_| {
+                    let args = ["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];
+                    process(vifs, &cache, work.path(), &args) * 1e3
+                })
+                .collect(),
+        );
         println!(
-            "open {open:.2} ms, unpack {unpack:.2} ms, init with unpacked {init:.2} ms, whole {whole:.2} ms"
+            "| the same, the baseline build | | | {:.1} | {:.1} | |",
+            times.0, times.1
         );
     }
+    let runs: usize = std::env::var("SWEEP_RUNS")
+        .map(|n| n.parse().expect("SWEEP_RUNS: a count"))
+        .unwrap_or(1000);
+    if runs > 0 {
+        let samples = runs.to_string();
+        let sweep = |vifs: &Path, package: &Path, extra: &[&str], name: &str| {
+            let mut args = vec![
+                "sweep",
+                package.to_str().unwrap(),
+                "--vary",
+                "wind.gust.peak=0.5:1.5",
+                "--samples",
+                &samples,
+                "--output",
+                name,
+            ];
+            args.extend(extra);
+            process(vifs, &cache, work.path(), &args)
+        };
+        println!(
+            "\nA tunnel study of {runs} flights on every core (`vifs sweep ... --samples {runs}`):\n"
+        );
+        println!("| build | wall time [s] | ms of a core per flight |");
+        println!("| --- | ---: | ---: |");
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+        let print = |what: &str, s: f64| {
+            println!("| {what} | {s:.2} | {:.1} |", s * cores * 1e3 / runs as f64)
+        };
+        print("this build", sweep(&vifs, &package, &[], "cached"));
+        print(
+            "this build, --no-cache",
+            sweep(&vifs, &package, &["--no-cache"], "fresh"),
+        );
+        if let Some((vifs, package)) = &baseline {
+            print("the baseline build", sweep(vifs, package, &[], "baseline"));
+        }
+    }
+    println!("\nload average after: {}", load());
 }
