@@ -103,7 +103,9 @@ fn main() {
     println!("load average before: {}", load());
     start_up(&package, false);
     println!("\nStart-up of tunnel.ssp [ms], best and median of {REPEATS}:\n");
-    println!("| | cache best | cache median | --no-cache best | --no-cache median | cache / no-cache |");
+    println!(
+        "| | cache best | cache median | --no-cache best | --no-cache median | cache / no-cache |"
+    );
     println!("| --- | ---: | ---: | ---: | ---: | ---: |");
     let on_new_threads = |no_cache: bool| {
         let times = (0..REPEATS)
@@ -132,12 +134,7 @@ fn main() {
     );
     let vifs = root().join("target/release/vifs");
     let one_step = |vifs: &Path, package: &Path, no_cache: bool| {
-        let mut args = vec![
-            "simulate",
-            package.to_str().unwrap(),
-            "--stop-time",
-            "1e-3",
-        ];
+        let mut args = vec!["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];
         if no_cache {
             args.push("--no-cache");
         }

@@ -115,7 +115,11 @@ fn an_entry_is_filled_once_and_reused_by_the_next_run() {
     let cache = dir.join("cache");
     let filled = files(&cache);
     assert_eq!(entries(&cache).len(), components(&package("tunnel")));
-    assert!(filled.iter().any(|(f, ..)| f.ends_with("FlightController.so")));
+    assert!(
+        filled
+            .iter()
+            .any(|(f, ..)| f.ends_with("FlightController.so"))
+    );
     ok(&mut flight(&dir, "b.csv"));
     // the same files, not one written again (same inodes, same times)
     assert_eq!(files(&cache), filled);
@@ -219,7 +223,10 @@ fn processes_racing_to_fill_the_cache_agree() {
     }
     let first = std::fs::read(dir.join("run-0.csv")).unwrap();
     for i in 1..4 {
-        assert_eq!(std::fs::read(dir.join(format!("run-{i}.csv"))).unwrap(), first);
+        assert_eq!(
+            std::fs::read(dir.join(format!("run-{i}.csv"))).unwrap(),
+            first
+        );
     }
     let cache = dir.join("cache");
     assert_eq!(entries(&cache).len(), components(&package("tunnel")));
@@ -279,5 +286,8 @@ fn the_budget_holds_for_cached_fmus() {
     assert_eq!(budget.left(), size + size / 2 - entry.bytes());
     // found in the cache, it spends the same: a second use overdraws this budget
     let e = cache.fmu(&fmu, "Wind.fmu", &mut budget).unwrap_err();
-    assert!(e.contains("all of the package's FMUs may unpack to; refused"), "{e}");
+    assert!(
+        e.contains("all of the package's FMUs may unpack to; refused"),
+        "{e}"
+    );
 }

@@ -27,6 +27,8 @@ const MANIFEST: &str = "manifest";
 const FILES: &str = "files";
 /// The first line of a manifest; an entry of another layout is unpacked again.
 const MAGIC: &str = "vifs-fmu-cache 1";
+/// The most times a run looks for an entry that others fill or remove meanwhile.
+const ATTEMPTS: usize = 16;
 
 /// The cache folder: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `$HOME/.cache/vifs`, else
 /// `vifs-cache` in the system's temporary folder.
@@ -226,7 +228,8 @@ impl Cache {
             *lock = self.open_lock(&digest)?;
             Ok(false)
         };
-        loop {
+        // each round follows another process's fill or removal of the entry: a few at most
+        for _ in 0..ATTEMPTS {
             if !take(true, &mut lock)? {
                 continue;
             }
@@ -250,6 +253,10 @@ impl Cache {
             }
             lock.unlock().map_err(io(&lock_path))?;
         }
+        Err(format!(
+            "{origin}: its entry {} in the cache of unpacked FMUs keeps changing; run with --no-cache, or `vifs cache clean`",
+            dir.display()
+        ))
     }
 
     /// Unpacks `archive` into the entry `digest`, replacing what is there; the caller holds its
@@ -393,10 +400,13 @@ impl Cache {
 }
 
 impl Cache {
-    /// The cache at [`location`], unless `no_cache` (or on a system without symbolic links,
-    /// through which runs load an entry's files).
+    /// The cache at [`location`], unless `no_cache`, the folder cannot be made (a read-only
+    /// home: the FMUs are then unpacked per run, as without the cache), or the system has no
+    /// symbolic links, through which runs load an entry's files.
     pub fn unless(no_cache: bool) -> Option<Cache> {
-        (cfg!(unix) && !no_cache).then(Cache::at_location)
+        (cfg!(unix) && !no_cache)
+            .then(Cache::at_location)
+            .filter(|c| std::fs::create_dir_all(&c.root).is_ok())
     }
 }
 
