@@ -4,6 +4,7 @@
 //! the same thread as a sweep's next run does), one-step `vifs simulate` processes end to end,
 //! and a tunnel study of `SWEEP_RUNS` flights (default 1000; 0 skips it) on every core, as
 //! `vifs sweep target/ssp/tunnel.ssp --vary wind.gust.peak=0.5:1.5 --samples N`.
+//! `STARTUP_SYSTEM=<name>` times another system's start-up (default tunnel).
 //! `BASELINE_VIFS=<another build's vifs>` and `BASELINE_SSP=<its target/ssp>` time that build's
 //! processes and sweep in the same run, for a ratio. The cache is a fresh folder of its own
 //! (filled by the first run, which is not counted). Prints the load average before and after:
@@ -91,7 +92,8 @@ fn process(vifs: &Path, cache: &Path, dir: &Path, args: &[&str]) -> f64 {
 }
 
 fn main() {
-    let package = root().join("target/ssp/tunnel.ssp");
+    let system = std::env::var("STARTUP_SYSTEM").unwrap_or_else(|_| "tunnel".into());
+    let package = root().join(format!("target/ssp/{system}.ssp"));
     assert!(
         package.exists(),
         "run `cargo run --release -p vifs-cli -- package` first"
@@ -102,7 +104,7 @@ fn main() {
     unsafe { std::env::set_var("VIFS_CACHE", &cache) };
     println!("load average before: {}", load());
     start_up(&package, false);
-    println!("\nStart-up of tunnel.ssp [ms], best and median of {REPEATS}:\n");
+    println!("\nStart-up of {system}.ssp [ms], best and median of {REPEATS}:\n");
     println!(
         "| | cache best | cache median | --no-cache best | --no-cache median | cache / no-cache |"
     );
@@ -144,13 +146,13 @@ fn main() {
         best_median(times)
     };
     row(
-        "`vifs simulate tunnel.ssp --stop-time 1e-3`, the whole process",
+        "`vifs simulate <system>.ssp --stop-time 1e-3`, the whole process",
         one_step(&vifs, &package, false),
         one_step(&vifs, &package, true),
     );
     let baseline = std::env::var_os("BASELINE_VIFS").map(|vifs| {
         let ssp = std::env::var_os("BASELINE_SSP").expect("BASELINE_SSP with BASELINE_VIFS");
-        (PathBuf::from(vifs), PathBuf::from(ssp).join("tunnel.ssp"))
+        (PathBuf::from(vifs), PathBuf::from(ssp).join(format!("{system}.ssp")))
     });
     if let Some((vifs, package)) = &baseline {
         let times = best_median(
@@ -170,6 +172,7 @@ fn main() {
         .map(|n| n.parse().expect("SWEEP_RUNS: a count"))
         .unwrap_or(1000);
     if runs > 0 {
+        let package = root().join("target/ssp/tunnel.ssp");
         let samples = runs.to_string();
         let sweep = |vifs: &Path, package: &Path, extra: &[&str], name: &str| {
             let mut args = vec![
@@ -200,7 +203,8 @@ fn main() {
             sweep(&vifs, &package, &["--no-cache"], "fresh"),
         );
         if let Some((vifs, package)) = &baseline {
-            print("the baseline build", sweep(vifs, package, &[], "baseline"));
+            let package = package.with_file_name("tunnel.ssp");
+            print("the baseline build", sweep(vifs, &package, &[], "baseline"));
         }
     }
     println!("\nload average after: {}", load());
