@@ -152,7 +152,10 @@ fn main() {
     );
     let baseline = std::env::var_os("BASELINE_VIFS").map(|vifs| {
         let ssp = std::env::var_os("BASELINE_SSP").expect("BASELINE_SSP with BASELINE_VIFS");
-        (PathBuf::from(vifs), PathBuf::from(ssp).join(format!("{system}.ssp")))
+        (
+            PathBuf::from(vifs),
+            PathBuf::from(ssp).join(format!("{system}.ssp")),
+        )
     });
     if let Some((vifs, package)) = &baseline {
         let times = best_median(

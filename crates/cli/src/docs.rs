@@ -419,29 +419,7 @@ fn cli_page(command: clap::Command) -> String {
         .get_subcommands_mut()
         .filter(|s| s.get_name() != "help")
     {
-        let usage = sub.render_usage().to_string();
-        let _ = writeln!(page, "\n## {name} {}\n", sub.get_name());
-        let _ = writeln!(
-            page,
-            "```text\n{}\n```\n",
-            usage.trim().replacen("Usage: ", "", 1)
-        );
-        let about = sub
-            .get_long_about()
-            .or(sub.get_about())
-            .map(|a| a.to_string())
-            .unwrap_or_default();
-        let _ = writeln!(page, "{}\n", cell(about.trim()));
-        let _ = writeln!(
-            page,
-            "| argument | default | description |\n| --- | --- | --- |"
-        );
-        let shown = |a: &&clap::Arg| {
-            !a.is_hide_set() && !["help", "version"].contains(&a.get_id().as_str())
-        };
-        for arg in sub.get_arguments().filter(shown) {
-            let _ = writeln!(page, "{}", argument_row(arg));
-        }
+        command_section(&mut page, &name, sub);
     }
     if let Some(statuses) = command.get_after_help() {
         let statuses = statuses.to_string();
@@ -451,6 +429,44 @@ fn cli_page(command: clap::Command) -> String {
         let _ = writeln!(page, "\n## Exit status\n\n```text\n{statuses}\n```");
     }
     page
+}
+
+/// The reference's section of the command `sub` of `parent` (`vifs`, `vifs cache`): its usage,
+/// help and arguments, then a section for each of its own commands.
+fn command_section(page: &mut String, parent: &str, sub: &mut clap::Command) {
+    let usage = sub.render_usage().to_string();
+    let name = format!("{parent} {}", sub.get_name());
+    let _ = writeln!(page, "\n## {name}\n");
+    let _ = writeln!(
+        page,
+        "```text\n{}\n```\n",
+        usage.trim().replacen("Usage: ", "", 1)
+    );
+    let about = sub
+        .get_long_about()
+        .or(sub.get_about())
+        .map(|a| a.to_string())
+        .unwrap_or_default();
+    let _ = writeln!(page, "{}\n", cell(about.trim()));
+    let shown =
+        |a: &&clap::Arg| !a.is_hide_set() && !["help", "version"].contains(&a.get_id().as_str());
+    let rows: Vec<String> = sub
+        .get_arguments()
+        .filter(shown)
+        .map(argument_row)
+        .collect();
+    if !rows.is_empty() || !sub.has_subcommands() {
+        let _ = writeln!(
+            page,
+            "| argument | default | description |\n| --- | --- | --- |"
+        );
+        for row in rows {
+            let _ = writeln!(page, "{row}");
+        }
+    }
+    for inner in sub.get_subcommands_mut().filter(|s| s.get_name() != "help") {
+        command_section(page, &name, inner);
+    }
 }
 
 /// An argument's row of the reference's table: its flag, default and help.
