@@ -44,23 +44,27 @@ fn describe(e: &Listed) -> String {
     )
 }
 
+/// Each entry's line (after `prefix`), then `summary` given the count and the size of all.
+fn report(
+    out: &mut impl Write,
+    entries: &[Listed],
+    prefix: &str,
+    summary: impl Fn(usize, String) -> String,
+) -> std::io::Result<()> {
+    for e in entries {
+        writeln!(out, "{prefix}{}", describe(e))?;
+    }
+    let bytes: u64 = entries.iter().map(|e| e.bytes).sum();
+    writeln!(out, "{}", summary(entries.len(), megabytes(bytes)))
+}
+
 pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
     let cache = Cache::new(location());
+    let root = cache.root().display();
     match command {
-        Command::List => {
-            let entries = cache.list();
-            for e in &entries {
-                writeln!(out, "{}", describe(e))?;
-            }
-            let bytes: u64 = entries.iter().map(|e| e.bytes).sum();
-            writeln!(
-                out,
-                "{} entries, {} in {} (${CACHE_VARIABLE} to choose another folder)",
-                entries.len(),
-                megabytes(bytes),
-                cache.root().display()
-            )?;
-        }
+        Command::List => report(out, &cache.list(), "", |n, size| {
+            format!("{n} entries, {size} in {root} (${CACHE_VARIABLE} to choose another folder)")
+        })?,
         Command::Clean { older_than } => {
             if older_than.is_some_and(|d| d < 0.0) {
                 return Err("--older-than: a number of days, 0 or more"
@@ -68,18 +72,9 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
                     .into());
             }
             let age = older_than.map(|days| std::time::Duration::from_secs_f64(days * 86_400.0));
-            let removed = cache.clean(age)?;
-            for e in &removed {
-                writeln!(out, "removed {}", describe(e))?;
-            }
-            let bytes: u64 = removed.iter().map(|e| e.bytes).sum();
-            writeln!(
-                out,
-                "{} entries removed, {} freed in {}",
-                removed.len(),
-                megabytes(bytes),
-                cache.root().display()
-            )?;
+            report(out, &cache.clean(age)?, "removed ", |n, size| {
+                format!("{n} entries removed, {size} freed in {root}")
+            })?;
         }
     }
     Ok(())
