@@ -87,6 +87,55 @@ pub struct Instance<M: Model> {
     real_inputs_only: u32,
 }
 
+/// How many models a thread keeps ([`Instance::build`]): a run builds a unit from its start
+/// inputs, then from those the connections bring, and the next run the same again.
+const BUILT_KEPT: usize = 4;
+
+thread_local! {
+    /// The models last built on this thread, the latest last, with what each was built from
+    /// ([`Instance::build`]). A library is one unit, so they serve every instance of it; a test
+    /// binary holding several units keeps each one's among them.
+    static BUILT: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// What [`Model::new`] builds a model from: the time and the values the master may set (the
+/// parameters and inputs; the outputs, which the model writes, are left out), Reals by their
+/// bits.
+#[derive(PartialEq)]
+struct Given {
+    time: u64,
+    real: Vec<u64>,
+    integer: Vec<i32>,
+    boolean: Vec<bool>,
+    string: Vec<String>,
+}
+
+impl Given {
+    fn of(interface: &Interface, values: &Values, time: f64) -> Given {
+        let mut given = Given {
+            time: time.to_bits(),
+            real: Vec::new(),
+            integer: Vec::new(),
+            boolean: Vec::new(),
+            string: Vec::new(),
+        };
+        let set = interface
+            .variables
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+        for v in set {
+            match v.ty {
+                VarType::Real => given.real.push(values.real[v.slot].to_bits()),
+                VarType::Integer => given.integer.push(values.integer[v.slot]),
+                VarType::Boolean => given.boolean.push(values.boolean[v.slot]),
+                VarType::String => given.string.push(values.string[v.slot].clone()),
+            }
+        }
+        given
+    }
+}
+
 /// How far the outputs in the values are those of the present inputs, parameters, state and time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Outputs {
@@ -339,6 +388,33 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The model of the present values and time: a copy of one this thread built lately from the
+    /// same parameters, inputs and time, else built now. Initialization
+    /// reads the outputs several times and then exits with the same values, the runs of a sweep
+    /// on one thread mostly build a unit from the same parameters, and a build may be costly
+    /// (the controller's design). A model is a function of what it is built from (its instances
+    /// share nothing), and the copy is taken before any output or step changed it.
+    fn build(&self) -> Result<M, String> {
+        let given = Given::of(M::INTERFACE, &self.run.values, self.run.time);
+        let copy = BUILT.with_borrow(|built| {
+            built.iter().find_map(|b| {
+                let (from, model) = b.downcast_ref::<(Given, M)>()?;
+                (*from == given).then(|| model.clone())
+            })
+        });
+        if let Some(model) = copy {
+            return Ok(model);
+        }
+        let model = M::new(&self.run.values, self.run.time)?;
+        BUILT.with_borrow_mut(|built| {
+            if built.len() == BUILT_KEPT {
+                built.remove(0);
+            }
+            built.push(Box::new((given, model.clone())));
+        });
+        Ok(model)
+    }
+
     fn fresh_run() -> Snapshot<M> {
         Snapshot {
             state: State::Instantiated,
@@ -413,7 +489,7 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
         self.check(Function::ExitInitializationMode)?;
-        let model = M::new(&self.run.values, self.run.time).map_err(error)?;
+        let model = self.build().map_err(error)?;
         self.run.model = Some(model);
         self.outputs = Outputs::Stale;
         self.update_outputs()?;
@@ -456,7 +532,7 @@ impl<M: Model> Instance<M> {
     fn compute_outputs(&mut self) -> Outcome {
         let rebuild = self.run.state == State::InitializationMode || self.run.model.is_none();
         if rebuild {
-            self.run.model = Some(M::new(&self.run.values, self.run.time).map_err(error)?);
+            self.run.model = Some(self.build().map_err(error)?);
         }
         let model = self.run.model.as_mut().expect("built above");
         let values = &mut self.run.values;

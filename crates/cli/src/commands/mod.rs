@@ -10,6 +10,7 @@ use vifs_master::replace::Replacement;
 use crate::exit::{Failure, STATUSES};
 
 pub mod animate;
+pub mod cache;
 pub mod docs;
 pub mod info;
 pub mod linearize;
@@ -43,6 +44,8 @@ pub enum Command {
     Linearize(linearize::Args),
     Info(info::Args),
     Replace(replace::Args),
+    #[command(subcommand)]
+    Cache(cache::Command),
     Docs(docs::Args),
 }
 
@@ -57,6 +60,7 @@ pub fn run(command: Command, out: &mut impl Write) -> Result<(), Failure> {
         Command::Linearize(args) => linearize::run(args, out),
         Command::Info(args) => info::run(args, out),
         Command::Replace(args) => replace::run(args, out),
+        Command::Cache(command) => cache::run(command, out),
         Command::Docs(args) => docs::run(args, out),
     }
 }
@@ -88,6 +92,10 @@ pub struct RunArgs {
     /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
     #[arg(long)]
     pub hold_inputs: bool,
+    /// Unpack the FMUs afresh for this run instead of loading them from the cache of unpacked
+    /// FMUs (`vifs cache`).
+    #[arg(long)]
+    pub no_cache: bool,
     /// Replace a component by an FMU of one's own, checked against the component's connections
     /// before the run (units converted, parameters it lacks skipped with a warning);
     /// repeatable.

@@ -91,7 +91,10 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
             .map(|r| format!("{}={}", r.component, r.fmu.display()))
             .collect(),
     };
-    let design = sweep::Sweep::from_spec(spec)?.cancel_on(on_signals()?);
+    let mut design = sweep::Sweep::from_spec(spec)?.cancel_on(on_signals()?);
+    if run.no_cache {
+        design = design.without_cache();
+    }
     let settings = sweep::Settings {
         jobs: args.jobs.map(|j| usize::try_from(j).unwrap_or(usize::MAX)),
         progress: super::progress(),
