@@ -325,7 +325,7 @@ pub const FACTS: &[Fact] = &[
             ],
         )
     },
-    // the control law a set flies (1 PD, 2 LQR)
+    // the control law a set flies (1 PD, 2 LQR, 3 linear policy)
     Fact {
         default: Some("1"),
         ..fact("control.law", &["controller.law"])

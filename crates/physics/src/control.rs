@@ -25,6 +25,7 @@ use crate::linearize::{
     FlappingInsect, LinearModel, STATES, StateVector, commands, inputs, state_vector,
 };
 use crate::lqr;
+use crate::policy::LinearPolicy;
 use crate::thorax::Thorax;
 use crate::vision::LowPass;
 use crate::wingbeat::{WingCommand, WingbeatCommand};
@@ -567,6 +568,9 @@ pub struct Controller {
     pub gains: Gains,
     /// The LQR law, used instead of the PD loops when present.
     pub lqr: Option<Lqr>,
+    /// The linear-policy law on the sensors' readings, used instead of either when present
+    /// ([`Pilot`](crate::pilot::Pilot) applies it: it reads no estimate).
+    pub policy: Option<LinearPolicy>,
     /// For the PD loops, the linear model's angular acceleration per velocity (body axes per
     /// world axes of the reference heading), which the torques cancel, when present.
     pub velocity_moment: Option<nalgebra::Matrix3<f64>>,
@@ -581,6 +585,7 @@ impl Controller {
             model,
             gains: Gains::for_wingbeat(model.frequency),
             lqr: None,
+            policy: None,
             velocity_moment: None,
             altitude_integral: 0.0,
             speed_integral: 0.0,
@@ -600,6 +605,24 @@ impl Controller {
             velocity_moment: Some(linear.a.fixed_view::<3, 3>(9, 3).into_owned()),
             ..Controller::new(model)
         })
+    }
+
+    /// The linear-policy law about the trim of `model`.
+    pub fn with_policy(model: InsectModel, policy: LinearPolicy) -> Controller {
+        Controller {
+            policy: Some(policy),
+            ..Controller::new(model)
+        }
+    }
+
+    /// The trim the linear policy commands about: the hover amplitude, level and symmetric.
+    pub fn policy_trim(&self) -> Commands {
+        Commands {
+            amplitude: self.model.trim_amplitude(),
+            differential_amplitude: 0.0,
+            offset: 0.0,
+            split_cycle: 0.0,
+        }
     }
 
     /// The LQR law designed at initialisation on the linear model of `model`.

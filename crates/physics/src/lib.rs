@@ -18,6 +18,7 @@ pub mod mfi;
 pub mod ode;
 pub mod parameters;
 pub mod pilot;
+pub mod policy;
 pub mod power;
 pub mod sensors;
 pub mod state;

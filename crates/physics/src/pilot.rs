@@ -7,6 +7,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
 
 use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventral_clearance};
 use crate::ground_flow::{FloorEye, GroundFlow};
+use crate::policy::Observation;
 use crate::state::StateVisitor;
 
 /// The commands are computed at the first communication point at least this fraction of a
@@ -107,6 +108,24 @@ pub struct Inputs {
     /// The true state, read only by a pilot flying on ground truth ([`Settings::ground_truth`]),
     /// so left out (None) for one that is not: it is not worth its normalisation every step.
     pub truth: Option<Truth>,
+}
+
+/// What the linear policy reads ([`crate::policy::OBSERVATIONS`]): the readings at the update.
+pub fn observation(inputs: &Inputs) -> Observation {
+    let r = &inputs.readings;
+    Observation::from_column_slice(&[
+        r.gyro.x,
+        r.gyro.y,
+        r.gyro.z,
+        r.accelerometer.x,
+        r.accelerometer.y,
+        r.accelerometer.z,
+        r.ocelli_roll,
+        r.ocelli_pitch,
+        r.heading,
+        inputs.eyes[0],
+        inputs.eyes[1],
+    ])
 }
 
 /// Time integrals over the present wingbeat: of the gyro and the eyes (the controller's rate and
@@ -320,6 +339,14 @@ impl Pilot {
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
+        if let Some(policy) = &self.controller.policy {
+            let trim = self.controller.policy_trim();
+            let commands = policy.commands(&trim, &observation(inputs));
+            self.commands = self.controller.model.limited(commands);
+            self.mean = WingbeatMean::default();
+            self.next_update += period;
+            return;
+        }
         let [left, right, ventral] = self.mean.eyes();
         self.imbalance = if left + right > 0.0 {
             (left - right) / (left + right)

@@ -6,11 +6,12 @@
 
 use vifs_physics::Vector3;
 use vifs_physics::aero::{CoefficientModel, Planform};
-use vifs_physics::control::{Commands, Controller, Estimator, InsectModel, LqrWeights, Readings};
+use vifs_physics::control::{Controller, Estimator, InsectModel, LqrWeights, Readings};
 use vifs_physics::ground_flow::FloorEye;
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::parameters::Prefixed;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
+use vifs_physics::policy::LinearPolicy;
 use vifs_physics::thorax::Thorax;
 use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
@@ -150,6 +151,9 @@ impl Model for FlightController {
         let controller = match v.integer[integer::LAW] {
             2 => Controller::with_lqr(model, &lqr_weights(v))
                 .map_err(|e| format!("the LQR law has no design for this model: {e}"))?,
+            3 => {
+                Controller::with_policy(model, LinearPolicy::from_parameters(&INTERFACE.named(v))?)
+            }
             _ => Controller::with_velocity_moment(model)
                 .map_err(|e| format!("the PD law has no linear model of this insect: {e}"))?,
         };
@@ -177,12 +181,7 @@ impl Model for FlightController {
         };
         let commands = match &controller.lqr {
             Some(lqr) => lqr.model.trim.commands,
-            None => Commands {
-                amplitude: trim,
-                differential_amplitude: 0.0,
-                offset: 0.0,
-                split_cycle: 0.0,
-            },
+            None => controller.policy_trim(),
         };
         Ok(FlightController {
             pilot: Pilot::new(controller, settings, commands, start_time),
