@@ -1,0 +1,214 @@
+"""Learns a hover: augmented random search (Mania, Guy & Recht 2018, "Simple random search of
+static linear policies is competitive for reinforcement learning", NeurIPS; their ARS V2-t) of a
+linear policy on the onboard sensors, in numpy alone (pandas reads the master's CSV), flown as the FlightController's linear-policy
+law (law 3) in the project's master, so the policy learned is the one any FMI host flies.
+
+    python validation/ars_hover.py [--out DIR] [--iterations N] [--parameter-set MFI]
+
+The task is vifs/Hover-v0's: hold the start for 1 s from the sensors (with their noise, a new
+seed every episode; no gust), rewarded each wingbeat with exp(-(d / 5 mm)^2), d the distance from
+the start, the episode ended by a contact or by d > 50 mm. The policy is V2's,
+`u = trim + diag(s) M [diag(1/sigma) (o - mu); 1]`: M the learned matrix (its last column the bias), mu and sigma the running mean
+and spread of the readings o, s the action scale (vifs.gym's); as law 3's parameters
+`K = diag(s) M[:, :11] diag(1/sigma)`, `offset = mu` and `bias = diag(s) M[:, 11]`. Writes <out>/ars_hover.png (the learning curve),
+<out>/ars_hover_policy.ssv (the controller's parameters: law 3 and the policy) and prints the
+evaluation: the largest distance over 1 s for ten new seeds.
+"""
+
+import argparse
+import concurrent.futures
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import pandas
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# the law's readings and commands (crates/physics/src/policy.rs), with the outputs they are read from
+OBSERVATIONS = ["gyro.x", "gyro.y", "gyro.z", "accelerometer.x", "accelerometer.y", "accelerometer.z",
+                "ocelli.roll", "ocelli.pitch", "heading", "left_eye.response", "right_eye.response"]
+SOURCES = [f"sensors.{o}" for o in OBSERVATIONS[:9]] + [f"eyes.{o}" for o in OBSERVATIONS[9:]]
+COMMANDS = ["amplitude", "differential_amplitude", "offset", "split_cycle"]
+HOLD = 0.005  # [m] the reward's length scale
+LOST = 0.05  # [m] farther than this from the start, the episode ends (loss of control)
+# the bias column's share of the action scale: a trim off by a twentieth of the offset's range
+# already tilts the body, so the search explores the bias that much more finely
+BIAS = 0.05
+
+
+def action_scale(trim):
+    """What an action of 1 adds to the trim (vifs.gym's scale, the kinematic wings' limits): 0.3 of
+    the trim amplitude, as much differentially, 30 deg of stroke offset and 0.3 of split cycle."""
+    return np.array([0.3 * trim, 0.3 * trim, math.asin(0.5), 0.3])
+
+
+def parameters(K, offset, bias=None):
+    """law 3's parameters of the controller, by name."""
+    p = {"law": 3}
+    for j, o in enumerate(OBSERVATIONS):
+        p[f"policy.offset.{o}"] = float(offset[j])
+        for i, c in enumerate(COMMANDS):
+            p[f"policy.gain.{c}.{o}"] = float(K[i, j])
+    for i, c in enumerate(COMMANDS):
+        p[f"policy.bias.{c}"] = 0.0 if bias is None else float(bias[i])
+    return p
+
+
+def write_ssv(path, p, name):
+    """The controller's parameters as an SSP parameter set (SSV)."""
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             '<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" '
+             f'version="1.0" name="{name}">', "  <ssv:Parameters>"]
+    for k, v in p.items():
+        value = f'<ssv:Integer value="{v}"/>' if isinstance(v, int) else f'<ssv:Real value="{v!r}"/>'
+        lines.append(f'    <ssv:Parameter name="{k}">{value}</ssv:Parameter>')
+    lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>", ""]
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+
+
+class Hover:
+    """Episodes of the hover system flown by law 3 in the project's master (`vifs simulate`)."""
+
+    def __init__(self, vifs, package, parameter_set, work):
+        self.vifs, self.package, self.parameter_set, self.work = vifs, package, parameter_set, work
+        self.count = 0
+        first = self.episode(np.zeros((4, 11)), np.zeros(11), seed=1)
+        self.trim = first["trim"]
+
+    def episode(self, K, offset, seed, bias=None, stop_time=1.0):
+        """One flight: its return, the largest distance from the start, the readings each wingbeat."""
+        self.count += 1
+        csv = os.path.join(self.work, f"episode-{seed}-{self.count}-{os.getpid()}.csv")
+        command = [self.vifs, "simulate", self.package, "--parameter-set", self.parameter_set,
+                   "--stop-time", str(stop_time), "--set", "wind.gust.peak=0", "--set", f"sensors.seed={seed}",
+                   "--output", csv, "--variables", "body.position.*", "--variables", "controller.cmd.left.stroke_amplitude",
+                   "--variables", "controller.cmd.frequency"]
+        for name in SOURCES:
+            command += ["--variables", name]
+        for k, v in parameters(K, offset, bias).items():
+            command += ["--set", f"controller.{k}={v}"]
+        out = subprocess.run(command, capture_output=True, text=True)
+        if out.returncode not in (0, 3):  # 3: a contact ended the flight, the rows up to it written
+            raise RuntimeError(out.stderr)
+        data = pandas.read_csv(csv, engine="c")
+        os.remove(csv)
+        t = data["time"].to_numpy()
+        # one row a wingbeat (the nearest step to each wingbeat's end)
+        step = t[1] - t[0]
+        every = max(1, int(round(1.0 / data["controller.cmd.frequency"][0] / step)))
+        rows = data.iloc[every::every]
+        d = np.sqrt(sum(rows[f"body.position.{a}"].to_numpy() ** 2 for a in "xyz"))
+        lost = np.nonzero(d > LOST)[0]
+        n = lost[0] if len(lost) else len(d)
+        reward = np.exp(-(d[:n] / HOLD) ** 2)
+        readings = rows[SOURCES].to_numpy()[:n]
+        full = n == len(d) and t[-1] >= stop_time - 1.5 * step
+        return {"return": float(reward.sum()), "max_distance": float(d[:n].max()) if n else math.inf,
+                "held": full, "readings": readings, "trim": float(data["controller.cmd.left.stroke_amplitude"][0])}
+
+
+class Normalizer:
+    """Running mean and spread of the readings (Welford), ARS V2's state normalisation."""
+
+    def __init__(self, n):
+        self.count, self.mean, self.m2 = 0, np.zeros(n), np.zeros(n)
+
+    def add(self, x):
+        for row in x:
+            self.count += 1
+            delta = row - self.mean
+            self.mean += delta / self.count
+            self.m2 += delta * (row - self.mean)
+
+    def std(self):
+        spread = np.sqrt(self.m2 / max(self.count - 1, 1))
+        return np.where(spread > 1e-8, spread, 1.0)
+
+
+def law(M, scale, normalizer):
+    """K, offset and bias of law 3 for the V2 policy M (its last column on a constant 1: the bias)."""
+    K = scale[:, None] * M[:, :-1] / normalizer.std()[None, :]
+    return K, normalizer.mean.copy(), BIAS * scale * M[:, -1]
+
+
+def train(hover, iterations, directions=8, top=4, step_size=0.1, noise=0.1, seed=0, jobs=2, log=print):
+    """ARS V2-t: per iteration `directions` perturbations of M, each flown +/- (a fresh sensor seed per
+    pair), M moved along the `top` best by their return differences over the returns' spread."""
+    rng = np.random.default_rng(seed)
+    scale = action_scale(hover.trim)
+    M = np.zeros((4, 12))
+    normalizer = Normalizer(11)
+    normalizer.add(hover.episode(np.zeros((4, 11)), np.zeros(11), seed=2)["readings"])
+    curve = []
+    pool = concurrent.futures.ThreadPoolExecutor(jobs)
+    for it in range(iterations):
+        deltas = rng.standard_normal((directions, 4, 12))
+        seeds = rng.integers(1, 2**31 - 1, size=directions)
+        jobs_ = []
+        for k in range(directions):
+            for sign in (1, -1):
+                K, offset, bias = law(M + sign * noise * deltas[k], scale, normalizer)
+                jobs_.append(pool.submit(hover.episode, K, offset, int(seeds[k]), bias))
+        results = [j.result() for j in jobs_]
+        returns = np.array([r["return"] for r in results]).reshape(directions, 2)
+        for r in results:
+            normalizer.add(r["readings"])
+        best = np.argsort(-returns.max(axis=1))[:top]
+        spread = returns[best].std() or 1.0
+        M = M + step_size / (top * spread) * np.einsum("k,kij->ij", returns[best, 0] - returns[best, 1], deltas[best])
+        curve.append(float(returns.mean()))
+        log(f"iteration {it + 1:3d}: mean return {curve[-1]:7.2f} (best {returns.max():6.2f} of 150)")
+    return (*law(M, scale, normalizer), curve)
+
+
+def evaluate(hover, K, offset, bias, seeds):
+    return [hover.episode(K, offset, seed=int(s), bias=bias) for s in seeds]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
+    parser.add_argument("--iterations", type=int, default=60)
+    parser.add_argument("--parameter-set", default="MFI")
+    parser.add_argument("--step-size", type=float, default=0.1)
+    parser.add_argument("--noise", type=float, default=0.1)
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    vifs = os.path.join(HERE, "..", "target", "release", "vifs")
+    package = os.path.join(HERE, "..", "target", "ssp", "hover.ssp")
+    if not (os.path.exists(vifs) and os.path.exists(package)):
+        sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory() as work:
+        hover = Hover(vifs, package, args.parameter_set, work)
+        K, offset, bias, curve = train(hover, args.iterations, step_size=args.step_size, noise=args.noise)
+        trained = time.perf_counter() - started
+        flights = evaluate(hover, K, offset, bias, seeds=range(1001, 1011))
+    write_ssv(os.path.join(args.out, "ars_hover_policy.ssv"), parameters(K, offset, bias), f"ARS hover ({args.parameter_set})")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(np.arange(1, len(curve) + 1), curve)
+    ax.axhline(150 * math.exp(-1), color="gray", ls="--", label="every wingbeat at 5 mm")
+    ax.set_xlabel("ARS iteration")
+    ax.set_ylabel("mean return (of 150)")
+    ax.set_title(f"ARS on the {args.parameter_set} hover, linear policy on the sensors")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "ars_hover.png"), dpi=120)
+    worst = max(f["max_distance"] for f in flights)
+    held = all(f["held"] for f in flights)
+    print(f"trained in {trained:.0f} s ({args.iterations} iterations, {hover.count} flights)")
+    print(f"evaluation, 10 new sensor seeds: largest distance over 1 s {1000 * worst:.2f} mm, "
+          f"every flight to 1 s: {held}")
+
+
+if __name__ == "__main__":
+    main()
