@@ -7,6 +7,7 @@
 pub mod error;
 pub mod facts;
 pub mod files;
+pub mod flight;
 pub mod format;
 mod link;
 pub mod metrics;

@@ -196,30 +196,30 @@ impl std::fmt::Display for Ended {
     }
 }
 
-struct Component {
-    name: String,
-    md: ModelDescription,
-    instance: Slave,
+pub(crate) struct Component {
+    pub(crate) name: String,
+    pub(crate) md: ModelDescription,
+    pub(crate) instance: Slave,
     /// Keeps the unpacked FMU (and its library) alive as long as the instance.
     _import: std::sync::Arc<Fmi2Import>,
-    outputs: Vec<u32>,
+    pub(crate) outputs: Vec<u32>,
     /// Steps every `rate` base steps, by `rate` base steps; its outputs are held in between.
-    rate: usize,
+    pub(crate) rate: usize,
     /// Seconds spent in its calls (with [`Options::time_units`]).
     seconds: f64,
 }
 
 /// Values flowing from one component's outputs to another's inputs.
-struct Link {
+pub(crate) struct Link {
     from: usize,
     to: usize,
     from_vrs: Vec<u32>,
     to_vrs: Vec<u32>,
     /// What it has read, sent, may skip and must send again.
-    transfer: Transfer,
+    pub(crate) transfer: Transfer,
 }
 
-fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
+pub(crate) fn set_value(c: &mut Component, variable: &str, value: &Value) -> Result<(), String> {
     let v =
         c.md.variable(variable)
             .ok_or_else(|| no_variable(&c.name, variable, &c.md))?;
@@ -812,17 +812,21 @@ impl Experiment {
 }
 
 /// A package's FMUs, instantiated, parameterised and initialised, wired by their connections.
-struct Running {
-    components: Vec<Component>,
-    links: Vec<Link>,
+pub(crate) struct Running {
+    pub(crate) components: Vec<Component>,
+    pub(crate) links: Vec<Link>,
     /// `component.variable` of every Real output, in the order the observers get them.
-    columns: Vec<String>,
+    pub(crate) columns: Vec<String>,
+    /// Per component, its outputs as last read (a slower one's held between its points).
+    pub(crate) buffers: Vec<Vec<f64>>,
+    /// Every output at the last point reached where they were read, in the order of the columns.
+    pub(crate) last: Vec<f64>,
     /// The FMUs the components are instances of; dropped after them.
     _unpacked: std::sync::Arc<Unpacked>,
 }
 
 /// The package's FMUs: those of the options, else unpacked for this run.
-fn unpacked(
+pub(crate) fn unpacked(
     path: &Path,
     package: &mut Package,
     options: &Options,
@@ -866,7 +870,9 @@ fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<S
 }
 
 impl Running {
-    fn initialise(
+    /// The system's components instantiated from `unpacked` at their rates, and their links;
+    /// not yet initialised ([`Running::initialise`]).
+    pub(crate) fn new(
         resolved: &System,
         unpacked: std::sync::Arc<Unpacked>,
         options: &Options,
@@ -878,9 +884,39 @@ impl Running {
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
-        let mut links = links(resolved, &components).map_err(Error::Package)?;
+        let links = links(resolved, &components).map_err(Error::Package)?;
+        let columns: Vec<String> = components
+            .iter()
+            .flat_map(|c| {
+                c.md.variables
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                    .map(move |v| format!("{}.{}", c.name, v.name))
+            })
+            .collect();
+        let buffers = components
+            .iter()
+            .map(|c| vec![0.0; c.outputs.len()])
+            .collect();
+        Ok(Running {
+            components,
+            links,
+            last: Vec::with_capacity(columns.len()),
+            columns,
+            buffers,
+            _unpacked: unpacked,
+        })
+    }
+
+    /// Gives each component its values of `resolved` (instantiated, or reset) and initialises
+    /// them for `experiment`, the initial values flowing along the connections.
+    pub(crate) fn initialise(
+        &mut self,
+        resolved: &System,
+        experiment: &Experiment,
+    ) -> Result<(), Error> {
         let (start, stop) = (experiment.start, experiment.stop);
-        for (c, given) in components.iter_mut().zip(&resolved.components) {
+        for (c, given) in self.components.iter_mut().zip(&resolved.components) {
             for (variable, value) in given.given() {
                 set_value(c, variable, value).map_err(Error::Parameter)?;
             }
@@ -892,29 +928,16 @@ impl Running {
         // Initial values flow along the connections before the run starts (in initialization
         // mode inputs may be set and outputs read); twice, so values pass loops that run against
         // the order.
-        exchange(&mut components, &mut links, None, false).map_err(Error::Unit)?;
-        exchange(&mut components, &mut links, None, false).map_err(Error::Unit)?;
-        for c in components.iter_mut() {
+        for _ in 0..2 {
+            exchange(&mut self.components, &mut self.links, None, false).map_err(Error::Unit)?;
+        }
+        for c in self.components.iter_mut() {
             let result = c.instance.exit_initialization_mode();
             c.instance
                 .check(result, "initialization")
                 .map_err(Error::Unit)?;
         }
-        let columns = components
-            .iter()
-            .flat_map(|c| {
-                c.md.variables
-                    .iter()
-                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-                    .map(move |v| format!("{}.{}", c.name, v.name))
-            })
-            .collect();
-        Ok(Running {
-            components,
-            links,
-            columns,
-            _unpacked: unpacked,
-        })
+        Ok(())
     }
 
     /// The present value of a Real variable, by `component.variable`.
@@ -944,12 +967,11 @@ impl Running {
         &mut self,
         k: usize,
         needed: impl Fn(usize) -> bool,
-        row: &mut Vec<f64>,
-        buffers: &mut [Vec<f64>],
         time_units: bool,
     ) -> Result<(), String> {
+        let row = &mut self.last;
         row.clear();
-        for (c, out) in self.components.iter_mut().zip(buffers.iter_mut()) {
+        for (c, out) in self.components.iter_mut().zip(self.buffers.iter_mut()) {
             if at_point(k, c.rate) && needed(c.rate) {
                 let Component {
                     instance, seconds, ..
@@ -966,72 +988,96 @@ impl Running {
 
     /// Steps from the start to the stop time, or to where a unit ends the run (then that,
     /// with the steps begun); each observer sees the points it looks at (and the instant a unit
-    /// ended the run at), and `last` holds the outputs at the last point reached.
+    /// ended the run at), and [`Running::last`] holds the outputs at the last point reached.
     fn run(
         &mut self,
         experiment: &Experiment,
         options: &Options,
         observers: &mut [&mut dyn Observer],
         bar: Option<&indicatif::ProgressBar>,
-        last: &mut Vec<f64>,
     ) -> Result<Option<(Ended, usize)>, Error> {
-        let mut buffers: Vec<Vec<f64>> = self
-            .components
-            .iter()
-            .map(|c| vec![0.0; c.outputs.len()])
-            .collect();
-        let Experiment {
-            start, step, steps, ..
-        } = *experiment;
         let every: Vec<usize> = observers.iter().map(|o| o.every().max(1)).collect();
+        let steps = experiment.steps;
+        self.point(0, steps, experiment, options, observers, &every)?;
+        self.advance(0..steps, experiment, options, observers, &every, bar)
+    }
+
+    /// At point `k`: the inputs set from the outputs ([`exchange`]), the outputs read where an
+    /// observer looks (each observer looking every `every` points) and at the last point before
+    /// `until` (for [`Running::last`]), and shown to the observers looking at it.
+    pub(crate) fn point(
+        &mut self,
+        k: usize,
+        until: usize,
+        experiment: &Experiment,
+        options: &Options,
+        observers: &mut [&mut dyn Observer],
+        every: &[usize],
+    ) -> Result<(), Error> {
+        let time = experiment.start + k as f64 * experiment.step;
+        check_cancel(options.cancel.as_ref(), time)?;
+        let point = Point {
+            k,
+            h: experiment.step,
+            derivatives: !options.hold_inputs,
+        };
         let time_units = options.time_units;
-        for k in 0..=steps {
-            let time = start + k as f64 * step;
-            check_cancel(options.cancel.as_ref(), time)?;
-            let point = Point {
-                k,
-                h: step,
-                derivatives: !options.hold_inputs,
-            };
-            exchange(
-                &mut self.components,
-                &mut self.links,
-                Some(point),
-                time_units,
-            )
-            .map_err(Error::Unit)?;
-            // outputs are read only where an observer looks, and for the last point (the summary)
-            let needed = |rate| k + rate > steps || every.iter().any(|&e| due(k, e, rate));
-            if needed(1)
-                || self
-                    .components
-                    .iter()
-                    .any(|c| at_point(k, c.rate) && needed(c.rate))
-            {
-                self.read_outputs(k, needed, last, &mut buffers, time_units)
-                    .map_err(Error::Unit)?;
+        exchange(
+            &mut self.components,
+            &mut self.links,
+            Some(point),
+            time_units,
+        )
+        .map_err(Error::Unit)?;
+        // outputs are read only where an observer looks, and for the last point (the summary)
+        let needed = |rate| k + rate > until || every.iter().any(|&e| due(k, e, rate));
+        if needed(1)
+            || self
+                .components
+                .iter()
+                .any(|c| at_point(k, c.rate) && needed(c.rate))
+        {
+            self.read_outputs(k, needed, time_units)
+                .map_err(Error::Unit)?;
+        }
+        for (o, &e) in observers.iter_mut().zip(every) {
+            if at_point(k, e) {
+                o.observe(time, &self.last).map_err(Error::Observer)?;
             }
-            for (o, &e) in observers.iter_mut().zip(&every) {
-                if at_point(k, e) {
-                    o.observe(time, last).map_err(Error::Observer)?;
-                }
-            }
-            if k == steps {
-                break;
-            }
-            if let Some((c, time)) = step_all(&mut self.components, experiment, k, time_units)? {
-                let ended = self.ended(c, time, last).map_err(Error::Unit)?;
+        }
+        Ok(())
+    }
+
+    /// From point `steps.start`, where the inputs are set, each step to the next point and that
+    /// point ([`Running::point`]), up to `steps.end`; or to where a unit ends the run (then that,
+    /// with the steps begun, and the observers see that instant).
+    pub(crate) fn advance(
+        &mut self,
+        steps: std::ops::Range<usize>,
+        experiment: &Experiment,
+        options: &Options,
+        observers: &mut [&mut dyn Observer],
+        every: &[usize],
+        bar: Option<&indicatif::ProgressBar>,
+    ) -> Result<Option<(Ended, usize)>, Error> {
+        let until = steps.end;
+        for k in steps {
+            let stepped = step_all(&mut self.components, experiment, k, options.time_units)?;
+            if let Some((c, time)) = stepped {
+                let ended = self.ended(c, time).map_err(Error::Unit)?;
                 for o in observers.iter_mut() {
-                    o.observe(time, last).map_err(Error::Observer)?;
+                    o.observe(time, &self.last).map_err(Error::Observer)?;
                 }
                 return Ok(Some((ended, k + 1)));
             }
             if let Some(bar) = bar
                 && k % 1000 == 0
             {
+                let time = experiment.start + k as f64 * experiment.step;
                 bar.set_position(k as u64);
                 bar.set_message(format!("t = {time:.3} s"));
             }
+            self.point(k + 1, until, experiment, options, observers, every)?;
         }
         Ok(None)
     }
@@ -1039,7 +1085,8 @@ impl Running {
     /// Component `c` ended the run at `time`: its outputs there, also into `last` over those
     /// it held from the point before (where no observer read that point, every unit's outputs
     /// are read first as they are).
-    fn ended(&mut self, c: usize, time: f64, last: &mut Vec<f64>) -> Result<Ended, String> {
+    fn ended(&mut self, c: usize, time: f64) -> Result<Ended, String> {
+        let last = &mut self.last;
         if last.len() != self.columns.len() {
             last.clear();
             for component in self.components.iter_mut() {
@@ -1079,7 +1126,8 @@ impl Running {
 
     /// The quantities a summary shows, (name, value, unit): at the last point, every output that
     /// is a continuous state of its unit (its ModelStructure/Derivatives): where the system ended.
-    fn final_values(&self, last: &[f64]) -> Vec<(String, f64, String)> {
+    fn final_values(&self) -> Vec<(String, f64, String)> {
+        let last = &self.last;
         self.components
             .iter()
             .flat_map(|c| {
@@ -1174,8 +1222,8 @@ pub fn simulate_observed(
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
     let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
     let resolved = resolve(package, &unpacked, options).map_err(before)?;
-    let mut system =
-        Running::initialise(&resolved, unpacked, options, &experiment).map_err(before)?;
+    let mut system = Running::new(&resolved, unpacked, options, &experiment).map_err(before)?;
+    system.initialise(&resolved, &experiment).map_err(before)?;
     for o in observers.iter_mut() {
         let observed = o.initial(&mut |name| system.real(name));
         observed
@@ -1191,8 +1239,7 @@ pub fn simulate_observed(
         bar
     });
     let wall = Instant::now();
-    let mut last = Vec::with_capacity(system.columns.len());
-    let stepped = system.run(&experiment, options, observers, bar.as_ref(), &mut last);
+    let stepped = system.run(&experiment, options, observers, bar.as_ref());
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
@@ -1214,7 +1261,7 @@ pub fn simulate_observed(
         steps,
         stop_time,
         wall_seconds: wall.elapsed().as_secs_f64(),
-        final_values: system.final_values(&last),
+        final_values: system.final_values(),
         unit_seconds: system
             .components
             .iter()

@@ -221,6 +221,60 @@ impl Slave {
         outcome(unsafe { self.binding.fmi2Terminate(self.component) })
     }
 
+    /// `fmi2Reset`: back to the instantiated state, the values given before initialization
+    /// forgotten (FMI 2.0 section 2.1.6).
+    pub fn reset(&mut self) -> Outcome {
+        // SAFETY: the instance's own component (not NULL: checked at instantiation; freed only in Drop).
+        outcome(unsafe { self.binding.fmi2Reset(self.component) })
+    }
+
+    /// The instance's FMU state as bytes (`fmi2GetFMUstate`, then `fmi2SerializeFMUstate`): a
+    /// value of the master's, so no FMU state outlives the call.
+    pub fn save(&mut self) -> Result<Vec<u8>, String> {
+        let c = self.component;
+        let mut state = std::ptr::null_mut();
+        // SAFETY: the instance's own component, and a local for the state it allocates.
+        let got = outcome(unsafe { self.binding.fmi2GetFMUstate(c, &mut state) });
+        self.check(got, "fmi2GetFMUstate")?;
+        let mut size = 0;
+        // SAFETY: the state just got from this instance, and a local for the answer.
+        let sized =
+            outcome(unsafe { self.binding.fmi2SerializedFMUstateSize(c, state, &mut size) });
+        let mut bytes = vec![0u8; size];
+        let serialized = sized.and_then(|_| {
+            // SAFETY: the state just got from this instance, and a buffer of `size` bytes.
+            outcome(unsafe {
+                self.binding
+                    .fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size)
+            })
+        });
+        // SAFETY: the state got above, freed once.
+        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
+        self.check(serialized, "fmi2SerializeFMUstate")?;
+        self.check(freed, "fmi2FreeFMUstate")?;
+        Ok(bytes)
+    }
+
+    /// Restores an FMU state of [`Slave::save`] (`fmi2DeSerializeFMUstate`, then
+    /// `fmi2SetFMUstate`).
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let c = self.component;
+        let mut state = std::ptr::null_mut();
+        // SAFETY: the instance's own component, a buffer of `bytes.len()` bytes, and a local for
+        // the state it allocates.
+        let read = outcome(unsafe {
+            self.binding
+                .fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut state)
+        });
+        self.check(read, "fmi2DeSerializeFMUstate")?;
+        // SAFETY: the state just made by this instance.
+        let set = outcome(unsafe { self.binding.fmi2SetFMUstate(c, state) });
+        // SAFETY: the state made above, freed once.
+        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
+        self.check(set, "fmi2SetFMUstate")?;
+        self.check(freed, "fmi2FreeFMUstate").map(|_| ())
+    }
+
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
         // SAFETY: the instance's own component (not NULL: checked at instantiation; freed only in Drop).
         outcome(unsafe { (self.step.do_step)(self.component, time, step, 1) })

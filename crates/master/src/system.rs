@@ -55,7 +55,7 @@ pub struct Component {
     pub md: ModelDescription,
     /// The values layers 2 to 5 give, one per variable in the order first given, each the last
     /// value given: what a master sets before initialisation.
-    given: Vec<(String, Value)>,
+    pub(crate) given: Vec<(String, Value)>,
 }
 
 impl Component {
@@ -331,6 +331,21 @@ impl System {
             .map_err(|e| Error::UnknownName(bad(e)))?;
         for (c, variable, ty) in destinations {
             let value = Value::parse(ty, text).map_err(|e| Error::Parameter(bad(e)))?;
+            self.components[c].give(variable, value);
+        }
+        Ok(())
+    }
+
+    /// Gives `name` (`component.variable` or a fact, set on each of its targets) the value
+    /// `value`, converted to each target's type, over what the layers gave it: the `parameters`
+    /// of [`crate::flight::Flight::reset`]. A name the system lacks is
+    /// [`crate::error::Kind::UnknownName`] (its message gives the nearest names).
+    pub fn set(&mut self, name: &str, value: &Value) -> Result<(), Error> {
+        let destinations = self
+            .destinations(name)
+            .map_err(|e| Error::UnknownName(format!("{name}: {e}")))?;
+        for (c, variable, ty) in destinations {
+            let value = retype(value, ty).map_err(|e| Error::Parameter(format!("{name}: {e}")))?;
             self.components[c].give(variable, value);
         }
         Ok(())

@@ -1,0 +1,661 @@
+//! A flight held open and stepped by its caller (Python's `vifs.Flight`, the Gymnasium
+//! environments), through the loop a whole run takes ([`crate::run`]): reset, stepped a number
+//! of base steps at a time, its FMU states saved and restored.
+//!
+//! ```text
+//! pub enum Controller { Unit, External }
+//! pub struct FlightOptions { controller, true_state, step, stop_time, rates, hold_inputs,
+//!                            unpack_dir, unpacked, start_commands }       // Default: Unit
+//! impl Flight {
+//!     pub fn open(system: System, options: FlightOptions) -> Result<Flight, Error>;
+//!     pub fn reset(&mut self, seed: Option<i64>, parameters: &[(String, Value)])
+//!         -> Result<Vec<f64>, Error>;                                      // the observation
+//!     pub fn step(&mut self, commands: Option<&[f64]>, base_steps: usize) -> Result<Step, Error>;
+//!     pub fn wingbeat_steps(&self) -> usize;
+//!     pub fn observation(&self) -> Vec<f64>;
+//!     pub fn observation_names(&self) -> &[String];  pub fn observation_units(&self) -> &[String];
+//!     pub fn command_names(&self) -> &[String];      pub fn command_units(&self) -> &[String];
+//!     pub fn commands(&mut self) -> Result<Vec<f64>, Error>;
+//!     pub fn time(&self) -> f64;  pub fn stop_time(&self) -> f64;  pub fn step_size(&self) -> f64;
+//!     pub fn terminated(&self) -> Option<&Ended>;
+//!     pub fn state(&mut self) -> Result<Snapshot, Error>;
+//!     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error>;
+//! }
+//! pub struct Step { pub observation: Vec<f64>, pub terminated: Option<Ended> }
+//! ```
+//!
+//! The observation is what the FlightController reads of the sensors (the outputs connected to
+//! its inputs, the body's true state left out: gyro, accelerometer, ocelli, compass, the eyes'
+//! responses), named `component.variable` as the recording's columns, and with
+//! [`FlightOptions::true_state`] the body's state after them (its continuous states: position,
+//! velocity, attitude quaternion, angular velocity). With [`Controller::External`] the
+//! FlightController component is left out and the caller's commands go to the inputs its
+//! outputs fed (the wing drive's `cmd.*`), in the order of [`Flight::command_names`]; the drive
+//! takes them up at its next wingbeat and holds them over it, as it does the unit's, so a
+//! command a wingbeat ([`Flight::wingbeat_steps`] base steps) is the unit's schedule.
+//!
+//! A reset reuses the loaded and instantiated units. Without a seed or parameters it restores
+//! the FMU states saved when the flight was last initialised (no unit initialises again: the
+//! same flight again, bit for bit); with them, every unit is reset (`fmi2Reset`) and initialised
+//! again with the system's values, the seed given to every noise seed (`seed` parameters), then
+//! the parameters (`component.variable` or facts), and those states saved anew: they hold for
+//! the resets without arguments that follow. Either way, and after [`Flight::restore`], what the
+//! units hold is what their FMU state held, so every input goes again from the links' values
+//! of that instant before the next step ([`crate::link::Transfer::forget`]).
+//! A unit that ends the flight (a contact with a wall, the floor or the ceiling) ends it as it
+//! ends a run ([`Ended`]): [`Step::terminated`], and a step after it is refused until a reset.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use vifs_modeldescription::Causality;
+
+use crate::error::Error;
+use crate::format::number;
+use crate::link::Transfer;
+use crate::run::{Ended, Experiment, Options, Running, Unpacked};
+use crate::ssp::Value;
+use crate::system::System;
+
+/// Who commands the wings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Controller {
+    /// The system's FlightController unit.
+    #[default]
+    Unit,
+    /// The caller, through [`Flight::step`]'s commands: the FlightController component is left
+    /// out.
+    External,
+}
+
+/// How a flight is flown; the step, stop time, rates and unpacking as [`Options`] has them.
+#[derive(Clone, Debug, Default)]
+pub struct FlightOptions {
+    pub controller: Controller,
+    /// The body's true state in the observation, after the sensors.
+    pub true_state: bool,
+    /// The base step [s] (default: the package's).
+    pub step: Option<f64>,
+    /// The latest time the flight may reach [s] (default: the package's stop time).
+    pub stop_time: Option<f64>,
+    /// `component=n`, as [`Options::rates`].
+    pub rates: Vec<String>,
+    /// As [`Options::hold_inputs`].
+    pub hold_inputs: bool,
+    /// As [`Options::unpack_dir`].
+    pub unpack_dir: Option<PathBuf>,
+    /// As [`Options::unpacked`].
+    pub unpacked: Option<Arc<Unpacked>>,
+    /// With [`Controller::External`]: the commands the wing drive starts with, given it before
+    /// its initialisation at each reset (it takes up its first wingbeat's there), in the order of
+    /// [`Flight::command_names`]; default: the drive's start values. The unit's trim is the
+    /// [`Flight::commands`] of a flight with [`Controller::Unit`] at its start.
+    pub start_commands: Option<Vec<f64>>,
+}
+
+/// What a step returns.
+#[derive(Clone, Debug)]
+pub struct Step {
+    /// At the point reached (at the instant a unit ended the flight, if one did).
+    pub observation: Vec<f64>,
+    /// The unit that ended the flight within the step, when and why (the contact).
+    pub terminated: Option<Ended>,
+}
+
+/// A flight's state at a point: every unit's FMU state (serialised: the snapshot owns no FMU
+/// memory, so it outlives nothing and may be restored any number of times) and the master's.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    states: Vec<Vec<u8>>,
+    transfers: Vec<Transfer>,
+    buffers: Vec<Vec<f64>>,
+    k: usize,
+    commands: Option<Vec<f64>>,
+}
+
+/// A flight held open: see the module's documentation.
+pub struct Flight {
+    running: Running,
+    system: System,
+    /// Per component, the values the system gave it when opened (a reset's parameters go over
+    /// these).
+    base: Vec<Vec<(String, Value)>>,
+    options: Options,
+    controller: Controller,
+    experiment: Experiment,
+    /// The point reached.
+    k: usize,
+    ended: Option<Ended>,
+    /// Why the flight cannot step (it ended, or a unit failed), with the fix.
+    halted: Option<String>,
+    /// The state after the last initialisation, at point 0 before its exchange.
+    initial: Snapshot,
+    /// The columns of the observation.
+    observed: Vec<usize>,
+    observation_names: Vec<String>,
+    observation_units: Vec<String>,
+    /// (component, value reference) of each wing drive input the controller feeds.
+    targets: Vec<(usize, u32)>,
+    command_names: Vec<String>,
+    command_units: Vec<String>,
+    /// The caller's last commands (with [`Controller::External`]).
+    commands: Option<Vec<f64>>,
+    /// [`FlightOptions::start_commands`], checked.
+    start_commands: Vec<(String, Value)>,
+    wingbeat_steps: usize,
+}
+
+/// `component.variable` names and units of the sources of the controller's inputs (each once,
+/// the body's true state left out), and of the inputs the controller's outputs feed.
+struct Ports {
+    sensors: Vec<(String, String)>,
+    drive: Vec<(String, String)>,
+}
+
+fn unit_of(system: &System, component: &str, variable: &str) -> String {
+    system
+        .component(component)
+        .and_then(|c| c.md.variable(variable))
+        .and_then(|v| v.unit.clone())
+        .unwrap_or_default()
+}
+
+fn ports(system: &System, controller: Option<&str>) -> Ports {
+    let mut ports = Ports {
+        sensors: Vec::new(),
+        drive: Vec::new(),
+    };
+    let Some(controller) = controller else {
+        return ports;
+    };
+    let body = |name: &str| {
+        system
+            .component(name)
+            .is_some_and(|c| c.md.model_identifier == "BodyDynamics")
+    };
+    for k in &system.ssd().connections {
+        if k.end_element == controller && !body(&k.start_element) {
+            let name = format!("{}.{}", k.start_element, k.start_connector);
+            if !ports.sensors.iter().any(|(n, _)| *n == name) {
+                let unit = unit_of(system, &k.start_element, &k.start_connector);
+                ports.sensors.push((name, unit));
+            }
+        }
+        if k.start_element == controller {
+            let unit = unit_of(system, &k.end_element, &k.end_connector);
+            let name = format!("{}.{}", k.end_element, k.end_connector);
+            ports.drive.push((name, unit));
+        }
+    }
+    ports
+}
+
+/// The body's continuous states that are outputs, as `component.variable` and unit.
+fn true_state(system: &System) -> Vec<(String, String)> {
+    let Some(body) = system.unit("BodyDynamics") else {
+        return Vec::new();
+    };
+    body.md
+        .continuous_states()
+        .into_iter()
+        .filter_map(|(state, _)| body.md.variables.get(state - 1))
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| {
+            let name = format!("{}.{}", body.name, v.name);
+            (name, v.unit.clone().unwrap_or_default())
+        })
+        .collect()
+}
+
+/// Takes `name` out of the system: its component, its connections, its rate and the facts'
+/// targets in it.
+fn leave_out(system: &mut System, name: &str) {
+    system.components.retain(|c| c.name != name);
+    let ssd = &mut system.package.ssd;
+    ssd.components.retain(|c| c.name != name);
+    ssd.connections
+        .retain(|k| k.start_element != name && k.end_element != name);
+    ssd.rates.retain(|(c, _)| c != name);
+    let prefix = format!("{name}.");
+    system
+        .mapping
+        .entries
+        .retain(|(_, target)| !target.starts_with(&prefix));
+}
+
+/// Base steps of a wingbeat of the system's wing drive, at least 1 (1 for a system without one).
+fn wingbeat_steps(system: &System, step: f64) -> usize {
+    system
+        .unit("WingActuator")
+        .and_then(|wings| wings.number("cmd.frequency").ok())
+        .filter(|f| *f > 0.0)
+        .map_or(1, |f| ((1.0 / (f * step)).round() as usize).max(1))
+}
+
+impl Flight {
+    /// Loads, instantiates and initialises the system's units for a flight at its start.
+    pub fn open(mut system: System, options: FlightOptions) -> Result<Flight, Error> {
+        let controller = system.unit("FlightController").map(|c| c.name.clone());
+        let ports = ports(&system, controller.as_deref());
+        if options.controller == Controller::External {
+            let controller = controller.as_deref().ok_or_else(|| {
+                Error::Package(format!(
+                    "the {} system has no FlightController to leave out: fly it with its own \
+                     controller (Controller::Unit)",
+                    system.ssd().name
+                ))
+            })?;
+            leave_out(&mut system, controller);
+        }
+        let run_options = Options {
+            stop_time: options.stop_time,
+            step: options.step,
+            rates: options.rates,
+            hold_inputs: options.hold_inputs,
+            unpack_dir: options.unpack_dir,
+            unpacked: options.unpacked,
+            ..Options::default()
+        };
+        let experiment = Experiment::of(system.ssd(), &run_options)?;
+        let path = system.package.path.clone();
+        let unpacked = crate::run::unpacked(&path, &mut system.package, &run_options)
+            .map_err(Error::Package)?;
+        let mut running = Running::new(&system, unpacked, &run_options, &experiment)?;
+        let mut observed_ports = ports.sensors;
+        if options.true_state {
+            observed_ports.extend(true_state(&system));
+        }
+        let observed = observed_ports
+            .iter()
+            .map(|(name, _)| {
+                running
+                    .columns
+                    .iter()
+                    .position(|c| c == name)
+                    .ok_or_else(|| {
+                        Error::Package(format!("{name} is not a Real output of the system"))
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        let targets = ports
+            .drive
+            .iter()
+            .map(|(name, _)| {
+                let (component, variable) = name.split_once('.').expect("component.variable");
+                let i = running.components.iter().position(|c| c.name == component);
+                let vr = i.and_then(|i| running.components[i].md.variable(variable));
+                match (i, vr) {
+                    (Some(i), Some(v)) => Ok((i, v.value_reference)),
+                    _ => Err(Error::Package(format!("the system has no input {name}"))),
+                }
+            })
+            .collect::<Result<_, _>>()?;
+        let (observation_names, observation_units) = observed_ports.into_iter().unzip();
+        let (command_names, command_units): (Vec<String>, _) = ports.drive.into_iter().unzip();
+        let start_commands = match options.start_commands {
+            Some(_) if options.controller == Controller::Unit => {
+                return Err(Error::Parameter(
+                    "start commands are for the external controller: the FlightController \
+                     unit commands its own"
+                        .into(),
+                ));
+            }
+            Some(commands) => {
+                checked(&commands, &command_names)?;
+                let values = commands.into_iter().map(Value::Real);
+                command_names.iter().cloned().zip(values).collect()
+            }
+            None => Vec::new(),
+        };
+        let base = system.components.iter().map(|c| c.given.clone()).collect();
+        for (name, value) in &start_commands {
+            system.set(name, value)?;
+        }
+        running.initialise(&system, &experiment)?;
+        let initial = save(&mut running, 0, None)?;
+        let mut flight = Flight {
+            base,
+            start_commands,
+            wingbeat_steps: wingbeat_steps(&system, experiment.step),
+            running,
+            system,
+            options: run_options,
+            controller: options.controller,
+            experiment,
+            k: 0,
+            ended: None,
+            halted: None,
+            initial,
+            observed,
+            observation_names,
+            observation_units,
+            targets,
+            command_names,
+            command_units,
+            commands: None,
+        };
+        flight.start_over()?;
+        Ok(flight)
+    }
+
+    /// Back to the start; returns the observation there. See the module's documentation.
+    pub fn reset(
+        &mut self,
+        seed: Option<i64>,
+        parameters: &[(String, Value)],
+    ) -> Result<Vec<f64>, Error> {
+        if seed.is_some() || !parameters.is_empty() {
+            self.reinitialise(seed, parameters)?;
+        }
+        self.start_over()?;
+        Ok(self.observation())
+    }
+
+    /// Every unit reset and initialised again with the system's values, the seed and the
+    /// parameters; the states saved as the flight's start.
+    fn reinitialise(
+        &mut self,
+        seed: Option<i64>,
+        parameters: &[(String, Value)],
+    ) -> Result<(), Error> {
+        let given: Vec<_> = self
+            .system
+            .components
+            .iter()
+            .map(|c| c.given.clone())
+            .collect();
+        let chosen = self.choose(seed, parameters);
+        if chosen.is_err() {
+            // refused before any unit was touched: the flight stays as it was
+            for (c, given) in self.system.components.iter_mut().zip(given) {
+                c.given = given;
+            }
+            return chosen;
+        }
+        self.halted = Some("a reset failed: call reset again once its cause is fixed".into());
+        for c in self.running.components.iter_mut() {
+            let result = c.instance.reset();
+            c.instance.check(result, "fmi2Reset").map_err(Error::Unit)?;
+        }
+        self.running.initialise(&self.system, &self.experiment)?;
+        self.initial = save(&mut self.running, 0, None)?;
+        self.wingbeat_steps = wingbeat_steps(&self.system, self.experiment.step);
+        Ok(())
+    }
+
+    /// The system's values, the seed on every noise seed, then the parameters.
+    fn choose(&mut self, seed: Option<i64>, parameters: &[(String, Value)]) -> Result<(), Error> {
+        for (c, base) in self.system.components.iter_mut().zip(&self.base) {
+            c.given = base.clone();
+        }
+        if let Some(seed) = seed {
+            let value = i32::try_from(seed).map_err(|_| {
+                Error::Parameter(format!(
+                    "the seed {seed} is not a 32-bit integer (the units' seed): give one from \
+                     {} to {}",
+                    i32::MIN,
+                    i32::MAX
+                ))
+            })?;
+            let seeds: Vec<String> = self
+                .system
+                .components
+                .iter()
+                .filter(|c| {
+                    c.md.variable("seed")
+                        .is_some_and(|v| v.causality == Causality::Parameter)
+                })
+                .map(|c| format!("{}.seed", c.name))
+                .collect();
+            for name in seeds {
+                self.system.set(&name, &Value::Integer(value))?;
+            }
+        }
+        for (name, value) in self.start_commands.iter().chain(parameters) {
+            self.system.set(name, value)?;
+        }
+        Ok(())
+    }
+
+    /// The saved start restored, and point 0 set up.
+    fn start_over(&mut self) -> Result<(), Error> {
+        let initial = std::mem::replace(
+            &mut self.initial,
+            Snapshot {
+                states: Vec::new(),
+                transfers: Vec::new(),
+                buffers: Vec::new(),
+                k: 0,
+                commands: None,
+            },
+        );
+        let restored = self.restore(&initial);
+        self.initial = initial;
+        restored
+    }
+
+    /// Steps `base_steps` base steps (a wingbeat is [`Flight::wingbeat_steps`]), the
+    /// `commands` first given to the wing drive (with [`Controller::External`]; None holds
+    /// the last ones, at the start the drive's own).
+    pub fn step(&mut self, commands: Option<&[f64]>, base_steps: usize) -> Result<Step, Error> {
+        if let Some(why) = &self.halted {
+            return Err(Error::Experiment(why.clone()));
+        }
+        if base_steps == 0 {
+            return Err(Error::Experiment(
+                "a step of 0 base steps: give 1 or more".into(),
+            ));
+        }
+        let until = self.k + base_steps;
+        if until > self.experiment.steps {
+            return Err(Error::Experiment(format!(
+                "{base_steps} base steps from t = {} s would pass the flight's stop time {} s: \
+                 reset it, or open it with a later stop time",
+                number(self.time()),
+                number(self.experiment.stop)
+            )));
+        }
+        if let Some(commands) = commands {
+            self.command(commands)?;
+        }
+        let stepped = self.running.advance(
+            self.k..until,
+            &self.experiment,
+            &self.options,
+            &mut [],
+            &[],
+            None,
+        );
+        match stepped {
+            Ok(None) => self.k = until,
+            Ok(Some((ended, steps))) => {
+                self.k = steps;
+                self.halted = Some(format!(
+                    "the flight has ended ({ended}): call reset() before stepping again"
+                ));
+                self.ended = Some(ended);
+            }
+            Err(e) => {
+                self.halted = Some(format!("the flight failed ({}): call reset()", e.chain()));
+                return Err(e);
+            }
+        }
+        Ok(Step {
+            observation: self.observation(),
+            terminated: self.ended.clone(),
+        })
+    }
+
+    /// Checks the caller's commands and sets them on the wing drive.
+    fn command(&mut self, commands: &[f64]) -> Result<(), Error> {
+        if self.controller == Controller::Unit {
+            return Err(Error::Experiment(
+                "the flight's FlightController unit commands the wings: open the flight with \
+                 the external controller to give commands, or step without them"
+                    .into(),
+            ));
+        }
+        checked(commands, &self.command_names)?;
+        self.send(commands)?;
+        self.commands = Some(commands.to_vec());
+        Ok(())
+    }
+
+    /// Sets `commands` on the wing drive's inputs.
+    fn send(&mut self, commands: &[f64]) -> Result<(), Error> {
+        for (&(c, vr), &x) in self.targets.iter().zip(commands) {
+            let instance = &mut self.running.components[c].instance;
+            let result = instance.set_real(&[vr], &[x]);
+            instance.check(result, "fmi2SetReal").map_err(Error::Unit)?;
+        }
+        Ok(())
+    }
+
+    /// What the wing drive's command inputs hold, in the order of [`Flight::command_names`].
+    pub fn commands(&mut self) -> Result<Vec<f64>, Error> {
+        self.targets
+            .iter()
+            .map(|&(c, vr)| {
+                let instance = &mut self.running.components[c].instance;
+                let mut value = [0.0];
+                let result = instance.get_real(&[vr], &mut value);
+                instance.check(result, "fmi2GetReal").map_err(Error::Unit)?;
+                Ok(value[0])
+            })
+            .collect()
+    }
+
+    /// The observation at the point reached.
+    pub fn observation(&self) -> Vec<f64> {
+        self.observed
+            .iter()
+            .map(|&i| self.running.last.get(i).copied().unwrap_or(f64::NAN))
+            .collect()
+    }
+
+    pub fn observation_names(&self) -> &[String] {
+        &self.observation_names
+    }
+
+    pub fn observation_units(&self) -> &[String] {
+        &self.observation_units
+    }
+
+    /// The wing drive's inputs the controller feeds, `component.variable` (`wings.cmd.frequency`,
+    /// `wings.cmd.left.stroke_amplitude`, ...).
+    pub fn command_names(&self) -> &[String] {
+        &self.command_names
+    }
+
+    pub fn command_units(&self) -> &[String] {
+        &self.command_units
+    }
+
+    /// Base steps per wingbeat (the wing drive's frequency, rounded to whole steps).
+    pub fn wingbeat_steps(&self) -> usize {
+        self.wingbeat_steps
+    }
+
+    /// The time reached [s]: where a unit ended the flight, that instant.
+    pub fn time(&self) -> f64 {
+        match &self.ended {
+            Some(ended) => ended.time,
+            None => self.experiment.start + self.k as f64 * self.experiment.step,
+        }
+    }
+
+    /// The base step [s].
+    pub fn step_size(&self) -> f64 {
+        self.experiment.step
+    }
+
+    /// The latest time the flight may reach [s].
+    pub fn stop_time(&self) -> f64 {
+        self.experiment.stop
+    }
+
+    /// Who ended the flight, when and why, if a unit did.
+    pub fn terminated(&self) -> Option<&Ended> {
+        self.ended.as_ref()
+    }
+
+    /// The flight's state at the point reached (not of a flight that has ended).
+    pub fn state(&mut self) -> Result<Snapshot, Error> {
+        if let Some(why) = &self.halted {
+            return Err(Error::Experiment(why.clone()));
+        }
+        save(&mut self.running, self.k, self.commands.clone())
+    }
+
+    /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state,
+    /// then every input sent again at that point.
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
+        if snapshot.states.len() != self.running.components.len()
+            || snapshot.transfers.len() != self.running.links.len()
+        {
+            return Err(Error::Experiment(
+                "the snapshot is of another system: restore a state() of this flight".into(),
+            ));
+        }
+        self.halted = Some("a restore failed: call reset()".into());
+        self.ended = None;
+        for (c, state) in self.running.components.iter_mut().zip(&snapshot.states) {
+            c.instance.restore(state).map_err(Error::Unit)?;
+        }
+        for (link, transfer) in self.running.links.iter_mut().zip(&snapshot.transfers) {
+            link.transfer = transfer.clone();
+            link.transfer.forget();
+        }
+        self.running.buffers.clone_from(&snapshot.buffers);
+        self.k = snapshot.k;
+        self.commands.clone_from(&snapshot.commands);
+        if let Some(commands) = snapshot.commands.as_deref() {
+            self.send(commands)?;
+        }
+        self.running.point(
+            self.k,
+            self.k,
+            &self.experiment,
+            &self.options,
+            &mut [],
+            &[],
+        )?;
+        self.halted = None;
+        Ok(())
+    }
+}
+
+/// Refuses commands of another number than `names`, or not finite.
+fn checked(commands: &[f64], names: &[String]) -> Result<(), Error> {
+    if commands.len() != names.len() {
+        return Err(Error::Parameter(format!(
+            "{} commands given, the wing drive takes {} ({})",
+            commands.len(),
+            names.len(),
+            names.join(", ")
+        )));
+    }
+    match names.iter().zip(commands).find(|(_, x)| !x.is_finite()) {
+        Some((name, x)) => Err(Error::Parameter(format!(
+            "the command {name} is {x}: give a finite value"
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// The running system's state at point `k`.
+fn save(running: &mut Running, k: usize, commands: Option<Vec<f64>>) -> Result<Snapshot, Error> {
+    let states = running
+        .components
+        .iter_mut()
+        .map(|c| c.instance.save())
+        .collect::<Result<_, _>>()
+        .map_err(Error::Unit)?;
+    Ok(Snapshot {
+        states,
+        transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
+        buffers: running.buffers.clone(),
+        k,
+        commands,
+    })
+}
