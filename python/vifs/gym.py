@@ -1,0 +1,295 @@
+"""Gymnasium environments of the simulator (``pip install vifs[gym]``): importing this module
+registers ``vifs/Hover-v0``, ``vifs/Tunnel-v0`` and ``vifs/Goal-v0``, each for any parameter set:
+
+    import gymnasium, vifs.gym
+    env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
+    observation, info = env.reset(seed=1)
+    observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+One step is one wingbeat, flown by the Rust master (``vifs.Flight`` with the FlightController
+left out): the action is taken up by the wing drive at the wingbeat's start and held over it, the
+schedule of the FlightController unit, whose linear-policy law (``controller.law = 3``) reads the
+same readings at the same instants, so a linear policy learned here flies as that law in any FMI
+host.
+
+Observation: the onboard sensors, as the FlightController reads them (gyro, accelerometer, ocelli,
+compass, the eyes' responses: ``env.unwrapped.observation_names``, units in
+``observation_units``), read at the FlightController's update, a sixteenth of a wingbeat before
+each wingbeat's end; with ``true_state=True`` the body's state (position, velocity, attitude
+quaternion, angular velocity) instead.
+
+Action: four numbers in [-1, 1], the wingbeat parameters about the model's trim (the hover's
+stroke amplitude, level and symmetric): stroke amplitude ``trim + 0.3 trim a0``, differential
+amplitude (left minus right) ``0.3 trim a1``, stroke offset ``30 deg a2``, split cycle ``0.3 a3``
+(left wing; the right's is its negative): the kinematic wing drive's limits, which the
+FlightController's law applies to its own commands. An action outside [-1, 1] is refused.
+
+Reward, each wingbeat: ``exp(-(d / 5 mm)^2)``, d the distance from the target (Hover: the start;
+Goal: a point 50 mm from the start in a random direction, drawn from the seed, in
+``info["target"]``; Tunnel: the midline at the start's height, along y and z). Terminated: a
+contact with the floor, the ceiling or a wall, or a loss of control (d > 50 mm; Goal: 100 mm).
+Truncated: the time limit (Hover and Goal 1 s, Tunnel 1.5 s). Hover and Tunnel fly without the
+gust their systems carry. ``reset(seed=...)`` seeds the sensors' noise (and Goal's target) from
+the environment's ``np_random``, as Gymnasium specifies.
+
+``gymnasium.make_vec(id, num_envs=N, vectorization_mode="vector_entry_point")`` returns a
+:class:`FlightVectorEnv`: N flights stepped in one call on Rust threads, the GIL released.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Optional
+
+import numpy as np
+
+try:
+    import gymnasium
+    from gymnasium import spaces
+    from gymnasium.vector import VectorEnv
+    from gymnasium.vector.utils import batch_space
+except ImportError as e:  # pragma: no cover - the optional extra
+    raise ImportError("vifs.gym needs Gymnasium: pip install 'vifs[gym]'") from e
+
+from . import _native, _assignments, _package
+
+__all__ = ["FlightEnv", "FlightVectorEnv", "TASKS", "ACTIONS", "HOLD"]
+
+ACTIONS = ("stroke_amplitude", "differential_amplitude", "stroke_offset", "split_cycle")
+HOLD = 0.005  # [m] the reward's length scale
+
+# the readings of the FlightController's linear-policy law (crates/physics/src/policy.rs), by the
+# controller inputs they feed
+READINGS = ("gyro.x", "gyro.y", "gyro.z", "accelerometer.x", "accelerometer.y", "accelerometer.z",
+            "ocelli.roll", "ocelli.pitch", "heading", "left_eye.response", "right_eye.response")
+
+# per task: the system, its fixed parameters, the time limit [s], the loss-of-control distance [m]
+TASKS: dict[str, dict[str, Any]] = {
+    "Hover": {"system": "hover", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.0, "lost": 0.05},
+    "Tunnel": {"system": "tunnel", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.5, "lost": 0.05},
+    "Goal": {"system": "hover", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.0, "lost": 0.1},
+}
+GOAL_DISTANCE = 0.05  # [m]
+
+# the FlightController's update: the first communication point at least this fraction of a
+# wingbeat before the wingbeat's end (vifs_physics::pilot::LEAD)
+LEAD = 1.0 / 16.0
+
+
+class _Flights:
+    """What every environment of a task needs: the system's package, the trim, the schedule."""
+
+    def __init__(self, task: str, parameter_set: Optional[str], parameters, true_state: bool):
+        if task not in TASKS:
+            raise KeyError(f"no task {task!r}: one of {', '.join(TASKS)}")
+        spec = TASKS[task]
+        self.task, self.spec = task, spec
+        self.package = _package(spec["system"])
+        self.parameter_set = parameter_set
+        given = dict(spec["parameters"])
+        given.update(parameters or {})
+        self.assignments = _assignments(given)
+        unit = self.open(external=False, true_state=False)
+        self.trim_commands = list(unit.commands())
+        names = unit.command_names()
+        self.command_names = names
+        self.trim = self.trim_commands[names.index(self._name("left.stroke_amplitude"))]
+        self.frequency = self.trim_commands[names.index(self._name("frequency"))]
+        self.true_state = true_state
+
+    def _name(self, tail: str) -> str:
+        for n in self.command_names:
+            if n.endswith("cmd." + tail):
+                return n
+        raise KeyError(f"the system's wing drive has no cmd.{tail} input")
+
+    def open(self, external: bool, true_state: bool):
+        stop = self.spec["time_limit"] + 0.05
+        try:
+            return _native.Flight(self.package, self.parameter_set, self.assignments, external, true_state,
+                                  None, stop, self.trim_commands if external else None)
+        except (KeyError, ValueError, RuntimeError) as e:
+            raise type(e)(f"{e} (vifs/{self.task}-v0 with parameter_set={self.parameter_set!r}: "
+                          f"check the parameter names and values given)") from None
+
+    def scale(self) -> np.ndarray:
+        return np.array([0.3 * self.trim, 0.3 * self.trim, math.asin(0.5), 0.3])
+
+    def commands(self, action: np.ndarray) -> list[float]:
+        """The wing drive's inputs for a normalised action."""
+        u = self.scale() * action
+        amplitude, differential, offset, split = self.trim + u[0], u[1], u[2], u[3]
+        values = dict(zip(self.command_names, self.trim_commands))
+        for side, sign in (("left", 1.0), ("right", -1.0)):
+            values[self._name(f"{side}.stroke_amplitude")] = amplitude + sign * 0.5 * differential
+            values[self._name(f"{side}.stroke_offset")] = offset
+            values[self._name(f"{side}.split_cycle")] = sign * split
+        return [values[n] for n in self.command_names]
+
+    def schedule(self, step: float, updates: int) -> list[int]:
+        """The base steps between the FlightController's updates: the first from the start, then
+        one a wingbeat (its update in the step from t where t + h >= t_end - LEAD T)."""
+        period = 1.0 / self.frequency
+        points, k, next_update = [], 0, period
+        for _ in range(updates):
+            start = k
+            while not ((k * step) + step >= next_update - LEAD * period - 1e-12):
+                k += 1
+            points.append(k - start)  # the update's readings are those at t_k
+            next_update += period
+            k += 1
+        return points
+
+
+def _check_action(space: spaces.Box, action, what: str = "action") -> np.ndarray:
+    a = np.asarray(action, dtype=np.float64)
+    if a.shape != space.shape:
+        raise ValueError(f"{what} has shape {a.shape}: give {space.shape} numbers ({', '.join(ACTIONS)}) in [-1, 1]")
+    if not np.all(np.isfinite(a)) or np.any(np.abs(a) > 1.0):
+        raise ValueError(f"{what} {a.tolist()} is outside [-1, 1]: clip it (np.clip(action, -1, 1)) or scale the policy's output")
+    return a
+
+
+class FlightEnv(gymnasium.Env):
+    """A flight of one of :data:`TASKS` as a Gymnasium environment (see the module's documentation)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, task: str = "Hover", parameter_set: Optional[str] = None, parameters=None,
+                 true_state: bool = False, render_mode=None):
+        self.flights = _Flights(task, parameter_set, parameters, true_state)
+        self.flight = self.flights.open(external=True, true_state=True)
+        names = self.flight.observation_names()
+        units = self.flight.observation_units()
+        state = [i for i, n in enumerate(names) if n.startswith("body.")]
+        sensors = [i for i in range(len(names)) if i not in state]
+        self._columns = state if true_state else sensors
+        self._position = [names.index(f"body.position.{a}") for a in "xyz"]
+        self.observation_names = [names[i] for i in self._columns]
+        self.observation_units = [units[i] for i in self._columns]
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(len(self._columns),), dtype=np.float64)
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(4,), dtype=np.float64)
+        self.time_limit = self.flights.spec["time_limit"]
+        self._steps = self.flights.schedule(self.flight.step_size(), int(self.time_limit * self.flights.frequency))
+        self._k = 0
+        self._done = True
+        self.target = np.zeros(3)
+
+    def _observe(self, values) -> tuple[np.ndarray, float, float]:
+        values = np.asarray(values)
+        position = values[self._position]
+        error = position - self.target
+        if self.flights.task == "Tunnel":
+            error[0] = 0.0
+        d = float(np.linalg.norm(error))
+        return values[self._columns].copy(), math.exp(-(d / HOLD) ** 2), d
+
+    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        super().reset(seed=seed)
+        noise_seed = int(self.np_random.integers(1, 2**31 - 1))
+        start = np.asarray(self.flight.reset(noise_seed, []))
+        self.target = start[self._position].copy()
+        if self.flights.task == "Goal":
+            direction = self.np_random.standard_normal(3)
+            self.target = self.target + GOAL_DISTANCE * direction / np.linalg.norm(direction)
+        # to the first update: the trim flown until the controller would first act
+        values, _ = self.flight.step(None, self._steps[0]) if self._steps[0] else (start, None)
+        self._k, self._done = 1, False
+        observation, _, d = self._observe(values)
+        return observation, {"time": self.flight.time(), "distance": d, "target": self.target.copy()}
+
+    def step(self, action):
+        if self._done:
+            raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
+        a = _check_action(self.action_space, action)
+        values, ended = self.flight.step(self.flights.commands(a), self._steps[self._k])
+        self._k += 1
+        observation, reward, d = self._observe(values)
+        terminated = ended is not None or d > self.flights.spec["lost"]
+        truncated = not terminated and self._k >= len(self._steps)
+        self._done = terminated or truncated
+        info = {"time": self.flight.time(), "distance": d, "target": self.target.copy()}
+        if ended is not None:
+            info["termination"] = ended
+        elif terminated:
+            info["termination"] = ("control", self.flight.time(), f"{1000 * d:.1f} mm from the target: lost control")
+        return observation, (0.0 if ended is not None else reward), terminated, truncated, info
+
+
+class FlightVectorEnv(VectorEnv):
+    """``num_envs`` flights of a task stepped together in one call on Rust threads (the GIL
+    released); autoreset ``NEXT_STEP`` (the step after an episode's end resets that flight)."""
+
+    metadata = {"autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
+
+    def __init__(self, num_envs: int, task: str = "Hover", parameter_set: Optional[str] = None,
+                 parameters=None, true_state: bool = False, threads: Optional[int] = None, **kwargs):
+        if int(num_envs) < 1:
+            raise ValueError(f"num_envs is {num_envs}: one or more")
+        self.envs_ = [FlightEnv(task, parameter_set, parameters, true_state) for _ in range(int(num_envs))]
+        first = self.envs_[0]
+        self.num_envs = int(num_envs)
+        self.single_observation_space = first.observation_space
+        self.single_action_space = first.action_space
+        self.observation_space = batch_space(first.observation_space, self.num_envs)
+        self.action_space = batch_space(first.action_space, self.num_envs)
+        self.batch = _native.FlightBatch([e.flight for e in self.envs_], threads)
+        self._autoreset = np.zeros(self.num_envs, dtype=bool)
+
+    def reset(self, *, seed=None, options=None):
+        seeds = [None] * self.num_envs if seed is None else (
+            [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed))
+        observations, infos = [], {}
+        for i, (env, s) in enumerate(zip(self.envs_, seeds)):
+            o, info = env.reset(seed=s)
+            observations.append(o)
+        self._autoreset[:] = False
+        return np.stack(observations), infos
+
+    def step(self, actions):
+        actions = np.asarray(actions, dtype=np.float64)
+        if actions.shape != self.action_space.shape:
+            raise ValueError(f"actions have shape {actions.shape}: give {self.action_space.shape} (one action of "
+                             f"{len(ACTIONS)} numbers per flight) in [-1, 1]")
+        observations = np.zeros(self.observation_space.shape)
+        rewards = np.zeros(self.num_envs)
+        terminated = np.zeros(self.num_envs, dtype=bool)
+        truncated = np.zeros(self.num_envs, dtype=bool)
+        stepping = []
+        for i, env in enumerate(self.envs_):
+            if self._autoreset[i]:
+                observations[i] = env.reset()[0]
+            else:
+                _check_action(env.action_space, actions[i], f"action {i}")
+                stepping.append(i)
+        results = self.batch.step([i for i in stepping],
+                                  [self.envs_[i].flights.commands(actions[i]) for i in stepping],
+                                  [self.envs_[i]._steps[self.envs_[i]._k] for i in stepping])
+        for i, (values, ended) in zip(stepping, results):
+            env = self.envs_[i]
+            env._k += 1
+            observations[i], reward, d = env._observe(values)
+            terminated[i] = ended is not None or d > env.flights.spec["lost"]
+            truncated[i] = not terminated[i] and env._k >= len(env._steps)
+            rewards[i] = 0.0 if ended is not None else reward
+            env._done = terminated[i] or truncated[i]
+        self._autoreset = terminated | truncated
+        return observations, rewards, terminated, truncated, {}
+
+
+def _register():
+    for task in TASKS:
+        env_id = f"vifs/{task}-v0"
+        if env_id in gymnasium.registry:
+            continue
+        gymnasium.register(
+            id=env_id,
+            entry_point=FlightEnv,
+            vector_entry_point=FlightVectorEnv,
+            kwargs={"task": task},
+            max_episode_steps=None,
+            disable_env_checker=False,
+        )
+
+
+_register()
