@@ -297,3 +297,16 @@ fn the_python_api_takes_numpy_and_python_types_and_ships_the_command() {
     );
     assert!(printed.contains("python api: ok"), "{printed}");
 }
+
+/// python/tests/flight.py in a fresh venv from the wheel: `vifs.Flight` stepped from Python.
+#[test]
+fn the_wheels_flight_steps_resets_and_restores_from_python() {
+    let dir = out("flight");
+    let py = fresh_venv(&dir);
+    let printed = succeed(
+        Command::new(&py)
+            .arg(root().join("python/tests/flight.py"))
+            .current_dir(&dir),
+    );
+    assert!(printed.contains("python flight: ok"), "{printed}");
+}

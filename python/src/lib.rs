@@ -6,8 +6,13 @@ use std::path::PathBuf;
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
-use vifs_master::run::{Observer, Options, simulate_observed};
+use vifs_master::flight::{
+    Controller, Flight as MasterFlight, FlightOptions, Snapshot as MasterSnapshot,
+};
+use vifs_master::run::{Ended, Observer, Options, simulate_observed};
+use vifs_master::ssp::Value;
 use vifs_master::sweep::{Settings, Spec, Sweep as MasterSweep};
+use vifs_master::system::{Choice, System};
 
 /// Keeps the chosen outputs of every communication point in memory, column by column.
 struct Columns {
@@ -176,6 +181,161 @@ impl Sweep {
     }
 }
 
+/// A flight held open (`vifs_master::flight::Flight`): vifs.Flight converts its types.
+#[pyclass]
+struct Flight(std::sync::Mutex<MasterFlight>);
+
+/// A flight's state (`vifs_master::flight::Snapshot`), for `Flight.restore`.
+#[pyclass(frozen)]
+struct Snapshot(MasterSnapshot);
+
+/// Who ended a flight, when and why: (component, time, reason).
+type Termination = Option<(String, f64, String)>;
+
+fn termination(ended: Option<&Ended>) -> Termination {
+    ended.map(|e| (e.component.clone(), e.time, e.reason.clone()))
+}
+
+impl Flight {
+    fn flight(&self) -> std::sync::MutexGuard<'_, MasterFlight> {
+        // a panic inside leaves the flight as the master left it: the next call still reports
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+#[pymethods]
+impl Flight {
+    /// Opens `package` resolved under `parameter_set` and `assignments` (`name=value`), its
+    /// wings commanded by its FlightController unit, or by the caller where `external`.
+    #[new]
+    #[pyo3(signature = (package, parameter_set, assignments, external, true_state, step=None,
+        stop_time=None, start_commands=None))]
+    #[allow(clippy::too_many_arguments)] // the keyword arguments of vifs.Flight, one to one
+    fn new(
+        py: Python<'_>,
+        package: PathBuf,
+        parameter_set: Option<String>,
+        assignments: Vec<String>,
+        external: bool,
+        true_state: bool,
+        step: Option<f64>,
+        stop_time: Option<f64>,
+        start_commands: Option<Vec<f64>>,
+    ) -> PyResult<Flight> {
+        let choice = Choice {
+            parameter_set,
+            assignments,
+        };
+        let options = FlightOptions {
+            controller: if external {
+                Controller::External
+            } else {
+                Controller::Unit
+            },
+            true_state,
+            step,
+            stop_time,
+            start_commands,
+            ..FlightOptions::default()
+        };
+        let flight = py
+            .detach(|| System::open(&package, &choice).and_then(|s| MasterFlight::open(s, options)))
+            .map_err(|e| python_error(&e))?;
+        Ok(Flight(std::sync::Mutex::new(flight)))
+    }
+
+    /// Back to the start (a seed on every noise seed, `parameters` as (name, text)); the
+    /// observation there.
+    #[pyo3(signature = (seed=None, parameters=Vec::new()))]
+    fn reset(
+        &self,
+        py: Python<'_>,
+        seed: Option<i64>,
+        parameters: Vec<(String, String)>,
+    ) -> PyResult<Vec<f64>> {
+        let parameters: Vec<(String, Value)> = parameters
+            .into_iter()
+            .map(|(name, text)| (name, Value::String(text)))
+            .collect();
+        let flight: &mut MasterFlight = &mut self.flight();
+        py.detach(|| flight.reset(seed, &parameters))
+            .map_err(|e| python_error(&e))
+    }
+
+    /// `base_steps` base steps, `commands` given first; the observation reached and who ended
+    /// the flight, if a unit did.
+    #[pyo3(signature = (commands, base_steps))]
+    fn step(
+        &self,
+        py: Python<'_>,
+        commands: Option<Vec<f64>>,
+        base_steps: usize,
+    ) -> PyResult<(Vec<f64>, Termination)> {
+        let flight: &mut MasterFlight = &mut self.flight();
+        let step = py
+            .detach(|| flight.step(commands.as_deref(), base_steps))
+            .map_err(|e| python_error(&e))?;
+        Ok((step.observation, termination(step.terminated.as_ref())))
+    }
+
+    fn observation(&self) -> Vec<f64> {
+        self.flight().observation()
+    }
+
+    fn commands(&self) -> PyResult<Vec<f64>> {
+        self.flight().commands().map_err(|e| python_error(&e))
+    }
+
+    fn observation_names(&self) -> Vec<String> {
+        self.flight().observation_names().to_vec()
+    }
+
+    fn observation_units(&self) -> Vec<String> {
+        self.flight().observation_units().to_vec()
+    }
+
+    fn command_names(&self) -> Vec<String> {
+        self.flight().command_names().to_vec()
+    }
+
+    fn command_units(&self) -> Vec<String> {
+        self.flight().command_units().to_vec()
+    }
+
+    fn wingbeat_steps(&self) -> usize {
+        self.flight().wingbeat_steps()
+    }
+
+    fn time(&self) -> f64 {
+        self.flight().time()
+    }
+
+    fn step_size(&self) -> f64 {
+        self.flight().step_size()
+    }
+
+    fn stop_time(&self) -> f64 {
+        self.flight().stop_time()
+    }
+
+    fn termination(&self) -> Termination {
+        termination(self.flight().terminated())
+    }
+
+    fn state(&self) -> PyResult<Snapshot> {
+        self.flight()
+            .state()
+            .map(Snapshot)
+            .map_err(|e| python_error(&e))
+    }
+
+    fn restore(&self, py: Python<'_>, snapshot: &Snapshot) -> PyResult<()> {
+        let flight: &mut MasterFlight = &mut self.flight();
+        py.detach(|| flight.restore(&snapshot.0))
+            .map_err(|e| python_error(&e))
+    }
+}
+
 /// The master's error as Python's: a name the system lacks a `KeyError` (its message gives the
 /// nearest names), anything else a `ValueError`.
 fn python_error(error: &vifs_master::error::Error) -> PyErr {
@@ -250,7 +410,7 @@ fn did_you_mean(name: &str, names: Vec<String>) -> String {
 #[pymodule]
 mod _native {
     #[pymodule_export]
-    use super::{Sweep, describe, did_you_mean, read_table, simulate};
+    use super::{Flight, Snapshot, Sweep, describe, did_you_mean, read_table, simulate};
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

@@ -31,7 +31,7 @@ __version__: str = _native.VERSION
 _HERE = os.path.dirname(os.path.abspath(__file__))
 
 __all__ = ["__version__", "fmu_path", "ssp_path", "units", "systems", "variables", "simulate", "sweep", "read_table",
-           "RunEnded"]
+           "RunEnded", "Flight"]
 
 PathLike = Union[str, "os.PathLike[str]"]
 Number = Union[bool, int, float, np.number, np.bool_]
@@ -331,3 +331,120 @@ def sweep(
         for thing in owned:
             thing.close()
     return _in_own_dtypes(pd.DataFrame(rows, columns=design.columns()), path, names).astype({"run": "int64"})
+
+
+class Flight:
+    """A flight held open and stepped from Python, in the Rust master: ``system`` (a name such
+    as "tunnel" or an .ssp path) under ``parameter_set`` and ``parameters`` (as ``simulate``).
+
+    ``controller="unit"``: the system's FlightController flies; ``"python"``: it is left out and
+    the commands given to ``step`` go to the wing drive's inputs it fed (``command_names``, in
+    ``command_units``), which the drive takes up at its next wingbeat and holds over it.
+    ``start_commands`` (with ``"python"``): what the drive starts with (default: its start
+    values; the unit's trim is ``Flight(system).commands``). ``true_state``: the body's state
+    after the sensors in the observation. ``step``, ``stop_time``: the base step and the latest
+    time [s] (default: the package's).
+
+    The observation (a float64 array; ``observation_names``, ``observation_units``) is what the
+    controller reads: gyro, accelerometer, ocelli, compass, the eyes' responses. A contact with
+    a wall, the floor or the ceiling ends the flight: ``terminated`` is then true and
+    ``termination`` says what happened; ``reset`` starts again, reusing the loaded units."""
+
+    def __init__(self, system: PathLike, parameter_set: Optional[str] = None,
+                 parameters: Optional[Mapping[str, Any]] = None, controller: str = "unit",
+                 true_state: bool = False, step: Optional[float] = None, stop_time: Optional[float] = None,
+                 start_commands: Optional[Sequence[float]] = None):
+        if controller not in ("unit", "python"):
+            raise ValueError(f"controller={controller!r}: give \"unit\" (the system's FlightController flies) "
+                             "or \"python\" (your commands to step() fly)")
+        start = None if start_commands is None else np.asarray(start_commands, dtype=np.float64).ravel().tolist()
+        self._flight = _native.Flight(_package(system), parameter_set, _assignments(parameters),
+                                      controller == "python", bool(true_state), _float(step), _float(stop_time),
+                                      start)
+        self.observation_names: tuple = tuple(self._flight.observation_names())
+        self.observation_units: tuple = tuple(self._flight.observation_units())
+        self.command_names: tuple = tuple(self._flight.command_names())
+        self.command_units: tuple = tuple(self._flight.command_units())
+        self.controller = controller
+
+    def reset(self, seed: Optional[int] = None, parameters: Optional[Mapping[str, Any]] = None) -> np.ndarray:
+        """Back to the start; returns the observation there. Without a seed or parameters the
+        units' saved initial states come back (the same flight again, bit for bit); a ``seed``
+        goes to every noise seed and ``parameters`` over the flight's own, for this reset and
+        those without arguments after it. An unknown name raises ``KeyError`` with the nearest."""
+        if seed is not None and not isinstance(seed, numbers.Integral):
+            raise TypeError(f"seed={seed!r}: give a whole number or None")
+        assignments = [(name, _text(value)) for name, value in (parameters or {}).items()]
+        return np.array(self._flight.reset(None if seed is None else int(seed), assignments), dtype=np.float64)
+
+    def step(self, commands: Optional[Sequence[float]] = None, wingbeats: int = 1,
+             steps: Optional[int] = None) -> np.ndarray:
+        """Flies ``wingbeats`` wingbeats (``wingbeat_steps`` base steps each), or ``steps`` base
+        steps, and returns the observation reached (at the contact, if the flight ended in it).
+        ``commands`` (with ``controller="python"``): one value per ``command_names``, given to
+        the wing drive first; None holds the last ones. The GIL is released while stepping."""
+        if steps is None:
+            if not isinstance(wingbeats, numbers.Integral) or wingbeats < 1:
+                raise ValueError(f"wingbeats={wingbeats!r}: give a whole number, 1 or more")
+            steps = int(wingbeats) * self.wingbeat_steps
+        elif not isinstance(steps, numbers.Integral) or steps < 1:
+            raise ValueError(f"steps={steps!r}: give a whole number of base steps, 1 or more")
+        given = None
+        if commands is not None:
+            given = np.asarray(commands, dtype=np.float64)
+            if given.shape != (len(self.command_names),):
+                raise ValueError(f"commands of shape {given.shape}: give {len(self.command_names)} values, one per "
+                                 f"command_names ({', '.join(self.command_names)})")
+            given = given.tolist()
+        observation, _ = self._flight.step(given, int(steps))
+        return np.array(observation, dtype=np.float64)
+
+    @property
+    def observation(self) -> np.ndarray:
+        """The observation at the point reached."""
+        return np.array(self._flight.observation(), dtype=np.float64)
+
+    @property
+    def commands(self) -> np.ndarray:
+        """What the wing drive's command inputs hold (the unit's commands, or the last given)."""
+        return np.array(self._flight.commands(), dtype=np.float64)
+
+    @property
+    def wingbeat_steps(self) -> int:
+        """Base steps per wingbeat (the drive's frequency, in whole steps)."""
+        return self._flight.wingbeat_steps()
+
+    @property
+    def time(self) -> float:
+        """The time reached [s]."""
+        return self._flight.time()
+
+    @property
+    def step_size(self) -> float:
+        """The base step [s]."""
+        return self._flight.step_size()
+
+    @property
+    def stop_time(self) -> float:
+        """The latest time the flight may reach [s]."""
+        return self._flight.stop_time()
+
+    @property
+    def terminated(self) -> bool:
+        """Whether a unit ended the flight (a contact)."""
+        return self._flight.termination() is not None
+
+    @property
+    def termination(self) -> Optional[str]:
+        """What ended the flight (the unit's reason, e.g. "the body touched the left wall at
+        ..."), or None."""
+        ended = self._flight.termination()
+        return None if ended is None else ended[2]
+
+    def state(self):
+        """The flight's state (every unit's FMU state and the master's), for ``restore``."""
+        return self._flight.state()
+
+    def restore(self, state) -> None:
+        """Back to a ``state()`` of this flight; every input is sent again."""
+        self._flight.restore(state)

@@ -659,3 +659,12 @@ fn save(running: &mut Running, k: usize, commands: Option<Vec<f64>>) -> Result<S
         commands,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_flight_may_move_to_another_thread() {
+        fn send<T: Send>() {}
+        send::<super::Flight>();
+    }
+}

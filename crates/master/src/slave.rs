@@ -27,6 +27,12 @@ pub struct Slave {
     orders: Vec<i32>,
 }
 
+// SAFETY: the instance is called from one thread at a time (a Slave is not Sync, and every call
+// that changes it takes `&mut self`), FMI 2.0 ties no instance to the thread that instantiated
+// it, and the logger's context the instance points to is the Slave's own (a Mutex inside). A
+// flight held open moves so to the thread that steps it (Python's, a vector environment's).
+unsafe impl Send for Slave {}
+
 pub type Outcome = Result<Fmi2Res, Fmi2Error>;
 
 type Component = binding::fmi2Component;
