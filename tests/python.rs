@@ -310,3 +310,17 @@ fn the_wheels_flight_steps_resets_and_restores_from_python() {
     );
     assert!(printed.contains("python flight: ok"), "{printed}");
 }
+
+/// python/tests/gym.py in a fresh venv from the wheel: the Gymnasium environments, checked by
+/// Gymnasium's env_checker with warnings as errors, and the vector environment.
+#[test]
+fn the_wheels_gymnasium_environments_pass_the_env_checker() {
+    let dir = out("gym");
+    let py = fresh_venv(&dir);
+    let printed = succeed(
+        Command::new(&py)
+            .arg(root().join("python/tests/gym.py"))
+            .current_dir(&dir),
+    );
+    assert!(printed.contains("vifs.gym: ok"), "{printed}");
+}

@@ -6,7 +6,7 @@ law (law 3) in the project's master, so the policy learned is the one any FMI ho
     python validation/ars_hover.py [--out DIR] [--iterations N] [--parameter-set MFI]
 
 The task is vifs/Hover-v0's: hold the start for 1 s from the sensors (with their noise, a new
-seed every episode; no gust), rewarded each wingbeat with exp(-(d / 5 mm)^2), d the distance from
+seed every episode; no gust), rewarded each wingbeat with 1 / (1 + (d / 5 mm)^2), d the distance from
 the start, the episode ended by a contact or by d > 50 mm. The policy is V2's,
 `u = trim + diag(s) M [diag(1/sigma) (o - mu); 1]`: M the learned matrix (its last column the bias), mu and sigma the running mean
 and spread of the readings o, s the action scale (vifs.gym's); as law 3's parameters
@@ -36,9 +36,14 @@ SOURCES = [f"sensors.{o}" for o in OBSERVATIONS[:9]] + [f"eyes.{o}" for o in OBS
 COMMANDS = ["amplitude", "differential_amplitude", "offset", "split_cycle"]
 HOLD = 0.005  # [m] the reward's length scale
 LOST = 0.05  # [m] farther than this from the start, the episode ends (loss of control)
-# the bias column's share of the action scale: a trim off by a twentieth of the offset's range
-# already tilts the body, so the search explores the bias that much more finely
-BIAS = 0.05
+# the bias column's share of the action scale: a fifth, so that the search explores the trim's
+# correction (a stroke offset of a degree tilts the body in a tenth of a second) more finely
+BIAS = 0.2
+# the readings' scales, by which the search sees them: the gyro's and the accelerometer's readings
+# at the update carry the wingbeat's ripple (tens of rad/s and m/s2, moving as the update's
+# instant moves by a step within the wingbeat), so they are seen on wide scales; the attitudes on
+# half a radian; the eyes on their full response
+READING_SCALE = np.array([10.0, 10.0, 10.0, 100.0, 100.0, 100.0, 0.5, 0.5, 0.5, 1.0, 1.0])
 
 
 def action_scale(trim):
@@ -106,35 +111,17 @@ class Hover:
         d = np.sqrt(sum(rows[f"body.position.{a}"].to_numpy() ** 2 for a in "xyz"))
         lost = np.nonzero(d > LOST)[0]
         n = lost[0] if len(lost) else len(d)
-        reward = np.exp(-(d[:n] / HOLD) ** 2)
+        reward = 1.0 / (1.0 + (d[:n] / HOLD) ** 2)
         readings = rows[SOURCES].to_numpy()[:n]
         full = n == len(d) and t[-1] >= stop_time - 1.5 * step
         return {"return": float(reward.sum()), "max_distance": float(d[:n].max()) if n else math.inf,
                 "held": full, "readings": readings, "trim": float(data["controller.cmd.left.stroke_amplitude"][0])}
 
 
-class Normalizer:
-    """Running mean and spread of the readings (Welford), ARS V2's state normalisation."""
-
-    def __init__(self, n):
-        self.count, self.mean, self.m2 = 0, np.zeros(n), np.zeros(n)
-
-    def add(self, x):
-        for row in x:
-            self.count += 1
-            delta = row - self.mean
-            self.mean += delta / self.count
-            self.m2 += delta * (row - self.mean)
-
-    def std(self):
-        spread = np.sqrt(self.m2 / max(self.count - 1, 1))
-        return np.where(spread > 1e-8, spread, 1.0)
-
-
-def law(M, scale, normalizer):
-    """K, offset and bias of law 3 for the V2 policy M (its last column on a constant 1: the bias)."""
-    K = scale[:, None] * M[:, :-1] / normalizer.std()[None, :]
-    return K, normalizer.mean.copy(), BIAS * scale * M[:, -1]
+def law(M, scale, offset, spread):
+    """K, offset and bias of law 3 for the policy M (its last column on a constant 1: the bias)."""
+    K = scale[:, None] * M[:, :-1] / spread[None, :]
+    return K, offset, BIAS * scale * M[:, -1]
 
 
 def train(hover, iterations, directions=8, top=4, step_size=0.1, noise=0.1, seed=0, jobs=2, log=print):
@@ -143,8 +130,9 @@ def train(hover, iterations, directions=8, top=4, step_size=0.1, noise=0.1, seed
     rng = np.random.default_rng(seed)
     scale = action_scale(hover.trim)
     M = np.zeros((4, 12))
-    normalizer = Normalizer(11)
-    normalizer.add(hover.episode(np.zeros((4, 11)), np.zeros(11), seed=2)["readings"])
+    # no offsets: the readings sampled at a wingbeat's update carry the wingbeat's ripple, a
+    # constant that the bias, learned, takes up with the rest of the trim's correction
+    offset, spread = np.zeros(11), READING_SCALE
     curve = []
     pool = concurrent.futures.ThreadPoolExecutor(jobs)
     for it in range(iterations):
@@ -153,18 +141,16 @@ def train(hover, iterations, directions=8, top=4, step_size=0.1, noise=0.1, seed
         jobs_ = []
         for k in range(directions):
             for sign in (1, -1):
-                K, offset, bias = law(M + sign * noise * deltas[k], scale, normalizer)
+                K, _, bias = law(M + sign * noise * deltas[k], scale, offset, spread)
                 jobs_.append(pool.submit(hover.episode, K, offset, int(seeds[k]), bias))
         results = [j.result() for j in jobs_]
         returns = np.array([r["return"] for r in results]).reshape(directions, 2)
-        for r in results:
-            normalizer.add(r["readings"])
         best = np.argsort(-returns.max(axis=1))[:top]
-        spread = returns[best].std() or 1.0
-        M = M + step_size / (top * spread) * np.einsum("k,kij->ij", returns[best, 0] - returns[best, 1], deltas[best])
+        sigma_r = returns[best].std() or 1.0
+        M = M + step_size / (top * sigma_r) * np.einsum("k,kij->ij", returns[best, 0] - returns[best, 1], deltas[best])
         curve.append(float(returns.mean()))
         log(f"iteration {it + 1:3d}: mean return {curve[-1]:7.2f} (best {returns.max():6.2f} of 150)")
-    return (*law(M, scale, normalizer), curve)
+    return (*law(M, scale, offset, spread), curve)
 
 
 def evaluate(hover, K, offset, bias, seeds):
@@ -196,7 +182,7 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(np.arange(1, len(curve) + 1), curve)
-    ax.axhline(150 * math.exp(-1), color="gray", ls="--", label="every wingbeat at 5 mm")
+    ax.axhline(150 * 0.5, color="gray", ls="--", label="every wingbeat at 5 mm")
     ax.set_xlabel("ARS iteration")
     ax.set_ylabel("mean return (of 150)")
     ax.set_title(f"ARS on the {args.parameter_set} hover, linear policy on the sensors")

@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+mod batch;
+
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
@@ -409,6 +411,8 @@ fn did_you_mean(name: &str, names: Vec<String>) -> String {
 
 #[pymodule]
 mod _native {
+    #[pymodule_export]
+    use super::batch::FlightBatch;
     #[pymodule_export]
     use super::{Flight, Snapshot, Sweep, describe, did_you_mean, read_table, simulate};
 

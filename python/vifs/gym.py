@@ -71,6 +71,10 @@ TASKS: dict[str, dict[str, Any]] = {
 }
 GOAL_DISTANCE = 0.05  # [m]
 
+# the observation space's bounds by unit, beyond any flight under control (the readings of a body
+# tumbling at 100 rad/s stay within them); other units within 1e6
+BOUNDS = {"rad/s": 1e4, "m/s2": 1e5, "rad": 2 * math.pi, "m": 100.0, "m/s": 1e3}
+
 # the FlightController's update: the first communication point at least this fraction of a
 # wingbeat before the wingbeat's end (vifs_physics::pilot::LEAD)
 LEAD = 1.0 / 16.0
@@ -167,7 +171,8 @@ class FlightEnv(gymnasium.Env):
         self._position = [names.index(f"body.position.{a}") for a in "xyz"]
         self.observation_names = [names[i] for i in self._columns]
         self.observation_units = [units[i] for i in self._columns]
-        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(len(self._columns),), dtype=np.float64)
+        bound = np.array([BOUNDS.get(u, 1e6) for u in self.observation_units])
+        self.observation_space = spaces.Box(-bound, bound, dtype=np.float64)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(4,), dtype=np.float64)
         self.time_limit = self.flights.spec["time_limit"]
         self._steps = self.flights.schedule(self.flight.step_size(), int(self.time_limit * self.flights.frequency))

@@ -1,0 +1,97 @@
+"""vifs.gym of the installed wheel, as a Gymnasium user meets it: the three environments made by
+id for a parameter set and checked by Gymnasium's own env_checker with every warning an error,
+seeding that repeats an episode, the vector environment made through make_vec, and bad input
+answered with an exception that names the fix. Run by tests/python.rs in a fresh venv."""
+
+import warnings
+
+import numpy as np
+
+warnings.simplefilter("error")  # any warning of Gymnasium's checker (or ours) fails the test
+
+import gymnasium  # noqa: E402
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+import vifs.gym  # noqa: E402
+
+
+def raises(kind, call, *words):
+    try:
+        call()
+    except kind as e:
+        for word in words:
+            assert word in str(e), (word, str(e))
+        return e
+    raise AssertionError(f"no {kind.__name__}")
+
+
+for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "Drosophila")):
+    env = gymnasium.make(f"vifs/{task}-v0", parameter_set=parameter_set)
+    check_env(env.unwrapped, skip_render_check=True)
+    assert env.action_space.shape == (4,) and env.observation_space.dtype == np.float64
+
+env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
+names = env.unwrapped.observation_names
+assert "sensors.gyro.x" in names and not any(n.startswith("body.") for n in names), names
+
+
+def episode(env, seed, action):
+    observation, info = env.reset(seed=seed)
+    rewards, observations = [], [observation]
+    while True:
+        observation, reward, terminated, truncated, info = env.step(action)
+        rewards.append(reward)
+        observations.append(observation)
+        if terminated or truncated:
+            return np.array(rewards), np.array(observations), terminated, truncated, info
+
+
+# the same seed, the same noise: the same episode; another seed, another
+a = episode(env, 7, np.zeros(4))
+b = episode(env, 7, np.zeros(4))
+c = episode(env, 8, np.zeros(4))
+assert np.array_equal(a[1], b[1]) and not np.array_equal(a[1][:5], c[1][:5])
+# the open-loop trim tips over: terminated (lost control or a contact) before the 1 s limit
+assert a[2] and not a[3] and len(a[0]) < 150, (a[2], a[3], len(a[0]), a[4])
+assert 0.0 < a[0].sum() < len(a[0]) and np.all((a[0] >= 0) & (a[0] <= 1))
+
+# the true state instead of the sensors
+truth = gymnasium.make("vifs/Hover-v0", true_state=True)
+assert "body.position.x" in truth.unwrapped.observation_names
+o, _ = truth.reset(seed=1)
+assert abs(o[truth.unwrapped.observation_names.index("body.position.z")]) < 1e-3
+
+# Goal: a target 50 mm from the start, drawn from the seed
+goal = gymnasium.make("vifs/Goal-v0")
+_, info = goal.reset(seed=3)
+assert abs(np.linalg.norm(info["target"]) - 0.05) < 1e-12, info["target"]
+
+# bad input: the message names the fix
+env.reset(seed=1)
+raises(ValueError, lambda: env.unwrapped.step(np.zeros(3)), "shape", "(4,)")
+raises(ValueError, lambda: env.unwrapped.step(np.array([0, 0, 1.5, 0])), "outside [-1, 1]", "clip")
+raises(ValueError, lambda: env.unwrapped.step(np.array([0, np.nan, 0, 0])), "outside [-1, 1]")
+raises(KeyError, lambda: gymnasium.make("vifs/Hover-v0", parameters={"controller.no_such": 1.0}), "no_such")
+raises(ValueError, lambda: gymnasium.make("vifs/Hover-v0", parameter_set="Bumblebee"), "Bumblebee", "MFI")
+env.reset(seed=1)
+while True:
+    *_, terminated, truncated, _ = env.unwrapped.step(np.zeros(4))
+    if terminated or truncated:
+        break
+raises(RuntimeError, lambda: env.unwrapped.step(np.zeros(4)), "reset()")
+
+# the vector environment: N flights in one call, each the single environment's flight
+vec = gymnasium.make_vec("vifs/Hover-v0", num_envs=3, vectorization_mode="vector_entry_point")
+assert isinstance(vec, vifs.gym.FlightVectorEnv), type(vec)
+observations, _ = vec.reset(seed=7)
+assert observations.shape == (3, len(names)), observations.shape
+flown = [observations[0]]
+for _ in range(5):
+    observations, rewards, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
+    flown.append(observations[0])
+mfi = gymnasium.make("vifs/Hover-v0")
+single = episode(mfi, 7, np.zeros(4))[1][:6]
+assert np.array_equal(np.array(flown), single), "the vector env's first flight is the single env's"
+raises(ValueError, lambda: vec.step(np.zeros((2, 4))), "shape", "(3, 4)")
+raises(ValueError, lambda: vec.step(np.full((3, 4), 2.0)), "outside [-1, 1]")
+print("vifs.gym: ok")
