@@ -86,3 +86,101 @@ fn the_commands_are_the_trim_plus_the_gains_times_the_readings_at_the_update() {
     // once per wingbeat of 150 Hz over 0.3 s: 45 wingbeats, the first update in the first
     assert!((44..=45).contains(&updates), "{updates} updates");
 }
+
+/// How long the hosts fly the learned policy [s].
+const STOP: f64 = 0.3;
+
+/// The largest distance from the start over rows of (x, y, z).
+fn largest_distance(rows: &[Vec<f64>]) -> f64 {
+    rows.iter()
+        .map(|r| (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_learned_policy_flies_as_law_3_in_fmpy_and_libcosim() {
+    // the hover package with the policy validation/ars_hover.py learned (MFI) bound in, flown
+    // 0.3 s by each host
+    let dir = root().join("target/test-output/linear-policy-hosts");
+    std::fs::create_dir_all(&dir).unwrap();
+    let package = dir.join("hover_policy.ssp");
+    let script = root().join("validation/policy_package.py");
+    let policy = root().join("validation/ars_hover_MFI.ssv");
+    run_python(&[&script, &policy, &package]);
+    let columns = ["body.position.x", "body.position.y", "body.position.z"];
+    let csv = dir.join("ours.csv");
+    let options = vifs_master::run::Options {
+        stop_time: Some(STOP),
+        output: Some(csv.clone()),
+        hold_inputs: true,
+        ..Default::default()
+    };
+    vifs_master::run::simulate(&package, &options).unwrap();
+    let (header, data) = read_csv(&csv);
+    let index: Vec<usize> = columns
+        .iter()
+        .map(|c| header.iter().position(|h| h == c).unwrap())
+        .collect();
+    let ours: Vec<Vec<f64>> = data
+        .iter()
+        .map(|row| index.iter().map(|&i| row[i]).collect())
+        .collect();
+    let host = |script: &str| {
+        let path = root().join("tests/masters").join(script);
+        let args = [
+            path.to_str().unwrap(),
+            package.to_str().unwrap(),
+            &STOP.to_string(),
+            &columns.join(","),
+        ];
+        rows(&run_python(&args))
+    };
+    // the policy's commands differ from the trim's: law 3 is in force
+    let trim = hover("hosts-trim", &[], &["body.position.x"]);
+    assert!((ours[1000][0] - trim[1000][0]).abs() > 1e-6);
+    // fmpy's loop steps the units as ours does (Gauss-Seidel, inputs held): the same flight
+    let fmpy = host("fmpy_loop.py");
+    assert_eq!(fmpy.len(), ours.len());
+    for (k, (a, b)) in ours.iter().zip(&fmpy).enumerate() {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-12, "step {k}: {x} vs {y}");
+        }
+    }
+    // libcosim hands each output on a step later (Jacobi): the same flight within a millimetre
+    let libcosim = host("libcosim_run.py");
+    assert!(libcosim.len() + 2 >= ours.len(), "{} rows", libcosim.len());
+    let apart = ours[1..]
+        .iter()
+        .zip(&libcosim)
+        .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt())
+        .fold(0.0, f64::max);
+    println!(
+        "the learned policy over {STOP} s: {:.2} mm from the start at most (ours, fmpy), {:.2} mm (libcosim), {:.3} mm apart",
+        1e3 * largest_distance(&ours),
+        1e3 * largest_distance(&libcosim),
+        1e3 * apart
+    );
+    assert!(apart < 0.001, "{apart} m");
+}
+
+#[test]
+fn augmented_random_search_improves_the_hover_in_a_few_iterations() {
+    // validation/ars_hover.py's search, six iterations from the open-loop trim (seeded: the
+    // same run every time): the mean return of the policies it flies rises
+    let script = r#"
+import sys, tempfile
+sys.path.insert(0, sys.argv[1] + "/validation")
+import ars_hover
+with tempfile.TemporaryDirectory() as work:
+    hover = ars_hover.Hover(sys.argv[1] + "/target/release/vifs", sys.argv[1] + "/target/ssp/hover.ssp", "MFI", work)
+    *_, curve = ars_hover.train(hover, 6, log=lambda *_: None)
+print(*curve)
+"#;
+    let curve: Vec<f64> = run_python(&["-c", script, root().to_str().unwrap()])
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    println!("mean returns by iteration: {curve:?}");
+    let last = (curve[4] + curve[5]) / 2.0;
+    assert!(last > 1.1 * curve[0], "{curve:?}");
+}

@@ -124,7 +124,7 @@ def law(M, scale, offset, spread):
     return K, offset, BIAS * scale * M[:, -1]
 
 
-def train(hover, iterations, directions=8, top=4, step_size=0.1, noise=0.1, seed=0, jobs=2, log=print):
+def train(hover, iterations, directions=8, top=4, step_size=0.05, noise=0.03, seed=0, jobs=2, log=print):
     """ARS V2-t: per iteration `directions` perturbations of M, each flown +/- (a fresh sensor seed per
     pair), M moved along the `top` best by their return differences over the returns' spread."""
     rng = np.random.default_rng(seed)
@@ -162,8 +162,8 @@ def main():
     parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
     parser.add_argument("--iterations", type=int, default=60)
     parser.add_argument("--parameter-set", default="MFI")
-    parser.add_argument("--step-size", type=float, default=0.1)
-    parser.add_argument("--noise", type=float, default=0.1)
+    parser.add_argument("--step-size", type=float, default=0.05)
+    parser.add_argument("--noise", type=float, default=0.03)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     vifs = os.path.join(HERE, "..", "target", "release", "vifs")

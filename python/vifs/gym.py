@@ -24,7 +24,7 @@ amplitude (left minus right) ``0.3 trim a1``, stroke offset ``30 deg a2``, split
 (left wing; the right's is its negative): the kinematic wing drive's limits, which the
 FlightController's law applies to its own commands. An action outside [-1, 1] is refused.
 
-Reward, each wingbeat: ``exp(-(d / 5 mm)^2)``, d the distance from the target (Hover: the start;
+Reward, each wingbeat: ``1 / (1 + (d / 5 mm)^2)``, d the distance from the target (Hover: the start;
 Goal: a point 50 mm from the start in a random direction, drawn from the seed, in
 ``info["target"]``; Tunnel: the midline at the start's height, along y and z). Terminated: a
 contact with the floor, the ceiling or a wall, or a loss of control (d > 50 mm; Goal: 100 mm).
@@ -187,7 +187,7 @@ class FlightEnv(gymnasium.Env):
         if self.flights.task == "Tunnel":
             error[0] = 0.0
         d = float(np.linalg.norm(error))
-        return values[self._columns].copy(), math.exp(-(d / HOLD) ** 2), d
+        return values[self._columns].copy(), 1.0 / (1.0 + (d / HOLD) ** 2), d
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
