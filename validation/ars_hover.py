@@ -1,18 +1,21 @@
 """Learns a hover: augmented random search (Mania, Guy & Recht 2018, "Simple random search of
-static linear policies is competitive for reinforcement learning", NeurIPS; their ARS V2-t) of a
-linear policy on the onboard sensors, in numpy alone (pandas reads the master's CSV), flown as the FlightController's linear-policy
-law (law 3) in the project's master, so the policy learned is the one any FMI host flies.
+static linear policies is competitive for reinforcement learning", NeurIPS; their ARS V1-t, the
+readings seen on fixed scales) of a linear policy on the onboard sensors, in numpy alone (pandas
+reads the master's CSV), each episode flown by the FlightController's linear-policy law (law 3)
+in the project's master, so the policy learned is the one any FMI host flies.
 
     python validation/ars_hover.py [--out DIR] [--iterations N] [--parameter-set MFI]
 
 The task is vifs/Hover-v0's: hold the start for 1 s from the sensors (with their noise, a new
-seed every episode; no gust), rewarded each wingbeat with 1 / (1 + (d / 5 mm)^2), d the distance from
-the start, the episode ended by a contact or by d > 50 mm. The policy is V2's,
-`u = trim + diag(s) M [diag(1/sigma) (o - mu); 1]`: M the learned matrix (its last column the bias), mu and sigma the running mean
-and spread of the readings o, s the action scale (vifs.gym's); as law 3's parameters
-`K = diag(s) M[:, :11] diag(1/sigma)`, `offset = mu` and `bias = diag(s) M[:, 11]`. Writes <out>/ars_hover.png (the learning curve),
-<out>/ars_hover_policy.ssv (the controller's parameters: law 3 and the policy) and prints the
-evaluation: the largest distance over 1 s for ten new seeds.
+seed every episode; no gust), rewarded each wingbeat with 1 / (1 + (d / 5 mm)^2), d the distance
+from the start, the episode ended by a contact or by d > 50 mm. The policy is
+`u = trim + diag(s) M [(o - mu) / sigma; b]`: M the learned matrix (its last column the bias,
+b = BIAS), mu = 0 (the bias takes up the readings' constant part), sigma the readings' fixed
+scales (READING_SCALE), s the action scale (vifs.gym's); as law 3's parameters
+`K = diag(s) M[:, :11] diag(1/sigma)`, `offset = mu` and `bias = b diag(s) M[:, 11]`. Writes
+<out>/ars_hover.png (the learning curve), <out>/ars_hover_policy.ssv (the controller's
+parameters: law 3 and the policy) and prints the evaluation: the largest distance over 1 s for
+ten new seeds.
 """
 
 import argparse
@@ -125,7 +128,7 @@ def law(M, scale, offset, spread):
 
 
 def train(hover, iterations, directions=8, top=4, step_size=0.05, noise=0.03, seed=0, jobs=2, log=print):
-    """ARS V2-t: per iteration `directions` perturbations of M, each flown +/- (a fresh sensor seed per
+    """ARS V1-t: per iteration `directions` perturbations of M, each flown +/- (a fresh sensor seed per
     pair), M moved along the `top` best by their return differences over the returns' spread."""
     rng = np.random.default_rng(seed)
     scale = action_scale(hover.trim)

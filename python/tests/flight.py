@@ -6,16 +6,7 @@ a Python exception that names the fix. Run by tests/python.rs in a fresh venv.""
 import numpy as np
 
 import vifs
-
-
-def raises(kind, call, *words):
-    try:
-        call()
-    except kind as e:
-        for word in words:
-            assert word in str(e), (word, str(e))
-        return e
-    raise AssertionError(f"no {kind.__name__}")
+from checks import raises
 
 
 flight = vifs.Flight("tunnel", true_state=True)

@@ -13,16 +13,7 @@ import gymnasium  # noqa: E402
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 import vifs.gym  # noqa: E402
-
-
-def raises(kind, call, *words):
-    try:
-        call()
-    except kind as e:
-        for word in words:
-            assert word in str(e), (word, str(e))
-        return e
-    raise AssertionError(f"no {kind.__name__}")
+from checks import raises  # noqa: E402
 
 
 for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "Drosophila")):
