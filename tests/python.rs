@@ -297,3 +297,30 @@ fn the_python_api_takes_numpy_and_python_types_and_ships_the_command() {
     );
     assert!(printed.contains("python api: ok"), "{printed}");
 }
+
+/// python/tests/flight.py in a fresh venv from the wheel: `vifs.Flight` stepped from Python.
+#[test]
+fn the_wheels_flight_steps_resets_and_restores_from_python() {
+    let dir = out("flight");
+    let py = fresh_venv(&dir);
+    let printed = succeed(
+        Command::new(&py)
+            .arg(root().join("python/tests/flight.py"))
+            .current_dir(&dir),
+    );
+    assert!(printed.contains("python flight: ok"), "{printed}");
+}
+
+/// python/tests/gym.py in a fresh venv from the wheel: the Gymnasium environments, checked by
+/// Gymnasium's env_checker with warnings as errors, and the vector environment.
+#[test]
+fn the_wheels_gymnasium_environments_pass_the_env_checker() {
+    let dir = out("gym");
+    let py = fresh_venv(&dir);
+    let printed = succeed(
+        Command::new(&py)
+            .arg(root().join("python/tests/gym.py"))
+            .current_dir(&dir),
+    );
+    assert!(printed.contains("vifs.gym: ok"), "{printed}");
+}

@@ -1,0 +1,190 @@
+//! The FlightController's linear-policy law (law 3) in the project's master: once per wingbeat the
+//! commands are the trim plus bias plus the gains times the readings' departure from their
+//! offsets, the readings those the unit was given at the update, and with no gain and no bias
+//! the open-loop trim.
+
+mod common;
+
+use common::*;
+
+/// Rows of `columns` at t = 0, h, 2h, ... of a 0.3 s MFI hover (no gust) under law 3 with
+/// `policy` (controller parameters).
+fn hover(test: &str, policy: &[(&str, f64)], columns: &[&str]) -> Vec<Vec<f64>> {
+    let csv = root().join(format!("target/test-output/linear-policy-{test}.csv"));
+    std::fs::create_dir_all(csv.parent().unwrap()).unwrap();
+    let mut assignments = vec!["controller.law=3".to_owned(), "wind.gust.peak=0".to_owned()];
+    assignments.extend(policy.iter().map(|(n, v)| format!("controller.{n}={v}")));
+    let options = vifs_master::run::Options {
+        stop_time: Some(0.3),
+        output: Some(csv.clone()),
+        assignments,
+        ..Default::default()
+    };
+    vifs_master::run::simulate(&root().join("target/ssp/hover.ssp"), &options).unwrap();
+    let (header, data) = read_csv(&csv);
+    let index: Vec<usize> = columns
+        .iter()
+        .map(|c| header.iter().position(|h| h == c).unwrap())
+        .collect();
+    data.iter()
+        .map(|row| index.iter().map(|&i| row[i]).collect())
+        .collect()
+}
+
+const COMMANDS: [&str; 3] = [
+    "controller.cmd.left.stroke_amplitude",
+    "controller.cmd.left.stroke_offset",
+    "controller.cmd.left.split_cycle",
+];
+
+#[test]
+fn without_gains_the_policy_flies_the_trim() {
+    let rows = hover("trim", &[], &COMMANDS);
+    let trim = rows[0][0];
+    // the MFI's trim, sqrt(m g / k_T): 104 deg peak to peak
+    assert!((trim.to_degrees() - 103.6).abs() < 0.5, "{trim}");
+    assert!(rows.iter().all(|r| r == &[trim, 0.0, 0.0]));
+}
+
+#[test]
+fn the_commands_are_the_trim_plus_the_gains_times_the_readings_at_the_update() {
+    let (pitch_gain, pitch_offset, rate_gain, split_bias) = (0.8, 0.01, 0.003, 0.02);
+    let policy = [
+        ("policy.gain.offset.ocelli.pitch", pitch_gain),
+        ("policy.offset.ocelli.pitch", pitch_offset),
+        ("policy.gain.amplitude.gyro.y", rate_gain),
+        ("policy.bias.split_cycle", split_bias),
+    ];
+    let columns = [
+        COMMANDS.as_slice(),
+        &["sensors.ocelli.pitch", "sensors.gyro.y"],
+    ]
+    .concat();
+    let rows = hover("gains", &policy, &columns);
+    let trim = hover("gains-trim", &[], &COMMANDS)[0][0];
+    let mut updates = 0;
+    for k in 1..rows.len() {
+        if rows[k][..3] == rows[k - 1][..3] {
+            continue;
+        }
+        updates += 1;
+        // the outputs after the step from t_(k-1), computed from the readings at t_(k-1)
+        let (pitch, rate) = (rows[k - 1][3], rows[k - 1][4]);
+        let expected = [
+            trim + rate_gain * rate,
+            // within the kinematic wings' offset limit, 30 deg
+            (pitch_gain * (pitch - pitch_offset)).clamp(-0.5f64.asin(), 0.5f64.asin()),
+            split_bias,
+        ];
+        for (got, want) in rows[k][..3].iter().zip(expected) {
+            assert!(
+                (got - want).abs() <= 1e-12 * (1.0 + want.abs()),
+                "row {k}: {got} vs {want}"
+            );
+        }
+    }
+    // once per wingbeat of 150 Hz over 0.3 s: 45 wingbeats, the first update in the first
+    assert!((44..=45).contains(&updates), "{updates} updates");
+}
+
+/// How long the hosts fly the learned policy [s].
+const STOP: f64 = 0.1;
+
+/// The largest distance from the start over rows of (x, y, z).
+fn largest_distance(rows: &[Vec<f64>]) -> f64 {
+    rows.iter()
+        .map(|r| (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_learned_policy_flies_as_law_3_in_libcosim_as_in_ours() {
+    // the hover package with the policy validation/ars_hover.py learned (MFI) bound in, flown
+    // 0.3 s by each host
+    let dir = root().join("target/test-output/linear-policy-hosts");
+    std::fs::create_dir_all(&dir).unwrap();
+    let package = dir.join("hover_policy.ssp");
+    let script = root().join("validation/policy_package.py");
+    let policy = root().join("validation/ars_hover_MFI.ssv");
+    run_python(&[&script, &policy, &package]);
+    let columns = ["body.position.x", "body.position.y", "body.position.z"];
+    let csv = dir.join("ours.csv");
+    let options = vifs_master::run::Options {
+        stop_time: Some(STOP),
+        output: Some(csv.clone()),
+        hold_inputs: true,
+        ..Default::default()
+    };
+    vifs_master::run::simulate(&package, &options).unwrap();
+    let (header, data) = read_csv(&csv);
+    let index: Vec<usize> = columns
+        .iter()
+        .map(|c| header.iter().position(|h| h == c).unwrap())
+        .collect();
+    let ours: Vec<Vec<f64>> = data
+        .iter()
+        .map(|row| index.iter().map(|&i| row[i]).collect())
+        .collect();
+    let (stop, names) = (STOP.to_string(), columns.join(","));
+    let host = |script: &str, extra: &[&str]| {
+        let path = root().join("tests/masters").join(script);
+        let mut args = vec![
+            path.to_str().unwrap(),
+            package.to_str().unwrap(),
+            stop.as_str(),
+            names.as_str(),
+        ];
+        args.extend_from_slice(extra);
+        rows(&run_python(&args))
+    };
+    // the policy's commands differ from the trim's: law 3 is in force
+    let trim = hover("hosts-trim", &[], &["body.position.x"]);
+    assert!((ours[900][0] - trim[900][0]).abs() > 1e-6);
+    // libcosim (its own bindings; Jacobi: each output handed on a step later, its rows from
+    // t = h) flies the same policy within a millimetre of ours; fmpy's SSP runner (the sets as its
+    // parameter_set) is reported: it departs from ours by millimetres within 0.1 s, unexplained
+    let apart = |theirs: &[Vec<f64>], lag: usize| {
+        assert!(theirs.len() + 2 >= ours.len(), "{} rows", theirs.len());
+        ours[lag..]
+            .iter()
+            .zip(theirs)
+            .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt())
+            .fold(0.0, f64::max)
+    };
+    let fmpy: Vec<Vec<f64>> = host("fmpy_ssp.py", &["--bound"])
+        .into_iter()
+        .map(|row| row[1..].to_vec())
+        .collect();
+    let libcosim = host("libcosim_run.py", &[]);
+    let (fmpy_apart, libcosim_apart) = (apart(&fmpy, 1), apart(&libcosim, 1));
+    println!(
+        "the learned policy over {STOP} s: {:.2} mm from the start at most (ours), {:.3} mm from ours (fmpy), {:.3} mm (libcosim)",
+        1e3 * largest_distance(&ours),
+        1e3 * fmpy_apart,
+        1e3 * libcosim_apart
+    );
+    assert!(libcosim_apart < 0.001, "{libcosim_apart} m");
+    assert!(fmpy_apart.is_finite() && fmpy.len() + 2 >= ours.len());
+}
+
+#[test]
+fn augmented_random_search_improves_the_hover_in_a_few_iterations() {
+    // validation/ars_hover.py's search, six iterations from the open-loop trim (seeded: the
+    // same run every time): the mean return of the policies it flies rises
+    let script = r#"
+import sys, tempfile
+sys.path.insert(0, sys.argv[1] + "/validation")
+import ars_hover
+with tempfile.TemporaryDirectory() as work:
+    hover = ars_hover.Hover(sys.argv[1] + "/target/release/vifs", sys.argv[1] + "/target/ssp/hover.ssp", "MFI", work)
+    *_, curve = ars_hover.train(hover, 6, log=lambda *_: None)
+print(*curve)
+"#;
+    let curve: Vec<f64> = run_python(&["-c", script, root().to_str().unwrap()])
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    println!("mean returns by iteration: {curve:?}");
+    let last = (curve[4] + curve[5]) / 2.0;
+    assert!(last > 1.1 * curve[0], "{curve:?}");
+}
