@@ -107,10 +107,28 @@ pub struct Step {
 #[derive(Clone, Debug)]
 pub struct Snapshot {
     states: Vec<Vec<u8>>,
+    master: Master,
+}
+
+/// The master's part of a flight's state: the links' values, the outputs held, the point and
+/// the caller's commands.
+#[derive(Clone, Debug)]
+struct Master {
     transfers: Vec<Transfer>,
     buffers: Vec<Vec<f64>>,
     k: usize,
     commands: Option<Vec<f64>>,
+}
+
+impl Master {
+    fn of(running: &Running, k: usize, commands: Option<Vec<f64>>) -> Master {
+        Master {
+            transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
+            buffers: running.buffers.clone(),
+            k,
+            commands,
+        }
+    }
 }
 
 /// A flight held open: see the module's documentation.
@@ -128,8 +146,10 @@ pub struct Flight {
     ended: Option<Ended>,
     /// Why the flight cannot step (it ended, or a unit failed), with the fix.
     halted: Option<String>,
-    /// The state after the last initialisation, at point 0 before its exchange.
-    initial: Snapshot,
+    /// The state after the last initialisation, at point 0 before its exchange: the slot each
+    /// unit keeps its FMU state in ([`crate::slave::Slave::keep`]: a reset serialises nothing),
+    /// and the master's part.
+    initial: (Vec<usize>, Master),
     /// The columns of the observation.
     observed: Vec<usize>,
     observation_names: Vec<String>,
@@ -312,7 +332,7 @@ impl Flight {
             system.set(name, value)?;
         }
         running.initialise(&system, &experiment)?;
-        let initial = save(&mut running, 0, None)?;
+        let initial = (keep(&mut running, &[])?, Master::of(&running, 0, None));
         let mut flight = Flight {
             base,
             start_commands,
@@ -378,7 +398,8 @@ impl Flight {
             c.instance.check(result, "fmi2Reset").map_err(Error::Unit)?;
         }
         self.running.initialise(&self.system, &self.experiment)?;
-        self.initial = save(&mut self.running, 0, None)?;
+        let slots = keep(&mut self.running, &self.initial.0)?;
+        self.initial = (slots, Master::of(&self.running, 0, None));
         self.wingbeat_steps = wingbeat_steps(&self.system, self.experiment.step);
         Ok(())
     }
@@ -419,19 +440,13 @@ impl Flight {
 
     /// The saved start restored, and point 0 set up.
     fn start_over(&mut self) -> Result<(), Error> {
-        let initial = std::mem::replace(
-            &mut self.initial,
-            Snapshot {
-                states: Vec::new(),
-                transfers: Vec::new(),
-                buffers: Vec::new(),
-                k: 0,
-                commands: None,
-            },
-        );
-        let restored = self.restore(&initial);
-        self.initial = initial;
-        restored
+        self.halted = Some("a reset failed: call reset again once its cause is fixed".into());
+        self.ended = None;
+        for (c, &slot) in self.running.components.iter_mut().zip(&self.initial.0) {
+            c.instance.restore_kept(slot).map_err(Error::Unit)?;
+        }
+        let initial = self.initial.1.clone();
+        self.resume(&initial)
     }
 
     /// Steps `base_steps` base steps (a wingbeat is [`Flight::wingbeat_steps`]), the
@@ -584,14 +599,24 @@ impl Flight {
         if let Some(why) = &self.halted {
             return Err(Error::Experiment(why.clone()));
         }
-        save(&mut self.running, self.k, self.commands.clone())
+        let states = self
+            .running
+            .components
+            .iter_mut()
+            .map(|c| c.instance.save())
+            .collect::<Result<_, _>>()
+            .map_err(Error::Unit)?;
+        Ok(Snapshot {
+            states,
+            master: Master::of(&self.running, self.k, self.commands.clone()),
+        })
     }
 
     /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state,
     /// then every input sent again at that point.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
         if snapshot.states.len() != self.running.components.len()
-            || snapshot.transfers.len() != self.running.links.len()
+            || snapshot.master.transfers.len() != self.running.links.len()
         {
             return Err(Error::Experiment(
                 "the snapshot is of another system: restore a state() of this flight".into(),
@@ -602,14 +627,20 @@ impl Flight {
         for (c, state) in self.running.components.iter_mut().zip(&snapshot.states) {
             c.instance.restore(state).map_err(Error::Unit)?;
         }
-        for (link, transfer) in self.running.links.iter_mut().zip(&snapshot.transfers) {
+        self.resume(&snapshot.master)
+    }
+
+    /// After every unit's FMU state was restored: the master's part of that state, every input
+    /// sent again at its point.
+    fn resume(&mut self, master: &Master) -> Result<(), Error> {
+        for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
             link.transfer = transfer.clone();
             link.transfer.forget();
         }
-        self.running.buffers.clone_from(&snapshot.buffers);
-        self.k = snapshot.k;
-        self.commands.clone_from(&snapshot.commands);
-        if let Some(commands) = snapshot.commands.as_deref() {
+        self.running.buffers.clone_from(&master.buffers);
+        self.k = master.k;
+        self.commands.clone_from(&master.commands);
+        if let Some(commands) = master.commands.as_deref() {
             self.send(commands)?;
         }
         self.running.point(
@@ -643,21 +674,15 @@ fn checked(commands: &[f64], names: &[String]) -> Result<(), Error> {
     }
 }
 
-/// The running system's state at point `k`.
-fn save(running: &mut Running, k: usize, commands: Option<Vec<f64>>) -> Result<Snapshot, Error> {
-    let states = running
+/// Every unit's FMU state kept in its memory, in the slots `slots` (none: new ones); the slots.
+fn keep(running: &mut Running, slots: &[usize]) -> Result<Vec<usize>, Error> {
+    running
         .components
         .iter_mut()
-        .map(|c| c.instance.save())
+        .enumerate()
+        .map(|(i, c)| c.instance.keep(slots.get(i).copied()))
         .collect::<Result<_, _>>()
-        .map_err(Error::Unit)?;
-    Ok(Snapshot {
-        states,
-        transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
-        buffers: running.buffers.clone(),
-        k,
-        commands,
-    })
+        .map_err(Error::Unit)
 }
 
 #[cfg(test)]

@@ -25,6 +25,8 @@ pub struct Slave {
     log: Box<InstanceLog>,
     /// The orders of the last `fmi2SetRealInputDerivatives`.
     orders: Vec<i32>,
+    /// FMU states kept in the FMU's memory ([`Slave::keep`]), freed with the instance.
+    kept: Vec<binding::fmi2FMUstate>,
 }
 
 // SAFETY: the instance is called from one thread at a time (a Slave is not Sync, and every call
@@ -179,6 +181,7 @@ impl Slave {
             _callbacks: callbacks,
             log,
             orders: Vec::new(),
+            kept: Vec::new(),
         })
     }
 
@@ -259,6 +262,35 @@ impl Slave {
         self.check(serialized, "fmi2SerializeFMUstate")?;
         self.check(freed, "fmi2FreeFMUstate")?;
         Ok(bytes)
+    }
+
+    /// Keeps the instance's FMU state in the FMU's memory (`fmi2GetFMUstate`), in `slot` (one of
+    /// an earlier call, overwritten) or a new one; the slot. Cheaper than [`Slave::save`]: nothing
+    /// is serialised.
+    pub fn keep(&mut self, slot: Option<usize>) -> Result<usize, String> {
+        let c = self.component;
+        let (slot, mut state) = match slot.and_then(|s| Some((s, *self.kept.get(s)?))) {
+            Some(kept) => kept,
+            None => (self.kept.len(), std::ptr::null_mut()),
+        };
+        // SAFETY: the instance's own component, and a state of this instance (or NULL for a new).
+        let got = outcome(unsafe { self.binding.fmi2GetFMUstate(c, &mut state) });
+        self.check(got, "fmi2GetFMUstate")?;
+        if slot == self.kept.len() {
+            self.kept.push(state);
+        }
+        Ok(slot)
+    }
+
+    /// Restores the FMU state kept in `slot` ([`Slave::keep`]).
+    pub fn restore_kept(&mut self, slot: usize) -> Result<(), String> {
+        let state = *self
+            .kept
+            .get(slot)
+            .ok_or_else(|| format!("{}: no FMU state kept in slot {slot}", self.name))?;
+        // SAFETY: a state this instance made and keeps.
+        let set = outcome(unsafe { self.binding.fmi2SetFMUstate(self.component, state) });
+        self.check(set, "fmi2SetFMUstate").map(|_| ())
     }
 
     /// Restores an FMU state of [`Slave::save`] (`fmi2DeSerializeFMUstate`, then
@@ -379,6 +411,10 @@ impl Slave {
 
 impl Drop for Slave {
     fn drop(&mut self) {
+        for state in &mut self.kept {
+            // SAFETY: a state this instance made, freed once, before the instance.
+            unsafe { self.binding.fmi2FreeFMUstate(self.component, state) };
+        }
         // SAFETY: the instance's own component, freed once; no call on it follows.
         unsafe { self.binding.fmi2FreeInstance(self.component) }
     }
