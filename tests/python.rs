@@ -288,25 +288,24 @@ fn a_worker_killed_mid_sweep_loses_no_run() {
 /// python/tests/api.py in a fresh venv from the wheel: the Python face as a user tries it.
 #[test]
 fn the_python_api_takes_numpy_and_python_types_and_ships_the_command() {
-    let dir = out("api");
+    script_in_a_fresh_venv("api");
+}
+
+/// python/tests/<name>.py in a fresh venv from the wheel, run from a folder of its own, which
+/// prints `python <name>: ok` at its end.
+fn script_in_a_fresh_venv(name: &str) {
+    let dir = out(name);
     let py = fresh_venv(&dir);
     let printed = succeed(
         Command::new(&py)
-            .arg(root().join("python/tests/api.py"))
+            .arg(root().join(format!("python/tests/{name}.py")))
             .current_dir(&dir),
     );
-    assert!(printed.contains("python api: ok"), "{printed}");
+    assert!(printed.contains(&format!("python {name}: ok")), "{printed}");
 }
 
 /// python/tests/flight.py in a fresh venv from the wheel: `vifs.Flight` stepped from Python.
 #[test]
 fn the_wheels_flight_steps_resets_and_restores_from_python() {
-    let dir = out("flight");
-    let py = fresh_venv(&dir);
-    let printed = succeed(
-        Command::new(&py)
-            .arg(root().join("python/tests/flight.py"))
-            .current_dir(&dir),
-    );
-    assert!(printed.contains("python flight: ok"), "{printed}");
+    script_in_a_fresh_venv("flight");
 }
