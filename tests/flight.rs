@@ -190,6 +190,9 @@ fn bad_input_is_refused_with_its_fix() {
     assert!(unknown.to_string().contains("body.mass"), "{unknown}");
     // refused before any unit was touched: the flight flies on
     flight.step(None, 1).unwrap();
+    let other = open(Controller::External, false).state().unwrap();
+    let foreign = flight.restore(&other).unwrap_err();
+    assert!(foreign.to_string().contains("another flight"), "{foreign}");
     let past = flight.step(None, 1_000_000).unwrap_err();
     assert!(past.to_string().contains("stop time"), "{past}");
     // a parameter changes the flight, a fact too

@@ -102,13 +102,37 @@ pub struct Step {
     pub terminated: Option<Ended>,
 }
 
-/// A flight's state at a point: every unit's FMU state (serialised: the snapshot owns no FMU
-/// memory, so it outlives nothing and may be restored any number of times) and the master's.
+/// A flight's state at a point, to restore any number of times: every unit's FMU state, kept in
+/// the unit's memory (`fmi2GetFMUstate`; nothing is serialised), and the master's. The FMU
+/// states belong to the flight's instances: they go with the flight, and a snapshot dropped
+/// leaves its slots to the next [`Flight::state`].
 #[derive(Clone, Debug)]
-pub struct Snapshot {
-    states: Vec<Vec<u8>>,
+pub struct Snapshot(Arc<Kept>);
+
+#[derive(Debug)]
+struct Kept {
+    /// The flight's [`Flight::id`].
+    flight: u64,
+    /// The slot of each unit's FMU state ([`crate::slave::Slave::keep`]).
+    slots: Vec<usize>,
     master: Master,
+    /// Where the slots go when the last clone of the snapshot is dropped.
+    free: Free,
 }
+
+/// Slots of dropped snapshots, per unit, for the flight to keep states in again.
+type Free = Arc<std::sync::Mutex<Vec<Vec<usize>>>>;
+
+impl Drop for Kept {
+    fn drop(&mut self) {
+        if let Ok(mut free) = self.free.lock() {
+            free.push(std::mem::take(&mut self.slots));
+        }
+    }
+}
+
+/// Tells flights apart, for [`Flight::restore`].
+static FLIGHTS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// The master's part of a flight's state: the links' values, the outputs held, the point and
 /// the caller's commands.
@@ -133,6 +157,10 @@ impl Master {
 
 /// A flight held open: see the module's documentation.
 pub struct Flight {
+    /// Which flight of the process this is (its snapshots carry it).
+    id: u64,
+    /// The slots of the snapshots dropped.
+    free: Free,
     running: Running,
     system: System,
     /// Per component, the values the system gave it when opened (a reset's parameters go over
@@ -334,6 +362,8 @@ impl Flight {
         running.initialise(&system, &experiment)?;
         let initial = (keep(&mut running, &[])?, Master::of(&running, 0, None));
         let mut flight = Flight {
+            id: FLIGHTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            free: Free::default(),
             base,
             start_commands,
             wingbeat_steps: wingbeat_steps(&system, experiment.step),
@@ -599,35 +629,31 @@ impl Flight {
         if let Some(why) = &self.halted {
             return Err(Error::Experiment(why.clone()));
         }
-        let states = self
-            .running
-            .components
-            .iter_mut()
-            .map(|c| c.instance.save())
-            .collect::<Result<_, _>>()
-            .map_err(Error::Unit)?;
-        Ok(Snapshot {
-            states,
+        let reused = self.free.lock().ok().and_then(|mut free| free.pop());
+        let slots = keep(&mut self.running, reused.as_deref().unwrap_or_default())?;
+        Ok(Snapshot(Arc::new(Kept {
+            flight: self.id,
+            slots,
             master: Master::of(&self.running, self.k, self.commands.clone()),
-        })
+            free: self.free.clone(),
+        })))
     }
 
     /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state,
     /// then every input sent again at that point.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
-        if snapshot.states.len() != self.running.components.len()
-            || snapshot.master.transfers.len() != self.running.links.len()
-        {
+        let kept = &snapshot.0;
+        if kept.flight != self.id {
             return Err(Error::Experiment(
-                "the snapshot is of another system: restore a state() of this flight".into(),
+                "the snapshot is of another flight: restore a state() of this flight".into(),
             ));
         }
         self.halted = Some("a restore failed: call reset()".into());
         self.ended = None;
-        for (c, state) in self.running.components.iter_mut().zip(&snapshot.states) {
-            c.instance.restore(state).map_err(Error::Unit)?;
+        for (c, &slot) in self.running.components.iter_mut().zip(&kept.slots) {
+            c.instance.restore_kept(slot).map_err(Error::Unit)?;
         }
-        self.resume(&snapshot.master)
+        self.resume(&kept.master)
     }
 
     /// After every unit's FMU state was restored: the master's part of that state, every input

@@ -237,36 +237,8 @@ impl Slave {
         outcome(unsafe { self.binding.fmi2Reset(self.component) })
     }
 
-    /// The instance's FMU state as bytes (`fmi2GetFMUstate`, then `fmi2SerializeFMUstate`): a
-    /// value of the master's, so no FMU state outlives the call.
-    pub fn save(&mut self) -> Result<Vec<u8>, String> {
-        let c = self.component;
-        let mut state = std::ptr::null_mut();
-        // SAFETY: the instance's own component, and a local for the state it allocates.
-        let got = outcome(unsafe { self.binding.fmi2GetFMUstate(c, &mut state) });
-        self.check(got, "fmi2GetFMUstate")?;
-        let mut size = 0;
-        // SAFETY: the state just got from this instance, and a local for the answer.
-        let sized =
-            outcome(unsafe { self.binding.fmi2SerializedFMUstateSize(c, state, &mut size) });
-        let mut bytes = vec![0u8; size];
-        let serialized = sized.and_then(|_| {
-            // SAFETY: the state just got from this instance, and a buffer of `size` bytes.
-            outcome(unsafe {
-                self.binding
-                    .fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size)
-            })
-        });
-        // SAFETY: the state got above, freed once.
-        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
-        self.check(serialized, "fmi2SerializeFMUstate")?;
-        self.check(freed, "fmi2FreeFMUstate")?;
-        Ok(bytes)
-    }
-
     /// Keeps the instance's FMU state in the FMU's memory (`fmi2GetFMUstate`), in `slot` (one of
-    /// an earlier call, overwritten) or a new one; the slot. Cheaper than [`Slave::save`]: nothing
-    /// is serialised.
+    /// an earlier call, overwritten) or a new one; the slot. Nothing is serialised.
     pub fn keep(&mut self, slot: Option<usize>) -> Result<usize, String> {
         let c = self.component;
         let (slot, mut state) = match slot.and_then(|s| Some((s, *self.kept.get(s)?))) {
@@ -291,26 +263,6 @@ impl Slave {
         // SAFETY: a state this instance made and keeps.
         let set = outcome(unsafe { self.binding.fmi2SetFMUstate(self.component, state) });
         self.check(set, "fmi2SetFMUstate").map(|_| ())
-    }
-
-    /// Restores an FMU state of [`Slave::save`] (`fmi2DeSerializeFMUstate`, then
-    /// `fmi2SetFMUstate`).
-    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let c = self.component;
-        let mut state = std::ptr::null_mut();
-        // SAFETY: the instance's own component, a buffer of `bytes.len()` bytes, and a local for
-        // the state it allocates.
-        let read = outcome(unsafe {
-            self.binding
-                .fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut state)
-        });
-        self.check(read, "fmi2DeSerializeFMUstate")?;
-        // SAFETY: the state just made by this instance.
-        let set = outcome(unsafe { self.binding.fmi2SetFMUstate(c, state) });
-        // SAFETY: the state made above, freed once.
-        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
-        self.check(set, "fmi2SetFMUstate")?;
-        self.check(freed, "fmi2FreeFMUstate").map(|_| ())
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
