@@ -41,7 +41,12 @@
 //! the parameters (`component.variable` or facts), and those states saved anew: they hold for
 //! the resets without arguments that follow. Either way, and after [`Flight::restore`], what the
 //! units hold is what their FMU state held, so every input goes again from the links' values
-//! of that instant before the next step ([`crate::link::Transfer::forget`]).
+//! of that instant before the next step (each link's transfer forgotten), and the input ramps
+//! of the units that interpolate start anew there: a restored flight holds those inputs over
+//! its first step, where the flight first went through the point ramped them. The FMU states
+//! stay in the units' memory (`fmi2GetFMUstate`, `fmi2SetFMUstate`): a reset or a restore
+//! costs microseconds. A flight is `Send`: it may be stepped on another thread than the one
+//! that opened it, one thread at a time.
 //! A unit that ends the flight (a contact with a wall, the floor or the ceiling) ends it as it
 //! ends a run ([`Ended`]): [`Step::terminated`], and a step after it is refused until a reset.
 
