@@ -541,7 +541,8 @@ impl Flight {
         if self.controller == Controller::Unit {
             return Err(Error::Experiment(
                 "the flight's FlightController unit commands the wings: open the flight with \
-                 the external controller to give commands, or step without them"
+                 the external controller (Python: controller=\"python\") to give commands, or \
+                 step without them"
                     .into(),
             ));
         }
