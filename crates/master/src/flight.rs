@@ -41,7 +41,12 @@
 //! the parameters (`component.variable` or facts), and those states saved anew: they hold for
 //! the resets without arguments that follow. Either way, and after [`Flight::restore`], what the
 //! units hold is what their FMU state held, so every input goes again from the links' values
-//! of that instant before the next step ([`crate::link::Transfer::forget`]).
+//! of that instant before the next step (each link's transfer forgotten), and the input ramps
+//! of the units that interpolate start anew there: a restored flight holds those inputs over
+//! its first step, where the flight first went through the point ramped them. The FMU states
+//! stay in the units' memory (`fmi2GetFMUstate`, `fmi2SetFMUstate`): a reset or a restore
+//! costs microseconds. A flight is `Send`: it may be stepped on another thread than the one
+//! that opened it, one thread at a time.
 //! A unit that ends the flight (a contact with a wall, the floor or the ceiling) ends it as it
 //! ends a run ([`Ended`]): [`Step::terminated`], and a step after it is refused until a reset.
 
@@ -102,19 +107,65 @@ pub struct Step {
     pub terminated: Option<Ended>,
 }
 
-/// A flight's state at a point: every unit's FMU state (serialised: the snapshot owns no FMU
-/// memory, so it outlives nothing and may be restored any number of times) and the master's.
+/// A flight's state at a point, to restore any number of times: every unit's FMU state, kept in
+/// the unit's memory (`fmi2GetFMUstate`; nothing is serialised), and the master's. The FMU
+/// states belong to the flight's instances: they go with the flight, and a snapshot dropped
+/// leaves its slots to the next [`Flight::state`].
 #[derive(Clone, Debug)]
-pub struct Snapshot {
-    states: Vec<Vec<u8>>,
+pub struct Snapshot(Arc<Kept>);
+
+#[derive(Debug)]
+struct Kept {
+    /// The flight's [`Flight::id`].
+    flight: u64,
+    /// The slot of each unit's FMU state ([`crate::slave::Slave::keep`]).
+    slots: Vec<usize>,
+    master: Master,
+    /// Where the slots go when the last clone of the snapshot is dropped.
+    free: Free,
+}
+
+/// Slots of dropped snapshots, per unit, for the flight to keep states in again.
+type Free = Arc<std::sync::Mutex<Vec<Vec<usize>>>>;
+
+impl Drop for Kept {
+    fn drop(&mut self) {
+        if let Ok(mut free) = self.free.lock() {
+            free.push(std::mem::take(&mut self.slots));
+        }
+    }
+}
+
+/// Tells flights apart, for [`Flight::restore`].
+static FLIGHTS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// The master's part of a flight's state: the links' values, the outputs held, the point and
+/// the caller's commands.
+#[derive(Clone, Debug)]
+struct Master {
     transfers: Vec<Transfer>,
     buffers: Vec<Vec<f64>>,
     k: usize,
     commands: Option<Vec<f64>>,
 }
 
+impl Master {
+    fn of(running: &Running, k: usize, commands: Option<Vec<f64>>) -> Master {
+        Master {
+            transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
+            buffers: running.buffers.clone(),
+            k,
+            commands,
+        }
+    }
+}
+
 /// A flight held open: see the module's documentation.
 pub struct Flight {
+    /// Which flight of the process this is (its snapshots carry it).
+    id: u64,
+    /// The slots of the snapshots dropped.
+    free: Free,
     running: Running,
     system: System,
     /// Per component, the values the system gave it when opened (a reset's parameters go over
@@ -128,8 +179,10 @@ pub struct Flight {
     ended: Option<Ended>,
     /// Why the flight cannot step (it ended, or a unit failed), with the fix.
     halted: Option<String>,
-    /// The state after the last initialisation, at point 0 before its exchange.
-    initial: Snapshot,
+    /// The state after the last initialisation, at point 0 before its exchange: the slot each
+    /// unit keeps its FMU state in ([`crate::slave::Slave::keep`]: a reset serialises nothing),
+    /// and the master's part.
+    initial: (Vec<usize>, Master),
     /// The columns of the observation.
     observed: Vec<usize>,
     observation_names: Vec<String>,
@@ -312,8 +365,10 @@ impl Flight {
             system.set(name, value)?;
         }
         running.initialise(&system, &experiment)?;
-        let initial = save(&mut running, 0, None)?;
+        let initial = (keep(&mut running, &[])?, Master::of(&running, 0, None));
         let mut flight = Flight {
+            id: FLIGHTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
+            free: Free::default(),
             base,
             start_commands,
             wingbeat_steps: wingbeat_steps(&system, experiment.step),
@@ -378,7 +433,8 @@ impl Flight {
             c.instance.check(result, "fmi2Reset").map_err(Error::Unit)?;
         }
         self.running.initialise(&self.system, &self.experiment)?;
-        self.initial = save(&mut self.running, 0, None)?;
+        let slots = keep(&mut self.running, &self.initial.0)?;
+        self.initial = (slots, Master::of(&self.running, 0, None));
         self.wingbeat_steps = wingbeat_steps(&self.system, self.experiment.step);
         Ok(())
     }
@@ -419,19 +475,13 @@ impl Flight {
 
     /// The saved start restored, and point 0 set up.
     fn start_over(&mut self) -> Result<(), Error> {
-        let initial = std::mem::replace(
-            &mut self.initial,
-            Snapshot {
-                states: Vec::new(),
-                transfers: Vec::new(),
-                buffers: Vec::new(),
-                k: 0,
-                commands: None,
-            },
-        );
-        let restored = self.restore(&initial);
-        self.initial = initial;
-        restored
+        self.halted = Some("a reset failed: call reset again once its cause is fixed".into());
+        self.ended = None;
+        for (c, &slot) in self.running.components.iter_mut().zip(&self.initial.0) {
+            c.instance.restore_kept(slot).map_err(Error::Unit)?;
+        }
+        let initial = self.initial.1.clone();
+        self.resume(&initial)
     }
 
     /// Steps `base_steps` base steps (a wingbeat is [`Flight::wingbeat_steps`]), the
@@ -491,7 +541,8 @@ impl Flight {
         if self.controller == Controller::Unit {
             return Err(Error::Experiment(
                 "the flight's FlightController unit commands the wings: open the flight with \
-                 the external controller to give commands, or step without them"
+                 the external controller (Python: controller=\"python\") to give commands, or \
+                 step without them"
                     .into(),
             ));
         }
@@ -584,32 +635,44 @@ impl Flight {
         if let Some(why) = &self.halted {
             return Err(Error::Experiment(why.clone()));
         }
-        save(&mut self.running, self.k, self.commands.clone())
+        let reused = self.free.lock().ok().and_then(|mut free| free.pop());
+        let slots = keep(&mut self.running, reused.as_deref().unwrap_or_default())?;
+        Ok(Snapshot(Arc::new(Kept {
+            flight: self.id,
+            slots,
+            master: Master::of(&self.running, self.k, self.commands.clone()),
+            free: self.free.clone(),
+        })))
     }
 
     /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state,
     /// then every input sent again at that point.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
-        if snapshot.states.len() != self.running.components.len()
-            || snapshot.transfers.len() != self.running.links.len()
-        {
+        let kept = &snapshot.0;
+        if kept.flight != self.id {
             return Err(Error::Experiment(
-                "the snapshot is of another system: restore a state() of this flight".into(),
+                "the snapshot is of another flight: restore a state() of this flight".into(),
             ));
         }
         self.halted = Some("a restore failed: call reset()".into());
         self.ended = None;
-        for (c, state) in self.running.components.iter_mut().zip(&snapshot.states) {
-            c.instance.restore(state).map_err(Error::Unit)?;
+        for (c, &slot) in self.running.components.iter_mut().zip(&kept.slots) {
+            c.instance.restore_kept(slot).map_err(Error::Unit)?;
         }
-        for (link, transfer) in self.running.links.iter_mut().zip(&snapshot.transfers) {
+        self.resume(&kept.master)
+    }
+
+    /// After every unit's FMU state was restored: the master's part of that state, every input
+    /// sent again at its point.
+    fn resume(&mut self, master: &Master) -> Result<(), Error> {
+        for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
             link.transfer = transfer.clone();
             link.transfer.forget();
         }
-        self.running.buffers.clone_from(&snapshot.buffers);
-        self.k = snapshot.k;
-        self.commands.clone_from(&snapshot.commands);
-        if let Some(commands) = snapshot.commands.as_deref() {
+        self.running.buffers.clone_from(&master.buffers);
+        self.k = master.k;
+        self.commands.clone_from(&master.commands);
+        if let Some(commands) = master.commands.as_deref() {
             self.send(commands)?;
         }
         self.running.point(
@@ -643,21 +706,15 @@ fn checked(commands: &[f64], names: &[String]) -> Result<(), Error> {
     }
 }
 
-/// The running system's state at point `k`.
-fn save(running: &mut Running, k: usize, commands: Option<Vec<f64>>) -> Result<Snapshot, Error> {
-    let states = running
+/// Every unit's FMU state kept in its memory, in the slots `slots` (none: new ones); the slots.
+fn keep(running: &mut Running, slots: &[usize]) -> Result<Vec<usize>, Error> {
+    running
         .components
         .iter_mut()
-        .map(|c| c.instance.save())
+        .enumerate()
+        .map(|(i, c)| c.instance.keep(slots.get(i).copied()))
         .collect::<Result<_, _>>()
-        .map_err(Error::Unit)?;
-    Ok(Snapshot {
-        states,
-        transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
-        buffers: running.buffers.clone(),
-        k,
-        commands,
-    })
+        .map_err(Error::Unit)
 }
 
 #[cfg(test)]

@@ -25,6 +25,8 @@ pub struct Slave {
     log: Box<InstanceLog>,
     /// The orders of the last `fmi2SetRealInputDerivatives`.
     orders: Vec<i32>,
+    /// FMU states kept in the FMU's memory ([`Slave::keep`]), freed with the instance.
+    kept: Vec<binding::fmi2FMUstate>,
 }
 
 // SAFETY: the instance is called from one thread at a time (a Slave is not Sync, and every call
@@ -179,6 +181,7 @@ impl Slave {
             _callbacks: callbacks,
             log,
             orders: Vec::new(),
+            kept: Vec::new(),
         })
     }
 
@@ -234,51 +237,32 @@ impl Slave {
         outcome(unsafe { self.binding.fmi2Reset(self.component) })
     }
 
-    /// The instance's FMU state as bytes (`fmi2GetFMUstate`, then `fmi2SerializeFMUstate`): a
-    /// value of the master's, so no FMU state outlives the call.
-    pub fn save(&mut self) -> Result<Vec<u8>, String> {
+    /// Keeps the instance's FMU state in the FMU's memory (`fmi2GetFMUstate`), in `slot` (one of
+    /// an earlier call, overwritten) or a new one; the slot. Nothing is serialised.
+    pub fn keep(&mut self, slot: Option<usize>) -> Result<usize, String> {
         let c = self.component;
-        let mut state = std::ptr::null_mut();
-        // SAFETY: the instance's own component, and a local for the state it allocates.
+        let (slot, mut state) = match slot.and_then(|s| Some((s, *self.kept.get(s)?))) {
+            Some(kept) => kept,
+            None => (self.kept.len(), std::ptr::null_mut()),
+        };
+        // SAFETY: the instance's own component, and a state of this instance (or NULL for a new).
         let got = outcome(unsafe { self.binding.fmi2GetFMUstate(c, &mut state) });
         self.check(got, "fmi2GetFMUstate")?;
-        let mut size = 0;
-        // SAFETY: the state just got from this instance, and a local for the answer.
-        let sized =
-            outcome(unsafe { self.binding.fmi2SerializedFMUstateSize(c, state, &mut size) });
-        let mut bytes = vec![0u8; size];
-        let serialized = sized.and_then(|_| {
-            // SAFETY: the state just got from this instance, and a buffer of `size` bytes.
-            outcome(unsafe {
-                self.binding
-                    .fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr().cast(), size)
-            })
-        });
-        // SAFETY: the state got above, freed once.
-        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
-        self.check(serialized, "fmi2SerializeFMUstate")?;
-        self.check(freed, "fmi2FreeFMUstate")?;
-        Ok(bytes)
+        if slot == self.kept.len() {
+            self.kept.push(state);
+        }
+        Ok(slot)
     }
 
-    /// Restores an FMU state of [`Slave::save`] (`fmi2DeSerializeFMUstate`, then
-    /// `fmi2SetFMUstate`).
-    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let c = self.component;
-        let mut state = std::ptr::null_mut();
-        // SAFETY: the instance's own component, a buffer of `bytes.len()` bytes, and a local for
-        // the state it allocates.
-        let read = outcome(unsafe {
-            self.binding
-                .fmi2DeSerializeFMUstate(c, bytes.as_ptr().cast(), bytes.len(), &mut state)
-        });
-        self.check(read, "fmi2DeSerializeFMUstate")?;
-        // SAFETY: the state just made by this instance.
-        let set = outcome(unsafe { self.binding.fmi2SetFMUstate(c, state) });
-        // SAFETY: the state made above, freed once.
-        let freed = outcome(unsafe { self.binding.fmi2FreeFMUstate(c, &mut state) });
-        self.check(set, "fmi2SetFMUstate")?;
-        self.check(freed, "fmi2FreeFMUstate").map(|_| ())
+    /// Restores the FMU state kept in `slot` ([`Slave::keep`]).
+    pub fn restore_kept(&mut self, slot: usize) -> Result<(), String> {
+        let state = *self
+            .kept
+            .get(slot)
+            .ok_or_else(|| format!("{}: no FMU state kept in slot {slot}", self.name))?;
+        // SAFETY: a state this instance made and keeps.
+        let set = outcome(unsafe { self.binding.fmi2SetFMUstate(self.component, state) });
+        self.check(set, "fmi2SetFMUstate").map(|_| ())
     }
 
     pub fn do_step(&mut self, time: f64, step: f64) -> Outcome {
@@ -379,6 +363,10 @@ impl Slave {
 
 impl Drop for Slave {
     fn drop(&mut self) {
+        for state in &mut self.kept {
+            // SAFETY: a state this instance made, freed once, before the instance.
+            unsafe { self.binding.fmi2FreeFMUstate(self.component, state) };
+        }
         // SAFETY: the instance's own component, freed once; no call on it follows.
         unsafe { self.binding.fmi2FreeInstance(self.component) }
     }
