@@ -17,6 +17,7 @@ fn tunnel(assignments: &[&str]) -> System {
     let choice = Choice {
         parameter_set: None,
         assignments: assignments.iter().map(|s| s.to_string()).collect(),
+        ..Choice::default()
     };
     System::open(&path, &choice).unwrap()
 }
