@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{4aebc540-4dde-83cf-a0f5-4cc30a67ece1}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{7b54eeff-fb6d-8095-8f42-fdeb3c718a52}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -8,6 +8,7 @@
     canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
     <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
     <Unit name="F"><BaseUnit kg="-1" m="-2" s="4" A="2"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
@@ -22,12 +23,12 @@
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
-    <Unit name="rad.s2/m"><BaseUnit rad="1" m="-1" s="2"/></Unit>
+    <Unit name="rad.s/m"><BaseUnit rad="1" m="-1" s="1"/></Unit>
     <Unit name="rad/m"><BaseUnit rad="1" m="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/><DisplayUnit name="deg/s" factor="57.29577951308232"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="s/m"><BaseUnit s="1" m="-1"/></Unit>
     <Unit name="s/rad"><BaseUnit s="1" rad="-1"/></Unit>
-    <Unit name="s2/m"><BaseUnit s="2" m="-1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="State-machine transitions and other events"/>
@@ -460,239 +461,259 @@
       <Real unit="s" min="0.0" max="10.0" start="0.1"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="policy.offset.gyro.x" valueReference="103" description="Linear-policy law (law 3): the reading of the gyro's x reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="policy.offset.attitude.roll" valueReference="103" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated roll at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="policy.offset.gyro.y" valueReference="104" description="Linear-policy law (law 3): the reading of the gyro's y reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="policy.offset.attitude.pitch" valueReference="104" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated pitch at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="policy.offset.gyro.z" valueReference="105" description="Linear-policy law (law 3): the reading of the gyro's z reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="policy.offset.attitude.yaw" valueReference="105" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated yaw less the reference yaw at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="policy.offset.accelerometer.x" valueReference="106" description="Linear-policy law (law 3): the reading of the accelerometer's x reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="policy.offset.rate.x" valueReference="106" description="Linear-policy law (law 3): the value of the wingbeat's mean gyro reading, body x at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="policy.offset.accelerometer.y" valueReference="107" description="Linear-policy law (law 3): the reading of the accelerometer's y reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="policy.offset.rate.y" valueReference="107" description="Linear-policy law (law 3): the value of the wingbeat's mean gyro reading, body y at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="policy.offset.accelerometer.z" valueReference="108" description="Linear-policy law (law 3): the reading of the accelerometer's z reading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="policy.offset.rate.z" valueReference="108" description="Linear-policy law (law 3): the value of the wingbeat's mean gyro reading, body z at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="policy.offset.ocelli.roll" valueReference="109" description="Linear-policy law (law 3): the reading of the ocelli's roll at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.offset.velocity.x" valueReference="109" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated velocity, world x at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="policy.offset.ocelli.pitch" valueReference="110" description="Linear-policy law (law 3): the reading of the ocelli's pitch at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.offset.velocity.y" valueReference="110" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated velocity, world y at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="policy.offset.heading" valueReference="111" description="Linear-policy law (law 3): the reading of the compass heading at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.offset.velocity.z" valueReference="111" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated velocity, world z at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="policy.offset.left_eye.response" valueReference="112" description="Linear-policy law (law 3): the reading of the left eye's response at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.offset.position.x" valueReference="112" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated position less the reference, world x at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="policy.offset.right_eye.response" valueReference="113" description="Linear-policy law (law 3): the reading of the right eye's response at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.offset.position.y" valueReference="113" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated position less the reference, world y at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="policy.gain.amplitude.gyro.x" valueReference="114" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the gyro's x reading (row amplitude, column gyro.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.offset.position.z" valueReference="114" description="Linear-policy law (law 3): the value of the wingbeat's mean estimated position less the reference, world z at which the policy commands the trim" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="policy.gain.amplitude.gyro.y" valueReference="115" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the gyro's y reading (row amplitude, column gyro.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.attitude.roll" valueReference="115" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated roll (row amplitude, column attitude.roll of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="policy.gain.amplitude.gyro.z" valueReference="116" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the gyro's z reading (row amplitude, column gyro.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.attitude.pitch" valueReference="116" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated pitch (row amplitude, column attitude.pitch of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="policy.gain.amplitude.accelerometer.x" valueReference="117" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the accelerometer's x reading (row amplitude, column accelerometer.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.attitude.yaw" valueReference="117" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated yaw less the reference yaw (row amplitude, column attitude.yaw of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="policy.gain.amplitude.accelerometer.y" valueReference="118" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the accelerometer's y reading (row amplitude, column accelerometer.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.rate.x" valueReference="118" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean gyro reading, body x (row amplitude, column rate.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="policy.gain.amplitude.accelerometer.z" valueReference="119" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the accelerometer's z reading (row amplitude, column accelerometer.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.rate.y" valueReference="119" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean gyro reading, body y (row amplitude, column rate.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="policy.gain.amplitude.ocelli.roll" valueReference="120" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the ocelli's roll (row amplitude, column ocelli.roll of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.rate.z" valueReference="120" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean gyro reading, body z (row amplitude, column rate.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="policy.gain.amplitude.ocelli.pitch" valueReference="121" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the ocelli's pitch (row amplitude, column ocelli.pitch of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.velocity.x" valueReference="121" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated velocity, world x (row amplitude, column velocity.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="policy.gain.amplitude.heading" valueReference="122" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the compass heading (row amplitude, column heading of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.velocity.y" valueReference="122" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated velocity, world y (row amplitude, column velocity.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="policy.gain.amplitude.left_eye.response" valueReference="123" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the left eye's response (row amplitude, column left_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.velocity.z" valueReference="123" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated velocity, world z (row amplitude, column velocity.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="policy.gain.amplitude.right_eye.response" valueReference="124" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the right eye's response (row amplitude, column right_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.position.x" valueReference="124" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated position less the reference, world x (row amplitude, column position.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.gyro.x" valueReference="125" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the gyro's x reading (row differential_amplitude, column gyro.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.position.y" valueReference="125" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated position less the reference, world y (row amplitude, column position.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.gyro.y" valueReference="126" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the gyro's y reading (row differential_amplitude, column gyro.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.amplitude.position.z" valueReference="126" description="Linear-policy law (law 3): the gain of the commanded stroke amplitude (both wings) on the wingbeat's mean estimated position less the reference, world z (row amplitude, column position.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.gyro.z" valueReference="127" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the gyro's z reading (row differential_amplitude, column gyro.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.attitude.roll" valueReference="127" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated roll (row differential_amplitude, column attitude.roll of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.accelerometer.x" valueReference="128" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the accelerometer's x reading (row differential_amplitude, column accelerometer.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.attitude.pitch" valueReference="128" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated pitch (row differential_amplitude, column attitude.pitch of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.accelerometer.y" valueReference="129" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the accelerometer's y reading (row differential_amplitude, column accelerometer.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.attitude.yaw" valueReference="129" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated yaw less the reference yaw (row differential_amplitude, column attitude.yaw of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.accelerometer.z" valueReference="130" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the accelerometer's z reading (row differential_amplitude, column accelerometer.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.rate.x" valueReference="130" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean gyro reading, body x (row differential_amplitude, column rate.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.ocelli.roll" valueReference="131" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the ocelli's roll (row differential_amplitude, column ocelli.roll of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.rate.y" valueReference="131" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean gyro reading, body y (row differential_amplitude, column rate.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.ocelli.pitch" valueReference="132" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the ocelli's pitch (row differential_amplitude, column ocelli.pitch of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.rate.z" valueReference="132" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean gyro reading, body z (row differential_amplitude, column rate.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.heading" valueReference="133" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the compass heading (row differential_amplitude, column heading of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.velocity.x" valueReference="133" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated velocity, world x (row differential_amplitude, column velocity.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.left_eye.response" valueReference="134" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the left eye's response (row differential_amplitude, column left_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.velocity.y" valueReference="134" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated velocity, world y (row differential_amplitude, column velocity.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="policy.gain.differential_amplitude.right_eye.response" valueReference="135" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the right eye's response (row differential_amplitude, column right_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.velocity.z" valueReference="135" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated velocity, world z (row differential_amplitude, column velocity.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="policy.gain.offset.gyro.x" valueReference="136" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the gyro's x reading (row offset, column gyro.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.position.x" valueReference="136" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated position less the reference, world x (row differential_amplitude, column position.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="policy.gain.offset.gyro.y" valueReference="137" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the gyro's y reading (row offset, column gyro.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.position.y" valueReference="137" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated position less the reference, world y (row differential_amplitude, column position.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="policy.gain.offset.gyro.z" valueReference="138" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the gyro's z reading (row offset, column gyro.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0"/>
+    <ScalarVariable name="policy.gain.differential_amplitude.position.z" valueReference="138" description="Linear-policy law (law 3): the gain of the commanded differential stroke amplitude (left minus right) on the wingbeat's mean estimated position less the reference, world z (row differential_amplitude, column position.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="policy.gain.offset.accelerometer.x" valueReference="139" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the accelerometer's x reading (row offset, column accelerometer.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.attitude.roll" valueReference="139" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated roll (row offset, column attitude.roll of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="policy.gain.offset.accelerometer.y" valueReference="140" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the accelerometer's y reading (row offset, column accelerometer.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.attitude.pitch" valueReference="140" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated pitch (row offset, column attitude.pitch of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="policy.gain.offset.accelerometer.z" valueReference="141" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the accelerometer's z reading (row offset, column accelerometer.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad.s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.attitude.yaw" valueReference="141" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated yaw less the reference yaw (row offset, column attitude.yaw of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="policy.gain.offset.ocelli.roll" valueReference="142" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the ocelli's roll (row offset, column ocelli.roll of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.rate.x" valueReference="142" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean gyro reading, body x (row offset, column rate.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="policy.gain.offset.ocelli.pitch" valueReference="143" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the ocelli's pitch (row offset, column ocelli.pitch of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.rate.y" valueReference="143" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean gyro reading, body y (row offset, column rate.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="policy.gain.offset.heading" valueReference="144" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the compass heading (row offset, column heading of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.rate.z" valueReference="144" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean gyro reading, body z (row offset, column rate.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="policy.gain.offset.left_eye.response" valueReference="145" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the left eye's response (row offset, column left_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.velocity.x" valueReference="145" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated velocity, world x (row offset, column velocity.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="policy.gain.offset.right_eye.response" valueReference="146" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the right eye's response (row offset, column right_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.velocity.y" valueReference="146" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated velocity, world y (row offset, column velocity.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="policy.gain.split_cycle.gyro.x" valueReference="147" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the gyro's x reading (row split_cycle, column gyro.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.velocity.z" valueReference="147" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated velocity, world z (row offset, column velocity.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad.s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="policy.gain.split_cycle.gyro.y" valueReference="148" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the gyro's y reading (row split_cycle, column gyro.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.position.x" valueReference="148" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated position less the reference, world x (row offset, column position.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="policy.gain.split_cycle.gyro.z" valueReference="149" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the gyro's z reading (row split_cycle, column gyro.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.position.y" valueReference="149" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated position less the reference, world y (row offset, column position.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="policy.gain.split_cycle.accelerometer.x" valueReference="150" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the accelerometer's x reading (row split_cycle, column accelerometer.x of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.offset.position.z" valueReference="150" description="Linear-policy law (law 3): the gain of the commanded stroke offset on the wingbeat's mean estimated position less the reference, world z (row offset, column position.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="policy.gain.split_cycle.accelerometer.y" valueReference="151" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the accelerometer's y reading (row split_cycle, column accelerometer.y of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.attitude.roll" valueReference="151" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated roll (row split_cycle, column attitude.roll of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="policy.gain.split_cycle.accelerometer.z" valueReference="152" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the accelerometer's z reading (row split_cycle, column accelerometer.z of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.attitude.pitch" valueReference="152" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated pitch (row split_cycle, column attitude.pitch of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="policy.gain.split_cycle.ocelli.roll" valueReference="153" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the ocelli's roll (row split_cycle, column ocelli.roll of K)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="policy.gain.split_cycle.attitude.yaw" valueReference="153" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated yaw less the reference yaw (row split_cycle, column attitude.yaw of K)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="policy.gain.split_cycle.ocelli.pitch" valueReference="154" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the ocelli's pitch (row split_cycle, column ocelli.pitch of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.rate.x" valueReference="154" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean gyro reading, body x (row split_cycle, column rate.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="policy.gain.split_cycle.heading" valueReference="155" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the compass heading (row split_cycle, column heading of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.rate.y" valueReference="155" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean gyro reading, body y (row split_cycle, column rate.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="policy.gain.split_cycle.left_eye.response" valueReference="156" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the left eye's response (row split_cycle, column left_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.rate.z" valueReference="156" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean gyro reading, body z (row split_cycle, column rate.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/rad" start="0.0"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="policy.gain.split_cycle.right_eye.response" valueReference="157" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the right eye's response (row split_cycle, column right_eye.response of K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.velocity.x" valueReference="157" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated velocity, world x (row split_cycle, column velocity.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="policy.bias.amplitude" valueReference="158" description="Linear-policy law (law 3): added to the trim's stroke amplitude (both wings)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.velocity.y" valueReference="158" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated velocity, world y (row split_cycle, column velocity.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="policy.bias.differential_amplitude" valueReference="159" description="Linear-policy law (law 3): added to the trim's differential stroke amplitude (left minus right)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.velocity.z" valueReference="159" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated velocity, world z (row split_cycle, column velocity.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" start="0.0"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="policy.bias.offset" valueReference="160" description="Linear-policy law (law 3): added to the trim's stroke offset" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="policy.gain.split_cycle.position.x" valueReference="160" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated position less the reference, world x (row split_cycle, column position.x of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="policy.bias.split_cycle" valueReference="161" description="Linear-policy law (law 3): added to the trim's split cycle (left wing's; the right's is its negative)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="policy.gain.split_cycle.position.y" valueReference="161" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated position less the reference, world y (row split_cycle, column position.y of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 163 -->
+    <ScalarVariable name="policy.gain.split_cycle.position.z" valueReference="162" description="Linear-policy law (law 3): the gain of the commanded split cycle (left wing's; the right's is its negative) on the wingbeat's mean estimated position less the reference, world z (row split_cycle, column position.z of K)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 164 -->
+    <ScalarVariable name="policy.bias.amplitude" valueReference="163" description="Linear-policy law (law 3): added to the trim's stroke amplitude (both wings)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 165 -->
+    <ScalarVariable name="policy.bias.differential_amplitude" valueReference="164" description="Linear-policy law (law 3): added to the trim's differential stroke amplitude (left minus right)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 166 -->
+    <ScalarVariable name="policy.bias.offset" valueReference="165" description="Linear-policy law (law 3): added to the trim's stroke offset" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 167 -->
+    <ScalarVariable name="policy.bias.split_cycle" valueReference="166" description="Linear-policy law (law 3): added to the trim's split cycle (left wing's; the right's is its negative)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>

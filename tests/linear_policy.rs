@@ -1,7 +1,7 @@
 //! The FlightController's linear-policy law (law 3) in the project's master: once per wingbeat the
-//! commands are the trim plus bias plus the gains times the readings' departure from their
-//! offsets, the readings those the unit was given at the update, and with no gain and no bias
-//! the open-loop trim.
+//! commands are the trim plus bias plus the gains times the observation's departure from its
+//! offsets, the observation the wingbeat's means of the unit's estimate, and with no gain and no
+//! bias the open-loop trim.
 
 mod common;
 
@@ -47,42 +47,48 @@ fn without_gains_the_policy_flies_the_trim() {
 }
 
 #[test]
-fn the_commands_are_the_trim_plus_the_gains_times_the_readings_at_the_update() {
-    let (pitch_gain, pitch_offset, rate_gain, split_bias) = (0.8, 0.01, 0.003, 0.02);
+fn the_commands_are_the_trim_plus_the_gains_times_the_wingbeats_mean_estimate() {
+    // gains on the estimated pitch and height, an offset on the pitch, a bias on the split cycle:
+    // each wingbeat's commands follow from the means, over the wingbeat's steps, of the estimate
+    // the unit outputs (one row after each step)
+    let (pitch_gain, pitch_offset, height_gain, split_bias) = (0.8, 0.01, 2.0, 0.02);
     let policy = [
-        ("policy.gain.offset.ocelli.pitch", pitch_gain),
-        ("policy.offset.ocelli.pitch", pitch_offset),
-        ("policy.gain.amplitude.gyro.y", rate_gain),
+        ("policy.gain.offset.attitude.pitch", pitch_gain),
+        ("policy.offset.attitude.pitch", pitch_offset),
+        ("policy.gain.amplitude.position.z", height_gain),
         ("policy.bias.split_cycle", split_bias),
     ];
     let columns = [
         COMMANDS.as_slice(),
-        &["sensors.ocelli.pitch", "sensors.gyro.y"],
+        &["controller.estimate.pitch", "controller.estimate.position.z"],
     ]
     .concat();
     let rows = hover("gains", &policy, &columns);
     let trim = hover("gains-trim", &[], &COMMANDS)[0][0];
-    let mut updates = 0;
+    let (mut updates, mut start, mut worst) = (0, 1, 0.0f64);
     for k in 1..rows.len() {
         if rows[k][..3] == rows[k - 1][..3] {
             continue;
         }
         updates += 1;
-        // the outputs after the step from t_(k-1), computed from the readings at t_(k-1)
-        let (pitch, rate) = (rows[k - 1][3], rows[k - 1][4]);
+        // the update in the step to t_k: the wingbeat's steps end at rows start..=k
+        let n = (k + 1 - start) as f64;
+        let mean = |c: usize| rows[start..=k].iter().map(|r| r[c]).sum::<f64>() / n;
+        let (pitch, height) = (mean(3), mean(4));
+        start = k + 1;
         let expected = [
-            trim + rate_gain * rate,
+            trim + height_gain * height,
             // within the kinematic wings' offset limit, 30 deg
             (pitch_gain * (pitch - pitch_offset)).clamp(-0.5f64.asin(), 0.5f64.asin()),
             split_bias,
         ];
         for (got, want) in rows[k][..3].iter().zip(expected) {
-            assert!(
-                (got - want).abs() <= 1e-12 * (1.0 + want.abs()),
-                "row {k}: {got} vs {want}"
-            );
+            worst = worst.max((got - want).abs());
         }
     }
+    // the mean attitude is the quaternions' (the mean pitch to second order in the wingbeat's
+    // ripple of a hundredth of a radian)
+    assert!(worst < 1e-5, "commands {worst} rad from the means' policy");
     // once per wingbeat of 150 Hz over 0.3 s: 45 wingbeats, the first update in the first
     assert!((44..=45).contains(&updates), "{updates} updates");
 }

@@ -1,18 +1,21 @@
 """Learns a hover: augmented random search (Mania, Guy & Recht 2018, "Simple random search of
 static linear policies is competitive for reinforcement learning", NeurIPS; their ARS V1-t, the
-readings seen on fixed scales) of a linear policy on the onboard sensors, in numpy alone (pandas
-reads the master's CSV), each episode flown by the FlightController's linear-policy law (law 3)
-in the project's master, so the policy learned is the one any FMI host flies.
+observation seen on fixed scales) of a linear policy on the controller's observation (the
+wingbeat's means of its estimate from the onboard sensors: attitude, rate, velocity, position
+from the reference), in numpy alone (pandas reads the master's CSV), each episode flown by the
+FlightController's linear-policy law (law 3) in the project's master, so the policy learned is
+the one any FMI host flies.
 
-    python validation/ars_hover.py [--out DIR] [--iterations N] [--parameter-set MFI]
+    python validation/ars_hover.py [--out DIR] [--budget SECONDS] [--iterations N] [--parameter-set MFI]
 
 The task is vifs/Hover-v0's: hold the start for 1 s from the sensors (with their noise, a new
 seed every episode; no gust), rewarded each wingbeat with 1 / (1 + (d / 5 mm)^2), d the distance
 from the start, the episode ended by a contact or by d > 50 mm. The policy is
-`u = trim + diag(s) M [(o - mu) / sigma; b]`: M the learned matrix (its last column the bias,
-b = BIAS), mu = 0 (the bias takes up the readings' constant part), sigma the readings' fixed
-scales (READING_SCALE), s the action scale (vifs.gym's); as law 3's parameters
-`K = diag(s) M[:, :11] diag(1/sigma)`, `offset = mu` and `bias = b diag(s) M[:, 11]`. Writes
+`u = trim + diag(s) M [(o - mu) / sigma; b]`: M the learned matrix, from 0 (the open-loop trim;
+its last column the bias,
+b = BIAS), mu = 0 (the observation is 0 at rest at the reference), sigma the observation's
+fixed scales (SCALE), s the action scale (vifs.gym's); as law 3's parameters
+`K = diag(s) M[:, :12] diag(1/sigma)`, `offset = mu` and `bias = b diag(s) M[:, 12]`. Writes
 <out>/ars_hover.png (the learning curve), <out>/ars_hover_policy.ssv (the controller's
 parameters: law 3 and the policy) and prints the evaluation: the largest distance over 1 s for
 ten new seeds.
@@ -32,21 +35,21 @@ import pandas
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
-# the law's readings and commands (crates/physics/src/policy.rs), with the outputs they are read from
-OBSERVATIONS = ["gyro.x", "gyro.y", "gyro.z", "accelerometer.x", "accelerometer.y", "accelerometer.z",
-                "ocelli.roll", "ocelli.pitch", "heading", "left_eye.response", "right_eye.response"]
-SOURCES = [f"sensors.{o}" for o in OBSERVATIONS[:9]] + [f"eyes.{o}" for o in OBSERVATIONS[9:]]
+# the law's observation and commands (crates/physics/src/policy.rs)
+OBSERVATIONS = ["attitude.roll", "attitude.pitch", "attitude.yaw", "rate.x", "rate.y", "rate.z",
+                "velocity.x", "velocity.y", "velocity.z", "position.x", "position.y", "position.z"]
 COMMANDS = ["amplitude", "differential_amplitude", "offset", "split_cycle"]
 HOLD = 0.005  # [m] the reward's length scale
 LOST = 0.05  # [m] farther than this from the start, the episode ends (loss of control)
 # the bias column's share of the action scale: a fifth, so that the search explores the trim's
 # correction (a stroke offset of a degree tilts the body in a tenth of a second) more finely
 BIAS = 0.2
-# the readings' scales, by which the search sees them: the gyro's and the accelerometer's readings
-# at the update carry the wingbeat's ripple (tens of rad/s and m/s2, moving as the update's
-# instant moves by a step within the wingbeat), so they are seen on wide scales; the attitudes on
-# half a radian; the eyes on their full response
-READING_SCALE = np.array([10.0, 10.0, 10.0, 100.0, 100.0, 100.0, 0.5, 0.5, 0.5, 1.0, 1.0])
+# the observation's scales, by which the search sees it: the deviations that a full-scale command
+# (an action of 1) answers in proportion -- a radian of attitude, 20 rad/s of rate, 0.5 m/s, 50 mm
+# -- so that a stabilising policy has entries of M of a few tenths, the size the search's
+# perturbations (--noise, 0.1) explore (on the hover's own spread, a tenth of a radian of tilt, its
+# entries were a twentieth and the search stalled)
+SCALE = np.array([1.0, 1.0, 1.0, 20.0, 20.0, 20.0, 0.5, 0.5, 0.5, 0.05, 0.05, 0.05])
 
 
 def action_scale(trim):
@@ -86,19 +89,19 @@ class Hover:
     def __init__(self, vifs, package, parameter_set, work):
         self.vifs, self.package, self.parameter_set, self.work = vifs, package, parameter_set, work
         self.count = 0
-        first = self.episode(np.zeros((4, 11)), np.zeros(11), seed=1)
+        first = self.episode(np.zeros((4, 12)), np.zeros(12), seed=1, stop_time=0.01)
         self.trim = first["trim"]
 
-    def episode(self, K, offset, seed, bias=None, stop_time=1.0):
-        """One flight: its return, the largest distance from the start, the readings each wingbeat."""
+    def episode(self, K, offset, seed, bias=None, stop_time=1.0, every_step=False):
+        """One flight: its return (a reward a wingbeat), the largest distance from the start (over
+        the rows: one a wingbeat, or every step)."""
         self.count += 1
         csv = os.path.join(self.work, f"episode-{seed}-{self.count}-{os.getpid()}.csv")
+        # a row every 67 base steps (the MFI's wingbeat is 66.7): one a wingbeat, near enough
         command = [self.vifs, "simulate", self.package, "--parameter-set", self.parameter_set,
                    "--stop-time", str(stop_time), "--set", "wind.gust.peak=0", "--set", f"sensors.seed={seed}",
-                   "--output", csv, "--variables", "body.position.*", "--variables", "controller.cmd.left.stroke_amplitude",
-                   "--variables", "controller.cmd.frequency"]
-        for name in SOURCES:
-            command += ["--variables", name]
+                   "--output", csv, "--output-interval", "1" if every_step else "67",
+                   "--variables", "body.position.*,controller.cmd.left.stroke_amplitude,controller.cmd.frequency"]
         for k, v in parameters(K, offset, bias).items():
             command += ["--set", f"controller.{k}={v}"]
         out = subprocess.run(command, capture_output=True, text=True)
@@ -107,18 +110,15 @@ class Hover:
         data = pandas.read_csv(csv, engine="c")
         os.remove(csv)
         t = data["time"].to_numpy()
-        # one row a wingbeat (the nearest step to each wingbeat's end)
-        step = t[1] - t[0]
-        every = max(1, int(round(1.0 / data["controller.cmd.frequency"][0] / step)))
-        rows = data.iloc[every::every]
-        d = np.sqrt(sum(rows[f"body.position.{a}"].to_numpy() ** 2 for a in "xyz"))
+        d = np.sqrt(sum(data[f"body.position.{a}"].to_numpy() ** 2 for a in "xyz"))
         lost = np.nonzero(d > LOST)[0]
         n = lost[0] if len(lost) else len(d)
-        reward = 1.0 / (1.0 + (d[:n] / HOLD) ** 2)
-        readings = rows[SOURCES].to_numpy()[:n]
-        full = n == len(d) and t[-1] >= stop_time - 1.5 * step
-        return {"return": float(reward.sum()), "max_distance": float(d[:n].max()) if n else math.inf,
-                "held": full, "readings": readings, "trim": float(data["controller.cmd.left.stroke_amplitude"][0])}
+        wingbeats = d[1:n:67] if every_step else d[1:n]
+        reward = 1.0 / (1.0 + (wingbeats / HOLD) ** 2)
+        held = n == len(d) and out.returncode == 0 and t[-1] >= stop_time - 0.01
+        return {"return": float(reward.sum()), "max_distance": float(d[:n].max()) if held else math.inf,
+                "reached": float(t[n - 1]), "held": held,
+                "trim": float(data["controller.cmd.left.stroke_amplitude"][0])}
 
 
 def law(M, scale, offset, spread):
@@ -127,46 +127,54 @@ def law(M, scale, offset, spread):
     return K, offset, BIAS * scale * M[:, -1]
 
 
-def train(hover, iterations, directions=8, top=4, step_size=0.05, noise=0.03, seed=0, jobs=2, log=print):
-    """ARS V1-t: per iteration `directions` perturbations of M, each flown +/- (a fresh sensor seed per
-    pair), M moved along the `top` best by their return differences over the returns' spread."""
+def train(hover, iterations, directions=8, top=4, step_size=0.05, noise=0.1, seed=0, jobs=2,
+          stop_time=1.0, budget=math.inf, log=print):
+    """ARS V1-t from M = 0 (the open-loop trim): per iteration `directions` perturbations of M,
+    each flown +/- (a fresh sensor seed per pair), M moved along the `top` best by their return
+    differences over the returns' spread; stops after `iterations` or `budget` seconds."""
     rng = np.random.default_rng(seed)
     scale = action_scale(hover.trim)
-    M = np.zeros((4, 12))
-    # no offsets: the readings sampled at a wingbeat's update carry the wingbeat's ripple, a
-    # constant that the bias, learned, takes up with the rest of the trim's correction
-    offset, spread = np.zeros(11), READING_SCALE
+    M = np.zeros((4, 13))
+    offset, spread = np.zeros(12), SCALE
     curve = []
+    started = time.perf_counter()
     pool = concurrent.futures.ThreadPoolExecutor(jobs)
     for it in range(iterations):
-        deltas = rng.standard_normal((directions, 4, 12))
+        if time.perf_counter() - started > budget:
+            break
+        deltas = rng.standard_normal((directions, 4, 13))
         seeds = rng.integers(1, 2**31 - 1, size=directions)
         jobs_ = []
         for k in range(directions):
             for sign in (1, -1):
                 K, _, bias = law(M + sign * noise * deltas[k], scale, offset, spread)
-                jobs_.append(pool.submit(hover.episode, K, offset, int(seeds[k]), bias))
+                jobs_.append(pool.submit(hover.episode, K, offset, int(seeds[k]), bias, stop_time))
         results = [j.result() for j in jobs_]
         returns = np.array([r["return"] for r in results]).reshape(directions, 2)
         best = np.argsort(-returns.max(axis=1))[:top]
         sigma_r = returns[best].std() or 1.0
         M = M + step_size / (top * sigma_r) * np.einsum("k,kij->ij", returns[best, 0] - returns[best, 1], deltas[best])
         curve.append(float(returns.mean()))
-        log(f"iteration {it + 1:3d}: mean return {curve[-1]:7.2f} (best {returns.max():6.2f} of 150)")
+        log(f"iteration {it + 1:3d} ({time.perf_counter() - started:4.0f} s): mean return {curve[-1]:7.2f} "
+            f"(best {returns.max():6.2f} of {round(150 * stop_time)})")
     return (*law(M, scale, offset, spread), curve)
 
 
 def evaluate(hover, K, offset, bias, seeds):
-    return [hover.episode(K, offset, seed=int(s), bias=bias) for s in seeds]
+    """1 s flights, every step recorded."""
+    return [hover.episode(K, offset, seed=int(s), bias=bias, every_step=True) for s in seeds]
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
-    parser.add_argument("--iterations", type=int, default=60)
+    parser.add_argument("--iterations", type=int, default=200)
+    parser.add_argument("--budget", type=float, default=480.0, help="training time at most [s]")
+    parser.add_argument("--episode", type=float, default=1.0, help="training episodes' length [s]")
     parser.add_argument("--parameter-set", default="MFI")
     parser.add_argument("--step-size", type=float, default=0.05)
-    parser.add_argument("--noise", type=float, default=0.03)
+    parser.add_argument("--noise", type=float, default=0.1)
+    parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     vifs = os.path.join(HERE, "..", "target", "release", "vifs")
@@ -176,7 +184,8 @@ def main():
     started = time.perf_counter()
     with tempfile.TemporaryDirectory() as work:
         hover = Hover(vifs, package, args.parameter_set, work)
-        K, offset, bias, curve = train(hover, args.iterations, step_size=args.step_size, noise=args.noise)
+        K, offset, bias, curve = train(hover, args.iterations, step_size=args.step_size, noise=args.noise,
+                                       seed=args.seed, stop_time=args.episode, budget=args.budget)
         trained = time.perf_counter() - started
         flights = evaluate(hover, K, offset, bias, seeds=range(1001, 1011))
     write_ssv(os.path.join(args.out, "ars_hover_policy.ssv"), parameters(K, offset, bias), f"ARS hover ({args.parameter_set})")
@@ -185,16 +194,16 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(np.arange(1, len(curve) + 1), curve)
-    ax.axhline(150 * 0.5, color="gray", ls="--", label="every wingbeat at 5 mm")
+    ax.axhline(150 * args.episode * 0.5, color="gray", ls="--", label="every wingbeat at 5 mm")
     ax.set_xlabel("ARS iteration")
-    ax.set_ylabel("mean return (of 150)")
-    ax.set_title(f"ARS on the {args.parameter_set} hover, linear policy on the sensors")
+    ax.set_ylabel(f"mean return (of {round(150 * args.episode)})")
+    ax.set_title(f"ARS on the {args.parameter_set} hover, linear policy on the estimate")
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "ars_hover.png"), dpi=120)
     worst = max(f["max_distance"] for f in flights)
     held = all(f["held"] for f in flights)
-    print(f"trained in {trained:.0f} s ({args.iterations} iterations, {hover.count} flights)")
+    print(f"trained in {trained:.0f} s ({len(curve)} iterations, {hover.count} flights)")
     print(f"evaluation, 10 new sensor seeds: largest distance over 1 s {1000 * worst:.2f} mm, "
           f"every flight to 1 s: {held}")
 

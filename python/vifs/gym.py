@@ -8,9 +8,8 @@ registers ``vifs/Hover-v0``, ``vifs/Tunnel-v0`` and ``vifs/Goal-v0``, each for a
 
 One step is one wingbeat, flown by the Rust master (``vifs.Flight`` with the FlightController
 left out): the action is taken up by the wing drive at the wingbeat's start and held over it, the
-schedule of the FlightController unit, whose linear-policy law (``controller.law = 3``) reads the
-same readings at the same instants, so a linear policy learned here flies as that law in any FMI
-host.
+schedule of the FlightController unit. (The unit's linear-policy law, ``controller.law = 3``,
+observes the wingbeat's means of its own estimate, not these readings: docs/gymnasium.md.)
 
 Observation: the onboard sensors, as the FlightController reads them (gyro, accelerometer, ocelli,
 compass, the eyes' responses: ``env.unwrapped.observation_names``, units in
@@ -57,11 +56,6 @@ __all__ = ["FlightEnv", "FlightVectorEnv", "TASKS", "ACTIONS", "HOLD"]
 
 ACTIONS = ("stroke_amplitude", "differential_amplitude", "stroke_offset", "split_cycle")
 HOLD = 0.005  # [m] the reward's length scale
-
-# the readings of the FlightController's linear-policy law (crates/physics/src/policy.rs), by the
-# controller inputs they feed
-READINGS = ("gyro.x", "gyro.y", "gyro.z", "accelerometer.x", "accelerometer.y", "accelerometer.z",
-            "ocelli.roll", "ocelli.pitch", "heading", "left_eye.response", "right_eye.response")
 
 # per task: the system, its fixed parameters, the time limit [s], the loss-of-control distance [m]
 TASKS: dict[str, dict[str, Any]] = {

@@ -1,18 +1,22 @@
 """Runs an SSP package through fmpy's own SSP runner (fmpy.ssp.simulation.simulate_ssp) at the
 SSD's step.
 
-    python fmpy_ssp.py PACKAGE.ssp STOP_TIME COLUMNS [--bound]
+    python fmpy_ssp.py PACKAGE.ssp STOP_TIME COLUMNS [--bound] [--initial-outputs]
 
 prints, per row, the time at the end of the row's step and COLUMNS (component.connector names;
 fmpy records only the connectors the SSD declares). simulate_ssp ignores the SSD's parameter
 bindings, so every unit runs on its start values; `--bound` passes the package's bound parameter
 sets through simulate_ssp's `parameter_set=` argument instead (names prefixed with the
-component, as that argument wants them).
+component, as that argument wants them). simulate_ssp starts every connector at 0, so over the
+first step every unit's inputs are 0 (the body falls under gravity alone, the controller reads
+no specific force); `--initial-outputs` gives them instead the outputs the units hold after their
+initialisation, as libcosim and the project's master do.
 """
 import re
 import sys
 import zipfile
 
+import fmpy.ssp.simulation as simulation
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssv
 
@@ -30,11 +34,37 @@ def bound_parameters(ssp):
     return ParameterSet(parameters=parameters)
 
 
+def start_from_initial_outputs():
+    """Before simulate_ssp's first step, every connection carries its output's value after the
+    units' initialisation (simulate_ssp looks its helpers up in its module: they are wrapped)."""
+    seen = {}
+    for name in ('find_components', 'get_connections'):
+        def wrapped(*args, _f=getattr(simulation, name), _name=name):
+            seen[_name] = _f(*args)
+            return seen[_name]
+        setattr(simulation, name, wrapped)
+    do_step = simulation.do_step
+
+    def first_with_outputs(component, time, step_size):
+        if 'started' not in seen:
+            seen['started'] = True
+            for c in seen['find_components']:
+                for connector in c.connectors:
+                    if connector.kind == 'output':
+                        connector.value = simulation.get_value(c, connector.name)
+            for start, end in seen['get_connections']:
+                end.value = start.value
+        do_step(component, time, step_size)
+    simulation.do_step = first_with_outputs
+
+
 if __name__ == '__main__':
     ssp, stop, columns = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(',')
     ssd = zipfile.ZipFile(ssp).read('SystemStructure.ssd').decode()
     step = float(re.search(r'baseStepSize="([^"]+)"', ssd).group(1))
     parameter_set = bound_parameters(ssp) if '--bound' in sys.argv[4:] else None
+    if '--initial-outputs' in sys.argv[4:]:
+        start_from_initial_outputs()
     result = simulate_ssp(ssp, stop_time=stop, step_size=step, parameter_set=parameter_set)
     # fmpy labels each row with the start of its step; the values are those at its end
     for row in result:

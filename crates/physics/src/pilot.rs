@@ -3,6 +3,8 @@
 //! wingbeat; once per wingbeat it turns the wingbeat's means into new wing commands (hover, or
 //! the tunnel's centring on the eyes' imbalance and the speed from the mean image motion).
 
+use std::f64::consts::PI;
+
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
 
 use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventral_clearance};
@@ -110,21 +112,21 @@ pub struct Inputs {
     pub truth: Option<Truth>,
 }
 
-/// What the linear policy reads ([`crate::policy::OBSERVATIONS`]): the readings at the update.
-pub fn observation(inputs: &Inputs) -> Observation {
-    let r = &inputs.readings;
+/// What the linear policy observes ([`crate::policy::OBSERVATIONS`]): the wingbeat's means of
+/// the estimate (`mean`, [`WingbeatMean::of`]) and of the gyro (`rate`), the attitude's yaw and
+/// the position taken from the reference's.
+pub fn observation(
+    mean: &Estimator,
+    rate: &Vector3<f64>,
+    reference_position_world: &Vector3<f64>,
+    reference_yaw: f64,
+) -> Observation {
+    let a = &mean.angles;
+    let yaw = (a.z - reference_yaw + PI).rem_euclid(2.0 * PI) - PI;
+    let v = &mean.velocity_world;
+    let x = mean.position_world - reference_position_world;
     Observation::from_column_slice(&[
-        r.gyro.x,
-        r.gyro.y,
-        r.gyro.z,
-        r.accelerometer.x,
-        r.accelerometer.y,
-        r.accelerometer.z,
-        r.ocelli_roll,
-        r.ocelli_pitch,
-        r.heading,
-        inputs.eyes[0],
-        inputs.eyes[1],
+        a.x, a.y, yaw, rate.x, rate.y, rate.z, v.x, v.y, v.z, x.x, x.y, x.z,
     ])
 }
 
@@ -340,8 +342,15 @@ impl Pilot {
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
         if let Some(policy) = &self.controller.policy {
+            let e = self.estimator.expect("started in this step");
+            let o = observation(
+                &self.mean.of(&e),
+                &self.mean.rate(),
+                &inputs.reference_position_world,
+                inputs.reference_yaw,
+            );
             let trim = self.controller.policy_trim();
-            let commands = policy.commands(&trim, &observation(inputs));
+            let commands = policy.commands(&trim, &o);
             self.commands = self.controller.model.limited(commands);
             self.mean = WingbeatMean::default();
             self.next_update += period;
