@@ -82,13 +82,16 @@ fn the_commands_are_the_trim_plus_the_gains_times_the_wingbeats_mean_estimate() 
             (pitch_gain * (pitch - pitch_offset)).clamp(-0.5f64.asin(), 0.5f64.asin()),
             split_bias,
         ];
-        for (got, want) in rows[k][..3].iter().zip(expected) {
-            worst = worst.max((got - want).abs());
+        // over the first 0.1 s (15 wingbeats), before the pitch gain (no damping) tumbles it
+        if k <= 1000 {
+            for (got, want) in rows[k][..3].iter().zip(expected) {
+                worst = worst.max((got - want).abs());
+            }
         }
     }
-    // the mean attitude is the quaternions' (the mean pitch to second order in the wingbeat's
-    // ripple of a hundredth of a radian)
-    assert!(worst < 1e-5, "commands {worst} rad from the means' policy");
+    // the law's mean attitude is the mean rotation (the quaternions'), whose pitch is the mean
+    // pitch to second order in the wingbeat's ripple and the other angles (a few 1e-6 rad here)
+    assert!(worst < 3e-5, "commands {worst} rad from the means' policy");
     // once per wingbeat of 150 Hz over 0.3 s: 45 wingbeats, the first update in the first
     assert!((44..=45).contains(&updates), "{updates} updates");
 }
@@ -104,9 +107,9 @@ fn largest_distance(rows: &[Vec<f64>]) -> f64 {
 }
 
 #[test]
-fn the_learned_policy_flies_as_law_3_in_libcosim_as_in_ours() {
+fn the_learned_policy_flies_as_law_3_in_libcosim_and_fmpy() {
     // the hover package with the policy validation/ars_hover.py learned (MFI) bound in, flown
-    // 0.3 s by each host
+    // 0.1 s by each host
     let dir = root().join("target/test-output/linear-policy-hosts");
     std::fs::create_dir_all(&dir).unwrap();
     let package = dir.join("hover_policy.ssp");
@@ -146,44 +149,59 @@ fn the_learned_policy_flies_as_law_3_in_libcosim_as_in_ours() {
     // the policy's commands differ from the trim's: law 3 is in force
     let trim = hover("hosts-trim", &[], &["body.position.x"]);
     assert!((ours[900][0] - trim[900][0]).abs() > 1e-6);
-    // libcosim (its own bindings; Jacobi: each output handed on a step later, its rows from
-    // t = h) flies the same policy within a millimetre of ours; fmpy's SSP runner (the sets as its
-    // parameter_set) is reported: it departs from ours by millimetres within 0.1 s, unexplained
-    let apart = |theirs: &[Vec<f64>], lag: usize| {
-        assert!(theirs.len() + 2 >= ours.len(), "{} rows", theirs.len());
-        ours[lag..]
-            .iter()
-            .zip(theirs)
+    let apart = |a: &[Vec<f64>], b: &[Vec<f64>]| {
+        assert!(a.len().abs_diff(b.len()) <= 2, "{} and {} rows", a.len(), b.len());
+        a.iter()
+            .zip(b)
             .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt())
             .fold(0.0, f64::max)
     };
-    let fmpy: Vec<Vec<f64>> = host("fmpy_ssp.py", &["--bound"])
-        .into_iter()
-        .map(|row| row[1..].to_vec())
-        .collect();
+    let fmpy = |extra: &[&str]| -> Vec<Vec<f64>> {
+        let rows = host("fmpy_ssp.py", &[&["--bound"], extra].concat());
+        rows.into_iter().map(|row| row[1..].to_vec()).collect()
+    };
     let libcosim = host("libcosim_run.py", &[]);
-    let (fmpy_apart, libcosim_apart) = (apart(&fmpy, 1), apart(&libcosim, 1));
+    let fmpy_connected = fmpy(&["--initialise-connected"]);
+    let fmpy_alone = fmpy(&[]);
+    // libcosim and fmpy are both Jacobi hosts (every unit steps on the outputs of the step
+    // before, its rows from t = h): initialised with the connections exchanged, as libcosim is,
+    // fmpy flies the policy as libcosim does, to rounding
+    let connected_apart = apart(&fmpy_connected, &libcosim);
+    // fmpy's own SSP runner initialises each unit alone on its inputs' start values (the wing
+    // drive's first wingbeat on its own start commands, not the controller's) and starts every
+    // connection at 0 (over the first step the body feels gravity alone, the controller reads no
+    // specific force): that, and nothing else, moves it from libcosim
+    let alone_apart = apart(&fmpy_alone, &libcosim);
+    // ours orders the connections along direct feedthrough, so each unit reads outputs of the
+    // same instant (the aerodynamic torque of the wings' pose and the body's motion at t, not at
+    // t - h): the body's pitch rate within a wingbeat differs from the Jacobi hosts' by up to a
+    // radian a second, the wingbeat's mean pitch estimate by a milliradian or two, which the
+    // policy's gains answer: the hosts' flights part by about a millimetre in 0.1 s
+    let libcosim_apart = apart(&ours[1..], &libcosim);
     println!(
-        "the learned policy over {STOP} s: {:.2} mm from the start at most (ours), {:.3} mm from ours (fmpy), {:.3} mm (libcosim)",
+        "the learned policy over {STOP} s: {:.2} mm from the start at most (ours); libcosim {:.3} mm \
+         from ours; fmpy {:.3} mm from libcosim, initialised connected {:.1e} mm",
         1e3 * largest_distance(&ours),
-        1e3 * fmpy_apart,
-        1e3 * libcosim_apart
+        1e3 * libcosim_apart,
+        1e3 * alone_apart,
+        1e3 * connected_apart,
     );
-    assert!(libcosim_apart < 0.001, "{libcosim_apart} m");
-    assert!(fmpy_apart.is_finite() && fmpy.len() + 2 >= ours.len());
+    assert!(connected_apart < 1e-9, "{connected_apart} m");
+    assert!(alone_apart > 1e-6 && alone_apart < 0.002, "{alone_apart} m");
+    assert!(libcosim_apart < 0.002, "{libcosim_apart} m");
 }
 
 #[test]
 fn augmented_random_search_improves_the_hover_in_a_few_iterations() {
-    // validation/ars_hover.py's search, six iterations from the open-loop trim (seeded: the
-    // same run every time): the mean return of the policies it flies rises
+    // validation/ars_hover.py's search, twelve iterations from the open-loop trim (seeded: the
+    // same run every time; 17 to 23 of 150): the mean return of the policies it flies rises
     let script = r#"
 import sys, tempfile
 sys.path.insert(0, sys.argv[1] + "/validation")
 import ars_hover
 with tempfile.TemporaryDirectory() as work:
     hover = ars_hover.Hover(sys.argv[1] + "/target/release/vifs", sys.argv[1] + "/target/ssp/hover.ssp", "MFI", work)
-    *_, curve = ars_hover.train(hover, 6, log=lambda *_: None)
+    *_, curve = ars_hover.train(hover, 12, log=lambda *_: None)
 print(*curve)
 "#;
     let curve: Vec<f64> = run_python(&["-c", script, root().to_str().unwrap()])
@@ -191,6 +209,6 @@ print(*curve)
         .map(|x| x.parse().unwrap())
         .collect();
     println!("mean returns by iteration: {curve:?}");
-    let last = (curve[4] + curve[5]) / 2.0;
-    assert!(last > 1.1 * curve[0], "{curve:?}");
+    let last = curve[9..].iter().sum::<f64>() / 3.0;
+    assert!(last > 1.2 * curve[0], "{curve:?}");
 }
