@@ -60,7 +60,10 @@ fn the_commands_are_the_trim_plus_the_gains_times_the_wingbeats_mean_estimate() 
     ];
     let columns = [
         COMMANDS.as_slice(),
-        &["controller.estimate.pitch", "controller.estimate.position.z"],
+        &[
+            "controller.estimate.pitch",
+            "controller.estimate.position.z",
+        ],
     ]
     .concat();
     let rows = hover("gains", &policy, &columns);
@@ -150,7 +153,12 @@ fn the_learned_policy_flies_as_law_3_in_libcosim_and_fmpy() {
     let trim = hover("hosts-trim", &[], &["body.position.x"]);
     assert!((ours[900][0] - trim[900][0]).abs() > 1e-6);
     let apart = |a: &[Vec<f64>], b: &[Vec<f64>]| {
-        assert!(a.len().abs_diff(b.len()) <= 2, "{} and {} rows", a.len(), b.len());
+        assert!(
+            a.len().abs_diff(b.len()) <= 2,
+            "{} and {} rows",
+            a.len(),
+            b.len()
+        );
         a.iter()
             .zip(b)
             .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).powi(2)).sum::<f64>().sqrt())
