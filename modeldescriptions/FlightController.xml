@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{7b54eeff-fb6d-8095-8f42-fdeb3c718a52}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{265645a8-0454-88f6-b72e-c989f7d4e98f}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -716,6 +716,54 @@
     <ScalarVariable name="policy.bias.split_cycle" valueReference="166" description="Linear-policy law (law 3): added to the trim's split cycle (left wing's; the right's is its negative)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
+    <!-- 168 -->
+    <ScalarVariable name="policy.observation.attitude.roll" valueReference="167" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated roll" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 169 -->
+    <ScalarVariable name="policy.observation.attitude.pitch" valueReference="168" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated pitch" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 170 -->
+    <ScalarVariable name="policy.observation.attitude.yaw" valueReference="169" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated yaw less the reference yaw" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- 171 -->
+    <ScalarVariable name="policy.observation.rate.x" valueReference="170" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean gyro reading, body x" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 172 -->
+    <ScalarVariable name="policy.observation.rate.y" valueReference="171" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean gyro reading, body y" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 173 -->
+    <ScalarVariable name="policy.observation.rate.z" valueReference="172" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean gyro reading, body z" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 174 -->
+    <ScalarVariable name="policy.observation.velocity.x" valueReference="173" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated velocity, world x" causality="output" variability="discrete" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 175 -->
+    <ScalarVariable name="policy.observation.velocity.y" valueReference="174" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated velocity, world y" causality="output" variability="discrete" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 176 -->
+    <ScalarVariable name="policy.observation.velocity.z" valueReference="175" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated velocity, world z" causality="output" variability="discrete" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 177 -->
+    <ScalarVariable name="policy.observation.position.x" valueReference="176" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated position less the reference, world x" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 178 -->
+    <ScalarVariable name="policy.observation.position.y" valueReference="177" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated position less the reference, world y" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 179 -->
+    <ScalarVariable name="policy.observation.position.z" valueReference="178" description="The linear policy's observation (law 3's input, whatever the law): the last wingbeat's mean estimated position less the reference, world z" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -737,6 +785,18 @@
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="28" dependencies="46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 67 68 69 70"/>

@@ -23,7 +23,42 @@ for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "D
 
 env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
 names = env.unwrapped.observation_names
-assert "sensors.gyro.x" in names and not any(n.startswith("body.") for n in names), names
+OBSERVED = ["attitude.roll", "attitude.pitch", "attitude.yaw", "rate.x", "rate.y", "rate.z",
+            "velocity.x", "velocity.y", "velocity.z", "position.x", "position.y", "position.z"]
+assert names == [f"controller.policy.observation.{o}" for o in OBSERVED], names
+readings = gymnasium.make("vifs/Hover-v0", observation="sensors").unwrapped.observation_names
+assert "sensors.gyro.x" in readings and not any(n.startswith("body.") for n in readings), readings
+
+# a linear policy flown in the environment is the FlightController's law 3 with its gains: the
+# same observation at the same instant, the same commands, the same flight
+hover = gymnasium.make("vifs/Hover-v0").unwrapped
+scale = hover.flights.scale()
+K = np.zeros((4, 12))
+K[2, 1], K[2, 4], K[2, 6], K[2, 9] = 0.3, 0.01, 0.5, 5.0  # stroke offset on pitch, rate, v_x, x
+K[1, 0], K[1, 3] = -0.3, -0.01  # differential amplitude on roll and roll rate
+K[0, 8], K[0, 11] = -2.0, -20.0  # amplitude on v_z and z
+gains = {f"controller.policy.gain.{c}.{o}": K[i, j]
+         for i, c in enumerate(["amplitude", "differential_amplitude", "offset", "split_cycle"])
+         for j, o in enumerate(OBSERVED)}
+law3 = vifs.Flight("hover", parameters={"wind.gust.peak": 0.0, "controller.law": 3, **gains}, true_state=True)
+o, info = hover.reset(seed=5)
+law3.reset(seed=hover.noise_seed)
+law3.step(steps=hover._steps[0])
+observed = [law3.observation_names.index(n) for n in names]
+position = [law3.observation_names.index(f"body.position.{a}") for a in "xyz"]
+mine = [hover.flight.observation_names().index(f"body.position.{a}") for a in "xyz"]
+apart, largest = 0.0, 0.0
+for k in range(1, 60):
+    assert np.allclose(o, law3.observation[observed], rtol=1e-9, atol=1e-12), (k, o, law3.observation[observed])
+    action = (K @ o) / scale
+    assert np.all(np.abs(action) < 1), action
+    o, _, terminated, truncated, info = hover.step(action)
+    law3.step(steps=hover._steps[k])
+    ours = np.asarray(hover.flight.observation())[mine]
+    apart = max(apart, np.linalg.norm(ours - law3.observation[position]))
+    largest = max(largest, info["distance"])
+    assert not terminated, info
+assert apart < 1e-9 and 0 < largest, (apart, largest)
 
 
 def episode(env, seed, action):

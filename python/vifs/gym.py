@@ -6,16 +6,20 @@ registers ``vifs/Hover-v0``, ``vifs/Tunnel-v0`` and ``vifs/Goal-v0``, each for a
     observation, info = env.reset(seed=1)
     observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
 
-One step is one wingbeat, flown by the Rust master (``vifs.Flight`` with the FlightController
-left out): the action is taken up by the wing drive at the wingbeat's start and held over it, the
-schedule of the FlightController unit. (The unit's linear-policy law, ``controller.law = 3``,
-observes the wingbeat's means of its own estimate, not these readings: docs/gymnasium.md.)
+One step is one wingbeat, flown by the Rust master (``vifs.Flight`` with the FlightController's
+commands connected to nothing): the action is handed to the wing drive at the end of the step in
+which the FlightController updates (the first communication point a sixteenth of a wingbeat or
+more before the wingbeat's end), taken up at the next wingbeat's start and held over it: the
+unit's schedule.
 
-Observation: the onboard sensors, as the FlightController reads them (gyro, accelerometer, ocelli,
-compass, the eyes' responses: ``env.unwrapped.observation_names``, units in
-``observation_units``), read at the FlightController's update, a sixteenth of a wingbeat before
-each wingbeat's end; with ``true_state=True`` the body's state (position, velocity, attitude
-quaternion, angular velocity) instead.
+Observation (``observation="policy"``, the default): the FlightController's own observation of
+the wingbeat just flown, from the onboard sensors alone (the wingbeat's means of its estimate:
+attitude, rate, velocity, position from the target; ``env.unwrapped.observation_names``, units in
+``observation_units``), the input of its linear-policy law (``controller.law = 3``), so a linear
+policy learned here flies as that law in any FMI host; ``observation="sensors"``: the onboard
+sensors' readings at that instant (gyro, accelerometer, ocelli, compass, the eyes' responses);
+with ``true_state=True`` the body's state (position, velocity, attitude quaternion, angular
+velocity) instead.
 
 Action: four numbers in [-1, 1], the wingbeat parameters about the model's trim (the hover's
 stroke amplitude, level and symmetric): stroke amplitude ``trim + 0.3 trim a0``, differential
@@ -52,16 +56,22 @@ except ImportError as e:  # pragma: no cover - the optional extra
 
 from . import _native, _assignments, _package
 
-__all__ = ["FlightEnv", "FlightVectorEnv", "TASKS", "ACTIONS", "HOLD"]
+__all__ = ["FlightEnv", "FlightVectorEnv", "TASKS", "ACTIONS", "HOLD", "OBSERVATIONS"]
 
 ACTIONS = ("stroke_amplitude", "differential_amplitude", "stroke_offset", "split_cycle")
 HOLD = 0.005  # [m] the reward's length scale
+# what an environment observes: the FlightController's observation of the wingbeat (the linear-
+# policy law's input), the onboard sensors' readings, or (true_state=True) the body's state
+OBSERVATIONS = ("policy", "sensors")
 
-# per task: the system, its fixed parameters, the time limit [s], the loss-of-control distance [m]
+# per task: the system, its fixed parameters, the time limit [s], the loss-of-control distance [m];
+# the FlightController on its linear-policy law (control.law = 3): its observation is that law's
+# input (the other laws also correct the estimate from the eyes), its trim the action's zero
+CALM = {"wind.gust.peak": 0.0, "control.law": 3}
 TASKS: dict[str, dict[str, Any]] = {
-    "Hover": {"system": "hover", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.0, "lost": 0.05},
-    "Tunnel": {"system": "tunnel", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.5, "lost": 0.05},
-    "Goal": {"system": "hover", "parameters": {"wind.gust.peak": 0.0}, "time_limit": 1.0, "lost": 0.1},
+    "Hover": {"system": "hover", "parameters": CALM, "time_limit": 1.0, "lost": 0.05},
+    "Tunnel": {"system": "tunnel", "parameters": CALM, "time_limit": 1.5, "lost": 0.05},
+    "Goal": {"system": "hover", "parameters": CALM, "time_limit": 1.0, "lost": 0.1},
 }
 GOAL_DISTANCE = 0.05  # [m]
 
@@ -125,17 +135,17 @@ class _Flights:
         return [values[n] for n in self.command_names]
 
     def schedule(self, step: float, updates: int) -> list[int]:
-        """The base steps between the FlightController's updates: the first from the start, then
-        one a wingbeat (its update in the step from t where t + h >= t_end - LEAD T)."""
+        """The base steps between the FlightController's updates: each chunk ends at the end of
+        the step in which the unit updates (the step from t where t + h >= t_end - LEAD T), where
+        its observation of the wingbeat is read and its commands handed over."""
         period = 1.0 / self.frequency
-        points, k, next_update = [], 0, period
+        points, at, next_update = [], 0, period
         for _ in range(updates):
-            start = k
+            k = at
             while not ((k * step) + step >= next_update - LEAD * period - 1e-12):
                 k += 1
-            points.append(k - start)  # the update's readings are those at t_k
-            next_update += period
-            k += 1
+            points.append(k + 1 - at)
+            at, next_update = k + 1, next_update + period
         return points
 
 
@@ -154,14 +164,22 @@ class FlightEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, task: str = "Hover", parameter_set: Optional[str] = None, parameters=None,
-                 true_state: bool = False, render_mode=None):
+                 true_state: bool = False, observation: str = "policy", render_mode=None):
+        if observation not in OBSERVATIONS:
+            raise ValueError(f"observation={observation!r}: one of {', '.join(map(repr, OBSERVATIONS))}")
         self.flights = _Flights(task, parameter_set, parameters, true_state)
         self.flight = self.flights.open(external=True, true_state=True)
         names = self.flight.observation_names()
         units = self.flight.observation_units()
-        state = [i for i, n in enumerate(names) if n.startswith("body.")]
-        sensors = [i for i in range(len(names)) if i not in state]
-        self._columns = state if true_state else sensors
+        kinds = {"state": [], "policy": [], "sensors": []}
+        for i, n in enumerate(names):
+            kind = "state" if n.startswith("body.") else "policy" if ".policy.observation." in n else "sensors"
+            kinds[kind].append(i)
+        self._columns = kinds["state" if true_state else observation]
+        # the policy's position is the controller's estimate less its reference, the start: less
+        # the target instead
+        self._target_columns = [k for k, i in enumerate(self._columns)
+                                if ".policy.observation.position." in names[i]]
         self._position = [names.index(f"body.position.{a}") for a in "xyz"]
         self.observation_names = [names[i] for i in self._columns]
         self.observation_units = [units[i] for i in self._columns]
@@ -172,7 +190,8 @@ class FlightEnv(gymnasium.Env):
         self._steps = self.flights.schedule(self.flight.step_size(), int(self.time_limit * self.flights.frequency))
         self._k = 0
         self._done = True
-        self.target = np.zeros(3)
+        self.start = self.target = np.zeros(3)
+        self.noise_seed = None
 
     def _observe(self, values) -> tuple[np.ndarray, float, float]:
         values = np.asarray(values)
@@ -181,13 +200,18 @@ class FlightEnv(gymnasium.Env):
         if self.flights.task == "Tunnel":
             error[0] = 0.0
         d = float(np.linalg.norm(error))
-        return values[self._columns].copy(), 1.0 / (1.0 + (d / HOLD) ** 2), d
+        observation = values[self._columns].copy()
+        if self._target_columns:
+            observation[self._target_columns] -= self.target - self.start
+        return observation, 1.0 / (1.0 + (d / HOLD) ** 2), d
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
-        noise_seed = int(self.np_random.integers(1, 2**31 - 1))
-        start = np.asarray(self.flight.reset(noise_seed, []))
-        self.target = start[self._position].copy()
+        # the sensors' noise seed of this episode (vifs.Flight.reset(seed=...) flies it again)
+        self.noise_seed = int(self.np_random.integers(1, 2**31 - 1))
+        start = np.asarray(self.flight.reset(self.noise_seed, []))
+        self.start = start[self._position].copy()
+        self.target = self.start.copy()
         if self.flights.task == "Goal":
             direction = self.np_random.standard_normal(3)
             self.target = self.target + GOAL_DISTANCE * direction / np.linalg.norm(direction)
@@ -222,10 +246,12 @@ class FlightVectorEnv(VectorEnv):
     metadata = {"autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
 
     def __init__(self, num_envs: int, task: str = "Hover", parameter_set: Optional[str] = None,
-                 parameters=None, true_state: bool = False, threads: Optional[int] = None, **kwargs):
+                 parameters=None, true_state: bool = False, observation: str = "policy",
+                 threads: Optional[int] = None, **kwargs):
         if int(num_envs) < 1:
             raise ValueError(f"num_envs is {num_envs}: one or more")
-        self.envs_ = [FlightEnv(task, parameter_set, parameters, true_state) for _ in range(int(num_envs))]
+        self.envs_ = [FlightEnv(task, parameter_set, parameters, true_state, observation)
+                      for _ in range(int(num_envs))]
         first = self.envs_[0]
         self.num_envs = int(num_envs)
         self.single_observation_space = first.observation_space

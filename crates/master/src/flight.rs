@@ -26,11 +26,14 @@
 //!
 //! The observation is what the FlightController reads of the sensors (the outputs connected to
 //! its inputs, the body's true state left out: gyro, accelerometer, ocelli, compass, the eyes'
-//! responses), named `component.variable` as the recording's columns, and with
+//! responses), then the controller's own observation of the last wingbeat (its outputs
+//! `policy.observation.*`, the linear-policy law's input: the wingbeat's means of its estimate),
+//! named `component.variable` as the recording's columns, and with
 //! [`FlightOptions::true_state`] the body's state after them (its continuous states: position,
 //! velocity, attitude quaternion, angular velocity). With [`Controller::External`] the
-//! FlightController component is left out and the caller's commands go to the inputs its
-//! outputs fed (the wing drive's `cmd.*`), in the order of [`Flight::command_names`]; the drive
+//! FlightController's outputs are connected to nothing (the unit still runs on the sensors, so
+//! its observation is read) and the caller's commands go to the inputs its outputs fed (the wing
+//! drive's `cmd.*`), in the order of [`Flight::command_names`]; the drive
 //! takes them up at its next wingbeat and holds them over it, as it does the unit's, so a
 //! command a wingbeat ([`Flight::wingbeat_steps`] base steps) is the unit's schedule.
 //!
@@ -68,8 +71,8 @@ pub enum Controller {
     /// The system's FlightController unit.
     #[default]
     Unit,
-    /// The caller, through [`Flight::step`]'s commands: the FlightController component is left
-    /// out.
+    /// The caller, through [`Flight::step`]'s commands: the FlightController's outputs are
+    /// connected to nothing.
     External,
 }
 
@@ -199,9 +202,12 @@ pub struct Flight {
 }
 
 /// `component.variable` names and units of the sources of the controller's inputs (each once,
-/// the body's true state left out), and of the inputs the controller's outputs feed.
+/// the body's true state left out), of the controller's observation outputs
+/// (`policy.observation.*`: its linear policy's input), and of the inputs the controller's
+/// outputs feed.
 struct Ports {
     sensors: Vec<(String, String)>,
+    observation: Vec<(String, String)>,
     drive: Vec<(String, String)>,
 }
 
@@ -216,11 +222,25 @@ fn unit_of(system: &System, component: &str, variable: &str) -> String {
 fn ports(system: &System, controller: Option<&str>) -> Ports {
     let mut ports = Ports {
         sensors: Vec::new(),
+        observation: Vec::new(),
         drive: Vec::new(),
     };
     let Some(controller) = controller else {
         return ports;
     };
+    if let Some(unit) = system.component(controller) {
+        ports.observation = (unit.md.variables.iter())
+            .filter(|v| {
+                v.causality == Causality::Output && v.name.starts_with("policy.observation.")
+            })
+            .map(|v| {
+                (
+                    format!("{controller}.{}", v.name),
+                    v.unit.clone().unwrap_or_default(),
+                )
+            })
+            .collect();
+    }
     let body = |name: &str| {
         system
             .component(name)
@@ -260,20 +280,11 @@ fn true_state(system: &System) -> Vec<(String, String)> {
         .collect()
 }
 
-/// Takes `name` out of the system: its component, its connections, its rate and the facts'
-/// targets in it.
-fn leave_out(system: &mut System, name: &str) {
-    system.components.retain(|c| c.name != name);
+/// Cuts the connections from the component `name` (the controller's commands to the drive):
+/// the unit still runs on its inputs, its outputs read by no other.
+fn disconnect_outputs(system: &mut System, name: &str) {
     let ssd = &mut system.package.ssd;
-    ssd.components.retain(|c| c.name != name);
-    ssd.connections
-        .retain(|k| k.start_element != name && k.end_element != name);
-    ssd.rates.retain(|(c, _)| c != name);
-    let prefix = format!("{name}.");
-    system
-        .mapping
-        .entries
-        .retain(|(_, target)| !target.starts_with(&prefix));
+    ssd.connections.retain(|k| k.start_element != name);
 }
 
 /// Base steps of a wingbeat of the system's wing drive, at least 1 (1 for a system without one).
@@ -293,12 +304,12 @@ impl Flight {
         if options.controller == Controller::External {
             let controller = controller.as_deref().ok_or_else(|| {
                 Error::Package(format!(
-                    "the {} system has no FlightController to leave out: fly it with its own \
-                     controller (Controller::Unit)",
+                    "the {} system has no FlightController to take the commands from: fly it \
+                     with its own controller (Controller::Unit)",
                     system.ssd().name
                 ))
             })?;
-            leave_out(&mut system, controller);
+            disconnect_outputs(&mut system, controller);
         }
         let run_options = Options {
             stop_time: options.stop_time,
@@ -315,6 +326,7 @@ impl Flight {
             .map_err(Error::Package)?;
         let mut running = Running::new(&system, unpacked, &run_options, &experiment)?;
         let mut observed_ports = ports.sensors;
+        observed_ports.extend(ports.observation);
         if options.true_state {
             observed_ports.extend(true_state(&system));
         }

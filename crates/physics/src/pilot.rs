@@ -235,6 +235,9 @@ pub struct Pilot {
     pub imbalance: f64,
     pub ventral_scale: VentralScale,
     pub ground: GroundFlow,
+    /// The last wingbeat's observation ([`observation`]), whatever the law: the linear
+    /// policy's input, and the FlightController's outputs `policy.observation.*`.
+    pub observation: Observation,
 }
 
 impl Pilot {
@@ -256,6 +259,7 @@ impl Pilot {
             imbalance: 0.0,
             ventral_scale: VentralScale::default(),
             ground: GroundFlow::default(),
+            observation: Observation::zeros(),
         }
     }
 
@@ -341,16 +345,16 @@ impl Pilot {
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
+        let e = self.estimator.expect("started in this step");
+        self.observation = observation(
+            &self.mean.of(&e),
+            &self.mean.rate(),
+            &inputs.reference_position_world,
+            inputs.reference_yaw,
+        );
         if let Some(policy) = &self.controller.policy {
-            let e = self.estimator.expect("started in this step");
-            let o = observation(
-                &self.mean.of(&e),
-                &self.mean.rate(),
-                &inputs.reference_position_world,
-                inputs.reference_yaw,
-            );
             let trim = self.controller.policy_trim();
-            let commands = policy.commands(&trim, &o);
+            let commands = policy.commands(&trim, &self.observation);
             self.commands = self.controller.model.limited(commands);
             self.mean = WingbeatMean::default();
             self.next_update += period;

@@ -11,7 +11,7 @@ use vifs_physics::ground_flow::FloorEye;
 use vifs_physics::nalgebra::UnitQuaternion;
 use vifs_physics::parameters::Prefixed;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
-use vifs_physics::policy::LinearPolicy;
+use vifs_physics::policy::{LinearPolicy, OBSERVATIONS};
 use vifs_physics::thorax::Thorax;
 use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
@@ -24,6 +24,8 @@ const MIN_GYRO_BANDWIDTH: f64 = 1e-3;
 #[derive(Clone)]
 pub struct FlightController {
     pilot: Pilot,
+    /// The slots of the outputs `policy.observation.*`, in the order of [`OBSERVATIONS`].
+    observation_slots: [usize; OBSERVATIONS.len()],
 }
 
 fn readings(v: &Values) -> Readings {
@@ -130,7 +132,7 @@ fn insect_model(v: &Values) -> Result<InsectModel, String> {
 
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
-    const STATE_LAYOUT: u32 = 4;
+    const STATE_LAYOUT: u32 = 5;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
@@ -183,8 +185,16 @@ impl Model for FlightController {
             Some(lqr) => lqr.model.trim.commands,
             None => controller.policy_trim(),
         };
+        let mut observation_slots = [0; OBSERVATIONS.len()];
+        for (slot, o) in observation_slots.iter_mut().zip(OBSERVATIONS) {
+            let name = format!("policy.observation.{o}");
+            *slot = (INTERFACE.variables.iter().find(|v| v.name == name))
+                .ok_or_else(|| format!("the interface has no output {name}"))?
+                .slot;
+        }
         Ok(FlightController {
             pilot: Pilot::new(controller, settings, commands, start_time),
+            observation_slots,
         })
     }
 
@@ -212,6 +222,9 @@ impl Model for FlightController {
             (real::IMBALANCE, self.pilot.imbalance),
         ] {
             v.real[slot] = value;
+        }
+        for (&slot, &x) in self.observation_slots.iter().zip(&self.pilot.observation) {
+            v.real[slot] = x;
         }
         Ok(())
     }
@@ -253,7 +266,8 @@ impl Model for FlightController {
             Ok(())
         })?;
         self.pilot.ventral_scale.state(c)?;
-        self.pilot.ground.state(c)
+        self.pilot.ground.state(c)?;
+        c.fields(self.pilot.observation.as_mut_slice())
     }
 }
 
