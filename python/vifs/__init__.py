@@ -354,8 +354,9 @@ class Flight:
     """A flight held open and stepped from Python, in the Rust master: ``system`` (a name such
     as "tunnel" or an .ssp path) under ``parameter_set`` and ``parameters`` (as ``simulate``).
 
-    ``controller="unit"``: the system's FlightController flies; ``"python"``: it is left out and
-    the commands given to ``step`` go to the wing drive's inputs it fed (``command_names``, in
+    ``controller="unit"``: the system's FlightController flies; ``"python"``: its commands are
+    connected to nothing (it still runs on the sensors) and the commands given to ``step`` go
+    to the wing drive's inputs it fed (``command_names``, in
     ``command_units``), which the drive takes up at its next wingbeat and holds over it.
     ``start_commands`` (with ``"python"``): what the drive starts with (default: its start
     values; the unit's trim is ``Flight(system).commands``). ``true_state``: the body's state
@@ -363,7 +364,9 @@ class Flight:
     time [s] (default: the package's).
 
     The observation (a float64 array; ``observation_names``, ``observation_units``) is what the
-    controller reads: gyro, accelerometer, ocelli, compass, the eyes' responses. A contact with
+    controller reads: gyro, accelerometer, ocelli, compass, the eyes' responses; then the
+    controller's observation of the last wingbeat (``controller.policy.observation.*``, its
+    linear-policy law's input). A contact with
     a wall, the floor or the ceiling ends the flight: ``terminated`` is then true and
     ``termination`` says what happened; ``reset`` starts again, reusing the loaded units."""
 
