@@ -140,13 +140,28 @@ impl InsectModel {
         )
     }
 
-    fn limited_amplitude(&self, amplitude: f64) -> f64 {
+    /// The largest stroke amplitude the wings fly: 162 deg, or less where the drive's voltage
+    /// allows less. An insect whose trim needs more cannot hover.
+    pub fn largest_amplitude(&self) -> f64 {
         let ceiling = std::f64::consts::PI * 0.9;
-        let largest = match &self.drive {
+        match &self.drive {
             Some(drive) => drive.amplitude_limit(self.frequency, ceiling),
             None => ceiling,
-        };
+        }
+    }
+
+    fn limited_amplitude(&self, amplitude: f64) -> f64 {
+        let largest = self.largest_amplitude();
         amplitude.clamp((0.3 * self.trim_amplitude()).min(largest), largest)
+    }
+
+    /// The largest tilt of the lift the PD loops demand [rad]: 0.5, or less where the largest
+    /// stroke could not hold the height tilted so far (its thrust is `(A_max / A_trim)^2` times
+    /// the weight, of which `cos(tilt)` lifts). Against the tunnel's gust the designs with
+    /// longer wings than Drosophila's, whose wings catch more of it, need more than 0.35 rad.
+    pub fn tilt_limit(&self) -> f64 {
+        let weight_share = (self.trim_amplitude() / self.largest_amplitude()).powi(2);
+        weight_share.min(1.0).acos().min(0.5)
     }
 
     /// The largest stroke offset [rad] and split cycle [1] the wings fly at `amplitude`: 30 deg
@@ -278,6 +293,12 @@ pub struct Gains {
     /// [rad/s], for [`Estimator::correct_position`] from the lateral eyes and the ventral eye.
     pub eye_crossover: f64,
     pub ventral_crossover: f64,
+    /// [rad/s], the lateral eyes' crossover in the tunnel: half the eyes' (0.25 Hz for the MFI).
+    /// Through the gust the eyes also read the body's own yaw and roll, whose image motion
+    /// unbalances them as an offset would: Drosophila's designs with 5-10% longer wings, which
+    /// the gust swings ±15-30 deg at 2 Hz, read it as much as their offset, and an estimate
+    /// that followed it rang the centring loop into the walls.
+    pub wall_crossover: f64,
 }
 
 impl Gains {
@@ -290,6 +311,7 @@ impl Gains {
             altitude_integral: position * position * position / 4.0,
             eye_crossover: position / 5.0,
             ventral_crossover: position / 25.0,
+            wall_crossover: position / 10.0,
         }
     }
 }
@@ -707,7 +729,7 @@ impl Controller {
         let (roll, pitch, yaw) = attitude.euler_angles();
         let (s, c) = yaw.sin_cos();
         let (ax, ay) = (c * forward + s * lateral, -s * forward + c * lateral);
-        let limit = 0.35;
+        let limit = m.tilt_limit();
         let pitch_demand = (ax / m.gravity).clamp(-limit, limit);
         let roll_demand = (-ay / m.gravity).clamp(-limit, limit);
         let att = self.gains.attitude;

@@ -353,7 +353,7 @@ impl Pilot {
             // eyes read the offset as -imbalance half-widths, fused with the accelerometer
             reference.position_world.y = 0.0;
             if !s.ground_truth {
-                let crossover = self.controller.gains.eye_crossover;
+                let crossover = self.controller.gains.wall_crossover;
                 e.correct_position(1, -s.half_width * self.imbalance, crossover, period);
             }
             if s.ventral && time >= s.ventral_start && !s.ground_truth {

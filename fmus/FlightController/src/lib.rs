@@ -134,11 +134,12 @@ impl Model for FlightController {
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
         let model = insect_model(v)?;
-        let trim = model.trim_amplitude();
-        if !(trim.is_finite() && trim < std::f64::consts::PI) {
+        let (trim, largest) = (model.trim_amplitude(), model.largest_amplitude());
+        if !(trim.is_finite() && trim <= largest) {
             return Err(format!(
-                "the modelled insect cannot hover: its trim stroke amplitude would be {:.0} deg",
-                trim.to_degrees()
+                "the modelled insect cannot hover: its trim stroke amplitude would be {:.0} deg, more than the {:.0} deg its wings can fly",
+                trim.to_degrees(),
+                largest.to_degrees()
             ));
         }
         let bandwidth = r(real::ESTIMATOR_GYRO_BANDWIDTH);
