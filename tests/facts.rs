@@ -114,8 +114,16 @@ fn a_sweep_of_mass_and_wing_length_gives_the_body_and_the_controller_the_same_in
         .unwrap();
         assert_eq!(sweep.len(), 50);
         let (mut low, mut high) = ([f64::INFINITY; 2], [0.0f64; 2]);
+        let mut refused = 0;
         for i in 0..sweep.len() {
             let row = sweep.run_point(i, None, None);
+            // a design whose trim needs more stroke than its wings fly is refused by the
+            // controller at initialisation (Drosophila's heaviest short-winged design)
+            if row.status == Status::Failed && row.error.contains("cannot hover") {
+                refused += 1;
+                assert!(refused <= 1, "{set}: more than one design refused: {}", row.error);
+                continue;
+            }
             assert_eq!(row.status, Status::Ok, "{set} run {i}: {}", row.error);
             let [x, by_body, by_model, by_aero, by_model_wing] = row.metrics[..] else {
                 panic!("{:?}", row.metrics)
