@@ -156,7 +156,7 @@ fn a_contact_with_the_wall_is_the_flights_termination() {
     let mut flight = Flight::open(tunnel(&["controller.tunnel.width=1.0"]), options).unwrap();
     let n = flight.wingbeat_steps();
     let mut ended = None;
-    while flight.time() < 1.4 {
+    while flight.time() < 2.0 {
         let step = flight.step(None, n).unwrap();
         if let Some(e) = step.terminated {
             ended = Some(e);

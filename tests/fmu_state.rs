@@ -457,8 +457,9 @@ fn the_controller_state_holds_the_wingbeat_means_and_checks_the_estimate_angles(
     // eyes (3 each), position, velocity (3 each), attitude (4), duration; the estimator: its
     // flag, attitude (4), angles, velocity, position (3 each), previous gyro (flag, 3), bias (3),
     // corrections; the ventral eye's calibration (its two time integrals); the ventral eye's
-    // time integrals over the wingbeat (3), their duration and the eyes' rotation rate (3)
-    assert_eq!(saved.len(), 56, "{saved:?}");
+    // time integrals over the wingbeat (3), their duration and the eyes' rotation rate (3), and
+    // the reading they predict through the detectors' delay (speed 3, rotation 2)
+    assert_eq!(saved.len(), 61, "{saved:?}");
     const DURATION: usize = 24;
     assert!((saved[DURATION] - 20e-4).abs() < 1e-15, "{saved:?}");
     // the gyro's integral over the 20 steps (its mean times the duration) is nonzero, in place

@@ -52,7 +52,7 @@ for _ in range(200):
 
 # a contact with a wall ends the flight
 narrow = vifs.Flight("tunnel", parameters={"controller.tunnel.width": 1.0})
-while not narrow.terminated and narrow.time < 1.4:
+while not narrow.terminated and narrow.time < 2.0:
     narrow.step()
 assert narrow.terminated and "touched" in narrow.termination, narrow.termination
 raises(ValueError, narrow.step, "reset")
