@@ -22,7 +22,8 @@ for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "D
     assert env.action_space.shape == (4,) and env.observation_space.dtype == np.float64
 
 env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
-names = env.unwrapped.observation_names
+assert "sensors.gyro.x" in env.unwrapped.observation_names  # the default: the readings
+names = gymnasium.make("vifs/Hover-v0", observation="policy").unwrapped.observation_names
 OBSERVED = ["attitude.roll", "attitude.pitch", "attitude.yaw", "rate.x", "rate.y", "rate.z",
             "velocity.x", "velocity.y", "velocity.z", "position.x", "position.y", "position.z"]
 assert names == [f"controller.policy.observation.{o}" for o in OBSERVED], names
@@ -31,7 +32,7 @@ assert "sensors.gyro.x" in readings and not any(n.startswith("body.") for n in r
 
 # a linear policy flown in the environment is the FlightController's law 3 with its gains: the
 # same observation at the same instant, the same commands, the same flight
-hover = gymnasium.make("vifs/Hover-v0").unwrapped
+hover = gymnasium.make("vifs/Hover-v0", observation="policy").unwrapped
 scale = hover.flights.scale()
 K = np.zeros((4, 12))
 K[2, 1], K[2, 4], K[2, 6], K[2, 9] = 0.3, 0.01, 0.5, 5.0  # stroke offset on pitch, rate, v_x, x

@@ -12,14 +12,14 @@ which the FlightController updates (the first communication point a sixteenth of
 more before the wingbeat's end), taken up at the next wingbeat's start and held over it: the
 unit's schedule.
 
-Observation (``observation="policy"``, the default): the FlightController's own observation of
-the wingbeat just flown, from the onboard sensors alone (the wingbeat's means of its estimate:
-attitude, rate, velocity, position from the target; ``env.unwrapped.observation_names``, units in
-``observation_units``), the input of its linear-policy law (``controller.law = 3``), so a linear
-policy learned here flies as that law in any FMI host; ``observation="sensors"``: the onboard
-sensors' readings at that instant (gyro, accelerometer, ocelli, compass, the eyes' responses);
-with ``true_state=True`` the body's state (position, velocity, attitude quaternion, angular
-velocity) instead.
+Observation (``observation="sensors"``, the default): the onboard sensors' readings at the
+instant the unit reads them (gyro, accelerometer, ocelli, compass, the eyes' responses;
+``env.unwrapped.observation_names``, units in ``observation_units``); ``observation="policy"``:
+the FlightController's own observation of the wingbeat just flown, from the onboard sensors alone
+(the wingbeat's means of its estimate: attitude, rate, velocity, position from the target), the
+input of its linear-policy law (``controller.law = 3``), so a linear policy learned on it flies
+as that law in any FMI host; with ``true_state=True`` the body's state (position, velocity,
+attitude quaternion, angular velocity) instead.
 
 Action: four numbers in [-1, 1], the wingbeat parameters about the model's trim (the hover's
 stroke amplitude, level and symmetric): stroke amplitude ``trim + 0.3 trim a0``, differential
@@ -164,7 +164,7 @@ class FlightEnv(gymnasium.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, task: str = "Hover", parameter_set: Optional[str] = None, parameters=None,
-                 true_state: bool = False, observation: str = "policy", render_mode=None):
+                 true_state: bool = False, observation: str = "sensors", render_mode=None):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation={observation!r}: one of {', '.join(map(repr, OBSERVATIONS))}")
         self.flights = _Flights(task, parameter_set, parameters, true_state)
@@ -246,7 +246,7 @@ class FlightVectorEnv(VectorEnv):
     metadata = {"autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
 
     def __init__(self, num_envs: int, task: str = "Hover", parameter_set: Optional[str] = None,
-                 parameters=None, true_state: bool = False, observation: str = "policy",
+                 parameters=None, true_state: bool = False, observation: str = "sensors",
                  threads: Optional[int] = None, **kwargs):
         if int(num_envs) < 1:
             raise ValueError(f"num_envs is {num_envs}: one or more")
