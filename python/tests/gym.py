@@ -111,7 +111,7 @@ raises(RuntimeError, lambda: env.unwrapped.step(np.zeros(4)), "reset()")
 vec = gymnasium.make_vec("vifs/Hover-v0", num_envs=3, vectorization_mode="vector_entry_point")
 assert isinstance(vec, vifs.gym.FlightVectorEnv), type(vec)
 observations, _ = vec.reset(seed=7)
-assert observations.shape == (3, len(names)), observations.shape
+assert observations.shape == (3, len(readings)), observations.shape
 flown = [observations[0]]
 for _ in range(5):
     observations, rewards, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
