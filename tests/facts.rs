@@ -121,7 +121,11 @@ fn a_sweep_of_mass_and_wing_length_gives_the_body_and_the_controller_the_same_in
             // controller at initialisation (Drosophila's heaviest short-winged design)
             if row.status == Status::Failed && row.error.contains("cannot hover") {
                 refused += 1;
-                assert!(refused <= 1, "{set}: more than one design refused: {}", row.error);
+                assert!(
+                    refused <= 1,
+                    "{set}: more than one design refused: {}",
+                    row.error
+                );
                 continue;
             }
             assert_eq!(row.status, Status::Ok, "{set} run {i}: {}", row.error);
