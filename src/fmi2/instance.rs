@@ -99,12 +99,60 @@ thread_local! {
         const { std::cell::RefCell::new(Vec::new()) };
 }
 
+thread_local! {
+    /// What [`from_parameters`] built lately on this thread, the latest last, with the
+    /// parameters each was built from.
+    static FROM_PARAMETERS: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// A copy of what `build` made lately on this thread from parameters of the same bits (of the
+/// same interface), else `build` now: for the costly part of a model that reads parameters
+/// alone (a controller's design), which the builds of initialization, from the same
+/// parameters and changing inputs, then share. `build` is given the parameters of `values` and
+/// every other variable at its start value, so what it makes depends on nothing else.
+pub fn from_parameters<T: Clone + 'static>(
+    interface: &'static Interface,
+    values: &Values,
+    build: impl FnOnce(&Values) -> Result<T, String>,
+) -> Result<T, String> {
+    let given = Given::of(interface, values, None);
+    let copy = FROM_PARAMETERS.with_borrow(|built| {
+        built.iter().find_map(|b| {
+            let (from, made) = b.downcast_ref::<(&'static Interface, (Given, T))>()?;
+            (std::ptr::eq(*from, interface) && given == made.0).then(|| made.1.clone())
+        })
+    });
+    if let Some(made) = copy {
+        return Ok(made);
+    }
+    let mut parameters = interface.start_values();
+    for v in interface.variables {
+        if v.causality == Causality::Parameter {
+            match v.ty {
+                VarType::Real => parameters.real[v.slot] = values.real[v.slot],
+                VarType::Integer => parameters.integer[v.slot] = values.integer[v.slot],
+                VarType::Boolean => parameters.boolean[v.slot] = values.boolean[v.slot],
+                VarType::String => parameters.string[v.slot].clone_from(&values.string[v.slot]),
+            }
+        }
+    }
+    let made = build(&parameters)?;
+    FROM_PARAMETERS.with_borrow_mut(|built| {
+        if built.len() == BUILT_KEPT {
+            built.remove(0);
+        }
+        built.push(Box::new((interface, (given, made.clone()))));
+    });
+    Ok(made)
+}
+
 /// What [`Model::new`] builds a model from: the time and the values the master may set (the
 /// parameters and inputs; the outputs, which the model writes, are left out), Reals by their
-/// bits.
+/// bits; without a time, the parameters alone ([`from_parameters`]).
 #[derive(PartialEq)]
 struct Given {
-    time: u64,
+    time: Option<u64>,
     real: Vec<u64>,
     integer: Vec<i32>,
     boolean: Vec<bool>,
@@ -112,18 +160,18 @@ struct Given {
 }
 
 impl Given {
-    fn of(interface: &Interface, values: &Values, time: f64) -> Given {
+    fn of(interface: &Interface, values: &Values, time: Option<f64>) -> Given {
         let mut given = Given {
-            time: time.to_bits(),
+            time: time.map(f64::to_bits),
             real: Vec::new(),
             integer: Vec::new(),
             boolean: Vec::new(),
             string: Vec::new(),
         };
-        let set = interface
-            .variables
-            .iter()
-            .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input));
+        let set = interface.variables.iter().filter(|v| {
+            v.causality == Causality::Parameter
+                || (time.is_some() && v.causality == Causality::Input)
+        });
         for v in set {
             match v.ty {
                 VarType::Real => given.real.push(values.real[v.slot].to_bits()),
@@ -395,7 +443,7 @@ impl<M: Model> Instance<M> {
     /// (the controller's design). A model is a function of what it is built from (its instances
     /// share nothing), and the copy is taken before any output or step changed it.
     fn build(&self) -> Result<M, String> {
-        let given = Given::of(M::INTERFACE, &self.run.values, self.run.time);
+        let given = Given::of(M::INTERFACE, &self.run.values, Some(self.run.time));
         let copy = BUILT.with_borrow(|built| {
             built.iter().find_map(|b| {
                 let (from, model) = b.downcast_ref::<(Given, M)>()?;

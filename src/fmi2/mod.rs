@@ -27,7 +27,7 @@ pub mod uri;
 
 pub use adapter::{Forward, put_all};
 pub use input_derivatives::InputDerivatives;
-pub use instance::Instance;
+pub use instance::{Instance, from_parameters};
 pub use interface::{
     BooleanSlot, Causality, ContinuousState, IntegerSlot, Interface, RealSlot, Slot, Start,
     StringSlot, Values, VarType, Variability, Variable,

@@ -22,7 +22,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use crate::aero::{AeroOptions, BladeElementModel, CoefficientModel, Planform, WingGeometry};
 use crate::body::{BodyDamping, BodyState, RigidBody};
 use crate::linearize::{
-    FlappingInsect, LinearModel, STATES, StateVector, commands, inputs, state_vector,
+    FlappingInsect, LinearModel, STATES, StateVector, Trim, commands, inputs, state_vector,
 };
 use crate::lqr;
 use crate::policy::LinearPolicy;
@@ -248,6 +248,12 @@ impl InsectModel {
 
     /// The hover trim of the averaged flapping model and its linearisation there.
     pub fn linear_model(&self) -> Result<LinearModel, String> {
+        let (insect, trim) = self.trim()?;
+        insect.linearize(&trim)
+    }
+
+    /// The averaged model and its hover trim, found from the closed form's amplitude.
+    pub fn trim(&self) -> Result<(FlappingInsect, Trim), String> {
         let insect = self.flapping()?;
         let start = Commands {
             amplitude: self.trim_amplitude(),
@@ -256,7 +262,7 @@ impl InsectModel {
             split_cycle: 0.0,
         };
         let trim = insect.trim(start, -self.stroke_plane_angle)?;
-        insect.linearize(&trim)
+        Ok((insect, trim))
     }
 }
 
@@ -651,10 +657,17 @@ impl Controller {
     /// for Drosophila); without it the loops held it by a pitch error, and the position 4.3 mm
     /// off (the MFI's 1.1 mm).
     pub fn with_velocity_moment(model: InsectModel) -> Result<Controller, String> {
-        let linear = model.linear_model()?;
+        // of the linear model's A only the velocity columns' angular accelerations: 3 of its
+        // 12 columns, each as the full linearisation has it
+        let (insect, trim) = model.trim()?;
+        let mut velocity_moment = nalgebra::Matrix3::zeros();
+        for j in 0..3 {
+            let column = insect.state_column(&trim, 3 + j)?;
+            velocity_moment.set_column(j, &column.fixed_rows::<3>(9));
+        }
         Ok(Controller {
-            velocity_moment: Some(linear.a.fixed_view::<3, 3>(9, 3).into_owned()),
-            trim_torque: model.torque(&linear.trim.commands),
+            velocity_moment: Some(velocity_moment),
+            trim_torque: model.torque(&trim.commands),
             ..Controller::new(model)
         })
     }

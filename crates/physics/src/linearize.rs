@@ -360,19 +360,24 @@ impl FlappingInsect {
         ))
     }
 
+    /// Column `j` of the linearisation's `A` about `trim` (the rates' central difference along
+    /// state `j`), for a design that needs only some ([`FlappingInsect::linearize`] has all).
+    pub fn state_column(&self, trim: &Trim, j: usize) -> Result<StateVector, String> {
+        let (x0, u0) = (StateVector::zeros(), trim.inputs());
+        let f = |x: &StateVector| self.averaged_rates(x, &u0, &trim.attitude);
+        let h = STATE_STEP[j / 3];
+        let mut dx = StateVector::zeros();
+        dx[j] = h;
+        Ok((f(&(x0 + dx))? - f(&(x0 - dx))?) / (2.0 * h))
+    }
+
     /// The averaged model linearised about `trim`: `x_dot = A x + B u` in deviations.
     pub fn linearize(&self, trim: &Trim) -> Result<LinearModel, String> {
         let (x0, u0) = (StateVector::zeros(), trim.inputs());
         let f = |x: &StateVector, u: &InputVector| self.averaged_rates(x, u, &trim.attitude);
         let mut a = StateMatrix::zeros();
         for j in 0..STATES {
-            let h = STATE_STEP[j / 3];
-            let mut dx = StateVector::zeros();
-            dx[j] = h;
-            a.set_column(
-                j,
-                &((f(&(x0 + dx), &u0)? - f(&(x0 - dx), &u0)?) / (2.0 * h)),
-            );
+            a.set_column(j, &self.state_column(trim, j)?);
         }
         let mut b = InputMatrix::zeros();
         for j in 0..INPUTS {

@@ -13,7 +13,7 @@ use vifs_physics::parameters::Prefixed;
 use vifs_physics::pilot::{Inputs, Pilot, Settings, Truth};
 use vifs_physics::policy::{LinearPolicy, OBSERVATIONS};
 use vifs_physics::thorax::Thorax;
-use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
+use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values, from_parameters};
 use vifs_units::interfaces::flight_controller::{INTERFACE, boolean, integer, real, real::sides};
 
 /// The slowest gyro lag the estimator inverts [Hz] (a time constant of 160 s): inverting it
@@ -130,36 +130,43 @@ fn insect_model(v: &Values) -> Result<InsectModel, String> {
     })
 }
 
+/// The controller of the law `law`, designed for the modelled insect: of the parameters alone
+/// (the design, a trim and a linearisation, is the costly part of a build).
+fn controller(v: &Values) -> Result<Controller, String> {
+    let model = insect_model(v)?;
+    let (trim, largest) = (model.trim_amplitude(), model.largest_amplitude());
+    if !(trim.is_finite() && trim <= largest) {
+        return Err(format!(
+            "the modelled insect cannot hover: its trim stroke amplitude would be {:.0} deg, more than the {:.0} deg its wings can fly",
+            trim.to_degrees(),
+            largest.to_degrees()
+        ));
+    }
+    match v.integer[integer::LAW] {
+        2 => Controller::with_lqr(model, &lqr_weights(v))
+            .map_err(|e| format!("the LQR law has no design for this model: {e}")),
+        3 => Ok(Controller::with_policy(
+            model,
+            LinearPolicy::from_parameters(&INTERFACE.named(v))?,
+        )),
+        _ => Controller::with_velocity_moment(model)
+            .map_err(|e| format!("the PD law has no linear model of this insect: {e}")),
+    }
+}
+
 impl Model for FlightController {
     const INTERFACE: &'static Interface = &INTERFACE;
     const STATE_LAYOUT: u32 = 5;
 
     fn new(v: &Values, start_time: f64) -> Result<Self, String> {
         let r = v.reals();
-        let model = insect_model(v)?;
-        let (trim, largest) = (model.trim_amplitude(), model.largest_amplitude());
-        if !(trim.is_finite() && trim <= largest) {
-            return Err(format!(
-                "the modelled insect cannot hover: its trim stroke amplitude would be {:.0} deg, more than the {:.0} deg its wings can fly",
-                trim.to_degrees(),
-                largest.to_degrees()
-            ));
-        }
         let bandwidth = r(real::ESTIMATOR_GYRO_BANDWIDTH);
         if bandwidth > 0.0 && bandwidth < MIN_GYRO_BANDWIDTH {
             return Err(format!(
                 "estimator.gyro_bandwidth {bandwidth:?} Hz: 0 (no lag to invert) or at least {MIN_GYRO_BANDWIDTH:?} Hz (inverting a slower lag multiplies the reading's changes by more than the steps can carry)"
             ));
         }
-        let controller = match v.integer[integer::LAW] {
-            2 => Controller::with_lqr(model, &lqr_weights(v))
-                .map_err(|e| format!("the LQR law has no design for this model: {e}"))?,
-            3 => {
-                Controller::with_policy(model, LinearPolicy::from_parameters(&INTERFACE.named(v))?)
-            }
-            _ => Controller::with_velocity_moment(model)
-                .map_err(|e| format!("the PD law has no linear model of this insect: {e}"))?,
-        };
+        let controller = from_parameters(&INTERFACE, v, controller)?;
         let settings = Settings {
             tunnel: v.integer[integer::MODE] == 2,
             ground_truth: v.boolean[boolean::USE_GROUND_TRUTH],
