@@ -91,6 +91,52 @@ fn process(vifs: &Path, cache: &Path, dir: &Path, args: &[&str]) -> f64 {
     seconds
 }
 
+/// Of the start-up, what the cache's hashing costs: the SHA-256 of each FMU archive of
+/// `package` (the entry's key), and the whole look-up of the entries in `cache`, whose check
+/// hashes every unpacked file again.
+fn check_cost(package: &Path, cache: &Path) {
+    let mut opened = vifs_master::ssp::Package::open(package).unwrap();
+    let mut sources: Vec<String> = opened.ssd.components.iter().map(|c| c.source.clone()).collect();
+    sources.sort();
+    sources.dedup();
+    let archives: Vec<Vec<u8>> = sources.iter().map(|s| opened.read(s).unwrap()).collect();
+    let time = |f: &dyn Fn()| {
+        best_median(
+            (0..REPEATS)
+                .map(|_| {
+                    let start = Instant::now();
+                    f();
+                    start.elapsed().as_secs_f64() * 1e3
+                })
+                .collect(),
+        )
+    };
+    let keys = time(&|| {
+        for a in &archives {
+            std::hint::black_box(vifs_master::cache::digest(a));
+        }
+    });
+    let cache = vifs_master::cache::Cache::new(cache);
+    let looked_up = time(&|| {
+        let mut budget = vifs_master::unpack::Budget::new(vifs_master::unpack::MAX_UNPACKED_BYTES);
+        for a in &archives {
+            std::hint::black_box(cache.fmu(a, "bench", &mut budget).unwrap());
+        }
+    });
+    let bytes = |sizes: &mut dyn Iterator<Item = u64>| sizes.sum::<u64>() as f64 / 1e6;
+    let mut budget = vifs_master::unpack::Budget::new(vifs_master::unpack::MAX_UNPACKED_BYTES);
+    let unpacked = bytes(&mut archives.iter().map(|a| cache.fmu(a, "bench", &mut budget).unwrap().bytes()));
+    println!(
+        "\nThe cache's hashing, of the start-up [ms], best and median of {REPEATS}: the key, the SHA-256 of the {} archives ({:.1} MB): {:.2}, {:.2}; the whole look-up, each entry checked by the SHA-256 of its files ({unpacked:.1} MB): {:.2}, {:.2}",
+        archives.len(),
+        bytes(&mut archives.iter().map(|a| a.len() as u64)),
+        keys.0,
+        keys.1,
+        looked_up.0,
+        looked_up.1
+    );
+}
+
 fn main() {
     let system = std::env::var("STARTUP_SYSTEM").unwrap_or_else(|_| "tunnel".into());
     let package = root().join(format!("target/ssp/{system}.ssp"));
@@ -134,6 +180,7 @@ fn main() {
         on_one_thread(false),
         on_one_thread(true),
     );
+    check_cost(&package, &cache);
     let vifs = root().join("target/release/vifs");
     let one_step = |vifs: &Path, package: &Path, no_cache: bool| {
         let mut args = vec!["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];

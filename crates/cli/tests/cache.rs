@@ -1,8 +1,10 @@
 //! The cache of unpacked FMUs (`vifs_master::cache`): an entry is filled once and reused by
-//! later runs, a damaged one is unpacked again, processes racing to fill one agree, `vifs cache
+//! later runs, a damaged one is unpacked again (one changed in content alone found by its
+//! hash, with a message), processes racing to fill one agree, `vifs cache
 //! clean` removes what no run holds, and the package's unpack budget holds for cached FMUs.
 //! Needs the packages (`vifs package`). Each test has its own cache folder ($VIFS_CACHE).
 
+use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -205,6 +207,47 @@ fn a_damaged_entry_is_unpacked_again() {
         .filter(|n| n.starts_with('.'))
         .collect();
     assert!(names.is_empty(), "{names:?}");
+}
+
+#[test]
+fn a_file_changed_in_size_and_time_alike_is_found_by_its_hash() {
+    let dir = out("tampered");
+    ok(&mut flight(&dir, "a.csv"));
+    let entry = controller_entry(&dir.join("cache"));
+    let library = entry.join("files/binaries/linux64/FlightController.so");
+    let original = std::fs::read(&library).unwrap();
+    let modified = std::fs::metadata(&library).unwrap().modified().unwrap();
+    // one byte changed in the middle, the size and the modification time as they were
+    let mut tampered = original.clone();
+    tampered[original.len() / 2] ^= 0x01;
+    std::fs::write(&library, &tampered).unwrap();
+    File::options()
+        .write(true)
+        .open(&library)
+        .unwrap()
+        .set_modified(modified)
+        .unwrap();
+    let listed = ok(&mut vifs(&dir, &["cache", "list"]));
+    assert!(listed.contains(", damaged"), "{listed}");
+    let run = flight(&dir, "b.csv").output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains(&format!(
+            "{} in the cache of unpacked FMUs was damaged (binaries/linux64/FlightController.so changed); unpacked again",
+            entry.display()
+        )),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read(&library).unwrap(), original);
+    assert_eq!(
+        std::fs::read(dir.join("a.csv")).unwrap(),
+        std::fs::read(dir.join("b.csv")).unwrap()
+    );
+    // repaired: the next run finds it intact and says nothing of it
+    let run = flight(&dir, "c.csv").output().unwrap();
+    assert!(run.status.success());
+    assert!(!String::from_utf8_lossy(&run.stderr).contains("damaged"));
 }
 
 #[test]

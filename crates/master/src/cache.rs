@@ -4,10 +4,12 @@
 //!
 //! Where: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `~/.cache/vifs` ([`location`]).
 //! Each entry `<sha256>/` holds the unpacked files under `files/` and a `manifest` (the digest,
-//! the model identifier, each file's size and modification time). It is filled under a hidden
-//! name and renamed into place once complete, so an entry is never seen half-written, and it is
-//! checked against its manifest before every use: an entry whose files were changed, removed or
-//! added is unpacked again. `<sha256>.lock` serialises the filling (an exclusive `flock`) and
+//! the model identifier, each file's size and SHA-256). It is filled under a hidden name and
+//! renamed into place once complete, so an entry is never seen half-written, and it is checked
+//! against its manifest before every use, every file's content hashed again: an entry whose
+//! files were changed (whatever their size and time), removed or added is unpacked again, with
+//! a message. The manifest guards against damage (a disk, an edit, a tool), not against one who
+//! can write the user's files: such a one could as well rewrite the manifest, or the master. `<sha256>.lock` serialises the filling (an exclusive `flock`) and
 //! marks an entry in use (a shared one, held by each run using it, so [`Cache::clean`] removes
 //! only entries no run holds); its modification time is the entry's last use. The unpack budget
 //! of the package is spent on a cached FMU as on a fresh one: the entry's size counts.
@@ -26,7 +28,7 @@ pub const CACHE_VARIABLE: &str = "VIFS_CACHE";
 const MANIFEST: &str = "manifest";
 const FILES: &str = "files";
 /// The first line of a manifest; an entry of another layout is unpacked again.
-const MAGIC: &str = "vifs-fmu-cache 1";
+const MAGIC: &str = "vifs-fmu-cache 2";
 /// The most times a run looks for an entry that others fill or remove meanwhile.
 const ATTEMPTS: usize = 16;
 
@@ -48,10 +50,7 @@ pub fn location() -> PathBuf {
 
 /// The SHA-256 of `bytes`, in lower-case hex.
 pub fn digest(bytes: &[u8]) -> String {
-    sha2::Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
+    hex(&sha2::Sha256::digest(bytes))
 }
 
 /// A cache folder ([`location`] by default).
@@ -93,28 +92,52 @@ pub struct Listed {
     pub intact: bool,
 }
 
-/// A file of an entry as the manifest records it: relative path, size, modification time [ns
-/// since the epoch].
+/// A file of an entry as the manifest records it: relative path, size, SHA-256 of its content.
 #[derive(Debug, PartialEq, Eq, PartialOrd, Ord)]
 struct Recorded {
     path: String,
     size: u64,
-    modified: u128,
+    sha256: String,
+}
+
+/// What is wrong with an entry, for the message of its unpacking again.
+#[derive(Debug)]
+enum Damage {
+    /// No entry (or one no filler finished, or of another layout): nothing to tell.
+    Absent,
+    /// The files differ from the manifest: which and how.
+    Changed(String),
 }
 
 fn io(path: &Path) -> impl Fn(std::io::Error) -> String + '_ {
     move |e| format!("{}: {e}", path.display())
 }
 
-fn nanos(time: SystemTime) -> u128 {
-    time.duration_since(SystemTime::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos())
+/// The SHA-256 of the file at `path`, read in pieces.
+fn file_digest(path: &Path) -> std::io::Result<String> {
+    let mut file = File::open(path)?;
+    let mut hasher = sha2::Sha256::new();
+    let mut buffer = vec![0; 1 << 16];
+    loop {
+        match std::io::Read::read(&mut file, &mut buffer)? {
+            0 => break,
+            n => hasher.update(&buffer[..n]),
+        }
+    }
+    Ok(hex(&hasher.finalize()))
 }
 
-/// Every regular file under `dir` (relative paths with `/`); `None` if anything else is there
-/// (a link, a file that cannot be read).
-fn walk(dir: &Path) -> Option<Vec<Recorded>> {
-    fn visit(dir: &Path, prefix: &str, out: &mut Vec<Recorded>) -> Option<()> {
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// A file found under an entry's folder: relative path (with `/`) and size.
+type Found = (String, u64);
+
+/// Every regular file under `dir`, sorted; `None` if anything else is there (a link, a file
+/// that cannot be read).
+fn walk(dir: &Path) -> Option<Vec<Found>> {
+    fn visit(dir: &Path, prefix: &str, out: &mut Vec<Found>) -> Option<()> {
         for entry in std::fs::read_dir(dir).ok()? {
             let entry = entry.ok()?;
             let name = entry.file_name().into_string().ok()?;
@@ -123,11 +146,7 @@ fn walk(dir: &Path) -> Option<Vec<Recorded>> {
             if meta.is_dir() {
                 visit(&entry.path(), &format!("{path}/"), out)?;
             } else if meta.is_file() {
-                out.push(Recorded {
-                    path,
-                    size: meta.len(),
-                    modified: nanos(meta.modified().ok()?),
-                });
+                out.push((path, meta.len()));
             } else {
                 return None;
             }
@@ -143,7 +162,7 @@ fn walk(dir: &Path) -> Option<Vec<Recorded>> {
 fn manifest_text(digest: &str, model: &str, files: &[Recorded]) -> String {
     let mut text = format!("{MAGIC}\nsha256 {digest}\nmodel {model}\n");
     for f in files {
-        text.push_str(&format!("{} {} {}\n", f.size, f.modified, f.path));
+        text.push_str(&format!("{} {} {}\n", f.size, f.sha256, f.path));
     }
     text
 }
@@ -161,7 +180,7 @@ fn read_manifest(dir: &Path, digest: &str) -> Option<(String, Vec<Recorded>)> {
         let mut fields = line.splitn(3, ' ');
         files.push(Recorded {
             size: fields.next()?.parse().ok()?,
-            modified: fields.next()?.parse().ok()?,
+            sha256: fields.next()?.to_owned(),
             path: fields.next()?.to_owned(),
         });
     }
@@ -169,11 +188,37 @@ fn read_manifest(dir: &Path, digest: &str) -> Option<(String, Vec<Recorded>)> {
 }
 
 /// The entry `dir` is complete and unchanged: its files are those its manifest records, of the
-/// sizes and times recorded. Its size if so.
-fn check(dir: &Path, digest: &str) -> Option<(String, u64)> {
-    let (model, recorded) = read_manifest(dir, digest)?;
-    let found = walk(&dir.join(FILES))?;
-    (found == recorded).then(|| (model, found.iter().map(|f| f.size).sum()))
+/// sizes and contents (SHA-256) recorded. Its model identifier and size if so.
+fn check(dir: &Path, digest: &str) -> Result<(String, u64), Damage> {
+    let (model, recorded) = read_manifest(dir, digest).ok_or(Damage::Absent)?;
+    let files = dir.join(FILES);
+    let found = walk(&files).ok_or_else(|| Damage::Changed("a file unreadable".into()))?;
+    let listed: Vec<Found> = recorded.iter().map(|r| (r.path.clone(), r.size)).collect();
+    if found != listed {
+        let differs = (found.iter().find(|f| !listed.contains(f)))
+            .or_else(|| listed.iter().find(|f| !found.contains(f)));
+        return Err(Damage::Changed(match differs {
+            Some((path, _)) => format!("{path} added, removed or resized"),
+            None => "its files changed".into(),
+        }));
+    }
+    for r in &recorded {
+        if file_digest(&files.join(&r.path)).ok().as_ref() != Some(&r.sha256) {
+            return Err(Damage::Changed(format!("{} changed", r.path)));
+        }
+    }
+    Ok((model, recorded.iter().map(|r| r.size).sum()))
+}
+
+/// What `walk` found under `files`, with each file's SHA-256.
+fn record(files: &Path) -> Option<Vec<Recorded>> {
+    walk(files)?
+        .into_iter()
+        .map(|(path, size)| {
+            let sha256 = file_digest(&files.join(&path)).ok()?;
+            Some(Recorded { path, size, sha256 })
+        })
+        .collect()
 }
 
 impl Cache {
@@ -233,22 +278,31 @@ impl Cache {
             if !take(true, &mut lock)? {
                 continue;
             }
-            if let Some((_, bytes)) = check(&dir, &digest) {
-                budget.spend(bytes, origin)?;
+            let damage = match check(&dir, &digest) {
+                Ok((_, bytes)) => {
+                    budget.spend(bytes, origin)?;
                 // the last use, for `vifs cache list` (a failure to record it changes nothing)
-                let _ = lock.set_modified(SystemTime::now());
-                return Ok(Entry {
-                    files: dir.join(FILES),
-                    bytes,
-                    _in_use: lock,
-                });
-            }
+                    let _ = lock.set_modified(SystemTime::now());
+                    return Ok(Entry {
+                        files: dir.join(FILES),
+                        bytes,
+                        _in_use: lock,
+                    });
+                }
+                Err(damage) => damage,
+            };
             // fill it alone; another process may have filled it meanwhile: look again after
             lock.unlock().map_err(io(&lock_path))?;
             if !take(false, &mut lock)? {
                 continue;
             }
-            if check(&dir, &digest).is_none() {
+            if check(&dir, &digest).is_err() {
+                if let Damage::Changed(how) = &damage {
+                    eprintln!(
+                        "warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
+                        dir.display()
+                    );
+                }
                 self.fill(archive, &digest, origin, budget)?;
             }
             lock.unlock().map_err(io(&lock_path))?;
@@ -280,7 +334,7 @@ impl Cache {
         crate::unpack::extract(&mut zip, &files, origin, &mut budget.clone())?;
         let xml = crate::unpack::zip_text(&mut zip, "modelDescription.xml", origin)?;
         let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
-        let recorded = walk(&files).ok_or_else(|| format!("{origin}: unpacked unreadably"))?;
+        let recorded = record(&files).ok_or_else(|| format!("{origin}: unpacked unreadably"))?;
         let manifest = building.path().join(MANIFEST);
         let mut file = File::create(&manifest).map_err(io(&manifest))?;
         file.write_all(manifest_text(digest, &md.model_identifier, &recorded).as_bytes())
@@ -345,14 +399,14 @@ impl Cache {
                 });
                 let last_used = lock.and_then(|l| l.metadata().ok()?.modified().ok());
                 let (model, bytes) = match &checked {
-                    Some((model, bytes)) => (model.clone(), *bytes),
-                    None => (
+                    Ok((model, bytes)) => (model.clone(), *bytes),
+                    Err(_) => (
                         String::new(),
-                        walk(&dir).map_or(0, |f| f.iter().map(|f| f.size).sum()),
+                        walk(&dir).map_or(0, |f| f.iter().map(|(_, size)| size).sum()),
                     ),
                 };
                 Listed {
-                    intact: checked.is_some(),
+                    intact: checked.is_ok(),
                     digest,
                     model,
                     bytes,
