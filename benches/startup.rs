@@ -96,7 +96,12 @@ fn process(vifs: &Path, cache: &Path, dir: &Path, args: &[&str]) -> f64 {
 /// hashes every unpacked file again.
 fn check_cost(package: &Path, cache: &Path) {
     let mut opened = vifs_master::ssp::Package::open(package).unwrap();
-    let mut sources: Vec<String> = opened.ssd.components.iter().map(|c| c.source.clone()).collect();
+    let mut sources: Vec<String> = opened
+        .ssd
+        .components
+        .iter()
+        .map(|c| c.source.clone())
+        .collect();
     sources.sort();
     sources.dedup();
     let archives: Vec<Vec<u8>> = sources.iter().map(|s| opened.read(s).unwrap()).collect();
@@ -125,7 +130,11 @@ fn check_cost(package: &Path, cache: &Path) {
     });
     let bytes = |sizes: &mut dyn Iterator<Item = u64>| sizes.sum::<u64>() as f64 / 1e6;
     let mut budget = vifs_master::unpack::Budget::new(vifs_master::unpack::MAX_UNPACKED_BYTES);
-    let unpacked = bytes(&mut archives.iter().map(|a| cache.fmu(a, "bench", &mut budget).unwrap().bytes()));
+    let unpacked = bytes(
+        &mut archives
+            .iter()
+            .map(|a| cache.fmu(a, "bench", &mut budget).unwrap().bytes()),
+    );
     println!(
         "\nThe cache's hashing, of the start-up [ms], best and median of {REPEATS}: the key, the SHA-256 of the {} archives ({:.1} MB): {:.2}, {:.2}; the whole look-up, each entry checked by the SHA-256 of its files ({unpacked:.1} MB): {:.2}, {:.2}",
         archives.len(),

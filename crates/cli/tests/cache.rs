@@ -230,7 +230,11 @@ fn a_file_changed_in_size_and_time_alike_is_found_by_its_hash() {
     let listed = ok(&mut vifs(&dir, &["cache", "list"]));
     assert!(listed.contains(", damaged"), "{listed}");
     let run = flight(&dir, "b.csv").output().unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(
         stderr.contains(&format!(

@@ -281,7 +281,7 @@ impl Cache {
             let damage = match check(&dir, &digest) {
                 Ok((_, bytes)) => {
                     budget.spend(bytes, origin)?;
-                // the last use, for `vifs cache list` (a failure to record it changes nothing)
+                    // the last use, for `vifs cache list` (a failure to record it changes nothing)
                     let _ = lock.set_modified(SystemTime::now());
                     return Ok(Entry {
                         files: dir.join(FILES),
