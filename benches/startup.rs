@@ -1,9 +1,10 @@
 //! Start-up and the sweep's cost per flight, side by side in one run, with the cache of unpacked
 //! FMUs and without (`--no-cache`): `vifs simulate` from opening the package to its first step
 //! (in-process, each run on a new thread as a new process would start it, and a second run on
-//! the same thread as a sweep's next run does), one-step `vifs simulate` processes end to end,
-//! and a tunnel study of `SWEEP_RUNS` flights (default 1000; 0 skips it) on every core, as
-//! `vifs sweep target/ssp/tunnel.ssp --vary wind.gust.peak=0.5:1.5 --samples N`.
+//! the same thread as a sweep's next run does), what the cache's hashing costs of it (the key
+//! of each FMU archive, the check of each entry's files), one-step `vifs simulate` processes
+//! end to end, and a tunnel study of `SWEEP_RUNS` flights (default 1000; 0 skips it) on every
+//! core, as `vifs sweep target/ssp/tunnel.ssp --vary wind.gust.peak=0.5:1.5 --samples N`.
 //! `STARTUP_SYSTEM=<name>` times another system's start-up (default tunnel).
 //! `BASELINE_VIFS=<another build's vifs>` and `BASELINE_SSP=<its target/ssp>` time that build's
 //! processes and sweep in the same run, for a ratio. The cache is a fresh folder of its own

@@ -1340,4 +1340,40 @@ mod feedthrough {
         i.set_real(&[1], &[1.5]).unwrap();
         assert_eq!(read(&mut i), ([0.0, 3.5], [3, 0]));
     }
+
+    #[test]
+    fn what_is_built_from_parameters_is_shared_across_inputs_and_sees_no_input() {
+        let values = |u: f64, p: f64| {
+            let mut v = FIXED.start_values();
+            v.real[0] = u;
+            v.real[1] = p;
+            v
+        };
+        let builds = std::cell::Cell::new(0);
+        // what the build is given: the parameter as set, the input at its start value
+        let build = |v: &Values| {
+            builds.set(builds.get() + 1);
+            Ok((v.real[0], v.real[1]))
+        };
+        let p = 0.25;
+        assert_eq!(from_parameters(&FIXED, &values(1.0, p), build), Ok((0.0, p)));
+        assert_eq!(from_parameters(&FIXED, &values(2.0, p), build), Ok((0.0, p)));
+        assert_eq!(builds.get(), 1, "another input, the same parameters: copied");
+        // another parameter, by one bit (and -0 against 0): built again
+        let next = f64::from_bits(p.to_bits() + 1);
+        assert_eq!(from_parameters(&FIXED, &values(1.0, next), build), Ok((0.0, next)));
+        from_parameters(&FIXED, &values(1.0, 0.0), build).unwrap();
+        let negative_zero = from_parameters(&FIXED, &values(1.0, -0.0), build).unwrap();
+        assert!(negative_zero.1.is_sign_negative());
+        assert_eq!(builds.get(), 4);
+        // of another interface with the same parameters: its own
+        from_parameters(&TUNABLE, &values(1.0, p), build).unwrap();
+        assert_eq!(builds.get(), 5);
+        // a build that fails is not kept
+        let failing = |_: &Values| Err::<(f64, f64), _>("no design".to_string());
+        let p = 0.5;
+        assert!(from_parameters(&FIXED, &values(1.0, p), failing).is_err());
+        assert_eq!(from_parameters(&FIXED, &values(1.0, p), build), Ok((0.0, p)));
+        assert_eq!(builds.get(), 6);
+    }
 }

@@ -66,3 +66,16 @@ fn the_lqr_of_the_mfi_stabilises_its_sampled_model_and_holds_the_trim_at_rest() 
     let at_rest = lqr.commands(&nalgebra::SVector::zeros(), &model.trim.commands);
     assert_eq!(at_rest, model.trim.commands);
 }
+
+#[test]
+fn the_pd_laws_design_is_the_full_linearisations_to_the_bit() {
+    // the PD loops compute 3 of A's 12 columns: each as the full linearisation has it
+    let model = mfi::insect_model();
+    let controller = vifs_physics::control::Controller::with_velocity_moment(model).unwrap();
+    let linear = model.linear_model().unwrap();
+    let block = linear.a.fixed_view::<3, 3>(9, 3).into_owned();
+    let moment = controller.velocity_moment.unwrap();
+    let bits = |m: &nalgebra::Matrix3<f64>| m.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&moment), bits(&block), "{moment} against {block}");
+    assert_eq!(controller.trim_torque, model.torque(&linear.trim.commands));
+}
