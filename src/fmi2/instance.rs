@@ -1356,12 +1356,25 @@ mod feedthrough {
             Ok((v.real[0], v.real[1]))
         };
         let p = 0.25;
-        assert_eq!(from_parameters(&FIXED, &values(1.0, p), build), Ok((0.0, p)));
-        assert_eq!(from_parameters(&FIXED, &values(2.0, p), build), Ok((0.0, p)));
-        assert_eq!(builds.get(), 1, "another input, the same parameters: copied");
+        assert_eq!(
+            from_parameters(&FIXED, &values(1.0, p), build),
+            Ok((0.0, p))
+        );
+        assert_eq!(
+            from_parameters(&FIXED, &values(2.0, p), build),
+            Ok((0.0, p))
+        );
+        assert_eq!(
+            builds.get(),
+            1,
+            "another input, the same parameters: copied"
+        );
         // another parameter, by one bit (and -0 against 0): built again
         let next = f64::from_bits(p.to_bits() + 1);
-        assert_eq!(from_parameters(&FIXED, &values(1.0, next), build), Ok((0.0, next)));
+        assert_eq!(
+            from_parameters(&FIXED, &values(1.0, next), build),
+            Ok((0.0, next))
+        );
         from_parameters(&FIXED, &values(1.0, 0.0), build).unwrap();
         let negative_zero = from_parameters(&FIXED, &values(1.0, -0.0), build).unwrap();
         assert!(negative_zero.1.is_sign_negative());
@@ -1373,7 +1386,10 @@ mod feedthrough {
         let failing = |_: &Values| Err::<(f64, f64), _>("no design".to_string());
         let p = 0.5;
         assert!(from_parameters(&FIXED, &values(1.0, p), failing).is_err());
-        assert_eq!(from_parameters(&FIXED, &values(1.0, p), build), Ok((0.0, p)));
+        assert_eq!(
+            from_parameters(&FIXED, &values(1.0, p), build),
+            Ok((0.0, p))
+        );
         assert_eq!(builds.get(), 6);
     }
 }
