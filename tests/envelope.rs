@@ -5,7 +5,7 @@
 //! through the sweep on two workers. A design meets the tunnel's targets when it flies the
 //! whole 3 s, its largest offset is at most 30% of the half-width, it is back within 10% of
 //! the half-width within 0.5 s of the gust's end, and its altitude stays within 3 mm of the
-//! start (over the whole flight: stricter than after 0.2 s). A design the controller refuses at
+//! start after the launch's first 0.2 s (`@0.2`, the window). A design the controller refuses at
 //! initialisation because its hover trim needs more stroke than its wings can fly is infeasible
 //! (no controller flies it) and left out of the fractions; any other failure counts against them.
 
@@ -45,7 +45,7 @@ fn envelope(set: &str, half_width: f64) -> [f64; 4] {
         metrics: vec![
             "offset=absmax:body.position.y".into(),
             format!("back=settle:body.position.y<{:?}", 0.1 * half_width),
-            "altitude=absmax:body.position.z".into(),
+            "altitude=absmax:body.position.z@0.2".into(),
         ],
         samples: Some(50),
         seed: 24,

@@ -16,6 +16,13 @@
 //! - `recovery:x<b`: that time less the time of the largest |x| (the time to recover);
 //! - `excursion:prefix`: the largest distance of (prefix.x, prefix.y, prefix.z) from its start.
 //!
+//! A time window at the end, `@from` or `@from:to` (seconds of the simulation's clock, both
+//! ends included), restricts any kind to the communication points within it:
+//! `absmax:body.position.z@0.2` is the largest |z| after the launch's first 0.2 s,
+//! `mean:body.velocity.x@1:2` the mean speed over the second second, `settle:x<0.005@0.5` the
+//! time from which |x| stays below the bound, counted from the points after 0.5 s (an
+//! excursion's start is then its position at `from`). A window that holds no point gives NaN.
+//!
 //! The scenarios have ready-made sets ([`preset`]).
 
 use crate::error::Error;
@@ -30,6 +37,8 @@ pub struct Metric {
     bound: f64,
     /// Parameters the figure is divided by (`/body.mass`).
     divisors: Vec<String>,
+    /// The time window `[from, to]` [s] of the points it folds (`@from:to`; all by default).
+    window: (f64, f64),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -111,13 +120,22 @@ impl Metric {
         (signal, &self.divisors)
     }
 
-    /// `[name=]kind:signal[<bound][/parameter...]`; the name defaults to the text. A text that
-    /// is no metric is an [`Error::Experiment`].
+    /// `[name=]kind:signal[<bound][/parameter...][@from[:to]]`; the name defaults to the text.
+    /// A text that is no metric is an [`Error::Experiment`].
     pub fn parse(text: &str) -> Result<Metric, Error> {
         let bad = |why: &str| Error::Experiment(format!("metric {text}: {why}"));
         let (name, body) = match text.split_once('=') {
             Some((name, body)) => (name.trim(), body.trim()),
             None => (text.trim(), text.trim()),
+        };
+        let (body, window) = match body.split_once('@') {
+            Some((body, window)) => (
+                body.trim(),
+                Self::window(window).ok_or_else(|| {
+                    bad("the window after @ is from or from:to, in seconds, from <= to")
+                })?,
+            ),
+            None => (body, (f64::NEG_INFINITY, f64::INFINITY)),
         };
         let (kind_text, rest) = body
             .split_once(':')
@@ -165,7 +183,25 @@ impl Metric {
             signal: signal.to_owned(),
             bound,
             divisors,
+            window,
         })
+    }
+
+    /// `from` or `from:to` [s] as `(from, to)`, None unless `from <= to`, both finite.
+    fn window(text: &str) -> Option<(f64, f64)> {
+        let time = |t: &str| t.trim().parse::<f64>().ok().filter(|t| t.is_finite());
+        let (from, to) = match text.split_once(':') {
+            Some((from, to)) => (time(from)?, time(to)?),
+            None => (time(text)?, f64::INFINITY),
+        };
+        (from <= to).then_some((from, to))
+    }
+
+    /// Whether a point at `time` falls in the window (to a nanosecond: a communication point
+    /// on either end, its time a rounding off, is in).
+    fn covers(&self, time: f64) -> bool {
+        const SLACK: f64 = 1e-9;
+        time >= self.window.0 - SLACK && time <= self.window.1 + SLACK
     }
 
     /// The output columns the metric reads.
@@ -217,6 +253,9 @@ struct State {
     /// Settling: the time the present stretch below the bound began (None while above).
     inside_since: Option<f64>,
     peak_time: f64,
+    /// The times of the first and the last point folded (None before the window).
+    first_time: Option<f64>,
+    last_time: Option<f64>,
 }
 
 /// Folds every point of a run into its metrics.
@@ -225,9 +264,6 @@ pub struct Accumulator {
     states: Vec<State>,
     clock: Option<usize>,
     previous_rate: f64,
-    start_time: f64,
-    previous_time: Option<f64>,
-    previous_values: Vec<f64>,
 }
 
 impl Accumulator {
@@ -238,31 +274,27 @@ impl Accumulator {
             states,
             clock: None,
             previous_rate: f64::NAN,
-            start_time: f64::NAN,
-            previous_time: None,
-            previous_values: Vec::new(),
         }
     }
 
     /// The figures, in the order of the metrics (NaN where the run gave none: no whole wingbeat,
-    /// not settled).
+    /// not settled, no point in the window).
     pub fn values(&self) -> Vec<f64> {
-        let duration = self.previous_time.map(|t| t - self.start_time);
         self.metrics
             .iter()
             .zip(&self.states)
             .map(|(m, s)| {
+                let duration = match (s.first_time, s.last_time) {
+                    (Some(t0), Some(t1)) => t1 - t0,
+                    _ => return f64::NAN,
+                };
                 let value = match m.kind {
                     Kind::Final => s.last,
                     Kind::Min | Kind::Max | Kind::AbsMax | Kind::Excursion => s.extreme,
-                    Kind::Mean => match duration {
-                        Some(d) if d > 0.0 => s.integral / d,
-                        _ => s.last,
-                    },
-                    Kind::Rms => match duration {
-                        Some(d) if d > 0.0 => (s.integral / d).sqrt(),
-                        _ => s.last.abs(),
-                    },
+                    Kind::Mean if duration > 0.0 => s.integral / duration,
+                    Kind::Rms if duration > 0.0 => (s.integral / duration).sqrt(),
+                    Kind::Mean => s.last,
+                    Kind::Rms => s.last.abs(),
                     Kind::WingbeatMean => match (s.first_reversal, s.last_reversal) {
                         (Some((a, t0)), Some((b, t1))) => (b - a) / (t1 - t0),
                         _ => f64::NAN,
@@ -307,10 +339,6 @@ impl Observer for Accumulator {
     }
 
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
-        let first = self.previous_time.is_none();
-        if first {
-            self.start_time = time;
-        }
         // a stroke reversal (the rate falling through zero) since the last sample: the fraction
         // of the step at which it falls
         let reversal = self.clock.and_then(|c| {
@@ -318,10 +346,19 @@ impl Observer for Accumulator {
             self.previous_rate = rate;
             (before > 0.0 && rate <= 0.0).then(|| before / (before - rate))
         });
-        let dt = self.previous_time.map_or(0.0, |p| time - p);
-        for (i, (m, s)) in self.metrics.iter().zip(self.states.iter_mut()).enumerate() {
+        for (m, s) in self.metrics.iter().zip(self.states.iter_mut()) {
+            if !m.covers(time) {
+                continue;
+            }
+            let first = s.last_time.is_none();
+            if first {
+                s.first_time = Some(time);
+            }
             let x = values[s.columns[0]];
-            let previous = self.previous_values.get(i).copied().unwrap_or(x);
+            let (previous, dt) = match s.last_time {
+                Some(t) => (s.last, time - t),
+                None => (x, 0.0),
+            };
             match m.kind {
                 Kind::Final => {}
                 Kind::Min => s.extreme = if first { x } else { s.extreme.min(x) },
@@ -340,7 +377,7 @@ impl Observer for Accumulator {
                 Kind::Mean => s.integral += 0.5 * (previous + x) * dt,
                 Kind::Rms => s.integral += 0.5 * (previous * previous + x * x) * dt,
                 Kind::WingbeatMean => {
-                    if let Some(w) = reversal {
+                    if let Some(w) = reversal.filter(|_| !first) {
                         let at = previous + w * (x - previous);
                         let mark = (
                             s.integral + 0.5 * (previous + at) * w * dt,
@@ -370,11 +407,8 @@ impl Observer for Accumulator {
                 }
             }
             s.last = x;
+            s.last_time = Some(time);
         }
-        self.previous_values.clear();
-        self.previous_values
-            .extend(self.states.iter().map(|s| s.last));
-        self.previous_time = Some(time);
         Ok(())
     }
 }
@@ -416,6 +450,42 @@ mod tests {
             run("final:s.x/p.a/p.b", ramp, 1.0, 1e-3, 2.0),
             5.0 / 4.0,
             1e-12,
+        );
+    }
+
+    #[test]
+    fn a_window_folds_only_its_points() {
+        let ramp = |t: f64| 3.0 * t - 1.0;
+        let close = |a: f64, b: f64, tol: f64| assert!((a - b).abs() < tol, "{a} vs {b}");
+        // a launch spike before 0.2 s is left out; the ends are in (0.2 and 1.0 are points)
+        let spiked = |t: f64| if t < 0.2 - 1e-12 { 10.0 } else { -t };
+        close(run("absmax:s.x@0.2", spiked, 1.0, 1e-3, 2.0), 2.0, 1e-12);
+        close(run("absmax:s.x", spiked, 1.0, 1e-3, 2.0), 10.0, 1e-12);
+        close(run("max:s.x@0.2:1", spiked, 1.0, 1e-3, 2.0), -0.2, 1e-12);
+        close(run("min:s.x@0.2:1", spiked, 1.0, 1e-3, 2.0), -1.0, 1e-12);
+        // the mean of 3t - 1 over [1, 2] is 3.5, its final value in [0, 0.5] is 0.5
+        close(run("mean:s.x@1:2", ramp, 1.0, 1e-3, 2.0), 3.5, 1e-12);
+        close(run("final:s.x@0:0.5", ramp, 1.0, 1e-3, 2.0), 0.5, 1e-12);
+        // settling counted within the window: e^-t from 3 s is below 0.1 throughout
+        let decay = |t: f64| (-t).exp();
+        close(run("settle:s.x<0.1@3", decay, 1.0, 1e-4, 5.0), 3.0, 1e-9);
+        // whole wingbeats within the window: mean 1 of 1 + sin over [0.05, 0.1]
+        let f = 150.0;
+        let signal = |t: f64| 1.0 + (2.0 * std::f64::consts::PI * f * t + 1.0).sin();
+        let whole = run("wingbeat_mean:s.x@0.05:0.1", signal, f, 1e-5, 0.2);
+        assert!((whole - 1.0).abs() < 1e-3, "{whole}");
+        // a window past the run has no point
+        assert!(run("max:s.x@5", ramp, 1.0, 1e-3, 2.0).is_nan());
+        let m = Metric::parse("altitude=absmax:body.position.z@0.2").unwrap();
+        assert_eq!(
+            (m.name.as_str(), m.signal.as_str()),
+            ("altitude", "body.position.z")
+        );
+        assert_eq!(m.window, (0.2, f64::INFINITY));
+        let m = Metric::parse("wingbeat_mean:aero.force.z/body.mass@0.5:1.5").unwrap();
+        assert_eq!(
+            (m.divisors(), m.window),
+            (&["body.mass".to_owned()][..], (0.5, 1.5))
         );
     }
 
@@ -473,6 +543,11 @@ mod tests {
             ("max:s.x<1", "only settle"),
             ("settle:s.x<-1", "positive"),
             ("mean:s.x/", "empty"),
+            ("max:s.x@", "window"),
+            ("max:s.x@2:1", "window"),
+            ("max:s.x@0.2:", "window"),
+            ("max:s.x@soon", "window"),
+            ("max:s.x@inf", "window"),
         ] {
             let e = Metric::parse(text).unwrap_err();
             assert_eq!(e.kind(), crate::error::Kind::Experiment, "{text}");
