@@ -307,8 +307,9 @@ def sweep(
 
     ``vary`` maps names to levels: ``(start, stop, n)`` a grid, a list or numpy array of values,
     ``(low, high)`` a range sampled ``samples`` times (``sampling`` "lhs" or "mc", from ``seed``),
-    or the command line's text. ``metrics``: texts such as ``"max:body.position.y"`` or a
-    scenario's name (default: the system's).
+    or the command line's text. ``metrics``: texts such as ``"max:body.position.y"`` (a time
+    window at the end: ``"absmax:body.position.z@0.2"`` after 0.2 s, ``"mean:body.velocity.x@1:2"``)
+    or a scenario's name (default: the system's).
 
     Where it runs: with ``client`` None, on ``jobs`` threads of this process (default: every
     core; a run holds no GIL, and the runs share the units unpacked once). With ``output`` (a

@@ -20,9 +20,10 @@ pub struct Args {
     /// sampled --samples times); repeatable, grids crossed.
     #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
     vary: Vec<String>,
-    /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
-    /// wingbeat_mean, settle, recovery, excursion) or a scenario's set (tunnel, hover,
-    /// tethered); repeatable; default: the package's scenario's.
+    /// [name=]kind:signal[<bound][/parameter...][@from[:to]] (kinds: final, min, max, absmax,
+    /// mean, rms, wingbeat_mean, settle, recovery, excursion; @ a time window in seconds, e.g.
+    /// absmax:body.position.z@0.2) or a scenario's set (tunnel, hover, tethered); repeatable;
+    /// default: the package's scenario's.
     #[arg(long = "metric", value_name = "METRIC")]
     metrics: Vec<String>,
     /// Samples of the ranges.
