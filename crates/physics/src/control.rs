@@ -357,8 +357,15 @@ pub struct Lqr {
 }
 
 impl Lqr {
-    /// The fraction of a wingbeat over which the previous commands still act.
-    pub const DELAY: f64 = 0.5;
+    /// The fraction of a wingbeat over which the previous commands still act: the forward
+    /// stroke starts from the previous wingbeat's back reversal and reaches the new command's
+    /// front reversal along a half-cosine, on which the previous reversal's weight
+    /// `(1 + cos pi x) / 2` averages 1/2 over the half-stroke, and the backward stroke is the new
+    /// command's alone: a quarter of the wingbeat. (Taken as half the wingbeat, the design
+    /// over-corrected the previous commands: on a plant whose delay is shorter than designed for
+    /// its closed-loop pole near -0.1 moves toward -1, and RoboBee's stroke offset, its limit
+    /// reached, alternated between -30 and +15 deg from wingbeat to wingbeat in the tunnel.)
+    pub const DELAY: f64 = 0.25;
 
     /// The model sampled once per wingbeat with the previous commands as four more states:
     /// `z_k+1 = A_z z_k + B_z u_k`, `z = [x; u_k-1]`.
