@@ -362,9 +362,9 @@ impl Lqr {
     /// front reversal along a half-cosine, on which the previous reversal's weight
     /// `(1 + cos pi x) / 2` averages 1/2 over the half-stroke, and the backward stroke is the new
     /// command's alone: a quarter of the wingbeat. (Taken as half the wingbeat, the design
-    /// over-corrected the previous commands: on a plant whose delay is shorter than designed for
-    /// its closed-loop pole near -0.1 moves toward -1, and RoboBee's stroke offset, its limit
-    /// reached, alternated between -30 and +15 deg from wingbeat to wingbeat in the tunnel.)
+    /// over-corrected the previous commands: RoboBee's closed loop, a pole at -0.12 as designed,
+    /// has one at -0.74 where they act over 0.3 of the wingbeat, and in the tunnel its stroke
+    /// offset, its limit reached, alternated between -30 and +15 deg from wingbeat to wingbeat.)
     pub const DELAY: f64 = 0.25;
 
     /// The model sampled once per wingbeat with the previous commands as four more states:
