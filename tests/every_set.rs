@@ -158,9 +158,11 @@ fn drosophila_flies_its_tunnel_to_every_target() {
 
 #[test]
 fn robobee_flies_its_tunnel_to_every_target() {
-    // its set's LQR law (the PD's loops take it to the wall): 7.3-8.0% of the half-width, never
-    // 10% off, altitude within 2.48-2.59 mm under either wing model (9.7-13.3 mm before the
-    // ventral eye's scale was learned in flight and the LQR held its height by an integral)
+    // its set's LQR law (the PD's loops take it to the wall): 1.7-2.1% of the half-width, never
+    // 10% off, altitude within 0.34-1.74 mm under either wing model (7.3-8.0% and 2.48-2.59 mm
+    // while the LQR's sampled model had the previous commands act over half a wingbeat; 9.7-13.3
+    // mm before the ventral eye's scale was learned in flight and the LQR held its height by an
+    // integral)
     tunnel(&SCENARIOS[2], 0.003);
 }
 
