@@ -787,8 +787,8 @@ impl Controller {
 }
 
 /// The LQR law's altitude integral: the regulator of the hover linearisation leaves a
-/// steady height error wherever the trim differs from hover's (RoboBee, pitched 16 deg to
-/// cruise the tunnel, held 3 mm high), so the height it is given is moved by the integral of
+/// steady height error wherever the trim differs from hover's (RoboBee cruises the tunnel
+/// pitched about 6 deg), so the height it is given is moved by the integral of
 /// the error at the rate the PD loops' integral has over their proportional gain.
 fn hold_altitude(
     integral: &mut f64,
