@@ -363,8 +363,15 @@ pub struct Lqr {
 }
 
 impl Lqr {
-    /// The fraction of a wingbeat over which the previous commands still act.
-    pub const DELAY: f64 = 0.5;
+    /// The fraction of a wingbeat over which the previous commands still act: the forward
+    /// stroke starts from the previous wingbeat's back reversal and reaches the new command's
+    /// front reversal along a half-cosine, on which the previous reversal's weight
+    /// `(1 + cos pi x) / 2` averages 1/2 over the half-stroke, and the backward stroke is the new
+    /// command's alone: a quarter of the wingbeat. (Taken as half the wingbeat, the design
+    /// over-corrected the previous commands: RoboBee's closed loop, a pole at -0.12 as designed,
+    /// has one at -0.74 where they act over 0.3 of the wingbeat, and in the tunnel its stroke
+    /// offset, its limit reached, alternated between -30 and +15 deg from wingbeat to wingbeat.)
+    pub const DELAY: f64 = 0.25;
 
     /// The model sampled once per wingbeat with the previous commands as four more states:
     /// `z_k+1 = A_z z_k + B_z u_k`, `z = [x; u_k-1]`.
@@ -793,8 +800,8 @@ impl Controller {
 }
 
 /// The LQR law's altitude integral: the regulator of the hover linearisation leaves a
-/// steady height error wherever the trim differs from hover's (RoboBee, pitched 16 deg to
-/// cruise the tunnel, held 3 mm high), so the height it is given is moved by the integral of
+/// steady height error wherever the trim differs from hover's (RoboBee cruises the tunnel
+/// pitched about 6 deg), so the height it is given is moved by the integral of
 /// the error at the rate the PD loops' integral has over their proportional gain.
 fn hold_altitude(
     integral: &mut f64,
