@@ -1,7 +1,7 @@
 //! `vifs_master::flight::Flight` on the packaged tunnel: a reset flies the same flight again bit
-//! for bit (with the same seed, also after another), a restored state continues as it did the
-//! first time it was restored, the external controller given the unit's own commands flies the
-//! unit's flight, a contact ends the flight as termination, and bad input is refused with its fix.
+//! for bit (with the same seed, also after another), a restored state replays the flight from
+//! there bit for bit, the external controller given the unit's own commands flies the unit's
+//! flight, the FlightController left out leaves the sensors' readings bit for bit as they are, a contact ends the flight as termination, and bad input is refused with its fix.
 //! Run `cargo run --release -p vifs-cli -- package` first.
 
 mod common;
@@ -37,6 +37,15 @@ fn fly(flight: &mut Flight, wingbeats: usize) -> Vec<Vec<f64>> {
     (0..wingbeats)
         .map(|_| flight.step(None, n).unwrap().observation)
         .collect()
+}
+
+/// The index of the left wing's stroke amplitude among the flight's commands.
+fn amplitude(flight: &Flight) -> usize {
+    let names = flight.command_names();
+    names
+        .iter()
+        .position(|n| n.ends_with("cmd.left.stroke_amplitude"))
+        .unwrap_or_else(|| panic!("{names:?}"))
 }
 
 fn bits(rows: &[Vec<f64>]) -> Vec<Vec<u64>> {
@@ -83,30 +92,113 @@ fn a_reset_flies_the_same_flight_again_bit_for_bit() {
 }
 
 #[test]
-fn a_restored_state_sends_every_input_again_and_continues_alike() {
+fn a_restored_state_replays_the_flight_from_there_bit_for_bit() {
     let mut flight = open(Controller::Unit, true);
     fly(&mut flight, 5);
+    // mid-wingbeat, where the units' inputs ramp over the step to come
+    flight.step(None, 7).unwrap();
     let snapshot = flight.state().unwrap();
     let at = flight.time();
     let on = fly(&mut flight, 10);
     flight.restore(&snapshot).unwrap();
     assert_eq!(flight.time(), at);
     let once = fly(&mut flight, 10);
-    // after a reset in between too: the units hold what the state held, the links resend it
+    assert_eq!(bits(&on), bits(&once));
+    // after a reset in between too, and the observation at the restored point is the one there
     flight.reset(Some(3), &[]).unwrap();
     fly(&mut flight, 3);
     flight.restore(&snapshot).unwrap();
-    let twice = fly(&mut flight, 10);
-    assert_eq!(bits(&once), bits(&twice));
-    // and the flight goes on much as it did: the input ramps start anew at a restored point,
-    // so the body holds the aerodynamic wrench over its first step (one step of 0.1 ms)
-    let z = flight
-        .observation_names()
+    let there = flight.observation();
+    flight.restore(&snapshot).unwrap();
+    assert_eq!(bits(&[there]), bits(&[flight.observation()]));
+    assert_eq!(bits(&fly(&mut flight, 10)), bits(&on));
+    // the sensors move: the rows are a flight, not a constant
+    assert_ne!(bits(&on[..1]), bits(&on[9..]));
+}
+
+#[test]
+fn an_external_flight_restored_replays_its_commands_bit_for_bit() {
+    let mut unit = open(Controller::Unit, false);
+    let trim = unit.commands().unwrap();
+    let options = FlightOptions {
+        controller: Controller::External,
+        start_commands: Some(trim.clone()),
+        ..FlightOptions::default()
+    };
+    let mut flight = Flight::open(tunnel(&[]), options).unwrap();
+    let n = flight.wingbeat_steps();
+    let left = amplitude(&flight);
+    let mut commands = trim.clone();
+    let mut wingbeats = |flight: &mut Flight, k: usize| -> Vec<Vec<f64>> {
+        (0..k)
+            .map(|i| {
+                commands[left] = trim[left] * (1.0 + 0.01 * i as f64);
+                flight.step(Some(&commands), n).unwrap().observation
+            })
+            .collect()
+    };
+    wingbeats(&mut flight, 3);
+    let snapshot = flight.state().unwrap();
+    let on = wingbeats(&mut flight, 8);
+    flight.restore(&snapshot).unwrap();
+    assert_eq!(bits(&wingbeats(&mut flight, 8)), bits(&on));
+}
+
+#[test]
+fn the_controller_left_out_leaves_the_sensors_readings_as_they_are() {
+    let trim = open(Controller::Unit, false).commands().unwrap();
+    let external = |leave_out_controller| {
+        let options = FlightOptions {
+            controller: Controller::External,
+            true_state: true,
+            start_commands: Some(trim.clone()),
+            leave_out_controller,
+            ..FlightOptions::default()
+        };
+        Flight::open(tunnel(&[]), options).unwrap()
+    };
+    let (mut with, mut without) = (external(false), external(true));
+    let names = without.observation_names().to_vec();
+    assert!(
+        with.observation_names()
+            .iter()
+            .any(|n| n.contains(".policy.observation.")),
+        "{:?}",
+        with.observation_names()
+    );
+    assert!(
+        !names.iter().any(|n| n.contains(".policy.observation.")),
+        "{names:?}"
+    );
+    assert!(names.iter().any(|n| n == "sensors.gyro.x"), "{names:?}");
+    let columns: Vec<usize> = names
         .iter()
-        .position(|n| n == "body.position.z")
-        .unwrap();
-    let (a, b) = (on[9][z], once[9][z]);
-    assert!((a - b).abs() < 1e-4, "{a} against {b}");
+        .map(|n| {
+            with.observation_names()
+                .iter()
+                .position(|m| m == n)
+                .unwrap()
+        })
+        .collect();
+    let n = with.wingbeat_steps();
+    let left = amplitude(&with);
+    let mut commands = trim.clone();
+    for i in 0..30 {
+        commands[left] = trim[left] * (1.0 + 0.002 * i as f64);
+        let a = with.step(Some(&commands), n).unwrap().observation;
+        let b = without.step(Some(&commands), n).unwrap().observation;
+        let a: Vec<f64> = columns.iter().map(|&c| a[c]).collect();
+        assert_eq!(bits(&[a]), bits(&[b]), "wingbeat {i}");
+    }
+    // the unit commanding the wings cannot be left out
+    let options = FlightOptions {
+        leave_out_controller: true,
+        ..FlightOptions::default()
+    };
+    let Err(refused) = Flight::open(tunnel(&[]), options) else {
+        panic!("the FlightController commanding the wings was left out");
+    };
+    assert!(refused.to_string().contains("external"), "{refused}");
 }
 
 #[test]

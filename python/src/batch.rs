@@ -3,14 +3,16 @@
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use rayon::prelude::*;
 
 use super::{Flight, Termination, python_error, termination};
 
-/// Flights (`vifs._native.Flight`) stepped together on `threads` threads (default: every core).
+/// Flights (`vifs._native.Flight`) stepped together on a pool of `threads` threads (default:
+/// every core), kept for the batch's life: a step spawns none.
 #[pyclass(frozen)]
 pub struct FlightBatch {
     flights: Vec<Py<Flight>>,
-    threads: usize,
+    pool: rayon::ThreadPool,
 }
 
 #[pymethods]
@@ -25,7 +27,12 @@ impl FlightBatch {
                 "threads=0: give 1 or more, or None for every core",
             ));
         }
-        Ok(FlightBatch { flights, threads })
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.min(flights.len().max(1)))
+            .thread_name(|i| format!("vifs-flights-{i}"))
+            .build()
+            .map_err(|e| PyValueError::new_err(format!("the batch's threads: {e}")))?;
+        Ok(FlightBatch { flights, pool })
     }
 
     /// Steps the flights at `indices`, each `base_steps[i]` base steps with `commands[i]` given
@@ -64,31 +71,22 @@ impl FlightBatch {
             .zip(commands.iter().zip(&base_steps))
             .map(|(flight, (c, &steps))| (&mut **flight, c.as_slice(), steps))
             .collect();
-        let per_thread = work.len().div_ceil(self.threads).max(1);
-        let stepped = py.detach(|| {
-            std::thread::scope(|scope| {
-                let handles: Vec<_> = work
-                    .chunks_mut(per_thread)
-                    .map(|chunk| {
-                        scope.spawn(move || {
-                            chunk
-                                .iter_mut()
-                                .map(|(flight, c, steps)| flight.step(Some(c), *steps))
-                                .collect::<Vec<_>>()
-                        })
+        let stepped: Vec<_> = py.detach(|| {
+            self.pool.install(|| {
+                work.par_iter_mut()
+                    .map(|(flight, c, steps)| {
+                        let step = || flight.step(Some(c), *steps);
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(step))
                     })
-                    .collect();
-                let joined: Vec<_> = handles.into_iter().map(|h| h.join()).collect();
-                joined
+                    .collect()
             })
         });
         let mut out = Vec::with_capacity(indices.len());
-        for chunk in stepped {
-            let chunk = chunk.map_err(|_| PyValueError::new_err("a flight's thread panicked"))?;
-            for step in chunk {
-                let step = step.map_err(|e| python_error(&e))?;
-                out.push((step.observation, termination(step.terminated.as_ref())));
-            }
+        for step in stepped {
+            let step = step
+                .map_err(|_| PyValueError::new_err("a flight's thread panicked"))?
+                .map_err(|e| python_error(&e))?;
+            out.push((step.observation, termination(step.terminated.as_ref())));
         }
         Ok(out)
     }

@@ -210,10 +210,11 @@ impl Flight {
 #[pymethods]
 impl Flight {
     /// Opens `package` resolved under `parameter_set` and `assignments` (`name=value`), its
-    /// wings commanded by its FlightController unit, or by the caller where `external`.
+    /// wings commanded by its FlightController unit, or by the caller where `external` (the
+    /// unit left out altogether where `leave_out_controller`).
     #[new]
     #[pyo3(signature = (package, parameter_set, assignments, external, true_state, step=None,
-        stop_time=None, start_commands=None))]
+        stop_time=None, start_commands=None, leave_out_controller=false))]
     #[allow(clippy::too_many_arguments)] // the keyword arguments of vifs.Flight, one to one
     fn new(
         py: Python<'_>,
@@ -225,6 +226,7 @@ impl Flight {
         step: Option<f64>,
         stop_time: Option<f64>,
         start_commands: Option<Vec<f64>>,
+        leave_out_controller: bool,
     ) -> PyResult<Flight> {
         let choice = Choice {
             parameter_set,
@@ -241,6 +243,7 @@ impl Flight {
             step,
             stop_time,
             start_commands,
+            leave_out_controller,
             ..FlightOptions::default()
         };
         let flight = py

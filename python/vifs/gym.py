@@ -104,6 +104,9 @@ class _Flights:
         self.trim = self.trim_commands[names.index(self._name("left.stroke_amplitude"))]
         self.frequency = self.trim_commands[names.index(self._name("frequency"))]
         self.true_state = true_state
+        # the commands' columns an action sets: (left, right) amplitude, offset, split cycle
+        self._columns = {what: [names.index(self._name(f"{side}.{what}")) for side in ("left", "right")]
+                         for what in ("stroke_amplitude", "stroke_offset", "split_cycle")}
 
     def _name(self, tail: str) -> str:
         for n in self.command_names:
@@ -111,11 +114,12 @@ class _Flights:
                 return n
         raise KeyError(f"the system's wing drive has no cmd.{tail} input")
 
-    def open(self, external: bool, true_state: bool):
+    def open(self, external: bool, true_state: bool, leave_out_controller: bool = False):
         stop = self.spec["time_limit"] + 0.05
         try:
             return _native.Flight(self.package, self.parameter_set, self.assignments, external, true_state,
-                                  None, stop, self.trim_commands if external else None)
+                                  None, stop, self.trim_commands if external else None,
+                                  leave_out_controller)
         except (KeyError, ValueError, RuntimeError) as e:
             raise type(e)(f"{e} (vifs/{self.task}-v0 with parameter_set={self.parameter_set!r}: "
                           f"check the parameter names and values given)") from None
@@ -123,16 +127,16 @@ class _Flights:
     def scale(self) -> np.ndarray:
         return np.array([0.3 * self.trim, 0.3 * self.trim, math.asin(0.5), 0.3])
 
-    def commands(self, action: np.ndarray) -> list[float]:
-        """The wing drive's inputs for a normalised action."""
-        u = self.scale() * action
-        amplitude, differential, offset, split = self.trim + u[0], u[1], u[2], u[3]
-        values = dict(zip(self.command_names, self.trim_commands))
-        for side, sign in (("left", 1.0), ("right", -1.0)):
-            values[self._name(f"{side}.stroke_amplitude")] = amplitude + sign * 0.5 * differential
-            values[self._name(f"{side}.stroke_offset")] = offset
-            values[self._name(f"{side}.split_cycle")] = sign * split
-        return [values[n] for n in self.command_names]
+    def commands(self, actions: np.ndarray) -> np.ndarray:
+        """The wing drive's inputs (one row per action) for normalised actions (one a row)."""
+        u = self.scale() * np.atleast_2d(actions)
+        amplitude, differential = self.trim + u[:, 0], u[:, 1]
+        commands = np.tile(np.asarray(self.trim_commands), (len(u), 1))
+        (left, right), columns = self._columns["stroke_amplitude"], self._columns
+        commands[:, left], commands[:, right] = amplitude + 0.5 * differential, amplitude - 0.5 * differential
+        commands[:, columns["stroke_offset"]] = u[:, 2:3]
+        commands[:, columns["split_cycle"]] = u[:, 3:4] * [1.0, -1.0]
+        return commands
 
     def schedule(self, step: float, updates: int) -> list[int]:
         """The base steps between the FlightController's updates: each chunk ends at the end of
@@ -168,7 +172,9 @@ class FlightEnv(gymnasium.Env):
         if observation not in OBSERVATIONS:
             raise ValueError(f"observation={observation!r}: one of {', '.join(map(repr, OBSERVATIONS))}")
         self.flights = _Flights(task, parameter_set, parameters, true_state)
-        self.flight = self.flights.open(external=True, true_state=True)
+        # the FlightController runs for its observation alone: left out where it is not observed
+        self.flight = self.flights.open(external=True, true_state=True,
+                                        leave_out_controller=true_state or observation != "policy")
         names = self.flight.observation_names()
         units = self.flight.observation_units()
         kinds = {"state": [], "policy": [], "sensors": []}
@@ -194,16 +200,20 @@ class FlightEnv(gymnasium.Env):
         self.noise_seed = None
 
     def _observe(self, values) -> tuple[np.ndarray, float, float]:
-        values = np.asarray(values)
-        position = values[self._position]
-        error = position - self.target
+        observations, rewards, d = self._observe_all(np.asarray(values)[None], self.target[None], self.start[None])
+        return observations[0], float(rewards[0]), float(d[0])
+
+    def _observe_all(self, values: np.ndarray, targets: np.ndarray, starts: np.ndarray):
+        """Per row of `values` (a flight's observation as the master gives it): the observation,
+        the reward and the distance from the target."""
+        error = values[:, self._position] - targets
         if self.flights.task == "Tunnel":
-            error[0] = 0.0
-        d = float(np.linalg.norm(error))
-        observation = values[self._columns].copy()
+            error[:, 0] = 0.0
+        d = np.sqrt(np.einsum("ij,ij->i", error, error))
+        observations = values[:, self._columns]
         if self._target_columns:
-            observation[self._target_columns] -= self.target - self.start
-        return observation, 1.0 / (1.0 + (d / HOLD) ** 2), d
+            observations[:, self._target_columns] -= targets - starts
+        return observations, 1.0 / (1.0 + (d / HOLD) ** 2), d
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
@@ -225,7 +235,7 @@ class FlightEnv(gymnasium.Env):
         if self._done:
             raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
         a = _check_action(self.action_space, action)
-        values, ended = self.flight.step(self.flights.commands(a), self._steps[self._k])
+        values, ended = self.flight.step(self.flights.commands(a)[0].tolist(), self._steps[self._k])
         self._k += 1
         observation, reward, d = self._observe(values)
         terminated = ended is not None or d > self.flights.spec["lost"]
@@ -280,26 +290,38 @@ class FlightVectorEnv(VectorEnv):
         rewards = np.zeros(self.num_envs)
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.zeros(self.num_envs, dtype=bool)
-        stepping = []
-        for i, env in enumerate(self.envs_):
-            if self._autoreset[i]:
-                observations[i] = env.reset()[0]
-            else:
-                _check_action(env.action_space, actions[i], f"action {i}")
-                stepping.append(i)
-        results = self.batch.step([i for i in stepping],
-                                  [self.envs_[i].flights.commands(actions[i]) for i in stepping],
-                                  [self.envs_[i]._steps[self.envs_[i]._k] for i in stepping])
-        for i, (values, ended) in zip(stepping, results):
-            env = self.envs_[i]
-            env._k += 1
-            observations[i], reward, d = env._observe(values)
-            terminated[i] = ended is not None or d > env.flights.spec["lost"]
-            truncated[i] = not terminated[i] and env._k >= len(env._steps)
-            rewards[i] = 0.0 if ended is not None else reward
-            env._done = terminated[i] or truncated[i]
+        for i in np.flatnonzero(self._autoreset):
+            observations[i] = self.envs_[i].reset()[0]
+        stepping = np.flatnonzero(~self._autoreset)
+        bad = ~(np.isfinite(actions[stepping]) & (np.abs(actions[stepping]) <= 1.0)).all(axis=1)
+        if bad.any():
+            i = stepping[np.argmax(bad)]
+            _check_action(self.single_action_space, actions[i], f"action {i}")
+        if stepping.size:
+            self._step(stepping, actions[stepping], observations, rewards, terminated, truncated)
         self._autoreset = terminated | truncated
         return observations, rewards, terminated, truncated, {}
+
+    def _step(self, stepping, actions, observations, rewards, terminated, truncated):
+        """Steps the flights at `stepping` (their episodes running) one wingbeat on the batch's
+        threads; their rows of the step's arrays."""
+        first = self.envs_[0]
+        envs = [self.envs_[i] for i in stepping]
+        results = self.batch.step(stepping.tolist(), first.flights.commands(actions).tolist(),
+                                  [e._steps[e._k] for e in envs])
+        values = np.array([v for v, _ in results]).reshape(len(stepping), -1)
+        targets = np.array([e.target for e in envs]).reshape(-1, 3)
+        starts = np.array([e.start for e in envs]).reshape(-1, 3)
+        observed, reward, d = first._observe_all(values, targets, starts)
+        ended = np.array([e is not None for _, e in results], dtype=bool)
+        observations[stepping] = observed
+        rewards[stepping] = np.where(ended, 0.0, reward)
+        terminated[stepping] = ended | (d > first.flights.spec["lost"])
+        for e in envs:
+            e._k += 1
+        truncated[stepping] = ~terminated[stepping] & (np.array([e._k for e in envs]) >= len(first._steps))
+        for i, e in zip(stepping, envs):
+            e._done = bool(terminated[i] or truncated[i])
 
 
 def _register():

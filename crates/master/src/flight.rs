@@ -5,7 +5,8 @@
 //! ```text
 //! pub enum Controller { Unit, External }
 //! pub struct FlightOptions { controller, true_state, step, stop_time, rates, hold_inputs,
-//!                            unpack_dir, unpacked, start_commands }       // Default: Unit
+//!                            unpack_dir, unpacked, start_commands,
+//!                            leave_out_controller }                        // Default: Unit
 //! impl Flight {
 //!     pub fn open(system: System, options: FlightOptions) -> Result<Flight, Error>;
 //!     pub fn reset(&mut self, seed: Option<i64>, parameters: &[(String, Value)])
@@ -33,7 +34,8 @@
 //! velocity, attitude quaternion, angular velocity). With [`Controller::External`] the
 //! FlightController's outputs are connected to nothing (the unit still runs on the sensors, so
 //! its observation is read) and the caller's commands go to the inputs its outputs fed (the wing
-//! drive's `cmd.*`), in the order of [`Flight::command_names`]; the drive
+//! drive's `cmd.*`), in the order of [`Flight::command_names`] (with
+//! [`FlightOptions::leave_out_controller`] the unit is left out altogether); the drive
 //! takes them up at its next wingbeat and holds them over it, as it does the unit's, so a
 //! command a wingbeat ([`Flight::wingbeat_steps`] base steps) is the unit's schedule.
 //!
@@ -42,11 +44,14 @@
 //! same flight again, bit for bit); with them, every unit is reset (`fmi2Reset`) and initialised
 //! again with the system's values, the seed given to every noise seed (`seed` parameters), then
 //! the parameters (`component.variable` or facts), and those states saved anew: they hold for
-//! the resets without arguments that follow. Either way, and after [`Flight::restore`], what the
-//! units hold is what their FMU state held, so every input goes again from the links' values
-//! of that instant before the next step (each link's transfer forgotten), and the input ramps
-//! of the units that interpolate start anew there: a restored flight holds those inputs over
-//! its first step, where the flight first went through the point ramped them. The FMU states
+//! the resets without arguments that follow. Either way what the units hold is what their
+//! initial FMU state held, so every input goes again from the links' values of that instant
+//! before the first step (each link's transfer forgotten), as at the flight's opening.
+//! [`Flight::restore`] goes back to a [`Flight::state`] exactly: the FMU states hold the inputs
+//! set at that point, the snapshot the master's links as they were there (what each
+//! destination holds, the input ramps), and the input derivatives set at that point (which an
+//! FMU state does not hold) are set again, so the restored flight steps on bit for bit as it
+//! did from that point the first time. The FMU states
 //! stay in the units' memory (`fmi2GetFMUstate`, `fmi2SetFMUstate`): a reset or a restore
 //! costs microseconds. A flight is `Send`: it may be stepped on another thread than the one
 //! that opened it, one thread at a time.
@@ -99,6 +104,11 @@ pub struct FlightOptions {
     /// [`Flight::command_names`]; default: the drive's start values. The unit's trim is the
     /// [`Flight::commands`] of a flight with [`Controller::Unit`] at its start.
     pub start_commands: Option<Vec<f64>>,
+    /// With [`Controller::External`]: the FlightController left out of the system altogether
+    /// (neither loaded nor stepped), for a caller that needs nothing of it: the observation then
+    /// has the sensors' readings (and the true state) alone, the same values as with the unit
+    /// running, as no other unit reads its outputs.
+    pub leave_out_controller: bool,
 }
 
 /// What a step returns.
@@ -142,12 +152,14 @@ impl Drop for Kept {
 /// Tells flights apart, for [`Flight::restore`].
 static FLIGHTS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
-/// The master's part of a flight's state: the links' values, the outputs held, the point and
-/// the caller's commands.
+/// The master's part of a flight's state: the links' transfers (their values, what each
+/// destination holds, the input ramps), the outputs held and last read, the point and the
+/// caller's commands.
 #[derive(Clone, Debug)]
 struct Master {
     transfers: Vec<Transfer>,
     buffers: Vec<Vec<f64>>,
+    last: Vec<f64>,
     k: usize,
     commands: Option<Vec<f64>>,
 }
@@ -157,6 +169,7 @@ impl Master {
         Master {
             transfers: running.links.iter().map(|l| l.transfer.clone()).collect(),
             buffers: running.buffers.clone(),
+            last: running.last.clone(),
             k,
             commands,
         }
@@ -309,7 +322,17 @@ impl Flight {
                     system.ssd().name
                 ))
             })?;
-            disconnect_outputs(&mut system, controller);
+            if options.leave_out_controller {
+                system.leave_out(controller);
+            } else {
+                disconnect_outputs(&mut system, controller);
+            }
+        } else if options.leave_out_controller {
+            return Err(Error::Parameter(
+                "the FlightController unit cannot be left out where it commands the wings: \
+                 leave it out with the external controller alone"
+                    .into(),
+            ));
         }
         let run_options = Options {
             stop_time: options.stop_time,
@@ -326,7 +349,9 @@ impl Flight {
             .map_err(Error::Package)?;
         let mut running = Running::new(&system, unpacked, &run_options, &experiment)?;
         let mut observed_ports = ports.sensors;
-        observed_ports.extend(ports.observation);
+        if !options.leave_out_controller {
+            observed_ports.extend(ports.observation);
+        }
         if options.true_state {
             observed_ports.extend(true_state(&system));
         }
@@ -657,8 +682,9 @@ impl Flight {
         })))
     }
 
-    /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state,
-    /// then every input sent again at that point.
+    /// Back to the state `snapshot` of [`Flight::state`] of this flight: every unit's FMU state
+    /// (its inputs as they were set there) and the master's, the input derivatives of that point
+    /// set again: the flight goes on from there as it did the first time, bit for bit.
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), Error> {
         let kept = &snapshot.0;
         if kept.flight != self.id {
@@ -671,11 +697,21 @@ impl Flight {
         for (c, &slot) in self.running.components.iter_mut().zip(&kept.slots) {
             c.instance.restore_kept(slot).map_err(Error::Unit)?;
         }
-        self.resume(&kept.master)
+        let master = &kept.master;
+        for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
+            link.transfer.clone_from(transfer);
+        }
+        self.running.buffers.clone_from(&master.buffers);
+        self.running.last.clone_from(&master.last);
+        self.k = master.k;
+        self.commands.clone_from(&master.commands);
+        self.running.ramp_again(self.k, &self.options)?;
+        self.halted = None;
+        Ok(())
     }
 
-    /// After every unit's FMU state was restored: the master's part of that state, every input
-    /// sent again at its point.
+    /// After every unit's FMU state was restored at the start (before point 0's exchange): the
+    /// master's part of that state, every input sent again at its point.
     fn resume(&mut self, master: &Master) -> Result<(), Error> {
         for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
             link.transfer = transfer.clone();

@@ -47,6 +47,8 @@ pub(crate) struct Transfer {
     held: Held,
     ramp: Ramp,
     derivatives: Vec<f64>,
+    /// The derivatives were set at the destination's last point (for its step from there).
+    ramped: bool,
 }
 
 impl Transfer {
@@ -62,6 +64,7 @@ impl Transfer {
                 Ramp::None
             },
             derivatives: vec![0.0; n],
+            ramped: false,
         }
     }
 
@@ -80,6 +83,7 @@ impl Transfer {
     /// holds count as delivered (and start the ramp, as after a step their derivatives would be
     /// zero).
     pub(crate) fn due(&mut self) -> bool {
+        self.ramped = false;
         if self.buffer != Buffer::Fresh {
             return false;
         }
@@ -132,9 +136,16 @@ impl Transfer {
                     *d = (u - p) / h;
                 }
                 previous.copy_from_slice(&self.values);
+                self.ramped = true;
                 Some(&self.derivatives)
             }
         }
+    }
+
+    /// The derivatives set at the destination's last point, if they were (what a destination
+    /// whose FMU state was restored there needs again: an FMU state holds no derivatives).
+    pub(crate) fn ramped(&self) -> Option<&[f64]> {
+        self.ramped.then_some(&self.derivatives[..])
     }
 
     /// The destination was reset or its FMU state restored, or is in initialization mode
@@ -148,6 +159,7 @@ impl Transfer {
         if self.ramp != Ramp::None {
             self.ramp = Ramp::Start;
         }
+        self.ramped = false;
     }
 }
 

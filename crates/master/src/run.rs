@@ -1124,6 +1124,30 @@ impl Running {
         Ok(())
     }
 
+    /// After every unit's FMU state was restored at point `k` (its inputs set there, and the
+    /// links' transfers as they were then): the input derivatives set at `k` set again, which
+    /// an FMU state does not hold, so the step from `k` ramps its inputs as it did the first
+    /// time.
+    pub(crate) fn ramp_again(&mut self, k: usize, options: &Options) -> Result<(), Error> {
+        if options.hold_inputs {
+            return Ok(());
+        }
+        for link in &self.links {
+            let instance = &mut self.components[link.to];
+            if !at_point(k, instance.rate) {
+                continue;
+            }
+            if let Some(derivatives) = link.transfer.ramped() {
+                let slave = &mut instance.instance;
+                let result = slave.set_real_input_derivatives(&link.to_vrs, 1, derivatives);
+                slave
+                    .check(result, "fmi2SetRealInputDerivatives")
+                    .map_err(Error::Unit)?;
+            }
+        }
+        Ok(())
+    }
+
     /// From point `steps.start`, where the inputs are set, each step to the next point and that
     /// point ([`Running::point`]), up to `steps.end`; or to where a unit ends the run (then that,
     /// with the steps begun, and the observers see that instant).

@@ -160,6 +160,13 @@ pub struct System {
     /// parameters a replaced unit lacks (skipped: a unit of one's own need not have every
     /// parameter of the project's).
     pub notes: Vec<String>,
+    /// The components [`System::leave_out`] took out: the facts' targets in them are passed over.
+    left_out: Vec<String>,
+}
+
+/// Whether `target` (`component.variable`) is a variable of `component`.
+fn in_component(target: &str, component: &str) -> bool {
+    target.split_once('.').is_some_and(|(c, _)| c == component)
 }
 
 impl std::fmt::Debug for System {
@@ -212,6 +219,7 @@ impl System {
             components,
             mapping,
             notes: Vec::new(),
+            left_out: Vec::new(),
         };
         system.check_replaced()?;
         let mut skipped = BTreeMap::new();
@@ -234,6 +242,19 @@ impl System {
             ));
         }
         Ok(system)
+    }
+
+    /// Takes the component `name` out of the system, with its connections and its rate: a unit
+    /// whose outputs no other reads, left out of a flight that needs nothing of it (its values
+    /// given already; a fact's targets in it are passed over from then on).
+    pub fn leave_out(&mut self, name: &str) {
+        let ssd = &mut self.package.ssd;
+        ssd.components.retain(|c| c.name != name);
+        ssd.connections
+            .retain(|k| k.start_element != name && k.end_element != name);
+        ssd.rates.retain(|(c, _)| c != name);
+        self.components.retain(|c| c.name != name);
+        self.left_out.push(name.to_owned());
     }
 
     /// The replacement of `component`, if it is replaced.
@@ -456,7 +477,7 @@ impl System {
         let targets: Vec<&str> = self
             .mapping
             .targets(name)
-            .filter(|t| !self.lacks(t))
+            .filter(|t| !self.lacks(t) && !self.left_out.iter().any(|c| in_component(t, c)))
             .collect();
         if targets.is_empty() && self.mapping.is_fact(name) {
             return Ok(Vec::new());
