@@ -23,13 +23,14 @@ def main():
                               parameter_set=args.parameter_set)
     envs.reset(seed=0)
     action = np.zeros(envs.action_space.shape)
-    wingbeats, started = 0, time.perf_counter()
+    wingbeats, started, cpu = 0, time.perf_counter(), time.process_time()
     while time.perf_counter() - started < args.seconds:
         envs.step(action)
         wingbeats += args.envs
-    elapsed = time.perf_counter() - started
+    elapsed, cpu = time.perf_counter() - started, time.process_time() - cpu
+    # the CPU time of every thread of the process: on a shared machine, the cost less the waits
     print(f"vifs/Hover-v0 ({args.parameter_set}), {args.envs} flights: {wingbeats / elapsed:,.0f} wingbeats/s "
-          f"({wingbeats} wingbeats in {elapsed:.1f} s)")
+          f"({wingbeats} wingbeats in {elapsed:.1f} s; {wingbeats / cpu:,.0f} per CPU second)")
 
 
 if __name__ == "__main__":

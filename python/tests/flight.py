@@ -1,7 +1,7 @@
 """vifs.Flight of the installed wheel, as a user steps it: observations as float64 arrays with
-names and units, a reset that flies the same flight again, state and restore, the Python
-controller given the unit's own commands, a contact as termination, and bad input answered with
-a Python exception that names the fix. Run by tests/python.rs in a fresh venv."""
+names and units, a reset that flies the same flight again, state and restore (an exact replay),
+the Python controller given the unit's own commands, a contact as termination, and bad input
+answered with a Python exception that names the fix. Run by tests/python.rs in a fresh venv."""
 
 import numpy as np
 
@@ -25,17 +25,14 @@ again = np.array([flight.step() for _ in range(10)])
 assert np.array_equal(flown, again)
 # base steps instead of wingbeats
 flight.step(steps=3)
-# state and restore: the same continuation each time it is restored
+# state and restore: the flight replays from the state, bit for bit, each time it is restored
 snapshot = flight.state()
 went_on = flight.step(wingbeats=4)
 flight.restore(snapshot)
-once = flight.step(wingbeats=4)
+assert np.array_equal(flight.step(wingbeats=4), went_on)
 flight.step(wingbeats=2)
 flight.restore(snapshot)
-assert np.array_equal(flight.step(wingbeats=4), once)
-# and much as it went on (the input ramps start anew at the restored point)
-z = flight.observation_names.index("body.position.z")
-assert abs(once[z] - went_on[z]) < 1e-4, (once[z], went_on[z])
+assert np.array_equal(flight.step(wingbeats=4), went_on)
 # a seed gives other noise, the same seed the same
 seven = flight.reset(seed=7)
 a = flight.step(wingbeats=3)

@@ -466,5 +466,6 @@ class Flight:
         return self._flight.state()
 
     def restore(self, state) -> None:
-        """Back to a ``state()`` of this flight; every input is sent again."""
+        """Back to a ``state()`` of this flight: it steps on from there as it did the first time,
+        bit for bit."""
         self._flight.restore(state)

@@ -7,7 +7,8 @@ registers ``vifs/Hover-v0``, ``vifs/Tunnel-v0`` and ``vifs/Goal-v0``, each for a
     observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
 
 One step is one wingbeat, flown by the Rust master (``vifs.Flight`` with the FlightController's
-commands connected to nothing): the action is handed to the wing drive at the end of the step in
+commands connected to nothing; the unit left out altogether where its observation is not asked
+for, the readings the same bit for bit): the action is handed to the wing drive at the end of the step in
 which the FlightController updates (the first communication point a sixteenth of a wingbeat or
 more before the wingbeat's end), taken up at the next wingbeat's start and held over it: the
 unit's schedule.
