@@ -1,7 +1,8 @@
 //! `vifs_master::flight::Flight` on the packaged tunnel: the cost of a reset (the units' saved
 //! initial states restored, and with a seed every unit reset and initialised again) and the
 //! wingbeats per second a flight steps, with the FlightController unit and with the commands
-//! given from outside. Run `cargo run --release -p vifs-cli -- package` first. Asserts nothing.
+//! given from outside (the unit running for its observation, and left out). Run
+//! `cargo run --release -p vifs-cli -- package` first. Asserts nothing.
 
 use std::path::Path;
 use std::time::Instant;
@@ -9,7 +10,7 @@ use std::time::Instant;
 use vifs_master::flight::{Controller, Flight, FlightOptions};
 use vifs_master::system::{Choice, System};
 
-fn open(controller: Controller, start_commands: Option<Vec<f64>>) -> Flight {
+fn open(controller: Controller, start_commands: Option<Vec<f64>>, leave_out: bool) -> Flight {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/ssp/tunnel.ssp");
     assert!(
         path.exists(),
@@ -19,6 +20,7 @@ fn open(controller: Controller, start_commands: Option<Vec<f64>>) -> Flight {
     let options = FlightOptions {
         controller,
         start_commands,
+        leave_out_controller: leave_out,
         ..FlightOptions::default()
     };
     Flight::open(system, options).unwrap()
@@ -37,7 +39,7 @@ fn best(runs: usize, mut f: impl FnMut()) -> f64 {
 
 fn main() {
     let opened = Instant::now();
-    let mut flight = open(Controller::Unit, None);
+    let mut flight = open(Controller::Unit, None, false);
     let trim = flight.commands().unwrap();
     println!(
         "tunnel flight opened (unpacked, instantiated, initialised) in {:.1} ms",
@@ -64,12 +66,21 @@ fn main() {
     let snapshot = flight.state().unwrap();
     let restore = best(50, || flight.restore(&snapshot).unwrap());
     println!("restore of a state: {:.3} ms", restore * 1e3);
-    for (controller, name) in [
-        (Controller::Unit, "the FlightController unit"),
-        (Controller::External, "the unit's trim given each wingbeat"),
+    for (controller, leave_out, name) in [
+        (Controller::Unit, false, "the FlightController unit"),
+        (
+            Controller::External,
+            false,
+            "the unit's trim given each wingbeat",
+        ),
+        (
+            Controller::External,
+            true,
+            "the trim given, the unit left out",
+        ),
     ] {
         let external = controller == Controller::External;
-        let mut flight = open(controller, external.then(|| trim.clone()));
+        let mut flight = open(controller, external.then(|| trim.clone()), leave_out);
         let given = external.then_some(&trim[..]);
         // a third of a second, within the time the trim alone keeps the body off the floor
         let wingbeats = 50;

@@ -1,7 +1,8 @@
 //! `vifs_master::flight::Flight` on the packaged tunnel: a reset flies the same flight again bit
 //! for bit (with the same seed, also after another), a restored state replays the flight from
 //! there bit for bit, the external controller given the unit's own commands flies the unit's
-//! flight, the FlightController left out leaves the sensors' readings bit for bit as they are, a contact ends the flight as termination, and bad input is refused with its fix.
+//! flight, the FlightController left out leaves the sensors' readings bit for bit as they are, a
+//! contact ends the flight as termination, and bad input is refused with its fix.
 //! Run `cargo run --release -p vifs-cli -- package` first.
 
 mod common;
