@@ -121,7 +121,17 @@ type Simulated<'py> = (
 #[pyclass(frozen)]
 struct Sweep(MasterSweep);
 
-type Row = (usize, Vec<f64>, Vec<f64>, String, f64, String, String, f64);
+type Row = (
+    usize,
+    Vec<String>,
+    Vec<f64>,
+    Vec<f64>,
+    String,
+    f64,
+    String,
+    String,
+    f64,
+);
 
 #[pymethods]
 impl Sweep {
@@ -141,6 +151,11 @@ impl Sweep {
     /// The table's columns, as `vifs sweep` writes them.
     fn columns(&self) -> Vec<String> {
         self.0.columns()
+    }
+
+    /// What checking the FMUs of the components varied among FMUs noted.
+    fn notes(&self) -> Vec<String> {
+        self.0.notes().to_vec()
     }
 
     /// Runs every design point not yet in the table `<stem>.csv` on `jobs` threads (default:
@@ -174,6 +189,7 @@ impl Sweep {
         let r = py.detach(|| self.0.run_point(index, None, None));
         Ok((
             r.run,
+            r.fmus,
             r.parameters,
             r.metrics,
             r.status.to_string(),

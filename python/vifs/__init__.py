@@ -231,13 +231,16 @@ def _float(value: Optional[Number]) -> Optional[float]:
 
 def _levels(levels: Any) -> str:
     """A factor's levels as the master reads them: "start:stop:n", "v1,v2,..." or "low:high";
-    a tuple (start, stop, n) or (low, high), or any sequence or numpy array of values."""
-    if isinstance(levels, str):
-        return levels
+    a tuple (start, stop, n) or (low, high), or any sequence or numpy array of values; a
+    component's FMUs as a sequence of paths or a mapping {label: path}."""
+    if isinstance(levels, (str, os.PathLike)):
+        return os.fspath(levels)
+    if isinstance(levels, Mapping):
+        return ",".join(f"{label}={os.fspath(fmu)}" for label, fmu in levels.items())
     if isinstance(levels, tuple) and len(levels) in (2, 3):
         return ":".join(_text(x) for x in levels)
     values = np.asarray(levels).ravel().tolist() if isinstance(levels, np.ndarray) else list(levels)
-    return ",".join(_text(x) for x in values)
+    return ",".join(os.fspath(x) if isinstance(x, os.PathLike) else _text(x) for x in values)
 
 
 def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step, hold_inputs,
@@ -279,8 +282,8 @@ def _resolved(spec: dict) -> str:
 def run_point(spec: dict, index: int) -> list:
     """One design point of a sweep: its row (run, parameters..., metrics..., status, crash_time,
     crash_surface, error, wall_time). What every Dask task calls."""
-    run, parameters, metrics, *last = _sweep(_resolved(spec)).run_point(index)
-    return [run, *parameters, *metrics, *last]
+    run, fmus, parameters, metrics, *last = _sweep(_resolved(spec)).run_point(index)
+    return [run, *fmus, *parameters, *metrics, *last]
 
 
 def sweep(
@@ -316,10 +319,15 @@ def sweep(
     run ends, and the same call again resumes: it runs only the points not yet in the table.
     ``client``: a ``dask.distributed.Client`` or a scheduler address ("tcp://host:8786"); a
     system given by name is found in each worker's own vifs, so the workers need the wheel.
-    ``replace``: ``{component: "path.fmu"}`` under every run, as in ``simulate``."""
+    ``replace``: ``{component: "path.fmu"}`` under every run, as in ``simulate``. A component
+    varied among FMUs, ``vary={"controller": ["a.fmu", "b.fmu"]}`` (or ``{label: path}``), flies
+    as each in turn, crossed with the other factors; its column holds the FMU's label (default:
+    the file's stem). Each FMU is checked once, before any run; its notes come as warnings."""
     spec = _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step,
                  hold_inputs, max_steps, replace)
     design = _sweep(_resolved(spec))  # checked here, before any run
+    for note in design.notes():
+        warnings.warn(note, stacklevel=2)
     path = _package(package)
     last = ("run", "status", "crash_time", "crash_surface", "error", "wall_time")
     names = [n for n in design.columns() if n not in last]

@@ -13,6 +13,7 @@ pub mod format;
 mod link;
 pub mod metrics;
 pub mod names;
+pub mod python_host;
 pub mod record;
 pub mod replace;
 pub mod run;

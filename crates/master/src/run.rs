@@ -104,6 +104,9 @@ pub struct Unpacked {
     fmus: BTreeMap<String, (std::sync::Arc<Fmi2Import>, ModelDescription)>,
     /// The cache entries the FMUs were loaded from, held in use; dropped after the FMUs.
     _entries: Vec<crate::cache::Entry>,
+    /// The replaced components' interface checks, by component: made by the first run, which
+    /// shows their notes, and reused by the later ones (a sweep checks each FMU once).
+    fits: std::sync::Mutex<BTreeMap<String, crate::replace::Fit>>,
     /// Holds the FMUs' folders; dropped after them (fields drop in order).
     folder: RunFolder,
 }
@@ -183,6 +186,7 @@ impl Unpacked {
             package: path.to_owned(),
             fmus,
             _entries: entries,
+            fits: std::sync::Mutex::default(),
             folder,
         })
     }
@@ -942,7 +946,8 @@ fn resolve(package: Package, unpacked: &Unpacked, options: &Options) -> Result<S
         assignments: options.assignments.clone(),
         replacements: options.replacements.clone(),
     };
-    System::resolve(package, mds, &choice)
+    let mut fits = unpacked.fits.lock().unwrap_or_else(|e| e.into_inner());
+    System::resolve_fitted(package, mds, &choice, &mut fits)
 }
 
 impl Running {

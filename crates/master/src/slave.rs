@@ -142,7 +142,14 @@ impl Slave {
             .as_ref()
             .ok_or("not a co-simulation FMU")?
             .model_identifier;
-        let binding = import.binding(identifier).map_err(|e| e.to_string())?;
+        let binding = match import.binding(identifier) {
+            Err(e) if crate::python_host::lacks_python(&e.to_string()) => {
+                crate::python_host::load().map_err(|why| format!("{e}: {why}"))?;
+                import.binding(identifier)
+            }
+            loaded => loaded,
+        }
+        .map_err(|e| e.to_string())?;
         let step = StepFunctions::of(&binding)?;
         let log = Box::<InstanceLog>::default();
         let callbacks = Box::new(CallbackFunctions {

@@ -8,6 +8,11 @@
 //! - `low:high`: a range, sampled `samples` times (Latin hypercube or Monte Carlo, from `seed`);
 //!   an Integer variable (a noise or gust seed) takes whole values from low to high.
 //!
+//! A factor `component=a.fmu,b.fmu` flies the component as each FMU in turn (a label before a
+//! path, `ours=a.fmu`, names it in the table's column `component`; else the file's stem), each
+//! FMU checked against the component's connections once, before any run. These factors vary
+//! slowest, crossed with the others: one row per combination.
+//!
 //! Grids and lists are crossed (the first factor varies slowest); the samples of the ranges are
 //! drawn once and crossed with the grid, so every grid point sees the same samples. The package's
 //! parameter set and the `--set` assignments lie underneath.
@@ -31,6 +36,7 @@ use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
 use crate::names::{no_component, no_variable};
 use crate::record::{Recorder, Selection};
+use crate::replace::Replacement;
 use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
 use crate::ssp::Value;
 use crate::system::{Choice, System};
@@ -253,6 +259,52 @@ impl Factor {
     }
 }
 
+/// A component flown as each of several FMUs in turn.
+#[derive(Clone, Debug)]
+struct Variants {
+    component: String,
+    /// Each FMU with its label in the table.
+    units: Vec<(String, PathBuf)>,
+}
+
+impl Variants {
+    /// `component=[label=]a.fmu,[label=]b.fmu,...`; labels (default: the files' stems) must differ.
+    fn parse(component: &str, levels: &str) -> Result<Variants, Error> {
+        let bad = |why: String| Error::Parameter(format!("--vary {component}={levels}: {why}"));
+        let mut units: Vec<(String, PathBuf)> = Vec::new();
+        for level in levels.split(',').map(str::trim) {
+            let (label, path) = match level.split_once('=') {
+                Some((label, path)) => (label.trim().to_owned(), PathBuf::from(path.trim())),
+                None => {
+                    let path = PathBuf::from(level);
+                    let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+                    (stem.into_owned(), path)
+                }
+            };
+            if label.is_empty() || path.as_os_str().is_empty() {
+                return Err(bad(format!("{level:?} is not [label=]path.fmu")));
+            }
+            if units.iter().any(|(l, _)| *l == label) {
+                return Err(bad(format!(
+                    "two FMUs are labelled {label}: give each its own label (label=path.fmu)"
+                )));
+            }
+            units.push((label, path));
+        }
+        Ok(Variants {
+            component: component.to_owned(),
+            units,
+        })
+    }
+
+    fn replacement(&self, level: usize) -> crate::replace::Replacement {
+        crate::replace::Replacement {
+            component: self.component.clone(),
+            fmu: self.units[level].1.clone(),
+        }
+    }
+}
+
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose stream is fixed here, so a
 /// design drawn from a seed is the same in every version and on every machine.
 struct SplitMix64(u64);
@@ -315,6 +367,8 @@ fn scale(u: f64, low: f64, high: f64, ty: VarType) -> f64 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Row {
     pub run: usize,
+    /// The label of the FMU each component varied among FMUs flew as.
+    pub fmus: Vec<String>,
     pub parameters: Vec<f64>,
     /// Over the run as far as it went (to a crash too).
     pub metrics: Vec<f64>,
@@ -388,12 +442,17 @@ fn surface(ended: &Ended) -> String {
 /// A checked sweep: its factors, metrics and its design (each point computed when asked for).
 pub struct Sweep {
     pub spec: Spec,
+    variants: Vec<Variants>,
     factors: Vec<Factor>,
     metrics: Vec<Metric>,
     design: Design,
-    /// The package's FMUs, unpacked by the first run and shared by every later one (in this
-    /// process: each Dask worker process unpacks once).
-    unpacked: Mutex<Option<Arc<Unpacked>>>,
+    /// What checking the FMUs of the varied components noted (conversions, ports and
+    /// parameters they lack), each line naming the component and label.
+    notes: Vec<String>,
+    /// The package's FMUs, by the combination of the varied components' FMUs: unpacked by its
+    /// first run and shared by every later one (in this process: each Dask worker process
+    /// unpacks once).
+    unpacked: Mutex<BTreeMap<Vec<usize>, Arc<Unpacked>>>,
     /// Where the FMUs are unpacked once for every process ([`crate::cache`]); `None`: afresh.
     cache: Option<Cache>,
     /// Set by the front end to stop the sweep ([`Sweep::cancel_on`]).
@@ -403,19 +462,79 @@ pub struct Sweep {
 /// The components' model descriptions, read from the package's FMUs, the system's name and its
 /// facts: the package resolved under the spec's set and assignments, which are so checked once
 /// before any run.
-fn model_descriptions(
-    spec: &Spec,
-) -> Result<(String, BTreeMap<String, ModelDescription>, Mapping), Error> {
+fn model_descriptions(spec: &Spec, also: Option<Replacement>) -> Result<Resolved, Error> {
+    let mut replacements = spec.replacements().map_err(Error::Experiment)?;
+    replacements.extend(also);
     let choice = Choice {
         parameter_set: spec.parameter_set.clone(),
         assignments: spec.assignments.clone(),
-        replacements: spec.replacements().map_err(Error::Experiment)?,
+        replacements,
     };
     let system = System::open(&spec.package, &choice)
         .map_err(|e| e.context(spec.package.display().to_string()))?;
     let name = system.ssd().name.clone();
     let mds = system.components.into_iter().map(|c| (c.name, c.md));
-    Ok((name, mds.collect(), system.mapping))
+    Ok(Resolved {
+        name,
+        mds: mds.collect(),
+        mapping: system.mapping,
+        notes: system.notes,
+    })
+}
+
+/// A system resolved for a sweep: its name, its components' model descriptions, its facts and
+/// the notes of its replacements' checks.
+struct Resolved {
+    name: String,
+    mds: BTreeMap<String, ModelDescription>,
+    mapping: Mapping,
+    notes: Vec<String>,
+}
+
+impl Resolved {
+    /// The Real outputs, which metrics may read.
+    fn columns(&self) -> Vec<String> {
+        self.mds
+            .iter()
+            .flat_map(|(c, md)| {
+                md.variables
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+                    .map(move |v| format!("{c}.{}", v.name))
+            })
+            .collect()
+    }
+}
+
+/// The spec's `--vary` texts split: the components varied among FMUs (a name that is a
+/// component of `system`), and the texts of the other factors. A component both varied and
+/// replaced, or varied twice, is refused.
+fn variants(spec: &Spec, system: &Resolved) -> Result<(Vec<Variants>, Vec<String>), Error> {
+    let replaced = spec.replacements().map_err(Error::Experiment)?;
+    let mut variants: Vec<Variants> = Vec::new();
+    let mut others = Vec::new();
+    for text in &spec.vary {
+        match text.split_once('=') {
+            Some((name, levels)) if system.mds.contains_key(name.trim()) => {
+                let v = Variants::parse(name.trim(), levels)?;
+                if variants.iter().any(|w| w.component == v.component) {
+                    return Err(Error::Parameter(format!(
+                        "{} is varied twice",
+                        v.component
+                    )));
+                }
+                if replaced.iter().any(|r| r.component == v.component) {
+                    return Err(Error::Parameter(format!(
+                        "{0} is both varied (--vary {0}=...) and replaced (--replace {0}=...): give one",
+                        v.component
+                    )));
+                }
+                variants.push(v);
+            }
+            _ => others.push(text.clone()),
+        }
+    }
+    Ok((variants, others))
 }
 
 fn metrics(spec: &Spec, system: &str, columns: &[String]) -> Result<Vec<Metric>, Error> {
@@ -458,35 +577,49 @@ impl Sweep {
     /// [`Error::UnknownName`], a level or set refused an [`Error::Parameter`], a design or
     /// metric refused an [`Error::Experiment`].
     pub fn from_spec(spec: Spec) -> Result<Sweep, Error> {
-        let (system, mds, mapping) = model_descriptions(&spec)?;
-        let columns: Vec<String> = mds
-            .iter()
-            .flat_map(|(c, md)| {
-                md.variables
-                    .iter()
-                    .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-                    .map(move |v| format!("{c}.{}", v.name))
-            })
-            .collect();
-        let metrics = metrics(&spec, &system, &columns)?;
-        let factors: Vec<Factor> = spec
-            .vary
-            .iter()
-            .map(|t| Factor::parse(t, &mds, &mapping))
-            .collect::<Result<_, _>>()?;
+        let base = model_descriptions(&spec, None)?;
+        let (variants, texts) = variants(&spec, &base)?;
+        // each FMU of a varied component checked once, here: its interface, and the factors and
+        // metrics against its variables
+        let mut systems = Vec::new();
+        let mut notes = Vec::new();
+        for v in &variants {
+            for (level, (label, _)) in v.units.iter().enumerate() {
+                let system = model_descriptions(&spec, Some(v.replacement(level)))
+                    .map_err(|e| e.context(format!("--vary {}: {label}", v.component)))?;
+                let own = |n: &String| format!("{} as {label}: {n}", v.component);
+                notes.extend(system.notes.iter().map(own));
+                systems.push(system);
+            }
+        }
+        if systems.is_empty() {
+            systems.push(base);
+        }
+        let mut factors: Vec<Factor> = Vec::new();
+        let mut metric_list = Vec::new();
+        for system in &systems {
+            metric_list = metrics(&spec, &system.name, &system.columns())?;
+            check_divisors(&metric_list, &system.mds)?;
+            factors = texts
+                .iter()
+                .map(|t| Factor::parse(t, &system.mds, &system.mapping))
+                .collect::<Result<_, _>>()?;
+        }
         for (i, f) in factors.iter().enumerate() {
             if factors[..i].iter().any(|g| g.name == f.name) {
                 return Err(Error::Parameter(format!("{} is varied twice", f.name)));
             }
         }
-        check_divisors(&metrics, &mds)?;
-        let design = Design::new(&factors, &spec)?;
+        let combinations = variants.iter().map(|v| v.units.len()).collect();
+        let design = Design::new(&factors, &spec, combinations)?;
         Ok(Sweep {
             spec,
+            variants,
             factors,
-            metrics,
+            metrics: metric_list,
             design,
-            unpacked: Mutex::new(None),
+            notes,
+            unpacked: Mutex::new(BTreeMap::new()),
             cache: Cache::unless(false),
             cancel: None,
         })
@@ -523,6 +656,44 @@ impl Sweep {
         self.design.runs == 0
     }
 
+    /// The components varied among FMUs, each a column of the table holding the FMU's label.
+    pub fn variant_names(&self) -> Vec<String> {
+        self.variants.iter().map(|v| v.component.clone()).collect()
+    }
+
+    /// What checking the varied components' FMUs noted ([`crate::system::System::notes`]), each
+    /// line beginning `component as label:`.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
+    }
+
+    /// The FMU each varied component flies as in run `index`, by its level.
+    fn combination(&self, index: usize) -> Vec<usize> {
+        let mut combination = index / self.design.per_combination();
+        let mut levels = vec![0; self.variants.len()];
+        // the last varies fastest
+        for (level, v) in levels.iter_mut().zip(&self.variants).rev() {
+            *level = combination % v.units.len();
+            combination /= v.units.len();
+        }
+        levels
+    }
+
+    /// The labels of the FMUs the varied components fly as in run `index`.
+    pub fn labels(&self, index: usize) -> Vec<String> {
+        let levels = self.combination(index);
+        let label = |(v, &l): (&Variants, &usize)| v.units[l].0.clone();
+        self.variants.iter().zip(&levels).map(label).collect()
+    }
+
+    /// The components replaced in run `index`: the spec's, and each varied one by its FMU.
+    fn replacements(&self, levels: &[usize]) -> Result<Vec<Replacement>, String> {
+        let mut replacements = self.spec.replacements()?;
+        let chosen = self.variants.iter().zip(levels);
+        replacements.extend(chosen.map(|(v, &l)| v.replacement(l)));
+        Ok(replacements)
+    }
+
     pub fn parameter_names(&self) -> Vec<String> {
         self.factors.iter().map(|f| f.name.clone()).collect()
     }
@@ -531,10 +702,11 @@ impl Sweep {
         self.metrics.iter().map(|m| m.name.clone()).collect()
     }
 
-    /// The table's columns: run, the parameters, the metrics, status, crash_time,
-    /// crash_surface, error, wall_time.
+    /// The table's columns: run, the components varied among FMUs, the parameters, the
+    /// metrics, status, crash_time, crash_surface, error, wall_time.
     pub fn columns(&self) -> Vec<String> {
         let mut names = vec!["run".to_owned()];
+        names.extend(self.variant_names());
         names.extend(self.parameter_names());
         names.extend(self.metric_names());
         let last = [
@@ -595,6 +767,7 @@ impl Sweep {
         };
         Row {
             run: index,
+            fmus: self.labels(index),
             parameters: self.point(index),
             metrics,
             status,
@@ -609,20 +782,19 @@ impl Sweep {
     /// The unpacked FMUs, unpacked under `dir` (default: the system's temporary folder) by the
     /// first call; the other threads wait for them. A failure is not kept: the next run tries
     /// again.
-    fn unpacked(&self, dir: Option<&Path>) -> Result<Arc<Unpacked>, String> {
+    fn unpacked(&self, dir: Option<&Path>, levels: &[usize]) -> Result<Arc<Unpacked>, String> {
         let mut shared = self.unpacked.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(u) = shared.as_ref() {
+        if let Some(u) = shared.get(levels) {
             return Ok(u.clone());
         }
         let dir = dir.map_or_else(std::env::temp_dir, Path::to_owned);
-        let replacements = self.spec.replacements()?;
         let u = Arc::new(Unpacked::cached(
             &self.spec.package,
-            &replacements,
+            &self.replacements(levels)?,
             &dir,
             self.cache.as_ref(),
         )?);
-        *shared = Some(u.clone());
+        shared.insert(levels.to_vec(), u.clone());
         Ok(u)
     }
 
@@ -639,6 +811,7 @@ impl Sweep {
             )));
         }
         let point = self.point(index);
+        let levels = self.combination(index);
         let mut assignments = self.spec.assignments.clone();
         for (f, x) in self.factors.iter().zip(&point) {
             assignments.push(format!("{}={}", f.name, f.text(*x)));
@@ -650,8 +823,8 @@ impl Sweep {
             assignments,
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
-            unpacked: Some(self.unpacked(unpack_dir).map_err(Error::Package)?),
-            replacements: self.spec.replacements().map_err(Error::Package)?,
+            unpacked: Some(self.unpacked(unpack_dir, &levels).map_err(Error::Package)?),
+            replacements: self.replacements(&levels).map_err(Error::Package)?,
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),
             ..Options::default()
@@ -668,18 +841,21 @@ impl Sweep {
     }
 }
 
-/// The design: the grid of the value factors crossed with the samples of the ranges, point
-/// `g * samples + s` being grid point g (the first factor varying slowest) with sample s. Only
+/// The design: the combinations of the varied components' FMUs crossed with the grid of the
+/// value factors crossed with the samples of the ranges, point `(c * grid + g) * samples + s`
+/// being combination c with grid point g (the first factor varying slowest) and sample s. Only
 /// the samples are kept (as many as `--samples`); the points are computed from their index.
 struct Design {
     /// Per sample, the values of the range factors (in the factors' order).
     samples: Vec<Vec<f64>>,
+    /// How many FMUs each varied component has.
+    combinations: Vec<usize>,
     runs: usize,
 }
 
 impl Design {
     /// Refuses a design of more than the spec's `max_runs` before anything of it is made.
-    fn new(factors: &[Factor], spec: &Spec) -> Result<Design, Error> {
+    fn new(factors: &[Factor], spec: &Spec, combinations: Vec<usize>) -> Result<Design, Error> {
         let refused = |why: String| Err(Error::Experiment(why));
         let ranges: Vec<usize> = (0..factors.len())
             .filter(|&i| matches!(factors[i].levels, Levels::Range(..)))
@@ -701,9 +877,10 @@ impl Design {
             (None, true) => 1,
         };
         let max = spec.max_runs.unwrap_or(DEFAULT_MAX_RUNS);
-        let counts: Vec<usize> = factors
+        let counts: Vec<usize> = combinations
             .iter()
-            .filter_map(|f| f.levels.count())
+            .copied()
+            .chain(factors.iter().filter_map(|f| f.levels.count()))
             .chain((!ranges.is_empty()).then_some(samples))
             .collect();
         let runs = counts
@@ -742,10 +919,20 @@ impl Design {
                 })
                 .collect()
         };
-        Ok(Design { samples, runs })
+        Ok(Design {
+            samples,
+            combinations,
+            runs,
+        })
+    }
+
+    /// The runs of each combination of the varied components' FMUs.
+    fn per_combination(&self) -> usize {
+        self.runs / self.combinations.iter().product::<usize>()
     }
 
     fn point(&self, factors: &[Factor], index: usize) -> Vec<f64> {
+        let index = index % self.per_combination();
         let mut grid = index / self.samples.len();
         let mut sample = self.samples[index % self.samples.len()].iter();
         let mut point = vec![f64::NAN; factors.len()];
@@ -825,6 +1012,9 @@ pub struct Report {
 /// The rows of the table `rows` as a [`Table`], in the sweep's columns.
 pub fn table(sweep: &Sweep, rows: &[Row]) -> Table {
     let mut columns = vec![Column::Int(rows.iter().map(|r| r.run as i64).collect())];
+    for i in 0..sweep.variants.len() {
+        columns.push(Column::Text(rows.iter().map(|r| r.fmus[i].clone()).collect()));
+    }
     for i in 0..sweep.factors.len() {
         columns.push(Column::Float(
             rows.iter().map(|r| r.parameters[i]).collect(),
@@ -850,6 +1040,7 @@ pub fn table(sweep: &Sweep, rows: &[Row]) -> Table {
 
 fn record(row: &Row) -> Vec<String> {
     let mut out = vec![row.run.to_string()];
+    out.extend(row.fmus.iter().cloned());
     out.extend(
         row.parameters
             .iter()
@@ -892,23 +1083,33 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
     if header != sweep.columns() {
         return Err(other(format!("columns {}", header.join(","))));
     }
-    let (np, nm) = (sweep.factors.len(), sweep.metrics.len());
+    let (nv, np, nm) = (
+        sweep.variants.len(),
+        sweep.factors.len(),
+        sweep.metrics.len(),
+    );
+    // the last columns follow the labels, the parameters and the metrics
+    let last = nv + np + nm;
     for record in reader.records() {
         let Ok(record) = record else { break };
         let number = |i: usize| record.get(i).and_then(|t| t.parse::<f64>().ok());
         let Some(run) = record.get(0).and_then(|t| t.parse::<usize>().ok()) else {
             break;
         };
-        let values: Option<Vec<f64>> = (1..1 + np + nm).map(number).collect();
-        let (Some(values), Some(status), Some(crash_time), Some(wall)) = (
+        let labels: Option<Vec<String>> = (1..1 + nv)
+            .map(|i| record.get(i).map(String::from))
+            .collect();
+        let values: Option<Vec<f64>> = (1 + nv..1 + last).map(number).collect();
+        let (Some(labels), Some(values), Some(status), Some(crash_time), Some(wall)) = (
+            labels,
             values,
-            record.get(np + nm + STATUS).and_then(Status::parse),
-            number(np + nm + CRASH_TIME),
-            number(np + nm + WALL_TIME),
+            record.get(last + STATUS).and_then(Status::parse),
+            number(last + CRASH_TIME),
+            number(last + WALL_TIME),
         ) else {
             break;
         };
-        let same = (run < sweep.len()) && {
+        let same = (run < sweep.len()) && labels == sweep.labels(run) && {
             let p = sweep.point(run);
             p.iter()
                 .zip(&values)
@@ -921,12 +1122,13 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
             run,
             Row {
                 run,
+                fmus: labels,
                 parameters: values[..np].to_vec(),
                 metrics: values[np..].to_vec(),
                 status,
                 crash_time,
-                crash_surface: record[np + nm + CRASH_SURFACE].to_owned(),
-                error: record[np + nm + ERROR].to_owned(),
+                crash_surface: record[last + CRASH_SURFACE].to_owned(),
+                error: record[last + ERROR].to_owned(),
                 kind: None,
                 wall_seconds: wall,
             },
@@ -960,17 +1162,28 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
     }
 }
 
-/// What decides a sweep's rows besides its design points: the specification with the package
-/// by its content (a table moved with its package resumes; a package rebuilt differently does
-/// not), without the limits that only refuse.
-fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+/// The SHA-256 of the file at `path`, in hex.
+fn sha256(path: &Path) -> Result<String, String> {
     use sha2::Digest;
-    let bytes =
-        std::fs::read(&spec.package).map_err(|e| format!("{}: {e}", spec.package.display()))?;
-    let digest: String = sha2::Sha256::digest(&bytes)
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(sha2::Sha256::digest(&bytes)
         .iter()
         .map(|b| format!("{b:02x}"))
-        .collect();
+        .collect())
+}
+
+/// What decides a sweep's rows besides its design points: the specification with the package
+/// and the FMUs replacing components by their content (a table moved with its package resumes;
+/// a package or FMU rebuilt differently does not), without the limits that only refuse.
+fn specification(sweep: &Sweep) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+    let spec = &sweep.spec;
+    let digest = sha256(&spec.package)?;
+    let mut fmus = serde_json::Map::new();
+    let varied = sweep.variants.iter().flat_map(|v| &v.units);
+    let paths = spec.replacements()?.into_iter().map(|r| r.fmu);
+    for path in paths.chain(varied.map(|(_, path)| path.clone())) {
+        fmus.insert(path.display().to_string(), sha256(&path)?.into());
+    }
     let serde_json::Value::Object(mut fields) =
         serde_json::to_value(spec).map_err(|e| e.to_string())?
     else {
@@ -979,6 +1192,9 @@ fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Valu
     fields.remove("package");
     fields.remove("max_runs");
     fields.insert("package_sha256".into(), digest.into());
+    if !fmus.is_empty() {
+        fields.insert("fmu_sha256".into(), fmus.into());
+    }
     Ok(fields)
 }
 
@@ -987,7 +1203,7 @@ fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Valu
 /// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume.
 fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), String> {
     let record = stem.with_extension("sweep.json");
-    let ours = specification(&sweep.spec)?;
+    let ours = specification(sweep)?;
     if resuming {
         let theirs: serde_json::Map<String, serde_json::Value> = std::fs::read(&record)
             .ok()

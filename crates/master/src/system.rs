@@ -24,7 +24,7 @@ use vifs_modeldescription::{ModelDescription, VarType};
 use crate::error::Error;
 use crate::facts::{Mapping, retype};
 use crate::names::{did_you_mean, no_component, no_variable};
-use crate::replace::{Replacement, check_interface};
+use crate::replace::{Fit, Replacement, check_interface};
 use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
 
 /// What a front end chooses over the package's own values (layers 2, 4 and 5 of the rule).
@@ -190,9 +190,20 @@ impl System {
     /// Resolves `package` under `choice`, with its components' model descriptions `mds` (in the
     /// SSD's order) read already.
     pub fn resolve(
+        package: Package,
+        mds: Vec<ModelDescription>,
+        choice: &Choice,
+    ) -> Result<System, Error> {
+        System::resolve_fitted(package, mds, choice, &mut BTreeMap::new())
+    }
+
+    /// [`System::resolve`] with the interface checks of replaced components found in `fits`
+    /// (by component) taken as made, and those not there made and added.
+    pub fn resolve_fitted(
         mut package: Package,
         mds: Vec<ModelDescription>,
         choice: &Choice,
+        fits: &mut BTreeMap<String, Fit>,
     ) -> Result<System, Error> {
         let mapping = package.mapping()?;
         let components = package
@@ -213,7 +224,7 @@ impl System {
             mapping,
             notes: Vec::new(),
         };
-        system.check_replaced()?;
+        system.check_replaced(fits)?;
         let mut skipped = BTreeMap::new();
         system.parameter_set(choice.parameter_set.as_deref(), &mut skipped)?;
         system.skip_facts(&mut skipped);
@@ -244,38 +255,48 @@ impl System {
             .find(|r| r.component == component)
     }
 
-    /// Each replaced component's unit against its connections; the notes kept.
-    fn check_replaced(&mut self) -> Result<(), Error> {
+    /// Each replaced component's unit against its connections (unless `fits` holds its check
+    /// already); the notes of the checks made here kept.
+    fn check_replaced(&mut self, fits: &mut BTreeMap<String, Fit>) -> Result<(), Error> {
         let all: Vec<ModelDescription> = self.components.iter().map(|c| c.md.clone()).collect();
         let mds: Vec<&ModelDescription> = all.iter().collect();
         for r in self.package.replaced.clone() {
-            let c = self
-                .components
-                .iter()
-                .find(|c| c.name == r.component)
-                .expect("a replaced component is one of the system's");
-            let source = self.package.originals[&r.component].clone();
-            let fmu = std::io::Cursor::new(self.package.read(&source).map_err(Error::Package)?);
-            let original =
-                crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
-            let fit = check_interface(
-                &self.package.ssd,
-                &r.component,
-                &c.md,
-                &original,
-                &mds,
-                &r.fmu,
-            )
-            .map_err(Error::Package)?;
-            let noted = |n: String| match n.starts_with("warning: ") {
-                true => n,
-                false => format!("note: {n}"),
-            };
-            self.notes.extend(fit.notes.into_iter().map(noted));
+            if !fits.contains_key(&r.component) {
+                let fit = self.check(&r, &mds)?;
+                let noted = |n: &String| match n.starts_with("warning: ") {
+                    true => n.clone(),
+                    false => format!("note: {n}"),
+                };
+                self.notes.extend(fit.notes.iter().map(noted));
+                fits.insert(r.component.clone(), fit);
+            }
+            let dropped = &fits[&r.component].dropped;
             let connections = &mut self.package.ssd.connections;
-            connections.retain(|k| !fit.dropped.contains(k));
+            connections.retain(|k| !dropped.contains(k));
         }
         Ok(())
+    }
+
+    /// The unit replacing `r.component` against the component's connections, the other ends'
+    /// units being `mds`.
+    fn check(&mut self, r: &Replacement, mds: &[&ModelDescription]) -> Result<Fit, Error> {
+        let c = self
+            .components
+            .iter()
+            .find(|c| c.name == r.component)
+            .expect("a replaced component is one of the system's");
+        let source = self.package.originals[&r.component].clone();
+        let fmu = std::io::Cursor::new(self.package.read(&source).map_err(Error::Package)?);
+        let original = crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
+        check_interface(
+            &self.package.ssd,
+            &r.component,
+            &c.md,
+            &original,
+            mds,
+            &r.fmu,
+        )
+        .map_err(Error::Package)
     }
 
     /// Whether `target` (`component.variable`) is a parameter the unit replacing its component

@@ -17,7 +17,9 @@ pub struct Args {
     #[command(flatten)]
     run: RunArgs,
     /// component.variable=start:stop:n (a grid), =v1,v2,... (values) or =low:high (a range,
-    /// sampled --samples times); repeatable, grids crossed.
+    /// sampled --samples times); component=a.fmu,b.fmu flies the component as each FMU in turn
+    /// (label=path.fmu names it in the table's column, default the file's stem); repeatable,
+    /// all crossed.
     #[arg(long, value_name = "COMPONENT.VARIABLE=LEVELS")]
     vary: Vec<String>,
     /// [name=]kind:signal[<bound][/parameter...] (kinds: final, min, max, absmax, mean, rms,
@@ -92,6 +94,9 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
             .collect(),
     };
     let mut design = sweep::Sweep::from_spec(spec)?.cancel_on(on_signals()?);
+    for note in design.notes() {
+        eprintln_quietly(note);
+    }
     if run.no_cache {
         design = design.without_cache();
     }
