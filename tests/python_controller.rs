@@ -4,8 +4,9 @@
 //! the package `vifs replace` writes, in libcosim.
 //!
 //! A pythonfmu FMU's library calls the Python C API of the process that loads it (it links no
-//! libpython): fmpy's and libcosimpy's Python has it, the `vifs` binary gets it preloaded
-//! (`LD_PRELOAD`, the library of the venv's Python, as docs/replace.md shows).
+//! libpython): fmpy's and libcosimpy's Python has it; the `vifs` binary and this test's process,
+//! which are not Python, load the library of `VIFS_PYTHON`'s Python when the loader names the
+//! API's symbols as missing (vifs_master::python_host), with no preload.
 
 mod common;
 
@@ -20,8 +21,11 @@ const HELD: f64 = 0.015;
 const TILT_DEG: f64 = 5.0;
 const MASTERS_APART: f64 = 1e-3;
 
-fn folder() -> PathBuf {
-    let dir = root().join("target/test-output/python_controller");
+/// This test's own folder.
+fn folder(test: &str) -> PathBuf {
+    let dir = root()
+        .join("target/test-output/python_controller")
+        .join(test);
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
@@ -41,20 +45,11 @@ fn build(dir: &Path) -> PathBuf {
     dir.join("PyFlightController.fmu")
 }
 
-/// The venv's libpython, which a pythonfmu FMU needs from its host.
-fn libpython() -> String {
-    run_python(&[
-        "-c",
-        "import os, sysconfig; print(os.path.join(sysconfig.get_config_var('LIBDIR'), sysconfig.get_config_var('INSTSONAME')))",
-    ])
-    .trim()
-    .to_owned()
-}
-
 fn vifs(args: &[&str]) -> (String, String) {
     let out = Command::new(root().join("target/release/vifs"))
         .args(args)
-        .env("LD_PRELOAD", libpython())
+        .env("VIFS_PYTHON", python())
+        .env_remove("LD_PRELOAD")
         .output()
         .unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
@@ -64,7 +59,7 @@ fn vifs(args: &[&str]) -> (String, String) {
 
 #[test]
 fn a_python_controller_hovers_the_mfi_in_our_master_and_in_libcosim() {
-    let dir = folder();
+    let dir = folder("hover");
     let fmu = build(&dir);
     let hover = root().join("target/ssp/hover.ssp");
     let replace = format!("controller={}", fmu.display());
@@ -138,4 +133,118 @@ fn a_python_controller_hovers_the_mfi_in_our_master_and_in_libcosim() {
             last[k]
         );
     }
+}
+
+/// The final value of `column` in the trajectory `csv`.
+fn last(csv: &Path, column: &str) -> f64 {
+    let (names, rows) = read_csv(csv);
+    let i = names.iter().position(|c| c == column).unwrap();
+    rows.last().unwrap()[i]
+}
+
+#[test]
+fn a_sweep_flies_the_controller_as_each_fmu_crossed_with_the_gust() {
+    use vifs_master::sweep::{Settings, Spec, Sweep, run};
+    let dir = folder("sweep");
+    let python_fmu = build(&dir);
+    let hover = root().join("target/ssp/hover.ssp");
+    let ours = fmu("FlightController");
+    let controllers = [("ours", ours.as_path()), ("python", python_fmu.as_path())];
+    let peaks = ["0.0", "0.3"];
+    let levels: Vec<String> = controllers
+        .iter()
+        .map(|(label, path)| format!("{label}={}", path.display()))
+        .collect();
+    let spec = Spec {
+        package: hover.clone(),
+        vary: vec![
+            format!("controller={}", levels.join(",")),
+            format!("wind.gust.peak={}", peaks.join(",")),
+        ],
+        metrics: vec![
+            "y=final:body.position.y".into(),
+            "z=final:body.position.z".into(),
+        ],
+        stop_time: Some(0.5),
+        ..Spec::default()
+    };
+    // in this process, which is not Python (the libpython of $VIFS_PYTHON, which scripts/test
+    // sets, else of python3), the Python law's FMU gets its C API all the same
+    let sweep = Sweep::new(spec).unwrap();
+    assert_eq!(sweep.len(), 4, "one run per combination");
+    // each FMU checked once, before any run, its notes naming the label
+    assert!(
+        sweep
+            .notes()
+            .iter()
+            .any(|n| n.starts_with("controller as python: warning:")
+                && n.contains("no input ventral_eye.response")),
+        "{:?}",
+        sweep.notes()
+    );
+    let stem = dir.join("table");
+    let _ = std::fs::remove_file(stem.with_extension("csv"));
+    let settings = Settings {
+        jobs: Some(2),
+        ..Settings::default()
+    };
+    let report = run(&sweep, &stem, &settings).unwrap();
+    assert_eq!((report.runs, report.failed), (4, 0));
+    let (names, rows) = read_table(&stem.with_extension("csv"));
+    assert_eq!(names[..3], ["run", "controller", "wind.gust.peak"]);
+    let mut finals = Vec::new();
+    for (i, row) in rows.iter().enumerate() {
+        // the FMUs vary slowest; each row as `vifs simulate --replace` flies it alone
+        let (label, path) = controllers[i / 2];
+        let peak = peaks[i % 2];
+        assert_eq!((row[1].as_str(), row[5].as_str()), (label, "ok"), "{row:?}");
+        assert_eq!(row[2].parse::<f64>().unwrap(), peak.parse::<f64>().unwrap());
+        let csv = dir.join(format!("alone-{i}.csv"));
+        vifs(&[
+            "simulate",
+            hover.to_str().unwrap(),
+            "--replace",
+            &format!("controller={}", path.display()),
+            "--set",
+            &format!("wind.gust.peak={peak}"),
+            "--stop-time",
+            "0.5",
+            "--output",
+            csv.to_str().unwrap(),
+        ]);
+        let swept = [
+            row[3].parse::<f64>().unwrap(),
+            row[4].parse::<f64>().unwrap(),
+        ];
+        let alone = [last(&csv, "body.position.y"), last(&csv, "body.position.z")];
+        println!(
+            "{label}, gust {peak} m/s: y {:.4} mm, z {:.4} mm",
+            swept[0] * 1e3,
+            swept[1] * 1e3
+        );
+        assert_eq!(
+            swept, alone,
+            "run {i}: the sweep's row and the flight alone"
+        );
+        finals.push(swept);
+    }
+    // four different flights: the gust moves each controller, the two laws differ
+    for i in 0..4 {
+        for j in 0..i {
+            let apart = (finals[i][0] - finals[j][0]).abs() + (finals[i][1] - finals[j][1]).abs();
+            assert!(apart > 1e-6, "runs {j} and {i}: {apart} m apart");
+        }
+    }
+    // run again, it resumes: every row from the table
+    let again = run(&Sweep::new(sweep.spec.clone()).unwrap(), &stem, &settings).unwrap();
+    assert_eq!((again.runs, again.kept), (0, 4));
+}
+
+/// A sweep table's header and rows as texts (no field of these rows holds a comma).
+fn read_table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text
+        .lines()
+        .map(|l| l.split(',').map(String::from).collect());
+    (lines.next().unwrap(), lines.collect())
 }

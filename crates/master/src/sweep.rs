@@ -518,10 +518,7 @@ fn variants(spec: &Spec, system: &Resolved) -> Result<(Vec<Variants>, Vec<String
             Some((name, levels)) if system.mds.contains_key(name.trim()) => {
                 let v = Variants::parse(name.trim(), levels)?;
                 if variants.iter().any(|w| w.component == v.component) {
-                    return Err(Error::Parameter(format!(
-                        "{} is varied twice",
-                        v.component
-                    )));
+                    return Err(Error::Parameter(format!("{} is varied twice", v.component)));
                 }
                 if replaced.iter().any(|r| r.component == v.component) {
                     return Err(Error::Parameter(format!(
@@ -1013,7 +1010,9 @@ pub struct Report {
 pub fn table(sweep: &Sweep, rows: &[Row]) -> Table {
     let mut columns = vec![Column::Int(rows.iter().map(|r| r.run as i64).collect())];
     for i in 0..sweep.variants.len() {
-        columns.push(Column::Text(rows.iter().map(|r| r.fmus[i].clone()).collect()));
+        columns.push(Column::Text(
+            rows.iter().map(|r| r.fmus[i].clone()).collect(),
+        ));
     }
     for i in 0..sweep.factors.len() {
         columns.push(Column::Float(
