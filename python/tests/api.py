@@ -88,6 +88,21 @@ pd.testing.assert_frame_equal(resumed, written)
 # the master's one reader reads the table the same from either file
 pd.testing.assert_frame_equal(vifs.read_table(stem + ".parquet"), vifs.read_table(stem + ".csv"))
 
+# a component varied among FMUs (a list of paths, labelled by their stems; or {label: path}),
+# crossed with a factor: the label in its column, the same unit the same flight under any name
+import shutil
+
+copy = shutil.copy(vifs.fmu_path("FlightController"), os.path.join(os.getcwd(), "Copy.fmu"))
+units = vifs.sweep("hover", vary={"controller": [vifs.fmu_path("FlightController"), copy],
+                                  "wind.gust.peak": [0.0, 0.3]}, metrics="final:body.position.y", stop_time=0.01)
+assert list(units.columns[:3]) == ["run", "controller", "wind.gust.peak"], units.columns
+assert list(units["controller"]) == ["FlightController"] * 2 + ["Copy"] * 2, units
+assert (units["status"] == "ok").all(), units
+assert list(units["final:body.position.y"][:2]) == list(units["final:body.position.y"][2:]), units
+labelled = vifs.sweep("hover", vary={"controller": {"a": copy, "b": copy}}, metrics="final:body.position.y",
+                      stop_time=0.01)
+assert list(labelled["controller"]) == ["a", "b"], labelled
+
 # the vifs command from the wheel, both ways
 for command in (["vifs", "--help"], [sys.executable, "-m", "vifs", "--help"]):
     if command[0] == "vifs":
