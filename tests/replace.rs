@@ -401,3 +401,50 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
     let e = Sweep::new(spec).err().expect("refused");
     assert!(e.contains("different dimensions"), "{e}");
 }
+
+#[test]
+fn a_sweep_among_fmus_checks_each_before_any_run() {
+    use vifs_master::sweep::{Spec, Sweep};
+    let dir = folder("among");
+    let misfit = edited("Wind", &dir, "kilograms", |xml| {
+        declared(
+            xml,
+            "wind.y",
+            "kg",
+            "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
+        )
+    });
+    let among = |vary: String, replace: Vec<String>| Spec {
+        package: package("hover"),
+        vary: vec![vary, "wind.gust.peak=0.1,0.3".into()],
+        replace,
+        ..Spec::default()
+    };
+    let wind = fmu("Wind");
+    // the misfit is named by its label, before any run
+    let vary = format!("wind=ours={},kg={}", wind.display(), misfit.display());
+    let e = Sweep::new(among(vary, Vec::new())).err().expect("refused");
+    assert!(
+        e.contains("--vary wind: kg") && e.contains("different dimensions"),
+        "{e}"
+    );
+    // a component varied and replaced at once, and two FMUs under one label
+    let vary = format!("wind={},{}", wind.display(), wind.display());
+    let e = Sweep::new(among(vary, Vec::new())).err().expect("refused");
+    assert!(e.contains("two FMUs are labelled Wind"), "{e}");
+    let vary = format!("wind={}", wind.display());
+    let replace = vec![format!("wind={}", wind.display())];
+    let e = Sweep::new(among(vary, replace)).err().expect("refused");
+    assert!(
+        e.contains("both varied") && e.contains("and replaced"),
+        "{e}"
+    );
+    // the FMUs cross the other factors, varying slowest
+    let vary = format!("wind=a={},b={}", wind.display(), wind.display());
+    let sweep = Sweep::new(among(vary, Vec::new())).unwrap();
+    assert_eq!(sweep.len(), 4);
+    let labels: Vec<Vec<String>> = (0..4).map(|i| sweep.labels(i)).collect();
+    assert_eq!(labels, [["a"], ["a"], ["b"], ["b"]]);
+    assert_eq!(sweep.point(1), sweep.point(3));
+    assert_eq!(sweep.columns()[..3], ["run", "wind", "wind.gust.peak"]);
+}
