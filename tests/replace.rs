@@ -154,17 +154,22 @@ fn declared(xml: String, name: &str, new_unit: &str, definition: &str) -> String
     )
 }
 
-#[test]
-fn a_unit_of_another_dimension_is_refused() {
-    let dir = folder("dimension");
-    let fmu = edited("Wind", &dir, "kilograms", |xml| {
+/// The Wind with its output wind.y declared in kg.
+fn kilograms(dir: &Path) -> PathBuf {
+    edited("Wind", dir, "kilograms", |xml| {
         declared(
             xml,
             "wind.y",
             "kg",
             "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
         )
-    });
+    })
+}
+
+#[test]
+fn a_unit_of_another_dimension_is_refused() {
+    let dir = folder("dimension");
+    let fmu = kilograms(&dir);
     let e = refused("wind", &fmu);
     assert!(
         e.contains(
@@ -384,14 +389,7 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
     let same = format!("controller={}", fmu("FlightController").display());
     assert_eq!(own, sweep("replaced", vec![same]));
     // a unit that does not fit is refused before any run
-    let misfit = edited("Wind", &dir, "kilograms", |xml| {
-        declared(
-            xml,
-            "wind.y",
-            "kg",
-            "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
-        )
-    });
+    let misfit = kilograms(&dir);
     let spec = Spec {
         package: package("hover"),
         vary: vec!["wind.gust.peak=0.1,0.3".into()],
@@ -406,14 +404,7 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
 fn a_sweep_among_fmus_checks_each_before_any_run() {
     use vifs_master::sweep::{Spec, Sweep};
     let dir = folder("among");
-    let misfit = edited("Wind", &dir, "kilograms", |xml| {
-        declared(
-            xml,
-            "wind.y",
-            "kg",
-            "<Unit name=\"kg\"><BaseUnit kg=\"1\"/></Unit>",
-        )
-    });
+    let misfit = kilograms(&dir);
     let among = |vary: String, replace: Vec<String>| Spec {
         package: package("hover"),
         vary: vec![vary, "wind.gust.peak=0.1,0.3".into()],
