@@ -235,6 +235,19 @@ fn a_sweep_flies_the_controller_as_each_fmu_crossed_with_the_gust() {
             assert!(apart > 1e-6, "runs {j} and {i}: {apart} m apart");
         }
     }
+    // plotted per controller, each in its own folder
+    let plots = dir.join("plots");
+    let table = stem.with_extension("csv");
+    let _ = std::fs::remove_dir_all(&plots);
+    vifs(&[
+        "plot",
+        table.to_str().unwrap(),
+        "--output-dir",
+        plots.to_str().unwrap(),
+    ]);
+    for label in ["ours", "python"] {
+        assert!(plots.join(label).join("y.svg").is_file(), "{label}");
+    }
     // run again, it resumes: every row from the table
     let again = run(&Sweep::new(sweep.spec.clone()).unwrap(), &stem, &settings).unwrap();
     assert_eq!((again.runs, again.kept), (0, 4));

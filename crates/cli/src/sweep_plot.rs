@@ -13,7 +13,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use vifs_master::format::significant;
 use vifs_master::metrics::{Metric, preset_column};
-use vifs_master::table::Table;
+use vifs_master::table::{Column, Table};
 use vifs_modeldescription::ModelDescription;
 
 use crate::plot::{COLORS, Curve, bounds, failed, padded, panel, tick};
@@ -165,12 +165,45 @@ struct Named {
 }
 
 /// Writes the plots of a sweep table into `dir`; returns the files written. The units come from
-/// `package` (the sweep's) or the project's units.
+/// `package` (the sweep's) or the project's units. A table whose components were varied among
+/// FMUs (text columns after `run`: the FMUs' labels) is plotted per combination of FMUs, each in
+/// its own folder `dir/<label>[-<label>...]`.
 pub fn plot_table(
     table: &Table,
     package: Option<&Path>,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, String> {
+    let labels: Vec<usize> = (1..table.names.len())
+        .take_while(|&i| matches!(table.columns[i], Column::Text(_)))
+        .collect();
+    if labels.is_empty() {
+        return plot_numbers(table, package, dir);
+    }
+    let label_of = |row: usize| -> String {
+        let texts = labels.iter().map(|&i| match &table.columns[i] {
+            Column::Text(t) => t[row].clone(),
+            _ => unreachable!("a label column"),
+        });
+        texts.collect::<Vec<_>>().join("-")
+    };
+    let rows = table.columns.first().map_or(0, Column::len);
+    let mut combinations: Vec<String> = (0..rows).map(label_of).collect();
+    combinations.dedup();
+    let mut written = Vec::new();
+    for combination in combinations {
+        let keep: Vec<usize> = (0..rows).filter(|&r| label_of(r) == combination).collect();
+        let columns = (0..table.names.len()).filter(|i| !labels.contains(i));
+        let part = Table {
+            names: columns.clone().map(|i| table.names[i].clone()).collect(),
+            columns: columns.map(|i| table.columns[i].select(&keep)).collect(),
+        };
+        written.extend(plot_numbers(&part, package, &dir.join(&combination))?);
+    }
+    Ok(written)
+}
+
+/// [`plot_table`] of a table whose columns before `status` are all numbers.
+fn plot_numbers(table: &Table, package: Option<&Path>, dir: &Path) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let units = Units::new(package)?;
     let end = table

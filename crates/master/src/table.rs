@@ -34,6 +34,15 @@ impl Column {
     }
 
     /// The column as numbers (whole numbers exactly, far below 2^53), or None for text.
+    /// The rows `rows` of the column, in that order.
+    pub fn select(&self, rows: &[usize]) -> Column {
+        match self {
+            Column::Float(v) => Column::Float(rows.iter().map(|&r| v[r]).collect()),
+            Column::Int(v) => Column::Int(rows.iter().map(|&r| v[r]).collect()),
+            Column::Text(v) => Column::Text(rows.iter().map(|&r| v[r].clone()).collect()),
+        }
+    }
+
     pub fn numbers(&self) -> Option<Vec<f64>> {
         match self {
             Column::Float(v) => Some(v.clone()),
