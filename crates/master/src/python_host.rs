@@ -21,6 +21,13 @@ pub fn lacks_python(message: &str) -> bool {
 }
 
 /// Loads libpython into the global symbol scope, once per process; kept loaded to the end.
+#[cfg(not(unix))]
+pub fn load() -> Result<(), String> {
+    Err("the Python C API is loaded for an FMU on Unix only: start the host from Python".into())
+}
+
+/// Loads libpython into the global symbol scope, once per process; kept loaded to the end.
+#[cfg(unix)]
 pub fn load() -> Result<(), String> {
     static LOADED: OnceLock<Result<(), String>> = OnceLock::new();
     LOADED
@@ -42,6 +49,7 @@ pub fn load() -> Result<(), String> {
 }
 
 /// The libpython to load (see the module's documentation).
+#[cfg(unix)]
 fn libpython() -> Result<PathBuf, String> {
     if let Some(path) = std::env::var_os("VIFS_LIBPYTHON") {
         return Ok(path.into());
