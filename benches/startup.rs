@@ -28,11 +28,13 @@ fn root() -> &'static Path {
 struct FirstStep(Option<Instant>);
 
 impl Observer for FirstStep {
-    fn start(&mut self, _: &[String]) -> Result<(), String> {
+    fn start(&mut self, _: &[String]) -> Result<(), vifs_master::error::Error> {
         self.0 = Some(Instant::now());
-        Err("stopped at the first step".into())
+        Err(vifs_master::error::Error::Observer(
+            "stopped at the first step".into(),
+        ))
     }
-    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), vifs_master::error::Error> {
         Ok(())
     }
 }

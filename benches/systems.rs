@@ -70,13 +70,13 @@ struct Clock {
 }
 
 impl Observer for Clock {
-    fn start(&mut self, _: &[String]) -> Result<(), String> {
+    fn start(&mut self, _: &[String]) -> Result<(), vifs_master::error::Error> {
         Ok(())
     }
     fn every(&self) -> usize {
         self.every
     }
-    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), vifs_master::error::Error> {
         self.marks.push(Instant::now());
         Ok(())
     }

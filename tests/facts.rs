@@ -49,7 +49,7 @@ struct ReadBack {
 }
 
 impl Observer for ReadBack {
-    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, String>) -> Result<(), String> {
+    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, vifs_master::error::Error>) -> Result<(), vifs_master::error::Error> {
         self.values = self
             .names
             .iter()
@@ -57,10 +57,10 @@ impl Observer for ReadBack {
             .collect::<Result<_, _>>()?;
         Ok(())
     }
-    fn start(&mut self, _: &[String]) -> Result<(), String> {
+    fn start(&mut self, _: &[String]) -> Result<(), vifs_master::error::Error> {
         Ok(())
     }
-    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), vifs_master::error::Error> {
         Ok(())
     }
 }
@@ -430,11 +430,11 @@ for parameter_set in [None, Set(values)]:
     let ours = {
         struct MeanLift(Vec<f64>, usize);
         impl Observer for MeanLift {
-            fn start(&mut self, columns: &[String]) -> Result<(), String> {
+            fn start(&mut self, columns: &[String]) -> Result<(), vifs_master::error::Error> {
                 self.1 = columns.iter().position(|c| c == "aero.force.z").unwrap();
                 Ok(())
             }
-            fn observe(&mut self, _: f64, values: &[f64]) -> Result<(), String> {
+            fn observe(&mut self, _: f64, values: &[f64]) -> Result<(), vifs_master::error::Error> {
                 self.0.push(values[self.1]);
                 Ok(())
             }

@@ -373,7 +373,7 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
         let _ = std::fs::remove_file(stem.with_extension("parquet"));
         let report = run(&Sweep::new(spec).unwrap(), &stem, &Settings::default()).unwrap();
         assert_eq!((report.runs, report.failed), (2, 0));
-        let table = Table::read(&stem.with_extension("csv")).unwrap();
+        let table = Table::load(&stem.with_extension("csv")).unwrap();
         let z = table.names.iter().position(|n| n == "z").unwrap();
         match &table.columns[z] {
             Column::Float(z) => z.clone(),
@@ -399,5 +399,5 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
         ..Spec::default()
     };
     let e = Sweep::new(spec).err().expect("refused");
-    assert!(e.contains("different dimensions"), "{e}");
+    assert!(e.chain().contains("different dimensions"), "{}", e.chain());
 }

@@ -11,6 +11,7 @@ use pyo3::types::PyBytes;
 use vifs_master::flight::{
     Controller, Flight as MasterFlight, FlightOptions, Snapshot as MasterSnapshot,
 };
+use vifs_master::error::Error;
 use vifs_master::run::{Ended, Observer, Options, simulate_observed};
 use vifs_master::ssp::Value;
 use vifs_master::sweep::{Settings, Spec, Sweep as MasterSweep};
@@ -28,13 +29,13 @@ struct Columns {
 }
 
 impl Observer for Columns {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<(), Error> {
         let names = self.selection.clone().unwrap_or_else(|| columns.to_vec());
         for name in &names {
             let i = columns
                 .iter()
                 .position(|c| c == name)
-                .ok_or_else(|| format!("the system has no output {name}"))?;
+                .ok_or_else(|| Error::UnknownName(format!("the system has no output {name}")))?;
             self.indices.push(i);
         }
         self.data = vec![Vec::new(); names.len()];
@@ -46,7 +47,7 @@ impl Observer for Columns {
         self.every
     }
 
-    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         self.time.push(time);
         for (column, &i) in self.data.iter_mut().zip(&self.indices) {
             column.push(values[i]);
@@ -131,7 +132,7 @@ impl Sweep {
             .map_err(|e| PyValueError::new_err(format!("sweep spec: {e}")))?;
         MasterSweep::new(spec)
             .map(Sweep)
-            .map_err(PyValueError::new_err)
+            .map_err(|e| python_error(&e))
     }
 
     fn __len__(&self) -> usize {
@@ -343,7 +344,7 @@ impl Flight {
 
 /// The master's error as Python's: a name the system lacks a `KeyError` (its message gives the
 /// nearest names), anything else a `ValueError`.
-fn python_error(error: &vifs_master::error::Error) -> PyErr {
+fn python_error(error: &Error) -> PyErr {
     match error.kind() {
         vifs_master::error::Kind::UnknownName => PyKeyError::new_err(error.chain()),
         _ => PyValueError::new_err(error.chain()),
@@ -420,8 +421,8 @@ fn describe(package: PathBuf, replacements: Vec<String>) -> PyResult<Vec<Descrip
 fn read_table(py: Python<'_>, path: PathBuf) -> PyResult<Vec<(String, &'static str, Py<PyAny>)>> {
     use vifs_master::table::{Column, Table};
     let table = py
-        .detach(|| Table::read(&path))
-        .map_err(PyValueError::new_err)?;
+        .detach(|| Table::load(&path))
+        .map_err(|e| python_error(&e))?;
     table
         .names
         .into_iter()

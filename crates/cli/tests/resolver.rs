@@ -7,6 +7,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use common::{package, root, vifs};
+use vifs_master::error::Error;
 use vifs_master::run::{Observer, Options, simulate_observed};
 use vifs_master::ssp::Value;
 use vifs_master::system::{Choice, System};
@@ -77,7 +78,7 @@ fn edited(ssd: &str) -> String {
 struct Held(Vec<(String, f64)>);
 
 impl Observer for Held {
-    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, String>) -> Result<(), String> {
+    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, Error>) -> Result<(), Error> {
         for (component, variable, _) in INLINE {
             let name = format!("{component}.{variable}");
             let value = read(&name)?;
@@ -85,10 +86,10 @@ impl Observer for Held {
         }
         Ok(())
     }
-    fn start(&mut self, _: &[String]) -> Result<(), String> {
+    fn start(&mut self, _: &[String]) -> Result<(), Error> {
         Ok(())
     }
-    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, _: f64, _: &[f64]) -> Result<(), Error> {
         Ok(())
     }
 }
@@ -267,7 +268,7 @@ fn a_refused_sweep_says_its_kind() {
             "--max-runs 2",
         ),
     ] {
-        let Err(e) = Sweep::from_spec(spec(vary, max_runs)) else {
+        let Err(e) = Sweep::new(spec(vary, max_runs)) else {
             panic!("{vary} is refused")
         };
         assert_eq!(e.kind(), kind, "{vary}: {}", e.chain());

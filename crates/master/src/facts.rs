@@ -67,10 +67,6 @@ impl Mapping {
 /// A `.ssm` file's entries; a transformation (which this master does not apply) is refused
 /// ([`Error::Package`]).
 pub fn parse_ssm(xml: &str) -> Result<Mapping, Error> {
-    parse_ssm_entries(xml).map_err(Error::Package)
-}
-
-fn parse_ssm_entries(xml: &str) -> Result<Mapping, String> {
     crate::ssp::check_root(xml, "ParameterMapping")?;
     let mut mapping = Mapping::default();
     let mut root = None;
@@ -93,13 +89,14 @@ fn parse_ssm_entries(xml: &str) -> Result<Mapping, String> {
             _ => {}
         }
         Ok(())
-    })?;
+    })
+    .map_err(Error::Package)?;
     match root.as_deref() {
         Some("ParameterMapping") => Ok(mapping),
-        other => Err(format!(
+        other => Err(Error::Package(format!(
             "not an SSP parameter mapping (root {}, not ssm:ParameterMapping)",
             other.unwrap_or("none")
-        )),
+        ))),
     }
 }
 
@@ -192,14 +189,14 @@ pub fn system_bindings(xml: &str) -> Result<Vec<SystemBinding>, Error> {
 }
 
 /// The mapping of every system-level binding, read through `read` (a package's entry by path,
-/// or why it cannot be read: an [`Error::Package`]).
+/// or why it cannot be read).
 pub fn mapping_of(
     bindings: &[SystemBinding],
-    mut read: impl FnMut(&str) -> Result<String, String>,
+    mut read: impl FnMut(&str) -> Result<String, Error>,
 ) -> Result<Mapping, Error> {
     let mut mapping = Mapping::default();
     for file in bindings.iter().filter_map(|b| b.mapping.as_deref()) {
-        let text = read(file).map_err(Error::Package)?;
+        let text = read(file)?;
         mapping.extend(parse_ssm(&text).map_err(|e| e.context(file))?);
     }
     Ok(mapping)

@@ -330,48 +330,15 @@ impl Flight {
         if options.true_state {
             observed_ports.extend(true_state(&system));
         }
-        let observed = observed_ports
-            .iter()
-            .map(|(name, _)| {
-                running
-                    .columns
-                    .iter()
-                    .position(|c| c == name)
-                    .ok_or_else(|| {
-                        Error::Package(format!("{name} is not a Real output of the system"))
-                    })
-            })
-            .collect::<Result<_, _>>()?;
-        let targets = ports
-            .drive
-            .iter()
-            .map(|(name, _)| {
-                let (component, variable) = name.split_once('.').expect("component.variable");
-                let i = running.components.iter().position(|c| c.name == component);
-                let vr = i.and_then(|i| running.components[i].md.variable(variable));
-                match (i, vr) {
-                    (Some(i), Some(v)) => Ok((i, v.value_reference)),
-                    _ => Err(Error::Package(format!("the system has no input {name}"))),
-                }
-            })
-            .collect::<Result<_, _>>()?;
+        let observed = observed_columns(&running, &observed_ports)?;
+        let targets = command_targets(&running, &ports.drive)?;
         let (observation_names, observation_units) = observed_ports.into_iter().unzip();
         let (command_names, command_units): (Vec<String>, _) = ports.drive.into_iter().unzip();
-        let start_commands = match options.start_commands {
-            Some(_) if options.controller == Controller::Unit => {
-                return Err(Error::Parameter(
-                    "start commands are for the external controller: the FlightController \
-                     unit commands its own"
-                        .into(),
-                ));
-            }
-            Some(commands) => {
-                checked(&commands, &command_names)?;
-                let values = commands.into_iter().map(Value::Real);
-                command_names.iter().cloned().zip(values).collect()
-            }
-            None => Vec::new(),
-        };
+        let start_commands = start_commands(
+            options.controller,
+            options.start_commands.as_deref(),
+            &command_names,
+        )?;
         let base = system.components.iter().map(|c| c.given.clone()).collect();
         for (name, value) in &start_commands {
             system.set(name, value)?;
@@ -701,6 +668,61 @@ impl Flight {
 }
 
 /// Refuses commands of another number than `names`, or not finite.
+/// The columns of `running`'s outputs that the observation's `ports` are.
+fn observed_columns(running: &Running, ports: &[(String, String)]) -> Result<Vec<usize>, Error> {
+    ports
+        .iter()
+        .map(|(name, _)| {
+            running
+                .columns
+                .iter()
+                .position(|c| c == name)
+                .ok_or_else(|| Error::Package(format!("{name} is not a Real output of the system")))
+        })
+        .collect()
+}
+
+/// The (component, value reference) of each of the wing drive's inputs `drive`.
+fn command_targets(
+    running: &Running,
+    drive: &[(String, String)],
+) -> Result<Vec<(usize, u32)>, Error> {
+    drive
+        .iter()
+        .map(|(name, _)| {
+            let (component, variable) = name.split_once('.').expect("component.variable");
+            let i = running.components.iter().position(|c| c.name == component);
+            let vr = i.and_then(|i| running.components[i].md.variable(variable));
+            match (i, vr) {
+                (Some(i), Some(v)) => Ok((i, v.value_reference)),
+                _ => Err(Error::Package(format!("the system has no input {name}"))),
+            }
+        })
+        .collect()
+}
+
+/// The `commands` a flight starts with, by the drive's input names: only for an external
+/// controller (the unit commands its own).
+fn start_commands(
+    controller: Controller,
+    commands: Option<&[f64]>,
+    command_names: &[String],
+) -> Result<Vec<(String, Value)>, Error> {
+    match commands {
+        Some(_) if controller == Controller::Unit => Err(Error::Parameter(
+            "start commands are for the external controller: the FlightController \
+             unit commands its own"
+                .into(),
+        )),
+        Some(commands) => {
+            checked(commands, command_names)?;
+            let values = commands.iter().copied().map(Value::Real);
+            Ok(command_names.iter().cloned().zip(values).collect())
+        }
+        None => Ok(Vec::new()),
+    }
+}
+
 fn checked(commands: &[f64], names: &[String]) -> Result<(), Error> {
     if commands.len() != names.len() {
         return Err(Error::Parameter(format!(

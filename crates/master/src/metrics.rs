@@ -279,13 +279,13 @@ impl Accumulator {
 }
 
 impl Observer for Accumulator {
-    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, String>) -> Result<(), String> {
+    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, Error>) -> Result<(), Error> {
         for (m, s) in self.metrics.iter().zip(self.states.iter_mut()) {
             s.scale = 1.0;
             for d in &m.divisors {
-                let value = read(d).map_err(|e| format!("metric {}: {e}", m.name))?;
+                let value = read(d).map_err(|e| e.context(format!("metric {}", m.name)))?;
                 if value == 0.0 || !value.is_finite() {
-                    return Err(format!("metric {}: {d} is {value}", m.name));
+                    return Err(Error::Parameter(format!("metric {}: {d} is {value}", m.name)));
                 }
                 s.scale /= value;
             }
@@ -293,7 +293,7 @@ impl Observer for Accumulator {
         Ok(())
     }
 
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<(), Error> {
         let index = |name: &str| columns.iter().position(|c| c == name);
         for (m, s) in self.metrics.iter().zip(self.states.iter_mut()) {
             m.check(columns)?;
@@ -306,7 +306,7 @@ impl Observer for Accumulator {
         Ok(())
     }
 
-    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         let first = self.previous_time.is_none();
         if first {
             self.start_time = time;

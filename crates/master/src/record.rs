@@ -87,8 +87,8 @@ pub struct Recorder {
 
 /// A file of rows: time first, then the selected columns.
 trait Table: Send {
-    fn row(&mut self, row: &[f64]) -> Result<(), String>;
-    fn finish(&mut self) -> Result<(), String>;
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()>;
+    fn finish(&mut self) -> std::io::Result<()>;
 }
 
 /// The thread that writes a [`Table`]: full blocks go to it, emptied ones come back for reuse
@@ -96,7 +96,7 @@ trait Table: Send {
 struct Writer {
     full: SyncSender<Vec<f64>>,
     empty: Receiver<Vec<f64>>,
-    thread: JoinHandle<Result<(), String>>,
+    thread: JoinHandle<std::io::Result<()>>,
 }
 
 impl Writer {
@@ -137,11 +137,11 @@ impl Writer {
     }
 
     /// Waits for the thread to write what it has and close the file.
-    fn finish(self) -> Result<(), String> {
+    fn finish(self) -> std::io::Result<()> {
         drop(self.full);
         self.thread
             .join()
-            .unwrap_or_else(|_| Err("the writer thread panicked".into()))
+            .unwrap_or_else(|_| Err(std::io::Error::other("the writer thread panicked")))
     }
 }
 
@@ -165,32 +165,40 @@ impl Recorder {
         self.written
     }
 
-    fn error(&self, e: impl std::fmt::Display) -> String {
-        format!("{}: {e}", self.path.display())
+    /// `source` as the failure to write the recording ([`Error::Io`] on its path).
+    fn error(&self, source: std::io::Error) -> Error {
+        Error::Io {
+            path: self.path.clone(),
+            source,
+        }
     }
 
     /// The file the writer writes: `<path>.partial` (see [`Partial`]), renamed to the path when
     /// the recording finishes, so a run killed half-way leaves no half-written file under the
     /// name and two runs on one output never mix their rows (the second is refused). A path
     /// that exists and is not a plain file (a device, a pipe) is written in place.
-    fn create(&mut self) -> Result<File, String> {
+    fn create(&mut self) -> Result<File, Error> {
         if self.path.metadata().is_ok_and(|m| !m.is_file()) {
             return File::create(&self.path).map_err(|e| self.error(e));
         }
-        let partial = Partial::create(&self.path)?;
+        let partial = Partial::create(&self.path).map_err(Error::Observer)?;
         let file = partial.file().try_clone().map_err(|e| self.error(e))?;
         self.partial = Some(partial);
         Ok(file)
     }
 
     /// Hands the rows kept so far to the writer; if it has stopped, its reason.
-    fn hand_over(&mut self) -> Result<(), String> {
+    fn hand_over(&mut self) -> Result<(), Error> {
         let writer = self.writer.as_mut().expect("started");
         if writer.hand_over(&mut self.block).is_ok() {
             return Ok(());
         }
         let stopped = self.writer.take().expect("handed over just now").finish();
-        Err(self.error(stopped.err().unwrap_or("the writer stopped".into())))
+        Err(self.error(
+            stopped
+                .err()
+                .unwrap_or_else(|| std::io::Error::other("the writer stopped")),
+        ))
     }
 }
 
@@ -204,31 +212,31 @@ pub const EXTENSIONS: [&str; 2] = ["csv", "parquet"];
 
 /// Refuses a recording named for a format it would not be written in (`run.xlsx`, `run.json`):
 /// only `.csv` and `.parquet` name one; a name without an extension is CSV, and so is what an
-/// existing device or pipe (`/dev/stdout`) gets.
-pub fn check_output(path: &Path) -> Result<(), String> {
+/// existing device or pipe (`/dev/stdout`) gets ([`Error::Experiment`]).
+pub fn check_output(path: &Path) -> Result<(), Error> {
     let device = path.metadata().is_ok_and(|m| !m.is_file());
     match path.extension().and_then(|e| e.to_str()) {
         Some(e) if !device && !EXTENSIONS.iter().any(|x| e.eq_ignore_ascii_case(x)) => {
-            Err(format!(
+            Err(Error::Experiment(format!(
                 "{}: results are written as .{} (CSV) or .{} (Apache Parquet), not .{e}",
                 path.display(),
                 EXTENSIONS[0],
                 EXTENSIONS[1]
-            ))
+            )))
         }
         _ => Ok(()),
     }
 }
 
 impl Observer for Recorder {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<(), Error> {
         self.indices = self.selection.indices(columns)?;
         let names: Vec<&str> = std::iter::once("time")
             .chain(self.indices.iter().map(|&i| columns[i].as_str()))
             .collect();
         let file = self.create()?;
         let table: Box<dyn Table> = if is_parquet(&self.path) {
-            Box::new(Parquet::new(file, &names).map_err(|e| self.error(e))?)
+            Box::new(Parquet::new(file, &names).map_err(|e| self.error(std::io::Error::other(e)))?)
         } else {
             Box::new(Csv::new(file, &names).map_err(|e| self.error(e))?)
         };
@@ -241,9 +249,9 @@ impl Observer for Recorder {
         self.selection.interval.max(1)
     }
 
-    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         if self.writer.is_none() {
-            return Err("recording before the start".into());
+            return Err(Error::Observer("recording before the start".into()));
         }
         self.block.push(time);
         if self.indices.len() == values.len() {
@@ -258,7 +266,7 @@ impl Observer for Recorder {
         Ok(())
     }
 
-    fn finish(&mut self) -> Result<(), String> {
+    fn finish(&mut self) -> Result<(), Error> {
         if self.writer.is_none() {
             return Ok(()); // never started, or stopped with its reason already given
         }
@@ -268,7 +276,7 @@ impl Observer for Recorder {
         let writer = self.writer.take().expect("checked above");
         writer.finish().map_err(|e| self.error(e))?;
         if let Some(partial) = self.partial.take() {
-            partial.persist()?;
+            partial.persist().map_err(Error::Observer)?;
         }
         self.written = true;
         Ok(())
@@ -312,12 +320,12 @@ impl<W: Write> Csv<W> {
 }
 
 impl<W: Write + Send> Table for Csv<W> {
-    fn row(&mut self, row: &[f64]) -> Result<(), String> {
-        self.write_row(row).map_err(|e| e.to_string())
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        self.write_row(row)
     }
 
-    fn finish(&mut self) -> Result<(), String> {
-        self.out.flush().map_err(|e| e.to_string())
+    fn finish(&mut self) -> std::io::Result<()> {
+        self.out.flush()
     }
 }
 
@@ -376,12 +384,12 @@ impl<W: Write + Send> Parquet<W> {
 }
 
 impl<W: Write + Send> Table for Parquet<W> {
-    fn row(&mut self, row: &[f64]) -> Result<(), String> {
-        self.write_row(row).map_err(|e| e.to_string())
+    fn row(&mut self, row: &[f64]) -> std::io::Result<()> {
+        self.write_row(row).map_err(std::io::Error::other)
     }
 
-    fn finish(&mut self) -> Result<(), String> {
-        self.close().map_err(|e| e.to_string())
+    fn finish(&mut self) -> std::io::Result<()> {
+        self.close().map_err(std::io::Error::other)
     }
 }
 
@@ -423,9 +431,11 @@ mod tests {
     #[test]
     fn only_csv_and_parquet_names_are_recordings() {
         for ok in ["run.csv", "run.CSV", "run.parquet", "run", "/dev/null"] {
-            assert_eq!(check_output(Path::new(ok)), Ok(()), "{ok}");
+            assert!(check_output(Path::new(ok)).is_ok(), "{ok}");
         }
         let e = check_output(Path::new("run.xlsx")).unwrap_err();
+        assert_eq!(e.kind(), crate::error::Kind::Experiment);
+        let e = e.to_string();
         assert!(
             e.contains(".csv") && e.contains(".parquet") && e.contains(".xlsx"),
             "{e}"
@@ -522,6 +532,8 @@ mod tests {
         recorder.start(&columns()).unwrap();
         let observed = (0..100_000).try_for_each(|k| recorder.observe(k as f64, &[1.0, 2.0, 3.0]));
         let e = observed.and_then(|()| recorder.finish()).unwrap_err();
+        assert_eq!(e.kind(), crate::error::Kind::Io);
+        let e = e.chain();
         assert!(e.starts_with("/dev/full: ") && e.contains("space"), "{e}");
         assert!(recorder.finish().is_ok(), "the reason is given once");
     }

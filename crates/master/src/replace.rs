@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 
 use vifs_modeldescription::{Causality, ModelDescription, ScalarVariable};
 
+use crate::error::Error;
 use crate::names::{did_you_mean, no_component};
 use crate::ssp::Ssd;
 
@@ -43,23 +44,23 @@ impl Replacement {
         format!("resources/replaced/{}.fmu", self.component)
     }
 
-    /// Refuses a component the system lacks (with the nearest names) or an FMU that is not a
-    /// file.
-    pub fn check(&self, ssd: &Ssd) -> Result<(), String> {
+    /// Refuses a component the system lacks (an [`Error::UnknownName`], with the nearest names)
+    /// or an FMU that is not a file (an [`Error::Package`]).
+    pub fn check(&self, ssd: &Ssd) -> Result<(), Error> {
         if !ssd.components.iter().any(|c| c.name == self.component) {
             let names = ssd.components.iter().map(|c| c.name.as_str());
-            return Err(format!(
+            return Err(Error::UnknownName(format!(
                 "cannot replace {}: {}",
                 self.component,
                 no_component(&self.component, names)
-            ));
+            )));
         }
         if !self.fmu.is_file() {
-            return Err(format!(
+            return Err(Error::Package(format!(
                 "cannot replace {} by {}: no such FMU",
                 self.component,
                 self.fmu.display()
-            ));
+            )));
         }
         Ok(())
     }
@@ -157,21 +158,7 @@ pub fn check_interface(
     let mut unread = Vec::new();
     let mut fit = Fit::default();
     for k in &ssd.connections {
-        let (own, peer, peer_port, needs) = if k.end_element == component {
-            (
-                &k.end_connector,
-                &k.start_element,
-                &k.start_connector,
-                Causality::Input,
-            )
-        } else if k.start_element == component {
-            (
-                &k.start_connector,
-                &k.end_element,
-                &k.end_connector,
-                Causality::Output,
-            )
-        } else {
+        let Some((own, peer, peer_port, needs)) = side(k, component) else {
             continue;
         };
         let Some(peer_md) = index(peer).map(|i| mds[i]) else {
@@ -213,59 +200,18 @@ pub fn check_interface(
             ));
             continue;
         }
-        let converted = if needs == Causality::Input {
-            conversion(peer_md, theirs, md, ours)
-        } else {
-            conversion(md, ours, peer_md, theirs)
+        let ((from_md, from), (to_md, to)) = match needs {
+            Causality::Input => ((peer_md, theirs), (md, ours)),
+            _ => ((md, ours), (peer_md, theirs)),
         };
-        match converted {
+        match conversion(from_md, from, to_md, to) {
             Err(e) => problems.push(format!("{connection}: {e}")),
-            Ok(Some((factor, offset))) => fit.notes.push(format!(
-                "{connection}: converted from {} to {} (x {}{})",
-                if needs == Causality::Input {
-                    theirs.unit.as_deref()
-                } else {
-                    ours.unit.as_deref()
-                }
-                .unwrap_or_default(),
-                if needs == Causality::Input {
-                    ours.unit.as_deref()
-                } else {
-                    theirs.unit.as_deref()
-                }
-                .unwrap_or_default(),
-                crate::format::number(factor),
-                if offset == 0.0 {
-                    String::new()
-                } else {
-                    format!(" + {}", crate::format::number(offset))
-                }
-            )),
+            Ok(Some(map)) => fit.notes.push(conversion_note(&connection, from, to, map)),
             Ok(None) => {}
         }
     }
-    let port = |v: &&ScalarVariable| matches!(v.causality, Causality::Input | Causality::Output);
-    let extra: Vec<&str> = md
-        .variables
-        .iter()
-        .filter(port)
-        .filter(|v| original.variable(&v.name).is_none())
-        .map(|v| v.name.as_str())
-        .collect();
-    if !extra.is_empty() {
-        fit.notes.push(format!(
-            "{component}: ports of {} that the unit it replaces lacks (no connection reaches them; an input keeps its start value): {}",
-            fmu.display(),
-            extra.join(", ")
-        ));
-    }
-    if !unread.is_empty() {
-        fit.notes.push(format!(
-            "warning: {component}: {} has {}; the connections to them are dropped",
-            fmu.display(),
-            unread.join(", ")
-        ));
-    }
+    fit.notes
+        .extend(port_notes(component, md, original, fmu, &unread));
     if problems.is_empty() {
         Ok(fit)
     } else {
@@ -274,6 +220,86 @@ pub fn check_interface(
             fmu.display(),
             problems.join("; ")
         ))
+    }
+}
+
+/// `connection: converted from <from's unit> to <to's unit> (x a + b)`, for the map `(a, b)`.
+fn conversion_note(
+    connection: &str,
+    from: &ScalarVariable,
+    to: &ScalarVariable,
+    (factor, offset): (f64, f64),
+) -> String {
+    format!(
+        "{connection}: converted from {} to {} (x {}{})",
+        from.unit.as_deref().unwrap_or_default(),
+        to.unit.as_deref().unwrap_or_default(),
+        crate::format::number(factor),
+        if offset == 0.0 {
+            String::new()
+        } else {
+            format!(" + {}", crate::format::number(offset))
+        }
+    )
+}
+
+/// The notes on the ports of `md` (replacing `component`, of unit `original`) that no connection
+/// can reach, and a warning naming the inputs `unread` it lacks, whose connections are dropped.
+fn port_notes(
+    component: &str,
+    md: &ModelDescription,
+    original: &ModelDescription,
+    fmu: &Path,
+    unread: &[String],
+) -> Vec<String> {
+    let port = |v: &&ScalarVariable| matches!(v.causality, Causality::Input | Causality::Output);
+    let extra: Vec<&str> = md
+        .variables
+        .iter()
+        .filter(port)
+        .filter(|v| original.variable(&v.name).is_none())
+        .map(|v| v.name.as_str())
+        .collect();
+    let mut notes = Vec::new();
+    if !extra.is_empty() {
+        notes.push(format!(
+            "{component}: ports of {} that the unit it replaces lacks (no connection reaches them; an input keeps its start value): {}",
+            fmu.display(),
+            extra.join(", ")
+        ));
+    }
+    if !unread.is_empty() {
+        notes.push(format!(
+            "warning: {component}: {} has {}; the connections to them are dropped",
+            fmu.display(),
+            unread.join(", ")
+        ));
+    }
+    notes
+}
+
+/// `component`'s side of the connection `k`: its port, the other end's component and port, and
+/// the causality its port needs; None where `k` does not reach it.
+fn side<'a>(
+    k: &'a crate::ssp::Connection,
+    component: &str,
+) -> Option<(&'a str, &'a str, &'a str, Causality)> {
+    if k.end_element == component {
+        Some((
+            &k.end_connector,
+            &k.start_element,
+            &k.start_connector,
+            Causality::Input,
+        ))
+    } else if k.start_element == component {
+        Some((
+            &k.start_connector,
+            &k.end_element,
+            &k.end_connector,
+            Causality::Output,
+        ))
+    } else {
+        None
     }
 }
 
@@ -287,20 +313,14 @@ pub fn write_replaced(
     path: &Path,
     replacements: &[Replacement],
     out: &Path,
-) -> Result<Vec<String>, crate::error::Error> {
-    use crate::error::Error;
+) -> Result<Vec<String>, Error> {
     let choice = crate::system::Choice {
         replacements: replacements.to_vec(),
         ..Default::default()
     };
     let mut system = crate::system::System::open(path, &choice)?;
-    let mut ssd_xml = String::from_utf8(
-        system
-            .package
-            .read("SystemStructure.ssd")
-            .map_err(Error::Package)?,
-    )
-    .map_err(|_| Error::Package(format!("{}: the SSD is not UTF-8", path.display())))?;
+    let mut ssd_xml = String::from_utf8(system.package.read("SystemStructure.ssd")?)
+        .map_err(|_| Error::Package(format!("{}: the SSD is not UTF-8", path.display())))?;
     let new_units: Vec<(String, ModelDescription)> = replacements
         .iter()
         .filter_map(|r| {
@@ -310,90 +330,42 @@ pub fn write_replaced(
             ))
         })
         .collect();
-    let lacks = |target: &str| {
-        target.split_once('.').is_some_and(|(c, v)| {
-            new_units
-                .iter()
-                .any(|(name, md)| name == c && md.variable(v).is_none())
-        })
-    };
     for r in replacements {
         let c = system.component(&r.component).expect("checked");
         ssd_xml = rewrite_component(&ssd_xml, &r.component, &r.source(), &c.md, system.ssd())
             .map_err(|e| Error::Package(format!("{}: {e}", path.display())))?;
     }
-    let original = crate::ssp::parse_ssd(&ssd_xml).map_err(Error::Package)?;
-    for k in original
-        .connections
-        .iter()
-        .filter(|k| !system.ssd().connections.contains(k))
-    {
-        let element = format!(
-            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
-            k.start_element, k.start_connector, k.end_element, k.end_connector
-        );
-        ssd_xml = ssd_xml.replace(&element, "");
-    }
-    for k in &system.ssd().connections {
-        let ends = |name: &str, port: &str| {
-            let md = &system.component(name)?.md;
-            Some((md, md.variable(port)?))
-        };
-        let (Some((a, from)), Some((b, to))) = (
-            ends(&k.start_element, &k.start_connector),
-            ends(&k.end_element, &k.end_connector),
-        ) else {
-            continue;
-        };
-        if let Ok(Some((factor, offset))) = conversion(a, from, b, to) {
-            let element = format!(
-                "<ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
-                k.start_element, k.start_connector, k.end_element, k.end_connector
-            );
-            ssd_xml = ssd_xml.replace(
-                &format!("{element}/>"),
-                &format!(
-                    "{element}><ssc:LinearTransformation factor=\"{factor:?}\" offset=\"{offset:?}\"/></ssd:Connection>"
-                ),
-            );
-        }
-    }
+    let original = crate::ssp::parse_ssd(&ssd_xml)?;
+    let ssd_xml = rewrite_connections(ssd_xml, &original, &system);
     let mapping = system.mapping.clone();
     let kept = crate::facts::Mapping {
         entries: mapping
             .entries
             .iter()
-            .filter(|(_, target)| !lacks(target))
+            .filter(|(_, target)| !lacks(&new_units, target))
             .cloned()
             .collect(),
     };
-    let names: Vec<String> = system.package.entry_names();
-    let used: Vec<String> = system
-        .ssd()
-        .components
-        .iter()
-        .map(|c| c.source.clone())
-        .collect();
     let mut entries: Vec<(String, Vec<u8>)> = vec![("SystemStructure.ssd".into(), ssd_xml.into())];
-    for name in names {
-        let fmu_left = name.ends_with(".fmu") && !used.contains(&name);
+    for name in system.package.entry_names() {
+        let used = |c: &crate::ssp::Component| c.source == name;
+        let fmu_left = name.ends_with(".fmu") && !system.ssd().components.iter().any(used);
         if name == "SystemStructure.ssd" || fmu_left || name.ends_with('/') {
             continue;
         }
-        let bytes = system.package.read(&name).map_err(Error::Package)?;
+        let bytes = system.package.read(&name)?;
         let file = name.rsplit('/').next().unwrap_or_default();
         let bytes = if name == crate::facts::MAPPING_FILE {
             crate::facts::ssm(&kept).into_bytes()
         } else if let Some(stem) = file.strip_suffix(".ssv") {
             let text = String::from_utf8(bytes)
                 .map_err(|_| Error::Package(format!("{name}: not UTF-8")))?;
-            let parameters =
-                crate::ssp::parse_ssv(&text).map_err(|e| Error::Package(format!("{name}: {e}")))?;
+            let parameters = crate::ssp::parse_ssv(&text).map_err(|e| e.context(name.as_str()))?;
             let keep = |p: &str| {
                 if file == crate::facts::FACTS_FILE {
                     !mapping.is_fact(p) || kept.is_fact(p)
                 } else {
-                    !lacks(&format!("{stem}.{p}"))
+                    !lacks(&new_units, &format!("{stem}.{p}"))
                 }
             };
             let parameters: Vec<_> = parameters.into_iter().filter(|(p, _)| keep(p)).collect();
@@ -413,6 +385,58 @@ pub fn write_replaced(
     }
     crate::ssp::write_zip(out, entries).map_err(Error::Package)?;
     Ok(system.notes)
+}
+
+/// Whether `target` (`component.variable`) is a parameter one of the `new_units` (by component)
+/// lacks.
+fn lacks(new_units: &[(String, ModelDescription)], target: &str) -> bool {
+    target.split_once('.').is_some_and(|(c, v)| {
+        new_units
+            .iter()
+            .any(|(name, md)| name == c && md.variable(v).is_none())
+    })
+}
+
+/// The SSD `xml` (whose connections are `original`'s) with the connections `system` dropped
+/// left out, and each connection whose ends' units differ by a factor or an offset carrying its
+/// `ssc:LinearTransformation`.
+fn rewrite_connections(mut xml: String, original: &Ssd, system: &crate::system::System) -> String {
+    for k in original
+        .connections
+        .iter()
+        .filter(|k| !system.ssd().connections.contains(k))
+    {
+        let element = format!(
+            "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
+            k.start_element, k.start_connector, k.end_element, k.end_connector
+        );
+        xml = xml.replace(&element, "");
+    }
+    for k in &system.ssd().connections {
+        let ends = |name: &str, port: &str| {
+            let md = &system.component(name)?.md;
+            Some((md, md.variable(port)?))
+        };
+        let (Some((a, from)), Some((b, to))) = (
+            ends(&k.start_element, &k.start_connector),
+            ends(&k.end_element, &k.end_connector),
+        ) else {
+            continue;
+        };
+        if let Ok(Some((factor, offset))) = conversion(a, from, b, to) {
+            let element = format!(
+                "<ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
+                k.start_element, k.start_connector, k.end_element, k.end_connector
+            );
+            xml = xml.replace(
+                &format!("{element}/>"),
+                &format!(
+                    "{element}><ssc:LinearTransformation factor=\"{factor:?}\" offset=\"{offset:?}\"/></ssd:Connection>"
+                ),
+            );
+        }
+    }
+    xml
 }
 
 /// The SSD `xml` with component `name`'s source set to `source` and its connectors those of

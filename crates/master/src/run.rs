@@ -799,18 +799,17 @@ fn step_all(
 
 /// What watches a run as it steps: the recorder writing the results, a sweep's metrics. Each
 /// gets every communication point's outputs when they are computed; nothing is kept unless an
-/// observer keeps it.
+/// observer keeps it. An observer's error stops the run and is its failure, of the kind the
+/// observer gives it (a file it cannot write an [`Error::Io`], a name the system lacks an
+/// [`Error::UnknownName`], [`Error::Observer`] for what is the observer's own).
 pub trait Observer {
     /// Once the system is initialised, before [`Observer::start`]: reads what the observer needs
     /// of it, a Real variable by `component.variable` (a parameter such as body.mass).
-    fn initial(
-        &mut self,
-        _read: &mut dyn FnMut(&str) -> Result<f64, String>,
-    ) -> Result<(), String> {
+    fn initial(&mut self, _read: &mut dyn FnMut(&str) -> Result<f64, Error>) -> Result<(), Error> {
         Ok(())
     }
     /// Before the first point: the names (`component.variable`) of the values of each point.
-    fn start(&mut self, columns: &[String]) -> Result<(), String>;
+    fn start(&mut self, columns: &[String]) -> Result<(), Error>;
     /// How often it looks: at every n-th communication point (from the first). The master reads
     /// the outputs only at points some observer looks at.
     fn every(&self) -> usize {
@@ -818,9 +817,9 @@ pub trait Observer {
     }
     /// At each communication point it looks at: the time and the outputs, in the order of the
     /// columns.
-    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String>;
+    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error>;
     /// After the last point, or after a failure (a recorder keeps what it has).
-    fn finish(&mut self) -> Result<(), String> {
+    fn finish(&mut self) -> Result<(), Error> {
         Ok(())
     }
 }
@@ -1016,23 +1015,27 @@ impl Running {
         Ok(())
     }
 
-    /// The present value of a Real variable, by `component.variable`.
-    fn real(&mut self, name: &str) -> Result<f64, String> {
+    /// The present value of a Real variable, by `component.variable`: a name the system lacks
+    /// is an [`Error::UnknownName`], a unit failing to give it an [`Error::Unit`].
+    fn real(&mut self, name: &str) -> Result<f64, Error> {
+        let unknown = |what: String| Error::UnknownName(format!("{name}: {what}"));
         let (component, variable) = name
             .split_once('.')
-            .ok_or_else(|| format!("{name}: expected component.variable"))?;
+            .ok_or_else(|| unknown("expected component.variable".into()))?;
         let c = self
             .components
             .iter_mut()
             .find(|c| c.name == component)
-            .ok_or_else(|| format!("{name}: the system has no component {component}"))?;
+            .ok_or_else(|| unknown(format!("the system has no component {component}")))?;
         let v =
             c.md.variable(variable)
                 .filter(|v| v.ty == VarType::Real)
-                .ok_or_else(|| format!("{name}: {component} has no Real variable {variable}"))?;
+                .ok_or_else(|| unknown(format!("{component} has no Real variable {variable}")))?;
         let mut value = [0.0];
         let result = c.instance.get_real(&[v.value_reference], &mut value);
-        c.instance.check(result, "fmi2GetReal")?;
+        c.instance
+            .check(result, "fmi2GetReal")
+            .map_err(Error::Unit)?;
         Ok(value[0])
     }
 
@@ -1118,7 +1121,7 @@ impl Running {
         }
         for (o, &e) in observers.iter_mut().zip(every) {
             if at_point(k, e) {
-                o.observe(time, &self.last).map_err(Error::Observer)?;
+                o.observe(time, &self.last)?;
             }
         }
         Ok(())
@@ -1142,7 +1145,7 @@ impl Running {
             if let Some((c, time)) = stepped {
                 let ended = self.ended(c, time).map_err(Error::Unit)?;
                 for o in observers.iter_mut() {
-                    o.observe(time, &self.last).map_err(Error::Observer)?;
+                    o.observe(time, &self.last)?;
                 }
                 return Ok(Some((ended, k + 1)));
             }
@@ -1234,7 +1237,7 @@ pub fn simulate_with(
     others: &mut [&mut dyn Observer],
 ) -> Result<Summary, Error> {
     if let Some(output) = &options.output {
-        crate::record::check_output(output).map_err(Error::Experiment)?;
+        crate::record::check_output(output)?;
     }
     let selection = Selection {
         variables: options.variables.clone(),
@@ -1293,8 +1296,7 @@ pub fn simulate_observed(
             path.display()
         ))));
     }
-    let mut package = Package::open_replaced(path, &options.replacements)
-        .map_err(|e| before(Error::Package(e)))?;
+    let mut package = Package::open_replaced(path, &options.replacements).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
     let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
@@ -1305,7 +1307,7 @@ pub fn simulate_observed(
         let observed = o.initial(&mut |name| system.real(name));
         observed
             .and_then(|()| o.start(&system.columns))
-            .map_err(|e| before(Error::Observer(e)))?;
+            .map_err(before)?;
     }
     let bar = options.progress.then(|| {
         let bar = indicatif::ProgressBar::new(experiment.steps as u64);
@@ -1321,13 +1323,13 @@ pub fn simulate_observed(
         bar.finish_and_clear();
     }
     // every observer finishes, the run failed or not, so a recorder keeps what it has
-    let finished: Result<Vec<()>, String> = observers.iter_mut().map(|o| o.finish()).collect();
+    let finished: Result<Vec<()>, Error> = observers.iter_mut().map(|o| o.finish()).collect();
     let during = |error| Failure {
         error,
         stepping: true,
     };
     let ended = stepped.map_err(during)?;
-    finished.map_err(|e| during(Error::Observer(e)))?;
+    finished.map_err(during)?;
     system.terminate().map_err(during)?;
     let (steps, stop_time) = match &ended {
         Some((ended, steps)) => (*steps, ended.time),

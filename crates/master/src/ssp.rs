@@ -605,13 +605,18 @@ pub(crate) fn escape(text: &str) -> String {
 /// Refuses a document that is not one element `root` (its schema's root element, namespace
 /// aside): garbage, an empty file, a truncated one or another kind of document would otherwise
 /// read as no parameters at all. A NUL character, which XML forbids anywhere, is refused too.
-/// Every SSP file read goes through it (SSD, SSV, SSM).
-pub fn check_root(xml: &str, root: &str) -> Result<(), String> {
+/// Every SSP file read goes through it (SSD, SSV, SSM); what is wrong is an [`Error::Package`].
+pub fn check_root(xml: &str, root: &str) -> Result<(), Error> {
+    malformed(xml, root).map_or(Ok(()), |e| Err(Error::Package(e)))
+}
+
+/// What keeps `xml` from being one element `root` ([`check_root`]), if anything.
+fn malformed(xml: &str, root: &str) -> Option<String> {
     if xml.trim().is_empty() {
-        return Err(format!("empty, not an XML document with a {root}"));
+        return Some(format!("empty, not an XML document with a {root}"));
     }
     if let Some(at) = xml.find('\0') {
-        return Err(format!(
+        return Some(format!(
             "a NUL character at byte {at}, which XML forbids; refused"
         ));
     }
@@ -619,9 +624,15 @@ pub fn check_root(xml: &str, root: &str) -> Result<(), String> {
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut roots, mut depth) = (Vec::new(), 0usize);
     loop {
-        let event = reader
-            .read_event()
-            .map_err(|e| format!("not XML (at byte {}: {e})", reader.buffer_position()))?;
+        let event = match reader.read_event() {
+            Ok(event) => event,
+            Err(e) => {
+                return Some(format!(
+                    "not XML (at byte {}: {e})",
+                    reader.buffer_position()
+                ));
+            }
+        };
         match &event {
             Event::Start(e) | Event::Empty(e) => {
                 if depth == 0 {
@@ -637,15 +648,15 @@ pub fn check_root(xml: &str, root: &str) -> Result<(), String> {
         }
     }
     match roots.as_slice() {
-        [one] if one == root && depth == 0 => Ok(()),
-        [one] if one == root => Err(format!(
+        [one] if one == root && depth == 0 => None,
+        [one] if one == root => Some(format!(
             "the {root} ends before its elements are closed (a truncated file?)"
         )),
-        [] => Err(format!(
+        [] => Some(format!(
             "no XML element in it (not an XML document); expected a {root}"
         )),
-        [one] => Err(format!("its root element is {one}, not {root}")),
-        _ => Err(format!(
+        [one] => Some(format!("its root element is {one}, not {root}")),
+        _ => Some(format!(
             "{} root elements ({}); XML allows one, a {root}",
             roots.len(),
             roots.join(", ")
@@ -653,9 +664,12 @@ pub fn check_root(xml: &str, root: &str) -> Result<(), String> {
     }
 }
 
-/// The parameters of an SSV file, in order.
-pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, String> {
-    check_root(xml, "ParameterSet")?;
+/// The parameters of an SSV file, in order; a file that is not an SSV, or a value not of its
+/// type, is an [`Error::Parameter`] (a parameter set refused).
+pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, Error> {
+    if let Some(e) = malformed(xml, "ParameterSet") {
+        return Err(Error::Parameter(e));
+    }
     let mut parameters = Vec::new();
     let mut current: Option<String> = None;
     walk(xml, |name, parent, a| {
@@ -681,11 +695,14 @@ pub fn parse_ssv(xml: &str) -> Result<Vec<(String, Value)>, String> {
             _ => {}
         }
         Ok(())
-    })?;
+    })
+    .map_err(Error::Parameter)?;
     Ok(parameters)
 }
 
-pub fn parse_ssd(xml: &str) -> Result<Ssd, String> {
+/// The system an SSD describes; one that cannot be read as this project reads SSDs is an
+/// [`Error::Package`].
+pub fn parse_ssd(xml: &str) -> Result<Ssd, Error> {
     check_root(xml, "SystemStructureDescription")?;
     let mut ssd = Ssd::default();
     let mut inline: Option<String> = None;
@@ -754,9 +771,10 @@ pub fn parse_ssd(xml: &str) -> Result<Ssd, String> {
             _ => {}
         }
         Ok(())
-    })?;
+    })
+    .map_err(Error::Package)?;
     if ssd.components.is_empty() {
-        return Err("the SSD has no components".into());
+        return Err(Error::Package("the SSD has no components".into()));
     }
     Ok(ssd)
 }
@@ -987,7 +1005,8 @@ pub fn write_ssp(
         let path = sets_dir.join(format!("{set}.ssv"));
         let text =
             std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let parameters = parse_ssv(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let parameters =
+            parse_ssv(&text).map_err(|e| e.context(path.display().to_string()).chain())?;
         let expanded = crate::facts::expand(spec, &units, &parameters)
             .map_err(|e| e.context(path.display().to_string()).chain())?;
         for (instance, values) in &expanded.components {
@@ -1090,28 +1109,26 @@ pub struct Package {
 impl Package {
     /// The SSP package at `path`, or a single FMU (a `.fmu` name) as a system of one
     /// component named after its model identifier, with its own default experiment and no
-    /// parameter sets.
-    pub fn open(path: &Path) -> Result<Package, String> {
+    /// parameter sets. A file that cannot be opened is an [`Error::Io`], one that is not a
+    /// package this master can run an [`Error::Package`].
+    pub fn open(path: &Path) -> Result<Package, Error> {
         if path.extension().is_some_and(|e| e == "fmu") {
             return Self::single(path);
         }
-        let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let origin = path.display().to_string();
+        let file = std::fs::File::open(path).map_err(|source| Error::Io {
+            path: path.to_owned(),
+            source,
+        })?;
         let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| format!("{}: not an SSP package ({e})", path.display()))?;
-        crate::unpack::check_declared(
-            &archive,
-            &path.display().to_string(),
-            crate::unpack::MAX_UNPACKED_BYTES,
-        )?;
-        let xml = crate::unpack::zip_text(
-            &mut archive,
-            "SystemStructure.ssd",
-            &path.display().to_string(),
-        )?;
-        let ssd =
-            parse_ssd(&xml).map_err(|e| format!("{}: SystemStructure.ssd: {e}", path.display()))?;
-        let system_bindings = crate::facts::system_bindings(&xml)
-            .map_err(|e| e.context(path.display().to_string()).chain())?;
+            .map_err(|e| Error::Package(format!("{origin}: not an SSP package ({e})")))?;
+        crate::unpack::check_declared(&archive, &origin, crate::unpack::MAX_UNPACKED_BYTES)
+            .map_err(Error::Package)?;
+        let xml = crate::unpack::zip_text(&mut archive, "SystemStructure.ssd", &origin)
+            .map_err(Error::Package)?;
+        let ssd = parse_ssd(&xml).map_err(|e| e.context(format!("{origin}: SystemStructure.ssd")))?;
+        let system_bindings =
+            crate::facts::system_bindings(&xml).map_err(|e| e.context(origin.as_str()))?;
         Ok(Package {
             archive,
             ssd,
@@ -1127,7 +1144,7 @@ impl Package {
     pub fn open_replaced(
         path: &Path,
         replacements: &[crate::replace::Replacement],
-    ) -> Result<Package, String> {
+    ) -> Result<Package, Error> {
         let mut package = Package::open(path)?;
         for r in replacements {
             package.replace(r)?;
@@ -1138,7 +1155,7 @@ impl Package {
     /// Replaces a component's FMU by the file `r.fmu` (read from there, under the source name
     /// [`crate::replace::Replacement::source`]); its interface is checked when the system is
     /// resolved ([`crate::system::System::resolve`]).
-    pub fn replace(&mut self, r: &crate::replace::Replacement) -> Result<(), String> {
+    pub fn replace(&mut self, r: &crate::replace::Replacement) -> Result<(), Error> {
         r.check(&self.ssd)?;
         for c in self
             .ssd
@@ -1154,11 +1171,15 @@ impl Package {
         Ok(())
     }
 
-    fn single(path: &Path) -> Result<Package, String> {
-        let md = crate::unpack::read_model_description(path)?;
-        let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    fn single(path: &Path) -> Result<Package, Error> {
+        let file = std::fs::File::open(path).map_err(|source| Error::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        let md = crate::unpack::model_description_of(&file, &path.display().to_string())
+            .map_err(Error::Package)?;
         let archive = zip::ZipArchive::new(file)
-            .map_err(|e| format!("{}: not an FMU archive ({e})", path.display()))?;
+            .map_err(|e| Error::Package(format!("{}: not an FMU archive ({e})", path.display())))?;
         let experiment = md.default_experiment.clone().unwrap_or_default();
         let ssd = Ssd {
             name: md.model_identifier.clone(),
@@ -1188,24 +1209,32 @@ impl Package {
     pub fn mapping(&mut self) -> Result<crate::facts::Mapping, Error> {
         let bindings = self.system_bindings.clone();
         crate::facts::mapping_of(&bindings, |file| {
-            String::from_utf8(self.read(file)?).map_err(|e| format!("{file}: {e}"))
+            String::from_utf8(self.read(file)?)
+                .map_err(|e| Error::Package(format!("{file}: {e}")))
         })
     }
 
-    pub fn read(&mut self, name: &str) -> Result<Vec<u8>, String> {
+    /// The package's file `name` (a path inside it; a replaced component's FMU from its own
+    /// file): one missing or over the size limit is an [`Error::Package`], a file that cannot
+    /// be read an [`Error::Io`].
+    pub fn read(&mut self, name: &str) -> Result<Vec<u8>, Error> {
+        let file = |path: &Path| {
+            std::fs::read(path).map_err(|source| Error::Io {
+                path: path.to_owned(),
+                source,
+            })
+        };
         if let Some(r) = self.replaced.iter().find(|r| r.source() == name) {
-            return std::fs::read(&r.fmu).map_err(|e| format!("{}: {e}", r.fmu.display()));
+            return file(&r.fmu);
         }
         if self.single {
             // a single FMU has no other files: its one source is read whole
             return match self.ssd.components.first() {
-                Some(c) if c.source == name => {
-                    std::fs::read(&self.path).map_err(|e| format!("{}: {e}", self.path.display()))
-                }
-                _ => Err(format!(
+                Some(c) if c.source == name => file(&self.path),
+                _ => Err(Error::Package(format!(
                     "{}: a single FMU has no {name}",
                     self.path.display()
-                )),
+                ))),
             };
         }
         crate::unpack::read_entry(
@@ -1214,16 +1243,18 @@ impl Package {
             &self.path.display().to_string(),
             crate::unpack::MAX_UNPACKED_BYTES,
         )
+        .map_err(Error::Package)
     }
 
     /// Each component's name and model description, read from its FMU in the package, in the
     /// SSD's order.
-    pub fn model_descriptions(&mut self) -> Result<Vec<(String, ModelDescription)>, String> {
+    pub fn model_descriptions(&mut self) -> Result<Vec<(String, ModelDescription)>, Error> {
         let mut out = Vec::new();
         for c in self.ssd.components.clone() {
             let fmu = std::io::Cursor::new(self.read(&c.source)?);
             let origin = format!("{}: {}", c.name, c.source);
-            out.push((c.name, crate::unpack::model_description_of(fmu, &origin)?));
+            let md = crate::unpack::model_description_of(fmu, &origin).map_err(Error::Package)?;
+            out.push((c.name, md));
         }
         Ok(out)
     }

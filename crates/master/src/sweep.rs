@@ -457,7 +457,7 @@ impl Sweep {
     /// is an [`Error::Package`], a factor or metric naming what the system lacks an
     /// [`Error::UnknownName`], a level or set refused an [`Error::Parameter`], a design or
     /// metric refused an [`Error::Experiment`].
-    pub fn from_spec(spec: Spec) -> Result<Sweep, Error> {
+    pub fn new(spec: Spec) -> Result<Sweep, Error> {
         let (system, mds, mapping) = model_descriptions(&spec)?;
         let columns: Vec<String> = mds
             .iter()
@@ -490,12 +490,6 @@ impl Sweep {
             cache: Cache::unless(false),
             cancel: None,
         })
-    }
-
-    /// [`Sweep::from_spec`] with its error on one line ([`Error::chain`]), for callers that
-    /// carry messages.
-    pub fn new(spec: Spec) -> Result<Sweep, String> {
-        Ok(Sweep::from_spec(spec)?)
     }
 
     /// Stops the sweep once `flag` is set ([`crate::run::Options::cancel`]): the runs under way

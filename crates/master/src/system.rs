@@ -177,10 +177,9 @@ impl System {
     /// Opens the package at `path` and resolves it under `choice`.
     pub fn open(path: &Path, choice: &Choice) -> Result<System, Error> {
         let mut package =
-            Package::open_replaced(path, &choice.replacements).map_err(Error::Package)?;
+            Package::open_replaced(path, &choice.replacements)?;
         let mds = package
-            .model_descriptions()
-            .map_err(Error::Package)?
+            .model_descriptions()?
             .into_iter()
             .map(|(_, md)| md)
             .collect();
@@ -255,7 +254,7 @@ impl System {
                 .find(|c| c.name == r.component)
                 .expect("a replaced component is one of the system's");
             let source = self.package.originals[&r.component].clone();
-            let fmu = std::io::Cursor::new(self.package.read(&source).map_err(Error::Package)?);
+            let fmu = std::io::Cursor::new(self.package.read(&source)?);
             let original =
                 crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
             let fit = check_interface(
@@ -370,7 +369,7 @@ impl System {
             path: file.into(),
             source,
         })?;
-        let parameters = parse_ssv(&text).map_err(|e| Error::Parameter(format!("{file}: {e}")))?;
+        let parameters = parse_ssv(&text).map_err(|e| e.context(file))?;
         let missing: Vec<&str> = self
             .mapping
             .sources()
@@ -514,8 +513,9 @@ type Skipped = BTreeMap<String, std::collections::BTreeSet<String>>;
 /// The parameters of the package's SSV `file`; one that is not an SSV is refused, named (an
 /// [`Error::Parameter`]).
 fn read_ssv(package: &mut Package, file: &str) -> Result<Vec<(String, Value)>, Error> {
-    let bytes = package.read(file).map_err(Error::Parameter)?;
-    let named = |e: String| Error::Parameter(format!("{}: {file}: {e}", package.path.display()));
-    let text = String::from_utf8(bytes).map_err(|_| named("not UTF-8 text".into()))?;
-    parse_ssv(&text).map_err(named)
+    let bytes = package.read(file)?;
+    let place = format!("{}: {file}", package.path.display());
+    let text = String::from_utf8(bytes)
+        .map_err(|_| Error::Parameter(format!("{place}: not UTF-8 text")))?;
+    parse_ssv(&text).map_err(|e| e.context(place))
 }

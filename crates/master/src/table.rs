@@ -119,12 +119,6 @@ impl Table {
             read_csv(path)
         }
     }
-
-    /// [`Table::load`] with its error on one line ([`Error::chain`]), for callers that carry
-    /// messages.
-    pub fn read(path: &Path) -> Result<Table, String> {
-        Ok(Table::load(path)?)
-    }
 }
 
 /// A run's results by column name (`time` and `component.variable`), every value a number.

@@ -342,6 +342,45 @@ impl Pilot {
         );
     }
 
+    /// In the tunnel, from the eyes' wingbeat means `[left, right, ventral]`: the forward speed
+    /// that holds the mean image motion, the midline from the lateral eyes' imbalance and, with
+    /// the ventral eye, the height, as corrections of the estimate `e` and the `reference`.
+    fn tunnel_correction(
+        &mut self,
+        e: &mut Estimator,
+        reference: &mut Reference,
+        inputs: &Inputs,
+        time: f64,
+        [left, right, ventral]: [f64; 3],
+    ) {
+        let (s, period) = (self.settings, self.period());
+        let (speed, image_motion) = (inputs.reference_speed, inputs.reference_image_motion);
+        // Srinivasan: hold the mean image motion; the response grows with speed below its peak
+        reference.speed = Some(if image_motion > 0.0 {
+            // the LQR acts on the wingbeat's means, the PD loops on the estimate
+            let forward = if self.controller.lqr.is_some() {
+                self.mean.of(e).velocity_world.x
+            } else {
+                e.velocity_world.x
+            };
+            forward + speed * (image_motion - 0.5 * (left + right)) / image_motion
+        } else {
+            speed
+        });
+        // centre on the midline (y = 0): the nearer wall's response is the smaller, so the
+        // eyes read the offset as -imbalance half-widths, fused with the accelerometer
+        reference.position_world.y = 0.0;
+        if !s.ground_truth {
+            let crossover = self.controller.gains.wall_crossover;
+            e.correct_position(1, -s.half_width * self.imbalance, crossover, period);
+        }
+        if s.ventral && time >= s.ventral_start && !s.ground_truth {
+            let floor = inputs.reference_position_world.z - s.clearance;
+            let lateral = 0.5 * (left + right);
+            self.ventral_correction(e, time, floor, ventral, lateral);
+        }
+    }
+
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
     fn update(&mut self, inputs: &Inputs, time: f64) {
         let (s, period) = (self.settings, self.period());
@@ -360,7 +399,8 @@ impl Pilot {
             self.next_update += period;
             return;
         }
-        let [left, right, ventral] = self.mean.eyes();
+        let eyes = self.mean.eyes();
+        let [left, right, _] = eyes;
         self.imbalance = if left + right > 0.0 {
             (left - right) / (left + right)
         } else {
@@ -377,30 +417,7 @@ impl Pilot {
         // the LQR acts on the wingbeat's means (its model's state), the PD loops on the estimate
         let averaged = self.controller.lqr.is_some();
         if s.tunnel {
-            let (speed, image_motion) = (inputs.reference_speed, inputs.reference_image_motion);
-            // Srinivasan: hold the mean image motion; the response grows with speed below its peak
-            reference.speed = Some(if image_motion > 0.0 {
-                let forward = if averaged {
-                    self.mean.of(&e).velocity_world.x
-                } else {
-                    e.velocity_world.x
-                };
-                forward + speed * (image_motion - 0.5 * (left + right)) / image_motion
-            } else {
-                speed
-            });
-            // centre on the midline (y = 0): the nearer wall's response is the smaller, so the
-            // eyes read the offset as -imbalance half-widths, fused with the accelerometer
-            reference.position_world.y = 0.0;
-            if !s.ground_truth {
-                let crossover = self.controller.gains.wall_crossover;
-                e.correct_position(1, -s.half_width * self.imbalance, crossover, period);
-            }
-            if s.ventral && time >= s.ventral_start && !s.ground_truth {
-                let floor = inputs.reference_position_world.z - s.clearance;
-                let lateral = 0.5 * (left + right);
-                self.ventral_correction(&mut e, time, floor, ventral, lateral);
-            }
+            self.tunnel_correction(&mut e, &mut reference, inputs, time, eyes);
         }
         if let Some(eye) = s.floor_eye.filter(|_| !s.tunnel && !s.ground_truth) {
             let head = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s.head_pitch);

@@ -4,6 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use vifs_master::format::{quantity, significant};
+use vifs_master::error::Error;
 use vifs_master::run::{self, Summary};
 use vifs_physics::body::euler_zyx;
 use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
@@ -169,7 +170,7 @@ fn upside_down(q: &Quaternion<f64>) -> bool {
 }
 
 impl run::Observer for Tumble {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<(), Error> {
         let column = |c: &str, p: &str| {
             let name = format!("{c}{QUATERNION}{p}");
             columns.iter().position(|n| *n == name)
@@ -192,7 +193,7 @@ impl run::Observer for Tumble {
         Self::EVERY
     }
 
-    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), String> {
+    fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         if self.component.is_none() || self.turned_over.is_some() {
             return Ok(());
         }

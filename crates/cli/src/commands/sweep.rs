@@ -91,7 +91,7 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
             .map(|r| format!("{}={}", r.component, r.fmu.display()))
             .collect(),
     };
-    let mut design = sweep::Sweep::from_spec(spec)?.cancel_on(on_signals()?);
+    let mut design = sweep::Sweep::new(spec)?.cancel_on(on_signals()?);
     if run.no_cache {
         design = design.without_cache();
     }
