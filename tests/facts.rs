@@ -49,7 +49,10 @@ struct ReadBack {
 }
 
 impl Observer for ReadBack {
-    fn initial(&mut self, read: &mut dyn FnMut(&str) -> Result<f64, vifs_master::error::Error>) -> Result<(), vifs_master::error::Error> {
+    fn initial(
+        &mut self,
+        read: &mut dyn FnMut(&str) -> Result<f64, vifs_master::error::Error>,
+    ) -> Result<(), vifs_master::error::Error> {
         self.values = self
             .names
             .iter()

@@ -8,10 +8,10 @@ mod batch;
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
+use vifs_master::error::Error;
 use vifs_master::flight::{
     Controller, Flight as MasterFlight, FlightOptions, Snapshot as MasterSnapshot,
 };
-use vifs_master::error::Error;
 use vifs_master::run::{Ended, Observer, Options, simulate_observed};
 use vifs_master::ssp::Value;
 use vifs_master::sweep::{Settings, Spec, Sweep as MasterSweep};
@@ -161,7 +161,7 @@ impl Sweep {
         };
         py.detach(|| vifs_master::sweep::run(&self.0, &stem, &settings))
             .map(|report| report.csv)
-            .map_err(PyValueError::new_err)
+            .map_err(|e| python_error(&e))
     }
 
     /// Runs design point `index` (a failure is the row's status and error).

@@ -9,6 +9,8 @@
 use std::fs::{File, OpenOptions, TryLockError};
 use std::path::{Path, PathBuf};
 
+use crate::error::Error;
+
 /// An exclusive claim on a file, held as long as the value lives; removed when it is dropped
 /// (unless persisted under another name).
 pub struct Claim {
@@ -38,16 +40,19 @@ pub(crate) fn still_at(file: &File, path: &Path) -> bool {
 
 impl Claim {
     /// Claims `path`, creating it and its folder if need be (its content kept); `None` if
-    /// another process holds it.
-    pub fn try_take(path: &Path) -> Result<Option<Claim>, String> {
+    /// another process holds it. A file or folder that cannot be made is an [`Error::Io`].
+    pub fn try_take(path: &Path) -> Result<Option<Claim>, Error> {
         if let Some(folder) = path.parent().filter(|f| !f.as_os_str().is_empty()) {
-            std::fs::create_dir_all(folder).map_err(|e| format!("{}: {e}", folder.display()))?;
+            std::fs::create_dir_all(folder).map_err(|source| Error::Io {
+                path: folder.to_owned(),
+                source,
+            })?;
         }
         Self::try_open(path, true)
     }
 
-    fn try_open(path: &Path, create: bool) -> Result<Option<Claim>, String> {
-        let failed = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    fn try_open(path: &Path, create: bool) -> Result<Option<Claim>, Error> {
+        let failed = |e: &dyn std::fmt::Display| Error::io(path, e.to_string());
         // a holder that renames the file away as we open it leaves us a file by another name:
         // open again (a few times at most: each retry follows another process's completion)
         for _ in 0..64 {
@@ -86,12 +91,11 @@ impl Claim {
     }
 
     /// Renames the claimed file to `to` (replacing what is there, atomically) and ends the claim.
-    pub fn persist(mut self, to: &Path) -> Result<(), String> {
+    pub fn persist(mut self, to: &Path) -> Result<(), Error> {
         std::fs::rename(&self.path, to).map_err(|e| {
-            format!(
-                "cannot rename {} to {}: {e}",
-                self.path.display(),
-                to.display()
+            Error::io(
+                &self.path,
+                format!("cannot rename it to {}: {e}", to.display()),
             )
         })?;
         self.owned = false;
@@ -124,20 +128,23 @@ impl Partial {
     }
 
     /// Starts writing `target`; refused while another process writes it. A `.partial` left by
-    /// a process that died is taken over and emptied.
-    pub fn create(target: &Path) -> Result<Partial, String> {
+    /// a process that died is taken over and emptied. An [`Error::Io`] on `target` where it
+    /// cannot be written.
+    pub fn create(target: &Path) -> Result<Partial, Error> {
         let partial = Self::partial_path(target);
         let claim = Claim::try_take(&partial)?.ok_or_else(|| {
-            format!(
-                "{}: another run is writing it ({} is locked); refused: wait for it or choose another output",
-                target.display(),
-                partial.display()
+            Error::io(
+                target,
+                format!(
+                    "another run is writing it ({} is locked); refused: wait for it or choose another output",
+                    partial.display()
+                ),
             )
         })?;
-        claim
-            .file()
-            .set_len(0)
-            .map_err(|e| format!("{}: {e}", partial.display()))?;
+        claim.file().set_len(0).map_err(|source| Error::Io {
+            path: partial.clone(),
+            source,
+        })?;
         Ok(Partial {
             target: target.to_owned(),
             claim,
@@ -149,7 +156,7 @@ impl Partial {
     }
 
     /// Moves the complete file to its name. Dropped instead, the partial file is removed.
-    pub fn persist(self) -> Result<(), String> {
+    pub fn persist(self) -> Result<(), Error> {
         self.claim.persist(&self.target)
     }
 }
@@ -246,6 +253,8 @@ mod tests {
         let first = Partial::create(&target).unwrap();
         std::io::Write::write_all(&mut first.file(), b"a\n1\n").unwrap();
         let e = Partial::create(&target).err().unwrap();
+        assert_eq!(e.kind(), crate::error::Kind::Io);
+        let e = e.chain();
         assert!(e.contains("another run is writing it"), "{e}");
         assert!(
             !target.exists(),

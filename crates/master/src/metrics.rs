@@ -285,7 +285,10 @@ impl Observer for Accumulator {
             for d in &m.divisors {
                 let value = read(d).map_err(|e| e.context(format!("metric {}", m.name)))?;
                 if value == 0.0 || !value.is_finite() {
-                    return Err(Error::Parameter(format!("metric {}: {d} is {value}", m.name)));
+                    return Err(Error::Parameter(format!(
+                        "metric {}: {d} is {value}",
+                        m.name
+                    )));
                 }
                 s.scale /= value;
             }

@@ -181,7 +181,7 @@ impl Recorder {
         if self.path.metadata().is_ok_and(|m| !m.is_file()) {
             return File::create(&self.path).map_err(|e| self.error(e));
         }
-        let partial = Partial::create(&self.path).map_err(Error::Observer)?;
+        let partial = Partial::create(&self.path)?;
         let file = partial.file().try_clone().map_err(|e| self.error(e))?;
         self.partial = Some(partial);
         Ok(file)
@@ -276,7 +276,7 @@ impl Observer for Recorder {
         let writer = self.writer.take().expect("checked above");
         writer.finish().map_err(|e| self.error(e))?;
         if let Some(partial) = self.partial.take() {
-            partial.persist().map_err(Error::Observer)?;
+            partial.persist()?;
         }
         self.written = true;
         Ok(())

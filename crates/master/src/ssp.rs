@@ -1126,7 +1126,8 @@ impl Package {
             .map_err(Error::Package)?;
         let xml = crate::unpack::zip_text(&mut archive, "SystemStructure.ssd", &origin)
             .map_err(Error::Package)?;
-        let ssd = parse_ssd(&xml).map_err(|e| e.context(format!("{origin}: SystemStructure.ssd")))?;
+        let ssd =
+            parse_ssd(&xml).map_err(|e| e.context(format!("{origin}: SystemStructure.ssd")))?;
         let system_bindings =
             crate::facts::system_bindings(&xml).map_err(|e| e.context(origin.as_str()))?;
         Ok(Package {
@@ -1209,8 +1210,7 @@ impl Package {
     pub fn mapping(&mut self) -> Result<crate::facts::Mapping, Error> {
         let bindings = self.system_bindings.clone();
         crate::facts::mapping_of(&bindings, |file| {
-            String::from_utf8(self.read(file)?)
-                .map_err(|e| Error::Package(format!("{file}: {e}")))
+            String::from_utf8(self.read(file)?).map_err(|e| Error::Package(format!("{file}: {e}")))
         })
     }
 

@@ -861,21 +861,22 @@ fn record(row: &Row) -> Vec<String> {
 }
 
 /// The rows of an earlier run of the same sweep from its CSV; a row cut short (the sweep was
-/// killed while writing it) ends the reading. A table of another sweep is refused.
-fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
+/// killed while writing it) ends the reading. A table of another sweep is refused (an
+/// [`Error::Experiment`]).
+fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, Error> {
     let mut rows = BTreeMap::new();
     let Ok(mut reader) = csv::Reader::from_path(path) else {
         return Ok(rows);
     };
     let other = |why: String| {
-        format!(
+        Error::Experiment(format!(
             "{} holds another sweep ({why}): remove it, or write this one elsewhere",
             path.display()
-        )
+        ))
     };
     let header: Vec<String> = reader
         .headers()
-        .map_err(|e| format!("{}: {e}", path.display()))?
+        .map_err(|e| Error::io(path, e))?
         .iter()
         .map(String::from)
         .collect();
@@ -931,7 +932,7 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
 
 /// Claims the table `<stem>` for this process (`<stem>.lock`, holding its PID): two sweeps
 /// appending to one table would mix their rows.
-fn claim_table(stem: &Path) -> Result<Claim, String> {
+fn claim_table(stem: &Path) -> Result<Claim, Error> {
     let lock = stem.with_extension("lock");
     match Claim::try_take(&lock)? {
         Some(claim) => {
@@ -944,11 +945,13 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
         }
         None => {
             let owner = std::fs::read_to_string(&lock).unwrap_or_default();
-            Err(format!(
-                "{}: another sweep is writing this table (process {}, holding {}); refused: wait for it or choose another --output",
-                stem.with_extension("csv").display(),
-                owner.trim(),
-                lock.display()
+            Err(Error::io(
+                &stem.with_extension("csv"),
+                format!(
+                    "another sweep is writing this table (process {}, holding {}); refused: wait for it or choose another --output",
+                    owner.trim(),
+                    lock.display()
+                ),
             ))
         }
     }
@@ -957,16 +960,17 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
 /// What decides a sweep's rows besides its design points: the specification with the package
 /// by its content (a table moved with its package resumes; a package rebuilt differently does
 /// not), without the limits that only refuse.
-fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Value>, Error> {
     use sha2::Digest;
-    let bytes =
-        std::fs::read(&spec.package).map_err(|e| format!("{}: {e}", spec.package.display()))?;
+    let bytes = std::fs::read(&spec.package).map_err(|source| Error::Io {
+        path: spec.package.clone(),
+        source,
+    })?;
     let digest: String = sha2::Sha256::digest(&bytes)
         .iter()
         .map(|b| format!("{b:02x}"))
         .collect();
-    let serde_json::Value::Object(mut fields) =
-        serde_json::to_value(spec).map_err(|e| e.to_string())?
+    let serde_json::Value::Object(mut fields) = serde_json::to_value(spec).expect("a Spec is JSON")
     else {
         unreachable!("a Spec is a struct")
     };
@@ -978,8 +982,9 @@ fn specification(spec: &Spec) -> Result<serde_json::Map<String, serde_json::Valu
 
 /// Refuses to resume a table made by another specification (another stop time, set, package...:
 /// its rows would be kept as if they were this sweep's), naming what differs; records this
-/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume.
-fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), String> {
+/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume. A table
+/// that cannot be resumed is an [`Error::Experiment`].
+fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), Error> {
     let record = stem.with_extension("sweep.json");
     let ours = specification(&sweep.spec)?;
     if resuming {
@@ -987,11 +992,11 @@ fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), 
             .ok()
             .and_then(|bytes| serde_json::from_slice(&bytes).ok())
             .ok_or_else(|| {
-                format!(
+                Error::Experiment(format!(
                     "{} holds rows but {} (the record of the sweep that made them) is missing or unreadable: remove the table, or write this sweep elsewhere",
                     stem.with_extension("csv").display(),
                     record.display()
-                )
+                ))
             })?;
         let differ: Vec<String> = ours
             .iter()
@@ -1002,17 +1007,21 @@ fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), 
             })
             .collect();
         if !differ.is_empty() {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "{} holds a sweep of another specification: {}; remove it, or write this sweep elsewhere",
                 stem.with_extension("csv").display(),
                 differ.join(", ")
-            ));
+            )));
         }
     }
-    let text = serde_json::to_string_pretty(&ours).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string_pretty(&ours).expect("a map is JSON");
     let partial = crate::files::Partial::create(&record)?;
-    std::io::Write::write_all(&mut partial.file(), text.as_bytes())
-        .map_err(|e| format!("{}: {e}", record.display()))?;
+    std::io::Write::write_all(&mut partial.file(), text.as_bytes()).map_err(|source| {
+        Error::Io {
+            path: record.clone(),
+            source,
+        }
+    })?;
     partial.persist()
 }
 
@@ -1026,15 +1035,20 @@ pub fn threads(jobs: Option<usize>, runs: usize) -> usize {
 /// Runs every design point not yet in the table `<stem>.csv` on all cores (or `jobs`), each row
 /// appended to the CSV as it finishes, so the same command again resumes; then writes the table
 /// in run order as `<stem>.csv` and `<stem>.parquet`. A sweep cancelled ([`Sweep::cancel_on`])
-/// writes the table of the rows finished; the runs it stopped are not rows.
-pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, String> {
+/// writes the table of the rows finished; the runs it stopped are not rows. A table that cannot
+/// be written is an [`Error::Io`] on it, one that cannot be resumed an [`Error::Experiment`] (a
+/// failed run is a row, not an error).
+pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, Error> {
     let csv_path = stem.with_extension("csv");
     let parquet_path = stem.with_extension("parquet");
     let _claim = claim_table(stem)?;
     let (kept_rows, missing) = resume(sweep, stem, &csv_path, settings.retry_failed)?;
     let kept = kept_rows.len();
     if let Some(dir) = &settings.trajectories {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+            path: dir.clone(),
+            source,
+        })?;
     }
     let threads = threads(settings.jobs, missing.len());
     let wall = Instant::now();
@@ -1066,7 +1080,7 @@ fn resume(
     stem: &Path,
     csv_path: &Path,
     retry_failed: bool,
-) -> Result<(Vec<Row>, Vec<usize>), String> {
+) -> Result<(Vec<Row>, Vec<usize>), Error> {
     let mut done = journal(sweep, csv_path)?;
     same_specification(sweep, stem, !done.is_empty())?;
     if retry_failed {
@@ -1101,23 +1115,28 @@ fn run_missing(
     settings: &Settings,
     threads: usize,
     csv_path: &Path,
-) -> Result<Vec<Row>, String> {
+) -> Result<Vec<Row>, Error> {
     let file = std::fs::OpenOptions::new()
         .append(true)
         .open(csv_path)
-        .map_err(|e| format!("{}: {e}", csv_path.display()))?;
+        .map_err(|source| Error::Io {
+            path: csv_path.to_owned(),
+            source,
+        })?;
     let writer = Mutex::new(
         csv::WriterBuilder::new()
             .has_headers(false)
             .from_writer(file),
     );
     let new_rows = Mutex::new(Vec::with_capacity(missing.len()));
-    let failure = Mutex::new(None::<String>);
+    let failure = Mutex::new(None::<Error>);
     let bar = progress(settings, missing.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| {
+            Error::Experiment(format!("cannot start {threads} threads for the sweep: {e}"))
+        })?;
     let failed = std::sync::atomic::AtomicUsize::new(0);
     pool.install(|| {
         missing.par_iter().for_each(|&i| {
@@ -1144,7 +1163,7 @@ fn run_missing(
                 failure
                     .lock()
                     .unwrap_or_else(|e| e.into_inner())
-                    .get_or_insert(format!("{}: {e}", csv_path.display()));
+                    .get_or_insert(Error::io(csv_path, e));
             }
             drop(w);
             new_rows.lock().unwrap_or_else(|e| e.into_inner()).push(row);

@@ -176,8 +176,7 @@ impl std::fmt::Debug for System {
 impl System {
     /// Opens the package at `path` and resolves it under `choice`.
     pub fn open(path: &Path, choice: &Choice) -> Result<System, Error> {
-        let mut package =
-            Package::open_replaced(path, &choice.replacements)?;
+        let mut package = Package::open_replaced(path, &choice.replacements)?;
         let mds = package
             .model_descriptions()?
             .into_iter()

@@ -169,6 +169,11 @@ pub fn module_name(unit: &str) -> String {
     out
 }
 
+/// An `xs:boolean` attribute: `true` or `1` (`false`, `0` or none: false).
+fn xs_boolean(value: Option<&String>) -> bool {
+    matches!(value.map(String::as_str), Some("true" | "1"))
+}
+
 /// Walks the elements of `xml`, giving each its local name (namespace prefix dropped), its
 /// parent's local name and its attributes. Shared by this crate and the SSD/SSV readers.
 pub fn walk(
@@ -547,7 +552,7 @@ impl ModelDescription {
 
     /// A capability flag of `<CoSimulation>` (`false` where not written).
     fn flag(&self, attribute: &str) -> bool {
-        self.co_simulation.get(attribute).map(String::as_str) == Some("true")
+        xs_boolean(self.co_simulation.get(attribute))
     }
 
     /// `canInterpolateInputs`: the unit takes `fmi2SetRealInputDerivatives`.
@@ -768,7 +773,7 @@ impl ModelDescription {
                         self.model_identifier
                     ));
                 }
-                let flag = |a: &str| me.get(a).map(String::as_str) == Some("true");
+                let flag = |a: &str| xs_boolean(me.get(a));
                 if flag("providesDirectionalDerivative")
                     != self.flag("providesDirectionalDerivative")
                 {
@@ -899,6 +904,19 @@ mod tests {
   <ModelStructure><Outputs><Unknown index="2" dependencies="1"/></Outputs>
     <InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns></ModelStructure>
 </fmiModelDescription>"#;
+
+    #[test]
+    fn a_capability_flag_is_an_xs_boolean() {
+        let flagged = |value: &str| {
+            let co_simulation =
+                format!(r#"<CoSimulation modelIdentifier="M" canInterpolateInputs="{value}"/>"#);
+            let xml = GOOD.replace(r#"<CoSimulation modelIdentifier="M"/>"#, &co_simulation);
+            parse(&xml).unwrap().can_interpolate_inputs()
+        };
+        assert!(flagged("true") && flagged("1"));
+        assert!(!flagged("false") && !flagged("0"));
+        assert!(!parse(GOOD).unwrap().can_interpolate_inputs());
+    }
 
     #[test]
     fn inputs_read_only_while_a_parameter_is_true_are_unread_while_it_is_false() {

@@ -3,8 +3,8 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use vifs_master::format::{quantity, significant};
 use vifs_master::error::Error;
+use vifs_master::format::{quantity, significant};
 use vifs_master::run::{self, Summary};
 use vifs_physics::body::euler_zyx;
 use vifs_physics::nalgebra::{Quaternion, UnitQuaternion};
