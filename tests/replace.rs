@@ -378,7 +378,7 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
         let _ = std::fs::remove_file(stem.with_extension("parquet"));
         let report = run(&Sweep::new(spec).unwrap(), &stem, &Settings::default()).unwrap();
         assert_eq!((report.runs, report.failed), (2, 0));
-        let table = Table::read(&stem.with_extension("csv")).unwrap();
+        let table = Table::load(&stem.with_extension("csv")).unwrap();
         let z = table.names.iter().position(|n| n == "z").unwrap();
         match &table.columns[z] {
             Column::Float(z) => z.clone(),
@@ -397,7 +397,7 @@ fn a_sweep_flies_the_replaced_unit_under_every_run() {
         ..Spec::default()
     };
     let e = Sweep::new(spec).err().expect("refused");
-    assert!(e.contains("different dimensions"), "{e}");
+    assert!(e.chain().contains("different dimensions"), "{}", e.chain());
 }
 
 #[test]
@@ -414,18 +414,27 @@ fn a_sweep_among_fmus_checks_each_before_any_run() {
     let wind = fmu("Wind");
     // the misfit is named by its label, before any run
     let vary = format!("wind=ours={},kg={}", wind.display(), misfit.display());
-    let e = Sweep::new(among(vary, Vec::new())).err().expect("refused");
+    let e = Sweep::new(among(vary, Vec::new()))
+        .err()
+        .expect("refused")
+        .chain();
     assert!(
         e.contains("--vary wind: kg") && e.contains("different dimensions"),
         "{e}"
     );
     // a component varied and replaced at once, and two FMUs under one label
     let vary = format!("wind={},{}", wind.display(), wind.display());
-    let e = Sweep::new(among(vary, Vec::new())).err().expect("refused");
+    let e = Sweep::new(among(vary, Vec::new()))
+        .err()
+        .expect("refused")
+        .chain();
     assert!(e.contains("two FMUs are labelled Wind"), "{e}");
     let vary = format!("wind={}", wind.display());
     let replace = vec![format!("wind={}", wind.display())];
-    let e = Sweep::new(among(vary, replace)).err().expect("refused");
+    let e = Sweep::new(among(vary, replace))
+        .err()
+        .expect("refused")
+        .chain();
     assert!(
         e.contains("both varied") && e.contains("and replaced"),
         "{e}"

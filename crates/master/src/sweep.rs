@@ -92,10 +92,10 @@ pub struct Spec {
 
 impl Spec {
     /// The components replaced, parsed.
-    pub fn replacements(&self) -> Result<Vec<crate::replace::Replacement>, String> {
+    pub fn replacements(&self) -> Result<Vec<crate::replace::Replacement>, Error> {
         self.replace
             .iter()
-            .map(|r| crate::replace::Replacement::parse(r))
+            .map(|r| crate::replace::Replacement::parse(r).map_err(Error::Experiment))
             .collect()
     }
 }
@@ -463,7 +463,7 @@ pub struct Sweep {
 /// facts: the package resolved under the spec's set and assignments, which are so checked once
 /// before any run.
 fn model_descriptions(spec: &Spec, also: Option<Replacement>) -> Result<Resolved, Error> {
-    let mut replacements = spec.replacements().map_err(Error::Experiment)?;
+    let mut replacements = spec.replacements()?;
     replacements.extend(also);
     let choice = Choice {
         parameter_set: spec.parameter_set.clone(),
@@ -510,7 +510,7 @@ impl Resolved {
 /// component of `system`), and the texts of the other factors. A component both varied and
 /// replaced, or varied twice, is refused.
 fn variants(spec: &Spec, system: &Resolved) -> Result<(Vec<Variants>, Vec<String>), Error> {
-    let replaced = spec.replacements().map_err(Error::Experiment)?;
+    let replaced = spec.replacements()?;
     let mut variants: Vec<Variants> = Vec::new();
     let mut others = Vec::new();
     for text in &spec.vary {
@@ -573,7 +573,7 @@ impl Sweep {
     /// is an [`Error::Package`], a factor or metric naming what the system lacks an
     /// [`Error::UnknownName`], a level or set refused an [`Error::Parameter`], a design or
     /// metric refused an [`Error::Experiment`].
-    pub fn from_spec(spec: Spec) -> Result<Sweep, Error> {
+    pub fn new(spec: Spec) -> Result<Sweep, Error> {
         let base = model_descriptions(&spec, None)?;
         let (variants, texts) = variants(&spec, &base)?;
         // each FMU of a varied component checked once, here: its interface, and the factors and
@@ -620,12 +620,6 @@ impl Sweep {
             cache: Cache::unless(false),
             cancel: None,
         })
-    }
-
-    /// [`Sweep::from_spec`] with its error on one line ([`Error::chain`]), for callers that
-    /// carry messages.
-    pub fn new(spec: Spec) -> Result<Sweep, String> {
-        Ok(Sweep::from_spec(spec)?)
     }
 
     /// Stops the sweep once `flag` is set ([`crate::run::Options::cancel`]): the runs under way
@@ -684,7 +678,7 @@ impl Sweep {
     }
 
     /// The components replaced in run `index`: the spec's, and each varied one by its FMU.
-    fn replacements(&self, levels: &[usize]) -> Result<Vec<Replacement>, String> {
+    fn replacements(&self, levels: &[usize]) -> Result<Vec<Replacement>, Error> {
         let mut replacements = self.spec.replacements()?;
         let chosen = self.variants.iter().zip(levels);
         replacements.extend(chosen.map(|(v, &l)| v.replacement(l)));
@@ -821,7 +815,7 @@ impl Sweep {
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
             unpacked: Some(self.unpacked(unpack_dir, &levels).map_err(Error::Package)?),
-            replacements: self.replacements(&levels).map_err(Error::Package)?,
+            replacements: self.replacements(&levels)?,
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),
             ..Options::default()
@@ -1057,21 +1051,22 @@ fn record(row: &Row) -> Vec<String> {
 }
 
 /// The rows of an earlier run of the same sweep from its CSV; a row cut short (the sweep was
-/// killed while writing it) ends the reading. A table of another sweep is refused.
-fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
+/// killed while writing it) ends the reading. A table of another sweep is refused (an
+/// [`Error::Experiment`]).
+fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, Error> {
     let mut rows = BTreeMap::new();
     let Ok(mut reader) = csv::Reader::from_path(path) else {
         return Ok(rows);
     };
     let other = |why: String| {
-        format!(
+        Error::Experiment(format!(
             "{} holds another sweep ({why}): remove it, or write this one elsewhere",
             path.display()
-        )
+        ))
     };
     let header: Vec<String> = reader
         .headers()
-        .map_err(|e| format!("{}: {e}", path.display()))?
+        .map_err(|e| Error::io(path, e))?
         .iter()
         .map(String::from)
         .collect();
@@ -1138,7 +1133,7 @@ fn journal(sweep: &Sweep, path: &Path) -> Result<BTreeMap<usize, Row>, String> {
 
 /// Claims the table `<stem>` for this process (`<stem>.lock`, holding its PID): two sweeps
 /// appending to one table would mix their rows.
-fn claim_table(stem: &Path) -> Result<Claim, String> {
+fn claim_table(stem: &Path) -> Result<Claim, Error> {
     let lock = stem.with_extension("lock");
     match Claim::try_take(&lock)? {
         Some(claim) => {
@@ -1151,20 +1146,25 @@ fn claim_table(stem: &Path) -> Result<Claim, String> {
         }
         None => {
             let owner = std::fs::read_to_string(&lock).unwrap_or_default();
-            Err(format!(
-                "{}: another sweep is writing this table (process {}, holding {}); refused: wait for it or choose another --output",
-                stem.with_extension("csv").display(),
-                owner.trim(),
-                lock.display()
+            Err(Error::io(
+                &stem.with_extension("csv"),
+                format!(
+                    "another sweep is writing this table (process {}, holding {}); refused: wait for it or choose another --output",
+                    owner.trim(),
+                    lock.display()
+                ),
             ))
         }
     }
 }
 
 /// The SHA-256 of the file at `path`, in hex.
-fn sha256(path: &Path) -> Result<String, String> {
+fn sha256(path: &Path) -> Result<String, Error> {
     use sha2::Digest;
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+        path: path.to_owned(),
+        source,
+    })?;
     Ok(sha2::Sha256::digest(&bytes)
         .iter()
         .map(|b| format!("{b:02x}"))
@@ -1174,7 +1174,7 @@ fn sha256(path: &Path) -> Result<String, String> {
 /// What decides a sweep's rows besides its design points: the specification with the package
 /// and the FMUs replacing components by their content (a table moved with its package resumes;
 /// a package or FMU rebuilt differently does not), without the limits that only refuse.
-fn specification(sweep: &Sweep) -> Result<serde_json::Map<String, serde_json::Value>, String> {
+fn specification(sweep: &Sweep) -> Result<serde_json::Map<String, serde_json::Value>, Error> {
     let spec = &sweep.spec;
     let digest = sha256(&spec.package)?;
     let mut fmus = serde_json::Map::new();
@@ -1183,8 +1183,7 @@ fn specification(sweep: &Sweep) -> Result<serde_json::Map<String, serde_json::Va
     for path in paths.chain(varied.map(|(_, path)| path.clone())) {
         fmus.insert(path.display().to_string(), sha256(&path)?.into());
     }
-    let serde_json::Value::Object(mut fields) =
-        serde_json::to_value(spec).map_err(|e| e.to_string())?
+    let serde_json::Value::Object(mut fields) = serde_json::to_value(spec).expect("a Spec is JSON")
     else {
         unreachable!("a Spec is a struct")
     };
@@ -1199,8 +1198,9 @@ fn specification(sweep: &Sweep) -> Result<serde_json::Map<String, serde_json::Va
 
 /// Refuses to resume a table made by another specification (another stop time, set, package...:
 /// its rows would be kept as if they were this sweep's), naming what differs; records this
-/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume.
-fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), String> {
+/// sweep's specification beside the table (`<stem>.sweep.json`) for the next resume. A table
+/// that cannot be resumed is an [`Error::Experiment`].
+fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), Error> {
     let record = stem.with_extension("sweep.json");
     let ours = specification(sweep)?;
     if resuming {
@@ -1208,11 +1208,11 @@ fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), 
             .ok()
             .and_then(|bytes| serde_json::from_slice(&bytes).ok())
             .ok_or_else(|| {
-                format!(
+                Error::Experiment(format!(
                     "{} holds rows but {} (the record of the sweep that made them) is missing or unreadable: remove the table, or write this sweep elsewhere",
                     stem.with_extension("csv").display(),
                     record.display()
-                )
+                ))
             })?;
         let differ: Vec<String> = ours
             .iter()
@@ -1223,17 +1223,21 @@ fn same_specification(sweep: &Sweep, stem: &Path, resuming: bool) -> Result<(), 
             })
             .collect();
         if !differ.is_empty() {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "{} holds a sweep of another specification: {}; remove it, or write this sweep elsewhere",
                 stem.with_extension("csv").display(),
                 differ.join(", ")
-            ));
+            )));
         }
     }
-    let text = serde_json::to_string_pretty(&ours).map_err(|e| e.to_string())?;
+    let text = serde_json::to_string_pretty(&ours).expect("a map is JSON");
     let partial = crate::files::Partial::create(&record)?;
-    std::io::Write::write_all(&mut partial.file(), text.as_bytes())
-        .map_err(|e| format!("{}: {e}", record.display()))?;
+    std::io::Write::write_all(&mut partial.file(), text.as_bytes()).map_err(|source| {
+        Error::Io {
+            path: record.clone(),
+            source,
+        }
+    })?;
     partial.persist()
 }
 
@@ -1247,15 +1251,20 @@ pub fn threads(jobs: Option<usize>, runs: usize) -> usize {
 /// Runs every design point not yet in the table `<stem>.csv` on all cores (or `jobs`), each row
 /// appended to the CSV as it finishes, so the same command again resumes; then writes the table
 /// in run order as `<stem>.csv` and `<stem>.parquet`. A sweep cancelled ([`Sweep::cancel_on`])
-/// writes the table of the rows finished; the runs it stopped are not rows.
-pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, String> {
+/// writes the table of the rows finished; the runs it stopped are not rows. A table that cannot
+/// be written is an [`Error::Io`] on it, one that cannot be resumed an [`Error::Experiment`] (a
+/// failed run is a row, not an error).
+pub fn run(sweep: &Sweep, stem: &Path, settings: &Settings) -> Result<Report, Error> {
     let csv_path = stem.with_extension("csv");
     let parquet_path = stem.with_extension("parquet");
     let _claim = claim_table(stem)?;
     let (kept_rows, missing) = resume(sweep, stem, &csv_path, settings.retry_failed)?;
     let kept = kept_rows.len();
     if let Some(dir) = &settings.trajectories {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+            path: dir.clone(),
+            source,
+        })?;
     }
     let threads = threads(settings.jobs, missing.len());
     let wall = Instant::now();
@@ -1287,7 +1296,7 @@ fn resume(
     stem: &Path,
     csv_path: &Path,
     retry_failed: bool,
-) -> Result<(Vec<Row>, Vec<usize>), String> {
+) -> Result<(Vec<Row>, Vec<usize>), Error> {
     let mut done = journal(sweep, csv_path)?;
     same_specification(sweep, stem, !done.is_empty())?;
     if retry_failed {
@@ -1322,23 +1331,28 @@ fn run_missing(
     settings: &Settings,
     threads: usize,
     csv_path: &Path,
-) -> Result<Vec<Row>, String> {
+) -> Result<Vec<Row>, Error> {
     let file = std::fs::OpenOptions::new()
         .append(true)
         .open(csv_path)
-        .map_err(|e| format!("{}: {e}", csv_path.display()))?;
+        .map_err(|source| Error::Io {
+            path: csv_path.to_owned(),
+            source,
+        })?;
     let writer = Mutex::new(
         csv::WriterBuilder::new()
             .has_headers(false)
             .from_writer(file),
     );
     let new_rows = Mutex::new(Vec::with_capacity(missing.len()));
-    let failure = Mutex::new(None::<String>);
+    let failure = Mutex::new(None::<Error>);
     let bar = progress(settings, missing.len());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| {
+            Error::Experiment(format!("cannot start {threads} threads for the sweep: {e}"))
+        })?;
     let failed = std::sync::atomic::AtomicUsize::new(0);
     pool.install(|| {
         missing.par_iter().for_each(|&i| {
@@ -1365,7 +1379,7 @@ fn run_missing(
                 failure
                     .lock()
                     .unwrap_or_else(|e| e.into_inner())
-                    .get_or_insert(format!("{}: {e}", csv_path.display()));
+                    .get_or_insert(Error::io(csv_path, e));
             }
             drop(w);
             new_rows.lock().unwrap_or_else(|e| e.into_inner()).push(row);
