@@ -157,6 +157,30 @@ fn drosophila_flies_its_tunnel_to_every_target() {
 }
 
 #[test]
+fn drosophila_with_longer_wings_holds_its_tunnel_altitude() {
+    // wings 10% longer than the set's, at 0.8, 1 and 1.2 times its mass, seeds 1-3: the gust
+    // swings these designs by up to 0.3 rad, and while the ventral eye's scale was learned
+    // against an estimate already pulled toward its reading (and the reading left the eyes'
+    // yaw out), the envelope's designs with wings 5-10% longer ended 3.2-4.5 mm off their start
+    // height from the sensors (0.2 mm on ground truth); within 0.48-1.54 mm
+    let half_width = 0.05;
+    for mass in [0.88e-6, 1.1e-6, 1.32e-6] {
+        for seed in 1..=3 {
+            let a = vec![
+                "insect.wing.length=0.002651".to_string(),
+                format!("insect.mass={mass:?}"),
+                format!("sensors.seed={seed}"),
+            ];
+            let name = format!("tunnel-Drosophila-long-wings-{mass:?}-seed{seed}");
+            let rows = flight("tunnel", &name, "Drosophila", a, 3.0);
+            let (_, _, altitude) = tunnel_figures(&rows, half_width);
+            println!("{name}: altitude within {:.2} mm", altitude * 1e3);
+            assert!(altitude <= 0.003, "{name}: altitude {altitude} m");
+        }
+    }
+}
+
+#[test]
 fn robobee_flies_its_tunnel_to_every_target() {
     // its set's LQR law (the PD's loops take it to the wall): 7.3-8.0% of the half-width, never
     // 10% off, altitude within 2.48-2.59 mm under either wing model (9.7-13.3 mm before the

@@ -811,11 +811,25 @@ fn hold_altitude(
 /// contrast, no constant measured for one insect, and the ratio is exactly 1 at `h = d` for any
 /// grating (floor and walls then look alike). `lateral` is the mean of |left| and |right|.
 ///
-/// The eyes pitched by `pitch` (body and head, nose down positive): neighbouring ventral
-/// receptors then meet the floor `h dphi / cos^2(pitch)` apart, the lateral rows, turned within
-/// the walls' plane, `d dphi cos(pitch)` apart along the stripes, so the ratio reads
-/// `h / (d cos^3(pitch))` (RoboBee cruises at 16 deg: 11% high, 5 mm low in the tunnel). Roll
-/// leaves it: both distances grow as `1 / cos(roll)`.
-pub fn ventral_clearance(ventral: f64, lateral: f64, half_width: f64, pitch: f64) -> Option<f64> {
-    (lateral > 0.0).then(|| half_width * ventral / lateral * pitch.cos().powi(3))
+/// The eyes turned (`eyes` their attitude, world from eyes: the head's gaze and pitch, M its
+/// rotation matrix): neighbouring ventral receptors, the row along the eyes' x, then meet the
+/// floor `h dphi M_yy / M_zz^2` apart along the stripes (world x), and the lateral rows meet
+/// their walls `d dphi M_zz / M_yy^2` apart (the numerators are components of the row's
+/// direction crossed with the view's), so the ratio reads `h M_yy^3 / (d M_zz^3)`. Pitched by
+/// theta (`M_zz = cos theta`) it reads `1 / cos^3 theta` high (RoboBee cruises at 16 deg: 11%
+/// high, 5 mm low in the tunnel); yawed by psi off the tunnel's axis (`M_yy = cos psi`),
+/// `cos^3 psi` low (Drosophila's designs with longer wings, which the tunnel's gust swings by
+/// up to 0.3 rad: 13% low, and followed, the estimate 3-4 mm off the height for the rest of the
+/// flight); rolled, both distances grow alike (`M_yy = M_zz = cos phi`) and it reads true.
+/// `None` also where the eyes are turned so far that a row no longer faces its surface.
+pub fn ventral_clearance(
+    ventral: f64,
+    lateral: f64,
+    half_width: f64,
+    eyes: &UnitQuaternion<f64>,
+) -> Option<f64> {
+    let m = eyes.to_rotation_matrix();
+    let (m_yy, m_zz) = (m[(1, 1)], m[(2, 2)]);
+    (lateral > 0.0 && m_yy > 0.0 && m_zz > 0.0)
+        .then(|| half_width * ventral / lateral * (m_zz / m_yy).powi(3))
 }

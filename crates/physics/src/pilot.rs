@@ -11,6 +11,7 @@ use crate::control::{Commands, Controller, Estimator, Readings, Reference, ventr
 use crate::ground_flow::{FloorEye, GroundFlow};
 use crate::policy::Observation;
 use crate::state::StateVisitor;
+use crate::vision::gaze;
 
 /// The commands are computed at the first communication point at least this fraction of a
 /// wingbeat before the wingbeat's end: the WingActuator takes up at a wingbeat boundary the
@@ -42,6 +43,9 @@ pub struct Settings {
     /// How long from `ventral_start` the ventral eye's reading is compared with the estimate to
     /// learn its scale ([`VentralScale`]) [s].
     pub ventral_calibration: f64,
+    /// The head's gaze stabilisation time [s] (OpticFlow's; 0: the eyes fixed to the body),
+    /// for the eyes' attitude in the tunnel's clearance reading.
+    pub head_stabilization_time: f64,
     /// Hover: hold the position on the ventral eye's view of the floor ([`crate::ground_flow`]).
     pub floor_eye: Option<FloorEye>,
 }
@@ -55,8 +59,13 @@ pub struct Settings {
 /// from its sensors it read 5 mm low and climbed 10 mm in 3 s following the reading). Over the
 /// calibration, while dead reckoning is still exact (its drift is millimetres in seconds),
 /// the time integrals of the clearance read and of the clearance estimated give the scale that
-/// turns the one into the other; every correction uses the reading scaled by the integrals so
-/// far, so the first corrections start from the estimate, not from the reading's bias.
+/// turns the one into the other, and the corrections start when the calibration ends. Begun
+/// with it, toward the reading scaled by the integrals so far, they let the scale learn its
+/// own errors: the first wingbeats' scale, taken in the swing after a gust (the body's sideslip
+/// and rotation rates, which the reading does not model, took it 6 mm low over 0.1 s), pulled
+/// the estimate of Drosophila's designs with longer wings 1-2 mm high within 0.2 s, the
+/// integrals learned that as the reading's bias, and the flight ended 3-4 mm low (0.2 mm on
+/// ground truth).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VentralScale {
     /// [m s]
@@ -234,6 +243,9 @@ pub struct Pilot {
     /// The last wingbeat's `(|left| - |right|) / (|left| + |right|)` of the eyes.
     pub imbalance: f64,
     pub ventral_scale: VentralScale,
+    /// Tunnel: the head's gaze, the wingbeats' mean attitudes through its stabilisation
+    /// ([`gaze`]): the eyes' view of the walls and the floor turns with it.
+    pub gaze: Option<UnitQuaternion<f64>>,
     pub ground: GroundFlow,
     /// The last wingbeat's observation ([`observation`]), whatever the law: the linear
     /// policy's input, and the FlightController's outputs `policy.observation.*`.
@@ -258,6 +270,7 @@ impl Pilot {
             mean: WingbeatMean::default(),
             imbalance: 0.0,
             ventral_scale: VentralScale::default(),
+            gaze: None,
             ground: GroundFlow::default(),
             observation: Observation::zeros(),
         }
@@ -313,8 +326,9 @@ impl Pilot {
     }
 
     /// The height from the ventral eye (`floor` the floor's height [m], `ventral` and `lateral`
-    /// the wingbeat's mean responses): over the calibration its scale is learned
-    /// ([`VentralScale`]); the estimate is pulled toward the scaled reading.
+    /// the wingbeat's mean responses, read by eyes turned with the head's gaze): over the
+    /// calibration its scale is learned ([`VentralScale`]); after it the estimate is pulled
+    /// toward the scaled reading.
     fn ventral_correction(
         &mut self,
         e: &mut Estimator,
@@ -325,13 +339,15 @@ impl Pilot {
     ) {
         let (s, period) = (self.settings, self.period());
         let mean = self.mean.of(e);
-        let pitch = mean.angles.y + s.head_pitch;
-        let Some(h) = ventral_clearance(ventral, lateral, s.half_width, pitch) else {
+        let head = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s.head_pitch);
+        let eyes = self.gaze.unwrap_or(mean.attitude) * head;
+        let Some(h) = ventral_clearance(ventral, lateral, s.half_width, &eyes) else {
             return;
         };
         if time < s.ventral_start + s.ventral_calibration {
             self.ventral_scale
                 .add(h, mean.position_world.z - floor, period);
+            return;
         }
         let crossover = (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
         e.correct_position(
@@ -377,6 +393,13 @@ impl Pilot {
         // the LQR acts on the wingbeat's means (its model's state), the PD loops on the estimate
         let averaged = self.controller.lqr.is_some();
         if s.tunnel {
+            let attitude = self.mean.of(&e).attitude;
+            self.gaze = Some(gaze(
+                self.gaze,
+                &attitude,
+                s.head_stabilization_time,
+                period,
+            ));
             let (speed, image_motion) = (inputs.reference_speed, inputs.reference_image_motion);
             // Srinivasan: hold the mean image motion; the response grows with speed below its peak
             reference.speed = Some(if image_motion > 0.0 {
@@ -462,6 +485,7 @@ mod tests {
             crossover: None,
             ventral_start: 0.0,
             ventral_calibration: 0.0,
+            head_stabilization_time: 0.0,
             floor_eye: None,
         };
         let mut pilot = Pilot::new(Controller::new(model), settings, trim, 0.0);

@@ -328,6 +328,24 @@ impl Tunnel {
     }
 }
 
+/// The head's gaze after a step `dt` [s] from `gaze` (None: not yet set) with the body at
+/// `body`: the head turns with the body below `1 / (2 pi tau)` and holds still against faster
+/// body rotation (the wingbeat's), a first-order low-pass on the rotation group of time
+/// constant `stabilization_time` (0: the eyes fixed to the body).
+pub fn gaze(
+    gaze: Option<UnitQuaternion<f64>>,
+    body: &UnitQuaternion<f64>,
+    stabilization_time: f64,
+    dt: f64,
+) -> UnitQuaternion<f64> {
+    match (gaze, stabilization_time) {
+        (_, 0.0) | (None, _) => *body,
+        (Some(gaze), tau) => gaze
+            .try_slerp(body, LowPass::gain(dt, tau), 1e-12)
+            .unwrap_or(*body),
+    }
+}
+
 /// A first-order low-pass `tau y' = u - y`, discretised exactly for an input held over each step
 /// (stable for any step).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

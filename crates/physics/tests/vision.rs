@@ -427,12 +427,20 @@ fn a_receptors_blur_equals_its_gaussian_acceptance_traced_ray_by_ray() {
 fn the_floor_over_the_walls_reads_the_clearance_over_the_half_width() {
     // forward flight at V over a floor and between walls striped alike: every receptor sees V/P,
     // so the ventral eye's mean response over the lateral eye's is the ratio of the spatial
-    // phases, in the small-angle regime h / d, and with the eyes pitched by theta
-    // h / (d cos^3 theta) (the controller's `ventral_clearance` inverts it). Short arrays
+    // phases, in the small-angle regime h / d, with the eyes pitched by theta
+    // h / (d cos^3 theta), yawed by psi h cos^3 psi / d, pitched and yawed
+    // h cos^3 psi / (d cos^3 theta) (the controller's `ventral_clearance` inverts it). Short arrays
     // (4 detectors) and a long period keep 2 pi dphi D / P near 0.05.
     let (half_width, period, speed) = (0.03, 0.1, 0.2);
     let stripes = grating(period, 1.0, Waveform::Sine, 0.0);
-    for (clearance, pitch) in [(0.03, 0.0), (0.015, 0.0), (0.03, 0.3), (0.02, -0.2)] {
+    for (clearance, pitch, yaw) in [
+        (0.03, 0.0, 0.0),
+        (0.015, 0.0, 0.0),
+        (0.03, 0.3, 0.0),
+        (0.02, -0.2, 0.0),
+        (0.03, 0.0, 0.3),
+        (0.02, 0.2, -0.4),
+    ] {
         let scene = Tunnel {
             geometry: Environment {
                 tunnel_width: Some(2.0 * half_width),
@@ -456,7 +464,7 @@ fn the_floor_over_the_walls_reads_the_clearance_over_the_half_width() {
         };
         let mut lateral = Eye::new(geometry(FRAC_PI_2, 0.0, Row::Azimuth));
         let mut ventral = Eye::new(geometry(PI, -FRAC_PI_2, Row::Elevation));
-        let q = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), pitch);
+        let q = UnitQuaternion::from_euler_angles(0.0, pitch, yaw);
         let mut means = [&mut lateral, &mut ventral].map(|eye| {
             let r: Vec<f64> = (0..(2.0 / DT) as usize)
                 .map(|k| {
@@ -468,11 +476,11 @@ fn the_floor_over_the_walls_reads_the_clearance_over_the_half_width() {
             steady_mean(&r, 1.0)
         });
         means[0] = means[0].abs();
-        let read = vifs_physics::control::ventral_clearance(means[1], means[0], half_width, pitch)
-            .unwrap();
+        let read =
+            vifs_physics::control::ventral_clearance(means[1], means[0], half_width, &q).unwrap();
         assert!(
             (read / clearance - 1.0).abs() < 0.01,
-            "clearance {clearance} m at pitch {pitch}: read {read} m"
+            "clearance {clearance} m at pitch {pitch}, yaw {yaw}: read {read} m"
         );
     }
 }

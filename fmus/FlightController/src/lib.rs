@@ -180,6 +180,7 @@ impl Model for FlightController {
             // the scale learned over twice as long as the eyes' onset took: past the swing of a
             // gust, whose sideways motion moves the lateral eyes' mean response
             ventral_calibration: 2.0 * r(real::VENTRAL_START_TIME),
+            head_stabilization_time: r(real::MODEL_HEAD_STABILIZATION_TIME),
             floor_eye: v.boolean[boolean::GROUND_ENABLED].then(|| floor_eye(v)),
         };
         let commands = match &controller.lqr {
@@ -267,6 +268,9 @@ impl Model for FlightController {
             Ok(())
         })?;
         self.pilot.ventral_scale.state(c)?;
+        c.option(&mut self.pilot.gaze, UnitQuaternion::identity, |c, q| {
+            c.unit_quaternion(q)
+        })?;
         self.pilot.ground.state(c)?;
         c.fields(self.pilot.observation.as_mut_slice())
     }

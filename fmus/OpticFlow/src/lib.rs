@@ -5,7 +5,7 @@
 
 use vifs_physics::environment::Environment;
 use vifs_physics::nalgebra::UnitQuaternion;
-use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, LowPass, Row, Tunnel, Waveform};
+use vifs_physics::vision::{Eye, EyeGeometry, Filters, Grating, Row, Tunnel, Waveform, gaze};
 use vifs_units::fmi2::{Interface, Model, StateCursor, StateVisitor, Values};
 use vifs_units::interfaces::optic_flow::{INTERFACE, boolean, integer, real};
 
@@ -108,14 +108,7 @@ impl Model for OpticFlow {
     fn do_step(&mut self, v: &Values, time: f64, step: f64) -> Result<(), String> {
         let position = v.vec3(real::POSITION);
         let body = v.attitude(real::QUATERNION);
-        // the head turns with the body below 1/(2 pi tau) and holds still against faster body
-        // rotation (the wingbeat's), a first-order low-pass on the rotation group
-        let gaze = match (self.gaze, self.stabilization) {
-            (_, 0.0) | (None, _) => body,
-            (Some(gaze), tau) => gaze
-                .try_slerp(&body, LowPass::gain(step, tau), 1e-12)
-                .unwrap_or(body),
-        };
+        let gaze = gaze(self.gaze, &body, self.stabilization, step);
         self.gaze = Some(gaze);
         let attitude = gaze * self.head;
         let n = (step / MAX_SUBSTEP).ceil().max(1.0);
