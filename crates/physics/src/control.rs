@@ -818,9 +818,9 @@ fn hold_altitude(
 /// direction crossed with the view's), so the ratio reads `h M_yy^3 / (d M_zz^3)`. Pitched by
 /// theta (`M_zz = cos theta`) it reads `1 / cos^3 theta` high (RoboBee cruises at 16 deg: 11%
 /// high, 5 mm low in the tunnel); yawed by psi off the tunnel's axis (`M_yy = cos psi`),
-/// `cos^3 psi` low (Drosophila's designs with longer wings, which the tunnel's gust swings by
-/// up to 0.3 rad: 13% low, and followed, the estimate 3-4 mm off the height for the rest of the
-/// flight); rolled, both distances grow alike (`M_yy = M_zz = cos phi`) and it reads true.
+/// `cos^3 psi` low (the tunnel's gust yaws the bodies of Drosophila's designs with longer
+/// wings by up to 0.3 rad, their stabilised gaze by 0.12: 2%, 1 mm low); rolled, both
+/// distances grow alike (`M_yy = M_zz = cos phi`) and it reads true.
 /// `None` also where the eyes are turned so far that a row no longer faces its surface.
 pub fn ventral_clearance(
     ventral: f64,
