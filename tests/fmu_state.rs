@@ -456,11 +456,12 @@ fn the_controller_state_holds_the_wingbeat_means_and_checks_the_estimate_angles(
     // commands (4), next update, imbalance, two integrals; the wingbeat's time integrals: gyro,
     // eyes (3 each), position, velocity (3 each), attitude (4), duration; the estimator: its
     // flag, attitude (4), angles, velocity, position (3 each), previous gyro (flag, 3), bias (3),
-    // corrections; the ventral eye's calibration (its two time integrals); the head's gaze in
-    // the tunnel (its flag: unset in hover); the ventral eye's time integrals over the wingbeat (3), their duration, the eyes' rotation rate (3), the
-    // image motion the estimate predicts (3) and its rotational part (2); the last wingbeat's
-    // observation (12)
-    assert_eq!(saved.len(), 74, "{saved:?}");
+    // corrections; the ventral eye's calibration (its two time integrals, the corrections'
+    // share of the height, velocity and bias: 3); the head's gaze in the tunnel (its flag:
+    // unset in hover); the ventral eye's time integrals over the wingbeat (3), their duration,
+    // the eyes' rotation rate (3), the image motion the estimate predicts (3) and its
+    // rotational part (2); the last wingbeat's observation (12)
+    assert_eq!(saved.len(), 77, "{saved:?}");
     const DURATION: usize = 24;
     assert!((saved[DURATION] - 20e-4).abs() < 1e-15, "{saved:?}");
     // the gyro's integral over the 20 steps (its mean times the duration) is nonzero, in place

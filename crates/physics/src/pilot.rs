@@ -58,25 +58,43 @@ pub struct Settings {
 /// at 120 Hz, reads a steady 50 mm clearance 2 mm low, and 0.8 mm for each mm of height; flown
 /// from its sensors it read 5 mm low and climbed 10 mm in 3 s following the reading). Over the
 /// calibration, while dead reckoning is still exact (its drift is millimetres in seconds),
-/// the time integrals of the clearance read and of the clearance estimated give the scale that
-/// turns the one into the other, and the corrections start when the calibration ends. Begun
-/// with it, toward the reading scaled by the integrals so far, they let the scale learn its
-/// own errors: the first wingbeats' scale, taken in the swing after a gust (the body's sideslip
-/// and rotation rates, which the reading does not model, took it 6 mm low over 0.1 s), pulled
-/// the estimate of Drosophila's designs with longer wings 1-2 mm high within 0.2 s, the
-/// integrals learned that as the reading's bias, and the flight ended 3-4 mm low (0.2 mm on
-/// ground truth).
+/// the time integrals of the clearance read and of the clearance dead reckoning gives (the
+/// estimate less the ventral corrections' share of it) give the scale that turns the one into
+/// the other; every correction uses the reading scaled by the integrals so far, so the first
+/// corrections start from the estimate, not from the reading's bias, and at a crossover that
+/// grows over the calibration as the scale firms up. Compared with the
+/// corrected estimate instead, the scale learned its own errors: the first wingbeats' scale,
+/// taken in the swing after a gust (the body's sideslip and rotation rates, which the reading
+/// does not model, took it 6 mm low over 0.1 s), pulled the estimate of Drosophila's designs
+/// with longer wings 1-2 mm high within 0.2 s, the integrals learned that as the reading's
+/// bias, and the flight ended 3-4 mm low (0.2 mm on ground truth).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct VentralScale {
     /// [m s]
     pub read: f64,
     pub reckoned: f64,
+    /// The corrections' share of the estimate's height [m], vertical velocity [m/s] and
+    /// vertical acceleration bias [m/s^2] ([`Estimator::correct_position`]): the estimate
+    /// integrates the accelerometer linearly, so less this share it is dead reckoning's.
+    pub corrected: [f64; 3],
 }
 
 impl VentralScale {
     fn add(&mut self, read: f64, reckoned: f64, dt: f64) {
         self.read += read * dt;
         self.reckoned += reckoned * dt;
+    }
+
+    /// The corrections' share of the height over a wingbeat of `period` [s] since the last
+    /// correction, which it carries on; returned at the wingbeat's middle (that of its mean).
+    fn carry(&mut self, period: f64) -> f64 {
+        let [p, v, b] = self.corrected;
+        self.corrected = [
+            p + v * period - 0.5 * b * period * period,
+            v - b * period,
+            b,
+        ];
+        p + 0.5 * v * period - 0.125 * b * period * period
     }
 
     /// The clearance `read` as dead reckoning measured it (as read where nothing was learned).
@@ -90,7 +108,8 @@ impl VentralScale {
 
     pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
         v.field(&mut self.read)?;
-        v.field(&mut self.reckoned)
+        v.field(&mut self.reckoned)?;
+        v.fields(&mut self.corrected)
     }
 }
 
@@ -327,8 +346,8 @@ impl Pilot {
 
     /// The height from the ventral eye (`floor` the floor's height [m], `ventral` and `lateral`
     /// the wingbeat's mean responses, read by eyes turned with the head's gaze): over the
-    /// calibration its scale is learned ([`VentralScale`]); after it the estimate is pulled
-    /// toward the scaled reading.
+    /// calibration its scale is learned ([`VentralScale`]); the estimate is pulled toward the
+    /// scaled reading.
     fn ventral_correction(
         &mut self,
         e: &mut Estimator,
@@ -339,23 +358,49 @@ impl Pilot {
     ) {
         let (s, period) = (self.settings, self.period());
         let mean = self.mean.of(e);
+        let corrected = self.ventral_scale.carry(period);
         let head = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), s.head_pitch);
         let eyes = self.gaze.unwrap_or(mean.attitude) * head;
         let Some(h) = ventral_clearance(ventral, lateral, s.half_width, &eyes) else {
             return;
         };
         if time < s.ventral_start + s.ventral_calibration {
-            self.ventral_scale
-                .add(h, mean.position_world.z - floor, period);
-            return;
+            let reckoned = mean.position_world.z - corrected - floor;
+            self.ventral_scale.add(h, reckoned, period);
         }
-        let crossover = (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
+        // the scale's error falls as the square root of the time it has been learned (the
+        // reading's ripple averaged): the corrections' crossover grows as that root, from 0 to
+        // its own at the calibration's end
+        let learned = match s.ventral_calibration {
+            0.0 => 1.0,
+            t => ((time - s.ventral_start) / t).clamp(0.0, 1.0).sqrt(),
+        };
+        let crossover = learned * (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
+        let before = [
+            e.position_world.z,
+            e.velocity_world.z,
+            e.acceleration_bias_world.z,
+        ];
         e.correct_position(
             2,
             floor + self.ventral_scale.clearance(h),
             crossover,
             period,
         );
+        let after = [
+            e.position_world.z,
+            e.velocity_world.z,
+            e.acceleration_bias_world.z,
+        ];
+        for ((c, a), b) in self
+            .ventral_scale
+            .corrected
+            .iter_mut()
+            .zip(after)
+            .zip(before)
+        {
+            *c += a - b;
+        }
     }
 
     /// The wingbeat's end, in the step from `time`: new commands from the wingbeat's means.
