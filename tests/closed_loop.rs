@@ -204,7 +204,7 @@ fn tunnel_flight(name: &str, assignments: &[&str]) -> Vec<Vec<f64>> {
 fn the_ventral_eye_holds_the_tunnel_flights_altitude_from_the_sensors_alone() {
     // issue 11: dead reckoning alone, the gyro's lag not inverted, drifts (+67 mm in 3 s); pulled
     // toward the ventral eye's clearance, the estimate holds it within 3 mm of the start after
-    // the first 0.2 s (0.50 mm)
+    // the first 0.2 s (0.47 mm)
     let rows = tunnel_flight("tunnel-3s", &[]);
     let z0 = rows[0][2];
     let held = rows

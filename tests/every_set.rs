@@ -144,14 +144,14 @@ fn tunnel(scenario: &Scenario, altitude_bound: f64) {
 #[test]
 fn the_mfi_flies_its_tunnel_to_every_target() {
     // seeds 1-5 under either wing model (the drive inverts the MFI's thorax exactly): at most
-    // 6.2-6.4% of the half-width, never 10% off, altitude within 1.23-2.68 mm
+    // 6.2-6.4% of the half-width, never 10% off, altitude within 0.19-1.60 mm
     tunnel(&SCENARIOS[0], 0.003);
 }
 
 #[test]
 fn drosophila_flies_its_tunnel_to_every_target() {
     // 14.1-14.3% of the half-width, back within 10% 0.24 s after the gust, altitude within
-    // 0.68-1.07 mm (the ventral eye's reading needs the stabilised head: without it the floor's
+    // 0.31-1.03 mm (the ventral eye's reading needs the stabilised head: without it the floor's
     // response read 0.4-0.7 of the walls' at the reference clearance)
     tunnel(&SCENARIOS[1], 0.003);
 }
@@ -162,7 +162,7 @@ fn drosophila_with_longer_wings_holds_its_tunnel_altitude() {
     // swings these designs by up to 0.3 rad, and while the ventral eye's scale was learned
     // against an estimate already pulled toward its reading (and the reading left the eyes'
     // yaw out), the envelope's designs with wings 5-10% longer ended 3.2-4.5 mm off their start
-    // height from the sensors (0.2 mm on ground truth); within 0.48-1.54 mm
+    // height from the sensors (0.2 mm on ground truth); within 0.52-1.55 mm
     let half_width = 0.05;
     for mass in [0.88e-6, 1.1e-6, 1.32e-6] {
         for seed in 1..=3 {
