@@ -376,29 +376,22 @@ impl Pilot {
             t => ((time - s.ventral_start) / t).clamp(0.0, 1.0).sqrt(),
         };
         let crossover = learned * (s.crossover).unwrap_or(self.controller.gains.ventral_crossover);
-        let before = [
-            e.position_world.z,
-            e.velocity_world.z,
-            e.acceleration_bias_world.z,
-        ];
+        let vertical = |e: &Estimator| {
+            [
+                e.position_world.z,
+                e.velocity_world.z,
+                e.acceleration_bias_world.z,
+            ]
+        };
+        let before = vertical(e);
         e.correct_position(
             2,
             floor + self.ventral_scale.clearance(h),
             crossover,
             period,
         );
-        let after = [
-            e.position_world.z,
-            e.velocity_world.z,
-            e.acceleration_bias_world.z,
-        ];
-        for ((c, a), b) in self
-            .ventral_scale
-            .corrected
-            .iter_mut()
-            .zip(after)
-            .zip(before)
-        {
+        let corrections = self.ventral_scale.corrected.iter_mut();
+        for ((c, a), b) in corrections.zip(vertical(e)).zip(before) {
             *c += a - b;
         }
     }
