@@ -118,22 +118,18 @@ fn envelope(set: &str, half_width: f64) -> [f64; 4] {
 
 #[test]
 fn the_designs_about_each_set_meet_the_tunnel_targets() {
-    // the target: 95% of the designs of every set. Measured (seed 24's designs, altitude after
-    // 0.2 s): all of the MFI's (largest offset 12.4% of the half-width, altitude 1.27 mm); of
-    // Drosophila's, its heaviest short-winged design (mass +17%, wings -9%), whose trim needs
-    // 166 deg of stroke against the 162 deg its wings fly, is refused by the controller as
-    // infeasible, and 82% of the others meet the targets: every one within the lateral targets
-    // (24.0%), but the 9 with wings 5-10% longer than its own 3.2-4.5 mm off their start height
-    // from the sensors (0.2 mm on ground truth); all of RoboBee's (offsets 0.72-1.29 mm, 2.6% of
-    // the half-width, never 10% off; altitude 0.51-0.67 mm). RoboBee met them for 74% over the
-    // whole flight and 76% after 0.2 s while its LQR's sampled model had the previous commands
-    // act over half the wingbeat instead of the quarter the wingbeat generator's blend gives
-    // them: the commands alternated from wingbeat to wingbeat, the stroke offset at its limit
-    // every other one, and those with wings 3-5% shorter ended up to 4.8 mm off their start
-    // height. Drosophila's bound is its measured fraction, so a loss of designs fails; its
-    // shortfall stands against the 95% target.
-    for (set, least) in [("MFI", 0.95), ("Drosophila", 0.81), ("RoboBee", 0.95)] {
+    // the target: 95% of the feasible designs of every set. Measured (seed 24's designs,
+    // altitude after 0.2 s): every one of the MFI's (largest offset 12.4% of the half-width,
+    // altitude 0.31-0.48 mm), of Drosophila's 49 feasible (its heaviest short-winged design,
+    // mass +17%, wings -9%, needs 166 deg of stroke against the 162 deg its wings fly and is
+    // refused as infeasible; largest offset 24.0%, altitude 0.35-1.33 mm) and of RoboBee's
+    // (offsets 0.72-1.29 mm, 2.6%; altitude 0.70-0.82 mm). Before the ventral eye's scale was
+    // learned against dead reckoning (pilot.rs), Drosophila's designs with wings 5-10% longer
+    // ended 3.2-4.5 mm off their start height (82%); before the LQR's sampled model gave the
+    // previous commands the quarter wingbeat the generator's blend gives them (control.rs),
+    // RoboBee's stroke offset alternated at its limit (74%).
+    for set in ["MFI", "Drosophila", "RoboBee"] {
         let fractions = envelope(set, 0.05);
-        assert!(fractions[3] >= least, "{set}: {fractions:?}");
+        assert!(fractions[3] >= 0.95, "{set}: {fractions:?}");
     }
 }
