@@ -149,6 +149,101 @@ fn check_cost(package: &Path, cache: &Path) {
     );
 }
 
+/// The in-process rows: open to first step on new threads and on one thread.
+fn in_process(package: &Path) {
+    let on_new_threads = |no_cache: bool| {
+        let times = (0..REPEATS)
+            .map(|_| {
+                let package = package.to_owned();
+                std::thread::spawn(move || start_up(&package, no_cache))
+                    .join()
+                    .unwrap()
+            })
+            .collect();
+        best_median(times)
+    };
+    row(
+        "open to first step, first run of a thread (as a new process)",
+        on_new_threads(false),
+        on_new_threads(true),
+    );
+    let on_one_thread = |no_cache: bool| {
+        start_up(package, no_cache);
+        best_median((0..REPEATS).map(|_| start_up(package, no_cache)).collect())
+    };
+    row(
+        "open to first step, next run on the same thread (as a sweep's)",
+        on_one_thread(false),
+        on_one_thread(true),
+    );
+}
+
+/// The whole-process rows: `vifs simulate` of one step, this build and the `baseline`'s.
+fn whole_process(package: &Path, cache: &Path, work: &Path, baseline: Option<&(PathBuf, PathBuf)>) {
+    let vifs = root().join("target/release/vifs");
+    let one_step = |vifs: &Path, package: &Path, no_cache: bool| {
+        let mut args = vec!["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];
+        if no_cache {
+            args.push("--no-cache");
+        }
+        let times = (0..REPEATS)
+            .map(|_| process(vifs, cache, work, &args) * 1e3)
+            .collect();
+        best_median(times)
+    };
+    row(
+        "`vifs simulate <system>.ssp --stop-time 1e-3`, the whole process",
+        one_step(&vifs, package, false),
+        one_step(&vifs, package, true),
+    );
+    if let Some((vifs, package)) = baseline {
+        let times = one_step(vifs, package, false);
+        println!(
+            "| the same, the baseline build | | | {:.1} | {:.1} | |",
+            times.0, times.1
+        );
+    }
+}
+
+/// A tunnel study of `runs` flights on every core, this build (cached, fresh) and the
+/// `baseline`'s.
+fn study(runs: usize, cache: &Path, work: &Path, baseline: Option<&(PathBuf, PathBuf)>) {
+    let vifs = root().join("target/release/vifs");
+    let package = root().join("target/ssp/tunnel.ssp");
+    let samples = runs.to_string();
+    let sweep = |vifs: &Path, package: &Path, extra: &[&str], name: &str| {
+        let mut args = vec![
+            "sweep",
+            package.to_str().unwrap(),
+            "--vary",
+            "wind.gust.peak=0.5:1.5",
+            "--samples",
+            &samples,
+            "--output",
+            name,
+        ];
+        args.extend(extra);
+        process(vifs, cache, work, &args)
+    };
+    println!(
+        "\nA tunnel study of {runs} flights on every core (`vifs sweep ... --samples {runs}`):\n"
+    );
+    println!("| build | wall time [s] | ms of a core per flight |");
+    println!("| --- | ---: | ---: |");
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
+    let print =
+        |what: &str, s: f64| println!("| {what} | {s:.2} | {:.1} |", s * cores * 1e3 / runs as f64);
+    print("this build", sweep(&vifs, &package, &[], "cached"));
+    print(
+        "this build, --no-cache",
+        sweep(&vifs, &package, &["--no-cache"], "fresh"),
+    );
+    if let Some((vifs, package)) = baseline {
+        let package = package.with_file_name("tunnel.ssp");
+        print("the baseline build", sweep(vifs, &package, &[], "baseline"));
+    }
+}
+
 fn main() {
     let system = std::env::var("STARTUP_SYSTEM").unwrap_or_else(|_| "tunnel".into());
     let package = root().join(format!("target/ssp/{system}.ssp"));
@@ -167,48 +262,9 @@ fn main() {
         "| | cache best | cache median | --no-cache best | --no-cache median | cache / no-cache |"
     );
     println!("| --- | ---: | ---: | ---: | ---: | ---: |");
-    let on_new_threads = |no_cache: bool| {
-        let times = (0..REPEATS)
-            .map(|_| {
-                let package = package.clone();
-                std::thread::spawn(move || start_up(&package, no_cache))
-                    .join()
-                    .unwrap()
-            })
-            .collect();
-        best_median(times)
-    };
-    row(
-        "open to first step, first run of a thread (as a new process)",
-        on_new_threads(false),
-        on_new_threads(true),
-    );
-    let on_one_thread = |no_cache: bool| {
-        start_up(&package, no_cache);
-        best_median((0..REPEATS).map(|_| start_up(&package, no_cache)).collect())
-    };
-    row(
-        "open to first step, next run on the same thread (as a sweep's)",
-        on_one_thread(false),
-        on_one_thread(true),
-    );
+    in_process(&package);
     check_cost(&package, &cache);
-    let vifs = root().join("target/release/vifs");
-    let one_step = |vifs: &Path, package: &Path, no_cache: bool| {
-        let mut args = vec!["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];
-        if no_cache {
-            args.push("--no-cache");
-        }
-        let times = (0..REPEATS)
-            .map(|_| process(vifs, &cache, work.path(), &args) * 1e3)
-            .collect();
-        best_median(times)
-    };
-    row(
-        "`vifs simulate <system>.ssp --stop-time 1e-3`, the whole process",
-        one_step(&vifs, &package, false),
-        one_step(&vifs, &package, true),
-    );
+    // the build to compare with, and its packages' folder
     let baseline = std::env::var_os("BASELINE_VIFS").map(|vifs| {
         let ssp = std::env::var_os("BASELINE_SSP").expect("BASELINE_SSP with BASELINE_VIFS");
         (
@@ -216,58 +272,12 @@ fn main() {
             PathBuf::from(ssp).join(format!("{system}.ssp")),
         )
     });
-    if let Some((vifs, package)) = &baseline {
-        let times = best_median(
-            (0..REPEATS)
-                .map(|_| {
-                    let args = ["simulate", package.to_str().unwrap(), "--stop-time", "1e-3"];
-                    process(vifs, &cache, work.path(), &args) * 1e3
-                })
-                .collect(),
-        );
-        println!(
-            "| the same, the baseline build | | | {:.1} | {:.1} | |",
-            times.0, times.1
-        );
-    }
+    whole_process(&package, &cache, work.path(), baseline.as_ref());
     let runs: usize = std::env::var("SWEEP_RUNS")
         .map(|n| n.parse().expect("SWEEP_RUNS: a count"))
         .unwrap_or(1000);
     if runs > 0 {
-        let package = root().join("target/ssp/tunnel.ssp");
-        let samples = runs.to_string();
-        let sweep = |vifs: &Path, package: &Path, extra: &[&str], name: &str| {
-            let mut args = vec![
-                "sweep",
-                package.to_str().unwrap(),
-                "--vary",
-                "wind.gust.peak=0.5:1.5",
-                "--samples",
-                &samples,
-                "--output",
-                name,
-            ];
-            args.extend(extra);
-            process(vifs, &cache, work.path(), &args)
-        };
-        println!(
-            "\nA tunnel study of {runs} flights on every core (`vifs sweep ... --samples {runs}`):\n"
-        );
-        println!("| build | wall time [s] | ms of a core per flight |");
-        println!("| --- | ---: | ---: |");
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as f64;
-        let print = |what: &str, s: f64| {
-            println!("| {what} | {s:.2} | {:.1} |", s * cores * 1e3 / runs as f64)
-        };
-        print("this build", sweep(&vifs, &package, &[], "cached"));
-        print(
-            "this build, --no-cache",
-            sweep(&vifs, &package, &["--no-cache"], "fresh"),
-        );
-        if let Some((vifs, package)) = &baseline {
-            let package = package.with_file_name("tunnel.ssp");
-            print("the baseline build", sweep(vifs, &package, &[], "baseline"));
-        }
+        study(runs, &cache, work.path(), baseline.as_ref());
     }
     println!("\nload average after: {}", load());
 }
