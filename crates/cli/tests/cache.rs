@@ -324,7 +324,8 @@ fn the_budget_holds_for_cached_fmus() {
     // too little to unpack it: refused, nothing cached
     let e = cache
         .fmu(&fmu, "Wind.fmu", &mut Budget::new(size / 2))
-        .unwrap_err();
+        .unwrap_err()
+        .chain();
     assert!(e.contains("refused"), "{e}");
     assert!(entries(cache.root()).is_empty());
     // unpacked within a budget that holds it, which it spends
@@ -332,7 +333,10 @@ fn the_budget_holds_for_cached_fmus() {
     let entry = cache.fmu(&fmu, "Wind.fmu", &mut budget).unwrap();
     assert_eq!(budget.left(), size + size / 2 - entry.bytes());
     // found in the cache, it spends the same: a second use overdraws this budget
-    let e = cache.fmu(&fmu, "Wind.fmu", &mut budget).unwrap_err();
+    let e = cache
+        .fmu(&fmu, "Wind.fmu", &mut budget)
+        .unwrap_err()
+        .chain();
     assert!(
         e.contains("all of the package's FMUs may unpack to; refused"),
         "{e}"

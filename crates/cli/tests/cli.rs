@@ -486,6 +486,8 @@ fn an_entry_that_inflates_beyond_its_declared_size_is_stopped() {
     let mut budget = vifs_master::unpack::Budget::new(1 << 20);
     let error =
         vifs_master::unpack::extract(&mut archive, &dir, "bomb.fmu", &mut budget).unwrap_err();
+    assert_eq!(error.kind(), vifs_master::error::Kind::Package, "{error}");
+    let error = error.chain();
     // the zip crate checks sizes against the declared ones itself, the copy counts again
     assert!(
         error.starts_with("bomb.fmu: ") && error.contains("larger than its declared"),

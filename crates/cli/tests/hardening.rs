@@ -192,6 +192,8 @@ fn a_shared_fmu_is_unpacked_once_and_one_budget_holds_for_the_package() {
     let distinct = dir.join("distinct.ssp");
     body_package(&distinct, 3, |i| format!("Body{i}"), padding);
     let e = Unpacked::within(&distinct, &dir, one * 3 / 2).unwrap_err();
+    assert_eq!(e.kind(), vifs_master::error::Kind::Package, "{e}");
+    let e = e.chain();
     assert!(
         e.starts_with("b1: resources/Body1.fmu: the archive unpacks to more than the")
             && e.contains("MB all of the package's FMUs may unpack to; refused"),

@@ -21,6 +21,7 @@ use std::time::SystemTime;
 
 use sha2::Digest;
 
+use crate::error::{Error, io_at as io};
 use crate::unpack::Budget;
 
 /// The environment variable that names the cache folder.
@@ -107,10 +108,6 @@ enum Damage {
     Absent,
     /// The files differ from the manifest: which and how.
     Changed(String),
-}
-
-fn io(path: &Path) -> impl Fn(std::io::Error) -> String + '_ {
-    move |e| format!("{}: {e}", path.display())
 }
 
 /// The SHA-256 of the file at `path`, read in pieces.
@@ -239,7 +236,7 @@ impl Cache {
         self.root.join(format!("{digest}.lock"))
     }
 
-    fn open_lock(&self, digest: &str) -> Result<File, String> {
+    fn open_lock(&self, digest: &str) -> Result<File, Error> {
         std::fs::create_dir_all(&self.root).map_err(io(&self.root))?;
         let path = self.lock_path(digest);
         OpenOptions::new()
@@ -253,14 +250,14 @@ impl Cache {
     /// The FMU archive `archive` unpacked in the cache: its entry if intact, else unpacked now
     /// (within `budget`, as [`crate::unpack::extract`] does; a damaged entry replaced). The
     /// entry's size is spent from `budget` either way. `origin` names the archive in errors.
-    pub fn fmu(&self, archive: &[u8], origin: &str, budget: &mut Budget) -> Result<Entry, String> {
+    pub fn fmu(&self, archive: &[u8], origin: &str, budget: &mut Budget) -> Result<Entry, Error> {
         let digest = digest(archive);
         let dir = self.root.join(&digest);
         let lock_path = self.lock_path(&digest);
         let mut lock = self.open_lock(&digest)?;
         // each lock taken on the file at the lock's path: a clean may have removed the one
         // opened (then open again)
-        let take = |shared: bool, lock: &mut File| -> Result<bool, String> {
+        let take = |shared: bool, lock: &mut File| -> Result<bool, Error> {
             if shared {
                 lock.lock_shared()
             } else {
@@ -307,10 +304,10 @@ impl Cache {
             }
             lock.unlock().map_err(io(&lock_path))?;
         }
-        Err(format!(
+        Err(Error::Package(format!(
             "{origin}: its entry {} in the cache of unpacked FMUs keeps changing; run with --no-cache, or `vifs cache clean`",
             dir.display()
-        ))
+        )))
     }
 
     /// Unpacks `archive` into the entry `digest`, replacing what is there; the caller holds its
@@ -321,20 +318,22 @@ impl Cache {
         digest: &str,
         origin: &str,
         budget: &Budget,
-    ) -> Result<(), String> {
+    ) -> Result<(), Error> {
         self.remove_leftovers(digest);
         let dir = self.root.join(digest);
         let building = tempfile::Builder::new()
             .prefix(&format!(".{digest}."))
             .tempdir_in(&self.root)
-            .map_err(|e| format!("cannot unpack {origin} in {}: {e}", self.root.display()))?;
+            .map_err(|e| crate::unpack::cannot_unpack(origin, &self.root, e))?;
         let files = building.path().join(FILES);
         let mut zip = zip::ZipArchive::new(std::io::Cursor::new(archive))
-            .map_err(|e| format!("{origin} is not a loadable FMU ({e})"))?;
+            .map_err(|e| Error::Package(format!("{origin} is not a loadable FMU ({e})")))?;
         crate::unpack::extract(&mut zip, &files, origin, &mut budget.clone())?;
         let xml = crate::unpack::zip_text(&mut zip, "modelDescription.xml", origin)?;
-        let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
-        let recorded = record(&files).ok_or_else(|| format!("{origin}: unpacked unreadably"))?;
+        let md = vifs_modeldescription::parse(&xml)
+            .map_err(|e| Error::Package(format!("{origin}: {e}")))?;
+        let recorded = record(&files)
+            .ok_or_else(|| Error::Package(format!("{origin}: unpacked unreadably")))?;
         let manifest = building.path().join(MANIFEST);
         let mut file = File::create(&manifest).map_err(io(&manifest))?;
         file.write_all(manifest_text(digest, &md.model_identifier, &recorded).as_bytes())
@@ -420,7 +419,7 @@ impl Cache {
     /// Removes the entries no run holds whose last use is older than `unused_for` (every one
     /// with `None`), damaged ones whatever their age, and what dead fillers left; the entries
     /// removed.
-    pub fn clean(&self, unused_for: Option<std::time::Duration>) -> Result<Vec<Listed>, String> {
+    pub fn clean(&self, unused_for: Option<std::time::Duration>) -> Result<Vec<Listed>, Error> {
         let now = SystemTime::now();
         let mut removed = Vec::new();
         for listed in self.list() {
@@ -465,33 +464,34 @@ impl Cache {
 }
 
 /// Links each top-level file and folder of `entry` into `folder`.
-pub fn link_files(entry: &Entry, folder: &Path) -> Result<(), String> {
+pub fn link_files(entry: &Entry, folder: &Path) -> Result<(), Error> {
     for item in std::fs::read_dir(entry.files()).map_err(io(entry.files()))? {
         let item = item.map_err(io(entry.files()))?;
         let link = folder.join(item.file_name());
         #[cfg(unix)]
         std::os::unix::fs::symlink(item.path(), &link).map_err(io(&link))?;
         #[cfg(not(unix))]
-        return Err(format!(
+        return Err(Error::Package(format!(
             "{}: the cache needs symbolic links",
             link.display()
-        ));
+        )));
     }
     Ok(())
 }
 
 /// The modelDescription.xml of `entry` (bounded as one read from an archive).
-pub fn model_description(entry: &Entry, origin: &str) -> Result<String, String> {
+pub fn model_description(entry: &Entry, origin: &str) -> Result<String, Error> {
     let path = entry.files().join("modelDescription.xml");
-    let file = File::open(&path).map_err(|_| format!("{origin}: no modelDescription.xml"))?;
+    let file = File::open(&path)
+        .map_err(|_| Error::Package(format!("{origin}: no modelDescription.xml")))?;
     let mut text = String::new();
     let limit = crate::unpack::MAX_TEXT_BYTES;
     std::io::Read::read_to_string(&mut std::io::Read::take(file, limit + 1), &mut text)
-        .map_err(|e| format!("{origin}: modelDescription.xml: {e}"))?;
+        .map_err(|e| Error::Package(format!("{origin}: modelDescription.xml: {e}")))?;
     if text.len() as u64 > limit {
-        return Err(format!(
+        return Err(Error::Package(format!(
             "{origin}: modelDescription.xml is too large; refused"
-        ));
+        )));
     }
     Ok(text)
 }

@@ -153,6 +153,14 @@ impl From<Error> for String {
     }
 }
 
+/// An I/O failure on `path` as an [`Error::Io`], for `map_err`.
+pub(crate) fn io_at(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+    move |source| Error::Io {
+        path: path.to_owned(),
+        source,
+    }
+}
+
 /// `error: cause: cause's cause`, following [`std::error::Error::source`], a cause left out
 /// where the message before already says it: any error on one line (the command line's too).
 pub fn chain(error: &(dyn std::error::Error + 'static)) -> String {

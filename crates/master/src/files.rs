@@ -175,31 +175,31 @@ pub struct RunFolder {
 
 impl RunFolder {
     /// A new run folder in `parent`, after removing the ones left there by dead processes.
-    pub fn new(parent: &Path) -> Result<RunFolder, String> {
+    pub fn new(parent: &Path) -> Result<RunFolder, Error> {
         remove_stale_run_folders(parent);
-        let failed = |e: &dyn std::fmt::Display| {
-            format!(
-                "cannot make a folder for the FMUs in {}: {e}",
+        let failed = |e: std::io::Error| {
+            crate::error::io_at(parent)(e).context(format!(
+                "cannot make a folder for the FMUs in {}",
                 parent.display()
-            )
+            ))
         };
         // made under a hidden name and renamed once its owner holds the lock, so no other run
         // ever sees it without a locked owner
         let building = tempfile::Builder::new()
             .prefix(&format!(".{RUN_FOLDER_PREFIX}"))
             .tempdir_in(parent)
-            .map_err(|e| failed(&e))?;
-        let owner = File::create(building.path().join(OWNER)).map_err(|e| failed(&e))?;
-        owner.lock().map_err(|e| failed(&e))?;
+            .map_err(failed)?;
+        let owner = File::create(building.path().join(OWNER)).map_err(failed)?;
+        owner.lock().map_err(failed)?;
         std::io::Write::write_all(&mut &owner, format!("{}\n", std::process::id()).as_bytes())
-            .map_err(|e| failed(&e))?;
+            .map_err(failed)?;
         let name = building
             .path()
             .file_name()
             .expect("a folder")
             .to_string_lossy();
         let path = parent.join(&name[1..]);
-        std::fs::rename(building.path(), &path).map_err(|e| failed(&e))?;
+        std::fs::rename(building.path(), &path).map_err(failed)?;
         // renamed away: nothing left under the hidden name for `building` to remove
         let _ = building.keep();
         Ok(RunFolder {

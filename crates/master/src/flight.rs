@@ -345,8 +345,7 @@ impl Flight {
         };
         let experiment = Experiment::of(system.ssd(), &run_options)?;
         let path = system.package.path.clone();
-        let unpacked = crate::run::unpacked(&path, &mut system.package, &run_options)
-            .map_err(Error::Package)?;
+        let unpacked = crate::run::unpacked(&path, &mut system.package, &run_options)?;
         let mut running = Running::new(&system, unpacked, &run_options, &experiment)?;
         let mut observed_ports = ports.sensors;
         if !options.leave_out_controller {

@@ -125,12 +125,12 @@ impl std::fmt::Debug for Unpacked {
 impl Unpacked {
     /// Unpacks every FMU of the package at `path` into a run folder ([`RunFolder`]) under
     /// `dir`, at most [`crate::unpack::MAX_UNPACKED_BYTES`] for all of them.
-    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, String> {
+    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, Error> {
         Self::within(path, dir, crate::unpack::MAX_UNPACKED_BYTES)
     }
 
     /// [`Unpacked::new`] with another limit for all the package's FMUs together.
-    pub fn within(path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, String> {
+    pub fn within(path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, Error> {
         Self::of(&mut Package::open(path)?, path, dir, limit, None)
     }
 
@@ -142,7 +142,7 @@ impl Unpacked {
         replacements: &[crate::replace::Replacement],
         dir: &Path,
         cache: Option<&Cache>,
-    ) -> Result<Unpacked, String> {
+    ) -> Result<Unpacked, Error> {
         let mut package = Package::open_replaced(path, replacements)?;
         let limit = crate::unpack::MAX_UNPACKED_BYTES;
         Self::of(&mut package, path, dir, limit, cache)
@@ -154,7 +154,7 @@ impl Unpacked {
         dir: &Path,
         limit: u64,
         cache: Option<&Cache>,
-    ) -> Result<Unpacked, String> {
+    ) -> Result<Unpacked, Error> {
         let folder = RunFolder::new(dir)?;
         let mut budget = crate::unpack::Budget::new(limit);
         let mut fmus = BTreeMap::new();
@@ -300,15 +300,17 @@ fn import_cached(
     name: &str,
     dir: &Path,
     origin: &str,
-) -> Result<(Fmi2Import, ModelDescription), String> {
-    let not_loadable = |e: &dyn std::fmt::Display| format!("{origin} is not a loadable FMU ({e})");
+) -> Result<(Fmi2Import, ModelDescription), Error> {
+    let not_loadable =
+        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
     let folder = tempfile::Builder::new()
         .prefix(&format!("{name}-"))
         .tempdir_in(dir)
-        .map_err(|e| format!("cannot unpack {origin} in {}: {e}", dir.display()))?;
+        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
     crate::cache::link_files(entry, folder.path())?;
     let xml = crate::cache::model_description(entry, origin)?;
-    let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+    let md =
+        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
     let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
     Ok((import, md))
 }
@@ -321,16 +323,18 @@ pub fn import_fmu<R: std::io::Read + std::io::Seek>(
     dir: &Path,
     origin: &str,
     budget: &mut crate::unpack::Budget,
-) -> Result<(Fmi2Import, ModelDescription), String> {
-    let not_loadable = |e: &dyn std::fmt::Display| format!("{origin} is not a loadable FMU ({e})");
+) -> Result<(Fmi2Import, ModelDescription), Error> {
+    let not_loadable =
+        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
     let mut archive = zip::ZipArchive::new(fmu).map_err(|e| not_loadable(&e))?;
     let folder = tempfile::Builder::new()
         .prefix(&format!("{name}-"))
         .tempdir_in(dir)
-        .map_err(|e| format!("cannot unpack {origin} in {}: {e}", dir.display()))?;
+        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
     crate::unpack::extract(&mut archive, folder.path(), origin, budget)?;
     let xml = crate::unpack::zip_text(&mut archive, "modelDescription.xml", origin)?;
-    let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+    let md =
+        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
     let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
     Ok((import, md))
 }
@@ -903,7 +907,7 @@ pub(crate) fn unpacked(
     path: &Path,
     package: &mut Package,
     options: &Options,
-) -> Result<std::sync::Arc<Unpacked>, String> {
+) -> Result<std::sync::Arc<Unpacked>, Error> {
     match &options.unpacked {
         Some(u) => Ok(u.clone()),
         None => {
@@ -1328,7 +1332,7 @@ pub fn simulate_observed(
     let mut package = Package::open_replaced(path, &options.replacements).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
-    let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
+    let unpacked = unpacked(path, &mut package, options).map_err(before)?;
     let resolved = resolve(package, &unpacked, options).map_err(before)?;
     let mut system = Running::new(&resolved, unpacked, options, &experiment).map_err(before)?;
     system.initialise(&resolved, &experiment).map_err(before)?;

@@ -1122,10 +1122,8 @@ impl Package {
         })?;
         let mut archive = zip::ZipArchive::new(file)
             .map_err(|e| Error::Package(format!("{origin}: not an SSP package ({e})")))?;
-        crate::unpack::check_declared(&archive, &origin, crate::unpack::MAX_UNPACKED_BYTES)
-            .map_err(Error::Package)?;
-        let xml = crate::unpack::zip_text(&mut archive, "SystemStructure.ssd", &origin)
-            .map_err(Error::Package)?;
+        crate::unpack::check_declared(&archive, &origin, crate::unpack::MAX_UNPACKED_BYTES)?;
+        let xml = crate::unpack::zip_text(&mut archive, "SystemStructure.ssd", &origin)?;
         let ssd =
             parse_ssd(&xml).map_err(|e| e.context(format!("{origin}: SystemStructure.ssd")))?;
         let system_bindings =
@@ -1177,8 +1175,7 @@ impl Package {
             path: path.to_owned(),
             source,
         })?;
-        let md = crate::unpack::model_description_of(&file, &path.display().to_string())
-            .map_err(Error::Package)?;
+        let md = crate::unpack::model_description_of(&file, &path.display().to_string())?;
         let archive = zip::ZipArchive::new(file)
             .map_err(|e| Error::Package(format!("{}: not an FMU archive ({e})", path.display())))?;
         let experiment = md.default_experiment.clone().unwrap_or_default();
@@ -1243,7 +1240,6 @@ impl Package {
             &self.path.display().to_string(),
             crate::unpack::MAX_UNPACKED_BYTES,
         )
-        .map_err(Error::Package)
     }
 
     /// Each component's name and model description, read from its FMU in the package, in the
@@ -1253,7 +1249,7 @@ impl Package {
         for c in self.ssd.components.clone() {
             let fmu = std::io::Cursor::new(self.read(&c.source)?);
             let origin = format!("{}: {}", c.name, c.source);
-            let md = crate::unpack::model_description_of(fmu, &origin).map_err(Error::Package)?;
+            let md = crate::unpack::model_description_of(fmu, &origin)?;
             out.push((c.name, md));
         }
         Ok(out)

@@ -773,7 +773,7 @@ impl Sweep {
     /// The unpacked FMUs, unpacked under `dir` (default: the system's temporary folder) by the
     /// first call; the other threads wait for them. A failure is not kept: the next run tries
     /// again.
-    fn unpacked(&self, dir: Option<&Path>, levels: &[usize]) -> Result<Arc<Unpacked>, String> {
+    fn unpacked(&self, dir: Option<&Path>, levels: &[usize]) -> Result<Arc<Unpacked>, Error> {
         let mut shared = self.unpacked.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(u) = shared.get(levels) {
             return Ok(u.clone());
@@ -814,7 +814,7 @@ impl Sweep {
             assignments,
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
-            unpacked: Some(self.unpacked(unpack_dir, &levels).map_err(Error::Package)?),
+            unpacked: Some(self.unpacked(unpack_dir, &levels)?),
             replacements: self.replacements(&levels)?,
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),

@@ -306,7 +306,7 @@ impl System {
             .expect("a replaced component is one of the system's");
         let source = self.package.originals[&r.component].clone();
         let fmu = std::io::Cursor::new(self.package.read(&source)?);
-        let original = crate::unpack::model_description_of(fmu, &source).map_err(Error::Package)?;
+        let original = crate::unpack::model_description_of(fmu, &source)?;
         check_interface(
             &self.package.ssd,
             &r.component,

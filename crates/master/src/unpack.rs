@@ -7,6 +7,8 @@ use std::path::Path;
 
 use vifs_modeldescription::ModelDescription;
 
+use crate::error::{Error, io_at as io};
+
 use zip::ZipArchive;
 
 /// The most an archive may unpack to, all entries together: far above any FMU or package VIFS
@@ -15,11 +17,17 @@ pub const MAX_UNPACKED_BYTES: u64 = 1 << 30;
 /// The most a text entry (modelDescription.xml, an SSD or SSV) may be: VIFS's are under 100 kB.
 pub const MAX_TEXT_BYTES: u64 = 64 << 20;
 
-fn too_large(origin: &str, what: &str, limit: u64) -> String {
-    format!(
+fn too_large(origin: &str, what: &str, limit: u64) -> Error {
+    Error::Package(format!(
         "{origin}: {what} unpacks to more than {} MB; refused",
         limit >> 20
-    )
+    ))
+}
+
+/// The failure to make the folder in `dir` that `origin` is unpacked to: an [`Error::Io`] on
+/// `dir`, read as `cannot unpack origin in dir: why`.
+pub fn cannot_unpack(origin: &str, dir: &Path, source: std::io::Error) -> Error {
+    io(dir)(source).context(format!("cannot unpack {origin} in {}", dir.display()))
 }
 
 /// Refuses an archive whose entries declare more than `limit` bytes in all.
@@ -27,7 +35,7 @@ pub fn check_declared<R: Read + Seek>(
     archive: &ZipArchive<R>,
     origin: &str,
     limit: u64,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     match archive.decompressed_size() {
         Some(total) if total > u128::from(limit) => Err(too_large(origin, "the archive", limit)),
         // None: sizes in data descriptors, known only once read; the copy counts them
@@ -51,20 +59,22 @@ pub fn read_entry<R: Read + Seek>(
     name: &str,
     origin: &str,
     limit: u64,
-) -> Result<Vec<u8>, String> {
+) -> Result<Vec<u8>, Error> {
     let entry = archive
         .by_name(name)
-        .map_err(|_| format!("{origin}: no {name}"))?;
+        .map_err(|_| Error::Package(format!("{origin}: no {name}")))?;
     // a link's content is the path it points to, not the file: read as the file it is garbage
     if entry.is_symlink() {
-        return Err(format!("{origin}: the entry {name} is a link; refused"));
+        return Err(Error::Package(format!(
+            "{origin}: the entry {name} is a link; refused"
+        )));
     }
     if entry.size() > limit {
         return Err(too_large(origin, name, limit));
     }
     let mut data = Vec::with_capacity(entry.size() as usize);
     copy_at_most(entry, &mut data, limit)
-        .map_err(|e| format!("{origin}: {name}: {e}"))?
+        .map_err(|e| Error::Package(format!("{origin}: {name}: {e}")))?
         .ok_or_else(|| too_large(origin, name, limit))?;
     Ok(data)
 }
@@ -87,7 +97,7 @@ impl Budget {
     }
 
     /// Spends `bytes` (an FMU unpacked before, found in the cache); refused beyond what is left.
-    pub fn spend(&mut self, bytes: u64, origin: &str) -> Result<(), String> {
+    pub fn spend(&mut self, bytes: u64, origin: &str) -> Result<(), Error> {
         self.left = self
             .left
             .checked_sub(bytes)
@@ -95,15 +105,15 @@ impl Budget {
         Ok(())
     }
 
-    fn exceeded(&self, origin: &str) -> String {
+    fn exceeded(&self, origin: &str) -> Error {
         if self.left == self.limit {
             too_large(origin, "the archive", self.limit)
         } else {
-            format!(
+            Error::Package(format!(
                 "{origin}: the archive unpacks to more than the {} MB left of the {} MB all of the package's FMUs may unpack to; refused",
                 self.left >> 20,
                 self.limit >> 20
-            )
+            ))
         }
     }
 }
@@ -115,7 +125,7 @@ pub fn extract<R: Read + Seek>(
     dir: &Path,
     origin: &str,
     budget: &mut Budget,
-) -> Result<(), String> {
+) -> Result<(), Error> {
     if archive
         .decompressed_size()
         .is_some_and(|total| total > u128::from(budget.left))
@@ -123,21 +133,21 @@ pub fn extract<R: Read + Seek>(
         return Err(budget.exceeded(origin));
     }
     for i in 0..archive.len() {
-        let entry = archive.by_index(i).map_err(|e| format!("{origin}: {e}"))?;
-        let name = entry
-            .name()
-            .map_err(|e| format!("{origin}: {e}"))?
-            .into_owned();
+        let bad = |e: &dyn std::fmt::Display| Error::Package(format!("{origin}: {e}"));
+        let entry = archive.by_index(i).map_err(|e| bad(&e))?;
+        let name = entry.name().map_err(|e| bad(&e))?.into_owned();
         let relative = entry.enclosed_name().ok_or_else(|| {
-            format!("{origin}: the entry {name} would land outside the folder; refused")
+            bad(&format!(
+                "the entry {name} would land outside the folder; refused"
+            ))
         })?;
         if entry.is_symlink() {
-            return Err(format!("{origin}: the entry {name} is a link; refused"));
+            return Err(Error::Package(format!(
+                "{origin}: the entry {name} is a link; refused"
+            )));
         }
         let path = dir.join(relative);
-        let create = |dir: &Path| {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))
-        };
+        let create = |dir: &Path| std::fs::create_dir_all(dir).map_err(io(dir));
         if entry.is_dir() {
             create(&path)?;
             continue;
@@ -146,10 +156,9 @@ pub fn extract<R: Read + Seek>(
             create(parent)?;
         }
         let mode = entry.unix_mode();
-        let mut file =
-            std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut file = std::fs::File::create(&path).map_err(io(&path))?;
         let copied = copy_at_most(entry, &mut file, budget.left)
-            .map_err(|e| format!("{origin}: {name}: {e}"))?
+            .map_err(|e| Error::Package(format!("{origin}: {name}: {e}")))?
             .ok_or_else(|| budget.exceeded(origin))?;
         budget.left -= copied;
         // the library must stay loadable and nothing may become writable by others
@@ -157,7 +166,7 @@ pub fn extract<R: Read + Seek>(
         if let Some(mode) = mode {
             use std::os::unix::fs::PermissionsExt;
             std::fs::set_permissions(&path, std::fs::Permissions::from_mode(mode & 0o755 | 0o600))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+                .map_err(io(&path))?;
         }
     }
     Ok(())
@@ -168,23 +177,23 @@ pub fn zip_text<R: Read + Seek>(
     archive: &mut zip::ZipArchive<R>,
     entry: &str,
     origin: &str,
-) -> Result<String, String> {
+) -> Result<String, Error> {
     let bytes = read_entry(archive, entry, origin, MAX_TEXT_BYTES)?;
-    String::from_utf8(bytes).map_err(|_| format!("{origin}: {entry} is not UTF-8"))
+    String::from_utf8(bytes).map_err(|_| Error::Package(format!("{origin}: {entry} is not UTF-8")))
 }
 
 /// A unit's modelDescription, read from its FMU archive.
 pub fn model_description_of<R: Read + Seek>(
     fmu: R,
     origin: &str,
-) -> Result<ModelDescription, String> {
-    let mut archive =
-        zip::ZipArchive::new(fmu).map_err(|e| format!("{origin}: not an FMU archive ({e})"))?;
+) -> Result<ModelDescription, Error> {
+    let mut archive = zip::ZipArchive::new(fmu)
+        .map_err(|e| Error::Package(format!("{origin}: not an FMU archive ({e})")))?;
     let xml = zip_text(&mut archive, "modelDescription.xml", origin)?;
-    vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))
+    vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))
 }
 
-pub fn read_model_description(fmu: &Path) -> Result<ModelDescription, String> {
-    let file = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+pub fn read_model_description(fmu: &Path) -> Result<ModelDescription, Error> {
+    let file = std::fs::File::open(fmu).map_err(io(fmu))?;
     model_description_of(file, &fmu.display().to_string())
 }
