@@ -378,7 +378,7 @@ type Description = (String, String, String, String, String, String);
 fn parsed(replacements: &[String]) -> PyResult<Vec<vifs_master::replace::Replacement>> {
     replacements
         .iter()
-        .map(|r| vifs_master::replace::Replacement::parse(r).map_err(PyValueError::new_err))
+        .map(|r| vifs_master::replace::Replacement::parse(r).map_err(|e| python_error(&e)))
         .collect()
 }
 

@@ -27,14 +27,16 @@ pub struct Replacement {
 }
 
 impl Replacement {
-    /// `component=path.fmu`.
-    pub fn parse(text: &str) -> Result<Replacement, String> {
+    /// `component=path.fmu`; another text is an [`Error::Experiment`].
+    pub fn parse(text: &str) -> Result<Replacement, Error> {
         match text.split_once('=') {
             Some((component, fmu)) if !component.is_empty() && !fmu.is_empty() => Ok(Replacement {
                 component: component.trim().to_owned(),
                 fmu: fmu.trim().into(),
             }),
-            _ => Err(format!("{text}: expected component=path.fmu")),
+            _ => Err(Error::Experiment(format!(
+                "{text}: expected component=path.fmu"
+            ))),
         }
     }
 
@@ -152,7 +154,7 @@ pub fn check_interface(
     original: &ModelDescription,
     mds: &[&ModelDescription],
     fmu: &Path,
-) -> Result<Fit, String> {
+) -> Result<Fit, Error> {
     let index = |name: &str| ssd.components.iter().position(|c| c.name == name);
     let mut problems = Vec::new();
     let mut unread = Vec::new();
@@ -215,11 +217,11 @@ pub fn check_interface(
     if problems.is_empty() {
         Ok(fit)
     } else {
-        Err(format!(
+        Err(Error::Package(format!(
             "{} does not fit {component}: {}",
             fmu.display(),
             problems.join("; ")
-        ))
+        )))
     }
 }
 

@@ -95,7 +95,7 @@ impl Spec {
     pub fn replacements(&self) -> Result<Vec<crate::replace::Replacement>, Error> {
         self.replace
             .iter()
-            .map(|r| crate::replace::Replacement::parse(r).map_err(Error::Experiment))
+            .map(|r| crate::replace::Replacement::parse(r))
             .collect()
     }
 }

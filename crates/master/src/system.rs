@@ -315,7 +315,6 @@ impl System {
             mds,
             &r.fmu,
         )
-        .map_err(Error::Package)
     }
 
     /// Whether `target` (`component.variable`) is a parameter the unit replacing its component
