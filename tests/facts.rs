@@ -266,7 +266,9 @@ fn a_set_that_lacks_a_fact_or_states_a_target_is_refused_with_the_names() {
             &dir,
             |set, text| if set == edited { edit(text) } else { text },
         );
-        let e = write_ssp(tunnel_spec(), &fmu_dir(), &sets, "MFI", &dir).unwrap_err();
+        let e = write_ssp(tunnel_spec(), &fmu_dir(), &sets, "MFI", &dir)
+            .unwrap_err()
+            .chain();
         assert!(
             e.contains(&format!("{edited}.ssv")) && e.contains(why),
             "{e}"

@@ -551,6 +551,8 @@ fn no_parameter_starts_with_its_components_name() {
         vifs_master::unpack::read_model_description(&root().join("target/fmu/BodyDynamics.fmu"))
             .unwrap();
     assert!(vifs_master::ssp::unambiguous_for_omsimulator(&[("body", &md)]).is_ok());
-    let error = vifs_master::ssp::unambiguous_for_omsimulator(&[("shape", &md)]).unwrap_err();
+    let error = vifs_master::ssp::unambiguous_for_omsimulator(&[("shape", &md)])
+        .unwrap_err()
+        .to_string();
     assert!(error.contains("shape.length of shape"), "{error}");
 }

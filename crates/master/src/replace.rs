@@ -385,7 +385,7 @@ pub fn write_replaced(
         })?;
         entries.push((r.source(), bytes));
     }
-    crate::ssp::write_zip(out, entries).map_err(Error::Package)?;
+    crate::ssp::write_zip(out, entries)?;
     Ok(system.notes)
 }
 

@@ -784,7 +784,7 @@ pub fn parse_ssd(xml: &str) -> Result<Ssd, Error> {
 /// value.
 pub fn connections_by_name(
     components: &[(&str, &ModelDescription)],
-) -> Result<Vec<Connection>, String> {
+) -> Result<Vec<Connection>, Error> {
     let mut connections = Vec::new();
     for (end, md) in components {
         for input in md
@@ -812,11 +812,11 @@ pub fn connections_by_name(
                     end_connector: input.name.clone(),
                 }),
                 _ => {
-                    return Err(format!(
+                    return Err(Error::Package(format!(
                         "{end}.{} has several sources: {}",
                         input.name,
                         sources.join(", ")
-                    ));
+                    )));
                 }
             }
         }
@@ -827,7 +827,7 @@ pub fn connections_by_name(
 /// Refuses a parameter whose name starts with its component's name (`body.radius` in `body`):
 /// OMSimulator (v3.0, `ComponentFMUCS::getValidCref`) reads a component-level SSV name `c.x` in
 /// component `c` as `x`, so it would look for `radius`, fail, and skip the rest of the set.
-pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> Result<(), String> {
+pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> Result<(), Error> {
     for (instance, md) in components {
         let prefix = format!("{instance}.");
         if let Some(v) = md
@@ -835,10 +835,10 @@ pub fn unambiguous_for_omsimulator(components: &[(&str, &ModelDescription)]) -> 
             .iter()
             .find(|v| v.causality == Causality::Parameter && v.name.starts_with(&prefix))
         {
-            return Err(format!(
+            return Err(Error::Package(format!(
                 "the parameter {} of {instance} starts with the component's name, which OMSimulator strips from parameter names: rename the parameter or the component",
                 v.name
-            ));
+            )));
         }
     }
     Ok(())
@@ -974,7 +974,7 @@ pub fn write_ssp(
     sets_dir: &Path,
     bound: &str,
     out: &Path,
-) -> Result<std::path::PathBuf, String> {
+) -> Result<std::path::PathBuf, Error> {
     let mut units = BTreeMap::new();
     let mut fmus = BTreeMap::new();
     for (_, unit) in spec.components {
@@ -982,7 +982,7 @@ pub fn write_ssp(
         units.insert(*unit, crate::unpack::read_model_description(&path)?);
         fmus.insert(
             *unit,
-            std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?,
+            std::fs::read(&path).map_err(crate::error::io_at(&path))?,
         );
     }
     let instances: Vec<(&str, &ModelDescription)> = spec
@@ -1003,12 +1003,10 @@ pub fn write_ssp(
     let mut mapping = None;
     for set in PARAMETER_SETS {
         let path = sets_dir.join(format!("{set}.ssv"));
-        let text =
-            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let parameters =
-            parse_ssv(&text).map_err(|e| e.context(path.display().to_string()).chain())?;
+        let text = std::fs::read_to_string(&path).map_err(crate::error::io_at(&path))?;
+        let parameters = parse_ssv(&text).map_err(|e| e.context(path.display().to_string()))?;
         let expanded = crate::facts::expand(spec, &units, &parameters)
-            .map_err(|e| e.context(path.display().to_string()).chain())?;
+            .map_err(|e| e.context(path.display().to_string()))?;
         for (instance, values) in &expanded.components {
             entries.push((
                 format!("resources/{set}/{instance}.ssv"),
@@ -1028,7 +1026,7 @@ pub fn write_ssp(
         ));
     }
 
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(crate::error::io_at(out))?;
     let path = out.join(format!("{}.ssp", spec.name));
     write_zip(&path, entries)?;
     Ok(path)
@@ -1036,8 +1034,8 @@ pub fn write_ssp(
 
 /// Writes the archive `path` of `entries` (name, bytes), reproducibly: no times, fixed
 /// permissions.
-pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), Error> {
+    let file = std::fs::File::create(path).map_err(crate::error::io_at(path))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -1045,10 +1043,11 @@ pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), Str
         .unix_permissions(0o644);
     for (name, data) in entries {
         zip.start_file(name.as_str(), options)
-            .map_err(|e| e.to_string())?;
-        zip.write_all(&data).map_err(|e| e.to_string())?;
+            .map_err(|e| Error::Package(e.to_string()))?;
+        zip.write_all(&data)
+            .map_err(|e| Error::Package(e.to_string()))?;
     }
-    zip.finish().map_err(|e| e.to_string())?;
+    zip.finish().map_err(|e| Error::Package(e.to_string()))?;
     Ok(())
 }
 
@@ -1056,7 +1055,7 @@ pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), Str
 /// the rule of the Python module's `ssp_path`) is the `<name>.ssp` that `shipped` holds (the
 /// systems `vifs package` writes, or those installed with the Python package); anything else is
 /// a path, as it is.
-pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, String> {
+pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, Error> {
     if text.contains(std::path::MAIN_SEPARATOR) || text.contains('/') || text.ends_with(".ssp") {
         return Ok(text.into());
     }
@@ -1074,7 +1073,7 @@ pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, St
         .collect::<std::collections::BTreeSet<_>>()
         .into_iter()
         .collect();
-    Err(if names.is_empty() {
+    Err(Error::Package(if names.is_empty() {
         format!(
             "{text}: no such system ({} holds none: `vifs package` writes them), nor a path to an .ssp file",
             shipped.display()
@@ -1086,7 +1085,7 @@ pub fn package_path(text: &str, shipped: &Path) -> Result<std::path::PathBuf, St
             shipped.display(),
             names.join(", ")
         )
-    })
+    }))
 }
 
 /// An SSP package opened for reading.

@@ -18,7 +18,7 @@ pub struct Args {
 }
 
 /// A path as it is; a name, a shipped system's package or else a shipped unit's FMU.
-fn file(text: &str) -> Result<PathBuf, String> {
+fn file(text: &str) -> Result<PathBuf, vifs_master::error::Error> {
     if text.ends_with(".fmu") {
         return Ok(text.into());
     }

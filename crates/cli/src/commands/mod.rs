@@ -134,7 +134,7 @@ pub fn shipped(kind: &str) -> PathBuf {
 }
 
 /// A system by name or an .ssp path (see [`vifs_master::ssp::package_path`]).
-pub fn system(text: &str) -> Result<PathBuf, String> {
+pub fn system(text: &str) -> Result<PathBuf, vifs_master::error::Error> {
     vifs_master::ssp::package_path(text, &shipped("ssp"))
 }
 

@@ -53,7 +53,11 @@ pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
 }
 
 /// Every system of `ssp::SYSTEMS` as `<systems>/<name>.ssp`, of the FMUs in `fmus`.
-fn write_systems(root: &Path, fmus: &Path, systems: &Path) -> Result<Vec<PathBuf>, String> {
+fn write_systems(
+    root: &Path,
+    fmus: &Path,
+    systems: &Path,
+) -> Result<Vec<PathBuf>, vifs_master::error::Error> {
     ssp::SYSTEMS
         .iter()
         .map(|system| {
