@@ -400,12 +400,12 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String>
 }
 
 /// Refuses a rate beyond the run's steps: the component would never step.
-fn rates_within(components: &[Component], rates: &[usize], steps: usize) -> Result<(), String> {
+fn rates_within(components: &[Component], rates: &[usize], steps: usize) -> Result<(), Error> {
     match components.iter().zip(rates).find(|(_, n)| **n > steps) {
-        Some((c, n)) => Err(format!(
+        Some((c, n)) => Err(Error::Experiment(format!(
             "the rate {}={n} is more than the run's {steps} steps: {} would never step",
             c.name, c.name
-        )),
+        ))),
         None => Ok(()),
     }
 }
@@ -844,40 +844,36 @@ pub struct Experiment {
 impl Experiment {
     /// The package's default experiment under the options' stop time and step, checked.
     pub fn of(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, Error> {
-        Self::checked(ssd, options).map_err(Error::Experiment)
-    }
-
-    fn checked(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, String> {
         let start = ssd.start_time;
         let stop = options
             .stop_time
             .or(ssd.stop_time)
-            .ok_or("no stop time: give --stop-time")?;
+            .ok_or_else(|| Error::Experiment("no stop time: give --stop-time".into()))?;
         let step = options
             .step
             .or(ssd.step)
-            .ok_or("no step size: give --step")?;
+            .ok_or_else(|| Error::Experiment("no step size: give --step".into()))?;
         let (start_s, stop_s, step_s) = (number(start), number(stop), number(step));
         if !(step > 0.0 && step.is_finite() && stop > start && stop.is_finite()) {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "need a positive step and a finite stop time after the start ({start_s} s), got step {step_s} s, stop {stop_s} s"
-            ));
+            )));
         }
         let max_steps = options.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
         let exact_steps = ((stop - start) / step).round();
         if exact_steps > max_steps as f64 {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "{} steps of {step_s} s from {start_s} s to {stop_s} s are more than the {} allowed: give a larger step, or --max-steps",
                 number(exact_steps),
                 max_steps
-            ));
+            )));
         }
         let steps = exact_steps as usize;
         if ((start + steps as f64 * step) - stop).abs() > 1e-9 * stop.abs().max(step) || steps == 0
         {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "the step {step_s} s does not divide the run from {start_s} s to {stop_s} s"
-            ));
+            )));
         }
         Ok(Experiment {
             start,
@@ -964,7 +960,7 @@ impl Running {
     ) -> Result<Running, Error> {
         let mut components = load(&unpacked, &resolved.package).map_err(Error::Unit)?;
         let rates = rates(resolved.ssd(), options).map_err(Error::Experiment)?;
-        rates_within(&components, &rates, experiment.steps).map_err(Error::Experiment)?;
+        rates_within(&components, &rates, experiment.steps)?;
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
