@@ -125,12 +125,12 @@ impl std::fmt::Debug for Unpacked {
 impl Unpacked {
     /// Unpacks every FMU of the package at `path` into a run folder ([`RunFolder`]) under
     /// `dir`, at most [`crate::unpack::MAX_UNPACKED_BYTES`] for all of them.
-    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, String> {
+    pub fn new(path: &Path, dir: &Path) -> Result<Unpacked, Error> {
         Self::within(path, dir, crate::unpack::MAX_UNPACKED_BYTES)
     }
 
     /// [`Unpacked::new`] with another limit for all the package's FMUs together.
-    pub fn within(path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, String> {
+    pub fn within(path: &Path, dir: &Path, limit: u64) -> Result<Unpacked, Error> {
         Self::of(&mut Package::open(path)?, path, dir, limit, None)
     }
 
@@ -142,7 +142,7 @@ impl Unpacked {
         replacements: &[crate::replace::Replacement],
         dir: &Path,
         cache: Option<&Cache>,
-    ) -> Result<Unpacked, String> {
+    ) -> Result<Unpacked, Error> {
         let mut package = Package::open_replaced(path, replacements)?;
         let limit = crate::unpack::MAX_UNPACKED_BYTES;
         Self::of(&mut package, path, dir, limit, cache)
@@ -154,7 +154,7 @@ impl Unpacked {
         dir: &Path,
         limit: u64,
         cache: Option<&Cache>,
-    ) -> Result<Unpacked, String> {
+    ) -> Result<Unpacked, Error> {
         let folder = RunFolder::new(dir)?;
         let mut budget = crate::unpack::Budget::new(limit);
         let mut fmus = BTreeMap::new();
@@ -300,15 +300,17 @@ fn import_cached(
     name: &str,
     dir: &Path,
     origin: &str,
-) -> Result<(Fmi2Import, ModelDescription), String> {
-    let not_loadable = |e: &dyn std::fmt::Display| format!("{origin} is not a loadable FMU ({e})");
+) -> Result<(Fmi2Import, ModelDescription), Error> {
+    let not_loadable =
+        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
     let folder = tempfile::Builder::new()
         .prefix(&format!("{name}-"))
         .tempdir_in(dir)
-        .map_err(|e| format!("cannot unpack {origin} in {}: {e}", dir.display()))?;
+        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
     crate::cache::link_files(entry, folder.path())?;
     let xml = crate::cache::model_description(entry, origin)?;
-    let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+    let md =
+        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
     let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
     Ok((import, md))
 }
@@ -321,16 +323,18 @@ pub fn import_fmu<R: std::io::Read + std::io::Seek>(
     dir: &Path,
     origin: &str,
     budget: &mut crate::unpack::Budget,
-) -> Result<(Fmi2Import, ModelDescription), String> {
-    let not_loadable = |e: &dyn std::fmt::Display| format!("{origin} is not a loadable FMU ({e})");
+) -> Result<(Fmi2Import, ModelDescription), Error> {
+    let not_loadable =
+        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
     let mut archive = zip::ZipArchive::new(fmu).map_err(|e| not_loadable(&e))?;
     let folder = tempfile::Builder::new()
         .prefix(&format!("{name}-"))
         .tempdir_in(dir)
-        .map_err(|e| format!("cannot unpack {origin} in {}: {e}", dir.display()))?;
+        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
     crate::unpack::extract(&mut archive, folder.path(), origin, budget)?;
     let xml = crate::unpack::zip_text(&mut archive, "modelDescription.xml", origin)?;
-    let md = vifs_modeldescription::parse(&xml).map_err(|e| format!("{origin}: {e}"))?;
+    let md =
+        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
     let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
     Ok((import, md))
 }
@@ -396,12 +400,12 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String>
 }
 
 /// Refuses a rate beyond the run's steps: the component would never step.
-fn rates_within(components: &[Component], rates: &[usize], steps: usize) -> Result<(), String> {
+fn rates_within(components: &[Component], rates: &[usize], steps: usize) -> Result<(), Error> {
     match components.iter().zip(rates).find(|(_, n)| **n > steps) {
-        Some((c, n)) => Err(format!(
+        Some((c, n)) => Err(Error::Experiment(format!(
             "the rate {}={n} is more than the run's {steps} steps: {} would never step",
             c.name, c.name
-        )),
+        ))),
         None => Ok(()),
     }
 }
@@ -840,40 +844,36 @@ pub struct Experiment {
 impl Experiment {
     /// The package's default experiment under the options' stop time and step, checked.
     pub fn of(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, Error> {
-        Self::checked(ssd, options).map_err(Error::Experiment)
-    }
-
-    fn checked(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Experiment, String> {
         let start = ssd.start_time;
         let stop = options
             .stop_time
             .or(ssd.stop_time)
-            .ok_or("no stop time: give --stop-time")?;
+            .ok_or_else(|| Error::Experiment("no stop time: give --stop-time".into()))?;
         let step = options
             .step
             .or(ssd.step)
-            .ok_or("no step size: give --step")?;
+            .ok_or_else(|| Error::Experiment("no step size: give --step".into()))?;
         let (start_s, stop_s, step_s) = (number(start), number(stop), number(step));
         if !(step > 0.0 && step.is_finite() && stop > start && stop.is_finite()) {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "need a positive step and a finite stop time after the start ({start_s} s), got step {step_s} s, stop {stop_s} s"
-            ));
+            )));
         }
         let max_steps = options.max_steps.unwrap_or(DEFAULT_MAX_STEPS);
         let exact_steps = ((stop - start) / step).round();
         if exact_steps > max_steps as f64 {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "{} steps of {step_s} s from {start_s} s to {stop_s} s are more than the {} allowed: give a larger step, or --max-steps",
                 number(exact_steps),
                 max_steps
-            ));
+            )));
         }
         let steps = exact_steps as usize;
         if ((start + steps as f64 * step) - stop).abs() > 1e-9 * stop.abs().max(step) || steps == 0
         {
-            return Err(format!(
+            return Err(Error::Experiment(format!(
                 "the step {step_s} s does not divide the run from {start_s} s to {stop_s} s"
-            ));
+            )));
         }
         Ok(Experiment {
             start,
@@ -903,7 +903,7 @@ pub(crate) fn unpacked(
     path: &Path,
     package: &mut Package,
     options: &Options,
-) -> Result<std::sync::Arc<Unpacked>, String> {
+) -> Result<std::sync::Arc<Unpacked>, Error> {
     match &options.unpacked {
         Some(u) => Ok(u.clone()),
         None => {
@@ -960,7 +960,7 @@ impl Running {
     ) -> Result<Running, Error> {
         let mut components = load(&unpacked, &resolved.package).map_err(Error::Unit)?;
         let rates = rates(resolved.ssd(), options).map_err(Error::Experiment)?;
-        rates_within(&components, &rates, experiment.steps).map_err(Error::Experiment)?;
+        rates_within(&components, &rates, experiment.steps)?;
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
@@ -1328,7 +1328,7 @@ pub fn simulate_observed(
     let mut package = Package::open_replaced(path, &options.replacements).map_err(before)?;
     let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
     check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
-    let unpacked = unpacked(path, &mut package, options).map_err(|e| before(Error::Package(e)))?;
+    let unpacked = unpacked(path, &mut package, options).map_err(before)?;
     let resolved = resolve(package, &unpacked, options).map_err(before)?;
     let mut system = Running::new(&resolved, unpacked, options, &experiment).map_err(before)?;
     system.initialise(&resolved, &experiment).map_err(before)?;
