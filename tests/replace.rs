@@ -245,6 +245,31 @@ fn a_unit_differing_by_a_factor_is_converted() {
             assert!(residual.abs() < 1e-9, "{residual} at t = {}", r[0]);
         }
     }
+
+    // a package written with it carries the factor on the connection, and says which master
+    // ignores it
+    let written = dir.join("kmh.ssp");
+    let r = Replacement {
+        component: "wind".into(),
+        fmu,
+    };
+    let notes = write_replaced(&package("hover"), &[r], &written).unwrap();
+    let warning = notes
+        .iter()
+        .find(|n| n.contains("OMSimulator ignores"))
+        .unwrap_or_else(|| panic!("{notes:?}"));
+    assert!(warning.contains("wind.wind.y -> body.wind.y"), "{warning}");
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&written).unwrap()).unwrap();
+    let mut ssd = String::new();
+    archive
+        .by_name("SystemStructure.ssd")
+        .unwrap()
+        .read_to_string(&mut ssd)
+        .unwrap();
+    assert!(
+        ssd.contains("<ssc:LinearTransformation factor=\"0.2777"),
+        "{ssd}"
+    );
 }
 
 #[test]

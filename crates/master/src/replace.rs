@@ -338,7 +338,16 @@ pub fn write_replaced(
             .map_err(|e| Error::Package(format!("{}: {e}", path.display())))?;
     }
     let original = crate::ssp::parse_ssd(&ssd_xml)?;
-    let ssd_xml = rewrite_connections(ssd_xml, &original, &system);
+    let (ssd_xml, converted) = rewrite_connections(ssd_xml, &original, &system);
+    if !converted.is_empty() {
+        // OMSimulator 3.0 accepts a connection's transformation and ignores it (it converts
+        // only between units declared on the package's connectors); libcosim and this master
+        // apply it
+        system.notes.push(format!(
+            "warning: {} converts its units on the connection (ssc:LinearTransformation), which OMSimulator ignores: there the link carries the value unconverted",
+            converted.join(", ")
+        ));
+    }
     let mapping = system.mapping.clone();
     let kept = crate::facts::Mapping {
         entries: mapping
@@ -402,7 +411,12 @@ fn lacks(new_units: &[(String, ModelDescription)], target: &str) -> bool {
 /// The SSD `xml` (whose connections are `original`'s) with the connections `system` dropped
 /// left out, and each connection whose ends' units differ by a factor or an offset carrying its
 /// `ssc:LinearTransformation`.
-fn rewrite_connections(mut xml: String, original: &Ssd, system: &crate::system::System) -> String {
+fn rewrite_connections(
+    mut xml: String,
+    original: &Ssd,
+    system: &crate::system::System,
+) -> (String, Vec<String>) {
+    let mut converted = Vec::new();
     for k in original
         .connections
         .iter()
@@ -436,9 +450,13 @@ fn rewrite_connections(mut xml: String, original: &Ssd, system: &crate::system::
                     "{element}><ssc:LinearTransformation factor=\"{factor:?}\" offset=\"{offset:?}\"/></ssd:Connection>"
                 ),
             );
+            converted.push(format!(
+                "{}.{} -> {}.{}",
+                k.start_element, k.start_connector, k.end_element, k.end_connector
+            ));
         }
     }
-    xml
+    (xml, converted)
 }
 
 /// The SSD `xml` with component `name`'s source set to `source` and its connectors those of
