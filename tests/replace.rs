@@ -17,6 +17,18 @@ fn package(name: &str) -> PathBuf {
     root().join("target/ssp").join(format!("{name}.ssp"))
 }
 
+/// The written package's archive, and its SSD.
+fn opened(path: &Path) -> (zip::ZipArchive<std::fs::File>, String) {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let mut ssd = String::new();
+    archive
+        .by_name("SystemStructure.ssd")
+        .unwrap()
+        .read_to_string(&mut ssd)
+        .unwrap();
+    (archive, ssd)
+}
+
 /// This test's own folder.
 fn folder(test: &str) -> PathBuf {
     let dir = root().join("target/test-output/replace").join(test);
@@ -259,13 +271,7 @@ fn a_unit_differing_by_a_factor_is_converted() {
         .find(|n| n.contains("OMSimulator ignores"))
         .unwrap_or_else(|| panic!("{notes:?}"));
     assert!(warning.contains("wind.wind.y -> body.wind.y"), "{warning}");
-    let mut archive = zip::ZipArchive::new(std::fs::File::open(&written).unwrap()).unwrap();
-    let mut ssd = String::new();
-    archive
-        .by_name("SystemStructure.ssd")
-        .unwrap()
-        .read_to_string(&mut ssd)
-        .unwrap();
+    let (_, ssd) = opened(&written);
     assert!(
         ssd.contains("<ssc:LinearTransformation factor=\"0.2777"),
         "{ssd}"
@@ -343,13 +349,7 @@ fn the_written_package_runs_in_fmpy() {
         notes.iter().any(|n| n.contains("skipped: model.mass")),
         "{notes:?}"
     );
-    let mut archive = zip::ZipArchive::new(std::fs::File::open(&written).unwrap()).unwrap();
-    let mut ssd = String::new();
-    archive
-        .by_name("SystemStructure.ssd")
-        .unwrap()
-        .read_to_string(&mut ssd)
-        .unwrap();
+    let (mut archive, ssd) = opened(&written);
     assert!(ssd.contains("source=\"resources/replaced/controller.fmu\""));
     assert!(archive.by_name("resources/FlightController.fmu").is_err());
 
@@ -436,30 +436,27 @@ fn a_sweep_among_fmus_checks_each_before_any_run() {
         replace,
         ..Spec::default()
     };
+    let refused = |vary, replace| {
+        Sweep::new(among(vary, replace))
+            .err()
+            .expect("refused")
+            .chain()
+    };
     let wind = fmu("Wind");
     // the misfit is named by its label, before any run
     let vary = format!("wind=ours={},kg={}", wind.display(), misfit.display());
-    let e = Sweep::new(among(vary, Vec::new()))
-        .err()
-        .expect("refused")
-        .chain();
+    let e = refused(vary, Vec::new());
     assert!(
         e.contains("--vary wind: kg") && e.contains("different dimensions"),
         "{e}"
     );
     // a component varied and replaced at once, and two FMUs under one label
     let vary = format!("wind={},{}", wind.display(), wind.display());
-    let e = Sweep::new(among(vary, Vec::new()))
-        .err()
-        .expect("refused")
-        .chain();
+    let e = refused(vary, Vec::new());
     assert!(e.contains("two FMUs are labelled Wind"), "{e}");
     let vary = format!("wind={}", wind.display());
     let replace = vec![format!("wind={}", wind.display())];
-    let e = Sweep::new(among(vary, replace))
-        .err()
-        .expect("refused")
-        .chain();
+    let e = refused(vary, replace);
     assert!(
         e.contains("both varied") && e.contains("and replaced"),
         "{e}"
