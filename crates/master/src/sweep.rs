@@ -1160,15 +1160,11 @@ fn claim_table(stem: &Path) -> Result<Claim, Error> {
 
 /// The SHA-256 of the file at `path`, in hex.
 fn sha256(path: &Path) -> Result<String, Error> {
-    use sha2::Digest;
     let bytes = std::fs::read(path).map_err(|source| Error::Io {
         path: path.to_owned(),
         source,
     })?;
-    Ok(sha2::Sha256::digest(&bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect())
+    Ok(crate::cache::digest(&bytes))
 }
 
 /// What decides a sweep's rows besides its design points: the specification with the package
