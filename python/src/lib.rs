@@ -47,6 +47,10 @@ impl Observer for Columns {
         self.every
     }
 
+    fn reads(&self) -> Option<Vec<usize>> {
+        Some(self.indices.clone())
+    }
+
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         self.time.push(time);
         for (column, &i) in self.data.iter_mut().zip(&self.indices) {

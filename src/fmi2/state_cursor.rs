@@ -26,7 +26,9 @@ enum Direction<'a> {
     },
 }
 
+// inlined into each unit's library (another crate): the check after every step walks every field
 impl StateVisitor for StateCursor<'_> {
+    #[inline]
     fn field(&mut self, x: &mut f64) -> Result<(), String> {
         match &mut self.direction {
             Direction::Save(saved) => saved.push(*x),
@@ -48,18 +50,40 @@ impl StateVisitor for StateCursor<'_> {
         Ok(())
     }
 
+    #[inline]
+    fn fields(&mut self, xs: &mut [f64]) -> Result<(), String> {
+        match &mut self.direction {
+            Direction::Save(saved) => saved.extend_from_slice(xs),
+            Direction::Check { at } => {
+                if let Some(i) = xs.iter().position(|x| !x.is_finite()) {
+                    return Err(format!(
+                        "value {} of the model's state became {}",
+                        *at + i,
+                        xs[i]
+                    ));
+                }
+                *at += xs.len();
+            }
+            Direction::Restore { .. } => return xs.iter_mut().try_for_each(|x| self.field(x)),
+        }
+        Ok(())
+    }
+
+    #[inline]
     fn restoring(&self) -> bool {
         matches!(self.direction, Direction::Restore { .. })
     }
 }
 
 impl StateCursor<'_> {
+    #[inline]
     pub fn vec3(&mut self, v: &mut Vector3<f64>) -> Result<(), String> {
         self.fields(v.as_mut_slice())
     }
 
     /// A rotation, refused on restore unless its norm is 1 to within 1e-6 (rounding of the
     /// saved numbers, nothing more); kept bit for bit, not renormalised.
+    #[inline]
     pub fn unit_quaternion(&mut self, q: &mut UnitQuaternion<f64>) -> Result<(), String> {
         let mut coords = q.into_inner().coords;
         self.fields(coords.as_mut_slice())?;
@@ -75,6 +99,7 @@ impl StateCursor<'_> {
     }
 
     /// A 64-bit integer (a random generator's state), as two exact 32-bit halves.
+    #[inline]
     pub fn u64(&mut self, n: &mut u64) -> Result<(), String> {
         let half = |h: f64| {
             if h.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&h) {
@@ -92,6 +117,7 @@ impl StateCursor<'_> {
 
     /// A part that may be absent: a flag, then the part's fields through `each`; restored onto
     /// `make()` where the model holds none.
+    #[inline]
     pub fn option<T>(
         &mut self,
         x: &mut Option<T>,

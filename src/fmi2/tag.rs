@@ -6,7 +6,7 @@
 //! happens to point at readable memory is refused with fmi2Error instead of misread.
 //!
 //! What no check can do: a pointer into unmapped memory faults on the first read, and a freed
-//! block may have been reused (then its bytes are someone else's, whose first 72 are unlikely
+//! block may have been reused (then its bytes are someone else's, whose first 80 are unlikely
 //! to be a magic number and this unit's GUID). A heap block with a magic u64 and the GUID first
 //! is the usual practical answer (the FMI standard gives a host no way to ask).
 
@@ -28,6 +28,10 @@ pub(super) enum Kind {
 #[repr(C)]
 pub(super) struct Tagged<T> {
     magic: u64,
+    /// The unit's GUID hashed (FNV-1a), what each call compares: a word, where comparing the
+    /// GUID's bytes on every fmi2GetReal cost a tenth of a flight.
+    unit: u64,
+    /// The GUID itself, for the message when `unit` is another's.
     guid: [u8; GUID_TAG],
     pub(super) value: T,
 }
@@ -43,6 +47,7 @@ pub(super) enum Refused {
     OtherUnit(String),
 }
 
+/// The GUID's first bytes, zero-padded.
 fn guid_tag<M: Model>() -> [u8; GUID_TAG] {
     let mut tag = [0; GUID_TAG];
     let guid = M::INTERFACE.guid.as_bytes();
@@ -51,11 +56,24 @@ fn guid_tag<M: Model>() -> [u8; GUID_TAG] {
     tag
 }
 
+/// The 64-bit FNV-1a hash of the whole GUID, computed once per unit at compile time.
+const fn unit_hash(guid: &str) -> u64 {
+    let bytes = guid.as_bytes();
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash = (hash ^ bytes[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    hash
+}
+
 impl<T> Tagged<T> {
     /// `value` on the heap behind the tag of `kind` for unit `M`, as the host's pointer.
     pub(super) fn boxed<M: Model>(kind: Kind, value: T) -> *mut Tagged<T> {
         Box::into_raw(Box::new(Tagged {
             magic: kind as u64,
+            unit: const { unit_hash(M::INTERFACE.guid) },
             guid: guid_tag::<M>(),
             value,
         }))
@@ -81,11 +99,13 @@ impl<T> Tagged<T> {
         // the tag only: the value is not touched until the tag matches
         // SAFETY: not NULL and aligned, and by the contract readable for the tag, whose place is
         // the same in every block of this runtime (`repr(C)`, first).
-        let (magic, guid) = unsafe { ((*tagged).magic, (*tagged).guid) };
+        let (magic, unit) = unsafe { ((*tagged).magic, (*tagged).unit) };
         if magic != kind as u64 {
             return Err(Refused::Untagged);
         }
-        if guid != guid_tag::<M>() {
+        if unit != const { unit_hash(M::INTERFACE.guid) } {
+            // SAFETY: as for the words above, within the tag.
+            let guid = unsafe { (*tagged).guid };
             let guid = String::from_utf8_lossy(&guid);
             return Err(Refused::OtherUnit(guid.trim_end_matches('\0').to_owned()));
         }

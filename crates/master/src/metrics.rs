@@ -341,6 +341,11 @@ impl Observer for Accumulator {
         Ok(())
     }
 
+    fn reads(&self) -> Option<Vec<usize>> {
+        let signals = self.states.iter().flat_map(|s| s.columns.iter().copied());
+        Some(signals.chain(self.clock).collect())
+    }
+
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         // a stroke reversal (the rate falling through zero) since the last sample: the fraction
         // of the step at which it falls

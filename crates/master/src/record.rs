@@ -249,6 +249,10 @@ impl Observer for Recorder {
         self.selection.interval.max(1)
     }
 
+    fn reads(&self) -> Option<Vec<usize>> {
+        Some(self.indices.clone())
+    }
+
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         if self.writer.is_none() {
             return Err(Error::Observer("recording before the start".into()));

@@ -823,6 +823,12 @@ pub trait Observer {
     fn every(&self) -> usize {
         1
     }
+    /// After [`Observer::start`]: the columns it reads, by index (`None`: all of them). The
+    /// master reads the outputs only of the units some observer reads (and every unit's at the
+    /// last point); the other values of a row are those last read.
+    fn reads(&self) -> Option<Vec<usize>> {
+        None
+    }
     /// At each communication point it looks at: the time and the outputs, in the order of the
     /// columns.
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error>;
@@ -894,6 +900,8 @@ pub(crate) struct Running {
     pub(crate) buffers: Vec<Vec<f64>>,
     /// Every output at the last point reached where they were read, in the order of the columns.
     pub(crate) last: Vec<f64>,
+    /// Per component, whether an observer reads its outputs ([`Observer::reads`]).
+    pub(crate) observed: Vec<bool>,
     /// The FMUs the components are instances of; dropped after them.
     _unpacked: std::sync::Arc<Unpacked>,
 }
@@ -979,6 +987,7 @@ impl Running {
             .map(|c| vec![0.0; c.outputs.len()])
             .collect();
         Ok(Running {
+            observed: vec![true; components.len()],
             components,
             links,
             last: Vec::with_capacity(columns.len()),
@@ -1050,13 +1059,14 @@ impl Running {
     fn read_outputs(
         &mut self,
         k: usize,
-        needed: impl Fn(usize) -> bool,
+        needed: impl Fn(usize, bool) -> bool,
         time_units: bool,
     ) -> Result<(), String> {
         let row = &mut self.last;
         row.clear();
-        for (c, out) in self.components.iter_mut().zip(self.buffers.iter_mut()) {
-            if at_point(k, c.rate) && needed(c.rate) {
+        let components = self.components.iter_mut().zip(&self.observed);
+        for ((c, &observed), out) in components.zip(self.buffers.iter_mut()) {
+            if at_point(k, c.rate) && needed(c.rate, observed) {
                 let Component {
                     instance, seconds, ..
                 } = c;
@@ -1073,6 +1083,28 @@ impl Running {
     /// Steps from the start to the stop time, or to where a unit ends the run (then that,
     /// with the steps begun); each observer sees the points it looks at (and the instant a unit
     /// ended the run at), and [`Running::last`] holds the outputs at the last point reached.
+    /// Which components' outputs the observers read ([`Observer::reads`]).
+    fn read_by(&mut self, observers: &[&mut dyn Observer]) {
+        let mut read = vec![false; self.columns.len()];
+        for o in observers {
+            match o.reads() {
+                Some(columns) => {
+                    for i in columns {
+                        if let Some(r) = read.get_mut(i) {
+                            *r = true;
+                        }
+                    }
+                }
+                None => read.fill(true),
+            }
+        }
+        let mut at = 0;
+        for (observed, out) in self.observed.iter_mut().zip(&self.buffers) {
+            *observed = read[at..at + out.len()].contains(&true);
+            at += out.len();
+        }
+    }
+
     fn run(
         &mut self,
         experiment: &Experiment,
@@ -1081,6 +1113,7 @@ impl Running {
         bar: Option<&indicatif::ProgressBar>,
     ) -> Result<Option<(Ended, usize)>, Error> {
         let every: Vec<usize> = observers.iter().map(|o| o.every().max(1)).collect();
+        self.read_by(observers);
         let steps = experiment.steps;
         self.point(0, steps, experiment, options, observers, &every)?;
         self.advance(0..steps, experiment, options, observers, &every, bar)
@@ -1113,13 +1146,16 @@ impl Running {
             time_units,
         )
         .map_err(Error::Unit)?;
-        // outputs are read only where an observer looks, and for the last point (the summary)
-        let needed = |rate| k + rate > until || every.iter().any(|&e| due(k, e, rate));
-        if needed(1)
+        // outputs are read only where an observer looks, of the units it reads, and all of them
+        // for the last point (the summary)
+        let needed =
+            |rate, observed| k + rate > until || observed && every.iter().any(|&e| due(k, e, rate));
+        if needed(1, true)
             || self
                 .components
                 .iter()
-                .any(|c| at_point(k, c.rate) && needed(c.rate))
+                .zip(&self.observed)
+                .any(|(c, &observed)| at_point(k, c.rate) && needed(c.rate, observed))
         {
             self.read_outputs(k, needed, time_units)
                 .map_err(Error::Unit)?;
@@ -1191,18 +1227,21 @@ impl Running {
     }
 
     /// Component `c` ended the run at `time`: its outputs there, also into `last` over those
-    /// it held from the point before (where no observer read that point, every unit's outputs
-    /// are read first as they are).
+    /// it held from the point before (where no observer read that point, or a unit's outputs,
+    /// those are read first as they are).
     fn ended(&mut self, c: usize, time: f64) -> Result<Ended, String> {
         let last = &mut self.last;
-        if last.len() != self.columns.len() {
-            last.clear();
-            for component in self.components.iter_mut() {
-                let mut values = vec![0.0; component.outputs.len()];
-                let result = component.instance.get_real(&component.outputs, &mut values);
+        let unread = last.len() != self.columns.len();
+        last.resize(self.columns.len(), 0.0);
+        let mut at = 0;
+        for (component, &observed) in self.components.iter_mut().zip(&self.observed) {
+            let n = component.outputs.len();
+            if unread || !observed {
+                let values = &mut last[at..at + n];
+                let result = component.instance.get_real(&component.outputs, values);
                 component.instance.check(result, "fmi2GetReal")?;
-                last.extend(values);
             }
+            at += n;
         }
         let start: usize = self.components[..c].iter().map(|c| c.outputs.len()).sum();
         let component = &mut self.components[c];

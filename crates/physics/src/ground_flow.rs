@@ -239,7 +239,7 @@ impl GroundFlow {
         }
     }
 
-    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    pub fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         v.fields(&mut self.sums)?;
         v.field(&mut self.duration)?;
         v.fields(self.gaze_rate.as_mut_slice())?;

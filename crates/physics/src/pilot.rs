@@ -106,7 +106,7 @@ impl VentralScale {
         }
     }
 
-    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    pub fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         v.field(&mut self.read)?;
         v.field(&mut self.reckoned)?;
         v.fields(&mut self.corrected)
@@ -228,7 +228,7 @@ impl WingbeatMean {
         mean
     }
 
-    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    pub fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         v.fields(self.gyro.as_mut_slice())?;
         v.fields(&mut self.eyes)?;
         v.fields(self.position_world.as_mut_slice())?;

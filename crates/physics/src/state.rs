@@ -11,11 +11,13 @@ pub trait StateVisitor {
     /// True when restoring: the visited type checks and rebuilds what follows from its fields.
     fn restoring(&self) -> bool;
 
+    #[inline]
     fn fields(&mut self, xs: &mut [f64]) -> Result<(), String> {
         xs.iter_mut().try_for_each(|x| self.field(x))
     }
 
     /// A flag, saved as 0 or 1.
+    #[inline]
     fn flag(&mut self, b: &mut bool) -> Result<(), String> {
         let mut x = if *b { 1.0 } else { 0.0 };
         self.field(&mut x)?;
@@ -28,6 +30,7 @@ pub trait StateVisitor {
     }
 
     /// A count of at most `max` (the length of a list that follows), saved as a whole number.
+    #[inline]
     fn count(&mut self, n: &mut usize, max: usize) -> Result<(), String> {
         let mut x = *n as f64;
         self.field(&mut x)?;

@@ -573,7 +573,7 @@ impl Eye {
 
     /// The filters' state (the geometry is a parameter; signals and detector outputs are worked
     /// out afresh from it every step).
-    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    pub fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         v.flag(&mut self.started)?;
         for ((slow, fast), delayed) in self.receptors.iter_mut().zip(&mut self.delayed) {
             [&mut slow.y, &mut fast.y, &mut delayed.y]

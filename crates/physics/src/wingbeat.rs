@@ -439,7 +439,7 @@ impl WingbeatGenerator {
     /// input: a command [`check`](Self::check) accepts, forward fractions within (0, 1), no flip
     /// of negative duration, no more flips pending than a cycle schedules, the phase within the
     /// cycle.
-    pub fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    pub fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         v.field(&mut self.time)?;
         v.field(&mut self.phase)?;
         v.field(&mut self.command.frequency)?;
@@ -478,7 +478,7 @@ impl WingbeatGenerator {
 }
 
 impl WingCommand {
-    fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         [
             &mut self.stroke_amplitude,
             &mut self.stroke_offset,
@@ -492,7 +492,7 @@ impl WingCommand {
 }
 
 impl WingState {
-    fn state(&mut self, v: &mut dyn StateVisitor) -> Result<(), String> {
+    fn state(&mut self, v: &mut impl StateVisitor) -> Result<(), String> {
         let s = &mut self.stroke;
         [
             &mut s.from,

@@ -265,6 +265,9 @@ impl Model for FlightController {
             c.option(&mut e.previous_gyro, Vector3::zeros, |c, g| c.vec3(g))?;
             c.vec3(&mut e.acceleration_bias_world)?;
             c.field(&mut e.corrections)?;
+            if !c.restoring() {
+                return Ok(());
+            }
             let [roll, pitch, yaw] = e.angles.into();
             let apart = UnitQuaternion::from_euler_angles(roll, pitch, yaw).angle_to(&e.attitude);
             if apart > 1e-6 {

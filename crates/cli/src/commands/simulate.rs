@@ -193,6 +193,14 @@ impl run::Observer for Tumble {
         Self::EVERY
     }
 
+    fn reads(&self) -> Option<Vec<usize>> {
+        Some(
+            self.component
+                .as_ref()
+                .map_or(vec![], |_| self.columns.to_vec()),
+        )
+    }
+
     fn observe(&mut self, time: f64, values: &[f64]) -> Result<(), Error> {
         if self.component.is_none() || self.turned_over.is_some() {
             return Ok(());
