@@ -26,28 +26,18 @@ enum Direction<'a> {
     },
 }
 
-// inlined into each unit's library (another crate): the check after every step walks every field
+// The check after every step walks every field of every unit: its finite case is inlined into
+// each unit's library (another crate), the rest is out of line.
 impl StateVisitor for StateCursor<'_> {
     #[inline]
     fn field(&mut self, x: &mut f64) -> Result<(), String> {
-        match &mut self.direction {
-            Direction::Save(saved) => saved.push(*x),
-            Direction::Restore { from, at } => {
-                let restored = *from.get(*at).ok_or("model state is truncated")?;
-                if !restored.is_finite() {
-                    return Err(format!("model state holds {restored} at value {at}"));
-                }
-                *at += 1;
-                *x = restored;
-            }
-            Direction::Check { at } => {
-                if !x.is_finite() {
-                    return Err(format!("value {at} of the model's state became {x}"));
-                }
-                *at += 1;
-            }
+        if let Direction::Check { at } = &mut self.direction
+            && x.is_finite()
+        {
+            *at += 1;
+            return Ok(());
         }
-        Ok(())
+        self.visit(x)
     }
 
     #[inline]
@@ -76,6 +66,25 @@ impl StateVisitor for StateCursor<'_> {
 }
 
 impl StateCursor<'_> {
+    #[inline(never)]
+    fn visit(&mut self, x: &mut f64) -> Result<(), String> {
+        match &mut self.direction {
+            Direction::Save(saved) => saved.push(*x),
+            Direction::Restore { from, at } => {
+                let restored = *from.get(*at).ok_or("model state is truncated")?;
+                if !restored.is_finite() {
+                    return Err(format!("model state holds {restored} at value {at}"));
+                }
+                *at += 1;
+                *x = restored;
+            }
+            Direction::Check { at } => {
+                return Err(format!("value {at} of the model's state became {x}"));
+            }
+        }
+        Ok(())
+    }
+
     #[inline]
     pub fn vec3(&mut self, v: &mut Vector3<f64>) -> Result<(), String> {
         self.fields(v.as_mut_slice())
