@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{265645a8-0454-88f6-b72e-c989f7d4e98f}"
+<fmiModelDescription fmiVersion="2.0" modelName="FlightController" guid="{c63137d1-05d4-8e97-a32b-2d0c2c8d66cf}"
   description="Flight control of a flapping insect: hover and tunnel centring from its sensors, rescheduling the wingbeat once per wingbeat"
   author="VIFS-FMI developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="VIFS-FMI (hand-written modelDescription)"
   variableNamingConvention="structured" numberOfEventIndicators="0">
@@ -325,7 +325,7 @@
       <Real unit="Hz" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="ventral.start_time" valueReference="69" description="Time after the start from which the ventral eye is read (after the eyes' onset transient: about five photoreceptor high-pass time constants); over twice this time its reading is compared with the estimate, which gives the scale of the reading that corrects the height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ventral.start_time" valueReference="69" description="Time after the start from which the ventral eye is read (after the eyes' onset transient: about five photoreceptor high-pass time constants); over twice this time its reading is compared with dead reckoning (the estimate less the corrections' share), which gives the scale of the reading that corrects the height, the corrections phased in as the scale is learned" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <!-- 71 -->

@@ -87,23 +87,46 @@ pub struct Instance<M: Model> {
     real_inputs_only: u32,
 }
 
-/// How many models a thread keeps ([`Instance::build`]): a run builds a unit from its start
-/// inputs, then from those the connections bring, and the next run the same again.
-const BUILT_KEPT: usize = 4;
+/// How many models a thread keeps of each kind ([`Instance::build`], [`from_parameters`]): a run
+/// builds a unit from its start inputs, then from those the connections bring, and the next run
+/// the same again.
+const KEPT: usize = 4;
+
+/// What a thread built lately, the latest last, each with what it was built from.
+type Kept = std::cell::RefCell<Vec<Box<dyn std::any::Any>>>;
 
 thread_local! {
-    /// The models last built on this thread, the latest last, with what each was built from
-    /// ([`Instance::build`]). A library is one unit, so they serve every instance of it; a test
-    /// binary holding several units keeps each one's among them.
-    static BUILT: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
-        const { std::cell::RefCell::new(Vec::new()) };
+    /// The models ([`Instance::build`]). A library is one unit, so they serve every instance of
+    /// it; a test binary holding several units keeps each one's among them.
+    static BUILT: Kept = const { std::cell::RefCell::new(Vec::new()) };
+    /// What [`from_parameters`] built, with the interface and the parameters.
+    static FROM_PARAMETERS: Kept = const { std::cell::RefCell::new(Vec::new()) };
 }
 
-thread_local! {
-    /// What [`from_parameters`] built lately on this thread, the latest last, with the
-    /// parameters each was built from.
-    static FROM_PARAMETERS: std::cell::RefCell<Vec<Box<dyn std::any::Any>>> =
-        const { std::cell::RefCell::new(Vec::new()) };
+/// A copy of what `kept` holds as built from `key` (a `T` of the same key), else `build()` now,
+/// then kept in place of the oldest.
+fn kept_or_built<K: PartialEq + 'static, T: Clone + 'static>(
+    kept: &'static std::thread::LocalKey<Kept>,
+    key: K,
+    build: impl FnOnce() -> Result<T, String>,
+) -> Result<T, String> {
+    let copy = kept.with_borrow(|kept| {
+        kept.iter().find_map(|b| {
+            let (from, made) = b.downcast_ref::<(K, T)>()?;
+            (*from == key).then(|| made.clone())
+        })
+    });
+    if let Some(made) = copy {
+        return Ok(made);
+    }
+    let made = build()?;
+    kept.with_borrow_mut(|kept| {
+        if kept.len() == KEPT {
+            kept.remove(0);
+        }
+        kept.push(Box::new((key, made.clone())));
+    });
+    Ok(made)
 }
 
 /// A copy of what `build` made lately on this thread from parameters of the same bits (of the
@@ -116,35 +139,24 @@ pub fn from_parameters<T: Clone + 'static>(
     values: &Values,
     build: impl FnOnce(&Values) -> Result<T, String>,
 ) -> Result<T, String> {
-    let given = Given::of(interface, values, None);
-    let copy = FROM_PARAMETERS.with_borrow(|built| {
-        built.iter().find_map(|b| {
-            let (from, made) = b.downcast_ref::<(&'static Interface, (Given, T))>()?;
-            (std::ptr::eq(*from, interface) && given == made.0).then(|| made.1.clone())
-        })
-    });
-    if let Some(made) = copy {
-        return Ok(made);
-    }
-    let mut parameters = interface.start_values();
-    for v in interface.variables {
-        if v.causality == Causality::Parameter {
-            match v.ty {
-                VarType::Real => parameters.real[v.slot] = values.real[v.slot],
-                VarType::Integer => parameters.integer[v.slot] = values.integer[v.slot],
-                VarType::Boolean => parameters.boolean[v.slot] = values.boolean[v.slot],
-                VarType::String => parameters.string[v.slot].clone_from(&values.string[v.slot]),
+    let key = (
+        std::ptr::from_ref(interface),
+        Given::of(interface, values, None),
+    );
+    kept_or_built(&FROM_PARAMETERS, key, || {
+        let mut parameters = interface.start_values();
+        for v in interface.variables {
+            if v.causality == Causality::Parameter {
+                match v.ty {
+                    VarType::Real => parameters.real[v.slot] = values.real[v.slot],
+                    VarType::Integer => parameters.integer[v.slot] = values.integer[v.slot],
+                    VarType::Boolean => parameters.boolean[v.slot] = values.boolean[v.slot],
+                    VarType::String => parameters.string[v.slot].clone_from(&values.string[v.slot]),
+                }
             }
         }
-    }
-    let made = build(&parameters)?;
-    FROM_PARAMETERS.with_borrow_mut(|built| {
-        if built.len() == BUILT_KEPT {
-            built.remove(0);
-        }
-        built.push(Box::new((interface, (given, made.clone()))));
-    });
-    Ok(made)
+        build(&parameters)
+    })
 }
 
 /// What [`Model::new`] builds a model from: the time and the values the master may set (the
@@ -444,23 +456,7 @@ impl<M: Model> Instance<M> {
     /// share nothing), and the copy is taken before any output or step changed it.
     fn build(&self) -> Result<M, String> {
         let given = Given::of(M::INTERFACE, &self.run.values, Some(self.run.time));
-        let copy = BUILT.with_borrow(|built| {
-            built.iter().find_map(|b| {
-                let (from, model) = b.downcast_ref::<(Given, M)>()?;
-                (*from == given).then(|| model.clone())
-            })
-        });
-        if let Some(model) = copy {
-            return Ok(model);
-        }
-        let model = M::new(&self.run.values, self.run.time)?;
-        BUILT.with_borrow_mut(|built| {
-            if built.len() == BUILT_KEPT {
-                built.remove(0);
-            }
-            built.push(Box::new((given, model.clone())));
-        });
-        Ok(model)
+        kept_or_built(&BUILT, given, || M::new(&self.run.values, self.run.time))
     }
 
     fn fresh_run() -> Snapshot<M> {

@@ -79,20 +79,52 @@ pub fn solve_dare(
     )
 }
 
+/// Largest DARE residual accepted, relative to `P`: a converged doubling leaves rounding
+/// (1e-13 on the tests' problems); a badly conditioned problem can converge to a `P` that does
+/// not solve the equation, and its gain must not fly.
+const RESIDUAL: f64 = 1e-8;
+
 /// `K = (R + B'PB)^-1 B'PA` for the DARE's `P`: the law `u = -K x` minimises
-/// `sum x'Qx + u'Ru`.
+/// `sum x'Qx + u'Ru`. Refused unless `P` solves the equation (its residual within [`RESIDUAL`]
+/// of `P`) and the gain stabilises the sampled model.
 pub fn dlqr(
     a: &DMatrix<f64>,
     b: &DMatrix<f64>,
     q: &DMatrix<f64>,
     r: &DMatrix<f64>,
 ) -> Result<DMatrix<f64>, String> {
-    let p = solve_dare(a, b, q, r)?;
-    let bt_p = b.transpose() * &p;
-    (r + &bt_p * b)
+    gain(a, b, q, r, &solve_dare(a, b, q, r)?)
+}
+
+/// The gain of `P`, checked as [`dlqr`] says.
+fn gain(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    p: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, String> {
+    let bt_p = b.transpose() * p;
+    let k = (r + &bt_p * b)
         .lu()
         .solve(&(bt_p * a))
-        .ok_or_else(|| "R + B'PB is singular".into())
+        .ok_or("R + B'PB is singular")?;
+    let residual = (a.transpose() * p * (a - b * &k) + q - p).amax();
+    if !(residual <= RESIDUAL * p.amax()) {
+        return Err(format!(
+            "the Riccati equation is badly conditioned: its solution leaves a residual of \
+             {residual:.1e} against {:.1e}",
+            p.amax()
+        ));
+    }
+    let radius = spectral_radius(&(a - b * &k));
+    if !(radius < 1.0) {
+        return Err(format!(
+            "the LQR gain does not stabilise the sampled model (closed-loop spectral radius \
+             {radius:.3})"
+        ));
+    }
+    Ok(k)
 }
 
 /// The largest modulus among the eigenvalues of `m`: below 1 when `x+ = m x` is stable.
@@ -170,6 +202,20 @@ mod tests {
         assert!(residual.norm() < 1e-12 * p.norm(), "{}", residual.norm());
         let k = dlqr(&a, &b, &q, &r).unwrap();
         assert!(spectral_radius(&a) > 1.0 && spectral_radius(&(&a - &b * &k)) < 1.0);
+    }
+
+    #[test]
+    fn a_solution_that_does_not_solve_the_equation_is_refused() {
+        // the scalar DARE's P (closed form below) solves it; 1% off leaves a residual of 1%
+        let (a, b, q, r) = (scalar(1.2), scalar(1.0), scalar(1.0), scalar(1.0));
+        let p = solve_dare(&a, &b, &q, &r).unwrap();
+        assert!(gain(&a, &b, &q, &r, &p).is_ok());
+        let error = gain(&a, &b, &q, &r, &(&p * 1.01)).unwrap_err();
+        assert!(error.contains("badly conditioned"), "{error}");
+        // a P whose gain leaves the unstable mode unstable (P = 0: no feedback)
+        let zero = scalar(0.0);
+        let error = gain(&a, &b, &zero, &r, &zero).unwrap_err();
+        assert!(error.contains("does not stabilise"), "{error}");
     }
 
     #[test]

@@ -40,7 +40,7 @@ pub struct Settings {
     pub clearance: f64,
     pub crossover: Option<f64>,
     pub ventral_start: f64,
-    /// How long from `ventral_start` the ventral eye's reading is compared with the estimate to
+    /// How long from `ventral_start` the ventral eye's reading is compared with dead reckoning to
     /// learn its scale ([`VentralScale`]) [s].
     pub ventral_calibration: f64,
     /// The head's gaze stabilisation time [s] (OpticFlow's; 0: the eyes fixed to the body),
