@@ -3,7 +3,6 @@
 //! The archive is reproducible: fixed entry order, timestamps (1980-01-01) and permissions, so the
 //! same library and XML give the same FMU bytes.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -11,7 +10,6 @@ use vifs_modeldescription::ModelDescription;
 
 use crate::binaries::Platform;
 use crate::reference::Reference;
-use zip::write::SimpleFileOptions;
 
 /// The workspace this command was built in.
 pub fn workspace_root() -> PathBuf {
@@ -282,23 +280,8 @@ pub fn write_fmu_with(
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let path = out.join(format!("{}.fmu", unit.name));
-    write_zip(&path, entries)?;
+    vifs_master::ssp::write_archive(&path, entries).map_err(|e| e.to_string())?;
     Ok(path)
-}
-
-fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default());
-    for (name, data, mode) in entries {
-        zip.start_file(name.as_str(), options.unix_permissions(mode))
-            .map_err(|e| e.to_string())?;
-        zip.write_all(&data).map_err(|e| e.to_string())?;
-    }
-    zip.finish().map_err(|e| e.to_string())?;
-    Ok(())
 }
 
 fn escape(text: &str) -> String {

@@ -1032,16 +1032,27 @@ pub fn write_ssp(
     Ok(path)
 }
 
-/// Writes the archive `path` of `entries` (name, bytes), reproducibly: no times, fixed
-/// permissions.
+/// Writes the archive `path` of `entries` (name, bytes), files readable by all
+/// ([`write_archive`]).
 pub fn write_zip(path: &Path, entries: Vec<(String, Vec<u8>)>) -> Result<(), Error> {
+    let files = entries.into_iter().map(|(name, data)| (name, data, 0o644));
+    write_archive(path, files.collect())
+}
+
+/// Writes the archive `path` of `entries` (name, bytes, Unix permissions), reproducibly: no
+/// times. An FMU in it is stored as it is, not deflated: it is an archive already (deflating it
+/// again gains nothing), and every run reads it without inflating it.
+pub fn write_archive(path: &Path, entries: Vec<(String, Vec<u8>, u32)>) -> Result<(), Error> {
     let file = std::fs::File::create(path).map_err(crate::error::io_at(path))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .last_modified_time(zip::DateTime::default())
-        .unix_permissions(0o644);
-    for (name, data) in entries {
+    let options = SimpleFileOptions::default().last_modified_time(zip::DateTime::default());
+    for (name, data, mode) in entries {
+        let method = if name.ends_with(".fmu") {
+            zip::CompressionMethod::Stored
+        } else {
+            zip::CompressionMethod::Deflated
+        };
+        let options = options.compression_method(method).unix_permissions(mode);
         zip.start_file(name.as_str(), options)
             .map_err(|e| Error::Package(e.to_string()))?;
         zip.write_all(&data)
