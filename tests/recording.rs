@@ -89,3 +89,69 @@ fn variables_and_interval_choose_the_columns_and_rows() {
         "{e}"
     );
 }
+
+/// Keeps the values of the columns it was asked for at every point; reads those alone, or
+/// every column (`reads: None`).
+struct Kept {
+    names: Vec<&'static str>,
+    declare: bool,
+    indices: Vec<usize>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl vifs_master::run::Observer for Kept {
+    fn start(&mut self, columns: &[String]) -> Result<(), vifs_master::error::Error> {
+        let index = |n: &&str| columns.iter().position(|c| c == n).unwrap();
+        self.indices = self.names.iter().map(index).collect();
+        Ok(())
+    }
+    fn reads(&self) -> Option<Vec<usize>> {
+        self.declare.then(|| self.indices[..1].to_vec())
+    }
+    fn observe(&mut self, _: f64, values: &[f64]) -> Result<(), vifs_master::error::Error> {
+        self.rows
+            .push(self.indices.iter().map(|&i| values[i]).collect());
+        Ok(())
+    }
+}
+
+#[test]
+fn an_observer_that_names_its_columns_gets_them_at_every_point_and_the_rest_goes_unread() {
+    // the body's height, declared, and the wings' stroke angle, not declared by the first
+    let names = vec!["body.position.z", "wings.left.stroke"];
+    let run = |declare: bool| {
+        let mut kept = Kept {
+            names: names.clone(),
+            declare,
+            indices: vec![],
+            rows: vec![],
+        };
+        let options = Options {
+            stop_time: Some(0.01),
+            ..Options::default()
+        };
+        let package = root().join("target/ssp/tunnel.ssp");
+        vifs_master::run::simulate_observed(&package, &options, &mut [&mut kept]).unwrap();
+        kept.rows
+    };
+    let (declared, all) = (run(true), run(false));
+    assert_eq!(declared.len(), all.len());
+    let column =
+        |rows: &[Vec<f64>], c: usize| rows.iter().map(|r| r[c].to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        column(&declared, 0),
+        column(&all, 0),
+        "the declared column, bit for bit"
+    );
+    // the stroke swings through the 10 ms (1.5 wingbeats) where it is read; where it is not,
+    // the row holds what was last read of it (nothing) until the last point
+    let stroke = column(&all, 1);
+    assert!(stroke.windows(2).filter(|w| w[0] != w[1]).count() > 50);
+    let unread = column(&declared, 1);
+    assert!(unread[..unread.len() - 1].windows(2).all(|w| w[0] == w[1]));
+    assert_eq!(
+        unread.last(),
+        stroke.last(),
+        "every output is read at the last point"
+    );
+}

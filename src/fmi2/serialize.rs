@@ -30,11 +30,16 @@ const FORMAT_VERSION: u32 = 5;
 const HEADER_BYTES: usize = 12;
 const CHECKSUM_BYTES: usize = 8;
 
-/// FNV-1a, 64 bits (Fowler, Noll, Vo; the offset basis and prime of the published constants).
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| {
-        (hash ^ b as u64).wrapping_mul(0x0100_0000_01b3)
-    })
+/// FNV-1a, 64 bits (Fowler, Noll, Vo; the offset basis and prime of the published constants);
+/// `const`, so the tag's hash of a unit's GUID is computed at compile time.
+pub const fn fnv1a64(bytes: &[u8]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        hash = (hash ^ bytes[i] as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
+    }
+    hash
 }
 
 pub fn to_bytes<M: Model>(s: &Snapshot<M>) -> Result<Vec<u8>, String> {

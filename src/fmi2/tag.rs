@@ -11,6 +11,7 @@
 //! is the usual practical answer (the FMI standard gives a host no way to ask).
 
 use super::model::Model;
+use super::serialize::fnv1a64;
 
 /// Bytes of the GUID kept in the tag (a GUID in braces has 38).
 const GUID_TAG: usize = 64;
@@ -56,24 +57,12 @@ fn guid_tag<M: Model>() -> [u8; GUID_TAG] {
     tag
 }
 
-/// The 64-bit FNV-1a hash of the whole GUID, computed once per unit at compile time.
-const fn unit_hash(guid: &str) -> u64 {
-    let bytes = guid.as_bytes();
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut i = 0;
-    while i < bytes.len() {
-        hash = (hash ^ bytes[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
-        i += 1;
-    }
-    hash
-}
-
 impl<T> Tagged<T> {
     /// `value` on the heap behind the tag of `kind` for unit `M`, as the host's pointer.
     pub(super) fn boxed<M: Model>(kind: Kind, value: T) -> *mut Tagged<T> {
         Box::into_raw(Box::new(Tagged {
             magic: kind as u64,
-            unit: const { unit_hash(M::INTERFACE.guid) },
+            unit: const { fnv1a64(M::INTERFACE.guid.as_bytes()) },
             guid: guid_tag::<M>(),
             value,
         }))
@@ -103,7 +92,7 @@ impl<T> Tagged<T> {
         if magic != kind as u64 {
             return Err(Refused::Untagged);
         }
-        if unit != const { unit_hash(M::INTERFACE.guid) } {
+        if unit != const { fnv1a64(M::INTERFACE.guid.as_bytes()) } {
             // SAFETY: as for the words above, within the tag.
             let guid = unsafe { (*tagged).guid };
             let guid = String::from_utf8_lossy(&guid);
