@@ -7,8 +7,9 @@
 //!
 //! What no check can do: a pointer into unmapped memory faults on the first read, and a freed
 //! block may have been reused (then its bytes are someone else's, whose first 80 are unlikely
-//! to be a magic number and this unit's GUID). A heap block with a magic u64 and the GUID first
-//! is the usual practical answer (the FMI standard gives a host no way to ask).
+//! to be a magic number, this unit's GUID hash and its GUID). A heap block with a magic u64 and
+//! the unit's identity first is the usual practical answer (the FMI standard gives a host no
+//! way to ask).
 
 use super::model::Model;
 use super::serialize::fnv1a64;

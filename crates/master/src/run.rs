@@ -1080,9 +1080,6 @@ impl Running {
         Ok(())
     }
 
-    /// Steps from the start to the stop time, or to where a unit ends the run (then that,
-    /// with the steps begun); each observer sees the points it looks at (and the instant a unit
-    /// ended the run at), and [`Running::last`] holds the outputs at the last point reached.
     /// Which components' outputs the observers read ([`Observer::reads`]).
     fn read_by(&mut self, observers: &[&mut dyn Observer]) {
         let mut read = vec![false; self.columns.len()];
@@ -1105,6 +1102,9 @@ impl Running {
         }
     }
 
+    /// Steps from the start to the stop time, or to where a unit ends the run (then that,
+    /// with the steps begun); each observer sees the points it looks at (and the instant a unit
+    /// ended the run at), and [`Running::last`] holds the outputs at the last point reached.
     fn run(
         &mut self,
         experiment: &Experiment,

@@ -110,7 +110,7 @@ fn gain(
         .solve(&(bt_p * a))
         .ok_or("R + B'PB is singular")?;
     let residual = (a.transpose() * p * (a - b * &k) + q - p).amax();
-    if !(residual <= RESIDUAL * p.amax()) {
+    if !residual.is_finite() || residual > RESIDUAL * p.amax() {
         return Err(format!(
             "the Riccati equation is badly conditioned: its solution leaves a residual of \
              {residual:.1e} against {:.1e}",
@@ -118,7 +118,7 @@ fn gain(
         ));
     }
     let radius = spectral_radius(&(a - b * &k));
-    if !(radius < 1.0) {
+    if !radius.is_finite() || radius >= 1.0 {
         return Err(format!(
             "the LQR gain does not stabilise the sampled model (closed-loop spectral radius \
              {radius:.3})"
