@@ -9,10 +9,11 @@
 //! against its manifest before every use, every file's content hashed again: an entry whose
 //! files were changed (whatever their size and time), removed or added is unpacked again, with
 //! a message. The manifest guards against damage (a disk, an edit, a tool), not against one who
-//! can write the user's files: such a one could as well rewrite the manifest, or the master. `<sha256>.lock` serialises the filling (an exclusive `flock`) and
-//! marks an entry in use (a shared one, held by each run using it, so [`Cache::clean`] removes
-//! only entries no run holds); its modification time is the entry's last use. The unpack budget
-//! of the package is spent on a cached FMU as on a fresh one: the entry's size counts.
+//! can write the user's files: such a one could as well rewrite the manifest, or the master.
+//! `<sha256>.lock` serialises the filling (an exclusive `flock`) and marks an entry in use (a
+//! shared one, held by each run using it, so [`Cache::clean`] removes only entries no run
+//! holds); its modification time is the entry's last use. The unpack budget of the package is
+//! spent on a cached FMU as on a fresh one: the entry's size counts.
 
 use std::fs::{File, OpenOptions};
 use std::io::Write;

@@ -663,7 +663,15 @@ impl Flight {
         for (c, &slot) in self.running.components.iter_mut().zip(&kept.slots) {
             c.instance.restore_kept(slot).map_err(Error::Unit)?;
         }
-        let master = &kept.master;
+        self.take_back(&kept.master);
+        self.running.ramp_again(self.k, &self.options)?;
+        self.halted = None;
+        Ok(())
+    }
+
+    /// The master's part of a state taken back as it was: the links' transfers, the outputs held
+    /// and last read, the point and the caller's commands.
+    fn take_back(&mut self, master: &Master) {
         for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
             link.transfer.clone_from(transfer);
         }
@@ -671,21 +679,15 @@ impl Flight {
         self.running.last.clone_from(&master.last);
         self.k = master.k;
         self.commands.clone_from(&master.commands);
-        self.running.ramp_again(self.k, &self.options)?;
-        self.halted = None;
-        Ok(())
     }
 
     /// After every unit's FMU state was restored at the start (before point 0's exchange): the
     /// master's part of that state, every input sent again at its point.
     fn resume(&mut self, master: &Master) -> Result<(), Error> {
-        for (link, transfer) in self.running.links.iter_mut().zip(&master.transfers) {
-            link.transfer = transfer.clone();
+        self.take_back(master);
+        for link in &mut self.running.links {
             link.transfer.forget();
         }
-        self.running.buffers.clone_from(&master.buffers);
-        self.k = master.k;
-        self.commands.clone_from(&master.commands);
         if let Some(commands) = master.commands.as_deref() {
             self.send(commands)?;
         }
@@ -702,7 +704,6 @@ impl Flight {
     }
 }
 
-/// Refuses commands of another number than `names`, or not finite.
 /// The columns of `running`'s outputs that the observation's `ports` are.
 fn observed_columns(running: &Running, ports: &[(String, String)]) -> Result<Vec<usize>, Error> {
     ports
@@ -758,6 +759,7 @@ fn start_commands(
     }
 }
 
+/// Refuses commands of another number than `names`, or not finite.
 fn checked(commands: &[f64], names: &[String]) -> Result<(), Error> {
     if commands.len() != names.len() {
         return Err(Error::Parameter(format!(

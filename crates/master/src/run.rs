@@ -292,27 +292,43 @@ pub(crate) fn set_value(c: &mut Component, variable: &str, value: &Value) -> Res
         .map(|_| ())
 }
 
-/// Imports the FMU unpacked in the cache entry `entry` through its own temporary folder under
-/// `dir`, named after `name`, of links to the entry's files (the importer removes its folder
-/// when done with it: the links go, the entry stays).
+fn not_loadable(origin: &str, e: impl std::fmt::Display) -> Error {
+    Error::Package(format!("{origin} is not a loadable FMU ({e})"))
+}
+
+/// Imports an FMU through its own temporary folder under `dir`, named after `name`, which
+/// `fill` fills with the FMU's files, returning its model description's text; `origin` names
+/// it in errors. The importer removes the folder when done with it.
+fn import_in(
+    name: &str,
+    dir: &Path,
+    origin: &str,
+    fill: impl FnOnce(&Path) -> Result<String, Error>,
+) -> Result<(Fmi2Import, ModelDescription), Error> {
+    let folder = tempfile::Builder::new()
+        .prefix(&format!("{name}-"))
+        .tempdir_in(dir)
+        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
+    let xml = fill(folder.path())?;
+    let md =
+        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
+    let import =
+        <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(origin, e))?;
+    Ok((import, md))
+}
+
+/// Imports the FMU unpacked in the cache entry `entry` through a folder of links to the
+/// entry's files ([`import_in`]: the links go, the entry stays).
 fn import_cached(
     entry: &crate::cache::Entry,
     name: &str,
     dir: &Path,
     origin: &str,
 ) -> Result<(Fmi2Import, ModelDescription), Error> {
-    let not_loadable =
-        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
-    let folder = tempfile::Builder::new()
-        .prefix(&format!("{name}-"))
-        .tempdir_in(dir)
-        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
-    crate::cache::link_files(entry, folder.path())?;
-    let xml = crate::cache::model_description(entry, origin)?;
-    let md =
-        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
-    let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
-    Ok((import, md))
+    import_in(name, dir, origin, |folder| {
+        crate::cache::link_files(entry, folder)?;
+        crate::cache::model_description(entry, origin)
+    })
 }
 
 /// Unpacks the FMU archive `fmu` (within `budget`, which it spends) into its own temporary
@@ -324,19 +340,11 @@ pub fn import_fmu<R: std::io::Read + std::io::Seek>(
     origin: &str,
     budget: &mut crate::unpack::Budget,
 ) -> Result<(Fmi2Import, ModelDescription), Error> {
-    let not_loadable =
-        |e: &dyn std::fmt::Display| Error::Package(format!("{origin} is not a loadable FMU ({e})"));
-    let mut archive = zip::ZipArchive::new(fmu).map_err(|e| not_loadable(&e))?;
-    let folder = tempfile::Builder::new()
-        .prefix(&format!("{name}-"))
-        .tempdir_in(dir)
-        .map_err(|e| crate::unpack::cannot_unpack(origin, dir, e))?;
-    crate::unpack::extract(&mut archive, folder.path(), origin, budget)?;
-    let xml = crate::unpack::zip_text(&mut archive, "modelDescription.xml", origin)?;
-    let md =
-        vifs_modeldescription::parse(&xml).map_err(|e| Error::Package(format!("{origin}: {e}")))?;
-    let import = <Fmi2Import as FmiImport>::new(folder, &xml).map_err(|e| not_loadable(&e))?;
-    Ok((import, md))
+    let mut archive = zip::ZipArchive::new(fmu).map_err(|e| not_loadable(origin, e))?;
+    import_in(name, dir, origin, |folder| {
+        crate::unpack::extract(&mut archive, folder, origin, budget)?;
+        crate::unpack::zip_text(&mut archive, "modelDescription.xml", origin)
+    })
 }
 
 /// Instantiates every component from `unpacked`.
