@@ -94,7 +94,7 @@ fn process(vifs: &Path, cache: &Path, dir: &Path, args: &[&str]) -> f64 {
     seconds
 }
 
-/// Of the start-up, what the cache's hashing costs: the SHA-256 of each FMU archive of
+/// Of the start-up, what the cache's hashing costs: the BLAKE3 hash of each FMU archive of
 /// `package` (the entry's key), and the whole look-up of the entries in `cache`, whose check
 /// hashes every unpacked file again.
 fn check_cost(package: &Path, cache: &Path) {
@@ -139,7 +139,7 @@ fn check_cost(package: &Path, cache: &Path) {
             .map(|a| cache.fmu(a, "bench", &mut budget).unwrap().bytes()),
     );
     println!(
-        "\nThe cache's hashing, of the start-up [ms], best and median of {REPEATS}: the key, the SHA-256 of the {} archives ({:.1} MB): {:.2}, {:.2}; the whole look-up, each entry checked by the SHA-256 of its files ({unpacked:.1} MB): {:.2}, {:.2}",
+        "\nThe cache's hashing, of the start-up [ms], best and median of {REPEATS}: the key, the BLAKE3 hash of the {} archives ({:.1} MB): {:.2}, {:.2}; the whole look-up, each entry checked by the BLAKE3 hashes of its files ({unpacked:.1} MB): {:.2}, {:.2}",
         archives.len(),
         bytes(&mut archives.iter().map(|a| a.len() as u64)),
         keys.0,

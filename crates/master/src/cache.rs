@@ -1,16 +1,16 @@
 //! FMUs unpacked once, into a cache shared by every run and every process of the user: an entry
-//! is the folder of one FMU archive, named by the archive's SHA-256, so the same bytes (in any
-//! package) find it and other bytes never do.
+//! is the folder of one FMU archive, named by the archive's BLAKE3 hash, so the same bytes (in
+//! any package) find it and other bytes never do.
 //!
 //! Where: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `~/.cache/vifs` ([`location`]).
-//! Each entry `<sha256>/` holds the unpacked files under `files/` and a `manifest` (the digest,
-//! the model identifier, each file's size and SHA-256). It is filled under a hidden name and
+//! Each entry `<digest>/` holds the unpacked files under `files/` and a `manifest` (the digest,
+//! the model identifier, each file's size and BLAKE3 hash). It is filled under a hidden name and
 //! renamed into place once complete, so an entry is never seen half-written, and it is checked
 //! against its manifest before every use, every file's content hashed again: an entry whose
 //! files were changed (whatever their size and time), removed or added is unpacked again, with
 //! a message. The manifest guards against damage (a disk, an edit, a tool), not against one who
 //! can write the user's files: such a one could as well rewrite the manifest, or the master.
-//! `<sha256>.lock` serialises the filling (an exclusive `flock`) and marks an entry in use (a
+//! `<digest>.lock` serialises the filling (an exclusive `flock`) and marks an entry in use (a
 //! shared one, held by each run using it, so [`Cache::clean`] removes only entries no run
 //! holds); its modification time is the entry's last use. The unpack budget of the package is
 //! spent on a cached FMU as on a fresh one: the entry's size counts.
@@ -20,8 +20,6 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
-use sha2::Digest;
-
 use crate::error::{Error, io_at as io};
 use crate::unpack::Budget;
 
@@ -30,7 +28,7 @@ pub const CACHE_VARIABLE: &str = "VIFS_CACHE";
 const MANIFEST: &str = "manifest";
 const FILES: &str = "files";
 /// The first line of a manifest; an entry of another layout is unpacked again.
-const MAGIC: &str = "vifs-fmu-cache 2";
+const MAGIC: &str = "vifs-fmu-cache 3";
 /// The most times a run looks for an entry that others fill or remove meanwhile.
 const ATTEMPTS: usize = 16;
 
@@ -50,9 +48,11 @@ pub fn location() -> PathBuf {
     }
 }
 
-/// The SHA-256 of `bytes`, in lower-case hex.
+/// The BLAKE3 hash of `bytes`, in lower-case hex. BLAKE3 (rather than SHA-256) because every run
+/// hashes its archives and the entries' files again: 10 MB for the tunnel, 1.5 ms against SHA-256's
+/// 5.8 ms on the 2-core machine of docs/performance.md.
 pub fn digest(bytes: &[u8]) -> String {
-    hex(&sha2::Sha256::digest(bytes))
+    blake3::hash(bytes).to_hex().to_string()
 }
 
 /// A cache folder ([`location`] by default).
@@ -94,12 +94,12 @@ pub struct Listed {
     pub intact: bool,
 }
 
-/// A file of an entry as the manifest records it: relative path, size, SHA-256 of its content.
+/// A file of an entry as the manifest records it: relative path, size, [`digest`] of its content.
 #[derive(Debug, PartialEq, Eq, PartialOrd, Ord)]
 struct Recorded {
     path: String,
     size: u64,
-    sha256: String,
+    digest: String,
 }
 
 /// What is wrong with an entry, for the message of its unpacking again.
@@ -111,22 +111,11 @@ enum Damage {
     Changed(String),
 }
 
-/// The SHA-256 of the file at `path`, read in pieces.
+/// The [`digest`] of the file at `path`, read in pieces.
 fn file_digest(path: &Path) -> std::io::Result<String> {
-    let mut file = File::open(path)?;
-    let mut hasher = sha2::Sha256::new();
-    let mut buffer = vec![0; 1 << 16];
-    loop {
-        match std::io::Read::read(&mut file, &mut buffer)? {
-            0 => break,
-            n => hasher.update(&buffer[..n]),
-        }
-    }
-    Ok(hex(&hasher.finalize()))
-}
-
-fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
+    let mut hasher = blake3::Hasher::new();
+    hasher.update_reader(File::open(path)?)?;
+    Ok(hasher.finalize().to_hex().to_string())
 }
 
 /// A file found under an entry's folder: relative path (with `/`) and size.
@@ -158,9 +147,9 @@ fn walk(dir: &Path) -> Option<Vec<Found>> {
 }
 
 fn manifest_text(digest: &str, model: &str, files: &[Recorded]) -> String {
-    let mut text = format!("{MAGIC}\nsha256 {digest}\nmodel {model}\n");
+    let mut text = format!("{MAGIC}\nblake3 {digest}\nmodel {model}\n");
     for f in files {
-        text.push_str(&format!("{} {} {}\n", f.size, f.sha256, f.path));
+        text.push_str(&format!("{} {} {}\n", f.size, f.digest, f.path));
     }
     text
 }
@@ -171,14 +160,14 @@ fn read_manifest(dir: &Path, digest: &str) -> Option<(String, Vec<Recorded>)> {
     let text = std::fs::read_to_string(dir.join(MANIFEST)).ok()?;
     let mut lines = text.lines();
     (lines.next()? == MAGIC).then_some(())?;
-    (lines.next()?.strip_prefix("sha256 ")? == digest).then_some(())?;
+    (lines.next()?.strip_prefix("blake3 ")? == digest).then_some(())?;
     let model = lines.next()?.strip_prefix("model ")?.to_owned();
     let mut files = Vec::new();
     for line in lines {
         let mut fields = line.splitn(3, ' ');
         files.push(Recorded {
             size: fields.next()?.parse().ok()?,
-            sha256: fields.next()?.to_owned(),
+            digest: fields.next()?.to_owned(),
             path: fields.next()?.to_owned(),
         });
     }
@@ -186,7 +175,7 @@ fn read_manifest(dir: &Path, digest: &str) -> Option<(String, Vec<Recorded>)> {
 }
 
 /// The entry `dir` is complete and unchanged: its files are those its manifest records, of the
-/// sizes and contents (SHA-256) recorded. Its model identifier and size if so.
+/// sizes and contents ([`digest`]) recorded. Its model identifier and size if so.
 fn check(dir: &Path, digest: &str) -> Result<(String, u64), Damage> {
     let (model, recorded) = read_manifest(dir, digest).ok_or(Damage::Absent)?;
     let files = dir.join(FILES);
@@ -201,20 +190,20 @@ fn check(dir: &Path, digest: &str) -> Result<(String, u64), Damage> {
         }));
     }
     for r in &recorded {
-        if file_digest(&files.join(&r.path)).ok().as_ref() != Some(&r.sha256) {
+        if file_digest(&files.join(&r.path)).ok().as_ref() != Some(&r.digest) {
             return Err(Damage::Changed(format!("{} changed", r.path)));
         }
     }
     Ok((model, recorded.iter().map(|r| r.size).sum()))
 }
 
-/// What `walk` found under `files`, with each file's SHA-256.
+/// What `walk` found under `files`, with each file's [`digest`].
 fn record(files: &Path) -> Option<Vec<Recorded>> {
     walk(files)?
         .into_iter()
         .map(|(path, size)| {
-            let sha256 = file_digest(&files.join(&path)).ok()?;
-            Some(Recorded { path, size, sha256 })
+            let digest = file_digest(&files.join(&path)).ok()?;
+            Some(Recorded { path, size, digest })
         })
         .collect()
 }

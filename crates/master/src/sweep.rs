@@ -1164,7 +1164,8 @@ fn sha256(path: &Path) -> Result<String, Error> {
         path: path.to_owned(),
         source,
     })?;
-    Ok(crate::cache::digest(&bytes))
+    let digest = <sha2::Sha256 as sha2::Digest>::digest(&bytes);
+    Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
 }
 
 /// What decides a sweep's rows besides its design points: the specification with the package
