@@ -310,13 +310,18 @@ fn plot_writes_labelled_svgs_of_a_run() {
 }
 
 /// Runs vifs with a folder of its own as TMPDIR (emptied first), so tests see only their files.
-fn vifs_in(tmp: &str) -> (Command, PathBuf) {
+/// `vifs` with a temporary folder and a cache of its own under `tmp`; returns the command and
+/// the folders where runs make their run folders: the cache's `runs/` (see `Cache::runs`), and
+/// the temporary folder (where `--no-cache` runs make them). Both empty until a run.
+fn vifs_in(tmp: &str) -> (Command, [PathBuf; 2]) {
     let dir = out_dir().join(tmp);
     let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let (temporary, cache) = (dir.join("tmp"), dir.join("cache"));
+    std::fs::create_dir_all(&temporary).unwrap();
+    std::fs::create_dir_all(cache.join("runs")).unwrap();
     let mut command = Command::new(env!("CARGO_BIN_EXE_vifs"));
-    command.env("TMPDIR", &dir);
-    (command, dir)
+    command.env("TMPDIR", &temporary).env("VIFS_CACHE", &cache);
+    (command, [cache.join("runs"), temporary])
 }
 
 fn entries(dir: &std::path::Path) -> Vec<String> {
@@ -366,17 +371,24 @@ fn runs_leave_no_unpacked_fmus_behind_even_when_killed() {
     use std::os::unix::process::ExitStatusExt;
     // a finished and a failed run clean up
     for (name, extra) in [("tmp-done", None), ("tmp-failed", Some("body.mass=-1"))] {
-        let (mut command, tmp) = vifs_in(name);
-        command.args(["simulate", package("tethered").to_str().unwrap()]);
-        if let Some(set) = extra {
-            command.args(["--set", set]);
+        for no_cache in [false, true] {
+            let (mut command, folders) = vifs_in(name);
+            command.args(["simulate", package("tethered").to_str().unwrap()]);
+            if let Some(set) = extra {
+                command.args(["--set", set]);
+            }
+            if no_cache {
+                command.arg("--no-cache");
+            }
+            let status = command.output().unwrap().status;
+            assert_eq!(status.success(), extra.is_none());
+            for tmp in &folders {
+                assert!(entries(tmp).is_empty(), "{name}: {:?}", entries(tmp));
+            }
         }
-        let status = command.output().unwrap().status;
-        assert_eq!(status.success(), extra.is_none());
-        assert!(entries(&tmp).is_empty(), "{name}: {:?}", entries(&tmp));
     }
     for (signal, number) in [("TERM", 15), ("INT", 2)] {
-        let (mut command, tmp) = vifs_in(&format!("tmp-sig{signal}"));
+        let (mut command, [tmp, _]) = vifs_in(&format!("tmp-sig{signal}"));
         // minutes of flight: it is still running when the signal comes
         let mut child = command
             .args([

@@ -13,7 +13,8 @@
 //! `<digest>.lock` serialises the filling (an exclusive `flock`) and marks an entry in use (a
 //! shared one, held by each run using it, so [`Cache::clean`] removes only entries no run
 //! holds); its modification time is the entry's last use. The unpack budget of the package is
-//! spent on a cached FMU as on a fresh one: the entry's size counts.
+//! spent on a cached FMU as on a fresh one: the entry's size counts. `runs/` holds the run
+//! folders (`crate::files::RunFolder`) of the runs that load from the cache.
 
 use std::fs::{File, OpenOptions};
 use std::io::Write;
@@ -27,6 +28,7 @@ use crate::unpack::Budget;
 pub const CACHE_VARIABLE: &str = "VIFS_CACHE";
 const MANIFEST: &str = "manifest";
 const FILES: &str = "files";
+const RUNS: &str = "runs";
 /// The first line of a manifest; an entry of another layout is unpacked again.
 const MAGIC: &str = "vifs-fmu-cache 3";
 /// The most times a run looks for an entry that others fill or remove meanwhile.
@@ -220,6 +222,15 @@ impl Cache {
 
     pub fn root(&self) -> &Path {
         &self.root
+    }
+
+    /// The folder for the run folders of runs that load from the cache (`runs/`, made if need
+    /// be; `None` if it cannot be). The user's own, holding nothing else: a run first removes the
+    /// run folders dead processes left, and reading a shared temporary folder for them cost
+    /// 3 ms of each start-up where it held 5,000 entries.
+    pub fn runs(&self) -> Option<PathBuf> {
+        let runs = self.root.join(RUNS);
+        std::fs::create_dir_all(&runs).is_ok().then_some(runs)
     }
 
     fn lock_path(&self, digest: &str) -> PathBuf {

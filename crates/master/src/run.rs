@@ -914,6 +914,14 @@ pub(crate) struct Running {
     _unpacked: std::sync::Arc<Unpacked>,
 }
 
+/// Where runs make their folders unless told: the cache's own folder for them
+/// ([`Cache::runs`]) where there is a cache, else the system's temporary folder.
+pub(crate) fn run_folders(cache: Option<&Cache>) -> PathBuf {
+    cache
+        .and_then(Cache::runs)
+        .unwrap_or_else(std::env::temp_dir)
+}
+
 /// The package's FMUs: those of the options, else unpacked for this run.
 pub(crate) fn unpacked(
     path: &Path,
@@ -923,12 +931,9 @@ pub(crate) fn unpacked(
     match &options.unpacked {
         Some(u) => Ok(u.clone()),
         None => {
-            let dir = options
-                .unpack_dir
-                .clone()
-                .unwrap_or_else(std::env::temp_dir);
             let limit = crate::unpack::MAX_UNPACKED_BYTES;
             let cache = Cache::unless(options.no_cache);
+            let dir = (options.unpack_dir.clone()).unwrap_or_else(|| run_folders(cache.as_ref()));
             Ok(std::sync::Arc::new(Unpacked::of(
                 package,
                 path,

@@ -7,7 +7,7 @@ use vifs_master::cache::{CACHE_VARIABLE, Cache, Listed, location};
 use crate::exit::Failure;
 
 /// The cache of unpacked FMUs that `simulate` and `sweep` load from: one entry per FMU archive,
-/// named by its SHA-256, in $VIFS_CACHE (default: $XDG_CACHE_HOME/vifs, else ~/.cache/vifs).
+/// named by its BLAKE3 hash, in $VIFS_CACHE (default: $XDG_CACHE_HOME/vifs, else ~/.cache/vifs).
 #[derive(clap::Subcommand)]
 pub enum Command {
     /// List the entries: digest, model, size, last use, and whether a run holds it or it is
