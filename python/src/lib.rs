@@ -331,6 +331,10 @@ impl Flight {
         self.flight().command_units().to_vec()
     }
 
+    fn command_ranges(&self) -> Vec<(f64, f64)> {
+        self.flight().command_ranges()
+    }
+
     fn wingbeat_steps(&self) -> usize {
         self.flight().wingbeat_steps()
     }

@@ -21,6 +21,19 @@ for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "D
     check_env(env.unwrapped, skip_render_check=True)
     assert env.action_space.shape == (4,) and env.observation_space.dtype == np.float64
 
+# the actions at their ends stay within what the drive accepts (Drosophila's trim of 2.33 rad
+# would reach 3.38 rad on one wing, past the drive's pi)
+goal = gymnasium.make("vifs/Goal-v0", parameter_set="Drosophila").unwrapped
+corners = np.array([[a, d, o, s] for a in (-1, 1) for d in (-1, 1) for o in (-1, 1) for s in (-1, 1)])
+commands = goal.flights.commands(corners)
+low, high = np.array(goal.flight.command_ranges()).T
+assert np.all(commands >= low) and np.all(commands <= high), commands
+amplitudes = commands[:, goal.flights._columns["stroke_amplitude"]]
+assert np.max(amplitudes) == np.pi, "an amplitude at its end is clipped to the drive's pi"
+for action in corners:
+    goal.reset(seed=1)
+    goal.step(action)
+
 env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
 assert "sensors.gyro.x" in env.unwrapped.observation_names  # the default: the readings
 names = gymnasium.make("vifs/Hover-v0", observation="policy").unwrapped.observation_names

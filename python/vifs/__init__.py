@@ -366,7 +366,8 @@ class Flight:
     ``controller="unit"``: the system's FlightController flies; ``"python"``: its commands are
     connected to nothing (it still runs on the sensors) and the commands given to ``step`` go
     to the wing drive's inputs it fed (``command_names``, in
-    ``command_units``), which the drive takes up at its next wingbeat and holds over it.
+    ``command_units``, within ``command_ranges``), which the drive takes up at its next wingbeat
+    and holds over it.
     ``start_commands`` (with ``"python"``): what the drive starts with (default: its start
     values; the unit's trim is ``Flight(system).commands``). ``true_state``: the body's state
     after the sensors in the observation. ``step``, ``stop_time``: the base step and the latest
@@ -394,6 +395,8 @@ class Flight:
         self.observation_units: tuple = tuple(self._flight.observation_units())
         self.command_names: tuple = tuple(self._flight.command_names())
         self.command_units: tuple = tuple(self._flight.command_units())
+        # each command's range as the drive declares it (min, max): a command outside is refused
+        self.command_ranges: tuple = tuple(self._flight.command_ranges())
         self.controller = controller
 
     def reset(self, seed: Optional[int] = None, parameters: Optional[Mapping[str, Any]] = None) -> np.ndarray:

@@ -102,6 +102,9 @@ class _Flights:
         self.trim_commands = list(unit.commands())
         names = unit.command_names()
         self.command_names = names
+        # what the wing drive accepts of each command (its inputs' declared ranges): the commands
+        # an action maps to are clipped to them (an amplitude of 1.45 trims passes pi for Drosophila)
+        self.command_low, self.command_high = np.array(unit.command_ranges()).T
         self.trim = self.trim_commands[names.index(self._name("left.stroke_amplitude"))]
         self.frequency = self.trim_commands[names.index(self._name("frequency"))]
         self.true_state = true_state
@@ -137,7 +140,7 @@ class _Flights:
         commands[:, left], commands[:, right] = amplitude + 0.5 * differential, amplitude - 0.5 * differential
         commands[:, columns["stroke_offset"]] = u[:, 2:3]
         commands[:, columns["split_cycle"]] = u[:, 3:4] * [1.0, -1.0]
-        return commands
+        return np.clip(commands, self.command_low, self.command_high)
 
     def schedule(self, step: float, updates: int) -> list[int]:
         """The base steps between the FlightController's updates: each chunk ends at the end of

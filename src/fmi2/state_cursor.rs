@@ -20,8 +20,13 @@ enum Direction<'a> {
         from: &'a [f64],
         at: usize,
     },
-    /// Counts the fields and stops at the first that is not finite.
+    /// Notes whether every field is finite, branch-free: the pass after every step.
     Check {
+        finite: bool,
+    },
+    /// Counts the fields and stops at the first that is not finite: the pass again for the
+    /// message, once [`Direction::Check`] found one.
+    Locate {
         at: usize,
     },
 }
@@ -31,10 +36,8 @@ enum Direction<'a> {
 impl StateVisitor for StateCursor<'_> {
     #[inline]
     fn field(&mut self, x: &mut f64) -> Result<(), String> {
-        if let Direction::Check { at } = &mut self.direction
-            && x.is_finite()
-        {
-            *at += 1;
+        if let Direction::Check { finite } = &mut self.direction {
+            *finite &= x.is_finite();
             return Ok(());
         }
         self.visit(x)
@@ -42,9 +45,70 @@ impl StateVisitor for StateCursor<'_> {
 
     #[inline]
     fn fields(&mut self, xs: &mut [f64]) -> Result<(), String> {
+        if let Direction::Check { finite } = &mut self.direction {
+            // no early exit: the test of the whole run vectorises
+            *finite &= xs.iter().fold(true, |all, x| all & x.is_finite());
+            return Ok(());
+        }
+        self.visit_all(xs)
+    }
+
+    #[inline]
+    fn restoring(&self) -> bool {
+        matches!(self.direction, Direction::Restore { .. })
+    }
+
+    /// A flag is finite whatever it is: the check passes it by.
+    #[inline]
+    fn flag(&mut self, b: &mut bool) -> Result<(), String> {
+        if self.passed_by(1) {
+            return Ok(());
+        }
+        self.convert_flag(b)
+    }
+
+    /// A count is finite whatever it is: the check passes it by.
+    #[inline]
+    fn count(&mut self, n: &mut usize, max: usize) -> Result<(), String> {
+        if self.passed_by(1) {
+            return Ok(());
+        }
+        self.convert_count(n, max)
+    }
+}
+
+impl StateCursor<'_> {
+    /// In the check after a step, passes by `n` saved values that are finite whatever the model
+    /// holds (a flag, a count, an integer): only the Reals are looked at. Their places are
+    /// counted in the pass that locates one, so that its message names the value's place in the
+    /// saved state.
+    #[inline]
+    fn passed_by(&mut self, n: usize) -> bool {
+        match &mut self.direction {
+            Direction::Check { .. } => true,
+            Direction::Locate { at } => {
+                *at += n;
+                true
+            }
+            Direction::Save(_) | Direction::Restore { .. } => false,
+        }
+    }
+
+    #[inline(never)]
+    fn convert_flag(&mut self, b: &mut bool) -> Result<(), String> {
+        vifs_physics::state::flag(self, b)
+    }
+
+    #[inline(never)]
+    fn convert_count(&mut self, n: &mut usize, max: usize) -> Result<(), String> {
+        vifs_physics::state::count(self, n, max)
+    }
+
+    #[inline(never)]
+    fn visit_all(&mut self, xs: &mut [f64]) -> Result<(), String> {
         match &mut self.direction {
             Direction::Save(saved) => saved.extend_from_slice(xs),
-            Direction::Check { at } => {
+            Direction::Locate { at } => {
                 if let Some(i) = xs.iter().position(|x| !x.is_finite()) {
                     return Err(format!(
                         "value {} of the model's state became {}",
@@ -54,18 +118,12 @@ impl StateVisitor for StateCursor<'_> {
                 }
                 *at += xs.len();
             }
-            Direction::Restore { .. } => return xs.iter_mut().try_for_each(|x| self.field(x)),
+            Direction::Restore { .. } => return xs.iter_mut().try_for_each(|x| self.visit(x)),
+            Direction::Check { .. } => unreachable!("a check's fields are taken inline"),
         }
         Ok(())
     }
 
-    #[inline]
-    fn restoring(&self) -> bool {
-        matches!(self.direction, Direction::Restore { .. })
-    }
-}
-
-impl StateCursor<'_> {
     #[inline(never)]
     fn visit(&mut self, x: &mut f64) -> Result<(), String> {
         match &mut self.direction {
@@ -78,9 +136,11 @@ impl StateCursor<'_> {
                 *at += 1;
                 *x = restored;
             }
-            Direction::Check { at } => {
+            Direction::Locate { at } if x.is_finite() => *at += 1,
+            Direction::Locate { at } => {
                 return Err(format!("value {at} of the model's state became {x}"));
             }
+            Direction::Check { .. } => unreachable!("a check's fields are taken inline"),
         }
         Ok(())
     }
@@ -94,6 +154,10 @@ impl StateCursor<'_> {
     /// saved numbers, nothing more); kept bit for bit, not renormalised.
     #[inline]
     pub fn unit_quaternion(&mut self, q: &mut UnitQuaternion<f64>) -> Result<(), String> {
+        if let Direction::Check { .. } | Direction::Locate { .. } = self.direction {
+            // the norm is checked on restore; a step keeps it
+            return self.fields(q.as_mut_unchecked().coords.as_mut_slice());
+        }
         let mut coords = q.into_inner().coords;
         self.fields(coords.as_mut_slice())?;
         let restored = Quaternion::from(coords);
@@ -110,6 +174,9 @@ impl StateCursor<'_> {
     /// A 64-bit integer (a random generator's state), as two exact 32-bit halves.
     #[inline]
     pub fn u64(&mut self, n: &mut u64) -> Result<(), String> {
+        if self.passed_by(2) {
+            return Ok(());
+        }
         let half = |h: f64| {
             if h.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&h) {
                 Ok(h as u64)
@@ -151,7 +218,7 @@ pub fn save<M: Model>(model: &M) -> Result<Vec<f64>, String> {
     model.clone().state(&mut cursor)?;
     match cursor.direction {
         Direction::Save(saved) => Ok(saved),
-        Direction::Restore { .. } | Direction::Check { .. } => unreachable!("the cursor saves"),
+        _ => unreachable!("the cursor saves"),
     }
 }
 
@@ -172,12 +239,21 @@ pub fn restore<M: Model>(model: &mut M, saved: &[f64]) -> Result<(), String> {
 
 /// Whether every field of the model's internal state is finite: a step that leaves a NaN or an
 /// infinity there (an in-range but subnormal parameter divided by, an overflow) is discarded
-/// with the reason, not reported OK to fail at the next get.
+/// with the reason, not reported OK to fail at the next get. One pass without branches per
+/// field; where it finds one, a second names it.
 pub fn check_finite<M: Model>(model: &mut M) -> Result<(), String> {
     let mut cursor = StateCursor {
-        direction: Direction::Check { at: 0 },
+        direction: Direction::Check { finite: true },
     };
-    model.state(&mut cursor)
+    model.state(&mut cursor)?;
+    if let Direction::Check { finite: true } = cursor.direction {
+        return Ok(());
+    }
+    let mut cursor = StateCursor {
+        direction: Direction::Locate { at: 0 },
+    };
+    model.state(&mut cursor)?;
+    Err("a value of the model's state is not finite".into())
 }
 
 #[cfg(test)]
@@ -265,6 +341,46 @@ mod tests {
         shorter.push(0.0); // and no part
         restore(&mut restored, &shorter).unwrap();
         assert_eq!((restored.list.len(), restored.part), (1, None));
+    }
+
+    #[test]
+    fn the_check_names_the_place_of_a_value_not_finite_as_saved() {
+        let finite = Parts {
+            list: vec![4.5, 5.5],
+            part: Some(Vector3::new(6.5, 7.5, 8.5)),
+            ..fresh()
+        };
+        assert_eq!(check_finite(&mut finite.clone()), Ok(()));
+        // x, v, flag, seed halves, q, the list's length: 12 values before the list; then the
+        // part's flag, and the part
+        for (at, mut parts) in [
+            (
+                0,
+                Parts {
+                    x: f64::NAN,
+                    ..finite.clone()
+                },
+            ),
+            (
+                13,
+                Parts {
+                    list: vec![4.5, f64::INFINITY],
+                    ..finite.clone()
+                },
+            ),
+            (
+                16,
+                Parts {
+                    part: Some(Vector3::new(6.5, f64::NAN, 8.5)),
+                    ..finite.clone()
+                },
+            ),
+        ] {
+            let saved = save(&parts).unwrap();
+            assert!(!saved[at].is_finite());
+            let message = check_finite(&mut parts).unwrap_err();
+            assert!(message.starts_with(&format!("value {at} of")), "{message}");
+        }
     }
 
     #[test]

@@ -16,6 +16,7 @@
 //!     pub fn observation(&self) -> Vec<f64>;
 //!     pub fn observation_names(&self) -> &[String];  pub fn observation_units(&self) -> &[String];
 //!     pub fn command_names(&self) -> &[String];      pub fn command_units(&self) -> &[String];
+//!     pub fn command_ranges(&self) -> Vec<(f64, f64)>;
 //!     pub fn commands(&mut self) -> Result<Vec<f64>, Error>;
 //!     pub fn time(&self) -> f64;  pub fn stop_time(&self) -> f64;  pub fn step_size(&self) -> f64;
 //!     pub fn terminated(&self) -> Option<&Ended>;
@@ -603,6 +604,22 @@ impl Flight {
 
     pub fn command_units(&self) -> &[String] {
         &self.command_units
+    }
+
+    /// Each command's range as the wing drive declares it, `(min, max)` (infinite where it
+    /// declares none): what the drive accepts, for a caller that clips to it.
+    pub fn command_ranges(&self) -> Vec<(f64, f64)> {
+        (self.command_names.iter())
+            .map(|name| {
+                let v = name.split_once('.').and_then(|(component, variable)| {
+                    self.system.component(component)?.md.variable(variable)
+                });
+                (
+                    v.and_then(|v| v.min).unwrap_or(f64::NEG_INFINITY),
+                    v.and_then(|v| v.max).unwrap_or(f64::INFINITY),
+                )
+            })
+            .collect()
     }
 
     /// Base steps per wingbeat (the wing drive's frequency, rounded to whole steps).

@@ -778,7 +778,10 @@ impl Sweep {
         if let Some(u) = shared.get(levels) {
             return Ok(u.clone());
         }
-        let dir = dir.map_or_else(|| crate::run::run_folders(self.cache.as_ref()), Path::to_owned);
+        let dir = dir.map_or_else(
+            || crate::run::run_folders(self.cache.as_ref()),
+            Path::to_owned,
+        );
         let u = Arc::new(Unpacked::cached(
             &self.spec.package,
             &self.replacements(levels)?,

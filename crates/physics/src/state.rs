@@ -19,27 +19,41 @@ pub trait StateVisitor {
     /// A flag, saved as 0 or 1.
     #[inline]
     fn flag(&mut self, b: &mut bool) -> Result<(), String> {
-        let mut x = if *b { 1.0 } else { 0.0 };
-        self.field(&mut x)?;
-        *b = match x {
-            0.0 => false,
-            1.0 => true,
-            x => return Err(format!("model state has a flag {x}, not 0 or 1")),
-        };
-        Ok(())
+        flag(self, b)
     }
 
     /// A count of at most `max` (the length of a list that follows), saved as a whole number.
     #[inline]
     fn count(&mut self, n: &mut usize, max: usize) -> Result<(), String> {
-        let mut x = *n as f64;
-        self.field(&mut x)?;
-        if x.fract() != 0.0 || !(0.0..=max as f64).contains(&x) {
-            return Err(format!(
-                "model state has a count {x}, at most {max} expected"
-            ));
-        }
-        *n = x as usize;
-        Ok(())
+        count(self, n, max)
     }
+}
+
+/// [`StateVisitor::flag`] through `v`'s fields, for a visitor that replaces the default.
+pub fn flag(v: &mut (impl StateVisitor + ?Sized), b: &mut bool) -> Result<(), String> {
+    let mut x = if *b { 1.0 } else { 0.0 };
+    v.field(&mut x)?;
+    *b = match x {
+        0.0 => false,
+        1.0 => true,
+        x => return Err(format!("model state has a flag {x}, not 0 or 1")),
+    };
+    Ok(())
+}
+
+/// [`StateVisitor::count`] through `v`'s fields, for a visitor that replaces the default.
+pub fn count(
+    v: &mut (impl StateVisitor + ?Sized),
+    n: &mut usize,
+    max: usize,
+) -> Result<(), String> {
+    let mut x = *n as f64;
+    v.field(&mut x)?;
+    if x.fract() != 0.0 || !(0.0..=max as f64).contains(&x) {
+        return Err(format!(
+            "model state has a count {x}, at most {max} expected"
+        ));
+    }
+    *n = x as usize;
+    Ok(())
 }
