@@ -79,12 +79,13 @@ fn files(dir: &Path) -> Vec<(String, u64, std::time::SystemTime)> {
     out
 }
 
-/// The entries' folders (one per FMU archive) of the cache.
+/// The entries' folders (one per FMU archive) of the cache: every folder but `runs/`, where
+/// runs make their run folders.
 fn entries(cache: &Path) -> Vec<PathBuf> {
     let mut found: Vec<PathBuf> = std::fs::read_dir(cache)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.is_dir())
+        .filter(|p| p.is_dir() && !p.ends_with("runs"))
         .collect();
     found.sort();
     found
@@ -309,7 +310,18 @@ fn clean_removes_the_entries_no_run_holds() {
     let cleaned = ok(&mut vifs(&dir, &["cache", "clean"]));
     assert!(cleaned.contains("\n1 entries removed"), "{cleaned}");
     assert!(entries(&cache).is_empty());
-    assert!(std::fs::read_dir(&cache).unwrap().next().is_none());
+    // nothing left but the empty folder of the runs' folders
+    let left: Vec<_> = std::fs::read_dir(&cache)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert_eq!(left, [cache.join("runs")]);
+    assert!(
+        std::fs::read_dir(cache.join("runs"))
+            .unwrap()
+            .next()
+            .is_none()
+    );
 }
 
 #[test]

@@ -418,8 +418,8 @@ impl Cache {
     }
 
     /// Removes the entries no run holds whose last use is older than `unused_for` (every one
-    /// with `None`), damaged ones whatever their age, and what dead fillers left; the entries
-    /// removed.
+    /// with `None`), damaged ones whatever their age, and what dead fillers and runs left; the
+    /// entries removed.
     pub fn clean(&self, unused_for: Option<std::time::Duration>) -> Result<Vec<Listed>, Error> {
         let now = SystemTime::now();
         let mut removed = Vec::new();
@@ -449,6 +449,8 @@ impl Cache {
             std::fs::remove_file(&lock_path).map_err(io(&lock_path))?;
             removed.push(listed);
         }
+        // and the run folders dead processes left (`runs/` stays: a run may be making its own)
+        crate::files::remove_stale_run_folders(&self.root.join(RUNS));
         Ok(removed)
     }
 }
