@@ -22,12 +22,29 @@ fn out(name: &str) -> PathBuf {
     dir
 }
 
-/// `vifs` with `tmp` as TMPDIR (so the test sees only its own run folders), in `dir`.
+/// `vifs` with `tmp` as TMPDIR and a cache of unpacked FMUs of its own beside it (so the test
+/// sees only its own run folders: [`runs`]), in `dir`.
 fn vifs_in(dir: &Path, tmp: &Path) -> Command {
     std::fs::create_dir_all(tmp).unwrap();
     let mut command = Command::new(env!("CARGO_BIN_EXE_vifs"));
-    command.env("TMPDIR", tmp).current_dir(dir);
     command
+        .env("TMPDIR", tmp)
+        .env("VIFS_CACHE", tmp.with_file_name("cache"))
+        .current_dir(dir);
+    command
+}
+
+/// Where the runs of [`vifs_in`] make their run folders: the cache's `runs/` (`--no-cache` runs
+/// make theirs in `tmp`).
+fn runs(tmp: &Path) -> PathBuf {
+    tmp.with_file_name("cache").join("runs")
+}
+
+/// No run folder is left in either place.
+fn no_run_folders(tmp: &Path) -> bool {
+    [tmp.to_owned(), runs(tmp)]
+        .iter()
+        .all(|d| !d.exists() || entries(d).is_empty())
 }
 
 /// Runs `command`; (success, stdout, stderr).
@@ -210,7 +227,7 @@ fn a_shared_fmu_is_unpacked_once_and_one_budget_holds_for_the_package() {
         output(vifs_in(&dir, &tmp).args(["simulate", shared.to_str().unwrap(), "--step", "1e-4"]));
     assert!(ok, "{err}");
     assert!(stdout.starts_with("bodies: 10 steps"), "{stdout}");
-    assert!(entries(&tmp).is_empty(), "{:?}", entries(&tmp));
+    assert!(no_run_folders(&tmp), "{:?}", entries(&runs(&tmp)));
 }
 
 #[test]
@@ -260,8 +277,8 @@ fn a_second_run_on_one_output_is_refused_and_the_first_ends_whole_on_sigterm() {
         .collect();
     assert!(times.len() > 1);
     assert!(times.windows(2).all(|t| t[1] > t[0]));
-    assert_eq!(entries(&dir), ["t.csv", "tmp"]);
-    assert!(entries(&tmp).is_empty(), "{:?}", entries(&tmp));
+    assert_eq!(entries(&dir), ["cache", "t.csv", "tmp"]);
+    assert!(no_run_folders(&tmp), "{:?}", entries(&runs(&tmp)));
 }
 
 #[test]
@@ -287,7 +304,7 @@ fn an_interrupted_parquet_run_is_readable_and_a_killed_one_leaves_nothing_under_
     killed.kill().unwrap();
     killed.wait().unwrap();
     assert_eq!(std::fs::read(dir.join("x.parquet")).unwrap(), before);
-    assert_eq!(entries(&tmp).len(), 1, "the killed run's folder");
+    assert_eq!(entries(&runs(&tmp)).len(), 1, "the killed run's folder");
     let (ok, _, err) = output(vifs_in(&dir, &tmp).args([
         "simulate",
         package("tethered").to_str().unwrap(),
@@ -301,8 +318,8 @@ fn an_interrupted_parquet_run_is_readable_and_a_killed_one_leaves_nothing_under_
             .rows(),
         201
     );
-    assert_eq!(entries(&dir), ["tmp", "x.parquet"]);
-    assert!(entries(&tmp).is_empty(), "{:?}", entries(&tmp));
+    assert_eq!(entries(&dir), ["cache", "tmp", "x.parquet"]);
+    assert!(no_run_folders(&tmp), "{:?}", entries(&runs(&tmp)));
 }
 
 #[test]
@@ -311,15 +328,15 @@ fn a_run_folder_in_use_is_left_to_its_run() {
     let tmp = dir.join("tmp");
     let mut run = long_run(&dir, &tmp, "live.csv");
     recording(&mut run, &dir.join("live.csv.partial"));
-    let folder = entries(&tmp);
+    let folder = entries(&runs(&tmp));
     assert_eq!(folder.len(), 1);
     let (ok, _, err) =
         output(vifs_in(&dir, &tmp).args(["simulate", package("tethered").to_str().unwrap()]));
     assert!(ok, "{err}");
-    assert_eq!(entries(&tmp), folder, "the live run's folder stays");
+    assert_eq!(entries(&runs(&tmp)), folder, "the live run's folder stays");
     signal(&run, "TERM");
     run.wait().unwrap();
-    assert!(entries(&tmp).is_empty());
+    assert!(no_run_folders(&tmp));
 }
 
 /// A copy of `tethered.ssp` in `dir` whose `entry` `edit` writes.
@@ -499,7 +516,7 @@ fn sweeps_without_bounds_are_refused_or_capped() {
         ok && stdout.starts_with("2 runs (2 new, 0 from the table before"),
         "{err}"
     );
-    assert!(!dir.join("tmp").exists() || entries(&dir.join("tmp")).is_empty());
+    assert!(no_run_folders(&dir.join("tmp")));
 }
 
 #[test]
@@ -517,7 +534,10 @@ fn a_table_another_sweep_writes_is_refused() {
     let (ok, _, err) =
         output(sweep_in(&dir).args(["--vary", "wings.cmd.frequency=100:200:2", "--output", "t"]));
     assert!(ok, "{err}");
-    assert_eq!(entries(&dir), ["t.csv", "t.parquet", "t.sweep.json", "tmp"]);
+    assert_eq!(
+        entries(&dir),
+        ["cache", "t.csv", "t.parquet", "t.sweep.json", "tmp"]
+    );
 }
 
 #[test]
