@@ -16,6 +16,9 @@ assert len(flight.observation_units) == len(flight.observation_names)
 assert "sensors.gyro.x" in flight.observation_names and "body.position.z" in flight.observation_names
 assert flight.observation_units[flight.observation_names.index("sensors.gyro.x")] == "rad/s"
 assert "wings.cmd.left.stroke_amplitude" in flight.command_names, flight.command_names
+# each command's range as the drive declares it: a stroke amplitude from 0 to pi
+ranges = dict(zip(flight.command_names, flight.command_ranges))
+assert ranges["wings.cmd.left.stroke_amplitude"] == (0.0, np.pi), ranges
 flown = np.array([flight.step() for _ in range(10)])
 assert abs(flight.time - 10 * flight.wingbeat_steps * flight.step_size) < 1e-12, flight.time
 assert not flight.terminated and flight.termination is None
@@ -63,6 +66,9 @@ raises(ValueError, lambda: mine.step(np.zeros((2, len(mine.command_names)))), "s
 nan = unit.commands
 nan[1] = np.nan
 raises(ValueError, lambda: mine.step(nan), "finite")
+beyond = unit.commands
+beyond[mine.command_names.index("wings.cmd.left.stroke_amplitude")] = 3.5
+raises(ValueError, lambda: mine.step(beyond), "outside its range")
 raises(ValueError, lambda: unit.step(unit.commands), "external")
 raises(KeyError, lambda: unit.reset(parameters={"body.mas": 1e-4}), "body.mass")
 raises(ValueError, lambda: unit.step(wingbeats=0), "1 or more")
