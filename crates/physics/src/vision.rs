@@ -48,12 +48,24 @@ impl Grating {
         let k = TAU / self.period;
         let phase = k * (x - self.drift_speed * t);
         let w = match self.waveform {
-            Waveform::Sine => (-0.5 * (k * sigma).powi(2)).exp() * phase.sin(),
+            Waveform::Sine => {
+                let exponent = -0.5 * (k * sigma).powi(2);
+                // where the attenuation underflows to 0 (a receptor's footprint on a far or grazed
+                // surface spans many stripes), neither it (libm's slow path) nor the sine is needed
+                if exponent < EXP_UNDERFLOWS {
+                    0.0
+                } else {
+                    exponent.exp() * phase.sin()
+                }
+            }
             Waveform::Square => blurred_square_wave(phase, k * sigma),
         };
         self.mean_luminance * (1.0 + self.contrast * w)
     }
 }
+
+/// Below this, `exp` is 0 in double precision (its least subnormal is `exp(-744.4)`).
+const EXP_UNDERFLOWS: f64 = -746.0;
 
 /// The Gaussian's reach in standard deviations: an edge farther away changes a blurred square
 /// wave by `erfc(8.5 / sqrt 2)`, below 1e-16.
@@ -194,6 +206,10 @@ const FRAC_1_SQRT_PI: f64 = std::f64::consts::FRAC_2_SQRT_PI / 2.0;
 /// = 2 cos(2 phase) sin(j phase) - sin((j - 2) phase)` and, with `g = exp(-s^2 / 2)`, the
 /// attenuation `g^(j^2)` times `g^(4 j + 4)`, itself times `g^8` from one odd j to the next.
 fn blurred_square_wave_by_harmonics(phase: f64, s: f64) -> f64 {
+    // no harmonic within reach (the loop below would sum none): the stripes are washed out
+    if s >= REACH {
+        return 0.0;
+    }
     let (sin, cos) = phase.sin_cos();
     let twice_cos_2 = 2.0 * (cos * cos - sin * sin);
     let g = (-0.5 * s * s).exp();
