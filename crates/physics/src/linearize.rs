@@ -234,9 +234,24 @@ impl FlappingInsect {
         u: &InputVector,
         trim_attitude: &UnitQuaternion<f64>,
     ) -> Result<StateVector, String> {
+        self.averaged_to(x, u, trim_attitude, true)
+    }
+
+    /// [`FlappingInsect::averaged_rates`], or its first term alone, the mean `<f>`, unless
+    /// `second_order` (a third of the cost: what the trim's first Jacobian is taken from).
+    fn averaged_to(
+        &self,
+        x: &StateVector,
+        u: &InputVector,
+        trim_attitude: &UnitQuaternion<f64>,
+        second_order: bool,
+    ) -> Result<StateVector, String> {
         let wingbeat = self.wingbeat(&commands(u))?;
         let n = wingbeat.len() as f64;
         let Ripple { mean, at, .. } = self.ripple(x, trim_attitude, &wingbeat);
+        if !second_order {
+            return Ok(mean);
+        }
         let mut second = StateVector::zeros();
         for (k, r) in wingbeat.iter().zip(&at) {
             // D_x f . r as a directional difference along r
@@ -312,18 +327,6 @@ impl FlappingInsect {
         })
     }
 
-    /// The first term of [`FlappingInsect::averaged_rates`] alone, the mean `<f>` (a third of
-    /// its cost): what the trim's first Jacobian is taken from.
-    fn mean_rates(
-        &self,
-        x: &StateVector,
-        u: &InputVector,
-        trim_attitude: &UnitQuaternion<f64>,
-    ) -> Result<StateVector, String> {
-        let wingbeat = self.wingbeat(&commands(u))?;
-        Ok(self.ripple(x, trim_attitude, &wingbeat).mean)
-    }
-
     /// The hover trim: stroke amplitude, stroke offset and body pitch for which the averaged
     /// forward and vertical accelerations and pitch acceleration vanish at rest (the lateral ones
     /// vanish by the wings' symmetry), starting from `commands` and `pitch` (nose down positive).
@@ -346,24 +349,20 @@ impl FlappingInsect {
         };
         // residual in m/s^2, with the pitch acceleration as the lift's moment arm R times it
         let arm = self.wings.geometry().length;
-        let residual_of = |r: StateVector| Vector3::new(r[3], r[5], r[10] * arm);
-        let residual = |z: &Vector3<f64>| -> Result<Vector3<f64>, String> {
-            let t = at(z);
-            let rates = self.averaged_rates(&StateVector::zeros(), &t.inputs(), &t.attitude)?;
-            Ok(residual_of(rates))
+        let residual_to = |z: &Vector3<f64>, second_order| -> Result<Vector3<f64>, String> {
+            let (t, x) = (at(z), StateVector::zeros());
+            let r = self.averaged_to(&x, &t.inputs(), &t.attitude, second_order)?;
+            Ok(Vector3::new(r[3], r[5], r[10] * arm))
         };
         let mut jacobian = nalgebra::Matrix3::zeros();
         for j in 0..3 {
             let mut dz = Vector3::zeros();
             dz[j] = INPUT_STEP;
-            let mean = |z: &Vector3<f64>| -> Result<Vector3<f64>, String> {
-                let t = at(z);
-                let rates = self.mean_rates(&StateVector::zeros(), &t.inputs(), &t.attitude)?;
-                Ok(residual_of(rates))
-            };
-            let column = (mean(&(z + dz))? - mean(&(z - dz))?) / (2.0 * INPUT_STEP);
+            let column = (residual_to(&(z + dz), false)? - residual_to(&(z - dz), false)?)
+                / (2.0 * INPUT_STEP);
             jacobian.set_column(j, &column);
         }
+        let residual = |z: &Vector3<f64>| residual_to(z, true);
         let tolerance = 1e-10 * self.body.gravity();
         let mut r = residual(&z)?;
         for _ in 0..30 {
