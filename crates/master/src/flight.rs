@@ -62,7 +62,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use vifs_modeldescription::Causality;
+use vifs_modeldescription::{Causality, ScalarVariable};
 
 use crate::error::Error;
 use crate::format::number;
@@ -225,10 +225,17 @@ struct Ports {
     drive: Vec<(String, String)>,
 }
 
+/// The variable `component.variable` of `system`, where both are there.
+fn variable_of<'a>(
+    system: &'a System,
+    component: &str,
+    variable: &str,
+) -> Option<&'a ScalarVariable> {
+    system.component(component)?.md.variable(variable)
+}
+
 fn unit_of(system: &System, component: &str, variable: &str) -> String {
-    system
-        .component(component)
-        .and_then(|c| c.md.variable(variable))
+    variable_of(system, component, variable)
         .and_then(|v| v.unit.clone())
         .unwrap_or_default()
 }
@@ -611,8 +618,8 @@ impl Flight {
     pub fn command_ranges(&self) -> Vec<(f64, f64)> {
         (self.command_names.iter())
             .map(|name| {
-                let v = name.split_once('.').and_then(|(component, variable)| {
-                    self.system.component(component)?.md.variable(variable)
+                let v = (name.split_once('.')).and_then(|(component, variable)| {
+                    variable_of(&self.system, component, variable)
                 });
                 (
                     v.and_then(|v| v.min).unwrap_or(f64::NEG_INFINITY),
