@@ -3,6 +3,7 @@
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyBytes;
 use rayon::prelude::*;
 
 use super::{Flight, Termination, python_error, termination};
@@ -35,21 +36,23 @@ impl FlightBatch {
         Ok(FlightBatch { flights, pool })
     }
 
-    /// Steps the flights at `indices`, each `base_steps[i]` base steps with `commands[i]` given
-    /// first; per flight, the observation reached and who ended it, if a unit did.
-    fn step(
+    /// Steps the flights at `indices`, each `base_steps[i]` base steps with its row of
+    /// `commands` given first (float64 bytes, a row of each flight's command count per index);
+    /// the observations reached, a row per index in the same bytes, and per flight who ended
+    /// it, if a unit did. Bytes rather than lists: the vector environment's step converts no
+    /// number one at a time.
+    fn step<'py>(
         &self,
-        py: Python<'_>,
+        py: Python<'py>,
         indices: Vec<usize>,
-        commands: Vec<Vec<f64>>,
+        commands: &[u8],
         base_steps: Vec<usize>,
-    ) -> PyResult<Vec<(Vec<f64>, Termination)>> {
+    ) -> PyResult<(Bound<'py, PyBytes>, Vec<Termination>)> {
         let n = self.flights.len();
-        if commands.len() != indices.len() || base_steps.len() != indices.len() {
+        if base_steps.len() != indices.len() {
             return Err(PyValueError::new_err(format!(
-                "{} indices, {} commands and {} step counts: give one of each per flight stepped",
+                "{} indices and {} step counts: give one of each per flight stepped",
                 indices.len(),
-                commands.len(),
                 base_steps.len()
             )));
         }
@@ -66,6 +69,7 @@ impl FlightBatch {
             .map(|&i| self.flights[i].bind(py).borrow())
             .collect();
         let mut guards: Vec<_> = owners.iter().map(|f| f.flight()).collect();
+        let commands = float64s(commands, guards.iter().map(|f| f.command_names().len()))?;
         let mut work: Vec<_> = guards
             .iter_mut()
             .zip(commands.iter().zip(&base_steps))
@@ -81,13 +85,38 @@ impl FlightBatch {
                     .collect()
             })
         });
-        let mut out = Vec::with_capacity(indices.len());
+        let mut observations = Vec::new();
+        let mut ended = Vec::with_capacity(indices.len());
         for step in stepped {
             let step = step
                 .map_err(|_| PyValueError::new_err("a flight's thread panicked"))?
                 .map_err(|e| python_error(&e))?;
-            out.push((step.observation, termination(step.terminated.as_ref())));
+            observations.extend(step.observation.iter().flat_map(|x| x.to_ne_bytes()));
+            ended.push(termination(step.terminated.as_ref()));
         }
-        Ok(out)
+        Ok((PyBytes::new(py, &observations), ended))
     }
+}
+
+/// `bytes` (native float64s) cut into rows of the given lengths, which must use them all.
+fn float64s(bytes: &[u8], rows: impl Iterator<Item = usize>) -> PyResult<Vec<Vec<f64>>> {
+    let mut values = bytes.chunks_exact(8).map(|b| {
+        let mut x = [0; 8];
+        x.copy_from_slice(b);
+        f64::from_ne_bytes(x)
+    });
+    let mut out = Vec::new();
+    let mut wanted = 0;
+    for len in rows {
+        wanted += len;
+        out.push(values.by_ref().take(len).collect::<Vec<_>>());
+    }
+    if bytes.len() != 8 * wanted {
+        return Err(PyValueError::new_err(format!(
+            "commands of {} bytes: give {wanted} float64s ({} bytes), each flight's commands in a row",
+            bytes.len(),
+            8 * wanted
+        )));
+    }
+    Ok(out)
 }

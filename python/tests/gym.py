@@ -130,8 +130,21 @@ for _ in range(5):
     observations, rewards, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
     flown.append(observations[0])
 mfi = gymnasium.make("vifs/Hover-v0")
-single = episode(mfi, 7, np.zeros(4))[1][:6]
-assert np.array_equal(np.array(flown), single), "the vector env's first flight is the single env's"
+whole = episode(mfi, 7, np.zeros(4))
+assert np.array_equal(np.array(flown), whole[1][:6]), "the vector env's first flight is the single env's"
+# a whole episode: the single env's rewards and its end at the same step, then the autoreset
+# (the next seed of the flight's own generator, as the single env's reset() draws it)
+vec.reset(seed=7)
+rewards, ends = [], []
+for _ in range(len(whole[0])):
+    observations, r, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
+    rewards.append(r[0])
+    ends.append((bool(terminated[0]), bool(truncated[0])))
+assert np.array_equal(rewards, whole[0]), "the vector env's rewards are the single env's"
+assert ends[-1] == (whole[2], whole[3]) and not any(any(e) for e in ends[:-1]), ends
+observations, r, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
+assert r[0] == 0.0 and not terminated[0] and not truncated[0], (r, terminated, truncated)
+assert np.array_equal(observations[0], mfi.reset()[0]), "the autoreset starts the next episode"
 raises(ValueError, lambda: vec.step(np.zeros((2, 4))), "shape", "(3, 4)")
 raises(ValueError, lambda: vec.step(np.full((3, 4), 2.0)), "outside [-1, 1]")
 print("vifs.gym: ok")

@@ -108,6 +108,7 @@ class _Flights:
         self.trim = self.trim_commands[names.index(self._name("left.stroke_amplitude"))]
         self.frequency = self.trim_commands[names.index(self._name("frequency"))]
         self.true_state = true_state
+        self._scale, self._trim_row = self.scale(), np.asarray(self.trim_commands)[None]
         # the commands' columns an action sets: (left, right) amplitude, offset, split cycle
         self._columns = {what: [names.index(self._name(f"{side}.{what}")) for side in ("left", "right")]
                          for what in ("stroke_amplitude", "stroke_offset", "split_cycle")}
@@ -133,9 +134,9 @@ class _Flights:
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """The wing drive's inputs (one row per action) for normalised actions (one a row)."""
-        u = self.scale() * np.atleast_2d(actions)
+        u = self._scale * np.atleast_2d(actions)
         amplitude, differential = self.trim + u[:, 0], u[:, 1]
-        commands = np.tile(np.asarray(self.trim_commands), (len(u), 1))
+        commands = np.repeat(self._trim_row, len(u), axis=0)
         (left, right), columns = self._columns["stroke_amplitude"], self._columns
         commands[:, left], commands[:, right] = amplitude + 0.5 * differential, amplitude - 0.5 * differential
         commands[:, columns["stroke_offset"]] = u[:, 2:3]
@@ -274,16 +275,25 @@ class FlightVectorEnv(VectorEnv):
         self.action_space = batch_space(first.action_space, self.num_envs)
         self.batch = _native.FlightBatch([e.flight for e in self.envs_], threads)
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
+        # each episode's count of updates flown, start and target, kept here (the flights' own
+        # are set at their resets), so that a step is a few operations on arrays of every flight
+        self._k = np.zeros(self.num_envs, dtype=np.intp)
+        self._starts = np.zeros((self.num_envs, 3))
+        self._targets = np.zeros((self.num_envs, 3))
+        self._schedule = np.asarray(first._steps + [0], dtype=np.intp)
+
+    def _reset(self, i: int, seed=None) -> np.ndarray:
+        env = self.envs_[i]
+        observation, _ = env.reset(seed=seed)
+        self._k[i], self._starts[i], self._targets[i] = env._k, env.start, env.target
+        return observation
 
     def reset(self, *, seed=None, options=None):
         seeds = [None] * self.num_envs if seed is None else (
             [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed))
-        observations, infos = [], {}
-        for i, (env, s) in enumerate(zip(self.envs_, seeds)):
-            o, info = env.reset(seed=s)
-            observations.append(o)
+        observations = [self._reset(i, s) for i, s in enumerate(seeds)]
         self._autoreset[:] = False
-        return np.stack(observations), infos
+        return np.stack(observations), {}
 
     def step(self, actions):
         actions = np.asarray(actions, dtype=np.float64)
@@ -295,7 +305,7 @@ class FlightVectorEnv(VectorEnv):
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.zeros(self.num_envs, dtype=bool)
         for i in np.flatnonzero(self._autoreset):
-            observations[i] = self.envs_[i].reset()[0]
+            observations[i] = self._reset(i)
         stepping = np.flatnonzero(~self._autoreset)
         bad = ~(np.isfinite(actions[stepping]) & (np.abs(actions[stepping]) <= 1.0)).all(axis=1)
         if bad.any():
@@ -310,23 +320,16 @@ class FlightVectorEnv(VectorEnv):
         """Steps the flights at `stepping` (their episodes running) one wingbeat on the batch's
         threads; their rows of the step's arrays."""
         first = self.envs_[0]
-        envs = [self.envs_[i] for i in stepping]
-        results = self.batch.step(stepping.tolist(), first.flights.commands(actions).tolist(),
-                                  [e._steps[e._k] for e in envs])
-        values = np.array([v for v, _ in results]).reshape(len(stepping), -1)
-        targets = np.array([e.target for e in envs]).reshape(-1, 3)
-        starts = np.array([e.start for e in envs]).reshape(-1, 3)
-        observed, reward, d = first._observe_all(values, targets, starts)
-        ended = np.array([e is not None for _, e in results], dtype=bool)
+        data, ended = self.batch.step(stepping.tolist(), first.flights.commands(actions).tobytes(),
+                                      self._schedule[self._k[stepping]].tolist())
+        values = np.frombuffer(data).reshape(len(stepping), -1)
+        observed, reward, d = first._observe_all(values, self._targets[stepping], self._starts[stepping])
+        ended = np.fromiter((e is not None for e in ended), dtype=bool, count=len(stepping))
         observations[stepping] = observed
         rewards[stepping] = np.where(ended, 0.0, reward)
         terminated[stepping] = ended | (d > first.flights.spec["lost"])
-        for e in envs:
-            e._k += 1
-        truncated[stepping] = ~terminated[stepping] & (np.array([e._k for e in envs]) >= len(first._steps))
-        for i, e in zip(stepping, envs):
-            e._done = bool(terminated[i] or truncated[i])
-
+        self._k[stepping] += 1
+        truncated[stepping] = ~terminated[stepping] & (self._k[stepping] >= len(first._steps))
 
 def _register():
     for task in TASKS:
