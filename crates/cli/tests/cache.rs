@@ -178,7 +178,7 @@ fn a_damaged_entry_is_unpacked_again() {
             std::fs::write(&xml, text).unwrap()
         }),
         ("added", &|| {
-            std::fs::write(entry.join("files/documentation/extra"), b"x").unwrap()
+            std::fs::write(entry.join("files/binaries/extra"), b"x").unwrap()
         }),
         ("removed", &|| std::fs::remove_file(&xml).unwrap()),
         ("unfinished", &|| {

@@ -253,62 +253,81 @@ impl Cache {
     /// entry's size is spent from `budget` either way. `origin` names the archive in errors.
     pub fn fmu(&self, archive: &[u8], origin: &str, budget: &mut Budget) -> Result<Entry, Error> {
         let digest = digest(archive);
-        let dir = self.root.join(&digest);
-        let lock_path = self.lock_path(&digest);
-        let mut lock = self.open_lock(&digest)?;
-        // each lock taken on the file at the lock's path: a clean may have removed the one
-        // opened (then open again)
-        let take = |shared: bool, lock: &mut File| -> Result<bool, Error> {
-            if shared {
-                lock.lock_shared()
-            } else {
-                lock.lock()
-            }
-            .map_err(io(&lock_path))?;
-            if crate::files::still_at(lock, &lock_path) {
-                return Ok(true);
-            }
-            *lock = self.open_lock(&digest)?;
-            Ok(false)
-        };
         // each round follows another process's fill or removal of the entry: a few at most
         for _ in 0..ATTEMPTS {
-            if !take(true, &mut lock)? {
-                continue;
-            }
-            let damage = match check(&dir, &digest) {
-                Ok((_, bytes)) => {
-                    budget.spend(bytes, origin)?;
-                    // the last use, for `vifs cache list` (a failure to record it changes nothing)
-                    let _ = lock.set_modified(SystemTime::now());
-                    return Ok(Entry {
-                        files: dir.join(FILES),
-                        bytes,
-                        _in_use: lock,
-                    });
+            let damage = match self.entry(&digest)? {
+                Ok(entry) => {
+                    budget.spend(entry.bytes, origin)?;
+                    return Ok(entry);
                 }
                 Err(damage) => damage,
             };
             // fill it alone; another process may have filled it meanwhile: look again after
-            lock.unlock().map_err(io(&lock_path))?;
-            if !take(false, &mut lock)? {
+            let mut lock = self.open_lock(&digest)?;
+            if !self.take(&mut lock, &digest, false)? {
                 continue;
             }
-            if check(&dir, &digest).is_err() {
+            if check(&self.root.join(&digest), &digest).is_err() {
                 if let Damage::Changed(how) = &damage {
                     eprintln!(
                         "warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
-                        dir.display()
+                        self.root.join(&digest).display()
                     );
                 }
                 self.fill(archive, &digest, origin, budget)?;
             }
-            lock.unlock().map_err(io(&lock_path))?;
+            lock.unlock().map_err(io(&self.lock_path(&digest)))?;
         }
         Err(Error::Package(format!(
             "{origin}: its entry {} in the cache of unpacked FMUs keeps changing; run with --no-cache, or `vifs cache clean`",
-            dir.display()
+            self.root.join(&digest).display()
         )))
+    }
+
+    /// The entry of `archive` if the cache holds it intact, held in use; spends no budget and
+    /// fills nothing, so that runs may look up the FMUs of a package on several threads at once
+    /// (then [`Cache::fmu`] for those not found, one after the other).
+    pub fn intact(&self, archive: &[u8]) -> Result<Option<Entry>, Error> {
+        Ok(self.entry(&digest(archive))?.ok())
+    }
+
+    /// The entry `digest` held in use (a shared lock) if intact, else what is wrong with it
+    /// (absent where cleans keep removing its lock).
+    fn entry(&self, digest: &str) -> Result<Result<Entry, Damage>, Error> {
+        let mut lock = self.open_lock(digest)?;
+        let mut attempts = 0..ATTEMPTS;
+        while !self.take(&mut lock, digest, true)? {
+            if attempts.next().is_none() {
+                return Ok(Err(Damage::Absent));
+            }
+        }
+        let dir = self.root.join(digest);
+        Ok(check(&dir, digest).map(|(_, bytes)| {
+            // the last use, for `vifs cache list` (a failure to record it changes nothing)
+            let _ = lock.set_modified(SystemTime::now());
+            Entry {
+                files: dir.join(FILES),
+                bytes,
+                _in_use: lock,
+            }
+        }))
+    }
+
+    /// Takes the lock of `digest` on `lock` (shared or exclusive); false, with `lock` the file
+    /// now at the lock's path, where a clean removed the one locked meanwhile (take it again).
+    fn take(&self, lock: &mut File, digest: &str, shared: bool) -> Result<bool, Error> {
+        let path = self.lock_path(digest);
+        if shared {
+            lock.lock_shared()
+        } else {
+            lock.lock()
+        }
+        .map_err(io(&path))?;
+        if crate::files::still_at(lock, &path) {
+            return Ok(true);
+        }
+        *lock = self.open_lock(digest)?;
+        Ok(false)
     }
 
     /// Unpacks `archive` into the entry `digest`, replacing what is there; the caller holds its

@@ -157,30 +157,65 @@ impl Unpacked {
     ) -> Result<Unpacked, Error> {
         let folder = RunFolder::new(dir)?;
         let mut budget = crate::unpack::Budget::new(limit);
+        // each archive once (components may share one), in the package's order
+        let mut sources: Vec<&crate::ssp::Component> = Vec::new();
+        for c in &package.ssd.components {
+            if !sources.iter().any(|s| s.source == c.source) {
+                sources.push(c);
+            }
+        }
+        let sources: Vec<_> = sources
+            .into_iter()
+            .map(|c| {
+                (
+                    c.source.clone(),
+                    c.name.clone(),
+                    format!("{}: {}", c.name, c.source),
+                )
+            })
+            .collect();
         let mut fmus = BTreeMap::new();
         let mut entries = Vec::new();
-        for c in package.ssd.components.clone() {
-            if fmus.contains_key(&c.source) {
-                continue;
-            }
-            let origin = format!("{}: {}", c.name, c.source);
-            let fmu = package.read(&c.source)?;
-            let (import, md) = match cache {
-                Some(cache) => {
-                    let entry = cache.fmu(&fmu, &origin, &mut budget)?;
-                    let loaded = import_cached(&entry, &c.name, folder.path(), &origin)?;
-                    entries.push(entry);
-                    loaded
+        match cache {
+            None => {
+                for (source, name, origin) in sources {
+                    let fmu = std::io::Cursor::new(package.read(&source)?);
+                    let (import, md) = import_fmu(fmu, &name, folder.path(), &origin, &mut budget)?;
+                    fmus.insert(source, (std::sync::Arc::new(import), md));
                 }
-                None => import_fmu(
-                    std::io::Cursor::new(fmu),
-                    &c.name,
-                    folder.path(),
-                    &origin,
-                    &mut budget,
-                )?,
-            };
-            fmus.insert(c.source.clone(), (std::sync::Arc::new(import), md));
+            }
+            Some(cache) => {
+                let archives = sources
+                    .iter()
+                    .map(|(source, ..)| package.read(source))
+                    .collect::<Result<Vec<_>, _>>()?;
+                // the entries found intact looked up (each file hashed again) and imported on
+                // every core; then, in the package's order, the others unpacked and imported
+                // and the budget spent (what is left of it named in a refusal)
+                let jobs: Vec<_> = sources.iter().zip(&archives).collect();
+                let found = on_every_core(&jobs, |((_, name, origin), archive)| {
+                    let Some(entry) = cache.intact(archive)? else {
+                        return Ok(None);
+                    };
+                    let loaded = import_cached(&entry, name, folder.path(), origin)?;
+                    Ok::<_, Error>(Some((entry, loaded)))
+                });
+                for (((source, name, origin), archive), found) in jobs.into_iter().zip(found) {
+                    let (entry, (import, md)) = match found? {
+                        Some((entry, loaded)) => {
+                            budget.spend(entry.bytes(), origin)?;
+                            (entry, loaded)
+                        }
+                        None => {
+                            let entry = cache.fmu(archive, origin, &mut budget)?;
+                            let loaded = import_cached(&entry, name, folder.path(), origin)?;
+                            (entry, loaded)
+                        }
+                    };
+                    entries.push(entry);
+                    fmus.insert(source.clone(), (std::sync::Arc::new(import), md));
+                }
+            }
         }
         Ok(Unpacked {
             package: path.to_owned(),
@@ -195,6 +230,39 @@ impl Unpacked {
     pub fn folder(&self) -> &Path {
         self.folder.path()
     }
+}
+
+/// `work` on each of `items`, on as many threads as cores (the caller's one of them); the
+/// results in the items' order.
+fn on_every_core<T: Sync, R: Send>(items: &[T], work: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = cores.min(items.len()).max(1);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let take = || {
+        let mut done = Vec::new();
+        loop {
+            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let Some(item) = items.get(i) else {
+                return done;
+            };
+            done.push((i, work(item)));
+        }
+    };
+    let mut done: Vec<(usize, R)> = std::thread::scope(|scope| {
+        let others: Vec<_> = (1..threads).map(|_| scope.spawn(take)).collect();
+        let mut done = take();
+        for other in others {
+            // a panic in a thread is the caller's, as it would be without threads
+            done.extend(
+                other
+                    .join()
+                    .unwrap_or_else(|p| std::panic::resume_unwind(p)),
+            );
+        }
+        done
+    });
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 /// 1e8 steps: hours of wall time for the tunnel system; a run beyond is more likely a step typed

@@ -118,8 +118,14 @@ impl Budget {
     }
 }
 
-/// Unpacks the whole archive into `dir`, within `budget` (declared and written), which it
-/// spends.
+/// The folders of an FMU that no master reads (FMI 2.0, section 2.3: the unit's documentation
+/// and its C sources): not unpacked, so that a run neither writes nor (from the cache) hashes
+/// again what it never loads. For the units of this project that is a third of the bytes (their
+/// reference results).
+const NOT_LOADED: [&str; 2] = ["documentation/", "sources/"];
+
+/// Unpacks the archive into `dir` (all but [`NOT_LOADED`]), within `budget` (declared and
+/// written), which it spends.
 pub fn extract<R: Read + Seek>(
     archive: &mut ZipArchive<R>,
     dir: &Path,
@@ -136,6 +142,9 @@ pub fn extract<R: Read + Seek>(
         let bad = |e: &dyn std::fmt::Display| Error::Package(format!("{origin}: {e}"));
         let entry = archive.by_index(i).map_err(|e| bad(&e))?;
         let name = entry.name().map_err(|e| bad(&e))?.into_owned();
+        if NOT_LOADED.iter().any(|folder| name.starts_with(folder)) {
+            continue;
+        }
         let relative = entry.enclosed_name().ok_or_else(|| {
             bad(&format!(
                 "the entry {name} would land outside the folder; refused"
