@@ -108,10 +108,22 @@ class _Flights:
         self.trim = self.trim_commands[names.index(self._name("left.stroke_amplitude"))]
         self.frequency = self.trim_commands[names.index(self._name("frequency"))]
         self.true_state = true_state
-        self._scale, self._trim_row = self.scale(), np.asarray(self.trim_commands)[None]
         # the commands' columns an action sets: (left, right) amplitude, offset, split cycle
         self._columns = {what: [names.index(self._name(f"{side}.{what}")) for side in ("left", "right")]
                          for what in ("stroke_amplitude", "stroke_offset", "split_cycle")}
+        # the commands of actions a (a row each): _zero + a @ _map, the action's zero the hover's
+        # amplitude, level and symmetric; the left amplitude A + dA/2, the right A - dA/2, one
+        # offset for both wings, the split cycle +s on the left and -s on the right
+        (left, right), columns = self._columns["stroke_amplitude"], self._columns
+        self._zero = np.asarray(self.trim_commands)[None].copy()
+        self._zero[0, left] = self._zero[0, right] = self.trim
+        self._zero[0, columns["stroke_offset"] + columns["split_cycle"]] = 0.0
+        self._map = np.zeros((len(ACTIONS), len(names)))
+        self._map[0, [left, right]] = 1.0
+        self._map[1, [left, right]] = 0.5, -0.5
+        self._map[2, columns["stroke_offset"]] = 1.0
+        self._map[3, columns["split_cycle"]] = 1.0, -1.0
+        self._map *= self.scale()[:, None]
 
     def _name(self, tail: str) -> str:
         for n in self.command_names:
@@ -134,14 +146,7 @@ class _Flights:
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """The wing drive's inputs (one row per action) for normalised actions (one a row)."""
-        u = self._scale * np.atleast_2d(actions)
-        amplitude, differential = self.trim + u[:, 0], u[:, 1]
-        commands = np.repeat(self._trim_row, len(u), axis=0)
-        (left, right), columns = self._columns["stroke_amplitude"], self._columns
-        commands[:, left], commands[:, right] = amplitude + 0.5 * differential, amplitude - 0.5 * differential
-        commands[:, columns["stroke_offset"]] = u[:, 2:3]
-        commands[:, columns["split_cycle"]] = u[:, 3:4] * [1.0, -1.0]
-        return np.clip(commands, self.command_low, self.command_high)
+        return np.clip(self._zero + np.atleast_2d(actions) @ self._map, self.command_low, self.command_high)
 
     def schedule(self, step: float, updates: int) -> list[int]:
         """The base steps between the FlightController's updates: each chunk ends at the end of
@@ -281,6 +286,7 @@ class FlightVectorEnv(VectorEnv):
         self._starts = np.zeros((self.num_envs, 3))
         self._targets = np.zeros((self.num_envs, 3))
         self._schedule = np.asarray(first._steps + [0], dtype=np.intp)
+        self._indices = np.arange(self.num_envs)
 
     def _reset(self, i: int, seed=None) -> np.ndarray:
         env = self.envs_[i]
@@ -304,32 +310,38 @@ class FlightVectorEnv(VectorEnv):
         rewards = np.zeros(self.num_envs)
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.zeros(self.num_envs, dtype=bool)
-        for i in np.flatnonzero(self._autoreset):
-            observations[i] = self._reset(i)
-        stepping = np.flatnonzero(~self._autoreset)
-        bad = ~(np.isfinite(actions[stepping]) & (np.abs(actions[stepping]) <= 1.0)).all(axis=1)
-        if bad.any():
-            i = stepping[np.argmax(bad)]
+        # the flights whose episode ended the step before are reset instead of stepped; the
+        # others' rows taken by a slice where there are none such (most steps)
+        stepping = slice(None)
+        if self._autoreset.any():
+            for i in np.flatnonzero(self._autoreset):
+                observations[i] = self._reset(i)
+            stepping = np.flatnonzero(~self._autoreset)
+        # NaN and the infinities fail the comparison as well
+        if not (np.abs(actions[stepping]) <= 1.0).all():
+            i = np.arange(self.num_envs)[stepping][np.argmax(~(np.abs(actions[stepping]) <= 1.0).all(axis=1))]
             _check_action(self.single_action_space, actions[i], f"action {i}")
-        if stepping.size:
-            self._step(stepping, actions[stepping], observations, rewards, terminated, truncated)
+        indices = self._indices[stepping].tolist()
+        if len(indices):
+            self._step(stepping, indices, actions[stepping], observations, rewards, terminated, truncated)
         self._autoreset = terminated | truncated
         return observations, rewards, terminated, truncated, {}
 
-    def _step(self, stepping, actions, observations, rewards, terminated, truncated):
-        """Steps the flights at `stepping` (their episodes running) one wingbeat on the batch's
-        threads; their rows of the step's arrays."""
+    def _step(self, stepping, indices, actions, observations, rewards, terminated, truncated):
+        """Steps the flights `indices` (their episodes running; their rows `stepping`) one wingbeat
+        on the batch's threads; their rows of the step's arrays."""
         first = self.envs_[0]
-        data, ended = self.batch.step(stepping.tolist(), first.flights.commands(actions).tobytes(),
+        data, ended = self.batch.step(indices, first.flights.commands(actions).tobytes(),
                                       self._schedule[self._k[stepping]].tolist())
-        values = np.frombuffer(data).reshape(len(stepping), -1)
+        values = np.frombuffer(data).reshape(len(indices), -1)
         observed, reward, d = first._observe_all(values, self._targets[stepping], self._starts[stepping])
-        ended = np.fromiter((e is not None for e in ended), dtype=bool, count=len(stepping))
+        ended = np.array([e is not None for e in ended])
         observations[stepping] = observed
         rewards[stepping] = np.where(ended, 0.0, reward)
         terminated[stepping] = ended | (d > first.flights.spec["lost"])
         self._k[stepping] += 1
         truncated[stepping] = ~terminated[stepping] & (self._k[stepping] >= len(first._steps))
+
 
 def _register():
     for task in TASKS:

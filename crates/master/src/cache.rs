@@ -3,7 +3,8 @@
 //! any package) find it and other bytes never do.
 //!
 //! Where: `$VIFS_CACHE`, else `$XDG_CACHE_HOME/vifs`, else `~/.cache/vifs` ([`location`]).
-//! Each entry `<digest>/` holds the unpacked files under `files/` and a `manifest` (the digest,
+//! Each entry `<digest>/` holds the unpacked files under `files/` (what a run loads: all but the
+//! archive's documentation/ and sources/, [`crate::unpack::extract`]) and a `manifest` (the digest,
 //! the model identifier, each file's size and BLAKE3 hash). It is filled under a hidden name and
 //! renamed into place once complete, so an entry is never seen half-written, and it is checked
 //! against its manifest before every use, every file's content hashed again: an entry whose
