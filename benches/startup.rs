@@ -186,21 +186,29 @@ fn whole_process(package: &Path, cache: &Path, work: &Path, baseline: Option<&(P
         if no_cache {
             args.push("--no-cache");
         }
-        let times = (0..REPEATS)
-            .map(|_| process(vifs, cache, work, &args) * 1e3)
-            .collect();
-        best_median(times)
+        process(vifs, cache, work, &args) * 1e3
     };
+    // this build's runs and the baseline's alternate, so that a change of the machine's speed
+    // (a shared one) moves both alike
+    let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+    for _ in 0..REPEATS {
+        ours.push(one_step(&vifs, package, false));
+        if let Some((vifs, package)) = baseline {
+            theirs.push(one_step(vifs, package, false));
+        }
+    }
+    let fresh = (0..REPEATS)
+        .map(|_| one_step(&vifs, package, true))
+        .collect();
     row(
         "`vifs simulate <system>.ssp --stop-time 1e-3`, the whole process",
-        one_step(&vifs, package, false),
-        one_step(&vifs, package, true),
+        best_median(ours),
+        best_median(fresh),
     );
-    if let Some((vifs, package)) = baseline {
-        let times = one_step(vifs, package, false);
+    if baseline.is_some() {
+        let (best, median) = best_median(theirs);
         println!(
-            "| the same, the baseline build | | | {:.1} | {:.1} | |",
-            times.0, times.1
+            "| the same, the baseline build (its runs alternating with this build's) | {best:.1} | {median:.1} | | | |"
         );
     }
 }
