@@ -18,6 +18,8 @@ from checks import raises  # noqa: E402
 
 for task, parameter_set in (("Hover", "MFI"), ("Tunnel", "RoboBee"), ("Goal", "Drosophila")):
     env = gymnasium.make(f"vifs/{task}-v0", parameter_set=parameter_set)
+    # the checker's own samples of the action space, the same at every run
+    env.unwrapped.action_space.seed(0)
     check_env(env.unwrapped, skip_render_check=True)
     assert env.action_space.shape == (4,) and env.observation_space.dtype == np.float64
 
