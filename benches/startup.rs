@@ -189,7 +189,11 @@ fn whole_process(package: &Path, cache: &Path, work: &Path, baseline: Option<&(P
         process(vifs, cache, work, &args) * 1e3
     };
     // this build's runs and the baseline's alternate, so that a change of the machine's speed
-    // (a shared one) moves both alike
+    // (a shared one) moves both alike; the baseline's first run, which fills the cache with its
+    // FMUs, is not counted
+    if let Some((vifs, package)) = baseline {
+        one_step(vifs, package, false);
+    }
     let (mut ours, mut theirs) = (Vec::new(), Vec::new());
     for _ in 0..REPEATS {
         ours.push(one_step(&vifs, package, false));

@@ -35,6 +35,19 @@ assert np.max(amplitudes) == np.pi, "an amplitude at its end is clipped to the d
 for action in corners:
     goal.reset(seed=1)
     goal.step(action)
+# a row's commands are the same bits whatever the rows beside it (the vector env's and the
+# single env's flights the same)
+many = np.random.default_rng(4).uniform(-1, 1, (64, 4))
+together = goal.flights.commands(many)
+assert all(np.array_equal(together[k], goal.flights.commands(a)[0]) for k, a in enumerate(many))
+# and they are the documented map's, rounded as written there
+u = goal.flights.scale() * many
+columns = goal.flights._columns
+(left, right), (offset, _), (split, _) = (columns[w] for w in ("stroke_amplitude", "stroke_offset", "split_cycle"))
+written = {left: (goal.flights.trim + u[:, 0]) + 0.5 * u[:, 1], right: (goal.flights.trim + u[:, 0]) - 0.5 * u[:, 1],
+           offset: u[:, 2], split: u[:, 3]}
+for column, values in written.items():
+    assert np.array_equal(together[:, column], np.clip(values, low[column], high[column])), column
 
 env = gymnasium.make("vifs/Hover-v0", parameter_set="RoboBee")
 assert "sensors.gyro.x" in env.unwrapped.observation_names  # the default: the readings
@@ -147,6 +160,16 @@ assert ends[-1] == (whole[2], whole[3]) and not any(any(e) for e in ends[:-1]), 
 observations, r, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
 assert r[0] == 0.0 and not terminated[0] and not truncated[0], (r, terminated, truncated)
 assert np.array_equal(observations[0], mfi.reset()[0]), "the autoreset starts the next episode"
+# actions of every size: each flight of the vector env the single env's flight bit for bit
+# (its commands computed with the others' rows, the single env's alone)
+actions = np.random.default_rng(3).uniform(-0.5, 0.5, (8, 3, 4))
+vec.reset(seed=7)
+flown = np.array([vec.step(a)[0] for a in actions])
+for i in range(3):
+    mfi.reset(seed=7 + i)
+    alone = np.array([mfi.step(a[i])[0] for a in actions])
+    assert np.array_equal(flown[:, i], alone), f"flight {i} of the vector env is not the single env's"
+raises(ValueError, lambda: vec.reset(seed=[1, 2]), "2 seeds for 3 flights")
 raises(ValueError, lambda: vec.step(np.zeros((2, 4))), "shape", "(3, 4)")
 raises(ValueError, lambda: vec.step(np.full((3, 4), 2.0)), "outside [-1, 1]")
 print("vifs.gym: ok")

@@ -111,9 +111,9 @@ class _Flights:
         # the commands' columns an action sets: (left, right) amplitude, offset, split cycle
         self._columns = {what: [names.index(self._name(f"{side}.{what}")) for side in ("left", "right")]
                          for what in ("stroke_amplitude", "stroke_offset", "split_cycle")}
-        # the commands of actions a (a row each): _zero + a @ _map, the action's zero the hover's
-        # amplitude, level and symmetric; the left amplitude A + dA/2, the right A - dA/2, one
-        # offset for both wings, the split cycle +s on the left and -s on the right
+        # the commands of actions a (a row each): _zero + the sum of (scale a)_j _map[j], the
+        # action's zero the hover's amplitude, level and symmetric; the left amplitude A + dA/2,
+        # the right A - dA/2, one offset for both wings, the split cycle +s left and -s right
         (left, right), columns = self._columns["stroke_amplitude"], self._columns
         self._zero = np.asarray(self.trim_commands)[None].copy()
         self._zero[0, left] = self._zero[0, right] = self.trim
@@ -123,7 +123,7 @@ class _Flights:
         self._map[1, [left, right]] = 0.5, -0.5
         self._map[2, columns["stroke_offset"]] = 1.0
         self._map[3, columns["split_cycle"]] = 1.0, -1.0
-        self._map *= self.scale()[:, None]
+        self._scale = self.scale()[None]
 
     def _name(self, tail: str) -> str:
         for n in self.command_names:
@@ -146,7 +146,13 @@ class _Flights:
 
     def commands(self, actions: np.ndarray) -> np.ndarray:
         """The wing drive's inputs (one row per action) for normalised actions (one a row)."""
-        return np.clip(self._zero + np.atleast_2d(actions) @ self._map, self.command_low, self.command_high)
+        u = self._scale * np.atleast_2d(actions)
+        # added term by term, elementwise: the same bits for a row whatever the number of rows
+        # (a matrix product's rounding depends on it)
+        commands = self._zero + u[:, :1] * self._map[0]
+        for j in range(1, len(ACTIONS)):
+            commands += u[:, j:j + 1] * self._map[j]
+        return np.clip(commands, self.command_low, self.command_high)
 
     def schedule(self, step: float, updates: int) -> list[int]:
         """The base steps between the FlightController's updates: each chunk ends at the end of
@@ -280,12 +286,13 @@ class FlightVectorEnv(VectorEnv):
         self.action_space = batch_space(first.action_space, self.num_envs)
         self.batch = _native.FlightBatch([e.flight for e in self.envs_], threads)
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
-        # each episode's count of updates flown, start and target, kept here (the flights' own
-        # are set at their resets), so that a step is a few operations on arrays of every flight
+        # each episode's count of updates flown, start and target, kept here (taken from the
+        # flight's environment at its reset, whose own are not kept up after), so that a step is
+        # a few operations on arrays of every flight
         self._k = np.zeros(self.num_envs, dtype=np.intp)
         self._starts = np.zeros((self.num_envs, 3))
         self._targets = np.zeros((self.num_envs, 3))
-        self._schedule = np.asarray(first._steps + [0], dtype=np.intp)
+        self._schedule = np.asarray(first._steps, dtype=np.intp)
         self._indices = np.arange(self.num_envs)
 
     def _reset(self, i: int, seed=None) -> np.ndarray:
@@ -297,6 +304,9 @@ class FlightVectorEnv(VectorEnv):
     def reset(self, *, seed=None, options=None):
         seeds = [None] * self.num_envs if seed is None else (
             [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed))
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"{len(seeds)} seeds for {self.num_envs} flights: give one per flight, "
+                             "an int (seed + i for flight i) or None")
         observations = [self._reset(i, s) for i, s in enumerate(seeds)]
         self._autoreset[:] = False
         return np.stack(observations), {}
@@ -310,17 +320,18 @@ class FlightVectorEnv(VectorEnv):
         rewards = np.zeros(self.num_envs)
         terminated = np.zeros(self.num_envs, dtype=bool)
         truncated = np.zeros(self.num_envs, dtype=bool)
-        # the flights whose episode ended the step before are reset instead of stepped; the
-        # others' rows taken by a slice where there are none such (most steps)
-        stepping = slice(None)
-        if self._autoreset.any():
-            for i in np.flatnonzero(self._autoreset):
-                observations[i] = self._reset(i)
-            stepping = np.flatnonzero(~self._autoreset)
+        # the flights whose episode ended the step before are reset instead of stepped (their
+        # actions ignored); the others' rows taken by a slice where there are none such (most
+        # steps). The actions are checked first: a refused step resets nothing.
+        resetting = np.flatnonzero(self._autoreset) if self._autoreset.any() else ()
+        stepping = np.flatnonzero(~self._autoreset) if len(resetting) else slice(None)
         # NaN and the infinities fail the comparison as well
-        if not (np.abs(actions[stepping]) <= 1.0).all():
-            i = np.arange(self.num_envs)[stepping][np.argmax(~(np.abs(actions[stepping]) <= 1.0).all(axis=1))]
+        within = (np.abs(actions[stepping]) <= 1.0).all(axis=1)
+        if not within.all():
+            i = self._indices[stepping][np.argmin(within)]
             _check_action(self.single_action_space, actions[i], f"action {i}")
+        for i in resetting:
+            observations[i] = self._reset(i)
         indices = self._indices[stepping].tolist()
         if len(indices):
             self._step(stepping, indices, actions[stepping], observations, rewards, terminated, truncated)

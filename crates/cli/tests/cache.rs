@@ -123,6 +123,11 @@ fn an_entry_is_filled_once_and_reused_by_the_next_run() {
             .iter()
             .any(|(f, ..)| f.ends_with("FlightController.so"))
     );
+    // what a run loads, not the units' documentation (their reference results)
+    assert!(
+        !filled.iter().any(|(f, ..)| f.contains("/documentation/")),
+        "{filled:?}"
+    );
     ok(&mut flight(&dir, "b.csv"));
     // the same files, not one written again (same inodes, same times)
     assert_eq!(files(&cache), filled);

@@ -52,8 +52,8 @@ pub fn location() -> PathBuf {
 }
 
 /// The BLAKE3 hash of `bytes`, in lower-case hex. BLAKE3 (rather than SHA-256) because every run
-/// hashes its archives and the entries' files again: 10 MB for the tunnel, 1.5 ms against SHA-256's
-/// 5.8 ms on the 2-core machine of docs/performance.md.
+/// hashes its archives and the entries' files again (7.6 MB for the tunnel): 1.5 ms against
+/// SHA-256's 5.8 ms for 10 MB on the 2-core machine of docs/performance.md.
 pub fn digest(bytes: &[u8]) -> String {
     blake3::hash(bytes).to_hex().to_string()
 }

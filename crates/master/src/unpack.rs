@@ -125,7 +125,8 @@ impl Budget {
 const NOT_LOADED: [&str; 2] = ["documentation/", "sources/"];
 
 /// Unpacks the archive into `dir` (all but [`NOT_LOADED`]), within `budget` (declared and
-/// written), which it spends.
+/// written), which it spends. The declared sizes checked first are the whole archive's, the
+/// folders not unpacked included: a bound on what is written.
 pub fn extract<R: Read + Seek>(
     archive: &mut ZipArchive<R>,
     dir: &Path,
@@ -140,11 +141,19 @@ pub fn extract<R: Read + Seek>(
     }
     for i in 0..archive.len() {
         let bad = |e: &dyn std::fmt::Display| Error::Package(format!("{origin}: {e}"));
-        let entry = archive.by_index(i).map_err(|e| bad(&e))?;
-        let name = entry.name().map_err(|e| bad(&e))?.into_owned();
-        if NOT_LOADED.iter().any(|folder| name.starts_with(folder)) {
+        // skipped before it is opened: what is not loaded is neither decoded nor refused
+        let skipped = match archive.name_for_index(i) {
+            Some(name) => {
+                let name = name.map_err(|e| bad(&e))?;
+                NOT_LOADED.iter().any(|folder| name.starts_with(folder))
+            }
+            None => false,
+        };
+        if skipped {
             continue;
         }
+        let entry = archive.by_index(i).map_err(|e| bad(&e))?;
+        let name = entry.name().map_err(|e| bad(&e))?.into_owned();
         let relative = entry.enclosed_name().ok_or_else(|| {
             bad(&format!(
                 "the entry {name} would land outside the folder; refused"
