@@ -257,8 +257,9 @@ fn reference(dir: &Path, stop_time: f64) -> PathBuf {
 fn dask_sweep(kill: bool) {
     let dir = out(if kill { "dask-kill" } else { "dask" });
     let py = fresh_venv(&dir);
-    // long enough runs for the kill to land mid-sweep
-    let stop_time = if kill { 0.3 } else { 0.05 };
+    // long enough runs for the kill to land mid-sweep, with the other tests sharing the cores
+    // (at 0.3 s the 12 runs could all end between two of the script's looks at the scheduler)
+    let stop_time = if kill { 1.5 } else { 0.05 };
     let reference = reference(&dir, stop_time);
     let cluster = cluster(&py, &dir);
     let mut command = Command::new(&py);
