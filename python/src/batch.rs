@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use rayon::prelude::*;
 
-use super::{Flight, Termination, python_error, termination};
+use super::{Flight, Termination, bytes, python_error, termination};
 
 /// Flights (`vifs._native.Flight`) stepped together on a pool of `threads` threads (default:
 /// every core), kept for the batch's life: a step spawns none.
@@ -91,10 +91,10 @@ impl FlightBatch {
             let step = step
                 .map_err(|_| PyValueError::new_err("a flight's thread panicked"))?
                 .map_err(|e| python_error(&e))?;
-            observations.extend(step.observation.iter().flat_map(|x| x.to_ne_bytes()));
+            observations.extend_from_slice(&step.observation);
             ended.push(termination(step.terminated.as_ref()));
         }
-        Ok((PyBytes::new(py, &observations), ended))
+        Ok((bytes(py, &observations), ended))
     }
 }
 

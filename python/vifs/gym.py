@@ -323,8 +323,8 @@ class FlightVectorEnv(VectorEnv):
         # the flights whose episode ended the step before are reset instead of stepped (their
         # actions ignored); the others' rows taken by a slice where there are none such (most
         # steps). The actions are checked first: a refused step resets nothing.
-        resetting = np.flatnonzero(self._autoreset) if self._autoreset.any() else ()
-        stepping = np.flatnonzero(~self._autoreset) if len(resetting) else slice(None)
+        resetting = np.flatnonzero(self._autoreset)
+        stepping = np.flatnonzero(~self._autoreset) if resetting.size else slice(None)
         # NaN and the infinities fail the comparison as well
         within = (np.abs(actions[stepping]) <= 1.0).all(axis=1)
         if not within.all():

@@ -254,6 +254,7 @@ impl Cache {
     /// entry's size is spent from `budget` either way. `origin` names the archive in errors.
     pub fn fmu(&self, archive: &[u8], origin: &str, budget: &mut Budget) -> Result<Entry, Error> {
         let digest = digest(archive);
+        let dir = self.root.join(&digest);
         // each round follows another process's fill or removal of the entry: a few at most
         for _ in 0..ATTEMPTS {
             let damage = match self.entry(&digest)? {
@@ -268,11 +269,11 @@ impl Cache {
             if !self.take(&mut lock, &digest, false)? {
                 continue;
             }
-            if check(&self.root.join(&digest), &digest).is_err() {
+            if check(&dir, &digest).is_err() {
                 if let Damage::Changed(how) = &damage {
                     eprintln!(
                         "warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
-                        self.root.join(&digest).display()
+                        dir.display()
                     );
                 }
                 self.fill(archive, &digest, origin, budget)?;
@@ -281,7 +282,7 @@ impl Cache {
         }
         Err(Error::Package(format!(
             "{origin}: its entry {} in the cache of unpacked FMUs keeps changing; run with --no-cache, or `vifs cache clean`",
-            self.root.join(&digest).display()
+            dir.display()
         )))
     }
 

@@ -158,22 +158,14 @@ impl Unpacked {
         let folder = RunFolder::new(dir)?;
         let mut budget = crate::unpack::Budget::new(limit);
         // each archive once (components may share one), in the package's order
-        let mut sources: Vec<&crate::ssp::Component> = Vec::new();
+        // (source, the first component's name, the origin errors name)
+        let mut sources: Vec<(String, String, String)> = Vec::new();
         for c in &package.ssd.components {
-            if !sources.iter().any(|s| s.source == c.source) {
-                sources.push(c);
+            if !sources.iter().any(|(source, ..)| *source == c.source) {
+                let origin = format!("{}: {}", c.name, c.source);
+                sources.push((c.source.clone(), c.name.clone(), origin));
             }
         }
-        let sources: Vec<_> = sources
-            .into_iter()
-            .map(|c| {
-                (
-                    c.source.clone(),
-                    c.name.clone(),
-                    format!("{}: {}", c.name, c.source),
-                )
-            })
-            .collect();
         let mut fmus = BTreeMap::new();
         let mut entries = Vec::new();
         match cache {
