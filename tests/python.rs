@@ -323,4 +323,17 @@ fn the_wheels_gymnasium_environments_pass_the_env_checker() {
             .current_dir(&dir),
     );
     assert!(printed.contains("vifs.gym: ok"), "{printed}");
+    // the bench runs (its figures are no test's business): against this build's own stepping
+    let printed = succeed(
+        Command::new(&py)
+            .arg(root().join("validation/gym_bench.py"))
+            .args(["--envs", "2", "--seconds", "0.2", "--against"])
+            .arg(root().join("target/release/vifs"))
+            .arg(root().join("target/ssp"))
+            .current_dir(&dir),
+    );
+    assert!(
+        printed.contains("wingbeats/s") && printed.contains("per CPU second); ratio"),
+        "{printed}"
+    );
 }
