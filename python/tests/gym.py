@@ -112,7 +112,9 @@ assert 0.0 < a[0].sum() < len(a[0]) and np.all((a[0] >= 0) & (a[0] <= 1))
 
 # the true state instead of the sensors
 truth = gymnasium.make("vifs/Hover-v0", true_state=True)
-assert "body.position.x" in truth.unwrapped.observation_names
+assert truth.unwrapped.observation_names == [f"body.{group}.{a}" for group, axes in (
+    ("position", "xyz"), ("velocity", "xyz"), ("quaternion", "wxyz"), ("angular_velocity", "xyz")) for a in axes]
+assert truth.unwrapped.observation_units == ["m"] * 3 + ["m/s"] * 3 + ["1"] * 4 + ["rad/s"] * 3
 o, _ = truth.reset(seed=1)
 assert abs(o[truth.unwrapped.observation_names.index("body.position.z")]) < 1e-3
 
@@ -125,7 +127,11 @@ assert abs(np.linalg.norm(info["target"]) - 0.05) < 1e-12, info["target"]
 env.reset(seed=1)
 raises(ValueError, lambda: env.unwrapped.step(np.zeros(3)), "shape", "(4,)")
 raises(ValueError, lambda: env.unwrapped.step(np.array([0, 0, 1.5, 0])), "outside [-1, 1]", "clip")
-raises(ValueError, lambda: env.unwrapped.step(np.array([0, np.nan, 0, 0])), "outside [-1, 1]")
+raises(ValueError, lambda: env.unwrapped.step(np.array([0, np.nan, 0, 0])), "not finite", "np.clip leaves NaN")
+raises(ValueError, lambda: env.unwrapped.step(np.array([0, 0.5j, 0, 0])), "complex")
+raises(ValueError, lambda: env.reset(options={"parameters": {"insect.wing.length": 0.01}}), "no options",
+       "gymnasium.make(..., parameters=")
+env.reset(seed=1, options={})
 raises(KeyError, lambda: gymnasium.make("vifs/Hover-v0", parameters={"controller.no_such": 1.0}), "no_such")
 raises(ValueError, lambda: gymnasium.make("vifs/Hover-v0", parameter_set="Bumblebee"), "Bumblebee", "MFI")
 env.reset(seed=1)
@@ -149,17 +155,26 @@ whole = episode(mfi, 7, np.zeros(4))
 assert np.array_equal(np.array(flown), whole[1][:6]), "the vector env's first flight is the single env's"
 # a whole episode: the single env's rewards and its end at the same step, then the autoreset
 # (the next seed of the flight's own generator, as the single env's reset() draws it)
-vec.reset(seed=7)
+# and its info: the single env's, as an array per key with its "_key" mask
+_, info = vec.reset(seed=7)
+_, alone = mfi.reset(seed=7)
+assert all(np.array_equal(info[k][0], alone[k]) and info["_" + k].all() for k in alone), (info, alone)
 rewards, ends = [], []
 for _ in range(len(whole[0])):
-    observations, r, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
+    observations, r, terminated, truncated, info = vec.step(np.zeros((3, 4)))
     rewards.append(r[0])
     ends.append((bool(terminated[0]), bool(truncated[0])))
 assert np.array_equal(rewards, whole[0]), "the vector env's rewards are the single env's"
 assert ends[-1] == (whole[2], whole[3]) and not any(any(e) for e in ends[:-1]), ends
-observations, r, terminated, truncated, _ = vec.step(np.zeros((3, 4)))
+last = whole[4]
+assert set(last) == {"time", "distance", "target", "termination"}, last
+assert all(np.array_equal(info[k][0], last[k]) and info["_" + k][0] for k in ("time", "distance", "target"))
+assert info["termination"][0] == last["termination"] and info["_termination"][0], (info, last)
+observations, r, terminated, truncated, info = vec.step(np.zeros((3, 4)))
 assert r[0] == 0.0 and not terminated[0] and not truncated[0], (r, terminated, truncated)
-assert np.array_equal(observations[0], mfi.reset()[0]), "the autoreset starts the next episode"
+observation, alone = mfi.reset()
+assert np.array_equal(observations[0], observation), "the autoreset starts the next episode"
+assert all(np.array_equal(info[k][0], alone[k]) for k in alone), "with the reset's info"
 # actions of every size: each flight of the vector env the single env's flight bit for bit
 # (its commands computed with the others' rows, the single env's alone)
 actions = np.random.default_rng(3).uniform(-0.5, 0.5, (8, 3, 4))
@@ -172,4 +187,10 @@ for i in range(3):
 raises(ValueError, lambda: vec.reset(seed=[1, 2]), "2 seeds for 3 flights")
 raises(ValueError, lambda: vec.step(np.zeros((2, 4))), "shape", "(3, 4)")
 raises(ValueError, lambda: vec.step(np.full((3, 4), 2.0)), "outside [-1, 1]")
+raises(ValueError, lambda: vec.step(np.full((3, 4), np.nan)), "not finite")
+raises(ValueError, lambda: vec.step(np.full((3, 4), 0.5j)), "complex")
+raises(ValueError, lambda: vec.reset(options={"seed": 1}), "no options")
+vec.close()
+raises(RuntimeError, lambda: vec.step(np.zeros((3, 4))), "closed")
+raises(RuntimeError, lambda: vec.reset(seed=1), "closed")
 print("vifs.gym: ok")

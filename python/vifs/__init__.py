@@ -370,7 +370,8 @@ class Flight:
     and holds over it.
     ``start_commands`` (with ``"python"``): what the drive starts with (default: its start
     values; the unit's trim is ``Flight(system).commands``). ``true_state``: the body's state
-    after the sensors in the observation. ``step``, ``stop_time``: the base step and the latest
+    after the sensors in the observation (position and velocity in the world frame, attitude
+    quaternion, angular velocity in the body frame). ``step``, ``stop_time``: the base step and the latest
     time [s] (default: the package's).
 
     The observation (a float64 array; ``observation_names``, ``observation_units``) is what the

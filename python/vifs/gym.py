@@ -1,4 +1,4 @@
-"""Gymnasium environments of the simulator (``pip install vifs[gym]``): importing this module
+"""Gymnasium environments of the simulator (the ``gym`` extra: ``pip install 'vifs[gym]'``): importing this module
 registers ``vifs/Hover-v0``, ``vifs/Tunnel-v0`` and ``vifs/Goal-v0``, each for any parameter set:
 
     import gymnasium, vifs.gym
@@ -169,13 +169,32 @@ class _Flights:
         return points
 
 
+def _real(action, what: str) -> np.ndarray:
+    """`action` as float64, refused where a conversion would drop a part of it."""
+    a = np.asarray(action)
+    if np.iscomplexobj(a):
+        raise ValueError(f"{what} is complex: give real numbers in [-1, 1]")
+    return a.astype(np.float64)
+
+
 def _check_action(space: spaces.Box, action, what: str = "action") -> np.ndarray:
-    a = np.asarray(action, dtype=np.float64)
+    a = _real(action, what)
     if a.shape != space.shape:
         raise ValueError(f"{what} has shape {a.shape}: give {space.shape} numbers ({', '.join(ACTIONS)}) in [-1, 1]")
-    if not np.all(np.isfinite(a)) or np.any(np.abs(a) > 1.0):
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{what} {a.tolist()} is not finite: give finite numbers in [-1, 1] "
+                         "(np.clip leaves NaN as it is)")
+    if np.any(np.abs(a) > 1.0):
         raise ValueError(f"{what} {a.tolist()} is outside [-1, 1]: clip it (np.clip(action, -1, 1)) or scale the policy's output")
     return a
+
+
+def _check_options(options) -> None:
+    """Gymnasium's `reset(options=...)`: these environments take none (a parameter is given to
+    `gymnasium.make`), so that a parameter given here is not silently ignored."""
+    if options:
+        raise ValueError(f"reset(options={options!r}): vifs environments take no options; give parameters "
+                         "to gymnasium.make(..., parameters={...}) (or parameter_set=...)")
 
 
 class FlightEnv(gymnasium.Env):
@@ -232,6 +251,7 @@ class FlightEnv(gymnasium.Env):
         return observations, 1.0 / (1.0 + (d / HOLD) ** 2), d
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        _check_options(options)
         super().reset(seed=seed)
         # the sensors' noise seed of this episode (vifs.Flight.reset(seed=...) flies it again)
         self.noise_seed = int(self.np_random.integers(1, 2**31 - 1))
@@ -294,14 +314,41 @@ class FlightVectorEnv(VectorEnv):
         self._targets = np.zeros((self.num_envs, 3))
         self._schedule = np.asarray(first._steps, dtype=np.intp)
         self._indices = np.arange(self.num_envs)
+        self._distances = np.zeros(self.num_envs)
+        # the mask of keys every flight has, shared by every info (read only)
+        self._every = np.ones(self.num_envs, dtype=bool)
+        self._every.flags.writeable = False
+        # the time after an episode's k-th update, as the flight computes it (start + steps * h)
+        self._clock = first.flight.time() + np.cumsum(self._schedule).astype(np.float64) * first.flight.step_size()
 
     def _reset(self, i: int, seed=None) -> np.ndarray:
         env = self.envs_[i]
-        observation, _ = env.reset(seed=seed)
+        observation, info = env.reset(seed=seed)
         self._k[i], self._starts[i], self._targets[i] = env._k, env.start, env.target
+        self._distances[i] = info["distance"]
         return observation
 
+    def _info(self, time: np.ndarray, terminations=None) -> dict:
+        """The single environment's info of every flight, as Gymnasium's vector environments give
+        it: an array per key, and under "_key" which flights have it."""
+        every = self._every
+        info = {"time": time, "_time": every, "distance": self._distances.copy(), "_distance": every,
+                "target": self._targets.copy(), "_target": every}
+        if terminations is not None:
+            info["termination"] = terminations
+            info["_termination"] = np.array([t is not None for t in terminations])
+        return info
+
+    def _check_open(self):
+        if self.closed:
+            raise RuntimeError("the vector environment is closed: make a new one")
+
+    def close_extras(self, **kwargs):
+        self.batch = None  # its threads end with it
+
     def reset(self, *, seed=None, options=None):
+        self._check_open()
+        _check_options(options)
         seeds = [None] * self.num_envs if seed is None else (
             [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed))
         if len(seeds) != self.num_envs:
@@ -309,10 +356,11 @@ class FlightVectorEnv(VectorEnv):
                              "an int (seed + i for flight i) or None")
         observations = [self._reset(i, s) for i, s in enumerate(seeds)]
         self._autoreset[:] = False
-        return np.stack(observations), {}
+        return np.stack(observations), self._info(self._clock[self._k - 1])
 
     def step(self, actions):
-        actions = np.asarray(actions, dtype=np.float64)
+        self._check_open()
+        actions = _real(actions, "actions")
         if actions.shape != self.action_space.shape:
             raise ValueError(f"actions have shape {actions.shape}: give {self.action_space.shape} (one action of "
                              f"{len(ACTIONS)} numbers per flight) in [-1, 1]")
@@ -333,25 +381,39 @@ class FlightVectorEnv(VectorEnv):
         for i in resetting:
             observations[i] = self._reset(i)
         indices = self._indices[stepping].tolist()
-        if len(indices):
-            self._step(stepping, indices, actions[stepping], observations, rewards, terminated, truncated)
+        ended = self._step(stepping, indices, actions[stepping], observations, rewards, terminated, truncated) \
+            if len(indices) else []
         self._autoreset = terminated | truncated
-        return observations, rewards, terminated, truncated, {}
+        time = self._clock[self._k - 1]
+        terminations = None
+        if terminated.any():
+            # the single environment's: the unit's reason, or the loss of control
+            terminations = np.full(self.num_envs, None, dtype=object)
+            for i, e in zip(indices, ended):
+                if e is not None:
+                    terminations[i], time[i] = e, e[1]
+                elif terminated[i]:
+                    terminations[i] = ("control", time[i], f"{1000 * self._distances[i]:.1f} mm from the target: "
+                                       "lost control")
+        return observations, rewards, terminated, truncated, self._info(time, terminations)
 
-    def _step(self, stepping, indices, actions, observations, rewards, terminated, truncated):
+    def _step(self, stepping, indices, actions, observations, rewards, terminated, truncated) -> list:
         """Steps the flights `indices` (their episodes running; their rows `stepping`) one wingbeat
-        on the batch's threads; their rows of the step's arrays."""
+        on the batch's threads; their rows of the step's arrays. Their terminations (None where
+        running on)."""
         first = self.envs_[0]
         data, ended = self.batch.step(indices, first.flights.commands(actions).tobytes(),
                                       self._schedule[self._k[stepping]].tolist())
         values = np.frombuffer(data).reshape(len(indices), -1)
         observed, reward, d = first._observe_all(values, self._targets[stepping], self._starts[stepping])
-        ended = np.array([e is not None for e in ended])
+        contact = np.array([e is not None for e in ended])
         observations[stepping] = observed
-        rewards[stepping] = np.where(ended, 0.0, reward)
-        terminated[stepping] = ended | (d > first.flights.spec["lost"])
+        self._distances[stepping] = d
+        rewards[stepping] = np.where(contact, 0.0, reward)
+        terminated[stepping] = contact | (d > first.flights.spec["lost"])
         self._k[stepping] += 1
         truncated[stepping] = ~terminated[stepping] & (self._k[stepping] >= len(first._steps))
+        return ended
 
 
 def _register():

@@ -31,7 +31,7 @@
 //! responses), then the controller's own observation of the last wingbeat (its outputs
 //! `policy.observation.*`, the linear-policy law's input: the wingbeat's means of its estimate),
 //! named `component.variable` as the recording's columns, and with
-//! [`FlightOptions::true_state`] the body's state after them (its continuous states: position,
+//! [`FlightOptions::true_state`] the body's state after them (its outputs: position,
 //! velocity, attitude quaternion, angular velocity). With [`Controller::External`] the
 //! FlightController's outputs are connected to nothing (the unit still runs on the sensors, so
 //! its observation is read) and the caller's commands go to the inputs its outputs fed (the wing
@@ -284,16 +284,24 @@ fn ports(system: &System, controller: Option<&str>) -> Ports {
     ports
 }
 
-/// The body's continuous states that are outputs, as `component.variable` and unit.
+/// The body's state as its outputs give it, in this order: position and velocity (world frame),
+/// attitude quaternion, angular velocity (body frame). Not its Model Exchange states, whose
+/// velocity is in the body frame and no output.
+const TRUE_STATE: [&str; 4] = ["position", "velocity", "quaternion", "angular_velocity"];
+
+/// [`TRUE_STATE`]'s outputs of the body, as `component.variable` and unit.
 fn true_state(system: &System) -> Vec<(String, String)> {
     let Some(body) = system.unit("BodyDynamics") else {
         return Vec::new();
     };
-    body.md
-        .continuous_states()
-        .into_iter()
-        .filter_map(|(state, _)| body.md.variables.get(state - 1))
-        .filter(|v| v.causality == Causality::Output)
+    TRUE_STATE
+        .iter()
+        .flat_map(|group| {
+            body.md.variables.iter().filter(move |v| {
+                v.causality == Causality::Output
+                    && v.name.rsplit_once('.').is_some_and(|(g, _)| g == *group)
+            })
+        })
         .map(|v| {
             let name = format!("{}.{}", body.name, v.name);
             (name, v.unit.clone().unwrap_or_default())
