@@ -393,8 +393,8 @@ class FlightVectorEnv(VectorEnv):
                 if e is not None:
                     terminations[i], time[i] = e, e[1]
                 elif terminated[i]:
-                    terminations[i] = ("control", time[i], f"{1000 * self._distances[i]:.1f} mm from the target: "
-                                       "lost control")
+                    terminations[i] = ("control", float(time[i]), f"{1000 * self._distances[i]:.1f} mm from the "
+                                       "target: lost control")
         return observations, rewards, terminated, truncated, self._info(time, terminations)
 
     def _step(self, stepping, indices, actions, observations, rewards, terminated, truncated) -> list:
