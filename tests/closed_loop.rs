@@ -229,8 +229,9 @@ fn the_ventral_eye_holds_the_tunnel_flights_altitude_from_the_sensors_alone() {
         drift > 0.02,
         "without the ventral eye the altitude drifts: {drift} m"
     );
-    // the lateral recovery no worse than before the ventral loop: 7.2 mm peak, back within 10%
-    // of the half-width 0.28 s after the gust began
+    // the lateral recovery no worse than before the ventral loop (7.2 mm peak), and back within
+    // 2% of the half-width (1 mm; the peak, 3.2 mm, stays within 10%) 0.35 s after the gust
+    // began (0.315 s)
     let half_width = 0.05;
     let peak = rows
         .iter()
@@ -240,16 +241,16 @@ fn the_ventral_eye_holds_the_tunnel_flights_altitude_from_the_sensors_alone() {
     let recovered = rows
         .iter()
         .rev()
-        .take_while(|r| r[1].abs() < 0.1 * half_width)
+        .take_while(|r| r[1].abs() < 0.02 * half_width)
         .last()
         .unwrap()[0];
     println!(
-        "tunnel 3 s: lateral peak {:.2} mm, back within 10% of the half-width {:.3} s after the gust",
+        "tunnel 3 s: lateral peak {:.2} mm, back within 2% of the half-width {:.3} s after the gust",
         peak * 1e3,
         recovered - 0.3
     );
-    assert!(peak < 0.0072, "{peak} m");
-    assert!(recovered - 0.3 < 0.28, "{recovered} s");
+    assert!(0.02 * half_width < peak && peak < 0.0072, "{peak} m");
+    assert!(recovered - 0.3 < 0.35, "{recovered} s");
 }
 
 #[test]
@@ -407,8 +408,8 @@ fn the_coupled_wing_thorax_balances_its_energy() {
 #[test]
 fn the_tunnels_eyes_at_one_millisecond_keep_the_recovery_of_the_single_rate_run() {
     // tunnel.ssp steps the eyes every 10th point (its org.vifs-fmi annotation); `--rate eyes=1`
-    // runs them at every point. The peak offset and the time back within 10% of the half-width
-    // agree within 2%.
+    // runs them at every point. The peak offset and the time back within 1 mm of the midline
+    // (2% of the half-width, which the gust's 3.2 mm peak leaves) agree within 2%.
     let recovery = |name: &str, rates: &[&str]| {
         let options = vifs_master::run::Options {
             rates: rates.iter().map(|r| r.to_string()).collect(),
@@ -424,9 +425,13 @@ fn the_tunnels_eyes_at_one_millisecond_keep_the_recovery_of_the_single_rate_run(
         let back = rows
             .iter()
             .rev()
-            .take_while(|r| r[1].abs() < 0.005)
+            .take_while(|r| r[1].abs() < 0.001)
             .last()
             .unwrap()[0];
+        assert!(
+            peak > 0.001 && back > 0.3,
+            "the gust takes it beyond 1 mm: {peak} m"
+        );
         (peak, back - 0.3)
     };
     let (peak_1, back_1) = recovery("tunnel-single-rate", &["eyes=1"]);

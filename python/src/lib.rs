@@ -12,6 +12,7 @@ use vifs_master::error::Error;
 use vifs_master::flight::{
     Controller, Flight as MasterFlight, FlightOptions, Snapshot as MasterSnapshot,
 };
+use vifs_master::record::Selection;
 use vifs_master::run::{Ended, Observer, Options, simulate_observed};
 use vifs_master::ssp::Value;
 use vifs_master::sweep::{Settings, Spec, Sweep as MasterSweep};
@@ -30,16 +31,27 @@ struct Columns {
 
 impl Observer for Columns {
     fn start(&mut self, columns: &[String]) -> Result<(), Error> {
-        let names = self.selection.clone().unwrap_or_else(|| columns.to_vec());
-        for name in &names {
-            let i = columns
-                .iter()
-                .position(|c| c == name)
-                .ok_or_else(|| Error::UnknownName(format!("the system has no output {name}")))?;
-            self.indices.push(i);
+        // each name or shell pattern's outputs (the command line's `--variables`), the patterns
+        // in the caller's order and each one's outputs in the system's, each output once
+        let Some(patterns) = &self.selection else {
+            self.indices = (0..columns.len()).collect();
+            self.names = columns.to_vec();
+            self.data = vec![Vec::new(); columns.len()];
+            return Ok(());
+        };
+        for pattern in patterns {
+            let selection = Selection {
+                variables: vec![pattern.clone()],
+                interval: 1,
+            };
+            for i in selection.indices(columns)? {
+                if !self.indices.contains(&i) {
+                    self.indices.push(i);
+                }
+            }
         }
-        self.data = vec![Vec::new(); names.len()];
-        self.names = names;
+        self.names = self.indices.iter().map(|&i| columns[i].clone()).collect();
+        self.data = vec![Vec::new(); self.indices.len()];
         Ok(())
     }
 

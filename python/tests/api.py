@@ -40,6 +40,26 @@ held = vifs.simulate("free_flight", stop_time=0.01, variables="aero.force.z", ho
 difference = (held["aero.force.z"] - smooth["aero.force.z"]).abs().max()
 assert 0 < difference < 0.01 * smooth["aero.force.z"].abs().max(), difference
 
+# names or shell patterns, as --variables takes them: each pattern's outputs in the system's
+# order, the patterns in the order given, each output once
+picked = vifs.simulate("tethered", stop_time=0.001, variables=["aero.force.z", "body.position.*", "aero.force.?"])
+assert list(picked.columns) == ["time", "aero.force.z", "body.position.x", "body.position.y", "body.position.z",
+                                "aero.force.x", "aero.force.y"], list(picked.columns)
+assert picked.attrs["units"]["body.position.y"] == "m", picked.attrs["units"]
+listed = vifs.simulate("tethered", stop_time=0.001, variables="aero.force.z, body.position.x")
+assert list(listed.columns) == ["time", "aero.force.z", "body.position.x"], list(listed.columns)
+try:
+    vifs.simulate("tethered", stop_time=0.001, variables="body.nothing*")
+    raise AssertionError("a pattern that matches nothing ran")
+except KeyError as e:
+    assert "no output body.nothing*" in str(e), e
+
+try:
+    vifs.simulate("tunnel", stop_time=0.001, rate={"eye": 10})
+    raise AssertionError("a rate of a component the system lacks ran")
+except KeyError as e:
+    assert "(did you mean eyes?)" in str(e), e
+
 # Python exceptions: a mistyped output names the nearest, a mistyped system too
 try:
     vifs.simulate("tethered", stop_time=0.001, variables="aero.force.zz")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import atexit
 import concurrent.futures
+import fnmatch
 import functools
 import json
 import numbers
@@ -164,11 +165,12 @@ def _frame(package: str, columns: dict, replace: tuple = ()) -> pd.DataFrame:
 
 
 def _check_outputs(package: str, names: Optional[list[str]], replace: tuple = ()) -> None:
+    """Each of `names` (a name or a shell pattern) is, or matches, an output of the package."""
     if names is None:
         return
     outputs = [n for n, _, causality, _, _, _ in _described(package, replace) if causality == "output"]
     for name in names:
-        if name not in outputs:
+        if not any(fnmatch.fnmatchcase(output, name) for output in outputs):
             raise KeyError(f"the system has no output {name}{_nearest(name, outputs)}")
 
 
@@ -187,7 +189,9 @@ def simulate(
 ) -> pd.DataFrame:
     """Runs a system (a name such as "tunnel" or an .ssp path) with the Rust master and returns
     its outputs as a DataFrame: a ``time`` column, then ``component.variable`` columns (all Real
-    outputs, or ``variables``), with their units in ``frame.attrs["units"]``.
+    outputs, or ``variables``: names or shell patterns such as ``"body.position.*"``, a list or
+    one text with commas, as ``--variables`` takes them; each pattern's outputs in the system's
+    order), with their units in ``frame.attrs["units"]``.
 
     ``parameters`` maps names (``component.variable``, or a fact such as ``insect.mass``, which
     sets every unit that states it) to values (numbers, numpy scalars, bools, texts), applied over
@@ -202,6 +206,8 @@ def simulate(
     time (a contact) raises ``RunEnded``, which carries the results up to that instant."""
     path = _package(package)
     names = _names(variables)
+    if names is not None:
+        names = [part.strip() for name in names for part in name.split(",")]
     replaced = _replacements(replace)
     for note in _native.check(path, parameter_set, _assignments(parameters), list(replaced)):
         warnings.warn(note, stacklevel=2)

@@ -440,8 +440,9 @@ fn load(unpacked: &Unpacked, package: &Package) -> Result<Vec<Component>, String
     Ok(components)
 }
 
-/// Each component's rate: the package's, then `--rate component=n`.
-fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String> {
+/// Each component's rate: the package's, then `--rate component=n`. A text that is none is an
+/// [`Error::Experiment`], a component the system lacks an [`Error::UnknownName`].
+fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, Error> {
     let names: Vec<&str> = ssd.components.iter().map(|c| c.name.as_str()).collect();
     let mut rates = vec![1; names.len()];
     let given = ssd
@@ -452,18 +453,20 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, String>
     for text in &options.rates {
         let (c, n) = text
             .split_once('=')
-            .ok_or_else(|| format!("--rate {text}: expected component=n"))?;
+            .ok_or_else(|| Error::Experiment(format!("--rate {text}: expected component=n")))?;
         let n = n.parse::<usize>().ok().filter(|&n| n >= 1).ok_or_else(|| {
-            format!("--rate {text}: n must be a whole number of steps, 1 or more")
+            Error::Experiment(format!(
+                "--rate {text}: n must be a whole number of steps, 1 or more"
+            ))
         })?;
         parsed.push((c.to_owned(), n, "--rate"));
     }
     for (component, n, origin) in given.chain(parsed) {
         let i = names.iter().position(|&c| c == component).ok_or_else(|| {
-            format!(
+            Error::UnknownName(format!(
                 "{origin} {component}={n}: {}",
                 no_component(&component, names.iter().copied())
-            )
+            ))
         })?;
         rates[i] = n;
     }
@@ -1043,7 +1046,7 @@ impl Running {
         experiment: &Experiment,
     ) -> Result<Running, Error> {
         let mut components = load(&unpacked, &resolved.package).map_err(Error::Unit)?;
-        let rates = rates(resolved.ssd(), options).map_err(Error::Experiment)?;
+        let rates = rates(resolved.ssd(), options)?;
         rates_within(&components, &rates, experiment.steps)?;
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;

@@ -65,11 +65,12 @@ const SOLAR_HOVER: &[(&str, &str)] = &[
 ];
 
 /// The eyes step every 1 ms: against every unit at 0.1 ms, the tunnel's peak offset moves by
-/// +0.03% and its recovery time by +0.1% (at 2 ms, +0.1% and +0.3%), its altitude over 3 s stays
-/// within 2.07 mm of the start (2.06 mm). The sensors and the controller stay at the base step:
-/// the sensors at 0.2 ms move the peak offset by only -0.5% but let the altitude wander to 3.3 mm
-/// (the accelerometer's wingbeat swing, sampled, feeds the controller's vertical estimate), at
-/// 0.5 ms the peak by -3.6%; the controller at 0.2 ms moves the peak by -2.8%.
+/// +0.09% and its time back within 1 mm of the midline by +0.10% (at 2 ms, +0.19% and +0.19%),
+/// its altitude over 3 s stays within 0.468 mm of the start (0.461 mm). The sensors and
+/// the controller stay at the base step: the sensors at 0.2 ms move the peak offset by only +1.1%
+/// but let the altitude climb to 15.0 mm (the accelerometer's wingbeat swing, sampled, feeds the
+/// controller's vertical estimate), at 0.5 ms the peak by +1.4%; the controller at 0.2 ms moves
+/// the peak by +2.8%.
 const TUNNEL_RATES: &[(&str, usize)] = &[("eyes", 10)];
 
 /// Where Aerodynamics feeds the wings' moments back (connected by name), the electromechanical
