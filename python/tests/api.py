@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 import vifs
+from checks import raises
 
 # the version is the package's metadata
 from importlib.metadata import version
@@ -48,17 +49,9 @@ assert list(picked.columns) == ["time", "aero.force.z", "body.position.x", "body
 assert picked.attrs["units"]["body.position.y"] == "m", picked.attrs["units"]
 listed = vifs.simulate("tethered", stop_time=0.001, variables="aero.force.z, body.position.x")
 assert list(listed.columns) == ["time", "aero.force.z", "body.position.x"], list(listed.columns)
-try:
-    vifs.simulate("tethered", stop_time=0.001, variables="body.nothing*")
-    raise AssertionError("a pattern that matches nothing ran")
-except KeyError as e:
-    assert "no output body.nothing*" in str(e), e
-
-try:
-    vifs.simulate("tunnel", stop_time=0.001, rate={"eye": 10})
-    raise AssertionError("a rate of a component the system lacks ran")
-except KeyError as e:
-    assert "(did you mean eyes?)" in str(e), e
+raises(KeyError, lambda: vifs.simulate("tethered", stop_time=0.001, variables="body.nothing*"),
+       "no output body.nothing*")
+raises(KeyError, lambda: vifs.simulate("tunnel", stop_time=0.001, rate={"eye": 10}), "(did you mean eyes?)")
 
 # Python exceptions: a mistyped output names the nearest, a mistyped system too
 try:
