@@ -62,10 +62,10 @@ def main():
                         help="alternate with that build's stepping alone (its hover.ssp swept)")
     parser.add_argument("--pairs", type=int, default=1, help="runs (with --against: pairs of runs)")
     args = parser.parse_args()
-    envs = gymnasium.make_vec("vifs/Hover-v0", num_envs=args.envs, vectorization_mode="vector_entry_point",
-                              parameter_set=args.parameter_set)
     if args.against and args.parameter_set != "MFI":
         parser.error("--against sweeps the MFI's hover: leave --parameter-set at MFI")
+    envs = gymnasium.make_vec("vifs/Hover-v0", num_envs=args.envs, vectorization_mode="vector_entry_point",
+                              parameter_set=args.parameter_set)
     wingbeats_per_flight = round(envs.envs_[0].flights.frequency)  # 1 s of hover
     flights = None
     with tempfile.TemporaryDirectory() as folder:

@@ -189,6 +189,12 @@ def _check_action(space: spaces.Box, action, what: str = "action") -> np.ndarray
     return a
 
 
+def _lost_control(time: float, d: float) -> tuple:
+    """The termination of an episode that ended `d` [m] from its target: as a unit's, (who, when,
+    why)."""
+    return ("control", time, f"{1000 * d:.1f} mm from the target: lost control")
+
+
 def _check_options(options) -> None:
     """Gymnasium's `reset(options=...)`: these environments take none (a parameter is given to
     `gymnasium.make`), so that a parameter given here is not silently ignored."""
@@ -281,7 +287,7 @@ class FlightEnv(gymnasium.Env):
         if ended is not None:
             info["termination"] = ended
         elif terminated:
-            info["termination"] = ("control", self.flight.time(), f"{1000 * d:.1f} mm from the target: lost control")
+            info["termination"] = _lost_control(self.flight.time(), d)
         return observation, (0.0 if ended is not None else reward), terminated, truncated, info
 
 
@@ -393,8 +399,7 @@ class FlightVectorEnv(VectorEnv):
                 if e is not None:
                     terminations[i], time[i] = e, e[1]
                 elif terminated[i]:
-                    terminations[i] = ("control", float(time[i]), f"{1000 * self._distances[i]:.1f} mm from the "
-                                       "target: lost control")
+                    terminations[i] = _lost_control(float(time[i]), self._distances[i])
         return observations, rewards, terminated, truncated, self._info(time, terminations)
 
     def _step(self, stepping, indices, actions, observations, rewards, terminated, truncated) -> list:
