@@ -17,8 +17,14 @@ fn run(
 ) -> Vec<Vec<f64>> {
     let csv = root().join(format!("target/test-output/closed-loop-{name}.csv"));
     std::fs::create_dir_all(csv.parent().unwrap()).unwrap();
+    // Only the columns read: a flight's every output is tens of MB.
     let options = vifs_master::run::Options {
         output: Some(csv.clone()),
+        variables: columns
+            .iter()
+            .filter(|&&c| c != "time")
+            .map(|&c| c.to_owned())
+            .collect(),
         ..options
     };
     vifs_master::run::simulate(
@@ -413,7 +419,6 @@ fn the_tunnels_eyes_at_one_millisecond_keep_the_recovery_of_the_single_rate_run(
     let recovery = |name: &str, rates: &[&str]| {
         let options = vifs_master::run::Options {
             rates: rates.iter().map(|r| r.to_string()).collect(),
-            variables: vec!["body.position.y".into()],
             ..Default::default()
         };
         let rows = run("tunnel", name, options, &["time", "body.position.y"]);

@@ -84,6 +84,8 @@ fn flight(
             index.map(|i| f[i].parse().unwrap())
         })
         .collect();
+    // Read back whole: the CSV (a few MB, a hundred flights) is not kept.
+    std::fs::remove_file(&csv).unwrap();
     assert!(
         (rows.last().unwrap()[0] - seconds).abs() < 1e-9,
         "{name}: the whole flight flown"

@@ -45,10 +45,38 @@ fn succeed(command: &mut Command) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+/// A venv's python; the venv (about 50 MB) is removed when its test passes and kept when it
+/// fails, to look into.
+struct Venv {
+    dir: PathBuf,
+    python: PathBuf,
+}
+
+impl std::ops::Deref for Venv {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.python
+    }
+}
+
+impl AsRef<std::ffi::OsStr> for Venv {
+    fn as_ref(&self) -> &std::ffi::OsStr {
+        self.python.as_os_str()
+    }
+}
+
+impl Drop for Venv {
+    fn drop(&mut self) {
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.dir);
+        }
+    }
+}
+
 /// A new venv with the wheel installed from its file and nothing else from an index; the
 /// project venv's packages (fmpy, pandas, dask) are visible through a .pth file, so no network is
 /// needed, and `pip check` confirms they meet the wheel's requirements.
-fn fresh_venv(dir: &Path) -> PathBuf {
+fn fresh_venv(dir: &Path) -> Venv {
     let venv = dir.join("venv");
     let base = succeed(
         Command::new(python()).args(["-c", "import sys; print(sys.base_prefix + '/bin/python3')"]),
@@ -67,7 +95,10 @@ fn fresh_venv(dir: &Path) -> PathBuf {
         succeed(Command::new(&py).args(["-c", "import site; print(site.getsitepackages()[0])"]));
     std::fs::write(Path::new(site.trim()).join("project-venv.pth"), shared).unwrap();
     succeed(Command::new(&py).args(["-m", "pip", "check"]));
-    py
+    Venv {
+        dir: venv,
+        python: py,
+    }
 }
 
 /// The ```python block after `<!-- python-example -->` in the README.
