@@ -75,8 +75,12 @@ fn at(targets: &[&str], value: f64) -> Vec<(&'static str, String, f64)> {
 
 #[test]
 fn the_mfi_parameter_set_is_the_units_start_values() {
-    let text =
-        std::fs::read_to_string(vifs_cli::package::workspace_root().join("ssp/MFI.ssv")).unwrap();
+    let text = std::fs::read_to_string(
+        vifs_cli::package::workspace_root()
+            .unwrap()
+            .join("ssp/MFI.ssv"),
+    )
+    .unwrap();
     let parameters = parse_ssv(&text).unwrap();
     // a fact is each of its targets; a scenario's facts (the tunnel flight's) are no defaults
     let named: Vec<(&str, String, f64)> = parameters

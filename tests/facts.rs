@@ -116,6 +116,12 @@ fn a_sweep_of_mass_and_wing_length_gives_the_body_and_the_controller_the_same_in
         })
         .unwrap();
         assert_eq!(sweep.len(), 50);
+        // the table's units: a fact's from its targets, a metric's its signal's over its divisor's
+        let unit = |u: &str| Some(u.to_owned());
+        #[rustfmt::skip]
+        let units = [None, unit("kg"), unit("m"), unit("m"), unit("m/kg"), unit("m/kg"),
+            unit("1"), unit("1"), None, unit("s"), None, None, unit("s")];
+        assert_eq!(sweep.units(), units, "{:?}", sweep.columns());
         let (mut low, mut high) = ([f64::INFINITY; 2], [0.0f64; 2]);
         let mut refused = 0;
         for i in 0..sweep.len() {

@@ -37,7 +37,7 @@ fn packaged_libraries(root: &Path) -> Binaries {
 
 #[test]
 fn packaging_is_reproducible_and_complete() {
-    let root = vifs_cli::package::workspace_root();
+    let root = vifs_cli::package::workspace_root().unwrap();
     let units = vifs_cli::package::units(&root).unwrap();
     assert!(units.iter().any(|u| u.name == "Aerodynamics"));
     let libraries = [packaged_libraries(&root)];
@@ -111,7 +111,7 @@ fn fake_darwin_libraries(dir: &Path, identifiers: &[&str]) -> PathBuf {
 
 /// The workspace and its Wind unit, the smallest.
 fn wind() -> (PathBuf, vifs_cli::package::Unit) {
-    let root = vifs_cli::package::workspace_root();
+    let root = vifs_cli::package::workspace_root().unwrap();
     let units = vifs_cli::package::units(&root).unwrap();
     let wind = units.into_iter().find(|u| u.name == "Wind").unwrap();
     (root, wind)
@@ -200,7 +200,7 @@ fn prebuilt_libraries_are_checked() {
 /// the sources of the works it cites.
 #[test]
 fn each_fmu_documentation_stands_on_its_own() {
-    let root = vifs_cli::package::workspace_root();
+    let root = vifs_cli::package::workspace_root().unwrap();
     for unit in vifs_cli::package::units(&root).unwrap() {
         let path = unit.dir.join("documentation.html");
         let html = std::fs::read_to_string(&path).unwrap();
@@ -222,7 +222,7 @@ fn each_fmu_documentation_stands_on_its_own() {
 
 #[test]
 fn the_units_are_the_workspace_libraries_under_fmus() {
-    let root = vifs_cli::package::workspace_root();
+    let root = vifs_cli::package::workspace_root().unwrap();
     let units = vifs_cli::package::units(&root).unwrap();
     let names: Vec<&str> = units.iter().map(|u| u.name.as_str()).collect();
     let mut xmls: Vec<String> = std::fs::read_dir(root.join("modeldescriptions"))

@@ -279,6 +279,35 @@ fn a_unit_differing_by_a_factor_is_converted() {
 }
 
 #[test]
+fn a_written_package_is_refused_over_its_source_or_without_the_ssp_extension() {
+    let dir = folder("written-name");
+    let source = dir.join("hover.ssp");
+    std::fs::copy(package("hover"), &source).unwrap();
+    let before = std::fs::read(&source).unwrap();
+    let r = Replacement {
+        component: "controller".into(),
+        fmu: fmu("FlightController"),
+    };
+    let over = write_replaced(&source, std::slice::from_ref(&r), &source).unwrap_err();
+    assert!(
+        over.to_string()
+            .contains("the package the new one is made from"),
+        "{over}"
+    );
+    assert_eq!(
+        std::fs::read(&source).unwrap(),
+        before,
+        "the source is as it was"
+    );
+    let fmu_name = write_replaced(&source, &[r], &dir.join("new.fmu")).unwrap_err();
+    assert!(
+        fmu_name.to_string().contains("must end in .ssp"),
+        "{fmu_name}"
+    );
+    assert!(!dir.join("new.fmu").exists());
+}
+
+#[test]
 fn a_parameter_the_new_unit_lacks_is_skipped_with_a_warning() {
     let dir = folder("parameter");
     let fmu = massless(&dir);

@@ -170,6 +170,12 @@ impl Sweep {
         self.0.columns()
     }
 
+    /// Each column's unit, "" where it has none (a label, a count, a text).
+    fn units(&self) -> Vec<String> {
+        let units = self.0.units().iter();
+        units.map(|u| u.clone().unwrap_or_default()).collect()
+    }
+
     /// What checking the FMUs of the components varied among FMUs noted.
     fn notes(&self) -> Vec<String> {
         self.0.notes().to_vec()

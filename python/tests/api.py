@@ -91,6 +91,8 @@ vary = {"aero.wing.length": np.linspace(0.009, 0.011, 2), "wings.model": np.arra
 threads = vifs.sweep("tethered", vary=vary, stop_time=0.02, jobs=2)
 assert len(threads) == 4 and (threads["status"] == "ok").all(), threads
 assert threads["wings.model"].dtype == np.int64, threads.dtypes
+assert threads.attrs["units"]["aero.wing.length"] == "m" and threads.attrs["units"]["wall_time"] == "s", threads.attrs
+assert "wings.model" not in threads.attrs["units"] and "status" not in threads.attrs["units"], threads.attrs
 stem = os.path.join(os.getcwd(), "sweep")
 written = vifs.sweep("tethered", vary=vary, stop_time=0.02, output=stem)
 pd.testing.assert_frame_equal(written.drop(columns="wall_time"), threads.drop(columns="wall_time"))
@@ -112,6 +114,7 @@ assert list(units.columns[:3]) == ["run", "controller", "wind.gust.peak"], units
 assert list(units["controller"]) == ["FlightController"] * 2 + ["Copy"] * 2, units
 assert (units["status"] == "ok").all(), units
 assert list(units["final:body.position.y"][:2]) == list(units["final:body.position.y"][2:]), units
+assert units.attrs["units"]["final:body.position.y"] == "m", units.attrs
 labelled = vifs.sweep("hover", vary={"controller": {"a": copy, "b": copy}}, metrics="final:body.position.y",
                       stop_time=0.01)
 assert list(labelled["controller"]) == ["a", "b"], labelled
@@ -129,4 +132,13 @@ assert "Wind" in info, info
 info = subprocess.run([sys.executable, "-m", "vifs", "info", "tunnel"], capture_output=True, text=True,
                       check=True).stdout
 assert "parameter sets: Drosophila, MFI, RoboBee" in info, info
+# the wheel's vifs plays a flight in the viewer page the wheel carries
+assert os.path.isfile(os.path.join(os.path.dirname(vifs.__file__), "viewer", "viewer.html"))
+vifs_command = [sys.executable, "-m", "vifs"]
+subprocess.run(vifs_command + ["simulate", "hover", "--stop-time", "0.01", "--output", "flight.csv"], check=True,
+               capture_output=True)
+subprocess.run(vifs_command + ["animate", "flight.csv", "--package", vifs.ssp_path("hover"), "--output", "flight.glb",
+                               "--html", "flight.html"], check=True, capture_output=True)
+with open("flight.html") as page:
+    assert 'id="vifs-flight"' in page.read()
 print("python api: ok")

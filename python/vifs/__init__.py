@@ -312,7 +312,8 @@ def sweep(
 ) -> pd.DataFrame:
     """Runs a design of experiments and returns its table, the same as ``vifs sweep`` writes: one
     row per run with the parameters, the metrics, status ("ok", "crashed" where the body touched a
-    surface and the run ended there, "failed"), crash_time, crash_surface, error and wall_time.
+    surface and the run ended there, "failed"), crash_time, crash_surface, error and wall_time;
+    the parameters', metrics' and times' units in ``frame.attrs["units"]``.
 
     ``vary`` maps names to levels: ``(start, stop, n)`` a grid, a list or numpy array of values,
     ``(low, high)`` a range sampled ``samples`` times (``sampling`` "lhs" or "mc", from ``seed``),
@@ -346,7 +347,7 @@ def sweep(
             with concurrent.futures.ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
                 rows = list(pool.map(lambda i: run_point(spec, i), range(len(design))))
             table = pd.DataFrame(rows, columns=design.columns())
-        return _in_own_dtypes(table, path, names).astype({"run": "int64"})
+        return _with_units(_in_own_dtypes(table, path, names).astype({"run": "int64"}), design)
     if output is not None or jobs is not None:
         raise ValueError("output and jobs are for a sweep on this machine (client=None); a Dask client sets its own")
     from dask.distributed import Client
@@ -362,7 +363,14 @@ def sweep(
     finally:
         for thing in owned:
             thing.close()
-    return _in_own_dtypes(pd.DataFrame(rows, columns=design.columns()), path, names).astype({"run": "int64"})
+    return _with_units(_in_own_dtypes(pd.DataFrame(rows, columns=design.columns()), path, names).astype({"run": "int64"}),
+                       design)
+
+
+def _with_units(table: pd.DataFrame, design) -> pd.DataFrame:
+    """The sweep's table with each column's unit in ``attrs["units"]`` (those that have one)."""
+    table.attrs["units"] = {name: unit for name, unit in zip(design.columns(), design.units()) if unit}
+    return table
 
 
 class Flight:

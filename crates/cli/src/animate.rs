@@ -453,9 +453,16 @@ pub struct Animation {
     pub bytes: usize,
 }
 
-/// The viewer page `node viewer/build.mjs` writes (three.js bundled in), in this workspace.
+/// The viewer page `node viewer/build.mjs` writes (three.js bundled in): the one beside this
+/// vifs in the wheel (`vifs/viewer/viewer.html` beside `vifs/bin/vifs`), else this workspace's.
 pub fn default_viewer() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/viewer/viewer.html")
+    let beside = std::env::current_exe()
+        .ok()
+        .and_then(|exe| Some(exe.parent()?.parent()?.join("viewer/viewer.html")))
+        .filter(|page| page.is_file());
+    beside.unwrap_or_else(|| {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/viewer/viewer.html")
+    })
 }
 
 /// The id of the element that carries an embedded flight (viewer/src/main.js reads it).

@@ -24,7 +24,7 @@ const GENERATED: &str =
 /// workspace's `docs/`) from the workspace, and the CLI reference of `command`; returns the pages
 /// written.
 pub fn write(out: Option<PathBuf>, command: clap::Command) -> Result<Vec<PathBuf>, String> {
-    let root = crate::package::workspace_root();
+    let root = crate::package::workspace_root()?;
     let out = out.unwrap_or_else(|| root.join("docs"));
     let mut pages = Vec::new();
     let units = out.join(UNITS_FOLDER);

@@ -64,7 +64,13 @@ pub fn describe(md: &ModelDescription, platforms: &[String]) -> String {
                 .as_deref()
                 .map(|u| format!(" [{u}]"))
                 .unwrap_or_default();
-            out += &format!("  {}{unit}{start}  {}\n", v.name, v.description);
+            let range = match (v.min, v.max) {
+                (Some(min), Some(max)) => format!(" in [{}, {}]", number(min), number(max)),
+                (Some(min), None) => format!(" >= {}", number(min)),
+                (None, Some(max)) => format!(" <= {}", number(max)),
+                (None, None) => String::new(),
+            };
+            out += &format!("  {}{unit}{start}{range}  {}\n", v.name, v.description);
         }
     }
     out

@@ -11,12 +11,17 @@ use vifs_modeldescription::ModelDescription;
 use crate::binaries::Platform;
 use crate::reference::Reference;
 
-/// The workspace this command was built in.
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .expect("workspace root exists")
+/// The workspace this command was built in, which `vifs package` and `vifs docs` build from (a
+/// vifs installed from the wheel has none).
+pub fn workspace_root() -> Result<PathBuf, String> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    root.canonicalize().map_err(|e| {
+        format!(
+            "this vifs was built in {}, which is not here ({e}): `vifs package` and `vifs docs` \
+             work from the project's sources, in a clone of its repository (scripts/main builds it)",
+            root.display()
+        )
+    })
 }
 
 /// A unit: `fmus/<name>/` with its crate and documentation, `modeldescriptions/<name>.xml`.

@@ -5,113 +5,16 @@
 //! each metric against each varied parameter as points. Every axis and colour bar carries its unit: a parameter's from
 //! its unit's description, a metric's from its signal's over its divisors'.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use vifs_master::column_units::{ColumnUnits, is_parameter};
 use vifs_master::format::significant;
-use vifs_master::metrics::{Metric, preset_column};
 use vifs_master::table::{Column, Table};
-use vifs_modeldescription::ModelDescription;
 
 use crate::plot::{COLORS, Curve, bounds, failed, padded, panel, tick};
-
-/// The project's units, whose variables name the columns of a sweep made without a package.
-const PROJECT_UNITS: [&str; 7] = [
-    include_str!("../../../modeldescriptions/Aerodynamics.xml"),
-    include_str!("../../../modeldescriptions/BodyDynamics.xml"),
-    include_str!("../../../modeldescriptions/FlightController.xml"),
-    include_str!("../../../modeldescriptions/InertialSensors.xml"),
-    include_str!("../../../modeldescriptions/OpticFlow.xml"),
-    include_str!("../../../modeldescriptions/Wind.xml"),
-    include_str!("../../../modeldescriptions/WingActuator.xml"),
-];
-
-/// Where the columns' units come from: the package's components by name, or else any of the
-/// project's units that has the variable (when those that have it agree on its unit).
-struct Units {
-    components: BTreeMap<String, ModelDescription>,
-    project: Vec<ModelDescription>,
-}
-
-impl Units {
-    fn new(package: Option<&Path>) -> Result<Units, String> {
-        let mut components = BTreeMap::new();
-        if let Some(path) = package {
-            let system = vifs_master::system::System::open(path, &Default::default())?;
-            for c in system.components {
-                components.insert(c.name, c.md);
-            }
-        }
-        let project = PROJECT_UNITS
-            .iter()
-            .map(|xml| vifs_modeldescription::parse(xml))
-            .collect::<Result<_, _>>()?;
-        Ok(Units {
-            components,
-            project,
-        })
-    }
-
-    /// The unit of `component.variable` and the description that defines it.
-    fn of_variable(&self, name: &str) -> Option<(String, &ModelDescription)> {
-        let (component, variable) = name.split_once('.')?;
-        let unit_in = |md: &ModelDescription| md.variable(variable)?.unit.clone();
-        if let Some(md) = self.components.get(component) {
-            return unit_in(md).map(|u| (u, md));
-        }
-        let mut found = self
-            .project
-            .iter()
-            .filter_map(|md| Some((unit_in(md)?, md)));
-        let first = found.next()?;
-        found.all(|(u, _)| u == first.0).then_some(first)
-    }
-
-    /// The unit of a metric column: its signal's unit over its divisors', as a named unit where
-    /// one has those exponents ("1" for a ratio), otherwise as the quotient.
-    fn of_metric(&self, column: &str) -> Option<String> {
-        let metric = preset_column(column).or_else(|| Metric::parse(column).ok())?;
-        let (signal, divisors) = metric.unit_terms();
-        let (numerator, md) = match signal {
-            Some(s) => self.of_variable(&s)?,
-            None => return Some("s".into()),
-        };
-        if divisors.is_empty() {
-            return Some(numerator);
-        }
-        let mut exponents: BTreeMap<String, f64> = BTreeMap::new();
-        let mut quotient = numerator.clone();
-        for (unit, sign, md) in std::iter::once((numerator, 1.0, md)).chain(
-            divisors
-                .iter()
-                .map(|d| self.of_variable(d).map(|(u, md)| (u, -1.0, md)))
-                .collect::<Option<Vec<_>>>()?,
-        ) {
-            if sign < 0.0 && unit.contains(['/', '.']) {
-                quotient = format!("{quotient}/({unit})");
-            } else if sign < 0.0 {
-                quotient = format!("{quotient}/{unit}");
-            }
-            for (base, e) in md.base_units.get(&unit)? {
-                *exponents.entry(base.clone()).or_default() += sign * e;
-            }
-        }
-        exponents.retain(|_, e| e.abs() > 1e-12);
-        let named = self
-            .project
-            .iter()
-            .flat_map(|md| &md.base_units)
-            .find(|(_, b)| {
-                let b: BTreeMap<String, f64> =
-                    b.iter().filter(|(_, e)| *e != 0.0).cloned().collect();
-                b == exponents
-            });
-        Some(named.map_or(quotient, |(name, _)| name.clone()))
-    }
-}
 
 /// "name [unit]", or the name alone when its unit is unknown.
 fn with_unit(name: &str, unit: Option<String>) -> String {
@@ -126,12 +29,6 @@ fn with_unit(name: &str, unit: Option<String>) -> String {
 pub fn is_sweep_table(table: &Table) -> bool {
     let has = |name: &str| table.names.iter().any(|n| n == name);
     table.names.first().is_some_and(|n| n == "run") && has("status") && has("wall_time")
-}
-
-/// A parameter is named `component.variable`; a metric by its own name or its text
-/// (`max:body.position.y`).
-fn is_parameter(name: &str) -> bool {
-    name.contains('.') && !name.contains([':', '<', '/', '='])
 }
 
 /// The distinct values, ascending.
@@ -205,7 +102,7 @@ pub fn plot_table(
 /// [`plot_table`] of a table whose columns before `status` are all numbers.
 fn plot_numbers(table: &Table, package: Option<&Path>, dir: &Path) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let units = Units::new(package)?;
+    let units = ColumnUnits::of_package(package)?;
     let end = table
         .names
         .iter()
@@ -220,9 +117,9 @@ fn plot_numbers(table: &Table, package: Option<&Path>, dir: &Path) -> Result<Vec
             .numbers()
             .ok_or_else(|| format!("the column {name} holds no numbers"))?;
         let unit = if i < split {
-            units.of_variable(name).map(|(u, _)| u)
+            units.variable(name)
         } else {
-            units.of_metric(name)
+            units.column(name)
         };
         Ok(Named {
             name: name.clone(),
@@ -616,37 +513,4 @@ fn scatter(path: &Path, x: &Named, m: &Named) -> Result<(), String> {
     let dots: Vec<((f64, f64), RGBColor)> = points.into_iter().map(|p| (p, COLORS[0])).collect();
     points_chart(&root, path, &caption, (&x.label, &m.label), &dots, 3)?;
     root.present().map_err(&error)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_metric_has_its_signal_s_unit_over_its_divisors() {
-        let units = Units::new(None).unwrap();
-        // N / kg / (m/s2): a ratio
-        assert_eq!(units.of_metric("lift_weight").as_deref(), Some("1"));
-        assert_eq!(units.of_metric("power").as_deref(), Some("W"));
-        assert_eq!(units.of_metric("excursion").as_deref(), Some("m"));
-        assert_eq!(units.of_metric("recovery_time").as_deref(), Some("s"));
-        assert_eq!(
-            units.of_metric("max:body.velocity.x").as_deref(),
-            Some("m/s")
-        );
-        // no unit has kg/m: the quotient as it is
-        assert_eq!(
-            units.of_metric("max:body.mass/aero.wing.length").as_deref(),
-            Some("kg/m")
-        );
-        // a name the table alone cannot explain
-        assert_eq!(units.of_metric("z"), None);
-        assert_eq!(
-            units
-                .of_variable("wings.cmd.frequency")
-                .map(|u| u.0)
-                .as_deref(),
-            Some("Hz")
-        );
-    }
 }

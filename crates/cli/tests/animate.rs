@@ -6,7 +6,7 @@ use std::process::Command;
 use serde_json::Value;
 
 fn root() -> PathBuf {
-    vifs_cli::package::workspace_root()
+    vifs_cli::package::workspace_root().unwrap()
 }
 
 /// The JSON chunk and the binary chunk of a .glb.

@@ -5,6 +5,7 @@
 //! through its own callback context (see [`slave`]).
 
 pub mod cache;
+pub mod column_units;
 pub mod error;
 pub mod facts;
 pub mod files;

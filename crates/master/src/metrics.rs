@@ -72,8 +72,9 @@ const KINDS: &[(&str, Kind)] = &[
 pub const WINGBEAT_CLOCK: &str = "wings.left.stroke_rate";
 
 /// The ready-made metrics of a scenario, (column, metric), or None for a name that is none.
-/// Tunnel: the largest offset from the midline, the time from it back to within 10% of the 0.1 m
-/// tunnel's half-width, the mean forward speed. Hover and tethered: lift over weight (whole
+/// Tunnel: the largest offset from the midline, the time from it back to within 1 mm of the
+/// midline (2% of the 0.1 m tunnel's half-width; the gusts take the flights 1.6-5 mm off it, so
+/// 10%, 5 mm, would leave most of them there and time nothing), the mean forward speed. Hover and tethered: lift over weight (whole
 /// wingbeats), the mean electrical power of the drive (0 with the kinematic wings); hover also
 /// the largest distance from the start.
 pub fn preset(name: &str) -> Option<&'static [(&'static str, &'static str)]> {
@@ -85,7 +86,7 @@ pub fn preset(name: &str) -> Option<&'static [(&'static str, &'static str)]> {
     Some(match name {
         "tunnel" => &[
             ("peak_offset", "absmax:body.position.y"),
-            ("recovery_time", "recovery:body.position.y<0.005"),
+            ("recovery_time", "recovery:body.position.y<0.001"),
             ("mean_speed", "mean:body.velocity.x"),
         ],
         "hover" => &[("excursion", "excursion:body.position"), LIFT, POWER],

@@ -316,6 +316,15 @@ pub fn write_replaced(
     replacements: &[Replacement],
     out: &Path,
 ) -> Result<Vec<String>, Error> {
+    let refused = |why: &str| Err(Error::Package(format!("{}: {why}", out.display())));
+    if out.extension().is_none_or(|e| e != "ssp") {
+        return refused("the new package's name must end in .ssp");
+    }
+    if let (Ok(a), Ok(b)) = (path.canonicalize(), out.canonicalize())
+        && a == b
+    {
+        return refused("this is the package the new one is made from: give another name");
+    }
     let choice = crate::system::Choice {
         replacements: replacements.to_vec(),
         ..Default::default()

@@ -30,6 +30,7 @@ use serde::{Deserialize, Serialize};
 use vifs_modeldescription::{Causality, ModelDescription, VarType};
 
 use crate::cache::Cache;
+use crate::column_units::ColumnUnits;
 use crate::error::{Error, Kind};
 use crate::facts::Mapping;
 use crate::files::Claim;
@@ -449,6 +450,8 @@ pub struct Sweep {
     /// What checking the FMUs of the varied components noted (conversions, ports and
     /// parameters they lack), each line naming the component and label.
     notes: Vec<String>,
+    /// Each column's unit ([`Sweep::units`]).
+    units: Vec<Option<String>>,
     /// The package's FMUs, by the combination of the varied components' FMUs: unpacked by its
     /// first run and shared by every later one (in this process: each Dask worker process
     /// unpacks once).
@@ -576,6 +579,7 @@ impl Sweep {
     pub fn new(spec: Spec) -> Result<Sweep, Error> {
         let base = model_descriptions(&spec, None)?;
         let (variants, texts) = variants(&spec, &base)?;
+        let column_units = ColumnUnits::new(base.mds.clone(), base.mapping.clone());
         // each FMU of a varied component checked once, here: its interface, and the factors and
         // metrics against its variables
         let mut systems = Vec::new();
@@ -609,6 +613,13 @@ impl Sweep {
         }
         let combinations = variants.iter().map(|v| v.units.len()).collect();
         let design = Design::new(&factors, &spec, combinations)?;
+        let seconds = || Some("s".to_owned());
+        let units = std::iter::once(None) // run
+            .chain(variants.iter().map(|_| None))
+            .chain(factors.iter().map(|f| column_units.variable(&f.name)))
+            .chain(metric_list.iter().map(|m| column_units.metric(m)))
+            .chain([None, seconds(), None, None, seconds()]) // status ... wall_time
+            .collect();
         Ok(Sweep {
             spec,
             variants,
@@ -616,6 +627,7 @@ impl Sweep {
             metrics: metric_list,
             design,
             notes,
+            units,
             unpacked: Mutex::new(BTreeMap::new()),
             cache: Cache::unless(false),
             cancel: None,
@@ -709,6 +721,13 @@ impl Sweep {
         ];
         names.extend(last.map(String::from));
         names
+    }
+
+    /// The unit of each of [`Sweep::columns`] (`None`: a label, a count or a text): the
+    /// parameters' and the metrics' from the system's components ([`ColumnUnits`]), the
+    /// times in seconds.
+    pub fn units(&self) -> &[Option<String>] {
+        &self.units
     }
 
     /// The parameters of design point `index` (< [`Sweep::len`]).

@@ -288,7 +288,7 @@ impl Model for BodyDynamics {
                 model.environment.coordinate(surface).expect("there"),
                 surface.coordinate_name(),
                 state.position_world[axis],
-                -gap
+                0.0 - gap // not -gap: a gap of 0 would print as "-0"
             ));
         }
         Ok(model)

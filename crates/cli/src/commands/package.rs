@@ -25,7 +25,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
-    let root = package::workspace_root();
+    let root = package::workspace_root()?;
     let folder = args.out.unwrap_or_else(|| root.join("target"));
     let units = package::units(&root)?;
     let build = if args.native {

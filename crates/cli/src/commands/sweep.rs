@@ -43,7 +43,8 @@ pub struct Args {
     /// Worker threads (default: every core); no more than the cores and the runs.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     jobs: Option<u64>,
-    /// Write each run's trajectory to this folder (run-<n>.csv).
+    /// Write each run's trajectory to this folder (run-00000.csv, run-00001.csv, ...: the run's
+    /// index).
     #[arg(long)]
     trajectories: Option<PathBuf>,
     /// Run again the rows the table records as failed (kept otherwise: the same point fails

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 pub fn root() -> PathBuf {
-    vifs_cli::package::workspace_root()
+    vifs_cli::package::workspace_root().unwrap()
 }
 
 /// `target/ssp/<name>.ssp`, which `vifs package` writes.
