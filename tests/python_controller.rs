@@ -16,7 +16,7 @@ use std::process::Command;
 use common::*;
 
 /// Measured: the law holds the MFI within 9.4 mm of its start over the second (the project's
-/// controller 3.3 mm), tilted at most 2.0 deg; libcosim's flight ends within 0.5 mm of ours.
+/// controller 2.8 mm), tilted at most 2.0 deg; libcosim's flight ends within 0.5 mm of ours.
 const HELD: f64 = 0.015;
 const TILT_DEG: f64 = 5.0;
 const MASTERS_APART: f64 = 1e-3;

@@ -147,7 +147,7 @@ fn a_type_mismatch_is_refused() {
     });
     let e = refused("controller", &fmu);
     assert!(
-        e.contains("gyro.x is a Integer, and sensors.gyro.x a Real"),
+        e.contains("gyro.x is an Integer, and sensors.gyro.x a Real"),
         "{e}"
     );
 }
@@ -275,6 +275,19 @@ fn a_unit_differing_by_a_factor_is_converted() {
     assert!(
         ssd.contains("<ssc:LinearTransformation factor=\"0.2777"),
         "{ssd}"
+    );
+}
+
+#[test]
+fn a_component_replaced_twice_is_refused() {
+    let mut choice = replaced("controller", &fmu("FlightController"));
+    choice.replacements.push(choice.replacements[0].clone());
+    let e = System::open(&package("hover"), &choice)
+        .err()
+        .expect("refused");
+    assert!(
+        e.to_string().contains("controller is replaced twice"),
+        "{e}"
     );
 }
 

@@ -149,17 +149,17 @@ fn unknown_and_mistyped_references_are_refused() {
     assert_error(
         i.get_integer(&[unit.vr("force.x")], &mut [0]),
         name,
-        "is a Real, not a Integer",
+        "is of type Real, not Integer",
     );
     assert_error(
         i.get_real(&[unit.vr("strips")], &mut [0.0]),
         name,
-        "is a Integer, not a Real",
+        "is of type Integer, not Real",
     );
     assert_error(
         i.get_boolean(&[unit.vr("strips")], &mut [0]),
         name,
-        "not a Boolean",
+        "is of type Integer, not Boolean",
     );
     assert_error(
         i.set_string(&[0], &[CString::new("x").unwrap()]),

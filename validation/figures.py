@@ -128,7 +128,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="recompute and compare with docs/figures.json")
     args = parser.parse_args()
-    if not (os.path.exists(VIFS) and os.path.isdir(SSP)):
+    if not (os.path.exists(VIFS) and os.path.isdir(SSP) and os.path.isdir(os.path.join(ROOT, "target", "fmu"))):
         sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
     figures = compute()
     if not args.check:

@@ -625,7 +625,7 @@ impl<M: Model> Instance<M> {
             .ok_or_else(|| error(format!("unknown value reference {vr}")))?;
         if v.ty != ty {
             return Err(error(format!(
-                "variable {} (value reference {vr}) is a {:?}, not a {ty:?}",
+                "variable {} (value reference {vr}) is of type {:?}, not {ty:?}",
                 v.name, v.ty
             )));
         }

@@ -2,6 +2,13 @@
 //! number is very large or small (like C's `%g`), so no value prints with 300 digits; quantities
 //! with an SI prefix on their unit (`1.23 mN`) where the unit takes one.
 
+/// `word` after its indefinite article: "an Integer", "an input", "a Real".
+pub fn a(word: impl std::fmt::Display) -> String {
+    let word = word.to_string();
+    let an = word.starts_with(['a', 'e', 'i', 'o', 'u', 'A', 'E', 'I', 'O', 'U']);
+    format!("{} {word}", if an { "an" } else { "a" })
+}
+
 /// `x` to `digits` significant digits, trailing zeros dropped; scientific notation (`4.5e-7`)
 /// outside [1e-4, 10^digits), as `%g` does.
 pub fn significant(x: f64, digits: usize) -> String {

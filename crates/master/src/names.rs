@@ -11,15 +11,23 @@ const MOST: usize = 3;
 /// three; none when nothing is near). The distance is the optimal string alignment distance
 /// (edits, each an insertion, a deletion, a substitution or a swap of two neighbours: `lenght` is
 /// one from `length`), case aside; near is at most a third of the name's length and at least
-/// one: a typo or two in a long name, one in a short one, never a different word.
+/// one: a typo or two in a long name, one in a short one, never a different word. Where no name
+/// is near, those the name begins (of three characters or more: `cmd.freq` for `cmd.frequency`).
 pub fn nearest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Vec<&'a str> {
     let name = name.to_lowercase();
     let most = (name.chars().count() / 3).max(1);
+    let candidates: Vec<&str> = candidates.into_iter().collect();
     let mut near: Vec<(usize, &str)> = candidates
-        .into_iter()
-        .map(|c| (strsim::osa_distance(&name, &c.to_lowercase()), c))
+        .iter()
+        .map(|&c| (strsim::osa_distance(&name, &c.to_lowercase()), c))
         .filter(|&(d, _)| d <= most)
         .collect();
+    if near.is_empty() && name.chars().count() >= 3 {
+        let begun = candidates
+            .iter()
+            .filter(|c| c.to_lowercase().starts_with(&name));
+        near = begun.map(|&c| (c.len(), c)).collect();
+    }
     near.sort();
     near.dedup();
     let least = near.first().map(|&(d, _)| d);
@@ -64,6 +72,29 @@ pub fn no_component<'a>(component: &str, components: impl IntoIterator<Item = &'
     }
 }
 
+/// `no component {component}` of `target` (`component.variable`), with the nearest components,
+/// else (a misspelt fact) the nearest facts, else the components and `hint`.
+pub fn no_component_nor_fact(
+    target: &str,
+    components: &[&str],
+    facts: &[&str],
+    hint: &str,
+) -> String {
+    let component = target.split_once('.').map_or(target, |(c, _)| c);
+    let near_component = did_you_mean(component, components.iter().copied());
+    let near_fact = did_you_mean(target, facts.iter().copied());
+    if !near_component.is_empty() {
+        format!("no component {component}{near_component}")
+    } else if !near_fact.is_empty() {
+        format!("no component {component}, nor a fact {target}{near_fact}")
+    } else {
+        format!(
+            "{}{hint}",
+            no_component(component, components.iter().copied())
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,6 +135,15 @@ mod tests {
         // one edit in a short name, never two
         assert_eq!(nearest("tunel", ["tunnel", "hover"]), ["tunnel"]);
         assert!(nearest("hovr", ["tunnel", "free_flight"]).is_empty());
+    }
+
+    #[test]
+    fn an_abbreviation_gets_the_names_it_begins() {
+        let commands = ["cmd.frequency", "cmd.amplitude", "cmd.offset"];
+        assert_eq!(nearest("cmd.freq", commands), ["cmd.frequency"]);
+        assert_eq!(nearest("CMD.AMP", commands), ["cmd.amplitude"]);
+        // too short to abbreviate anything
+        assert!(nearest("cm", ["cmd.frequency"]).is_empty());
     }
 
     #[test]

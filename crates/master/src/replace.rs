@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use vifs_modeldescription::{Causality, ModelDescription, ScalarVariable};
 
 use crate::error::Error;
+use crate::format::a;
 use crate::names::{did_you_mean, no_component};
 use crate::ssp::Ssd;
 
@@ -191,14 +192,16 @@ pub fn check_interface(
         };
         if ours.causality != needs {
             problems.push(format!(
-                "{own} is a {}, and {connection} needs an {needs}",
-                ours.causality
+                "{own} is {}, and {connection} needs {}",
+                a(ours.causality),
+                a(needs)
             ));
         }
         if ours.ty != theirs.ty {
             problems.push(format!(
-                "{own} is a {}, and {peer}.{peer_port} a {} ({connection})",
-                ours.ty, theirs.ty
+                "{own} is {}, and {peer}.{peer_port} {} ({connection})",
+                a(ours.ty),
+                a(theirs.ty)
             ));
             continue;
         }

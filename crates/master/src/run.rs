@@ -162,7 +162,7 @@ impl Unpacked {
         let mut sources: Vec<(String, String, String)> = Vec::new();
         for c in &package.ssd.components {
             if !sources.iter().any(|(source, ..)| *source == c.source) {
-                let origin = format!("{}: {}", c.name, c.source);
+                let origin = package.origin(c);
                 sources.push((c.source.clone(), c.name.clone(), origin));
             }
         }
@@ -527,8 +527,8 @@ fn connections(ssd: &Ssd, components: &[Component]) -> Result<Vec<Connection>, S
             .map_err(|e| format!("connection {name}: {e}"))?;
         if target.causality != Causality::Input {
             return Err(format!(
-                "connection {name} ends at a {}, not an input",
-                target.causality
+                "connection {name} ends at {}, not an input",
+                crate::format::a(target.causality)
             ));
         }
         connections.push(Connection {

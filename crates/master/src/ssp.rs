@@ -537,7 +537,7 @@ pub enum Value {
 impl Value {
     /// Parses `text` as a value of the FMI type `ty`.
     pub fn parse(ty: VarType, text: &str) -> Result<Value, String> {
-        let bad = || format!("\"{text}\" is not a {ty}");
+        let bad = || format!("\"{text}\" is not {}", crate::format::a(ty));
         Ok(match ty {
             VarType::Real => match text.trim().parse::<f64>().map_err(|_| bad())? {
                 x if x.is_finite() => Value::Real(x),
@@ -1156,7 +1156,18 @@ impl Package {
         replacements: &[crate::replace::Replacement],
     ) -> Result<Package, Error> {
         let mut package = Package::open(path)?;
-        for r in replacements {
+        for (i, r) in replacements.iter().enumerate() {
+            if let Some(first) = replacements[..i]
+                .iter()
+                .find(|f| f.component == r.component)
+            {
+                return Err(Error::Parameter(format!(
+                    "{} is replaced twice ({} and {}): give one",
+                    r.component,
+                    first.fmu.display(),
+                    r.fmu.display()
+                )));
+            }
             package.replace(r)?;
         }
         Ok(package)
@@ -1259,11 +1270,20 @@ impl Package {
         let mut out = Vec::new();
         for c in self.ssd.components.clone() {
             let fmu = std::io::Cursor::new(self.read(&c.source)?);
-            let origin = format!("{}: {}", c.name, c.source);
+            let origin = self.origin(&c);
             let md = crate::unpack::model_description_of(fmu, &origin)?;
             out.push((c.name, md));
         }
         Ok(out)
+    }
+
+    /// What an error names a component's FMU by: `component: source` in the package, or the
+    /// user's file that replaces it.
+    pub fn origin(&self, c: &Component) -> String {
+        match self.replaced.iter().find(|r| r.component == c.name) {
+            Some(r) => format!("{}: {}", c.name, r.fmu.display()),
+            None => format!("{}: {}", c.name, c.source),
+        }
     }
 
     /// The names of the package's files, in the archive's order.

@@ -35,7 +35,7 @@ use crate::error::{Error, Kind};
 use crate::facts::Mapping;
 use crate::files::Claim;
 use crate::metrics::{Accumulator, Metric, preset};
-use crate::names::{no_component, no_variable};
+use crate::names::{no_component_nor_fact, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::replace::Replacement;
 use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
@@ -232,8 +232,9 @@ impl Factor {
                 ))
             })?;
             let md = variables.get(component).ok_or_else(|| {
-                let names = variables.keys().map(String::as_str);
-                Error::UnknownName(format!("the system has {}", no_component(component, names)))
+                let names: Vec<&str> = variables.keys().map(String::as_str).collect();
+                let missing = no_component_nor_fact(target, &names, &mapping.sources(), "");
+                Error::UnknownName(format!("the system has {missing}"))
             })?;
             let v = md
                 .variable(variable)

@@ -23,7 +23,7 @@ use vifs_modeldescription::{ModelDescription, VarType};
 
 use crate::error::Error;
 use crate::facts::{Mapping, retype};
-use crate::names::{did_you_mean, no_component, no_variable};
+use crate::names::{no_component_nor_fact, no_variable};
 use crate::replace::{Fit, Replacement, check_interface};
 use crate::ssp::{FACTS, Package, SYSTEMS, Ssd, Value, parse_ssv};
 
@@ -525,17 +525,8 @@ impl System {
                     .iter()
                     .position(|c| c.name == component)
                     .ok_or_else(|| {
-                        let names = self.names();
-                        let names = || names.iter().copied();
-                        let near_component = did_you_mean(component, names());
-                        let near_fact = did_you_mean(target, self.mapping.sources());
-                        if !near_component.is_empty() {
-                            format!("no component {component}{near_component}")
-                        } else if !near_fact.is_empty() {
-                            format!("no component {component}, nor a fact {target}{near_fact}")
-                        } else {
-                            format!("{}; {}", no_component(component, names()), expected())
-                        }
+                        let hint = format!("; {}", expected());
+                        no_component_nor_fact(target, &self.names(), &self.mapping.sources(), &hint)
                     })?;
                 let c = &self.components[i];
                 let v =

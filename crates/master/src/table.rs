@@ -69,7 +69,9 @@ pub struct Table {
 }
 
 /// Writes `path` through a temporary file beside it, renamed when complete: a reader never sees
-/// half a table, and an interrupted write leaves the old one.
+/// half a table, and an interrupted write leaves the old one. The table gets the permissions of
+/// the one it replaces, or those of any new file (0666 less the umask), not a temporary file's
+/// 0600.
 fn replace(
     path: &Path,
     write: impl FnOnce(&std::fs::File) -> Result<(), Error>,
@@ -78,7 +80,14 @@ fn replace(
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let file = tempfile::NamedTempFile::new_in(dir).map_err(|source| Error::Io {
+    let mut builder = tempfile::Builder::new();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let any_file = std::fs::Permissions::from_mode(0o666);
+        builder.permissions(std::fs::metadata(path).map_or(any_file, |m| m.permissions()));
+    }
+    let file = builder.tempfile_in(dir).map_err(|source| Error::Io {
         path: dir.to_owned(),
         source,
     })?;
@@ -366,5 +375,22 @@ mod tests {
             assert_eq!(x[0].to_bits(), (0.1f64 + 0.2).to_bits());
             assert!(x[1].is_nan());
         }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_table_has_the_permissions_of_any_new_file_or_of_the_one_it_replaces() {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        let dir = tempfile::tempdir().unwrap();
+        let plain = dir.path().join("plain");
+        std::fs::File::create(&plain).unwrap();
+        let table = Table::default();
+        let path = dir.path().join("t.csv");
+        table.write_csv(&path).unwrap();
+        assert_eq!(mode(&path), mode(&plain));
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
+        table.write_csv(&path).unwrap();
+        assert_eq!(mode(&path), 0o640);
     }
 }

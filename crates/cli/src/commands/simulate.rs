@@ -13,8 +13,8 @@ use super::{RunArgs, eprintln_quietly};
 use crate::exit::Failure;
 use crate::signals::on_signals;
 
-/// Run an SSP package with the project's master (fixed step, connections in data-flow order)
-/// and write a CSV.
+/// Run an SSP package with the project's master (fixed step, connections in data-flow order),
+/// print a summary and, with --output, record the results.
 ///
 /// Exit status: 0 when the run reached its stop time; 3 when a unit ended it earlier (the body
 /// touched a wall, the floor or the ceiling: the message says which, where and when, and the
@@ -23,8 +23,8 @@ use crate::signals::on_signals;
 pub struct Args {
     #[command(flatten)]
     run: RunArgs,
-    /// Results: Apache Parquet for a .parquet name, CSV for .csv (time first, quoted headers:
-    /// fmpy's layout); another extension is refused.
+    /// Results: Apache Parquet for a .parquet name, CSV for .csv or a name without an extension
+    /// (time first, quoted headers: fmpy's layout); another extension is refused.
     #[arg(long)]
     output: Option<PathBuf>,
     /// Record every N-th communication point (from the first).
