@@ -164,7 +164,7 @@ fn unknown_and_mistyped_references_are_refused() {
     assert_error(
         i.set_string(&[0], &[CString::new("x").unwrap()]),
         name,
-        "not a String",
+        "is of type Real, not String",
     );
     still_works(&unit, &mut i, 0.0);
 }
