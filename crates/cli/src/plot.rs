@@ -307,16 +307,25 @@ pub(crate) struct Curve<'a> {
     pub band: Option<&'a Envelope>,
 }
 
-/// A tick's label as plotters writes it (at most 5 decimals), without the "-0.0" of a rounding
-/// below zero.
-pub(crate) fn tick(value: &f64) -> String {
-    use plotters::coord::ranged1d::ValueFormatter;
-    let value = if (value * 1e5).round() == 0.0 {
-        0.0
+/// The labels of the ticks of an axis over `range`: as many significant digits as tell ticks a
+/// tenth of the span apart (plotters' own writes at most 5 decimals, so 6.4e-5 and 6.6e-5 kg
+/// both read 0.00007), and 0 for a key point within a billionth of the span of it (plotters'
+/// key points are sums that miss 0).
+pub(crate) fn tick_labels(range: &std::ops::Range<f64>) -> impl Fn(&f64) -> String + use<> {
+    let span = (range.end - range.start).abs();
+    let largest = range.start.abs().max(range.end.abs());
+    let digits = if span > 0.0 && largest > 0.0 {
+        ((largest / (0.1 * span)).log10().ceil().max(0.0) as usize + 1).clamp(2, 9)
     } else {
-        *value
+        3
     };
-    plotters::coord::types::RangedCoordf64::format(&value)
+    move |value| {
+        if value.abs() <= 1e-9 * span {
+            "0".into()
+        } else {
+            significant(*value, digits)
+        }
+    }
 }
 
 /// The least and greatest finite values.
@@ -368,8 +377,8 @@ pub(crate) fn panel(
     c.configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&tick_labels(&(x0..x1)))
+        .y_label_formatter(&tick_labels(&y))
         .draw()
         .map_err(&error)?;
     if let Some(g) = gust {
@@ -789,8 +798,8 @@ fn view(area: &Area, path: &Path, caption: &str, v: &View) -> Result<(), String>
     c.configure_mesh()
         .x_desc(v.labels.0)
         .y_desc(v.labels.1)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&tick_labels(&x_range))
+        .y_label_formatter(&tick_labels(&y_range))
         .draw()
         .map_err(&error)?;
     let mut keys = Vec::new();

@@ -14,7 +14,7 @@ use vifs_master::column_units::{ColumnUnits, is_parameter};
 use vifs_master::format::significant;
 use vifs_master::table::{Column, Table};
 
-use crate::plot::{COLORS, Curve, bounds, failed, padded, panel, tick};
+use crate::plot::{COLORS, Curve, bounds, failed, padded, panel, tick_labels};
 
 /// "name [unit]", or the name alone when its unit is unknown.
 fn with_unit(name: &str, unit: Option<String>) -> String {
@@ -384,7 +384,7 @@ fn colour_bar(
         .y_desc(label)
         .axis_desc_style(("sans-serif", 13))
         .y_labels(8)
-        .y_label_formatter(&tick)
+        .y_label_formatter(&tick_labels(&(low..high)))
         .y_label_style(("sans-serif", 12))
         .draw()
         .map_err(&error)?;
@@ -416,23 +416,24 @@ fn points_chart(
 ) -> Result<(), String> {
     let error = failed(path);
     let (xs, ys): (Vec<f64>, Vec<f64>) = dots.iter().map(|d| d.0).unzip();
+    let (x_range, y_range) = (
+        padded(bounds([xs.as_slice()])),
+        padded(bounds([ys.as_slice()])),
+    );
     let mut c = ChartBuilder::on(area)
         .caption(caption, ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(44)
         .y_label_area_size(80)
-        .build_cartesian_2d(
-            padded(bounds([xs.as_slice()])),
-            padded(bounds([ys.as_slice()])),
-        )
+        .build_cartesian_2d(x_range.clone(), y_range.clone())
         .map_err(&error)?;
     c.configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
         .x_labels(8)
         .y_labels(8)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&tick_labels(&x_range))
+        .y_label_formatter(&tick_labels(&y_range))
         .draw()
         .map_err(&error)?;
     c.draw_series(
