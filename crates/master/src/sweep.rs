@@ -357,12 +357,27 @@ fn unit_samples(sampling: Sampling, samples: usize, dims: usize, seed: u64) -> V
     points
 }
 
-fn scale(u: f64, low: f64, high: f64, ty: VarType) -> f64 {
+/// A unit sample `u` on the range `low..=high` of a factor of type `ty`, the range cut into
+/// `strata` (a Latin hypercube's samples; 1 for Monte Carlo). A whole-valued range of at least
+/// as many values as strata is cut into as many runs of consecutive values, one stratum's sample
+/// a value of its own run, so no two samples take the same value (the same seed twice is the
+/// same flight twice).
+fn scale(u: f64, low: f64, high: f64, ty: VarType, strata: usize) -> f64 {
     if ty == VarType::Real {
-        low + (high - low) * u
-    } else {
-        (low + ((high - low + 1.0) * u).floor()).min(high)
+        return low + (high - low) * u;
     }
+    let values = high - low + 1.0;
+    let n = strata as f64;
+    if strata <= 1 || n > values {
+        return (low + (values * u).floor()).min(high);
+    }
+    let stratum = (u * n).floor().min(n - 1.0);
+    let (first, end) = (
+        (stratum * values / n).floor(),
+        ((stratum + 1.0) * values / n).floor(),
+    );
+    let within = u * n - stratum;
+    (low + first + (within * (end - first)).floor()).min(low + end - 1.0)
 }
 
 /// The result of one design point.
@@ -916,6 +931,10 @@ impl Design {
                 ));
             }
         };
+        let strata = match spec.sampling {
+            Sampling::Lhs => samples,
+            Sampling::Mc => 1,
+        };
         let samples = if ranges.is_empty() {
             vec![Vec::new()]
         } else {
@@ -926,7 +945,7 @@ impl Design {
                         .iter()
                         .zip(u)
                         .map(|(&i, u)| match factors[i].levels {
-                            Levels::Range(low, high) => scale(u, low, high, factors[i].ty),
+                            Levels::Range(low, high) => scale(u, low, high, factors[i].ty, strata),
                             _ => unreachable!("a range factor"),
                         })
                         .collect()
@@ -1446,8 +1465,34 @@ mod tests {
     fn integer_ranges_take_every_whole_value() {
         let mut seen = [0; 4];
         for u in 0..1000 {
-            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer) - 1.0) as usize] += 1;
+            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer, 1) - 1.0) as usize] += 1;
         }
         assert_eq!(seen, [250; 4]);
+    }
+
+    #[test]
+    fn a_latin_hypercube_of_whole_values_takes_each_at_most_once() {
+        for (samples, high) in [(3, 5.0), (64, 1000.0), (7, 7.0), (10, 23.0)] {
+            for seed in 0..20 {
+                let mut values: Vec<i64> = unit_samples(Sampling::Lhs, samples, 1, seed)
+                    .iter()
+                    .map(|u| scale(u[0], 1.0, high, VarType::Integer, samples) as i64)
+                    .collect();
+                assert!(values.iter().all(|&v| (1..=high as i64).contains(&v)));
+                values.sort();
+                values.dedup();
+                assert_eq!(
+                    values.len(),
+                    samples,
+                    "{samples} of 1..={high}, seed {seed}"
+                );
+            }
+        }
+        // more samples than values: every value, some twice
+        let values: Vec<f64> = unit_samples(Sampling::Lhs, 8, 1, 3)
+            .iter()
+            .map(|u| scale(u[0], 1.0, 4.0, VarType::Integer, 8))
+            .collect();
+        assert!((1..=4).all(|v| values.contains(&(v as f64))), "{values:?}");
     }
 }
