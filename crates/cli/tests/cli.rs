@@ -106,7 +106,7 @@ fn user_mistakes_get_one_clear_line() {
         &["simulate", ff, "--set", "body.mass=-1"],
         "outside its range",
     );
-    fails_with(
+    refused_with(
         &["simulate", ff, "--set", "body.mass"],
         "expected component.variable=value",
     );

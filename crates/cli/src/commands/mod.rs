@@ -87,7 +87,7 @@ pub struct RunArgs {
     pub parameter_set: Option<String>,
     /// component.variable=value, applied after the parameter set (in a sweep, under every
     /// run); repeatable.
-    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE")]
+    #[arg(long = "set", value_name = "COMPONENT.VARIABLE=VALUE", value_parser = assignment)]
     pub assignments: Vec<String>,
     /// Send no input derivatives: hold every input over each step, as fmpy and libcosim do.
     #[arg(long)]
@@ -143,6 +143,14 @@ pub fn finite(text: &str) -> Result<f64, String> {
         .ok()
         .filter(|x| x.is_finite())
         .ok_or_else(|| "not a finite number".to_owned())
+}
+
+/// `name=value`: its `=` checked here (a usage error), its name and value against the system.
+fn assignment(text: &str) -> Result<String, String> {
+    match text.split_once('=') {
+        Some((name, _)) if !name.trim().is_empty() => Ok(text.to_owned()),
+        _ => Err("expected component.variable=value or fact=value".to_owned()),
+    }
 }
 
 pub fn positive(text: &str) -> Result<f64, String> {
