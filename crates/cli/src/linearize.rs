@@ -25,7 +25,7 @@ fn component<'a>(system: &'a System, name: &str) -> Result<&'a Component, String
     system.component(name).ok_or_else(|| {
         format!(
             "the package has no component {name}: linearize needs the aero, body and wings \
-             components of a flight system (hover.ssp, free_flight.ssp)"
+             components of a flight system (free_flight, hover, solar_hover, tethered, tunnel)"
         )
     })
 }
