@@ -26,16 +26,26 @@ pub struct Args {
     /// Force arrow length per newton [m/N] (default 10: 1 mN is 10 mm), at most 1e4.
     #[arg(long, default_value_t = 10.0, value_parser = arrow_scale)]
     arrow_scale: f64,
-    #[arg(long, default_value = "flight.glb")]
+    /// The animation, binary glTF 2.0 (a .glb name).
+    #[arg(long, default_value = "flight.glb", value_parser = glb_name)]
     output: PathBuf,
     /// Also write one offline HTML page that plays the flight (the viewer with the .glb
     /// inside it: open it in a browser, nothing is fetched).
     #[arg(long, value_name = "PAGE")]
     html: Option<PathBuf>,
-    /// The viewer page to put the flight in (default: target/viewer/viewer.html of this
-    /// workspace, from `node viewer/build.mjs`).
+    /// The viewer page to put the flight in (default: the wheel's, or target/viewer/viewer.html
+    /// of this workspace, from `node viewer/build.mjs`).
     #[arg(long, requires = "html")]
     viewer: Option<PathBuf>,
+}
+
+/// A .glb name: the animation is binary glTF, which a .gltf name (JSON glTF) would misname.
+fn glb_name(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    match path.extension() {
+        Some(e) if e.eq_ignore_ascii_case("glb") => Ok(path),
+        _ => Err("the animation is binary glTF 2.0: give a name ending in .glb".into()),
+    }
 }
 
 fn arrow_scale(text: &str) -> Result<f64, String> {
