@@ -272,7 +272,7 @@ impl Cache {
             if check(&dir, &digest).is_err() {
                 if let Damage::Changed(how) = &damage {
                     eprintln!(
-                        "warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
+                        "vifs: warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
                         dir.display()
                     );
                 }
