@@ -282,9 +282,7 @@ fn a_unit_differing_by_a_factor_is_converted() {
 fn a_component_replaced_twice_is_refused() {
     let mut choice = replaced("controller", &fmu("FlightController"));
     choice.replacements.push(choice.replacements[0].clone());
-    let e = System::open(&package("hover"), &choice)
-        .err()
-        .expect("refused");
+    let e = System::open(&package("hover"), &choice).expect_err("refused");
     assert!(
         e.to_string().contains("controller is replaced twice"),
         "{e}"

@@ -453,16 +453,15 @@ pub struct Animation {
     pub bytes: usize,
 }
 
-/// The viewer page `node viewer/build.mjs` writes (three.js bundled in): the one beside this
-/// vifs in the wheel (`vifs/viewer/viewer.html` beside `vifs/bin/vifs`), else this workspace's.
+/// The viewer page `node viewer/build.mjs` writes (three.js bundled in): the one shipped beside
+/// this vifs (`target/viewer/` for `target/release/vifs`, the wheel's `vifs/viewer/` for its
+/// `vifs/bin/vifs`), else this workspace's.
 pub fn default_viewer() -> PathBuf {
-    let beside = std::env::current_exe()
-        .ok()
-        .and_then(|exe| Some(exe.parent()?.parent()?.join("viewer/viewer.html")))
-        .filter(|page| page.is_file());
-    beside.unwrap_or_else(|| {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/viewer/viewer.html")
-    })
+    let shipped = crate::commands::shipped("viewer").join("viewer.html");
+    if shipped.is_file() {
+        return shipped;
+    }
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/viewer/viewer.html")
 }
 
 /// The id of the element that carries an embedded flight (viewer/src/main.js reads it).

@@ -314,8 +314,11 @@ pub(crate) struct Curve<'a> {
 pub(crate) fn tick_labels(range: &std::ops::Range<f64>) -> impl Fn(&f64) -> String + use<> {
     let span = (range.end - range.start).abs();
     let largest = range.start.abs().max(range.end.abs());
+    // and at least the integer digits, so that 150 is not written 1.5e2
     let digits = if span > 0.0 && largest > 0.0 {
-        ((largest / (0.1 * span)).log10().ceil().max(0.0) as usize + 1).clamp(2, 9)
+        let apart = (largest / (0.1 * span)).log10().ceil().max(0.0) as usize + 1;
+        let whole = largest.log10().floor().max(0.0) as usize + 1;
+        apart.max(whole).clamp(2, 15)
     } else {
         3
     };
@@ -377,7 +380,7 @@ pub(crate) fn panel(
     c.configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
-        .x_label_formatter(&tick_labels(&(x0..x1)))
+        .x_label_formatter(&tick_labels(&(x0..x1.max(x0 + 1e-12))))
         .y_label_formatter(&tick_labels(&y))
         .draw()
         .map_err(&error)?;
@@ -1056,6 +1059,25 @@ impl<'a> Run<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tick_labels_tell_the_ticks_apart_in_plain_digits_where_they_fit() {
+        let labels = |range: std::ops::Range<f64>, ticks: &[f64]| -> Vec<String> {
+            let f = tick_labels(&range);
+            ticks.iter().map(f).collect()
+        };
+        assert_eq!(labels(0.0..150.0, &[0.0, 20.0, 140.0]), ["0", "20", "140"]);
+        assert_eq!(labels(-50.0..1050.0, &[200.0, 1000.0]), ["200", "1000"]);
+        assert_eq!(
+            labels(100.0..100.1, &[100.02, 100.04]),
+            ["100.02", "100.04"]
+        );
+        assert_eq!(labels(6.4e-5..9.6e-5, &[6.5e-5, 7e-5]), ["6.5e-5", "7e-5"]);
+        assert_eq!(labels(0.0..1.5, &[0.2, 1.4]), ["0.2", "1.4"]);
+        // a key point that misses 0 by a rounding
+        assert_eq!(labels(-3e-3..2e-3, &[1e-19, -1e-3]), ["0", "-0.001"]);
+        assert_eq!(labels(100.5..100.5 + 1e-12, &[100.5]), ["100.5"]);
+    }
     use std::f64::consts::PI;
 
     /// offset + amplitude sin(2 pi f t), and its wingbeat clock cos(2 pi f t) (falling through

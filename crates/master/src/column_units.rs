@@ -90,12 +90,16 @@ impl ColumnUnits {
         found.all(|(u, _)| u == first.0).then_some(first)
     }
 
-    /// The unit of a metric: its signal's over its divisors'.
+    /// The unit of a metric: its signal's (seconds for a time) over its divisors'.
     pub fn metric(&self, metric: &Metric) -> Option<String> {
         let (signal, divisors) = metric.unit_terms();
         let (numerator, md) = match signal {
             Some(s) => self.defined(&s)?,
-            None => return Some("s".into()),
+            None => (
+                "s".to_owned(),
+                self.descriptions()
+                    .find(|md| md.base_units.contains_key("s"))?,
+            ),
         };
         if divisors.is_empty() {
             return Some(numerator);
@@ -118,17 +122,20 @@ impl ColumnUnits {
             }
         }
         exponents.retain(|_, e| e.abs() > 1e-12);
-        let named = self
-            .components
-            .values()
-            .chain(&self.project)
-            .flat_map(|md| &md.base_units)
-            .find(|(_, b)| {
+        // a unit of the SI base units' own scale (not mm, not a percent)
+        let named = self.descriptions().find_map(|md| {
+            md.base_units.iter().find(|(name, b)| {
                 let b: BTreeMap<String, f64> =
                     b.iter().filter(|(_, e)| *e != 0.0).cloned().collect();
-                b == exponents
-            });
+                b == exponents && md.unit_scales.get(*name).is_none_or(|&s| s == (1.0, 0.0))
+            })
+        });
         Some(named.map_or(quotient, |(name, _)| name.clone()))
+    }
+
+    /// The components' model descriptions, then the project's units'.
+    fn descriptions(&self) -> impl Iterator<Item = &ModelDescription> {
+        self.components.values().chain(&self.project)
     }
 }
 
@@ -150,6 +157,9 @@ mod tests {
         assert_eq!(units.column("power").as_deref(), Some("W"));
         assert_eq!(units.column("excursion").as_deref(), Some("m"));
         assert_eq!(units.column("recovery_time").as_deref(), Some("s"));
+        // a time over a speed
+        let per_gust = "recovery:body.position.y<0.001/wind.gust.peak";
+        assert_eq!(units.column(per_gust).as_deref(), Some("s/(m/s)"));
         assert_eq!(units.column("max:body.velocity.x").as_deref(), Some("m/s"));
         // no unit has kg/m: the quotient as it is
         assert_eq!(

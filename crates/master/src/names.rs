@@ -12,7 +12,8 @@ const MOST: usize = 3;
 /// (edits, each an insertion, a deletion, a substitution or a swap of two neighbours: `lenght` is
 /// one from `length`), case aside; near is at most a third of the name's length and at least
 /// one: a typo or two in a long name, one in a short one, never a different word. Where no name
-/// is near, those the name begins (of three characters or more: `cmd.freq` for `cmd.frequency`).
+/// is near, those the name begins, in order (of three characters or more: `cmd.freq` for
+/// `cmd.frequency`).
 pub fn nearest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) -> Vec<&'a str> {
     let name = name.to_lowercase();
     let most = (name.chars().count() / 3).max(1);
@@ -26,7 +27,7 @@ pub fn nearest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         let begun = candidates
             .iter()
             .filter(|c| c.to_lowercase().starts_with(&name));
-        near = begun.map(|&c| (c.len(), c)).collect();
+        near = begun.map(|&c| (0, c)).collect();
     }
     near.sort();
     near.dedup();
@@ -142,6 +143,12 @@ mod tests {
         let commands = ["cmd.frequency", "cmd.amplitude", "cmd.offset"];
         assert_eq!(nearest("cmd.freq", commands), ["cmd.frequency"]);
         assert_eq!(nearest("CMD.AMP", commands), ["cmd.amplitude"]);
+        // every name it begins, not only the shortest
+        let left = ["cmd.left.offset", "cmd.left.amplitude", "cmd.right.offset"];
+        assert_eq!(
+            nearest("cmd.left", left),
+            ["cmd.left.amplitude", "cmd.left.offset"]
+        );
         // too short to abbreviate anything
         assert!(nearest("cm", ["cmd.frequency"]).is_empty());
     }

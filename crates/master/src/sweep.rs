@@ -308,8 +308,12 @@ impl Variants {
 }
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose stream is fixed here, so a
-/// design drawn from a seed is the same in every version and on every machine.
+/// design drawn from a seed is the same on every machine (a table records its design's points,
+/// and a resume of it with another design's is refused).
 struct SplitMix64(u64);
+
+/// Where the stream of a Latin hypercube's whole values starts: the seed xor this.
+const WHOLE_VALUES: u64 = 0x5eed_0fc0_ded0_0d5e;
 
 impl SplitMix64 {
     fn next(&mut self) -> u64 {
@@ -357,27 +361,46 @@ fn unit_samples(sampling: Sampling, samples: usize, dims: usize, seed: u64) -> V
     points
 }
 
-/// A unit sample `u` on the range `low..=high` of a factor of type `ty`, the range cut into
-/// `strata` (a Latin hypercube's samples; 1 for Monte Carlo). A whole-valued range of at least
-/// as many values as strata is cut into as many runs of consecutive values, one stratum's sample
-/// a value of its own run, so no two samples take the same value (the same seed twice is the
-/// same flight twice).
-fn scale(u: f64, low: f64, high: f64, ty: VarType, strata: usize) -> f64 {
+fn scale(u: f64, low: f64, high: f64, ty: VarType) -> f64 {
     if ty == VarType::Real {
-        return low + (high - low) * u;
+        low + (high - low) * u
+    } else {
+        (low + ((high - low + 1.0) * u).floor()).min(high)
     }
-    let values = high - low + 1.0;
-    let n = strata as f64;
-    if strata <= 1 || n > values {
-        return (low + (values * u).floor()).min(high);
+}
+
+/// `n` distinct whole values of `low..=high` (which holds at least `n`), each as likely
+/// (Floyd's algorithm), ascending.
+fn distinct_values(n: usize, low: f64, high: f64, rng: &mut SplitMix64) -> Vec<f64> {
+    let m = (high - low) as usize + 1;
+    let mut chosen = std::collections::BTreeSet::new();
+    for j in m - n..m {
+        let t = rng.below(j + 1);
+        chosen.insert(if chosen.contains(&t) { j } else { t });
     }
-    let stratum = (u * n).floor().min(n - 1.0);
-    let (first, end) = (
-        (stratum * values / n).floor(),
-        ((stratum + 1.0) * values / n).floor(),
-    );
-    let within = u * n - stratum;
-    (low + first + (within * (end - first)).floor()).min(low + end - 1.0)
+    chosen.into_iter().map(|v| low + v as f64).collect()
+}
+
+/// The whole-valued range `low..=high` over the Latin hypercube's unit samples `u` (one per
+/// stratum): where it holds as many values as samples, `u.len()` distinct values each as likely,
+/// the i-th smallest to the sample in the i-th stratum, so no two samples fly the same value (the
+/// same seed twice is the same flight twice); otherwise each sample scaled alone.
+fn whole_values(u: &[f64], low: f64, high: f64, rng: &mut SplitMix64) -> Vec<f64> {
+    let n = u.len();
+    if (n as f64) > high - low + 1.0 {
+        return u
+            .iter()
+            .map(|&u| scale(u, low, high, VarType::Integer))
+            .collect();
+    }
+    let values = distinct_values(n, low, high, rng);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| u[a].total_cmp(&u[b]));
+    let mut out = vec![0.0; n];
+    for (value, &sample) in values.into_iter().zip(&order) {
+        out[sample] = value;
+    }
+    out
 }
 
 /// The result of one design point.
@@ -931,26 +954,30 @@ impl Design {
                 ));
             }
         };
-        let strata = match spec.sampling {
-            Sampling::Lhs => samples,
-            Sampling::Mc => 1,
-        };
         let samples = if ranges.is_empty() {
             vec![Vec::new()]
         } else {
-            unit_samples(spec.sampling, samples, ranges.len(), spec.seed)
-                .into_iter()
-                .map(|u| {
-                    ranges
+            let units = unit_samples(spec.sampling, samples, ranges.len(), spec.seed);
+            // the whole values' own draws, after the unit samples' in the same stream
+            let mut rng = SplitMix64(spec.seed ^ WHOLE_VALUES);
+            let mut points = vec![vec![0.0; ranges.len()]; samples];
+            for (d, &i) in ranges.iter().enumerate() {
+                let Levels::Range(low, high) = factors[i].levels else {
+                    unreachable!("a range factor")
+                };
+                let u: Vec<f64> = units.iter().map(|p| p[d]).collect();
+                let values = match (factors[i].ty, spec.sampling) {
+                    (VarType::Real, _) | (_, Sampling::Mc) => u
                         .iter()
-                        .zip(u)
-                        .map(|(&i, u)| match factors[i].levels {
-                            Levels::Range(low, high) => scale(u, low, high, factors[i].ty, strata),
-                            _ => unreachable!("a range factor"),
-                        })
-                        .collect()
-                })
-                .collect()
+                        .map(|&u| scale(u, low, high, factors[i].ty))
+                        .collect(),
+                    (_, Sampling::Lhs) => whole_values(&u, low, high, &mut rng),
+                };
+                for (point, v) in points.iter_mut().zip(values) {
+                    point[d] = v;
+                }
+            }
+            points
         };
         Ok(Design {
             samples,
@@ -1465,34 +1492,50 @@ mod tests {
     fn integer_ranges_take_every_whole_value() {
         let mut seen = [0; 4];
         for u in 0..1000 {
-            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer, 1) - 1.0) as usize] += 1;
+            seen[(scale(u as f64 / 1000.0, 1.0, 4.0, VarType::Integer) - 1.0) as usize] += 1;
         }
         assert_eq!(seen, [250; 4]);
     }
 
     #[test]
-    fn a_latin_hypercube_of_whole_values_takes_each_at_most_once() {
-        for (samples, high) in [(3, 5.0), (64, 1000.0), (7, 7.0), (10, 23.0)] {
-            for seed in 0..20 {
-                let mut values: Vec<i64> = unit_samples(Sampling::Lhs, samples, 1, seed)
+    fn a_latin_hypercube_of_whole_values_takes_each_at_most_once_each_as_likely() {
+        for (samples, high) in [(3usize, 5.0), (64, 1000.0), (7, 7.0), (7, 10.0)] {
+            let m = high as usize;
+            let mut picked = vec![0usize; m];
+            let designs = 4000;
+            for seed in 0..designs {
+                let u: Vec<f64> = unit_samples(Sampling::Lhs, samples, 1, seed)
                     .iter()
-                    .map(|u| scale(u[0], 1.0, high, VarType::Integer, samples) as i64)
+                    .map(|p| p[0])
                     .collect();
-                assert!(values.iter().all(|&v| (1..=high as i64).contains(&v)));
-                values.sort();
-                values.dedup();
-                assert_eq!(
-                    values.len(),
-                    samples,
-                    "{samples} of 1..={high}, seed {seed}"
+                let values = whole_values(&u, 1.0, high, &mut SplitMix64(seed));
+                // the samples' order kept: the larger the unit sample, the larger the value
+                let mut by_u: Vec<(f64, f64)> = u.iter().copied().zip(values.clone()).collect();
+                by_u.sort_by(|a, b| a.0.total_cmp(&b.0));
+                assert!(by_u.windows(2).all(|w| w[0].1 < w[1].1), "{by_u:?}");
+                for v in values {
+                    picked[v as usize - 1] += 1;
+                }
+            }
+            // each value in n/m of the designs, within 5 standard deviations
+            let p = samples as f64 / m as f64;
+            let sd = (designs as f64 * p * (1.0 - p)).sqrt();
+            for (v, &count) in picked.iter().enumerate() {
+                let expected = designs as f64 * p;
+                assert!(
+                    (count as f64 - expected).abs() <= 5.0 * sd + 1e-9,
+                    "{samples} of 1..={high}: value {} in {count} designs, {expected} expected",
+                    v + 1
                 );
             }
         }
-        // more samples than values: every value, some twice
-        let values: Vec<f64> = unit_samples(Sampling::Lhs, 8, 1, 3)
+        // more samples than values: every value, each twice (8 samples of 4 values)
+        let u: Vec<f64> = unit_samples(Sampling::Lhs, 8, 1, 3)
             .iter()
-            .map(|u| scale(u[0], 1.0, 4.0, VarType::Integer, 8))
+            .map(|p| p[0])
             .collect();
-        assert!((1..=4).all(|v| values.contains(&(v as f64))), "{values:?}");
+        let mut values = whole_values(&u, 1.0, 4.0, &mut SplitMix64(3));
+        values.sort_by(f64::total_cmp);
+        assert_eq!(values, [1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 4.0, 4.0]);
     }
 }

@@ -82,15 +82,20 @@ fn replace(
         .unwrap_or(Path::new("."));
     let mut builder = tempfile::Builder::new();
     #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let any_file = std::fs::Permissions::from_mode(0o666);
-        builder.permissions(std::fs::metadata(path).map_or(any_file, |m| m.permissions()));
-    }
+    builder.permissions(std::os::unix::fs::PermissionsExt::from_mode(0o666));
     let file = builder.tempfile_in(dir).map_err(|source| Error::Io {
         path: dir.to_owned(),
         source,
     })?;
+    if let Ok(old) = std::fs::metadata(path) {
+        // set, not masked by the umask as a file's creation is
+        file.as_file()
+            .set_permissions(old.permissions())
+            .map_err(|source| Error::Io {
+                path: path.to_owned(),
+                source,
+            })?;
+    }
     write(file.as_file())?;
     file.persist(path).map_err(|e| Error::Io {
         path: path.to_owned(),
@@ -389,8 +394,10 @@ mod tests {
         let path = dir.path().join("t.csv");
         table.write_csv(&path).unwrap();
         assert_eq!(mode(&path), mode(&plain));
-        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
-        table.write_csv(&path).unwrap();
-        assert_eq!(mode(&path), 0o640);
+        for kept in [0o640, 0o666] {
+            std::fs::set_permissions(&path, std::fs::Permissions::from_mode(kept)).unwrap();
+            table.write_csv(&path).unwrap();
+            assert_eq!(mode(&path), kept);
+        }
     }
 }
