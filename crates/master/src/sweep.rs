@@ -958,7 +958,7 @@ impl Design {
             vec![Vec::new()]
         } else {
             let units = unit_samples(spec.sampling, samples, ranges.len(), spec.seed);
-            // the whole values' own draws, after the unit samples' in the same stream
+            // the whole values' draws from a stream of their own: the unit samples stay as before
             let mut rng = SplitMix64(spec.seed ^ WHOLE_VALUES);
             let mut points = vec![vec![0.0; ranges.len()]; samples];
             for (d, &i) in ranges.iter().enumerate() {
