@@ -333,7 +333,7 @@ def page(results, path):
         "The model is above every measured force, by 18-49%, with one sign: the assumption responsible is most",
         "likely the steady translational coefficients (measured on a wing started from rest, without the",
         "downwash a hovering wing flies in, which lowers its effective angle of attack), with the unreported",
-        "angle of attack second (40 instead of 45 deg lowers the fit's lift coefficient by 3%, 35 deg by 7%).",
+        "angle of attack second (40 instead of 45 deg lowers the fit's lift coefficient by 2%, 35 deg by 7%).",
         "",
         "| comparison | source | published | simulator | ratio | tolerance | why this tolerance |",
         "| --- | --- | --- | --- | --- | --- | --- |",

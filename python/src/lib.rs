@@ -391,9 +391,21 @@ impl Flight {
 /// nearest names), anything else a `ValueError`.
 fn python_error(error: &Error) -> PyErr {
     match error.kind() {
-        vifs_master::error::Kind::UnknownName => PyKeyError::new_err(error.chain()),
+        vifs_master::error::Kind::UnknownName => unknown_name(error.chain()),
         _ => PyValueError::new_err(error.chain()),
     }
+}
+
+/// `vifs.UnknownName(message)`, the package's `KeyError` that prints its message unquoted (a
+/// plain `KeyError` where the package is not importable).
+fn unknown_name(message: String) -> PyErr {
+    Python::attach(|py| {
+        let class = py.import("vifs").and_then(|m| m.getattr("UnknownName"));
+        match class.map(|c| c.cast_into::<pyo3::types::PyType>()) {
+            Ok(Ok(class)) => PyErr::from_type(class, message),
+            _ => PyKeyError::new_err(message),
+        }
+    })
 }
 
 /// One variable as `describe` gives it: (component.variable, type, causality, variability, unit,

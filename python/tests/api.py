@@ -64,6 +64,7 @@ try:
     raise AssertionError("a mistyped system was found")
 except KeyError as e:
     assert "(did you mean tunnel?)" in str(e), e
+    assert isinstance(e, vifs.UnknownName) and not str(e).startswith(("'", '"')), repr(e)
 # a mistyped parameter: a KeyError with the nearest by the same rule as the command line's,
 # in Python's words (no command-line flag); a value out of range a ValueError
 try:
@@ -71,6 +72,8 @@ try:
     raise AssertionError("a mistyped parameter ran")
 except KeyError as e:
     assert "(did you mean aero.wing.length?)" in str(e) and "--set" not in str(e), e
+    # the message as it is, not quoted as a key's repr
+    assert isinstance(e, vifs.UnknownName) and not str(e).startswith(("'", '"')), repr(e)
 try:
     vifs.simulate("tethered", parameters={"aero.wing.length": -1.0}, stop_time=0.001)
     raise AssertionError("a negative wing length ran")

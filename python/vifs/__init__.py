@@ -33,10 +33,19 @@ __version__: str = _native.VERSION
 _HERE = os.path.dirname(os.path.abspath(__file__))
 
 __all__ = ["__version__", "fmu_path", "ssp_path", "units", "systems", "variables", "simulate", "sweep", "read_table",
-           "RunEnded", "Flight"]
+           "RunEnded", "UnknownName", "Flight"]
 
 PathLike = Union[str, "os.PathLike[str]"]
 Number = Union[bool, int, float, np.number, np.bool_]
+
+
+class UnknownName(KeyError):
+    """A name the system or the package lacks (a component, a variable, a fact, an output, a
+    system), with the nearest names it has: a ``KeyError`` whose text is its message as it is
+    (a plain ``KeyError`` prints its message quoted, as the repr of a key)."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
 
 
 class RunEnded(RuntimeError):
@@ -73,7 +82,7 @@ def _nearest(name: str, names: Iterable[str]) -> str:
 def _shipped(folder: str, extension: str, name: str, names) -> str:
     path = os.path.join(_HERE, folder, name + extension)
     if not os.path.exists(path):
-        raise KeyError(f"vifs ships no {name}{extension}{_nearest(name, names())} (it has: {', '.join(names())})")
+        raise UnknownName(f"vifs ships no {name}{extension}{_nearest(name, names())} (it has: {', '.join(names())})")
     return path
 
 
@@ -171,7 +180,7 @@ def _check_outputs(package: str, names: Optional[list[str]], replace: tuple = ()
     outputs = [n for n, _, causality, _, _, _ in _described(package, replace) if causality == "output"]
     for name in names:
         if not any(fnmatch.fnmatchcase(output, name) for output in outputs):
-            raise KeyError(f"the system has no output {name}{_nearest(name, outputs)}")
+            raise UnknownName(f"the system has no output {name}{_nearest(name, outputs)}")
 
 
 def simulate(

@@ -55,7 +55,7 @@ try:
 except ImportError as e:  # pragma: no cover - the optional extra
     raise ImportError("vifs.gym needs Gymnasium: pip install 'vifs[gym]'") from e
 
-from . import _native, _assignments, _package
+from . import UnknownName, _native, _assignments, _package
 
 __all__ = ["FlightEnv", "FlightVectorEnv", "TASKS", "ACTIONS", "HOLD", "OBSERVATIONS"]
 
@@ -90,7 +90,7 @@ class _Flights:
 
     def __init__(self, task: str, parameter_set: Optional[str], parameters, true_state: bool):
         if task not in TASKS:
-            raise KeyError(f"no task {task!r}: one of {', '.join(TASKS)}")
+            raise UnknownName(f"no task {task!r}: one of {', '.join(TASKS)}")
         spec = TASKS[task]
         self.task, self.spec = task, spec
         self.package = _package(spec["system"])
@@ -129,7 +129,7 @@ class _Flights:
         for n in self.command_names:
             if n.endswith("cmd." + tail):
                 return n
-        raise KeyError(f"the system's wing drive has no cmd.{tail} input")
+        raise UnknownName(f"the system's wing drive has no cmd.{tail} input")
 
     def open(self, external: bool, true_state: bool, leave_out_controller: bool = False):
         stop = self.spec["time_limit"] + 0.05
