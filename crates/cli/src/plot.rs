@@ -1059,6 +1059,7 @@ impl<'a> Run<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn tick_labels_tell_the_ticks_apart_in_plain_digits_where_they_fit() {
@@ -1078,7 +1079,6 @@ mod tests {
         assert_eq!(labels(-3e-3..2e-3, &[1e-19, -1e-3]), ["0", "-0.001"]);
         assert_eq!(labels(100.5..100.5 + 1e-12, &[100.5]), ["100.5"]);
     }
-    use std::f64::consts::PI;
 
     /// offset + amplitude sin(2 pi f t), and its wingbeat clock cos(2 pi f t) (falling through
     /// zero a quarter period in), sampled every h for `wingbeats` periods.

@@ -74,9 +74,9 @@ pub const WINGBEAT_CLOCK: &str = "wings.left.stroke_rate";
 /// The ready-made metrics of a scenario, (column, metric), or None for a name that is none.
 /// Tunnel: the largest offset from the midline, the time from it back to within 1 mm of the
 /// midline (2% of the 0.1 m tunnel's half-width; the gusts take the flights 1.6-5 mm off it, so
-/// 10%, 5 mm, would leave most of them there and time nothing), the mean forward speed. Hover and tethered: lift over weight (whole
-/// wingbeats), the mean electrical power of the drive (0 with the kinematic wings); hover also
-/// the largest distance from the start.
+/// 10%, 5 mm, would leave most of them there and time nothing), the mean forward speed. Hover
+/// and tethered: lift over weight (whole wingbeats), the mean electrical power of the drive (0
+/// with the kinematic wings); hover also the largest distance from the start.
 pub fn preset(name: &str) -> Option<&'static [(&'static str, &'static str)]> {
     const LIFT: (&str, &str) = (
         "lift_weight",

@@ -462,6 +462,15 @@ impl std::fmt::Display for Status {
     }
 }
 
+/// The table's last columns, after the metrics, with their units.
+const LAST_COLUMNS: [(&str, Option<&str>); 5] = [
+    ("status", None),
+    ("crash_time", Some("s")),
+    ("crash_surface", None),
+    ("error", None),
+    ("wall_time", Some("s")),
+];
+
 /// Where on a sweep's CSV row, after the parameters and the metrics, each of the last columns is.
 const STATUS: usize = 1;
 const CRASH_TIME: usize = 2;
@@ -652,12 +661,11 @@ impl Sweep {
         }
         let combinations = variants.iter().map(|v| v.units.len()).collect();
         let design = Design::new(&factors, &spec, combinations)?;
-        let seconds = || Some("s".to_owned());
         let units = std::iter::once(None) // run
             .chain(variants.iter().map(|_| None))
             .chain(factors.iter().map(|f| column_units.variable(&f.name)))
             .chain(metric_list.iter().map(|m| column_units.metric(m)))
-            .chain([None, seconds(), None, None, seconds()]) // status ... wall_time
+            .chain(LAST_COLUMNS.map(|(_, unit)| unit.map(str::to_owned)))
             .collect();
         Ok(Sweep {
             spec,
@@ -751,14 +759,7 @@ impl Sweep {
         names.extend(self.variant_names());
         names.extend(self.parameter_names());
         names.extend(self.metric_names());
-        let last = [
-            "status",
-            "crash_time",
-            "crash_surface",
-            "error",
-            "wall_time",
-        ];
-        names.extend(last.map(String::from));
+        names.extend(LAST_COLUMNS.map(|(name, _)| name.to_owned()));
         names
     }
 
