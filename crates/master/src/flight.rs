@@ -447,10 +447,7 @@ impl Flight {
             return chosen;
         }
         self.halted = Some("a reset failed: call reset again once its cause is fixed".into());
-        for c in self.running.components.iter_mut() {
-            let result = c.instance.reset();
-            c.instance.check(result, "fmi2Reset").map_err(Error::Unit)?;
-        }
+        self.running.reset()?;
         self.running.initialise(&self.system, &self.experiment)?;
         let slots = keep(&mut self.running, &self.initial.0)?;
         self.initial = (slots, Master::of(&self.running, 0, None));

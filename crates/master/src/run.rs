@@ -652,7 +652,7 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
 
 /// Per component, the value references of the inputs it does not read with its resolved
 /// parameters ([`ModelDescription::unread_inputs`]).
-fn unread(resolved: &System) -> Vec<Vec<u32>> {
+pub(crate) fn unread(resolved: &System) -> Vec<Vec<u32>> {
     resolved
         .components
         .iter()
@@ -1108,6 +1108,22 @@ impl Running {
         Ok(())
     }
 
+    /// Every unit back to its instantiated state (`fmi2Reset`), and the master's buffers as a
+    /// new instantiation has them: ready for [`Running::initialise`] with other values, the
+    /// units loaded and instantiated once.
+    pub(crate) fn reset(&mut self) -> Result<(), Error> {
+        for c in self.components.iter_mut() {
+            let result = c.instance.reset();
+            c.instance.check(result, "fmi2Reset").map_err(Error::Unit)?;
+            c.seconds = 0.0;
+        }
+        for buffer in &mut self.buffers {
+            buffer.fill(0.0);
+        }
+        self.last.clear();
+        Ok(())
+    }
+
     /// The present value of a Real variable, by `component.variable`: a name the system lacks
     /// is an [`Error::UnknownName`], a unit failing to give it an [`Error::Unit`].
     fn real(&mut self, name: &str) -> Result<f64, Error> {
@@ -1443,13 +1459,41 @@ pub fn simulate_observed(
             path.display()
         ))));
     }
-    let mut package = Package::open_replaced(path, &options.replacements).map_err(before)?;
-    let experiment = Experiment::of(&package.ssd, options).map_err(before)?;
-    check_cancel(options.cancel.as_ref(), experiment.start).map_err(before)?;
-    let unpacked = unpacked(path, &mut package, options).map_err(before)?;
-    let resolved = resolve(package, &unpacked, options).map_err(before)?;
-    let mut system = Running::new(&resolved, unpacked, options, &experiment).map_err(before)?;
-    system.initialise(&resolved, &experiment).map_err(before)?;
+    let (resolved, mut system, experiment) = prepare(path, options).map_err(before)?;
+    fly(&resolved, &mut system, &experiment, options, observers)
+}
+
+/// The package at `path` opened and resolved under the options, its units loaded and
+/// instantiated at their rates and wired ([`Running::new`]), not yet initialised; and the
+/// experiment's grid.
+pub(crate) fn prepare(
+    path: &Path,
+    options: &Options,
+) -> Result<(System, Running, Experiment), Error> {
+    let mut package = Package::open_replaced(path, &options.replacements)?;
+    let experiment = Experiment::of(&package.ssd, options)?;
+    check_cancel(options.cancel.as_ref(), experiment.start)?;
+    let unpacked = unpacked(path, &mut package, options)?;
+    let resolved = resolve(package, &unpacked, options)?;
+    let running = Running::new(&resolved, unpacked, options, &experiment)?;
+    Ok((resolved, running, experiment))
+}
+
+/// Initialises the units of `system`, instantiated or reset ([`Running::reset`]), with the
+/// values of `resolved`, and runs them over the experiment with the observers: what every run
+/// goes through, whether its units were loaded for it or kept from the run before (a sweep's).
+pub(crate) fn fly(
+    resolved: &System,
+    system: &mut Running,
+    experiment: &Experiment,
+    options: &Options,
+    observers: &mut [&mut dyn Observer],
+) -> Result<Summary, Failure> {
+    let before = |error| Failure {
+        error,
+        stepping: false,
+    };
+    system.initialise(resolved, experiment).map_err(before)?;
     for o in observers.iter_mut() {
         let observed = o.initial(&mut |name| system.real(name));
         observed
@@ -1465,7 +1509,7 @@ pub fn simulate_observed(
         bar
     });
     let wall = Instant::now();
-    let stepped = system.run(&experiment, options, observers, bar.as_ref());
+    let stepped = system.run(experiment, options, observers, bar.as_ref());
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }

@@ -38,7 +38,7 @@ use crate::metrics::{Accumulator, Metric, preset};
 use crate::names::{no_component_nor_fact, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::replace::Replacement;
-use crate::run::{Cancel, Ended, Observer, Options, Unpacked, simulate_observed};
+use crate::run::{Cancel, Ended, Experiment, Observer, Options, Running, Unpacked, unread};
 use crate::ssp::Value;
 use crate::system::{Choice, System};
 use crate::table::{Column, Table};
@@ -504,6 +504,9 @@ pub struct Sweep {
     /// first run and shared by every later one (in this process: each Dask worker process
     /// unpacks once).
     unpacked: Mutex<BTreeMap<Vec<usize>, Arc<Unpacked>>>,
+    /// The systems loaded for the runs so far, each kept for a later run of its combination
+    /// ([`Prepared`]): as many as ran at once.
+    prepared: Mutex<Vec<Prepared>>,
     /// Where the FMUs are unpacked once for every process ([`crate::cache`]); `None`: afresh.
     cache: Option<Cache>,
     /// Set by the front end to stop the sweep ([`Sweep::cancel_on`]).
@@ -676,6 +679,7 @@ impl Sweep {
             notes,
             units,
             unpacked: Mutex::new(BTreeMap::new()),
+            prepared: Mutex::new(Vec::new()),
             cache: Cache::unless(false),
             cancel: None,
         })
@@ -865,32 +869,115 @@ impl Sweep {
         }
         let point = self.point(index);
         let levels = self.combination(index);
-        let mut assignments = self.spec.assignments.clone();
-        for (f, x) in self.factors.iter().zip(&point) {
-            assignments.push(format!("{}={}", f.name, f.text(*x)));
-        }
+        let unpacked = self.unpacked(unpack_dir, &levels)?;
         let options = Options {
             stop_time: self.spec.stop_time,
             step: self.spec.step,
             parameter_set: self.spec.parameter_set.clone(),
-            assignments,
+            assignments: self.spec.assignments.clone(),
             hold_inputs: self.spec.hold_inputs,
             unpack_dir: unpack_dir.map(Path::to_owned),
-            unpacked: Some(self.unpacked(unpack_dir, &levels)?),
+            unpacked: Some(unpacked.clone()),
             replacements: self.replacements(&levels)?,
             max_steps: self.spec.max_steps,
             cancel: self.cancel.clone(),
             ..Options::default()
         };
+        let mut prepared = self.prepared(&levels, &options)?;
+        let assignments: Vec<String> = (self.factors.iter().zip(&point))
+            .map(|(f, x)| format!("{}={}", f.name, f.text(*x)))
+            .collect();
+        prepared.ready(&assignments, unpacked, &options)?;
         let mut accumulator = Accumulator::new(self.metrics.clone());
         let mut recorder = trajectory.map(|path| Recorder::new(path, Selection::default()));
         let mut observers: Vec<&mut dyn Observer> = vec![&mut accumulator];
         if let Some(r) = recorder.as_mut() {
             observers.push(r);
         }
-        let summary =
-            simulate_observed(&self.spec.package, &options, &mut observers).map_err(|f| f.error)?;
+        let Prepared {
+            system,
+            running,
+            experiment,
+            ..
+        } = &mut prepared;
+        // a failed run's units are dropped, not kept for the next
+        let summary = crate::run::fly(system, running, experiment, &options, &mut observers)
+            .map_err(|f| f.error)?;
+        drop(observers);
+        self.prepared
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(prepared);
         Ok((accumulator.values(), summary.ended))
+    }
+
+    /// A system of the combination `levels` kept from an earlier run, else one loaded now.
+    fn prepared(&self, levels: &[usize], options: &Options) -> Result<Prepared, Error> {
+        let kept = {
+            let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
+            let i = kept.iter().position(|p| p.levels == levels);
+            i.map(|i| kept.swap_remove(i))
+        };
+        if let Some(p) = kept {
+            return Ok(p);
+        }
+        let (system, running, experiment) = crate::run::prepare(&self.spec.package, options)?;
+        Ok(Prepared {
+            levels: levels.to_vec(),
+            base: system.components.iter().map(|c| c.given.clone()).collect(),
+            unread: unread(&system),
+            system,
+            running,
+            experiment,
+            used: false,
+        })
+    }
+}
+
+/// A system of one combination of FMUs resolved under the spec's set and assignments, its units
+/// loaded, instantiated and wired: kept from run to run of that combination, so that a run costs
+/// its initialisation and steps, not the package's opening, resolving and loading. Before each
+/// run but its first, every unit is reset (`fmi2Reset`) and given the system's values with the
+/// run's factors, as a new instantiation is: the rows are those of runs loaded each anew.
+struct Prepared {
+    levels: Vec<usize>,
+    system: System,
+    /// Each component's values under the spec alone: a run's factors go over these.
+    base: Vec<Vec<(String, Value)>>,
+    /// The inputs no unit reads under the values the links were made for ([`unread`]).
+    unread: Vec<Vec<u32>>,
+    running: Running,
+    experiment: Experiment,
+    /// Whether a run has used the units since they were instantiated.
+    used: bool,
+}
+
+impl Prepared {
+    /// The system's values with the run's `assignments` over them (checked as the spec's are),
+    /// and the units ready to be initialised with them: reset after an earlier run, or loaded
+    /// anew where the values change which inputs are read (so the links).
+    fn ready(
+        &mut self,
+        assignments: &[String],
+        unpacked: Arc<Unpacked>,
+        options: &Options,
+    ) -> Result<(), Error> {
+        for (c, base) in self.system.components.iter_mut().zip(&self.base) {
+            c.given.clone_from(base);
+        }
+        for assignment in assignments {
+            self.system.assign(assignment)?;
+        }
+        let unread = unread(&self.system);
+        if unread != self.unread {
+            self.running = Running::new(&self.system, unpacked, options, &self.experiment)?;
+            (self.unread, self.used) = (unread, false);
+        }
+        if self.used {
+            self.running.reset()?;
+        }
+        self.used = true;
+        Ok(())
     }
 }
 

@@ -457,7 +457,7 @@ impl System {
 
     /// Layer 5: one `component.variable=value` or `fact=value` (`--set`, Python's
     /// `parameters`); a name the system lacks is its own kind of error (Python's KeyError).
-    fn assign(&mut self, assignment: &str) -> Result<(), Error> {
+    pub(crate) fn assign(&mut self, assignment: &str) -> Result<(), Error> {
         let bad = |e: String| format!("{assignment}: {e}");
         let (name, text) = assignment.split_once('=').ok_or_else(|| {
             Error::Parameter(bad("expected component.variable=value or fact=value".into()))
