@@ -904,11 +904,20 @@ impl Sweep {
         let summary = crate::run::fly(system, running, experiment, &options, &mut observers)
             .map_err(|f| f.error)?;
         drop(observers);
-        self.prepared
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push(prepared);
+        self.keep(prepared);
         Ok((accumulator.values(), summary.ended))
+    }
+
+    /// Keeps `prepared` for a later run. A sweep over many FMUs runs their combinations one
+    /// after the other: the oldest kept go once there are more than the runs that go on at once
+    /// would need.
+    fn keep(&self, prepared: Prepared) {
+        let most = 2 * std::thread::available_parallelism().map_or(8, usize::from);
+        let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
+        if kept.len() >= most {
+            kept.remove(0);
+        }
+        kept.push(prepared);
     }
 
     /// A system of the combination `levels` kept from an earlier run, else one loaded now.
@@ -916,7 +925,7 @@ impl Sweep {
         let kept = {
             let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
             let i = kept.iter().position(|p| p.levels == levels);
-            i.map(|i| kept.swap_remove(i))
+            i.map(|i| kept.remove(i))
         };
         if let Some(p) = kept {
             return Ok(p);
