@@ -1,7 +1,8 @@
 //! Start-up and the sweep's cost per flight, side by side in one run, with the cache of unpacked
 //! FMUs and without (`--no-cache`): `vifs simulate` from opening the package to its first step
 //! (in-process, each run on a new thread as a new process would start it, and a second run on
-//! the same thread as a sweep's next run does), what the cache's hashing costs of it (the key
+//! the same thread, which finds the units' models built by the first; a sweep's next run starts
+//! on the units kept from its last, in well under a millisecond), what the cache's hashing costs of it (the key
 //! of each FMU archive, the check of each entry's files), one-step `vifs simulate` processes
 //! end to end, and a tunnel study of `SWEEP_RUNS` flights (default 1000; 0 skips it) on every
 //! core, as `vifs sweep target/ssp/tunnel.ssp --vary wind.gust.peak=0.5:1.5 --samples N`.
@@ -172,7 +173,7 @@ fn in_process(package: &Path) {
         best_median((0..REPEATS).map(|_| start_up(package, no_cache)).collect())
     };
     row(
-        "open to first step, next run on the same thread (as a sweep's)",
+        "open to first step, next run on the same thread (the models built by the run before)",
         on_one_thread(false),
         on_one_thread(true),
     );
