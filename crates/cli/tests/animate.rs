@@ -372,3 +372,40 @@ fn without_its_package_the_insect_is_the_one_the_mfi_set_describes() {
     let built_in = vifs_cli::animate::default_geometry(&results).unwrap();
     assert_eq!(format!("{built_in:?}"), format!("{packaged:?}"));
 }
+
+#[test]
+fn a_run_drawn_as_another_insect_is_warned_of() {
+    let out = root().join("target/test-output/animate/another_insect");
+    std::fs::create_dir_all(&out).unwrap();
+    let (csv, glb) = (out.join("robobee.csv"), out.join("robobee.glb"));
+    let vifs = env!("CARGO_BIN_EXE_vifs");
+    let package = root().join("target/ssp/hover.ssp");
+    let package = package.to_str().unwrap();
+    let simulated = Command::new(vifs)
+        .args(["simulate", package, "--parameter-set", "RoboBee"])
+        .args(["--stop-time", "0.02", "--output", csv.to_str().unwrap()])
+        .status()
+        .unwrap();
+    assert!(simulated.success());
+    let animate = |set: Option<&str>| {
+        let mut command = Command::new(vifs);
+        command.args(["animate", csv.to_str().unwrap(), "--package", package]);
+        command.args(["--output", glb.to_str().unwrap()]);
+        if let Some(set) = set {
+            command.args(["--parameter-set", set]);
+        }
+        let run = command.output().unwrap();
+        assert!(run.status.success(), "{run:?}");
+        String::from_utf8(run.stderr).unwrap()
+    };
+    // the RoboBee flaps at 120 Hz, the package's default (the MFI) at 150, Drosophila at 218
+    let default = animate(None);
+    assert!(
+        default
+            .contains("flapped at 120 Hz, the insect drawn (the package's default set) at 150 Hz")
+            && default.contains("--parameter-set"),
+        "{default}"
+    );
+    assert!(animate(Some("Drosophila")).contains("(the set Drosophila) at 218 Hz"));
+    assert_eq!(animate(Some("RoboBee")), "");
+}

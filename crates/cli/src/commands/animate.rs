@@ -5,8 +5,9 @@ use std::path::PathBuf;
 
 use vifs_master::format::quantity;
 use vifs_master::system::{Choice, System};
+use vifs_master::table::Results;
 
-use super::{positive, system};
+use super::{eprintln_quietly, positive, system};
 use crate::animate::{self, MAX_ARROW_SCALE};
 use crate::exit::Failure;
 
@@ -20,7 +21,8 @@ pub struct Args {
     /// and the tunnel (default: the MFI with the units' defaults, no walls).
     #[arg(long, value_parser = system)]
     package: Option<PathBuf>,
-    /// The parameter set the run used (default: the package's).
+    /// The parameter set the run used (default: the package's); a run whose controller flapped
+    /// at another frequency than this set's is warned of, as another insect's.
     #[arg(long)]
     parameter_set: Option<String>,
     /// Force arrow length per newton [m/N] (default 10: 1 mN is 10 mm), at most 1e4.
@@ -37,6 +39,29 @@ pub struct Args {
     /// of this workspace, from `node viewer/build.mjs`).
     #[arg(long, requires = "html")]
     viewer: Option<PathBuf>,
+}
+
+/// A warning where the results flap at another frequency than the system's FlightController
+/// commands with the set drawn: the run flew another insect (parameter set) than the one drawn,
+/// whose wings and body would be drawn on its motion. Runs without the controller's commands
+/// in their results are not checked.
+fn another_insect(system: &System, results: &Results, set: Option<&str>) -> Option<String> {
+    let controller = system.unit("FlightController")?;
+    let flown = *results
+        .get(&format!("{}.cmd.frequency", controller.name))?
+        .first()?;
+    let drawn = controller.number("wingbeat.frequency").ok()?;
+    ((flown - drawn).abs() > 1e-9 * drawn.abs()).then(|| {
+        format!(
+            "warning: the run flapped at {}, the insect drawn ({}) at {}: it flew another \
+             insect; give the run's --parameter-set to draw it",
+            quantity(flown, "Hz"),
+            set.map_or("the package's default set".into(), |s| format!(
+                "the set {s}"
+            )),
+            quantity(drawn, "Hz"),
+        )
+    })
 }
 
 /// A .glb name: the animation is binary glTF, which a .gltf name (JSON glTF) would misname.
@@ -59,10 +84,14 @@ fn arrow_scale(text: &str) -> Result<f64, String> {
 pub fn run(args: Args, out: &mut impl Write) -> Result<(), Failure> {
     let results = vifs_master::table::read_results(&args.csv)?;
     let geometry = match &args.package {
-        Some(package) => animate::geometry(&System::open(
-            package,
-            &Choice::set(args.parameter_set.clone()),
-        )?)?,
+        Some(package) => {
+            let system = System::open(package, &Choice::set(args.parameter_set.clone()))?;
+            if let Some(warning) = another_insect(&system, &results, args.parameter_set.as_deref())
+            {
+                eprintln_quietly(&warning);
+            }
+            animate::geometry(&system)?
+        }
         None => animate::default_geometry(&results)?,
     };
     let output = &args.output;
