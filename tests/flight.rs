@@ -282,6 +282,17 @@ fn bad_input_is_refused_with_its_fix() {
         .unwrap_err();
     assert_eq!(unknown.kind(), Kind::UnknownName);
     assert!(unknown.to_string().contains("body.mass"), "{unknown}");
+    // the links were made for the inputs the controller reads on its sensors
+    let truth = [(
+        "controller.use_ground_truth".to_owned(),
+        Value::Boolean(true),
+    )];
+    let rewired = flight.reset(None, &truth).unwrap_err();
+    assert_eq!(rewired.kind(), Kind::Parameter);
+    assert!(
+        rewired.to_string().contains("open a flight with them"),
+        "{rewired}"
+    );
     // refused before any unit was touched: the flight flies on
     flight.step(None, 1).unwrap();
     let other = open(Controller::External, false).state().unwrap();

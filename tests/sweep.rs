@@ -5,7 +5,15 @@
 mod common;
 
 use common::*;
+use vifs_master::metrics::{Accumulator, Metric};
+use vifs_master::run::{Options, simulate_observed};
 use vifs_master::sweep::{Row, Spec, Status, Sweep};
+
+const METRICS: [&str; 3] = [
+    "peak=max:body.position.y",
+    "x=final:body.position.x",
+    "speed=mean:body.velocity.x",
+];
 
 fn spec() -> Spec {
     let package = root().join("target/ssp/tunnel.ssp");
@@ -15,42 +23,73 @@ fn spec() -> Spec {
     );
     Spec {
         package,
-        // a 20 m/s gust blows the MFI into the left wall at 0.38 s; flying on the true state
-        // the controller reads the body's outputs in place of its sensors (other links)
+        // the first factor varies slowest: three runs on the sensors, then three on the true
+        // state (the controller reads the body's outputs in place of its sensors: other links);
+        // a 20 m/s gust blows the MFI into the left wall at 0.38 s, and the run after it is
+        // flown on the same units, reset
         vary: vec![
-            "wind.gust.peak=1.0,20.0,1.5".into(),
             "controller.use_ground_truth=0:1:2".into(),
+            "wind.gust.peak=1.0,20.0,1.5".into(),
         ],
+        metrics: METRICS.map(String::from).to_vec(),
         stop_time: Some(0.45),
         ..Spec::default()
     }
 }
 
 /// What a row says of its run, its wall time left out; NaN compared by its bits.
-fn outcome(row: &Row) -> (Vec<u64>, Status, u64, String, String) {
+fn outcome(row: &Row) -> (Vec<u64>, Status, u64) {
     (
         row.metrics.iter().map(|x| x.to_bits()).collect(),
         row.status,
         row.crash_time.to_bits(),
-        row.crash_surface.clone(),
-        row.error.clone(),
     )
+}
+
+/// The run of `row` loaded anew, as `vifs simulate --set` flies it: its metrics and where it
+/// ended.
+fn anew(spec: &Spec, row: &Row) -> (Vec<u64>, Status, u64) {
+    let [truth, peak] = row.parameters[..] else {
+        panic!("{:?}", row.parameters)
+    };
+    let options = Options {
+        stop_time: spec.stop_time,
+        assignments: vec![
+            format!("controller.use_ground_truth={}", truth != 0.0),
+            format!("wind.gust.peak={peak:?}"),
+        ],
+        ..Options::default()
+    };
+    let metrics = METRICS.map(|m| Metric::parse(m).unwrap()).to_vec();
+    let mut accumulator = Accumulator::new(metrics);
+    let summary = simulate_observed(&spec.package, &options, &mut [&mut accumulator]).unwrap();
+    let (status, time) = match summary.ended {
+        Some(ended) => (Status::Crashed, ended.time),
+        None => (Status::Ok, f64::NAN),
+    };
+    let values = accumulator.values().iter().map(|x| x.to_bits()).collect();
+    (values, status, time.to_bits())
 }
 
 #[test]
 fn a_sweeps_runs_on_kept_units_give_the_rows_of_runs_loaded_anew() {
-    let sweep = Sweep::new(spec()).unwrap();
+    let spec = spec();
+    let sweep = Sweep::new(spec.clone()).unwrap();
     assert_eq!(sweep.len(), 6);
-    // one after the other on this thread: each run after the first on the units of the one before
+    // one after the other on this thread: each run after the first of each wiring on the units
+    // of the one before
     let kept: Vec<Row> = (0..sweep.len())
         .map(|i| sweep.run_point(i, None, None))
         .collect();
-    let crashed = kept.iter().filter(|r| r.status == Status::Crashed).count();
-    assert_eq!(crashed, 2, "the 20 m/s gust ends both its runs on a wall");
-    assert!(kept.iter().all(|r| r.status != Status::Failed), "{kept:?}");
+    let statuses: Vec<Status> = kept.iter().map(|r| r.status).collect();
+    use Status::{Crashed, Ok};
+    assert_eq!(statuses, [Ok, Crashed, Ok, Ok, Crashed, Ok], "{kept:?}");
     for (i, row) in kept.iter().enumerate() {
-        // a sweep of its own for each run: its units loaded for it
-        let anew = Sweep::new(spec()).unwrap().run_point(i, None, None);
-        assert_eq!(outcome(row), outcome(&anew), "run {i}");
+        assert_eq!(outcome(row), anew(&spec, row), "run {i}");
+    }
+    // and again, the wirings alternating: each run's units reset from the run of the other
+    let alternating = [0, 3, 1, 4, 2, 5].map(|i| sweep.run_point(i, None, None));
+    for row in &alternating {
+        assert_eq!(outcome(row), outcome(&kept[row.run]), "run {}", row.run);
     }
 }

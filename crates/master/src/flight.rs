@@ -188,6 +188,9 @@ pub struct Flight {
     /// Per component, the values the system gave it when opened (a reset's parameters go over
     /// these).
     base: Vec<Vec<(String, Value)>>,
+    /// The inputs no unit reads with the values the flight was opened with, which its links
+    /// leave out ([`crate::run::unread`]): a reset may not change them.
+    unread: Vec<Vec<u32>>,
     options: Options,
     controller: Controller,
     experiment: Experiment,
@@ -379,7 +382,7 @@ impl Flight {
             options.start_commands.as_deref(),
             &command_names,
         )?;
-        let base = system.components.iter().map(|c| c.given.clone()).collect();
+        let base = system.given();
         for (name, value) in &start_commands {
             system.set(name, value)?;
         }
@@ -389,6 +392,7 @@ impl Flight {
             id: FLIGHTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             free: Free::default(),
             base,
+            unread: crate::run::unread(&system),
             start_commands,
             wingbeat_steps: wingbeat_steps(&system, experiment.step),
             running,
@@ -432,18 +436,11 @@ impl Flight {
         seed: Option<i64>,
         parameters: &[(String, Value)],
     ) -> Result<(), Error> {
-        let given: Vec<_> = self
-            .system
-            .components
-            .iter()
-            .map(|c| c.given.clone())
-            .collect();
+        let given = self.system.given();
         let chosen = self.choose(seed, parameters);
         if chosen.is_err() {
             // refused before any unit was touched: the flight stays as it was
-            for (c, given) in self.system.components.iter_mut().zip(given) {
-                c.given = given;
-            }
+            self.system.give_back(&given);
             return chosen;
         }
         self.halted = Some("a reset failed: call reset again once its cause is fixed".into());
@@ -457,9 +454,7 @@ impl Flight {
 
     /// The system's values, the seed on every noise seed, then the parameters.
     fn choose(&mut self, seed: Option<i64>, parameters: &[(String, Value)]) -> Result<(), Error> {
-        for (c, base) in self.system.components.iter_mut().zip(&self.base) {
-            c.given = base.clone();
-        }
+        self.system.give_back(&self.base);
         if let Some(seed) = seed {
             let value = i32::try_from(seed).map_err(|_| {
                 Error::Parameter(format!(
@@ -485,6 +480,14 @@ impl Flight {
         }
         for (name, value) in self.start_commands.iter().chain(parameters) {
             self.system.set(name, value)?;
+        }
+        if crate::run::unread(&self.system) != self.unread {
+            return Err(Error::Parameter(
+                "the parameters change which inputs the units read (as \
+                 controller.use_ground_truth does), and the flight's connections were made for \
+                 those it was opened with: open a flight with them"
+                    .into(),
+            ));
         }
         Ok(())
     }

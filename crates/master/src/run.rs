@@ -94,7 +94,7 @@ pub fn check_cancel(cancel: Option<&Cancel>, time: f64) -> Result<(), Error> {
 }
 
 /// A package's FMUs unpacked once and loaded, shared read-only by many runs (a sweep's threads):
-/// each run instantiates fresh instances from them. The folders go when the last run holding
+/// the runs instantiate their instances from them. The folders go when the last run holding
 /// them ends. FMI 2.0 lets a library hold many instances at once (section 2.1.1), each with its
 /// own state; the units keep none of their own outside an instance. A source that several
 /// components share is unpacked once.
@@ -1119,6 +1119,9 @@ impl Running {
         }
         for buffer in &mut self.buffers {
             buffer.fill(0.0);
+        }
+        for link in &mut self.links {
+            link.transfer.forget();
         }
         self.last.clear();
         Ok(())

@@ -238,10 +238,17 @@ impl Slave {
     }
 
     /// `fmi2Reset`: back to the instantiated state, the values given before initialization
-    /// forgotten (FMI 2.0 section 2.1.6).
+    /// forgotten (FMI 2.0 section 2.1.6); what the instance logged before is no reason for what
+    /// fails after.
     pub fn reset(&mut self) -> Outcome {
         // SAFETY: the instance's own component (not NULL: checked at instantiation; freed only in Drop).
-        outcome(unsafe { self.binding.fmi2Reset(self.component) })
+        let result = outcome(unsafe { self.binding.fmi2Reset(self.component) });
+        if result.is_ok()
+            && let Ok(mut last) = self.log.last_problem.lock()
+        {
+            *last = None;
+        }
+        result
     }
 
     /// Keeps the instance's FMU state in the FMU's memory (`fmi2GetFMUstate`), in `slot` (one of

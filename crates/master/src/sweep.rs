@@ -38,7 +38,9 @@ use crate::metrics::{Accumulator, Metric, preset};
 use crate::names::{no_component_nor_fact, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::replace::Replacement;
-use crate::run::{Cancel, Ended, Experiment, Observer, Options, Running, Unpacked, unread};
+use crate::run::{
+    Cancel, Ended, Experiment, Observer, Options, Running, Unpacked, fly, prepare, unread,
+};
 use crate::ssp::Value;
 use crate::system::{Choice, System};
 use crate::table::{Column, Table};
@@ -505,8 +507,10 @@ pub struct Sweep {
     /// unpacks once).
     unpacked: Mutex<BTreeMap<Vec<usize>, Arc<Unpacked>>>,
     /// The systems loaded for the runs so far, each kept for a later run of its combination
-    /// ([`Prepared`]): as many as ran at once.
+    /// ([`Prepared`]): as many as ran at once, at most [`Sweep::kept_at_most`].
     prepared: Mutex<Vec<Prepared>>,
+    /// Twice the threads runs may take at once: the rayon pool's and the cores.
+    kept_at_most: usize,
     /// Where the FMUs are unpacked once for every process ([`crate::cache`]); `None`: afresh.
     cache: Option<Cache>,
     /// Set by the front end to stop the sweep ([`Sweep::cancel_on`]).
@@ -680,6 +684,8 @@ impl Sweep {
             units,
             unpacked: Mutex::new(BTreeMap::new()),
             prepared: Mutex::new(Vec::new()),
+            kept_at_most: 2 * rayon::current_num_threads()
+                .max(std::thread::available_parallelism().map_or(1, usize::from)),
             cache: Cache::unless(false),
             cancel: None,
         })
@@ -883,11 +889,11 @@ impl Sweep {
             cancel: self.cancel.clone(),
             ..Options::default()
         };
-        let mut prepared = self.prepared(&levels, &options)?;
         let assignments: Vec<String> = (self.factors.iter().zip(&point))
             .map(|(f, x)| format!("{}={}", f.name, f.text(*x)))
             .collect();
-        prepared.ready(&assignments, unpacked, &options)?;
+        let mut prepared = self.take_prepared(&levels, &options)?;
+        let wired = prepared.ready(&assignments, unpacked, &options)?;
         let mut accumulator = Accumulator::new(self.metrics.clone());
         let mut recorder = trajectory.map(|path| Recorder::new(path, Selection::default()));
         let mut observers: Vec<&mut dyn Observer> = vec![&mut accumulator];
@@ -896,32 +902,24 @@ impl Sweep {
         }
         let Prepared {
             system,
-            running,
+            wirings,
             experiment,
             ..
         } = &mut prepared;
         // a failed run's units are dropped, not kept for the next
-        let summary = crate::run::fly(system, running, experiment, &options, &mut observers)
-            .map_err(|f| f.error)?;
+        let running = &mut wirings[wired].running;
+        let summary =
+            fly(system, running, experiment, &options, &mut observers).map_err(|f| f.error)?;
         drop(observers);
-        self.keep(prepared);
+        // units of one's own are not kept: their fmi2Reset is theirs to get right
+        if options.replacements.is_empty() {
+            self.put_back(prepared);
+        }
         Ok((accumulator.values(), summary.ended))
     }
 
-    /// Keeps `prepared` for a later run. A sweep over many FMUs runs their combinations one
-    /// after the other: the oldest kept go once there are more than the runs that go on at once
-    /// would need.
-    fn keep(&self, prepared: Prepared) {
-        let most = 2 * std::thread::available_parallelism().map_or(8, usize::from);
-        let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
-        if kept.len() >= most {
-            kept.remove(0);
-        }
-        kept.push(prepared);
-    }
-
     /// A system of the combination `levels` kept from an earlier run, else one loaded now.
-    fn prepared(&self, levels: &[usize], options: &Options) -> Result<Prepared, Error> {
+    fn take_prepared(&self, levels: &[usize], options: &Options) -> Result<Prepared, Error> {
         let kept = {
             let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
             let i = kept.iter().position(|p| p.levels == levels);
@@ -930,63 +928,96 @@ impl Sweep {
         if let Some(p) = kept {
             return Ok(p);
         }
-        let (system, running, experiment) = crate::run::prepare(&self.spec.package, options)?;
+        let (system, running, experiment) = prepare(&self.spec.package, options)?;
         Ok(Prepared {
             levels: levels.to_vec(),
-            base: system.components.iter().map(|c| c.given.clone()).collect(),
-            unread: unread(&system),
+            base: system.given(),
+            wirings: vec![Wiring {
+                unread: unread(&system),
+                running,
+                needs_reset: false,
+            }],
             system,
-            running,
             experiment,
-            used: false,
         })
+    }
+
+    /// Keeps `prepared` for a later run. A sweep over many FMUs runs their combinations one
+    /// after the other: the oldest kept go once there are more than the runs that go on at once
+    /// need ([`Sweep::kept_at_most`]).
+    fn put_back(&self, prepared: Prepared) {
+        let evicted = {
+            let mut kept = self.prepared.lock().unwrap_or_else(|e| e.into_inner());
+            let evicted = (kept.len() >= self.kept_at_most).then(|| kept.remove(0));
+            kept.push(prepared);
+            evicted
+        };
+        // its units freed with the pool unlocked
+        drop(evicted);
     }
 }
 
 /// A system of one combination of FMUs resolved under the spec's set and assignments, its units
 /// loaded, instantiated and wired: kept from run to run of that combination, so that a run costs
 /// its initialisation and steps, not the package's opening, resolving and loading. Before each
-/// run but its first, every unit is reset (`fmi2Reset`) and given the system's values with the
-/// run's factors, as a new instantiation is: the rows are those of runs loaded each anew.
+/// run but its first, every unit is reset (`fmi2Reset`, which FMI 2.0 defines as the state after
+/// instantiation) and given the system's values with the run's factors: the rows are those of
+/// runs loaded each anew (tests/sweep.rs).
 struct Prepared {
     levels: Vec<usize>,
     system: System,
     /// Each component's values under the spec alone: a run's factors go over these.
     base: Vec<Vec<(String, Value)>>,
-    /// The inputs no unit reads under the values the links were made for ([`unread`]).
+    /// The units instantiated so far, one set for each set of inputs left unread.
+    wirings: Vec<Wiring>,
+    experiment: Experiment,
+}
+
+/// The units of a [`Prepared`] system wired for the inputs its values leave unread
+/// ([`unread`]: the links leave them out), as a Boolean factor (the controller flying on the
+/// true state) may change them from run to run.
+struct Wiring {
     unread: Vec<Vec<u32>>,
     running: Running,
-    experiment: Experiment,
-    /// Whether a run has used the units since they were instantiated.
-    used: bool,
+    /// A run has used the units since they were instantiated or reset.
+    needs_reset: bool,
 }
 
 impl Prepared {
     /// The system's values with the run's `assignments` over them (checked as the spec's are),
-    /// and the units ready to be initialised with them: reset after an earlier run, or loaded
-    /// anew where the values change which inputs are read (so the links).
+    /// and units wired for them ready to be initialised with them (reset after an earlier run,
+    /// or instantiated now): their index in [`Prepared::wirings`]. Units whose reset fails are
+    /// instantiated anew.
     fn ready(
         &mut self,
         assignments: &[String],
         unpacked: Arc<Unpacked>,
         options: &Options,
-    ) -> Result<(), Error> {
-        for (c, base) in self.system.components.iter_mut().zip(&self.base) {
-            c.given.clone_from(base);
-        }
+    ) -> Result<usize, Error> {
+        self.system.give_back(&self.base);
         for assignment in assignments {
             self.system.assign(assignment)?;
         }
         let unread = unread(&self.system);
-        if unread != self.unread {
-            self.running = Running::new(&self.system, unpacked, options, &self.experiment)?;
-            (self.unread, self.used) = (unread, false);
-        }
-        if self.used {
-            self.running.reset()?;
-        }
-        self.used = true;
-        Ok(())
+        let found = self.wirings.iter().position(|w| w.unread == unread);
+        let i = match found {
+            Some(i) if !self.wirings[i].needs_reset || self.wirings[i].running.reset().is_ok() => i,
+            found => {
+                let running = Running::new(&self.system, unpacked, options, &self.experiment)?;
+                let wiring = Wiring {
+                    unread,
+                    running,
+                    needs_reset: false,
+                };
+                match found {
+                    Some(i) => self.wirings[i] = wiring,
+                    None => self.wirings.push(wiring),
+                }
+                found.unwrap_or(self.wirings.len() - 1)
+            }
+        };
+        self.wirings[i].needs_reset = true;
+        Ok(i)
     }
 }
 

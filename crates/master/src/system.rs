@@ -357,6 +357,19 @@ impl System {
         self.components.iter().find(|c| c.name == name)
     }
 
+    /// Every component's values as given so far, for [`System::give_back`].
+    pub(crate) fn given(&self) -> Vec<Vec<(String, Value)>> {
+        self.components.iter().map(|c| c.given.clone()).collect()
+    }
+
+    /// Every component's values back to those [`System::given`] returned: what a run's own
+    /// values (a reset's, a sweep run's factors) then go over.
+    pub(crate) fn give_back(&mut self, given: &[Vec<(String, Value)>]) {
+        for (c, values) in self.components.iter_mut().zip(given) {
+            c.given.clone_from(values);
+        }
+    }
+
     /// The first component that is an instance of the unit `model_identifier`.
     pub fn unit(&self, model_identifier: &str) -> Option<&Component> {
         self.components
