@@ -1437,6 +1437,22 @@ impl std::fmt::Display for Failure {
     }
 }
 
+impl Failure {
+    fn before(error: Error) -> Failure {
+        Failure {
+            error,
+            stepping: false,
+        }
+    }
+
+    fn during(error: Error) -> Failure {
+        Failure {
+            error,
+            stepping: true,
+        }
+    }
+}
+
 impl std::error::Error for Failure {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         self.error.source()
@@ -1449,20 +1465,16 @@ pub fn simulate_observed(
     options: &Options,
     observers: &mut [&mut dyn Observer],
 ) -> Result<Summary, Failure> {
-    let before = |error| Failure {
-        error,
-        stepping: false,
-    };
     if let Some(u) = &options.unpacked
         && u.package != path
     {
-        return Err(before(Error::Package(format!(
+        return Err(Failure::before(Error::Package(format!(
             "the unpacked FMUs are of {}, not of {}",
             u.package.display(),
             path.display()
         ))));
     }
-    let (resolved, mut system, experiment) = prepare(path, options).map_err(before)?;
+    let (resolved, mut system, experiment) = prepare(path, options).map_err(Failure::before)?;
     fly(&resolved, &mut system, &experiment, options, observers)
 }
 
@@ -1492,16 +1504,14 @@ pub(crate) fn fly(
     options: &Options,
     observers: &mut [&mut dyn Observer],
 ) -> Result<Summary, Failure> {
-    let before = |error| Failure {
-        error,
-        stepping: false,
-    };
-    system.initialise(resolved, experiment).map_err(before)?;
+    system
+        .initialise(resolved, experiment)
+        .map_err(Failure::before)?;
     for o in observers.iter_mut() {
         let observed = o.initial(&mut |name| system.real(name));
         observed
             .and_then(|()| o.start(&system.columns))
-            .map_err(before)?;
+            .map_err(Failure::before)?;
     }
     let bar = options.progress.then(|| {
         let bar = indicatif::ProgressBar::new(experiment.steps as u64);
@@ -1518,13 +1528,9 @@ pub(crate) fn fly(
     }
     // every observer finishes, the run failed or not, so a recorder keeps what it has
     let finished: Result<Vec<()>, Error> = observers.iter_mut().map(|o| o.finish()).collect();
-    let during = |error| Failure {
-        error,
-        stepping: true,
-    };
-    let ended = stepped.map_err(during)?;
-    finished.map_err(during)?;
-    system.terminate().map_err(during)?;
+    let ended = stepped.map_err(Failure::during)?;
+    finished.map_err(Failure::during)?;
+    system.terminate().map_err(Failure::during)?;
     let (steps, stop_time) = match &ended {
         Some((ended, steps)) => (*steps, ended.time),
         None => (experiment.steps, experiment.stop),
