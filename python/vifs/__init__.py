@@ -331,7 +331,8 @@ def sweep(
     or a scenario's name (default: the system's).
 
     Where it runs: with ``client`` None, on ``jobs`` threads of this process (default: every
-    core; a run holds no GIL, and the runs share the units unpacked once). With ``output`` (a
+    core; a run holds no GIL, the runs share the units unpacked once, and a run flies on the
+    units an earlier one loaded, each unit reset). With ``output`` (a
     path stem), the table is also written to ``<output>.csv`` and ``<output>.parquet`` as each
     run ends, and the same call again resumes: it runs only the points not yet in the table.
     ``client``: a ``dask.distributed.Client`` or a scheduler address ("tcp://host:8786"); a
