@@ -188,9 +188,6 @@ pub struct Flight {
     /// Per component, the values the system gave it when opened (a reset's parameters go over
     /// these).
     base: Vec<Vec<(String, Value)>>,
-    /// The inputs no unit reads with the values the flight was opened with, which its links
-    /// leave out ([`crate::run::unread`]): a reset may not change them.
-    unread: Vec<Vec<u32>>,
     options: Options,
     controller: Controller,
     experiment: Experiment,
@@ -392,7 +389,6 @@ impl Flight {
             id: FLIGHTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             free: Free::default(),
             base,
-            unread: crate::run::unread(&system),
             start_commands,
             wingbeat_steps: wingbeat_steps(&system, experiment.step),
             running,
@@ -481,7 +477,7 @@ impl Flight {
         for (name, value) in self.start_commands.iter().chain(parameters) {
             self.system.set(name, value)?;
         }
-        if crate::run::unread(&self.system) != self.unread {
+        if !self.running.wired_for(&self.system) {
             return Err(Error::Parameter(
                 "the parameters change which inputs the units read (as \
                  controller.use_ground_truth does), and the flight's connections were made for \

@@ -652,7 +652,7 @@ fn schedule(ends: &[(usize, usize)], before: &[Vec<usize>], components: usize) -
 
 /// Per component, the value references of the inputs it does not read with its resolved
 /// parameters ([`ModelDescription::unread_inputs`]).
-pub(crate) fn unread(resolved: &System) -> Vec<Vec<u32>> {
+fn unread(resolved: &System) -> Vec<Vec<u32>> {
     resolved
         .components
         .iter()
@@ -677,8 +677,11 @@ pub(crate) fn unread(resolved: &System) -> Vec<Vec<u32>> {
 /// ([`ModelDescription::unread_inputs`]: the controller's true state while it flies on its
 /// sensors) is left out: it would cost a get and a set every step for nothing. Its parameter is
 /// fixed, so what is unread at the start stays so.
-fn links(resolved: &System, components: &[Component]) -> Result<Vec<Link>, String> {
-    let unread = unread(resolved);
+fn links(
+    resolved: &System,
+    components: &[Component],
+    unread: &[Vec<u32>],
+) -> Result<Vec<Link>, String> {
     let mut connections = connections(resolved.ssd(), components)?;
     connections.retain(|k| !unread[k.to].contains(&k.target));
     let feeds = |a: &Connection, b: &Connection| {
@@ -976,6 +979,9 @@ pub(crate) struct Running {
     pub(crate) last: Vec<f64>,
     /// Per component, whether an observer reads its outputs ([`Observer::reads`]).
     pub(crate) observed: Vec<bool>,
+    /// Per component, the inputs it does not read with the values it was wired for, which the
+    /// links leave out ([`unread`]).
+    unread: Vec<Vec<u32>>,
     /// The FMUs the components are instances of; dropped after them.
     _unpacked: std::sync::Arc<Unpacked>,
 }
@@ -1051,7 +1057,8 @@ impl Running {
         for (c, rate) in components.iter_mut().zip(rates) {
             c.rate = rate;
         }
-        let links = links(resolved, &components).map_err(Error::Package)?;
+        let unread = unread(resolved);
+        let links = links(resolved, &components, &unread).map_err(Error::Package)?;
         let columns: Vec<String> = components
             .iter()
             .flat_map(|c| {
@@ -1072,8 +1079,15 @@ impl Running {
             last: Vec::with_capacity(columns.len()),
             columns,
             buffers,
+            unread,
             _unpacked: unpacked,
         })
+    }
+
+    /// Whether the links were made for the inputs `resolved`'s values leave unread (a Boolean
+    /// such as `controller.use_ground_truth` changes them): else the system must be wired anew.
+    pub(crate) fn wired_for(&self, resolved: &System) -> bool {
+        unread(resolved) == self.unread
     }
 
     /// Gives each component its values of `resolved` (instantiated, or reset) and initialises

@@ -38,9 +38,7 @@ use crate::metrics::{Accumulator, Metric, preset};
 use crate::names::{no_component_nor_fact, no_variable};
 use crate::record::{Recorder, Selection};
 use crate::replace::Replacement;
-use crate::run::{
-    Cancel, Ended, Experiment, Observer, Options, Running, Unpacked, fly, prepare, unread,
-};
+use crate::run::{Cancel, Ended, Experiment, Observer, Options, Running, Unpacked, fly, prepare};
 use crate::ssp::Value;
 use crate::system::{Choice, System};
 use crate::table::{Column, Table};
@@ -933,7 +931,6 @@ impl Sweep {
             levels: levels.to_vec(),
             base: system.given(),
             wirings: vec![Wiring {
-                unread: unread(&system),
                 running,
                 needs_reset: false,
             }],
@@ -973,11 +970,10 @@ struct Prepared {
     experiment: Experiment,
 }
 
-/// The units of a [`Prepared`] system wired for the inputs its values leave unread
-/// ([`unread`]: the links leave them out), as a Boolean factor (the controller flying on the
+/// The units of a [`Prepared`] system wired for the inputs its values leave unread (the links
+/// leave them out: [`Running::wired_for`]), as a Boolean factor (the controller flying on the
 /// true state) may change them from run to run.
 struct Wiring {
-    unread: Vec<Vec<u32>>,
     running: Running,
     /// A run has used the units since they were instantiated or reset.
     needs_reset: bool,
@@ -998,22 +994,25 @@ impl Prepared {
         for assignment in assignments {
             self.system.assign(assignment)?;
         }
-        let unread = unread(&self.system);
-        let found = self.wirings.iter().position(|w| w.unread == unread);
+        let found = (self.wirings.iter()).position(|w| w.running.wired_for(&self.system));
+        let reset = |w: &mut Wiring| !w.needs_reset || w.running.reset().is_ok();
         let i = match found {
-            Some(i) if !self.wirings[i].needs_reset || self.wirings[i].running.reset().is_ok() => i,
-            found => {
-                let running = Running::new(&self.system, unpacked, options, &self.experiment)?;
+            Some(i) if reset(&mut self.wirings[i]) => i,
+            _ => {
                 let wiring = Wiring {
-                    unread,
-                    running,
+                    running: Running::new(&self.system, unpacked, options, &self.experiment)?,
                     needs_reset: false,
                 };
                 match found {
-                    Some(i) => self.wirings[i] = wiring,
-                    None => self.wirings.push(wiring),
+                    Some(i) => {
+                        self.wirings[i] = wiring;
+                        i
+                    }
+                    None => {
+                        self.wirings.push(wiring);
+                        self.wirings.len() - 1
+                    }
                 }
-                found.unwrap_or(self.wirings.len() - 1)
             }
         };
         self.wirings[i].needs_reset = true;
