@@ -388,12 +388,53 @@ impl Flight {
 }
 
 /// The master's error as Python's: a name the system lacks a `KeyError` (its message gives the
-/// nearest names), anything else a `ValueError`.
+/// nearest names), anything else a `ValueError`; in Python's words ([`in_python_terms`]).
 fn python_error(error: &Error) -> PyErr {
+    let message = in_python_terms(&error.chain());
     match error.kind() {
-        vifs_master::error::Kind::UnknownName => unknown_name(error.chain()),
-        _ => PyValueError::new_err(error.chain()),
+        vifs_master::error::Kind::UnknownName => unknown_name(message),
+        _ => PyValueError::new_err(message),
     }
+}
+
+/// The command line's options that the master's messages name (`give --stop-time`), each with
+/// the keyword argument of this package's functions that takes the same setting.
+const KEYWORDS: [(&str, &str); 13] = [
+    ("--stop-time", "stop_time"),
+    ("--step", "step"),
+    ("--max-steps", "max_steps"),
+    ("--rate", "rate"),
+    ("--variables", "variables"),
+    ("--set", "parameters"),
+    ("--parameter-set", "parameter_set"),
+    ("--vary", "vary"),
+    ("--samples", "samples"),
+    ("--max-runs", "max_runs"),
+    ("--metric", "metrics"),
+    ("--replace", "replace"),
+    ("--output", "output"),
+];
+
+/// `message` with each command-line option of [`KEYWORDS`] named by its keyword argument, so
+/// that a Python user reads the fix in the words of the call (`give stop_time`); an option
+/// with no keyword in Python (`--no-cache`) is left as it is.
+fn in_python_terms(message: &str) -> String {
+    let mut text = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find("--") {
+        text.push_str(&rest[..at]);
+        let option = &rest[at..];
+        let end = option[2..]
+            .find(|c: char| !(c.is_ascii_lowercase() || c == '-'))
+            .map_or(option.len(), |n| n + 2);
+        let (option, after) = option.split_at(end);
+        match KEYWORDS.iter().find(|(flag, _)| *flag == option) {
+            Some((_, keyword)) => text.push_str(keyword),
+            None => text.push_str(option),
+        }
+        rest = after;
+    }
+    text + rest
 }
 
 /// `vifs.UnknownName(message)`, the package's `KeyError` that prints its message unquoted (a
@@ -450,8 +491,8 @@ fn describe(package: PathBuf, replacements: Vec<String>) -> PyResult<Vec<Descrip
         replacements: parsed(&replacements)?,
         ..Default::default()
     };
-    let system = vifs_master::system::System::open(&package, &choice)
-        .map_err(|e| PyValueError::new_err(e.chain()))?;
+    let system =
+        vifs_master::system::System::open(&package, &choice).map_err(|e| python_error(&e))?;
     Ok(system
         .components
         .into_iter()

@@ -84,6 +84,15 @@ try:
     raise AssertionError("output_interval 0 ran")
 except ValueError as e:
     assert "output_interval" in str(e), e
+# a message that asks for a setting names the keyword argument, not the command line's option
+for call, words in [
+    (lambda: vifs.simulate("tethered", stop_time=1.0, max_steps=10), ["or max_steps"]),
+    (lambda: vifs.sweep("tethered", vary={"aero.wing.length": (0.009, 0.011)}, stop_time=0.01), ["give samples"]),
+    (lambda: vifs.sweep("tethered", vary={"aero.wing.length": np.linspace(0.009, 0.011, 3)}, stop_time=0.01,
+                        max_runs=2), ["more than max_runs 2", "give a larger max_runs"]),
+]:
+    e = raises(ValueError, call, *words)
+    assert "--" not in str(e), e
 
 # the variables of a system, with units
 variables = vifs.variables("tethered")

@@ -259,7 +259,7 @@ def _levels(levels: Any) -> str:
 
 
 def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step, hold_inputs,
-          max_steps, replace=None) -> dict:
+          max_steps, replace=None, max_runs=None) -> dict:
     return {
         "package": os.fspath(package),
         "vary": [f"{name}={_levels(levels)}" for name, levels in (vary or {}).items()],
@@ -274,6 +274,7 @@ def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter
         "hold_inputs": bool(hold_inputs),
         "max_steps": None if max_steps is None else int(max_steps),
         "replace": list(_replacements(replace)),
+        "max_runs": None if max_runs is None else int(max_runs),
     }
 
 
@@ -318,6 +319,7 @@ def sweep(
     hold_inputs: bool = False,
     max_steps: Optional[int] = None,
     replace: Optional[Mapping[str, PathLike]] = None,
+    max_runs: Optional[int] = None,
 ) -> pd.DataFrame:
     """Runs a design of experiments and returns its table, the same as ``vifs sweep`` writes: one
     row per run with the parameters, the metrics, status ("ok", "crashed" where the body touched a
@@ -340,9 +342,11 @@ def sweep(
     ``replace``: ``{component: "path.fmu"}`` under every run, as in ``simulate``. A component
     varied among FMUs, ``vary={"controller": ["a.fmu", "b.fmu"]}`` (or ``{label: path}``), flies
     as each in turn, crossed with the other factors; its column holds the FMU's label (default:
-    the file's stem). Each FMU is checked once, before any run; its notes come as warnings."""
+    the file's stem). Each FMU is checked once, before any run; its notes come as warnings.
+    ``max_runs``: the most runs the design may have (default a million; a larger design is
+    refused as a count more likely mistyped than meant)."""
     spec = _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step,
-                 hold_inputs, max_steps, replace)
+                 hold_inputs, max_steps, replace, max_runs)
     design = _sweep(_resolved(spec))  # checked here, before any run
     for note in design.notes():
         warnings.warn(note, stacklevel=2)
