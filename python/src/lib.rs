@@ -556,4 +556,13 @@ mod _native {
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]
     const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+    /// The master's warnings into Python's `logging`, logger `vifs_master` (each record takes
+    /// the GIL; the master logs only from a thread that holds it or holds no lock a thread
+    /// holding it waits on). An import after the first keeps the logger installed.
+    #[pymodule_init]
+    fn init(_module: &pyo3::Bound<'_, pyo3::types::PyModule>) -> pyo3::PyResult<()> {
+        let _ = pyo3_log::try_init();
+        Ok(())
+    }
 }

@@ -153,4 +153,26 @@ subprocess.run(vifs_command + ["animate", "flight.csv", "--package", vifs.ssp_pa
                                "--html", "flight.html"], check=True, capture_output=True)
 with open("flight.html") as page:
     assert 'id="vifs-flight"' in page.read()
+# what the master mends on its own comes through Python's logging: a damaged entry of a cache of
+# this test's own, unpacked again
+import glob
+import logging
+
+os.environ["VIFS_CACHE"] = os.path.join(os.getcwd(), "cache")
+vifs.simulate("tethered", stop_time=0.001)
+library = glob.glob(os.path.join(os.environ["VIFS_CACHE"], "*", "files", "binaries", "linux64", "BodyDynamics.so"))[0]
+with open(library, "r+b") as f:
+    f.seek(1000)
+    byte = f.read(1)
+    f.seek(1000)
+    f.write(bytes([byte[0] ^ 1]))
+records = []
+handler = logging.Handler()
+handler.emit = records.append
+logging.getLogger("vifs_master").addHandler(handler)
+again = vifs.simulate("tethered", stop_time=0.001)
+warnings = [r.getMessage() for r in records if r.levelno == logging.WARNING]
+assert any("in the cache of unpacked FMUs was damaged" in w and "BodyDynamics.so changed" in w for w in warnings), warnings
+assert len(again) == 11, again
+del os.environ["VIFS_CACHE"]
 print("python api: ok")

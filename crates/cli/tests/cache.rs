@@ -241,12 +241,16 @@ fn a_file_changed_in_size_and_time_alike_is_found_by_its_hash() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
+    // the master's warning, through the command's logger
     let stderr = String::from_utf8_lossy(&run.stderr);
+    let warning = format!(
+        "{} in the cache of unpacked FMUs was damaged (binaries/linux64/FlightController.so changed); unpacked again",
+        entry.display()
+    );
     assert!(
-        stderr.contains(&format!(
-            "{} in the cache of unpacked FMUs was damaged (binaries/linux64/FlightController.so changed); unpacked again",
-            entry.display()
-        )),
+        stderr
+            .lines()
+            .any(|line| line.starts_with("vifs: warning: ") && line.ends_with(&warning)),
         "{stderr}"
     );
     assert_eq!(std::fs::read(&library).unwrap(), original);

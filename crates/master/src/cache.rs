@@ -271,8 +271,8 @@ impl Cache {
             }
             if check(&dir, &digest).is_err() {
                 if let Damage::Changed(how) = &damage {
-                    eprintln!(
-                        "vifs: warning: {origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
+                    log::warn!(
+                        "{origin}: its entry {} in the cache of unpacked FMUs was damaged ({how}); unpacked again",
                         dir.display()
                     );
                 }

@@ -2,7 +2,10 @@
 //! their FMUs with bounded sizes, runs them with a fixed step, and sweeps designs of experiments
 //! over them (metrics computed while stepping, one table row per run). The `vifs` command, the sweep
 //! and the Python module all call it. It installs no process-wide state: each FMU instance logs
-//! through its own callback context (see [`slave`]).
+//! through its own callback context (see [`slave`]), and what the master mends on its own and
+//! warns of (a damaged entry of the cache unpacked again) goes through the `log` facade, to
+//! whatever logger the front end installed (the command line's prints `vifs: warning: ...`,
+//! the Python module's is Python's `logging`, logger `vifs_master`); it never prints.
 
 pub mod cache;
 pub mod column_units;
