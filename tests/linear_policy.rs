@@ -21,7 +21,12 @@ fn hover(test: &str, policy: &[(&str, f64)], columns: &[&str]) -> Vec<Vec<f64>> 
         ..Default::default()
     };
     vifs_master::run::simulate(&root().join("target/ssp/hover.ssp"), &options).unwrap();
-    let (header, data) = read_csv(&csv);
+    picked(&csv, columns)
+}
+
+/// The rows of `columns` in the results `csv`.
+fn picked(csv: &std::path::Path, columns: &[&str]) -> Vec<Vec<f64>> {
+    let (header, data) = read_csv(csv);
     let index: Vec<usize> = columns
         .iter()
         .map(|c| header.iter().position(|h| h == c).unwrap())
@@ -128,15 +133,31 @@ fn the_learned_policy_flies_as_law_3_in_libcosim_and_fmpy() {
         ..Default::default()
     };
     vifs_master::run::simulate(&package, &options).unwrap();
-    let (header, data) = read_csv(&csv);
-    let index: Vec<usize> = columns
-        .iter()
-        .map(|c| header.iter().position(|h| h == c).unwrap())
-        .collect();
-    let ours: Vec<Vec<f64>> = data
-        .iter()
-        .map(|row| index.iter().map(|&i| row[i]).collect())
-        .collect();
+    let ours = picked(&csv, &columns);
+    // the package flies the policy it binds: row for row the hover with the policy's parameters
+    // given as assignments (the system's fact `control.law`, bound over the controller's own
+    // set, carries the policy's law too)
+    let ssv = std::fs::read_to_string(&policy).unwrap();
+    let mut assignments = vec!["wind.gust.peak=0".to_owned()];
+    for (name, value) in vifs_master::ssp::parse_ssv(&ssv).unwrap() {
+        let text = match value {
+            vifs_master::ssp::Value::Real(x) => format!("{x:?}"),
+            vifs_master::ssp::Value::Integer(n) => n.to_string(),
+            other => panic!("{name}: {other:?}"),
+        };
+        assignments.push(format!("controller.{name}={text}"));
+    }
+    let given = dir.join("given.csv");
+    let options = vifs_master::run::Options {
+        output: Some(given.clone()),
+        assignments,
+        ..options
+    };
+    vifs_master::run::simulate(&root().join("target/ssp/hover.ssp"), &options).unwrap();
+    assert!(
+        ours == picked(&given, &columns),
+        "the package does not fly the policy it binds"
+    );
     let (stop, names) = (STOP.to_string(), columns.join(","));
     let host = |script: &str, extra: &[&str]| {
         let path = root().join("tests/masters").join(script);
@@ -184,7 +205,7 @@ fn the_learned_policy_flies_as_law_3_in_libcosim_and_fmpy() {
     // same instant (the aerodynamic torque of the wings' pose and the body's motion at t, not at
     // t - h): the body's pitch rate within a wingbeat differs from the Jacobi hosts' by up to a
     // radian a second, the wingbeat's mean pitch estimate by a milliradian or two, which the
-    // policy's gains answer: the hosts' flights part by about a millimetre in 0.1 s
+    // policy's gains answer: the hosts' flights part by about 0.1 mm in 0.1 s
     let libcosim_apart = apart(&ours[1..], &libcosim);
     println!(
         "the learned policy over {STOP} s: {:.2} mm from the start at most (ours); libcosim {:.3} mm \
@@ -196,7 +217,7 @@ fn the_learned_policy_flies_as_law_3_in_libcosim_and_fmpy() {
     );
     assert!(connected_apart < 1e-9, "{connected_apart} m");
     assert!(alone_apart > 1e-6 && alone_apart < 0.002, "{alone_apart} m");
-    assert!(libcosim_apart < 0.002, "{libcosim_apart} m");
+    assert!(libcosim_apart < 3e-4, "{libcosim_apart} m");
 }
 
 #[test]

@@ -13,14 +13,29 @@ import zipfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PARAMETER = re.compile(r'\s*<ssv:Parameter name="([^"]+)">.*?</ssv:Parameter>')
+MAPPING = re.compile(r'<ssm:MappingEntry source="([^"]+)" target="([^"]+)"/>')
 
 
 def merged(ssv, overrides):
-    """The SSV text `ssv` with the parameters of `overrides` (SSV text) in place of its own."""
+    """The SSV text `ssv` with the parameters of `overrides` (SSV text, or its parameters' lines)
+    in place of its own."""
     lines = [m.group(0) for m in PARAMETER.finditer(overrides)]
     names = {PARAMETER.match(line).group(1) for line in lines}
     kept = PARAMETER.sub(lambda m: "" if m.group(1) in names else m.group(0), ssv)
     return kept.replace("  </ssv:Parameters>", "".join(lines) + "\n  </ssv:Parameters>")
+
+
+def as_facts(overrides, ssm, component="controller"):
+    """The parameters of `overrides` (SSV text, `component`'s names) that a fact of the mapping
+    `ssm` also sets, renamed to their facts: the system's facts are bound over the components'
+    own sets (SSP: the outer binding wins), so `control.law` would set `controller.law` back."""
+    fact_of = {target: source for source, target in MAPPING.findall(ssm)}
+    lines = []
+    for m in PARAMETER.finditer(overrides):
+        fact = fact_of.get(f"{component}.{m.group(1)}")
+        if fact is not None:
+            lines.append(m.group(0).replace(f'name="{m.group(1)}"', f'name="{fact}"', 1))
+    return "".join(lines)
 
 
 def write(policy, out, parameter_set="MFI", package=None):
@@ -36,12 +51,16 @@ def write(policy, out, parameter_set="MFI", package=None):
         # the set's bindings for every component (the SSD binds the first set it carries)
         first = re.search(r'resources/([^/]+)/facts\.ssv', ssd).group(1)
         ssd = ssd.replace(f"resources/{first}/", f"resources/{parameter_set}/")
+        ssm = source.read("resources/facts.ssm").decode()
+        facts = as_facts(overrides, ssm) + as_facts(calm, ssm, "wind")
         for name in names:
             data = source.read(name)
             if name == "SystemStructure.ssd":
                 data = ssd.encode()
             elif name == f"resources/{parameter_set}/controller.ssv":
                 data = merged(data.decode(), overrides).encode()
+            elif name == f"resources/{parameter_set}/facts.ssv":
+                data = merged(data.decode(), facts).encode()
             elif name == f"resources/{parameter_set}/wind.ssv":
                 data = merged(data.decode(), calm).encode()
             target.writestr(name, data)
