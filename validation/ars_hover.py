@@ -165,6 +165,21 @@ def evaluate(hover, K, offset, bias, seeds):
     return [hover.episode(K, offset, seed=int(s), bias=bias, every_step=True) for s in seeds]
 
 
+def tools():
+    """The `vifs` command and the hover package: the build tree's (`target/`), else the installed
+    wheel's."""
+    vifs = os.path.join(HERE, "..", "target", "release", "vifs")
+    package = os.path.join(HERE, "..", "target", "ssp", "hover.ssp")
+    if os.path.exists(vifs) and os.path.exists(package):
+        return vifs, package
+    try:
+        import vifs as wheel
+    except ImportError:
+        sys.exit("build and package first (cargo build --release -p vifs-cli && target/release/vifs package), "
+                 "or install the vifs wheel")
+    return os.path.join(os.path.dirname(wheel.__file__), "bin", "vifs"), wheel.ssp_path("hover")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=os.path.join(HERE, "..", "target", "validation"))
@@ -176,11 +191,15 @@ def main():
     parser.add_argument("--noise", type=float, default=0.1)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
+    # the figure's library before the training, not after it
+    try:
+        import matplotlib
+    except ImportError:
+        sys.exit("the learning curve needs matplotlib: pip install matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
     os.makedirs(args.out, exist_ok=True)
-    vifs = os.path.join(HERE, "..", "target", "release", "vifs")
-    package = os.path.join(HERE, "..", "target", "ssp", "hover.ssp")
-    if not (os.path.exists(vifs) and os.path.exists(package)):
-        sys.exit("build and package first: cargo build --release -p vifs-cli && target/release/vifs package")
+    vifs, package = tools()
     started = time.perf_counter()
     with tempfile.TemporaryDirectory() as work:
         hover = Hover(vifs, package, args.parameter_set, work)
@@ -189,9 +208,6 @@ def main():
         trained = time.perf_counter() - started
         flights = evaluate(hover, K, offset, bias, seeds=range(1001, 1011))
     write_ssv(os.path.join(args.out, "ars_hover_policy.ssv"), parameters(K, offset, bias), f"ARS hover ({args.parameter_set})")
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(np.arange(1, len(curve) + 1), curve)
     ax.axhline(150 * args.episode * 0.5, color="gray", ls="--", label="every wingbeat at 5 mm")

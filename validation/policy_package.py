@@ -38,8 +38,21 @@ def as_facts(overrides, ssm, component="controller"):
     return "".join(lines)
 
 
+def hover_package():
+    """The hover package: the build tree's (`target/ssp`), else the installed wheel's."""
+    package = os.path.join(HERE, "..", "target", "ssp", "hover.ssp")
+    if os.path.exists(package):
+        return package
+    try:
+        import vifs
+    except ImportError:
+        raise SystemExit(f"no {package}: package the units first (target/release/vifs package), install the "
+                         "vifs wheel, or give --package")
+    return vifs.ssp_path("hover")
+
+
 def write(policy, out, parameter_set="MFI", package=None):
-    package = package or os.path.join(HERE, "..", "target", "ssp", "hover.ssp")
+    package = package or hover_package()
     with open(policy) as f:
         overrides = f.read()
     calm = '<ssv:Parameter name="gust.peak"><ssv:Real value="0.0"/></ssv:Parameter>'

@@ -415,6 +415,12 @@ const KEYWORDS: [(&str, &str); 13] = [
     ("--output", "output"),
 ];
 
+/// A message of the master in Python's words ([`in_python_terms`]): a sweep's rows' errors.
+#[pyfunction]
+fn python_terms(message: &str) -> String {
+    in_python_terms(message)
+}
+
 /// `message` with each command-line option of [`KEYWORDS`] named by its keyword argument, so
 /// that a Python user reads the fix in the words of the call (`give stop_time`); an option
 /// with no keyword in Python (`--no-cache`) is left as it is.
@@ -551,7 +557,9 @@ mod _native {
     #[pymodule_export]
     use super::batch::FlightBatch;
     #[pymodule_export]
-    use super::{Flight, Snapshot, Sweep, check, describe, did_you_mean, read_table, simulate};
+    use super::{
+        Flight, Snapshot, Sweep, check, describe, did_you_mean, python_terms, read_table, simulate,
+    };
 
     /// The version of the vifs package (the workspace's).
     #[pymodule_export]

@@ -93,6 +93,18 @@ for call, words in [
 ]:
     e = raises(ValueError, call, *words)
     assert "--" not in str(e), e
+# so does a failed run's error in a sweep's table
+failed = vifs.sweep("tethered", vary={"aero.wing.length": [0.01]}, stop_time=0.02, max_steps=3)
+assert list(failed["status"]) == ["failed"] and "or max_steps" in failed["error"][0], failed["error"][0]
+# counts and choices checked in Python, named by their keywords
+for call, words in [
+    (lambda: vifs.sweep("tethered", vary={"aero.wing.length": (0.009, 0.011)}, samples=-1), ["samples=-1", "1 or more"]),
+    (lambda: vifs.sweep("tethered", vary={"aero.wing.length": (0.009, 0.011)}, samples=4, sampling="sobol"),
+     ["sampling='sobol'", '"lhs"', '"mc"']),
+    (lambda: vifs.sweep("tethered", vary={"aero.wing.length": [0.01]}, seed=-2), ["seed=-2", "0 or more"]),
+    (lambda: vifs.simulate("tethered", stop_time=0.001, max_steps=-1), ["max_steps=-1", "1 or more"]),
+]:
+    raises(ValueError, call, *words)
 
 # the variables of a system, with units
 variables = vifs.variables("tethered")

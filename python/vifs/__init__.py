@@ -226,7 +226,7 @@ def simulate(
     rates = [f"{component}={int(n)}" for component, n in (rate or {}).items()]
     names, columns, ended = _native.simulate(
         path, _assignments(parameters), _float(stop_time), _float(step), parameter_set, names,
-        int(output_interval), rates, bool(hold_inputs), None if max_steps is None else int(max_steps),
+        int(output_interval), rates, bool(hold_inputs), _whole("max_steps", max_steps, 1),
         list(replaced),
     )
     results = _frame(path, {n: np.frombuffer(c, dtype=np.float64) for n, c in zip(names, columns)}, replaced)
@@ -242,6 +242,15 @@ def _replacements(replace: Optional[Mapping[str, PathLike]]) -> tuple:
 
 def _float(value: Optional[Number]) -> Optional[float]:
     return None if value is None else float(value)
+
+
+def _whole(name: str, value: Any, least: int) -> Optional[int]:
+    """``value`` (a keyword argument ``name``) as a whole number of ``least`` or more, None kept."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < least:
+        raise ValueError(f"{name}={value!r}: give a whole number, {least} or more")
+    return int(value)
 
 
 def _levels(levels: Any) -> str:
@@ -260,21 +269,23 @@ def _levels(levels: Any) -> str:
 
 def _spec(package, vary, metrics, samples, seed, sampling, parameters, parameter_set, stop_time, step, hold_inputs,
           max_steps, replace=None, max_runs=None) -> dict:
+    if sampling not in ("lhs", "mc"):
+        raise ValueError(f'sampling={sampling!r}: give "lhs" (a Latin hypercube) or "mc" (independent uniform samples)')
     return {
         "package": os.fspath(package),
         "vary": [f"{name}={_levels(levels)}" for name, levels in (vary or {}).items()],
         "metrics": _names(metrics) or [],
-        "samples": None if samples is None else int(samples),
-        "seed": int(seed),
+        "samples": _whole("samples", samples, 1),
+        "seed": _whole("seed", seed, 0),
         "sampling": sampling,
         "stop_time": _float(stop_time),
         "step": _float(step),
         "parameter_set": parameter_set,
         "assignments": _assignments(parameters),
         "hold_inputs": bool(hold_inputs),
-        "max_steps": None if max_steps is None else int(max_steps),
+        "max_steps": _whole("max_steps", max_steps, 1),
         "replace": list(_replacements(replace)),
-        "max_runs": None if max_runs is None else int(max_runs),
+        "max_runs": _whole("max_runs", max_runs, 1),
     }
 
 
@@ -361,7 +372,7 @@ def sweep(
             with concurrent.futures.ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
                 rows = list(pool.map(lambda i: run_point(spec, i), range(len(design))))
             table = pd.DataFrame(rows, columns=design.columns())
-        return _with_units(_in_own_dtypes(table, path, names).astype({"run": "int64"}), design)
+        return _sweep_table(table, path, names, design)
     if output is not None or jobs is not None:
         raise ValueError("output and jobs are for a sweep on this machine (client=None); a Dask client sets its own")
     from dask.distributed import Client
@@ -377,12 +388,15 @@ def sweep(
     finally:
         for thing in owned:
             thing.close()
-    return _with_units(_in_own_dtypes(pd.DataFrame(rows, columns=design.columns()), path, names).astype({"run": "int64"}),
-                       design)
+    return _sweep_table(pd.DataFrame(rows, columns=design.columns()), path, names, design)
 
 
-def _with_units(table: pd.DataFrame, design) -> pd.DataFrame:
-    """The sweep's table with each column's unit in ``attrs["units"]`` (those that have one)."""
+def _sweep_table(table: pd.DataFrame, package: str, names: Iterable[str], design) -> pd.DataFrame:
+    """The sweep's table as ``sweep`` returns it: the parameters in their own dtypes, each column's
+    unit in ``attrs["units"]`` (those that have one), and the failed runs' errors in Python's words
+    (a setting named by its keyword argument, as the exceptions name it)."""
+    table = _in_own_dtypes(table, package, names).astype({"run": "int64"})
+    table["error"] = [_native.python_terms(e) if isinstance(e, str) else e for e in table["error"]]
     table.attrs["units"] = {name: unit for name, unit in zip(design.columns(), design.units()) if unit}
     return table
 
@@ -438,20 +452,26 @@ class Flight:
         assignments = [(name, _text(value)) for name, value in (parameters or {}).items()]
         return np.array(self._flight.reset(None if seed is None else int(seed), assignments), dtype=np.float64)
 
-    def step(self, commands: Optional[Sequence[float]] = None, wingbeats: int = 1,
+    def step(self, commands: Optional[Sequence[float]] = None, wingbeats: Optional[int] = None,
              steps: Optional[int] = None) -> np.ndarray:
-        """Flies ``wingbeats`` wingbeats (``wingbeat_steps`` base steps each), or ``steps`` base
-        steps, and returns the observation reached (at the contact, if the flight ended in it).
-        ``commands`` (with ``controller="python"``): one value per ``command_names``, given to
-        the wing drive first; None holds the last ones. The GIL is released while stepping."""
+        """Flies ``wingbeats`` wingbeats (``wingbeat_steps`` base steps each; default 1), or
+        ``steps`` base steps, and returns the observation reached (at the contact, if the flight
+        ended in it). ``commands`` (with ``controller="python"``): one value per
+        ``command_names``, given to the wing drive first; None holds the last ones. The GIL is
+        released while stepping."""
         if steps is None:
+            wingbeats = 1 if wingbeats is None else wingbeats
             if not isinstance(wingbeats, numbers.Integral) or wingbeats < 1:
                 raise ValueError(f"wingbeats={wingbeats!r}: give a whole number, 1 or more")
             steps = int(wingbeats) * self.wingbeat_steps
+        elif wingbeats is not None:
+            raise ValueError(f"wingbeats={wingbeats!r} and steps={steps!r}: give one of them")
         elif not isinstance(steps, numbers.Integral) or steps < 1:
             raise ValueError(f"steps={steps!r}: give a whole number of base steps, 1 or more")
         given = None
         if commands is not None:
+            if np.iscomplexobj(commands):
+                raise ValueError("commands are complex: give real numbers, one per command_names")
             given = np.asarray(commands, dtype=np.float64)
             if given.shape != (len(self.command_names),):
                 raise ValueError(f"commands of shape {given.shape}: give {len(self.command_names)} values, one per "
