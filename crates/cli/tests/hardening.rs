@@ -577,7 +577,9 @@ fn a_rate_beyond_the_run_is_refused() {
     ]);
     assert!(
         !ok && err.starts_with(
-            "vifs: the rate eyes=4294967296 is more than the run's 100 steps: eyes would never step"
+            "vifs: the rate eyes=4294967296 (the package's or --rate's) is more than the run's 100 \
+             steps: eyes steps 4294967296 base steps at a time, past the stop time; give --rate \
+             eyes=100 or less"
         ),
         "{err}"
     );

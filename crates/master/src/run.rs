@@ -473,12 +473,15 @@ fn rates(ssd: &crate::ssp::Ssd, options: &Options) -> Result<Vec<usize>, Error> 
     Ok(rates)
 }
 
-/// Refuses a rate beyond the run's steps: the component would never step.
+/// Refuses a rate beyond the run's steps: the component's first step (n base steps from the
+/// start) would go past the stop time.
 fn rates_within(components: &[Component], rates: &[usize], steps: usize) -> Result<(), Error> {
     match components.iter().zip(rates).find(|(_, n)| **n > steps) {
         Some((c, n)) => Err(Error::Experiment(format!(
-            "the rate {}={n} is more than the run's {steps} steps: {} would never step",
-            c.name, c.name
+            "the rate {0}={n} (the package's or --rate's) is more than the run's {steps} steps: \
+             {0} steps {n} base steps at a time, past the stop time; give --rate {0}={steps} or \
+             less, or a longer run",
+            c.name
         ))),
         None => Ok(()),
     }

@@ -432,7 +432,9 @@ impl System {
             .collect();
         if !missing.is_empty() {
             return Err(Error::Parameter(format!(
-                "{file} lacks {}, which the {} system needs",
+                "{file} lacks {}, which the {} system needs: a set of one's own gives every fact \
+                 without a default (start from a shipped set's file, ssp/MFI.ssv in the sources); \
+                 to change a few values, give them with --set over the bound set",
                 missing.join(", "),
                 self.package.ssd.name
             )));
