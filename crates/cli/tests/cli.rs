@@ -121,6 +121,14 @@ fn user_mistakes_get_one_clear_line() {
     );
     fails_with(&["simulate", ff, "--rate", "body=0"], "1 or more");
     fails_with(&["simulate", ff, "--rate", "body"], "expected component=n");
+    // a negative number is the option's value, refused by the option's own check (the step's
+    // a usage error, in clap's words)
+    let (ok, _, err) = vifs(&["simulate", ff, "--step", "-1e-4"]);
+    assert!(
+        !ok && err.contains("'-1e-4' for '--step <STEP>': not a positive number"),
+        "{err}"
+    );
+    fails_with(&["simulate", ff, "--stop-time", "-1"], "stop -1 s");
     let csv = out_dir().join("mistakes.csv");
     fails_with(
         &[

@@ -74,10 +74,10 @@ pub struct RunArgs {
     #[arg(value_parser = system)]
     pub package: PathBuf,
     /// Stop time [s] (default: the package's DefaultExperiment).
-    #[arg(long, value_parser = finite, allow_negative_numbers = true)]
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub stop_time: Option<f64>,
     /// Communication step [s] (default: the package's).
-    #[arg(long, value_parser = positive, allow_negative_numbers = true)]
+    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     pub step: Option<f64>,
     /// The most steps a run may take; more is refused as a likely typo in --step.
     #[arg(long, default_value_t = vifs_master::run::DEFAULT_MAX_STEPS)]
