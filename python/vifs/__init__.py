@@ -460,14 +460,11 @@ class Flight:
         ``command_names``, given to the wing drive first; None holds the last ones. The GIL is
         released while stepping."""
         if steps is None:
-            wingbeats = 1 if wingbeats is None else wingbeats
-            if not isinstance(wingbeats, numbers.Integral) or wingbeats < 1:
-                raise ValueError(f"wingbeats={wingbeats!r}: give a whole number, 1 or more")
-            steps = int(wingbeats) * self.wingbeat_steps
+            steps = (_whole("wingbeats", wingbeats, 1) or 1) * self.wingbeat_steps
         elif wingbeats is not None:
             raise ValueError(f"wingbeats={wingbeats!r} and steps={steps!r}: give one of them")
-        elif not isinstance(steps, numbers.Integral) or steps < 1:
-            raise ValueError(f"steps={steps!r}: give a whole number of base steps, 1 or more")
+        else:
+            steps = _whole("steps", steps, 1)
         given = None
         if commands is not None:
             if np.iscomplexobj(commands):
