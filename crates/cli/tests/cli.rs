@@ -129,6 +129,11 @@ fn user_mistakes_get_one_clear_line() {
         "{err}"
     );
     fails_with(&["simulate", ff, "--stop-time", "-1"], "stop -1 s");
+    // an output is the unit's to compute: the message names the parameter that starts it
+    fails_with(
+        &["simulate", ff, "--set", "body.position.y=0.01"],
+        "body computes position.y (an output), which no value can set; give body.initial.position.y",
+    );
     let csv = out_dir().join("mistakes.csv");
     fails_with(
         &[

@@ -19,7 +19,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use vifs_modeldescription::{ModelDescription, VarType};
+use vifs_modeldescription::{Causality, Initial, ModelDescription, VarType};
 
 use crate::error::Error;
 use crate::facts::{Mapping, retype};
@@ -481,10 +481,49 @@ impl System {
             .destinations(name)
             .map_err(|e| Error::UnknownName(bad(e)))?;
         for (c, variable, ty) in destinations {
+            self.computed(c, &variable)
+                .map_err(|e| Error::Parameter(bad(e)))?;
             let value = Value::parse(ty, text).map_err(|e| Error::Parameter(bad(e)))?;
             self.components[c].give(variable, value);
         }
         Ok(())
+    }
+
+    /// Refuses `variable` of component `c` where the unit computes it (FMI 2.0: `initial`
+    /// calculated, or the time), so no value given before the run can set it, naming the
+    /// unit's variables that may be given whose names end as it does (`body.position.y`: its
+    /// start is `body.initial.position.y`).
+    fn computed(&self, c: usize, variable: &str) -> Result<(), String> {
+        let md = &self.components[c].md;
+        let computed = |v: &vifs_modeldescription::ScalarVariable| {
+            v.causality == Causality::Independent
+                || v.initial_or_default() == Some(Initial::Calculated)
+        };
+        match md.variable(variable) {
+            Some(v) if computed(v) => {
+                let component = &self.components[c].name;
+                let like: Vec<String> = md
+                    .variables
+                    .iter()
+                    .filter(|w| !computed(w) && w.name.ends_with(&format!(".{variable}")))
+                    .map(|w| format!("{component}.{}", w.name))
+                    .collect();
+                Err(format!(
+                    "{component} computes {variable} ({}), which no value can set{}",
+                    match v.causality {
+                        Causality::Output => "an output",
+                        Causality::Independent => "its time",
+                        Causality::CalculatedParameter => "a calculated parameter",
+                        _ => "a variable it calculates",
+                    },
+                    match like.is_empty() {
+                        true => String::new(),
+                        false => format!("; give {}", like.join(" or ")),
+                    }
+                ))
+            }
+            _ => Ok(()),
+        }
     }
 
     /// Gives `name` (`component.variable` or a fact, set on each of its targets) the value
@@ -496,6 +535,8 @@ impl System {
             .destinations(name)
             .map_err(|e| Error::UnknownName(format!("{name}: {e}")))?;
         for (c, variable, ty) in destinations {
+            self.computed(c, &variable)
+                .map_err(|e| Error::Parameter(format!("{name}: {e}")))?;
             let value = retype(value, ty).map_err(|e| Error::Parameter(format!("{name}: {e}")))?;
             self.components[c].give(variable, value);
         }
