@@ -129,6 +129,20 @@ fn user_mistakes_get_one_clear_line() {
         "{err}"
     );
     fails_with(&["simulate", ff, "--stop-time", "-1"], "stop -1 s");
+    // a start in the floor: the unit's refusal of its values, at initialisation
+    fails_with(
+        &[
+            "simulate",
+            ff,
+            "--set",
+            "body.initial.position.z=-0.06",
+            "--set",
+            "body.environment.floor.enabled=true",
+        ],
+        "body: initialization (fmi2GetReal) failed (Error): the body starts touching the floor \
+         (z = -50.0 mm), its centre of mass at z = -60.0 mm and its outline reaching 12.0 mm \
+         beyond it",
+    );
     // an output is the unit's to compute: the message names the parameter that starts it
     fails_with(
         &["simulate", ff, "--set", "body.position.y=0.01"],

@@ -797,6 +797,15 @@ fn exchange(
     point: Option<Point>,
     time_units: bool,
 ) -> Result<(), String> {
+    // a failure before the first point is the unit's refusal of its values (a body that starts
+    // in a wall), which the unit reports when it builds its model from them
+    let (get, set) = match point {
+        None => (
+            "initialization (fmi2GetReal)",
+            "initialization (fmi2SetReal)",
+        ),
+        Some(_) => ("fmi2GetReal", "fmi2SetReal"),
+    };
     for link in links.iter_mut() {
         let (rate_from, rate_to) = (components[link.from].rate, components[link.to].rate);
         let at = |rate: usize| point.is_none_or(|p| at_point(p.k, rate));
@@ -813,7 +822,7 @@ fn exchange(
                 let result = timed(time_units.then_some(seconds), || {
                     instance.get_real(from_vrs, buffer)
                 });
-                instance.check(result, "fmi2GetReal")?;
+                instance.check(result, get)?;
                 for (x, (a, b)) in buffer.iter_mut().zip(scales.iter().flatten()) {
                     *x = a * *x + b;
                 }
@@ -830,7 +839,7 @@ fn exchange(
         let result = timed(seconds.as_deref_mut(), || {
             instance.set_real(&link.to_vrs, link.transfer.values())
         });
-        instance.check(result, "fmi2SetReal")?;
+        instance.check(result, set)?;
         link.transfer.set();
         let Some(p) = point.filter(|p| p.derivatives) else {
             continue;

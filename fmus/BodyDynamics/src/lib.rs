@@ -281,14 +281,14 @@ impl Model for BodyDynamics {
         {
             let (axis, _) = surface.normal_axis();
             return Err(format!(
-                "the body starts touching the {} ({} = {} m), its centre of mass at {} = {} m \
-                 and its outline reaching {} m beyond it",
+                "the body starts touching the {} ({} = {:.1} mm), its centre of mass at {} = \
+                 {:.1} mm and its outline reaching {:.1} mm beyond it",
                 surface.name(),
                 surface.coordinate_name(),
-                model.environment.coordinate(surface).expect("there"),
+                1e3 * model.environment.coordinate(surface).expect("there"),
                 surface.coordinate_name(),
-                state.position_world[axis],
-                0.0 - gap // not -gap: a gap of 0 would print as "-0"
+                1e3 * state.position_world[axis],
+                1e3 * (0.0 - gap) // not -gap: a gap of 0 would print as "-0.0"
             ));
         }
         Ok(model)
